@@ -33,6 +33,7 @@ if(_oiio_inc)
 endif()
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
 
 include_directories(${CMAKE_SOURCE_DIR})
 

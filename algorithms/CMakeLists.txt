@@ -11,6 +11,9 @@ add_library(coalesce_algorithms STATIC
     FlowGroupFilter.cpp
     ClusterPropertiesCalculator.cpp
     ObservablesCalculator.cpp
+    ClusterRunRequest.cpp
+    ClusterAnalysis.cpp
+    MoleculeGrouping.cpp
 )
 target_link_libraries(coalesce_algorithms PUBLIC coalesce_model)
 # Eigen only inside ClusterPropertiesCalculator.cpp (the gyration tensor's eigenvectors).

@@ -30,6 +30,14 @@ public:
                                        model::ProgressToken& progress,
                                        const std::string& source) const = 0;
 
+    // The farthest two particles can be apart and still be linked: cluster geometry walks
+    // links up to this length to unwrap clusters across periodic boundaries.
+    virtual double linkRange(const model::ParameterValues& values) const = 0;
+
+    // Whether the criterion can cluster molecule centres (molecules=true); one whose
+    // parameters describe atoms (per-atom-type potentials) cannot.
+    virtual bool supportsMolecules() const { return true; }
+
     model::ParameterValues parse(std::string_view text) const {
         return model::parseParameters(parameters(), text, std::string(kind()));
     }

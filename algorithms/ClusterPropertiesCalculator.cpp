@@ -14,26 +14,6 @@ namespace coalesce::algorithms {
 
 namespace {
 
-// Mass of each of the frame's types, in the frame's type-index order.
-std::vector<double> typeMasses(const model::ParticleFrame& frame, const model::ParticleTypes& types,
-                               const std::string& source) {
-    std::vector<double> masses;
-    masses.reserve(frame.typeNames.size());
-    for (const std::string& name : frame.typeNames) {
-        const std::optional<std::size_t> index = types.find(name);
-        if (!index)
-            throw model::Error("particle type missing from the type table",
-                               model::ErrorContext::inFile(source, "type", name));
-        const double mass = types[*index].mass;
-        if (!std::isfinite(mass) || mass <= 0.0)
-            throw model::Error(
-                "particle type has no positive mass",
-                model::ErrorContext::inFile(source, "mass of type " + name, std::to_string(mass)));
-        masses.push_back(mass);
-    }
-    return masses;
-}
-
 // The members of cluster k (1-based) are members[start[k - 1] .. start[k]), in frame order.
 struct Membership {
     std::vector<std::uint32_t> start;
@@ -131,7 +111,7 @@ model::ClusterProperties ClusterPropertiesCalculator::compute(const model::Parti
         throw model::Error(
             "link cut-off for unwrapping clusters must be positive",
             model::ErrorContext::inFile(source, "link cut-off", std::to_string(linkCutoff)));
-    const std::vector<double> masses = typeMasses(frame, types, source);
+    const std::vector<double> masses = types.massesOf(frame, source);
     const Membership membership = membersByCluster(labels);
     const Links links = linksWithinClusters(frame, labels, membership, linkCutoff, source);
 

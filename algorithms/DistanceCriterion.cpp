@@ -9,7 +9,7 @@ const std::vector<model::ParameterDescriptor>& DistanceCriterion::parameters() c
     static const std::vector<model::ParameterDescriptor> declarations{
         {"cutoff", "Link distance", model::ParameterType::Double, "1.5", 0.0,
          std::numeric_limits<double>::infinity(), false, "length",
-         "Molecules closer than this (strictly) belong to the same cluster."},
+         "Molecules closer than this (strictly) belong to the same cluster.", "d="},
         minSizeParameter(),
     };
     return declarations;
@@ -20,11 +20,12 @@ model::ClusterLabels DistanceCriterion::label(const model::ParticleFrame& frame,
                                               const model::ParameterValues& values,
                                               model::ProgressToken& progress,
                                               const std::string& source) const {
-    const std::vector<NeighbourPair> pairs =
-        neighbourPairs(frame, values.real("cutoff"), progress, source);
     UnionFind components(frame.size());
-    for (const NeighbourPair& pair : pairs)
-        components.unite(pair.i, pair.j);
+    forEachNeighbourPair(frame, values.real("cutoff"), progress, source,
+                         [&](unsigned, std::span<const NeighbourPair> batch) {
+                             for (const NeighbourPair& pair : batch)
+                                 components.unite(pair.i, pair.j);
+                         });
     return model::ClusterLabels(components.representatives(),
                                 static_cast<std::size_t>(values.integer("min_size")));
 }

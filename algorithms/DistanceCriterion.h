@@ -14,6 +14,9 @@ public:
     model::ClusterLabels label(const model::ParticleFrame& frame, const model::ParticleTypes& types,
                                const model::ParameterValues& values, model::ProgressToken& progress,
                                const std::string& source) const override;
+    double linkRange(const model::ParameterValues& values) const override {
+        return values.real("cutoff");
+    }
 };
 
 } // namespace coalesce::algorithms

@@ -31,11 +31,11 @@ std::vector<double> perType(const model::ParameterValues& values, std::string_vi
 const std::vector<model::ParameterDescriptor>& EnergyCriterion::parameters() const {
     static const std::vector<model::ParameterDescriptor> declarations{
         {"epsilon", "LJ epsilon per type", model::ParameterType::PerTypeDoubles, "1", 0.0,
-         kInfinity, false, "energy", "Well depth per type; pairs use sqrt(eps_i eps_j)."},
+         kInfinity, false, "energy", "Well depth per type; pairs use sqrt(eps_i eps_j).", "ε="},
         {"sigma", "LJ sigma per type", model::ParameterType::PerTypeDoubles, "1", 0.0, kInfinity,
          false, "length", "Size per type; pairs use (sigma_i + sigma_j) / 2."},
         {"rc", "Potential cut-off", model::ParameterType::Double, "2.5", 0.0, kInfinity, false,
-         "sigma_ij", "Pairs at or beyond rc sigma_ij do not interact."},
+         "sigma_ij", "Pairs at or beyond rc sigma_ij do not interact.", "rc="},
         {"shift", "Shift potential", model::ParameterType::Bool, "false", 0, 0, true, "",
          "Subtract U_LJ(rc) so that the potential is 0 at the cut-off."},
         {"mass", "Mass per type", model::ParameterType::PerTypeDoubles, "", 0.0, kInfinity, false,
@@ -98,20 +98,24 @@ model::ClusterLabels EnergyCriterion::label(const model::ParticleFrame& frame,
             maxCutoff = std::max(maxCutoff, cut);
         }
 
-    const std::vector<NeighbourPair> pairs = neighbourPairs(frame, maxCutoff, progress, source);
     UnionFind components(frame.size());
-    for (const NeighbourPair& pair : pairs) {
+    const auto bound = [&](const NeighbourPair& pair) {
         const PairParameters& p = table[frame.typeIndices[pair.i] * nt + frame.typeIndices[pair.j]];
         if (!(pair.r2 < p.cutoff2))
-            continue;
+            return false;
         const double s2 = p.sigma2 / pair.r2;
         const double sr6 = s2 * s2 * s2;
         const double potential = p.epsilon4 * (sr6 * sr6 - sr6) - p.shift;
         const glm::dvec3 dv = frame.velocities[pair.i] - frame.velocities[pair.j];
         const double kinetic = p.halfMu * glm::dot(dv, dv);
-        if (potential + kinetic < 0.0)
-            components.unite(pair.i, pair.j);
-    }
+        return potential + kinetic < 0.0;
+    };
+    forEachNeighbourPair(frame, maxCutoff, progress, source,
+                         [&](unsigned, std::span<const NeighbourPair> batch) {
+                             for (const NeighbourPair& pair : batch)
+                                 if (bound(pair))
+                                     components.unite(pair.i, pair.j);
+                         });
     return model::ClusterLabels(components.representatives(),
                                 static_cast<std::size_t>(values.integer("min_size")));
 }

@@ -5,6 +5,8 @@
 
 #include "algorithms/ClusterCriterion.h"
 
+#include <algorithm>
+
 namespace coalesce::algorithms {
 
 class EnergyCriterion : public ClusterCriterion {
@@ -15,6 +17,14 @@ public:
     model::ClusterLabels label(const model::ParticleFrame& frame, const model::ParticleTypes& types,
                                const model::ParameterValues& values, model::ProgressToken& progress,
                                const std::string& source) const override;
+    // ε, σ and the masses are per atom type; molecule centres have no such potential.
+    bool supportsMolecules() const override { return false; }
+    // Pairs interact up to rc σ_ij, and σ_ij never exceeds the largest σ.
+    double linkRange(const model::ParameterValues& values) const override {
+        const std::vector<double>& sigma = values.perType("sigma");
+        const double largest = sigma.empty() ? 1.0 : *std::max_element(sigma.begin(), sigma.end());
+        return values.real("rc") * largest;
+    }
 };
 
 } // namespace coalesce::algorithms

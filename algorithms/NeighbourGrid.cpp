@@ -1,11 +1,13 @@
 #include "algorithms/NeighbourGrid.h"
 
 #include "model/data/Error.h"
+#include "model/io/HugePages.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <sched.h>
 #include <thread>
 
 namespace coalesce::algorithms {
@@ -14,6 +16,11 @@ namespace {
 
 // Below this many particles a second thread costs more than it saves.
 constexpr std::size_t kParallelThreshold = 20000;
+// Pairs handed to a visitor at a time: large enough to make the call cost vanish, small
+// enough to stay in the L1/L2 cache.
+constexpr std::size_t kBatchSize = 1024;
+// Cells per axis; x_ numbers them in 16 bits.
+constexpr int kMaxCellsPerAxis = 1024;
 
 std::string number(double v) {
     char buffer[32];
@@ -21,12 +28,34 @@ std::string number(double v) {
     return buffer;
 }
 
+// Cores this process may run on: honours taskset and container CPU sets, which
+// std::thread::hardware_concurrency() ignores.
+unsigned usableCores() {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0)
+        return static_cast<unsigned>(CPU_COUNT(&set));
+    return std::max(1u, std::thread::hardware_concurrency());
+}
+
+unsigned automaticThreads(std::size_t particles) {
+    return particles < kParallelThreshold ? 1 : usableCores();
+}
+
+// Runs body(first, end) on `threads` consecutive slices of [0, n), one thread each.
+template <typename Body> void inSlices(std::size_t n, unsigned threads, const Body& body) {
+    std::vector<std::jthread> workers;
+    for (unsigned t = 1; t < threads; ++t)
+        workers.emplace_back([&, t] { body(n * t / threads, n * (t + 1) / threads); });
+    body(0, n / threads);
+}
+
 } // namespace
 
 NeighbourGrid::NeighbourGrid(const model::Box& box, std::span<const glm::dvec3> positions,
                              double cutoff, const std::string& source)
-    : positions_(positions), cutoff_(cutoff), cutoff2_(cutoff * cutoff),
-      periodic_(box.periodicity()), box_(box) {
+    : positions_(positions), cutoff_(cutoff), cutoff2_(cutoff * cutoff), box_(box),
+      orthogonal_(!box.isTriclinic()), periodic_(box.periodicity()) {
     if (!(cutoff > 0.0) || !std::isfinite(cutoff))
         throw model::Error("neighbour cut-off must be a positive number, got " + number(cutoff),
                            model::ErrorContext::inFile(source, "cutoff", number(cutoff)));
@@ -34,15 +63,20 @@ NeighbourGrid::NeighbourGrid(const model::Box& box, std::span<const glm::dvec3> 
         throw model::Error("too many particles for the neighbour grid",
                            model::ErrorContext::inFile(source));
     glm::dvec3 origin(0.0), heights(1.0);
+    glm::dmat3 inverse(1.0);
     if (box.isEmpty()) {
         if (periodic_[0] || periodic_[1] || periodic_[2])
             throw model::Error("a periodic box with zero volume has no minimum image",
                                model::ErrorContext::inFile(source, "box"));
     } else {
         origin = box.origin();
-        cell_ = box.cell();
-        inverse_ = glm::inverse(cell_);
+        // The same inverse as Box's, so that the orthogonal minimum image below rounds alike.
+        inverse = glm::inverse(box.cell());
         heights = box.heights();
+        for (int a = 0; a < 3; ++a) {
+            length_[a] = box.cell()[a][a];
+            inverseLength_[a] = inverse[a][a];
+        }
     }
     for (int a = 0; a < 3; ++a)
         if (periodic_[a] && cutoff > 0.5 * heights[a])
@@ -53,32 +87,27 @@ NeighbourGrid::NeighbourGrid(const model::Box& box, std::span<const glm::dvec3> 
                                model::ErrorContext::inFile(source, "cutoff", number(cutoff)));
 
     const std::size_t n = positions.size();
-    std::vector<glm::dvec3> fractional(n);
+    // Non-periodic axes span the particles' own range, found in a first pass.
     glm::dvec3 low(0.0), high(1.0);
     for (int a = 0; a < 3; ++a)
         if (!periodic_[a]) {
             low[a] = std::numeric_limits<double>::max();
             high[a] = std::numeric_limits<double>::lowest();
         }
+    const bool open = !periodic_[0] || !periodic_[1] || !periodic_[2];
     for (std::size_t i = 0; i < n; ++i) {
         const glm::dvec3& p = positions[i];
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
             throw model::Error("particle " + std::to_string(i) + " has a non-finite position",
                                model::ErrorContext::inFile(source, "position"));
-        glm::dvec3 f = inverse_ * (p - origin);
-        for (int a = 0; a < 3; ++a) {
-            if (periodic_[a]) {
-                // Points slightly outside the box (LAMMPS wraps only when re-neighbouring)
-                // land in the cell of their periodic image.
-                f[a] -= std::floor(f[a]);
-                if (f[a] >= 1.0)
-                    f[a] = 0.0;
-            } else {
-                low[a] = std::min(low[a], f[a]);
-                high[a] = std::max(high[a], f[a]);
-            }
+        if (open) {
+            const glm::dvec3 f = inverse * (p - origin);
+            for (int a = 0; a < 3; ++a)
+                if (!periodic_[a]) {
+                    low[a] = std::min(low[a], f[a]);
+                    high[a] = std::max(high[a], f[a]);
+                }
         }
-        fractional[i] = f;
     }
     glm::dvec3 extent(1.0);
     for (int a = 0; a < 3; ++a) {
@@ -87,111 +116,244 @@ NeighbourGrid::NeighbourGrid(const model::Box& box, std::span<const glm::dvec3> 
         // A cell at least one cut-off wide (perpendicular to its faces) keeps every pair
         // within the 27 neighbouring cells.
         const double count = std::floor(extent[a] * heights[a] / cutoff);
-        cells_[a] = static_cast<int>(std::clamp(count, 1.0, 1024.0));
+        cells_[a] = static_cast<int>(std::clamp(count, 1.0, double(kMaxCellsPerAxis)));
     }
-    // Sparse (vapour-like) or huge sets would waste memory on empty cells: merging cells
-    // keeps the search correct, only less selective.
-    const std::size_t maxCells = 8 * n + 64;
-    while (std::size_t(cells_.x) * cells_.y * cells_.z > maxCells) {
-        int& largest = cells_[cells_.x >= cells_.y && cells_.x >= cells_.z ? 0
-                              : cells_.y >= cells_.z                       ? 1
-                                                                           : 2];
-        largest = std::max(1, largest / 2);
+    // Memory goes per row of cells (along x): sparse (vapour-like) or huge sets would
+    // waste it on empty rows. Merging rows keeps the search correct, only less selective.
+    const std::size_t maxRows = 4 * n + 64;
+    while (std::size_t(cells_.y) * cells_.z > maxRows) {
+        int& larger = cells_[cells_.y >= cells_.z ? 1 : 2];
+        larger = std::max(1, larger / 2);
     }
+    // Two cells on a periodic axis are each other's neighbour on both sides: one cell there
+    // lets the search name every neighbouring cell once.
+    for (int a = 0; a < 3; ++a)
+        if (periodic_[a] && cells_[a] == 2)
+            cells_[a] = 1;
+    // Of two opposite neighbouring rows only the one ahead in (z, y) is searched, so that
+    // each pair of cells is searched once. An axis with one cell has no neighbours along it.
+    for (int dz = 0; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+            if ((dz > 0 || dy > 0) && (dy == 0 || cells_.y > 1) && (dz == 0 || cells_.z > 1))
+                rowOffsets_.push_back({dy, dz});
 
-    const std::size_t cellCount = std::size_t(cells_.x) * cells_.y * cells_.z;
-    std::vector<std::uint32_t> cellOf(n);
-    cellStart_.assign(cellCount + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-        std::size_t index = 0;
-        for (int a = 2; a >= 0; --a) {
-            const double scaled =
-                extent[a] > 0.0 ? (fractional[i][a] - low[a]) / extent[a] * cells_[a] : 0.0;
-            const int c = std::clamp(static_cast<int>(scaled), 0, cells_[a] - 1);
-            index = index * cells_[a] + c;
-        }
-        cellOf[i] = static_cast<std::uint32_t>(index);
-        ++cellStart_[index + 1];
-    }
-    for (std::size_t c = 0; c < cellCount; ++c)
-        cellStart_[c + 1] += cellStart_[c];
-    particles_.resize(n);
-    std::vector<std::uint32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-        particles_[fill[cellOf[i]]++] = static_cast<std::uint32_t>(i);
-}
-
-glm::dvec3 NeighbourGrid::minimumImage(const glm::dvec3& delta) const {
-    return box_.minimumImage(delta);
-}
-
-void NeighbourGrid::pairsOfCells(std::size_t firstCell, std::size_t endCell,
-                                 std::vector<NeighbourPair>& out) const {
-    std::vector<std::size_t> neighbours;
-    for (std::size_t c = firstCell; c < endCell; ++c) {
-        if (cellStart_[c] == cellStart_[c + 1])
-            continue;
-        const int cx = int(c % cells_.x), cy = int(c / cells_.x % cells_.y),
-                  cz = int(c / (std::size_t(cells_.x) * cells_.y));
-        neighbours.clear();
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    glm::ivec3 d(cx + dx, cy + dy, cz + dz);
-                    bool inside = true;
-                    for (int a = 0; a < 3; ++a) {
-                        if (periodic_[a])
-                            d[a] = (d[a] + cells_[a]) % cells_[a];
-                        else if (d[a] < 0 || d[a] >= cells_[a])
-                            inside = false;
-                    }
-                    const std::size_t index = (std::size_t(d.z) * cells_.y + d.y) * cells_.x + d.x;
-                    // Each unordered pair of cells is visited once, from its lower index;
-                    // with fewer than three cells on a periodic axis offsets repeat a cell.
-                    if (inside && index >= c)
-                        neighbours.push_back(index);
+    // Cell of every particle: its row (y, z) and its place x along the row.
+    glm::dvec3 scale(0.0);
+    for (int a = 0; a < 3; ++a)
+        if (extent[a] > 0.0)
+            scale[a] = cells_[a] / extent[a];
+    const std::size_t rowCount = std::size_t(cells_.y) * cells_.z;
+    std::vector<std::uint32_t> rowOf;
+    std::vector<std::uint16_t> xOf;
+    model::io::resizeWithHugePages(rowOf, n);
+    model::io::resizeWithHugePages(xOf, n);
+    const unsigned workers = automaticThreads(n);
+    inSlices(n, workers, [&](std::size_t first, std::size_t end) {
+        for (std::size_t i = first; i < end; ++i) {
+            glm::dvec3 f = inverse * (positions[i] - origin);
+            glm::ivec3 c;
+            for (int a = 0; a < 3; ++a) {
+                // Points slightly outside the box (LAMMPS wraps only when re-neighbouring)
+                // land in the cell of their periodic image.
+                if (periodic_[a] && !(f[a] >= 0.0 && f[a] < 1.0)) {
+                    f[a] -= std::floor(f[a]);
+                    if (f[a] >= 1.0)
+                        f[a] = 0.0;
                 }
-        std::sort(neighbours.begin(), neighbours.end());
-        neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
-        for (std::uint32_t a = cellStart_[c]; a < cellStart_[c + 1]; ++a) {
-            const std::uint32_t p = particles_[a];
-            for (const std::size_t d : neighbours) {
-                const std::uint32_t begin = d == c ? a + 1 : cellStart_[d];
-                for (std::uint32_t b = begin; b < cellStart_[d + 1]; ++b) {
-                    const std::uint32_t q = particles_[b];
-                    const std::uint32_t i = std::min(p, q), j = std::max(p, q);
-                    const glm::dvec3 delta = minimumImage(positions_[j] - positions_[i]);
-                    const double r2 = glm::dot(delta, delta);
-                    if (r2 < cutoff2_)
-                        out.push_back({i, j, r2, delta});
+                c[a] = std::clamp(static_cast<int>((f[a] - low[a]) * scale[a]), 0, cells_[a] - 1);
+            }
+            rowOf[i] = static_cast<std::uint32_t>(std::size_t(c.z) * cells_.y + c.y);
+            xOf[i] = static_cast<std::uint16_t>(c.x);
+        }
+    });
+
+    // Two stable counting sorts (by x, then by row) order the particles by cell, each cell
+    // in particle order. Their tables are small enough for the cache, where one counting
+    // sort over all cells would miss it on nearly every particle; and no array over all
+    // cells is needed, which sparse (vapour-like) sets would mostly leave empty.
+    std::vector<std::uint32_t> byX;
+    model::io::resizeWithHugePages(byX, n);
+    {
+        std::vector<std::uint32_t> start(std::size_t(cells_.x) + 1, 0);
+        for (std::size_t i = 0; i < n; ++i)
+            ++start[xOf[i] + 1];
+        for (int x = 0; x < cells_.x; ++x)
+            start[x + 1] += start[x];
+        for (std::size_t i = 0; i < n; ++i)
+            byX[start[xOf[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    rowStart_.assign(rowCount + 1, 0);
+    for (std::size_t i = 0; i < n; ++i)
+        ++rowStart_[rowOf[i] + 1];
+    for (std::size_t r = 0; r < rowCount; ++r)
+        rowStart_[r + 1] += rowStart_[r];
+    model::io::resizeWithHugePages(particles_, n);
+    {
+        std::vector<std::uint32_t> next(rowStart_.begin(), rowStart_.end() - 1);
+        for (const std::uint32_t i : byX)
+            particles_[next[rowOf[i]]++] = i;
+    }
+    model::io::resizeWithHugePages(sorted_, n);
+    model::io::resizeWithHugePages(x_, n);
+    inSlices(n, workers, [&](std::size_t first, std::size_t end) {
+        for (std::size_t k = first; k < end; ++k) {
+            sorted_[k] = positions[particles_[k]];
+            x_[k] = xOf[particles_[k]];
+        }
+    });
+}
+
+unsigned NeighbourGrid::threadCount(unsigned requested) const {
+    const unsigned wanted = requested != 0 ? requested : automaticThreads(positions_.size());
+    const std::size_t rowCount = rowStart_.size() - 1;
+    return static_cast<unsigned>(std::clamp<std::size_t>(wanted, 1, rowCount));
+}
+
+template <bool Orthogonal>
+void NeighbourGrid::visitRows(std::size_t firstRow, std::size_t endRow, unsigned thread,
+                              const PairVisitor& visit) const {
+    std::vector<NeighbourPair> batch;
+    batch.reserve(kBatchSize);
+    // Locals, so that the compiler need not reload them after every write to the batch.
+    const std::array<bool, 3> periodic = periodic_;
+    const glm::dvec3 length = length_, inverseLength = inverseLength_;
+    const double cutoff2 = cutoff2_;
+    const glm::dvec3* const sorted = sorted_.data();
+    const auto test = [&](std::uint32_t a, const glm::dvec3& position, std::uint32_t b) {
+        glm::dvec3 delta = sorted[b] - position;
+        if constexpr (Orthogonal) {
+            // Box::minimumImage without its zero off-diagonal terms: the same roundings. A
+            // fraction within ±0.5 rounds to 0 (ties to even), which skips most nearbyint calls.
+            for (int k = 0; k < 3; ++k)
+                if (periodic[k]) {
+                    const double f = delta[k] * inverseLength[k];
+                    if (std::abs(f) > 0.5)
+                        delta[k] -= length[k] * std::nearbyint(f);
+                }
+        } else {
+            delta = box_.minimumImage(delta);
+        }
+        const double r2 = glm::dot(delta, delta);
+        if (!(r2 < cutoff2))
+            return;
+        // The difference is taken from the lower particle index, as i < j promises; negating
+        // it is exact, as is the minimum image of a negated vector.
+        const std::uint32_t p = particles_[a], q = particles_[b];
+        if (p < q)
+            batch.push_back({p, q, r2, delta});
+        else
+            batch.push_back({q, p, r2, -delta});
+        if (batch.size() == kBatchSize) {
+            visit(thread, batch);
+            batch.clear();
+        }
+    };
+    const auto testAll = [&](std::uint32_t a, std::uint32_t begin, std::uint32_t end) {
+        const glm::dvec3 position = sorted[a];
+        for (std::uint32_t b = begin; b < end; ++b)
+            test(a, position, b);
+    };
+    const std::uint16_t* const x = x_.data();
+    const int nx = cells_.x;
+    // A periodic row of three or more cells also joins its last and its first cell.
+    const bool wraps = periodic[0] && nx > 2;
+    const std::uint16_t last = static_cast<std::uint16_t>(nx - 1);
+    const auto firstOf = [&](std::uint32_t from, std::uint32_t to, int cell) {
+        return std::uint32_t(std::lower_bound(x + from, x + to, cell) - x);
+    };
+    for (std::size_t row = firstRow; row < endRow; ++row) {
+        const std::uint32_t begin = rowStart_[row], end = rowStart_[row + 1];
+        if (begin == end)
+            continue;
+        // Along its own row a particle pairs with those after it in its cell and the next.
+        for (std::uint32_t a = begin; a < end; ++a) {
+            std::uint32_t stop = a + 1;
+            while (stop < end && x[stop] <= x[a] + 1)
+                ++stop;
+            testAll(a, a + 1, stop);
+        }
+        if (wraps && x[end - 1] == last && x[begin] == 0) {
+            const std::uint32_t headEnd = firstOf(begin, end, 1);
+            for (std::uint32_t a = firstOf(begin, end, last); a < end; ++a)
+                testAll(a, begin, headEnd);
+        }
+        const int cy = int(row % cells_.y), cz = int(row / cells_.y);
+        for (const glm::ivec2& offset : rowOffsets_) {
+            int y = cy + offset.x, z = cz + offset.y;
+            if (y < 0 || y >= cells_.y) {
+                if (!periodic[1])
+                    continue;
+                y = y < 0 ? y + cells_.y : y - cells_.y;
+            }
+            if (z >= cells_.z) {
+                if (!periodic[2])
+                    continue;
+                z -= cells_.z;
+            }
+            const std::size_t other = std::size_t(z) * cells_.y + std::size_t(y);
+            const std::uint32_t otherBegin = rowStart_[other], otherEnd = rowStart_[other + 1];
+            if (otherBegin == otherEnd)
+                continue;
+            // Cells x - 1 .. x + 1 of the other row: a window sliding along it.
+            std::uint32_t from = otherBegin, to = otherBegin;
+            for (std::uint32_t a = begin; a < end; ++a) {
+                while (from < otherEnd && x[from] + 1 < x[a])
+                    ++from;
+                to = std::max(to, from);
+                while (to < otherEnd && x[to] <= x[a] + 1)
+                    ++to;
+                testAll(a, from, to);
+            }
+            if (wraps) {
+                // Particles in the first cell meet the other row's last cell, and back.
+                if (x[begin] == 0 && x[otherEnd - 1] == last) {
+                    const std::uint32_t tail = firstOf(otherBegin, otherEnd, last);
+                    for (std::uint32_t a = begin; a < end && x[a] == 0; ++a)
+                        testAll(a, tail, otherEnd);
+                }
+                if (x[end - 1] == last && x[otherBegin] == 0) {
+                    const std::uint32_t headEnd = firstOf(otherBegin, otherEnd, 1);
+                    for (std::uint32_t a = firstOf(begin, end, last); a < end; ++a)
+                        testAll(a, otherBegin, headEnd);
                 }
             }
         }
     }
+    if (!batch.empty())
+        visit(thread, batch);
+}
+
+void NeighbourGrid::forEachPair(const PairVisitor& visit, unsigned requestedThreads) const {
+    const std::size_t rowCount = rowStart_.size() - 1;
+    const unsigned threads = threadCount(requestedThreads);
+    // Split by particle count so that threads get similar work.
+    std::vector<std::size_t> bounds(threads + 1, rowCount);
+    for (std::size_t t = 0, r = 0; t < threads; ++t) {
+        bounds[t] = r;
+        const std::size_t target = positions_.size() * (t + 1) / threads;
+        while (r < rowCount && rowStart_[r + 1] <= target)
+            ++r;
+    }
+    const auto work = [&](unsigned t) {
+        if (orthogonal_)
+            visitRows<true>(bounds[t], bounds[t + 1], t, visit);
+        else
+            visitRows<false>(bounds[t], bounds[t + 1], t, visit);
+    };
+    std::vector<std::jthread> workers;
+    for (unsigned t = 1; t < threads; ++t)
+        workers.emplace_back(work, t);
+    work(0);
 }
 
 std::vector<NeighbourPair> NeighbourGrid::pairs(unsigned requestedThreads) const {
-    const std::size_t cellCount = cellStart_.size() - 1;
-    const std::size_t wanted = requestedThreads != 0 ? requestedThreads
-                               : positions_.size() < kParallelThreshold
-                                   ? 1
-                                   : std::thread::hardware_concurrency();
-    const std::size_t threads = std::clamp<std::size_t>(wanted, 1, cellCount);
+    const unsigned threads = threadCount(requestedThreads);
     std::vector<std::vector<NeighbourPair>> parts(threads);
-    std::vector<std::size_t> bounds(threads + 1, cellCount);
-    // Split by particle count so that threads get similar work.
-    for (std::size_t t = 0, c = 0; t < threads; ++t) {
-        bounds[t] = c;
-        const std::size_t target = positions_.size() * (t + 1) / threads;
-        while (c < cellCount && cellStart_[c + 1] <= target)
-            ++c;
-    }
-    {
-        std::vector<std::jthread> workers;
-        for (std::size_t t = 1; t < threads; ++t)
-            workers.emplace_back([&, t] { pairsOfCells(bounds[t], bounds[t + 1], parts[t]); });
-        pairsOfCells(bounds[0], bounds[1], parts[0]);
-    }
+    forEachPair(
+        [&](unsigned thread, std::span<const NeighbourPair> batch) {
+            parts[thread].insert(parts[thread].end(), batch.begin(), batch.end());
+        },
+        threads);
     if (threads == 1)
         return std::move(parts[0]);
     std::size_t total = 0;
@@ -199,18 +361,17 @@ std::vector<NeighbourPair> NeighbourGrid::pairs(unsigned requestedThreads) const
         total += part.size();
     std::vector<NeighbourPair> out;
     out.reserve(total);
+    // Workers own consecutive cell ranges, so their lists in turn give the serial order.
     for (const auto& part : parts)
         out.insert(out.end(), part.begin(), part.end());
     return out;
 }
 
-std::vector<NeighbourPair> neighbourPairs(const model::ParticleFrame& frame, double cutoff,
-                                          model::ProgressToken& progress,
-                                          const std::string& source) {
-    std::vector<NeighbourPair> pairs =
-        NeighbourGrid(frame.box, frame.positions, cutoff, source).pairs();
+void forEachNeighbourPair(const model::ParticleFrame& frame, double cutoff,
+                          model::ProgressToken& progress, const std::string& source,
+                          const NeighbourGrid::PairVisitor& visit) {
+    NeighbourGrid(frame.box, frame.positions, cutoff, source).forEachPair(visit);
     progress.throwIfCancelled();
-    return pairs;
 }
 
 } // namespace coalesce::algorithms

@@ -1,7 +1,9 @@
 #pragma once
 // Disjoint sets over particle indices 0..n-1 for connected components of a bond graph.
-// Not thread-safe; the smallest index of a set is its representative, so results are deterministic.
+// unite() and find() may be called from several threads at once (lock-free); the resulting
+// partition does not depend on the order or the threads of the calls.
 
+#include <atomic>
 #include <cstdint>
 #include <numeric>
 #include <vector>
@@ -15,23 +17,37 @@ public:
     }
 
     std::uint32_t find(std::uint32_t x) {
-        while (parent_[x] != x) {
-            parent_[x] = parent_[parent_[x]]; // path halving keeps the trees shallow
-            x = parent_[x];
+        for (;;) {
+            const std::uint32_t up = load(x);
+            if (up == x)
+                return x;
+            // Path halving keeps the trees shallow. Only roots are ever re-linked and any
+            // ancestor is a valid parent, so a racing write can only leave a longer path.
+            const std::uint32_t grand = load(up);
+            if (grand != up)
+                std::atomic_ref(parent_[x]).store(grand, std::memory_order_relaxed);
+            x = grand;
         }
-        return x;
     }
 
     void unite(std::uint32_t a, std::uint32_t b) {
-        a = find(a);
-        b = find(b);
-        if (a < b)
-            parent_[b] = a;
-        else if (b < a)
-            parent_[a] = b;
+        for (;;) {
+            a = find(a);
+            b = find(b);
+            if (a == b)
+                return;
+            // Linking the larger root below the smaller one makes parents decrease along
+            // every path, so no cycle can form however the threads interleave.
+            if (a < b)
+                std::swap(a, b);
+            std::uint32_t expected = a;
+            if (std::atomic_ref(parent_[a])
+                    .compare_exchange_strong(expected, b, std::memory_order_acq_rel))
+                return;
+        }
     }
 
-    // Representative of every element, as ClusterLabels expects.
+    // Representative of every element, as ClusterLabels expects. Call once all unions are done.
     std::vector<std::uint32_t> representatives() {
         std::vector<std::uint32_t> out(parent_.size());
         for (std::size_t i = 0; i < parent_.size(); ++i)
@@ -40,6 +56,10 @@ public:
     }
 
 private:
+    std::uint32_t load(std::uint32_t x) {
+        return std::atomic_ref(parent_[x]).load(std::memory_order_acquire);
+    }
+
     std::vector<std::uint32_t> parent_;
 };
 

@@ -2,18 +2,21 @@
 
 # Headless subcommands (Qt Core only), a library so tests can drive them too.
 add_library(coalesce_cli STATIC
+    AnalyzeCommand.cpp
     CliSupport.cpp
     CommandLine.cpp
     ConvertCommand.cpp
+    CriteriaHelp.cpp
     InfoCommand.cpp
 )
-target_link_libraries(coalesce_cli PUBLIC coalesce_model)
+target_link_libraries(coalesce_cli PUBLIC coalesce_model coalesce_algorithms)
 target_compile_definitions(coalesce_cli PRIVATE COALESCE_VERSION="${PROJECT_VERSION}")
 
 # The GUI (main window, panels, jobs) and the executable.
 # A library too, so the GUI test drives the same window the executable shows.
 qt_add_resources(COALESCE_APP_RESOURCES app.qrc ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 add_library(coalesce_gui STATIC
+    ClusterAnalysisController.cpp
     GuiMain.cpp
     JobRunner.cpp
     JobStatusWidget.cpp
@@ -22,6 +25,7 @@ add_library(coalesce_gui STATIC
     ${COALESCE_APP_RESOURCES}
 )
 target_link_libraries(coalesce_gui PUBLIC coalesce_views coalesce_model Qt6::Widgets Qt6::Concurrent)
+target_link_libraries(coalesce_gui PRIVATE coalesce_algorithms) # ClusterAnalysisController
 target_compile_definitions(coalesce_gui PRIVATE COALESCE_VERSION="${PROJECT_VERSION}")
 
 add_executable(coalesce main.cpp)

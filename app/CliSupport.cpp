@@ -4,9 +4,11 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <mutex>
 #include <thread>
 #include <unistd.h>
 
@@ -34,21 +36,33 @@ void runWithProgress(const std::string& label,
     struct sigaction previous {};
     sigaction(SIGINT, &action, &previous);
 
-    std::atomic<bool> finished{false};
-    std::thread printer;
-    if (::isatty(STDERR_FILENO)) {
-        printer = std::thread([&] {
-            while (!finished.load()) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(200));
-                std::fprintf(stderr, "\r%s: %3.0f %%", label.c_str(), 100.0 * token.fraction());
+    std::mutex mutex;
+    std::condition_variable wake;
+    bool finished = false;
+    // A terminal gets one line updated in place; a log or pipe a line per 10 % step, so
+    // scripts and log files see the progress without a flood of lines.
+    const bool terminal = ::isatty(STDERR_FILENO);
+    std::thread printer([&] {
+        int printedStep = -1;
+        std::unique_lock lock(mutex);
+        while (!finished) {
+            const double percent = 100.0 * token.fraction();
+            if (terminal) {
+                std::fprintf(stderr, "\r%s: %3.0f %%", label.c_str(), percent);
+            } else if (const int step = int(percent / 10.0); step > printedStep) {
+                std::fprintf(stderr, "%s: %d %%\n", label.c_str(), 10 * step);
+                printedStep = step;
             }
-            std::fprintf(stderr, "\r%s: done  \n", label.c_str());
-        });
-    }
+            wake.wait_for(lock, std::chrono::milliseconds(200));
+        }
+    });
     const auto cleanUp = [&] {
-        finished.store(true);
-        if (printer.joinable())
-            printer.join();
+        {
+            std::lock_guard lock(mutex);
+            finished = true;
+        }
+        wake.notify_one();
+        printer.join();
         sigaction(SIGINT, &previous, nullptr);
         gInterruptible.store(nullptr);
     };
@@ -56,9 +70,12 @@ void runWithProgress(const std::string& label,
         work(token);
     } catch (...) {
         cleanUp();
+        if (terminal)
+            std::fputc('\n', stderr);
         throw;
     }
     cleanUp();
+    std::fprintf(stderr, terminal ? "\r%s: done  \n" : "%s: done\n", label.c_str());
 }
 
 int guarded(const std::function<int()>& command) {

@@ -12,8 +12,8 @@ namespace coalesce::app {
 enum ExitCode : int { kExitOk = 0, kExitError = 1, kExitUsage = 2, kExitCancelled = 130 };
 
 // Runs `work` with a ProgressToken that Ctrl-C cancels, printing "label: NN %" to stderr
-// while it runs (only when stderr is a terminal, so logs stay clean). Exceptions leave
-// as they came; the token is shared with the work.
+// while it runs (updated in place on a terminal, else a line per 10 %) and "label: done".
+// Exceptions leave as they came; the token is shared with the work.
 void runWithProgress(const std::string& label,
                      const std::function<void(model::ProgressToken&)>& work);
 

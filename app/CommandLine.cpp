@@ -1,7 +1,9 @@
 #include "app/CommandLine.h"
 
+#include "app/AnalyzeCommand.h"
 #include "app/CliSupport.h"
 #include "app/ConvertCommand.h"
+#include "app/CriteriaHelp.h"
 #include "app/InfoCommand.h"
 
 #include <QCoreApplication>
@@ -22,6 +24,11 @@ constexpr const char* kHelp =
     "  coalesce convert IN OUT [--colour-by COLUMN]\n"
     "                                     write IN as MMPLD (OUT.mmpld) or as Coalesce's\n"
     "                                     indexed cache format (OUT.coalesce)\n"
+    "  coalesce analyze TRAJ --criterion KIND:KEY=VALUE,... [--criterion ...] --out DIR\n"
+    "                                     cluster criteria, tracks, flow groups and\n"
+    "                                     nucleation observables of every frame, as CSV\n"
+    "                                     tables in DIR/NAME/ (see `coalesce analyze`)\n"
+    "  coalesce help criteria             every criterion and its parameters\n"
     "  coalesce --help | help             this text\n"
     "  coalesce --version                 the version\n"
     "\n"
@@ -37,6 +44,7 @@ struct Subcommand {
 constexpr Subcommand kSubcommands[] = {
     {"info", runInfoCommand},
     {"convert", runConvertCommand},
+    {"analyze", runAnalyzeCommand},
 };
 
 bool isHelp(const char* argument) {
@@ -67,7 +75,10 @@ int runCommandLine(int argc, char** argv) {
 
     const std::string first = argv[1];
     if (isHelp(first.c_str())) {
-        std::cout << kHelp;
+        if (argc > 2 && std::strcmp(argv[2], "criteria") == 0)
+            std::cout << criteriaHelpText();
+        else
+            std::cout << kHelp;
         return kExitOk;
     }
     if (first == "--version") {

@@ -1,6 +1,9 @@
 #include "app/MainWindow.h"
 
+#include "app/ClusterAnalysisController.h"
 #include "app/JobStatusWidget.h"
+#include "views/ClusterRunPanel.h"
+#include "views/ClusterTablePanel.h"
 #include "views/ColourMap.h"
 #include "views/DataSetPanel.h"
 #include "views/ParticleView.h"
@@ -45,7 +48,7 @@ namespace {
 using Severity = views::LogPanel::Severity;
 
 // Bump when docks are renamed or added, so an old saved layout is not forced onto them.
-constexpr int kLayoutVersion = 1;
+constexpr int kLayoutVersion = 2;
 constexpr int kMaxRecentFiles = 10;
 const char* const kGeometryKey = "mainWindow/geometry";
 const char* const kStateKey = "mainWindow/state";
@@ -115,6 +118,44 @@ void MainWindow::createDocks() {
     dataSetDock_->setMinimumWidth(280);
     resizeDocks({dataSetDock_}, {320}, Qt::Horizontal);
     resizeDocks({logDock_}, {140}, Qt::Vertical);
+    createClusterRunDock();
+    createClusterTableDock();
+}
+
+void MainWindow::createClusterTableDock() {
+    clusterTable_ = new views::ClusterTablePanel(workbench_, this);
+    clusterTableDock_ = new QDockWidget(tr("Clusters"), this);
+    clusterTableDock_->setObjectName("clusterTableDock"); // saveState() finds docks by name
+    clusterTableDock_->setWidget(clusterTable_);
+    // Twelve columns want width: a tab beside the log, under the view.
+    addDockWidget(Qt::BottomDockWidgetArea, clusterTableDock_);
+    tabifyDockWidget(logDock_, clusterTableDock_);
+    logDock_->raise();
+}
+
+void MainWindow::createClusterRunDock() {
+    clusterAnalysis_ = new ClusterAnalysisController(workbench_, *jobs_, this);
+    clusterRunPanel_ = new views::ClusterRunPanel(workbench_, this);
+    clusterRunPanel_->setObjectName("clusterRunPanel");
+    ClusterAnalysisController::offerCriteria(*clusterRunPanel_);
+    clusterRunDock_ = new QDockWidget(tr("Cluster criteria"), this);
+    clusterRunDock_->setObjectName("clusterRunDock"); // saveState() finds docks by name
+    clusterRunDock_->setWidget(clusterRunPanel_);
+    addDockWidget(Qt::RightDockWidgetArea, clusterRunDock_);
+    resizeDocks({clusterRunDock_}, {340}, Qt::Horizontal);
+
+    connect(clusterRunPanel_, &views::ClusterRunPanel::runsRequested, clusterAnalysis_,
+            &ClusterAnalysisController::runs);
+    connect(clusterAnalysis_, &ClusterAnalysisController::pendingNamesChanged, clusterRunPanel_,
+            &views::ClusterRunPanel::setPendingNames);
+    connect(clusterAnalysis_, &ClusterAnalysisController::finished, this,
+            [this](model::DataSetId, const QStringList& titles) {
+                report(Severity::Info, tr("Clustering finished: %1").arg(titles.join(", ")));
+            });
+    connect(clusterAnalysis_, &ClusterAnalysisController::failed, this,
+            [this](const QString& message) { report(Severity::Error, message); });
+    connect(clusterAnalysis_, &ClusterAnalysisController::cancelled, this,
+            [this](const QString& message) { report(Severity::Info, message); });
 }
 
 void MainWindow::createActions() {
@@ -213,8 +254,9 @@ void MainWindow::createMenus() {
     rebuildRecentMenu();
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    for (QDockWidget* dock : {dataSetDock_, timelineDock_, logDock_})
+    for (QDockWidget* dock : {dataSetDock_, timelineDock_, logDock_, clusterRunDock_})
         view->addAction(dock->toggleViewAction());
+    view->addAction(clusterTableDock_->toggleViewAction());
     view->addSeparator();
     view->addAction(perspectiveAction_);
     view->addAction(orthographicAction_);
@@ -260,6 +302,17 @@ void MainWindow::createToolBar() {
                               static_cast<int>(views::ColourMap::name(kind).size())),
             static_cast<int>(kind));
     bar->addWidget(colourMap_);
+    auto* vapourLabel = new QLabel(tr(" Vapour "), bar);
+    bar->addWidget(vapourLabel);
+    vapour_ = new QComboBox(bar);
+    vapour_->setObjectName("vapourCombo");
+    vapour_->setToolTip(tr("Particles in no cluster, when colouring by cluster or track: in "
+                           "their type colour, dimmed towards the background, or hidden"));
+    vapour_->addItem(tr("Show"), static_cast<int>(views::VapourStyle::Show));
+    vapour_->addItem(tr("Dim"), static_cast<int>(views::VapourStyle::Dim));
+    vapour_->addItem(tr("Hide"), static_cast<int>(views::VapourStyle::Hide));
+    bar->addWidget(vapour_);
+    connect(vapour_, &QComboBox::activated, this, &MainWindow::applyColouring);
     connect(colourBy_, &QComboBox::activated, this, &MainWindow::applyColouring);
     connect(colourMap_, &QComboBox::activated, this, &MainWindow::applyColouring);
     bar->addSeparator();
@@ -298,6 +351,8 @@ void MainWindow::connectModel() {
     connect(&workbench_, &model::Workbench::shownFrameChanged, this,
             [this] { view_->setFrame(workbench_.shownFrame()); });
     connect(&workbench_, &model::Workbench::shownFrameChanged, this,
+            &MainWindow::syncColouringChoices);
+    connect(&workbench_, &model::Workbench::activeClusterRunChanged, this,
             &MainWindow::syncColouringChoices);
     connect(&workbench_, &model::Workbench::currentDataSetChanged, this, &MainWindow::syncDataSet);
     connect(&workbench_, &model::Workbench::particleTypesChanged, this,
@@ -480,15 +535,19 @@ void MainWindow::syncDataSet() {
 
 void MainWindow::syncColouringChoices() {
     const auto frame = workbench_.shownFrame();
+    // The view maps the run's labels onto each frame itself (type colours for a frame the
+    // run lacks); the active run only adds the cluster and track entries here.
+    const auto run = workbench_.clusterRun(workbench_.activeClusterRun());
+    view_->setClusterRun(run);
     std::vector<views::Colouring> available =
-        frame ? views::Colouring::available(*frame) : std::vector<views::Colouring>{};
+        frame ? views::Colouring::available(*frame, run.get()) : std::vector<views::Colouring>{};
     if (available.empty())
         available.push_back(views::Colouring::byType());
-    // Frames of one data set offer the same quantities: rebuild only when they differ.
+    // Frames of one data set offer the same quantities: rebuild only when they differ. The
+    // label tells source, column and run apart.
     bool same = available.size() == colourings_.size();
     for (std::size_t i = 0; same && i < available.size(); ++i)
-        same = available[i].source == colourings_[i].source &&
-               available[i].column == colourings_[i].column;
+        same = available[i].label() == colourings_[i].label();
     if (same)
         return;
     colourings_ = std::move(available);
@@ -513,6 +572,8 @@ void MainWindow::applyColouring() {
     colouring.map =
         views::ColourMap(static_cast<views::ColourMap::Kind>(colourMap_->currentData().toInt()));
     colourMap_->setEnabled(colouring.usesColourMap());
+    colouring.vapour = static_cast<views::VapourStyle>(vapour_->currentData().toInt());
+    vapour_->setEnabled(colouring.usesClusters());
     view_->setColouring(colouring);
 }
 

@@ -27,12 +27,16 @@ class QMessageBox;
 class QToolButton;
 
 namespace coalesce::views {
+class ClusterRunPanel;
+class ClusterTablePanel;
 class DataSetPanel;
 class ParticleView;
 class TimelinePanel;
 } // namespace coalesce::views
 
 namespace coalesce::app {
+
+class ClusterAnalysisController;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -59,6 +63,10 @@ protected:
 
 private:
     void createDocks();
+    // The criteria panel's dock and the controller that runs what it asks for.
+    void createClusterRunDock();
+    // The "Clusters" dock: the table of the active run's clusters at the shown frame.
+    void createClusterTableDock();
     void createActions();
     void createMenus();
     void createToolBar();
@@ -92,6 +100,11 @@ private:
     QDockWidget* dataSetDock_ = nullptr;
     QDockWidget* timelineDock_ = nullptr;
     QDockWidget* logDock_ = nullptr;
+    ClusterAnalysisController* clusterAnalysis_ = nullptr;
+    views::ClusterRunPanel* clusterRunPanel_ = nullptr;
+    QDockWidget* clusterRunDock_ = nullptr;
+    views::ClusterTablePanel* clusterTable_ = nullptr;
+    QDockWidget* clusterTableDock_ = nullptr;
 
     QAction* openAction_ = nullptr;
     QAction* closeDataSetAction_ = nullptr;
@@ -109,6 +122,7 @@ private:
     QToolButton* projectionButton_ = nullptr;
     QComboBox* colourBy_ = nullptr;
     QComboBox* colourMap_ = nullptr;
+    QComboBox* vapour_ = nullptr;              // Show / Dim / Hide, for cluster and track colouring
     std::vector<views::Colouring> colourings_; // one per colourBy_ entry
 
     QTimer playbackClock_;

@@ -3,6 +3,8 @@ add_library(coalesce_model STATIC
     # data/
     data/Box.cpp
     data/ClusterLabels.cpp
+    data/ClusterLabelSeries.cpp
+    data/ClusterRun.cpp
     data/ClusterTracks.cpp
     data/FlowGroups.cpp
     data/ClusterProperties.cpp
@@ -18,6 +20,8 @@ add_library(coalesce_model STATIC
     io/TrajectoryFormat.cpp
     # io/ formats
     io/AtomicFileWriter.cpp
+    io/ClusterRunFile.cpp
+    io/ClusterRunCsvWriter.cpp
     io/CacheFormat.cpp
     io/CacheFormatWriter.cpp
     io/ExtendedXyzFormat.cpp
@@ -40,3 +44,5 @@ add_library(coalesce_model STATIC
     Workbench.cpp
 )
 target_link_libraries(coalesce_model PUBLIC Qt6::Core glm::glm ZLIB::ZLIB Threads::Threads)
+# The results file's JSON header (io/ClusterRunFile.cpp only; header-only library).
+target_link_libraries(coalesce_model PRIVATE nlohmann_json::nlohmann_json)

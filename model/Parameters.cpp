@@ -179,4 +179,46 @@ ParameterValues parseParameters(const std::vector<ParameterDescriptor>& declarat
     return ParameterValues(std::move(values));
 }
 
+namespace {
+
+std::string shortestNumber(double v) {
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return ec == std::errc() ? std::string(buffer, end) : formatNumber(v);
+}
+
+} // namespace
+
+std::string formatParameterValue(const ParameterDescriptor& d, const ParameterValues& values) {
+    switch (d.type) {
+    case ParameterType::Double:
+        return shortestNumber(values.real(d.key));
+    case ParameterType::Int:
+        return std::to_string(values.integer(d.key));
+    case ParameterType::Bool:
+        return values.flag(d.key) ? "true" : "false";
+    case ParameterType::PerTypeDoubles: {
+        std::string out;
+        for (const double v : values.perType(d.key)) {
+            if (!out.empty())
+                out += '/';
+            out += shortestNumber(v);
+        }
+        return out;
+    }
+    }
+    return {};
+}
+
+std::string formatParameters(const std::vector<ParameterDescriptor>& declarations,
+                             const ParameterValues& values) {
+    std::string out;
+    for (const auto& d : declarations) {
+        if (!out.empty())
+            out += ',';
+        out += d.key + "=" + formatParameterValue(d, values);
+    }
+    return out;
+}
+
 } // namespace coalesce::model

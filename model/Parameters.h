@@ -29,6 +29,9 @@ struct ParameterDescriptor {
     bool minimumInclusive = true;
     std::string unit;
     std::string help;
+    // Short prefix for run titles, e.g. "d=" for a cut-off ("geometric d=1.5 n≥4"); empty:
+    // the parameter is left out of titles.
+    std::string symbol = {};
 };
 
 using ParameterValue = std::variant<double, std::int64_t, bool, std::vector<double>>;
@@ -55,6 +58,15 @@ private:
 // values throw Error listing the valid keys or the range.
 ParameterValues parseParameters(const std::vector<ParameterDescriptor>& declarations,
                                 std::string_view text, const std::string& owner);
+
+// The value of `declaration` in `values` as the parser reads it back exactly (shortest
+// round-trip numbers, lists joined by '/', "true"/"false").
+std::string formatParameterValue(const ParameterDescriptor& declaration,
+                                 const ParameterValues& values);
+// Every declared parameter as canonical "key=value,..." text in declaration order, the form
+// sessions and result files store; parseParameters() of it gives `values` back.
+std::string formatParameters(const std::vector<ParameterDescriptor>& declarations,
+                             const ParameterValues& values);
 
 // A human-readable range such as "[0, 10]" or "(0, inf)" for messages and help.
 std::string describeRange(const ParameterDescriptor& declaration);

@@ -88,6 +88,9 @@ void Workbench::removeDataSet(DataSetId id) {
     if (it == entries_.end())
         return;
     (*it)->detach();
+    for (const RunEntry& run : std::vector<RunEntry>(runs_))
+        if (run.dataSet == id)
+            removeClusterRun(run.id);
     entries_.erase(it);
     shareFrameMemoryBudget();
     if (id == currentId_) {
@@ -260,6 +263,11 @@ void Workbench::changeCurrent(DataSetId id, std::size_t frame) {
         next->frame = frame;
     if (dataSetChanged)
         Q_EMIT currentDataSetChanged(id);
+    // The views show the active run on its own data set's frames only.
+    if (dataSetChanged && activeRun_ != kNoClusterRun && dataSetOfClusterRun(activeRun_) != id) {
+        activeRun_ = kNoClusterRun;
+        Q_EMIT activeClusterRunChanged(kNoClusterRun);
+    }
     if (frameChanged)
         Q_EMIT currentFrameChanged(frame);
     if (dataSetChanged || frameChanged) {
@@ -304,6 +312,70 @@ void Workbench::adoptTypesOf(Entry& entry, const ParticleFrame& frame) {
         types.ensure(name);
     if (types.size() != before)
         Q_EMIT particleTypesChanged(entry.dataSet->id());
+}
+
+ClusterRunId Workbench::addClusterRun(DataSetId id, std::shared_ptr<const ClusterRun> run) {
+    if (!run)
+        throw std::invalid_argument("addClusterRun: null run");
+    if (!find(id))
+        throw std::invalid_argument("addClusterRun: data set " + std::to_string(id) +
+                                    " is not open");
+    for (const RunEntry& entry : runs_)
+        if (entry.dataSet == id && entry.run->info().name == run->info().name)
+            throw std::invalid_argument("a run named '" + run->info().name +
+                                        "' exists already for this data set");
+    const ClusterRunId runId = nextRunId_++;
+    runs_.push_back({runId, id, std::move(run)});
+    Q_EMIT clusterRunAdded(id, runId);
+    return runId;
+}
+
+void Workbench::removeClusterRun(ClusterRunId run) {
+    const auto it = std::find_if(runs_.begin(), runs_.end(),
+                                 [run](const RunEntry& entry) { return entry.id == run; });
+    if (it == runs_.end())
+        return;
+    const DataSetId dataSet = it->dataSet;
+    runs_.erase(it);
+    if (activeRun_ == run) {
+        activeRun_ = kNoClusterRun;
+        Q_EMIT activeClusterRunChanged(kNoClusterRun);
+    }
+    Q_EMIT clusterRunRemoved(dataSet, run);
+}
+
+std::vector<ClusterRunId> Workbench::clusterRuns(DataSetId id) const {
+    std::vector<ClusterRunId> out;
+    for (const RunEntry& entry : runs_)
+        if (entry.dataSet == id)
+            out.push_back(entry.id);
+    return out;
+}
+
+std::shared_ptr<const ClusterRun> Workbench::clusterRun(ClusterRunId run) const {
+    for (const RunEntry& entry : runs_)
+        if (entry.id == run)
+            return entry.run;
+    return nullptr;
+}
+
+DataSetId Workbench::dataSetOfClusterRun(ClusterRunId run) const {
+    for (const RunEntry& entry : runs_)
+        if (entry.id == run)
+            return entry.dataSet;
+    return kNoDataSet;
+}
+
+void Workbench::setActiveClusterRun(ClusterRunId run) {
+    const DataSetId dataSet = dataSetOfClusterRun(run);
+    if (run != kNoClusterRun && dataSet == kNoDataSet)
+        return;
+    if (dataSet != kNoDataSet && dataSet != currentId_)
+        setCurrentDataSet(dataSet);
+    if (run == activeRun_)
+        return;
+    activeRun_ = run;
+    Q_EMIT activeClusterRunChanged(run);
 }
 
 } // namespace coalesce::model

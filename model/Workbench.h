@@ -6,6 +6,7 @@
 
 #include "model/DataSet.h"
 #include "model/TypeDefaults.h"
+#include "model/data/ClusterRun.h"
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"
 #include "model/data/Trajectory.h"
@@ -18,6 +19,9 @@
 #include <vector>
 
 namespace coalesce::model {
+
+using ClusterRunId = std::uint64_t;
+inline constexpr ClusterRunId kNoClusterRun = 0;
 
 class Workbench : public QObject {
     Q_OBJECT
@@ -72,6 +76,20 @@ public:
     std::size_t frameMemoryBudget() const { return frameMemoryBudget_; }
     void setFrameMemoryBudget(std::size_t bytes);
 
+    // --- cluster analysis runs ---
+    // Adds a finished run to the data set it was computed on. Names are unique per data
+    // set. Throws std::invalid_argument for a null run, an unknown data set or a taken name.
+    ClusterRunId addClusterRun(DataSetId id, std::shared_ptr<const ClusterRun> run);
+    // Unknown ids are ignored; closing a data set removes its runs.
+    void removeClusterRun(ClusterRunId run);
+    std::vector<ClusterRunId> clusterRuns(DataSetId id) const;            // in the order added
+    std::shared_ptr<const ClusterRun> clusterRun(ClusterRunId run) const; // nullptr if unknown
+    DataSetId dataSetOfClusterRun(ClusterRunId run) const;                // kNoDataSet if unknown
+    // The run whose clusters the views show (colours, table); kNoClusterRun for none. Set to
+    // a run of another data set, that data set becomes current.
+    ClusterRunId activeClusterRun() const { return activeRun_; }
+    void setActiveClusterRun(ClusterRunId run);
+
     // --- playback ---
     bool isPlaying() const { return playing_; }
     // Starting at the last frame without looping starts again from the first.
@@ -92,6 +110,9 @@ Q_SIGNALS:
     void shownFrameChanged();
     void particleTypesChanged(coalesce::model::DataSetId id);
     void playbackChanged();
+    void clusterRunAdded(coalesce::model::DataSetId dataSet, coalesce::model::ClusterRunId run);
+    void clusterRunRemoved(coalesce::model::DataSetId dataSet, coalesce::model::ClusterRunId run);
+    void activeClusterRunChanged(coalesce::model::ClusterRunId run); // kNoClusterRun for none
     // A frame could not be read in the background (the message names file and line).
     void frameLoadFailed(const QString& message);
 
@@ -123,6 +144,14 @@ private:
     bool loops_ = false;
     std::shared_ptr<TypeDefaults> typeDefaults_;
     std::size_t frameMemoryBudget_ = io::FrameCache::defaultBudgetBytes();
+    struct RunEntry {
+        ClusterRunId id;
+        DataSetId dataSet;
+        std::shared_ptr<const ClusterRun> run;
+    };
+    std::vector<RunEntry> runs_;
+    ClusterRunId nextRunId_ = 1;
+    ClusterRunId activeRun_ = kNoClusterRun;
 };
 
 } // namespace coalesce::model

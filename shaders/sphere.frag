@@ -10,6 +10,7 @@ layout(depth_greater) out float gl_FragDepth;
 in flat vec3 sphereCentre;
 in flat float sphereRadius;
 in flat vec3 sphereColour;
+in flat float sphereGloss; // 1 full highlight; less for dimmed spheres, which must not glint
 
 uniform mat4 projection; // symmetric frustum or box: only the diagonal terms and z row
 uniform vec2 viewportSize;
@@ -77,6 +78,7 @@ void main() {
     float fill = max(dot(n, kFillLight), 0.0);
     float specular = key > 0.0 ? pow(max(dot(n, normalize(kKeyLight + toEye)), 0.0), kShininess)
                                : 0.0;
-    vec3 shaded = sphereColour * (kAmbient + kKey * key + kFill * fill) + kSpecular * specular;
+    vec3 shaded = sphereColour * (kAmbient + kKey * key + kFill * fill) +
+                  kSpecular * sphereGloss * specular;
     fragColour = vec4(shaded, 1.0);
 }

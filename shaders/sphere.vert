@@ -5,7 +5,7 @@
 // point sprite (gl_PointSize) or, in quad mode, as one instanced 4-vertex strip.
 
 layout(location = 0) in vec4 centreRadius; // xyz relative to the data offset, w radius
-layout(location = 1) in vec4 colour;       // RGBA8, normalised
+layout(location = 1) in vec4 colour;       // RGBA8, normalised: rgb colour, a gloss
 
 uniform mat4 modelView;
 uniform mat4 projection;
@@ -17,6 +17,7 @@ uniform float maxPointSize;
 out flat vec3 sphereCentre; // eye space
 out flat float sphereRadius;
 out flat vec3 sphereColour;
+out flat float sphereGloss; // scales the specular highlight
 
 const vec4 kCulled = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume
 
@@ -39,6 +40,7 @@ void main() {
     sphereCentre = c;
     sphereRadius = r;
     sphereColour = colour.rgb;
+    sphereGloss = colour.a;
 
     vec2 lo, hi;
     if (orthographic) {

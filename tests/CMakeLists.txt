@@ -31,6 +31,7 @@ coalesce_add_unit_test(ParametersTest model/ParametersTest.cpp)
 coalesce_add_unit_test(BoxTest model/data/BoxTest.cpp)
 coalesce_add_unit_test(ParticleTypesTest model/data/ParticleTypesTest.cpp)
 coalesce_add_unit_test(ClusterLabelsTest model/data/ClusterLabelsTest.cpp)
+coalesce_add_unit_test(ClusterLabelSeriesTest model/data/ClusterLabelSeriesTest.cpp)
 # model/io
 coalesce_add_unit_test(LammpsDumpFormatTest model/io/LammpsDumpFormatTest.cpp)
 coalesce_add_unit_test(ParallelFrameReaderTest model/io/ParallelFrameReaderTest.cpp)
@@ -45,18 +46,28 @@ coalesce_add_unit_test(ExtendedXyzFormatTest model/io/ExtendedXyzFormatTest.cpp 
 coalesce_add_unit_test(GroFormatTest model/io/GroFormatTest.cpp LIBS GTest::gmock)
 coalesce_add_unit_test(MmpldFormatTest model/io/MmpldFormatTest.cpp LIBS GTest::gmock)
 coalesce_add_unit_test(MmpldWriterTest model/io/MmpldWriterTest.cpp LIBS GTest::gmock)
+coalesce_add_unit_test(ClusterRunFileTest model/io/ClusterRunFileTest.cpp LIBS coalesce_algorithms)
 # views
 coalesce_add_unit_test(CameraTest views/CameraTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ColourMapTest views/ColourMapTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ColouringTest views/ColouringTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(ParameterEditorTest views/ParameterEditorTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(ClusterTableModelTest views/ClusterTableModelTest.cpp LIBS coalesce_views)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)
+coalesce_add_gui_test(ClusterColouringTest gui/ClusterColouringTest.cpp
+    LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(ClusterRunPanelTest gui/ClusterRunPanelTest.cpp
+    LIBS coalesce_gui coalesce_algorithms)
 # app (GUI shell)
 coalesce_add_unit_test(JobRunnerTest app/JobRunnerTest.cpp LIBS coalesce_gui)
 # app (command line): runs the real executable
 coalesce_add_unit_test(CommandLineTest app/CommandLineTest.cpp LIBS Qt6::Core)
 target_compile_definitions(CommandLineTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
+coalesce_add_unit_test(AnalyzeCommandTest app/AnalyzeCommandTest.cpp
+                       algorithms/ReferencePartitions.cpp LIBS Qt6::Core)
+target_compile_definitions(AnalyzeCommandTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 add_dependencies(CommandLineTest coalesce)
 # algorithms
 coalesce_add_unit_test(CriteriaReferenceTest algorithms/CriteriaReferenceTest.cpp
@@ -70,3 +81,7 @@ coalesce_add_unit_test(ObservablesCalculatorTest algorithms/ObservablesCalculato
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(FlowGroupExtractorTest algorithms/FlowGroupExtractorTest.cpp
     LIBS coalesce_algorithms)
+coalesce_add_unit_test(MoleculeGroupingTest algorithms/MoleculeGroupingTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(ClusterRunRequestTest algorithms/ClusterRunRequestTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(ClusterAnalysisTest algorithms/ClusterAnalysisTest.cpp
+                       algorithms/ReferencePartitions.cpp LIBS coalesce_algorithms)

@@ -13,8 +13,12 @@ add_library(coalesce_views STATIC
     render/ShaderProgram.cpp
     render/SphereRenderer.cpp
     # panels of the main window
+    ClusterTableModel.cpp
+    ClusterTablePanel.cpp
+    ClusterRunPanel.cpp
     DataSetPanel.cpp
     LogPanel.cpp
+    ParameterEditor.cpp
     TimelinePanel.cpp
     ${COALESCE_SHADER_RESOURCES}
 )

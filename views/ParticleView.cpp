@@ -32,13 +32,15 @@ constexpr double kKeyOrbitStep = 10.0 * std::numbers::pi / 180.0;
 constexpr double kKeyPanFraction = 0.05; // of the viewport height per key press
 constexpr double kZoomStep = 0.85;       // distance factor per wheel notch or key press
 constexpr float kBoxLineWidth = 1.6f;    // logical pixels
+constexpr float kDimmedGloss = 0.15f;    // dimmed vapour must not catch the eye with highlights
 
-std::uint32_t packColour(const glm::vec3& c) {
+// `gloss` goes to the alpha byte: the sphere shader scales its specular highlight by it.
+std::uint32_t packColour(const glm::vec3& c, float gloss = 1.0f) {
     const auto byte = [](float v) {
         return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
     };
     // Bytes r, g, b, a in memory order, as GL_UNSIGNED_BYTE × 4 reads them on any host.
-    const std::uint8_t bytes[4] = {byte(c.r), byte(c.g), byte(c.b), 255};
+    const std::uint8_t bytes[4] = {byte(c.r), byte(c.g), byte(c.b), byte(gloss)};
     std::uint32_t packed;
     std::memcpy(&packed, bytes, sizeof packed);
     return packed;
@@ -109,6 +111,15 @@ void ParticleView::setColouring(const Colouring& colouring) {
     update();
 }
 
+void ParticleView::setClusterRun(std::shared_ptr<const model::ClusterRun> run) {
+    if (run == clusterRun_)
+        return; // runs are immutable: same pointer, same content
+    clusterRun_ = std::move(run);
+    rebuildColours();
+    coloursDirty_ = true;
+    update();
+}
+
 void ParticleView::setShowBox(bool show) {
     showBox_ = show;
     update();
@@ -127,6 +138,10 @@ void ParticleView::setShowLegend(bool show) {
 
 void ParticleView::setBackgroundColour(const QColor& colour) {
     background_ = colour;
+    if (colouring_.usesClusters() && colouring_.vapour == VapourStyle::Dim) {
+        rebuildColours(); // dimmed vapour is blended towards the background
+        coloursDirty_ = true;
+    }
     update();
 }
 
@@ -249,47 +264,130 @@ std::vector<glm::dvec3> ParticleView::dataCorners() const {
 void ParticleView::rebuildColours() {
     packedColours_.clear();
     std::optional<ValueRange> range;
-    if (!frame_) {
+    std::vector<bool> hidden;
+    shownClusterCount_.reset();
+    std::optional<std::vector<std::uint32_t>> categories;
+    if (frame_ && clusterRun_ && colouring_.usesClusters())
+        categories = colouring_.categories(*frame_, *clusterRun_);
+    if (!frame_)
         legend_->clear();
-    } else if (!colouring_.usesColourMap()) {
-        const auto types = frameTypes();
-        std::vector<std::uint32_t> typeColour(types.size());
-        std::vector<ColourLegend::Swatch> swatches;
-        for (std::size_t i = 0; i < types.size(); ++i) {
-            typeColour[i] = packColour(types[i].colour);
-            const glm::vec3 c = types[i].colour;
-            swatches.push_back(
-                {QString::fromStdString(types[i].name), QColor::fromRgbF(c.r, c.g, c.b)});
-        }
-        const std::uint32_t fallback = packColour(ColourMap::noDataColour());
-        packedColours_.resize(drawnCount());
-        for (std::size_t i = 0; i < packedColours_.size(); ++i) {
-            const std::uint32_t type = frame_->typeIndices[i];
-            packedColours_[i] = type < typeColour.size() ? typeColour[type] : fallback;
-        }
-        legend_->showSwatches(std::move(swatches), QStringLiteral("type"));
-    } else {
-        const std::vector<float> values = colouring_.values(*frame_);
-        const QString title = QString::fromStdString(colouring_.label());
-        range = colouring_.effectiveRange(values);
-        const ValueRange applied = range.value_or(ValueRange{});
-        packedColours_.resize(drawnCount());
-        for (std::size_t i = 0; i < packedColours_.size(); ++i)
-            packedColours_[i] =
-                packColour(i < values.size() ? colouring_.map.map(values[i], applied)
-                                             : ColourMap::noDataColour());
-        if (range) {
-            legend_->showColourBar(colouring_.map, *range, title);
-        } else {
-            const glm::vec3 c = ColourMap::noDataColour();
-            legend_->showSwatches({{QStringLiteral("no data"), QColor::fromRgbF(c.r, c.g, c.b)}},
-                                  title);
-        }
+    else if (categories)
+        hidden = colourByCategories(*categories);
+    else if (!colouring_.usesColourMap())
+        colourByType(); // also the fallback of cluster colourings without labels
+    else
+        range = colourByMap();
+    if (hidden != hidden_) {
+        hidden_ = std::move(hidden);
+        geometryDirty_ = true;
     }
     if (range != colourRange_) {
         colourRange_ = range;
         Q_EMIT colourRangeChanged();
     }
+}
+
+void ParticleView::colourByType() {
+    const auto types = frameTypes();
+    std::vector<std::uint32_t> typeColour(types.size());
+    std::vector<ColourLegend::Swatch> swatches;
+    for (std::size_t i = 0; i < types.size(); ++i) {
+        typeColour[i] = packColour(types[i].colour);
+        const glm::vec3 c = types[i].colour;
+        swatches.push_back(
+            {QString::fromStdString(types[i].name), QColor::fromRgbF(c.r, c.g, c.b)});
+    }
+    const std::uint32_t fallback = packColour(ColourMap::noDataColour());
+    packedColours_.resize(drawnCount());
+    for (std::size_t i = 0; i < packedColours_.size(); ++i) {
+        const std::uint32_t type = frame_->typeIndices[i];
+        packedColours_[i] = type < typeColour.size() ? typeColour[type] : fallback;
+    }
+    legend_->showSwatches(std::move(swatches), QStringLiteral("type"));
+}
+
+std::optional<ValueRange> ParticleView::colourByMap() {
+    const std::vector<float> values = colouring_.values(*frame_);
+    const QString title = QString::fromStdString(colouring_.label());
+    const std::optional<ValueRange> range = colouring_.effectiveRange(values);
+    const ValueRange applied = range.value_or(ValueRange{});
+    packedColours_.resize(drawnCount());
+    for (std::size_t i = 0; i < packedColours_.size(); ++i)
+        packedColours_[i] = packColour(i < values.size() ? colouring_.map.map(values[i], applied)
+                                                         : ColourMap::noDataColour());
+    if (range) {
+        legend_->showColourBar(colouring_.map, *range, title);
+    } else {
+        const glm::vec3 c = ColourMap::noDataColour();
+        legend_->showSwatches({{QStringLiteral("no data"), QColor::fromRgbF(c.r, c.g, c.b)}},
+                              title);
+    }
+    return range;
+}
+
+std::vector<bool> ParticleView::colourByCategories(const std::vector<std::uint32_t>& categories) {
+    const VapourStyle style = colouring_.vapour;
+    const glm::vec3 background(background_.redF(), background_.greenF(), background_.blueF());
+    const auto vapourColour = [&](const glm::vec3& c) {
+        return style == VapourStyle::Dim ? Colouring::dimmed(c, background) : c;
+    };
+    const float vapourGloss = style == VapourStyle::Dim ? kDimmedGloss : 1.0f;
+    const auto types = frameTypes();
+    std::vector<std::uint32_t> vapourOfType(types.size());
+    for (std::size_t i = 0; i < types.size(); ++i)
+        vapourOfType[i] = packColour(vapourColour(types[i].colour), vapourGloss);
+    const std::uint32_t vapourFallback =
+        packColour(vapourColour(ColourMap::noDataColour()), vapourGloss);
+
+    // Categories are dense (cluster numbers 1..K, track IDs + 1): one slot per category.
+    const std::size_t n = drawnCount();
+    const std::uint32_t top =
+        categories.empty() ? 0 : *std::max_element(categories.begin(), categories.end());
+    std::vector<std::uint32_t> sizes(std::size_t(top) + 1, 0);
+    std::vector<std::uint32_t> colourOf(std::size_t(top) + 1, 0); // 0: not computed yet
+    std::vector<bool> hidden(style == VapourStyle::Hide ? n : 0, false);
+    packedColours_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t category = i < categories.size() ? categories[i] : 0;
+        ++sizes[category];
+        if (category == 0) {
+            const std::uint32_t type = frame_->typeIndices[i];
+            packedColours_[i] = type < vapourOfType.size() ? vapourOfType[type] : vapourFallback;
+            if (!hidden.empty())
+                hidden[i] = true;
+            continue;
+        }
+        if (colourOf[category] == 0) // a packed colour has alpha 255, never 0
+            colourOf[category] = packColour(Colouring::categoryColour(category));
+        packedColours_[i] = colourOf[category];
+    }
+
+    // Legend: the vapour, then the clusters largest first (the legend summarises the tail).
+    std::vector<std::uint32_t> shown;
+    for (std::uint32_t c = 1; c <= top; ++c)
+        if (sizes[c] > 0)
+            shown.push_back(c);
+    std::stable_sort(shown.begin(), shown.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return sizes[a] > sizes[b]; });
+    shownClusterCount_ = shown.size();
+    const auto toQColor = [](const glm::vec3& c) { return QColor::fromRgbF(c.r, c.g, c.b); };
+    std::vector<ColourLegend::Swatch> swatches;
+    if (style != VapourStyle::Hide && sizes[0] > 0) {
+        // One type: its colour; several: vapour has several colours, grey stands for them.
+        const glm::vec3 c = types.size() == 1 ? types[0].colour : ColourMap::noDataColour();
+        swatches.push_back({tr("vapour · %1").arg(sizes[0]), toQColor(vapourColour(c))});
+    }
+    const bool byTrack = colouring_.source == Colouring::Source::Track;
+    for (const std::uint32_t c : shown)
+        swatches.push_back({(byTrack ? tr("track %1 · %2") : tr("cluster %1 · %2"))
+                                .arg(byTrack ? c - 1 : c)
+                                .arg(sizes[c]),
+                            toQColor(Colouring::categoryColour(c))});
+    const QString count = shown.size() == 1 ? tr("1 cluster") : tr("%1 clusters").arg(shown.size());
+    legend_->showSwatches(
+        std::move(swatches),
+        QStringLiteral("%1 · %2").arg(QString::fromStdString(colouring_.label()), count));
+    return hidden;
 }
 
 void ParticleView::uploadGeometry() {
@@ -300,10 +398,12 @@ void ParticleView::uploadGeometry() {
     for (std::size_t i = 0; i < spheres.size(); ++i) {
         const glm::dvec3& p = frame_->positions[i];
         const std::uint32_t type = frame_->typeIndices[i];
-        // Radius 0 hides what the shaders cannot place (a "nan" in the dump) or size.
+        // Radius 0 hides what the shaders cannot place (a "nan" in the dump) or size, and
+        // hidden vapour.
         const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+        const bool shown = finite && type < radii.size() && (i >= hidden_.size() || !hidden_[i]);
         spheres[i] = glm::vec4(glm::vec3(finite ? p - dataOffset_ : glm::dvec3(0.0)),
-                               finite && type < radii.size() ? radii[type] : 0.0f);
+                               shown ? radii[type] : 0.0f);
     }
     spheres_->setSpheres(spheres);
 }

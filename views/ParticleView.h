@@ -1,9 +1,9 @@
 #pragma once
 // The 3D particle view: ray-cast sphere impostors (one vertex per sphere, true depth),
 // the periodic box outline and a colour legend, with an orbit camera. Knows nothing of
-// the Workbench: the owner feeds it frames, types and colouring through setters and
-// listens to its signals. GUI thread only. Frames are shared, never copied or changed;
-// GPU buffers are rebuilt only when the frame, the types or the colouring change.
+// the Workbench: the owner feeds it frames, types, colouring and the cluster run through
+// setters and listens to its signals. GUI thread only. Frames and runs are shared, never
+// copied or changed; GPU buffers are rebuilt only when one of those inputs changes.
 //
 // Mouse: left drag orbits, right drag or Shift+left drag pans, wheel zooms toward the
 // cursor. Keys: F fit, arrows orbit (Shift+arrows pan), +/- zoom, 1..6 presets
@@ -57,6 +57,15 @@ public:
     // The range the colour map is currently applied over (fixed or from the frame);
     // nullopt for type colouring or when the frame lacks the quantity.
     std::optional<ValueRange> colourRange() const { return colourRange_; }
+
+    // The run whose clusters the Cluster and Track colourings show; nullptr for none. Without
+    // a run, or while the frame is not one of the run's (another data set), those colourings
+    // fall back to type colours.
+    void setClusterRun(std::shared_ptr<const model::ClusterRun> run);
+    const std::shared_ptr<const model::ClusterRun>& clusterRun() const { return clusterRun_; }
+    // How many clusters the frame shows in cluster / track colours; nullopt while another
+    // colouring (or the type fallback) is in use.
+    std::optional<std::size_t> shownClusterCount() const { return shownClusterCount_; }
 
     void setShowBox(bool show);
     bool showBox() const { return showBox_; }
@@ -114,6 +123,10 @@ private:
     std::vector<model::ParticleType> frameTypes() const;
     void updateBounds();
     void rebuildColours();
+    void colourByType();
+    std::optional<ValueRange> colourByMap(); // the range applied, if the frame has values
+    // Colours per cluster or track category; returns the particles to hide (empty: none).
+    std::vector<bool> colourByCategories(const std::vector<std::uint32_t>& categories);
     void uploadGeometry();
     // Corners of everything drawn: the box and the particles' bounds grown by their radii.
     std::vector<glm::dvec3> dataCorners() const;
@@ -123,6 +136,10 @@ private:
     model::ParticleTypes types_;
     Colouring colouring_;
     std::optional<ValueRange> colourRange_;
+    std::shared_ptr<const model::ClusterRun> clusterRun_;
+    std::optional<std::size_t> shownClusterCount_;
+    // Per particle: hidden vapour, uploaded with radius 0 so it is neither drawn nor hit.
+    std::vector<bool> hidden_;
     Camera camera_;
     bool initialFitDone_ = false; // the first frame with data fits, unless the owner set a camera
     bool viewportKnown_ = false;  // false until the first resizeGL()

@@ -18,6 +18,9 @@ public:
     // kIneligible. Components with fewer than `minSize` particles are labelled 0. Throws
     // Error for a representative that is not a particle index.
     ClusterLabels(const std::vector<std::uint32_t>& component, std::size_t minSize);
+    // Labels as stored (e.g. decoded from a ClusterLabelSeries): every label in 0..clusterCount
+    // and every cluster non-empty, else throws Error.
+    static ClusterLabels fromLabels(std::vector<std::uint32_t> labels, std::uint32_t clusterCount);
 
     std::size_t particleCount() const { return labels_.size(); }
     std::size_t clusterCount() const { return sizes_.size(); }

@@ -1,7 +1,11 @@
 #include "model/data/ParticleTypes.h"
 
+#include "model/data/Error.h"
+#include "model/data/ParticleFrame.h"
+
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace coalesce::model {
 namespace {
@@ -63,6 +67,24 @@ std::size_t ParticleTypes::ensure(std::string_view name) {
         return *index;
     types_.push_back(defaultsFor(name, types_.size()));
     return types_.size() - 1;
+}
+
+std::vector<double> ParticleTypes::massesOf(const ParticleFrame& frame,
+                                            const std::string& source) const {
+    std::vector<double> masses;
+    masses.reserve(frame.typeNames.size());
+    for (const std::string& name : frame.typeNames) {
+        const std::optional<std::size_t> index = find(name);
+        if (!index)
+            throw Error("particle type missing from the type table",
+                        ErrorContext::inFile(source, "type", name));
+        const double mass = types_[*index].mass;
+        if (!std::isfinite(mass) || mass <= 0.0)
+            throw Error("particle type has no positive mass",
+                        ErrorContext::inFile(source, "mass of type " + name, std::to_string(mass)));
+        masses.push_back(mass);
+    }
+    return masses;
 }
 
 } // namespace coalesce::model

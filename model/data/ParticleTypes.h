@@ -11,6 +11,8 @@
 
 namespace coalesce::model {
 
+struct ParticleFrame;
+
 struct ParticleType {
     std::string name;
     double radius = 0.5; // display radius, length units of the trajectory
@@ -34,6 +36,9 @@ public:
     const ParticleType& operator[](std::size_t index) const { return types_.at(index); }
     void set(std::size_t index, ParticleType type) { types_.at(index) = std::move(type); }
     const std::vector<ParticleType>& all() const { return types_; }
+    // The mass of each of `frame`'s types, indexed like frame.typeIndices. Throws Error
+    // naming `source` when a type is missing from the table or has no positive finite mass.
+    std::vector<double> massesOf(const ParticleFrame& frame, const std::string& source) const;
 
     bool operator==(const ParticleTypes&) const = default;
 

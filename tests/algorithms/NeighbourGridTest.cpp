@@ -42,17 +42,34 @@ std::vector<glm::dvec3> randomPoints(const model::Box& box, std::size_t n, unsig
     return points;
 }
 
-void expectSameAsBruteForce(const model::Box& box, double cutoff, unsigned seed) {
-    const auto points = randomPoints(box, 1500, seed);
+// Every pair the visitor hands over, checked against brute force: each pair once, i < j, and
+// r² and delta bit for bit those of Box::minimumImage (the criteria's results must not move).
+void expectVisitorFindsTheBruteForcePairs(const model::Box& box,
+                                          const std::vector<glm::dvec3>& points, double cutoff,
+                                          unsigned threads) {
     const NeighbourGrid grid(box, points, cutoff, "test");
+    const unsigned workers = grid.threadCount(threads);
+    // Fewer only where the grid has fewer rows of cells than threads to hand out.
+    EXPECT_TRUE(workers >= 1 && workers <= threads);
+    std::vector<std::vector<NeighbourPair>> perThread(workers);
+    grid.forEachPair(
+        [&](unsigned thread, std::span<const NeighbourPair> batch) {
+            ASSERT_LT(thread, workers);
+            perThread[thread].insert(perThread[thread].end(), batch.begin(), batch.end());
+        },
+        threads);
     std::set<std::pair<std::uint32_t, std::uint32_t>> found;
-    for (const NeighbourPair& p : grid.pairs()) {
-        ASSERT_LT(p.i, p.j);
-        EXPECT_TRUE(found.emplace(p.i, p.j).second) << "pair listed twice " << p.i << " " << p.j;
-        const glm::dvec3 expected = bruteMinimumImage(box, points[p.j] - points[p.i]);
-        EXPECT_NEAR(glm::length(p.delta - expected), 0.0, 1e-9);
-        EXPECT_NEAR(p.r2, glm::dot(expected, expected), 1e-9);
-    }
+    for (const auto& part : perThread)
+        for (const NeighbourPair& p : part) {
+            ASSERT_LT(p.i, p.j);
+            EXPECT_TRUE(found.emplace(p.i, p.j).second)
+                << "pair listed twice " << p.i << " " << p.j;
+            const glm::dvec3 image = box.minimumImage(points[p.j] - points[p.i]);
+            EXPECT_EQ(p.delta, image) << p.i << " " << p.j;
+            EXPECT_EQ(p.r2, glm::dot(image, image));
+            const glm::dvec3 expected = bruteMinimumImage(box, points[p.j] - points[p.i]);
+            EXPECT_NEAR(glm::length(p.delta - expected), 0.0, 1e-9);
+        }
     std::size_t expectedCount = 0;
     for (std::uint32_t i = 0; i < points.size(); ++i)
         for (std::uint32_t j = i + 1; j < points.size(); ++j) {
@@ -64,7 +81,14 @@ void expectSameAsBruteForce(const model::Box& box, double cutoff, unsigned seed)
         }
     EXPECT_EQ(found.size(), expectedCount);
     EXPECT_GT(expectedCount, 100u); // the case exercises the search
-    // Several threads give the same pairs in the same order.
+}
+
+void expectSameAsBruteForce(const model::Box& box, double cutoff, unsigned seed) {
+    const auto points = randomPoints(box, 1500, seed);
+    for (const unsigned threads : {1u, 2u})
+        expectVisitorFindsTheBruteForcePairs(box, points, cutoff, threads);
+    // pairs() gives the same pairs in the same order for any number of threads.
+    const NeighbourGrid grid(box, points, cutoff, "test");
     const auto serial = grid.pairs(1), parallel = grid.pairs(3);
     ASSERT_EQ(serial.size(), parallel.size());
     for (std::size_t k = 0; k < serial.size(); ++k)
@@ -103,6 +127,26 @@ TEST(NeighbourGridTest, TriclinicPartlyPeriodicBoxFindsExactlyTheBruteForcePairs
 TEST(NeighbourGridTest, CutOffNearHalfTheBoxUsesFewCellsAndStillFindsEveryPair) {
     expectSameAsBruteForce(model::Box::orthogonal({0, 0, 0}, {6, 6, 5}, {true, true, true}), 2.45,
                            6);
+}
+
+TEST(NeighbourGridTest, ThreeCellsPerPeriodicAxisPairEveryCellWithBothNeighboursOnce) {
+    // The smallest grid on which a periodic row wraps: its first and last cells are neighbours.
+    expectSameAsBruteForce(model::Box::orthogonal({0, 0, 0}, {4.2, 4.2, 4.2}, {true, true, true}),
+                           1.35, 7);
+    expectSameAsBruteForce(model::Box::orthogonal({0, 0, 0}, {4.2, 4.2, 4.2}, {true, false, true}),
+                           1.35, 8);
+}
+
+TEST(NeighbourGridTest, SparseVapourWithDenseDropletFindsExactlyTheBruteForcePairs) {
+    // Like a nucleation frame: most cells empty, a few crowded.
+    const auto box = model::Box::orthogonal({0, 0, 0}, {30, 30, 30}, {true, true, true});
+    auto points = randomPoints(box, 700, 9);
+    std::mt19937 rng(10);
+    std::normal_distribution<double> blob(0.0, 1.2);
+    for (int k = 0; k < 800; ++k)
+        points.push_back(box.wrap({29.5 + blob(rng), 15 + blob(rng), 0.5 + blob(rng)}));
+    for (const unsigned threads : {1u, 2u})
+        expectVisitorFindsTheBruteForcePairs(box, points, 1.5, threads);
 }
 
 TEST(NeighbourGridTest, RefusesACutOffAboveHalfTheShortestPeriodicHeight) {

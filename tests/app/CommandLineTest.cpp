@@ -1,5 +1,7 @@
 // Runs the real `coalesce` executable as a user or a script would and checks its
 // output and exit codes.
+#include "tests/support/CoalesceProcess.h"
+
 #include <QByteArray>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -11,22 +13,8 @@
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-// Each test uses its own cache directory so index caching cannot leak between tests.
-Result runCoalesce(const QStringList& arguments, const QString& cacheHome) {
-    QProcess process;
-    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
-    environment.insert("XDG_CACHE_HOME", cacheHome);
-    process.setProcessEnvironment(environment);
-    process.start(COALESCE_EXECUTABLE, arguments);
-    EXPECT_TRUE(process.waitForFinished(120000));
-    return {process.exitCode(), process.readAllStandardOutput(), process.readAllStandardError()};
-}
+using Result = coalesce::tests::ProcessResult;
+using coalesce::tests::runCoalesce;
 
 const QString kDemo = QStringLiteral(COALESCE_TEST_DATA_DIR "/dev-small/traj.dump.gz");
 

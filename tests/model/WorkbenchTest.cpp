@@ -14,8 +14,10 @@
 #include <string>
 #include <vector>
 
+using coalesce::model::ClusterRunId;
 using coalesce::model::DataSetId;
 using coalesce::model::FrameSource;
+using coalesce::model::kNoClusterRun;
 using coalesce::model::kNoDataSet;
 using coalesce::model::ParticleFrame;
 using coalesce::model::ParticleType;
@@ -402,4 +404,73 @@ TEST(Workbench, PlaybackSettingsAreClampedAndSignalledOncePerChange) {
     workbench.setLoops(true);
     workbench.setLoops(true);
     EXPECT_EQ(counts.playback, 3);
+}
+
+namespace {
+
+// A one-frame run without clusters, enough for the Workbench's bookkeeping.
+std::shared_ptr<const coalesce::model::ClusterRun> emptyRun(const std::string& name) {
+    using namespace coalesce::model;
+    ClusterLabelSeries labels;
+    labels.append(std::vector<std::int64_t>{1, 2}, ClusterLabels::fromLabels({0, 0}, 0));
+    ClusterRunInfo info;
+    info.name = name;
+    info.kind = "distance";
+    return std::make_shared<const ClusterRun>(info, std::vector<std::int64_t>{0}, std::move(labels),
+                                              std::vector<ClusterProperties>(1),
+                                              ClusterTracks({{}}, {}, {}), FlowGroups({}, {}),
+                                              Observables(10, {FrameObservables{}}, {}, {}));
+}
+
+} // namespace
+
+TEST(Workbench, ClusterRunsBelongToTheirDataSetAndNeedUniqueNames) {
+    Workbench workbench;
+    const DataSetId a = addSynthetic(workbench, 3);
+    const DataSetId b = addSynthetic(workbench, 3, "/data/other.dump");
+    int added = 0;
+    QObject::connect(&workbench, &Workbench::clusterRunAdded, [&] { ++added; });
+    const ClusterRunId first = workbench.addClusterRun(a, emptyRun("tw"));
+    const ClusterRunId second = workbench.addClusterRun(b, emptyRun("tw")); // other data set
+    EXPECT_NE(first, second);
+    EXPECT_EQ(added, 2);
+    EXPECT_THROW(workbench.addClusterRun(a, emptyRun("tw")), std::invalid_argument);
+    EXPECT_THROW(workbench.addClusterRun(a, nullptr), std::invalid_argument);
+    EXPECT_THROW(workbench.addClusterRun(99, emptyRun("x")), std::invalid_argument);
+    EXPECT_EQ(workbench.clusterRuns(a), std::vector<ClusterRunId>{first});
+    EXPECT_EQ(workbench.dataSetOfClusterRun(second), b);
+    EXPECT_EQ(workbench.clusterRun(first)->info().name, "tw");
+    EXPECT_EQ(workbench.clusterRun(12345), nullptr);
+}
+
+TEST(Workbench, ActivatingARunMakesItsDataSetCurrentAndSwitchingAwayDeactivatesIt) {
+    Workbench workbench;
+    const DataSetId a = addSynthetic(workbench, 3);
+    const DataSetId b = addSynthetic(workbench, 3, "/data/other.dump");
+    const ClusterRunId run = workbench.addClusterRun(a, emptyRun("tw"));
+    std::vector<ClusterRunId> active;
+    QObject::connect(&workbench, &Workbench::activeClusterRunChanged,
+                     [&](ClusterRunId id) { active.push_back(id); });
+    ASSERT_EQ(workbench.currentDataSetId(), b);
+    workbench.setActiveClusterRun(run);
+    EXPECT_EQ(workbench.currentDataSetId(), a);
+    EXPECT_EQ(workbench.activeClusterRun(), run);
+    workbench.setActiveClusterRun(run); // no change, no signal
+    workbench.setCurrentDataSet(b);
+    EXPECT_EQ(workbench.activeClusterRun(), kNoClusterRun);
+    EXPECT_EQ(active, (std::vector<ClusterRunId>{run, kNoClusterRun}));
+}
+
+TEST(Workbench, ClosingADataSetRemovesItsRuns) {
+    Workbench workbench;
+    const DataSetId a = addSynthetic(workbench, 3);
+    const ClusterRunId run = workbench.addClusterRun(a, emptyRun("tw"));
+    workbench.setActiveClusterRun(run);
+    std::vector<ClusterRunId> removed;
+    QObject::connect(&workbench, &Workbench::clusterRunRemoved,
+                     [&](DataSetId, ClusterRunId id) { removed.push_back(id); });
+    workbench.removeDataSet(a);
+    EXPECT_EQ(removed, std::vector<ClusterRunId>{run});
+    EXPECT_EQ(workbench.activeClusterRun(), kNoClusterRun);
+    EXPECT_EQ(workbench.clusterRun(run), nullptr);
 }

@@ -29,7 +29,8 @@ public:
     // Centres relative to the offset later passed to draw() (float keeps precision
     // there), w = radius in world units.
     void setSpheres(std::span<const glm::vec4> centreRadius);
-    // RGBA8 per sphere (bytes r, g, b, a in memory order), same count as the spheres.
+    // RGBA8 per sphere (bytes r, g, b, a in memory order), same count as the spheres; alpha
+    // is not transparency but the gloss: it scales the specular highlight.
     void setColours(std::span<const std::uint32_t> rgba);
     std::size_t count() const { return std::min(sphereCount_, colourCount_); }
 

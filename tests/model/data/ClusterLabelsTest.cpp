@@ -26,3 +26,10 @@ TEST(ClusterLabelsTest, MinSizeOneKeepsMonomersButNotIneligibleParticles) {
 TEST(ClusterLabelsTest, ARepresentativeOutsideTheParticlesIsAnError) {
     EXPECT_THROW(ClusterLabels({0, 7}, 2), coalesce::model::Error);
 }
+
+TEST(ClusterLabelsTest, FromLabelsRefusesOutOfRangeAndEmptyClusters) {
+    using coalesce::model::Error;
+    EXPECT_THROW(ClusterLabels::fromLabels({0, 3}, 2), Error);
+    EXPECT_THROW(ClusterLabels::fromLabels({0, 2}, 2), Error); // cluster 1 empty
+    EXPECT_EQ(ClusterLabels::fromLabels({2, 1, 2}, 2).sizes(), (std::vector<std::uint32_t>{1, 2}));
+}

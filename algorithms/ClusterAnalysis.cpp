@@ -1,0 +1,233 @@
+#include "algorithms/ClusterAnalysis.h"
+
+#include "algorithms/ClusterPropertiesCalculator.h"
+#include "algorithms/ClusterTracker.h"
+#include "algorithms/FlowGroupExtractor.h"
+#include "algorithms/MoleculeGrouping.h"
+#include "algorithms/ObservablesCalculator.h"
+#include "model/data/Error.h"
+
+#include <algorithm>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <thread>
+
+namespace coalesce::algorithms {
+
+namespace {
+
+// What the ordered stage needs of one frame; the frame itself is dropped once labelled.
+struct LabelledFrame {
+    std::vector<std::int64_t> ids;
+    std::int64_t timestep = 0;
+    double volume = 0.0;
+    std::vector<model::ClusterLabels> labels;         // per run
+    std::vector<model::ClusterProperties> properties; // per run
+};
+
+// The growing result of one run while frames stream through it in order.
+struct RunBuilder {
+    const ClusterRunRequest* request;
+    ClusterTracker tracker;
+    ObservablesCalculator observables;
+    model::ClusterLabelSeries labels;
+    std::vector<model::ClusterProperties> properties;
+};
+
+model::ClusterLabels labelFrame(const ClusterRunRequest& request, const model::ParticleFrame& frame,
+                                const model::ParticleTypes& types, model::ProgressToken& progress,
+                                const std::string& source) {
+    if (!request.molecules)
+        return request.criterion->label(frame, types, request.values, progress, source);
+    const MoleculeFrame grouping = groupIntoMolecules(frame, types, source);
+    return expandToAtoms(
+        request.criterion->label(grouping.molecules, types, request.values, progress, source),
+        grouping);
+}
+
+LabelledFrame labelAll(const std::vector<ClusterRunRequest>& requests,
+                       const model::ParticleFrame& frame, const model::ParticleTypes& types,
+                       model::ProgressToken& progress, const std::string& source) {
+    LabelledFrame out;
+    out.timestep = frame.timestep;
+    out.volume = frame.box.volume();
+    for (const ClusterRunRequest& request : requests) {
+        model::ClusterLabels labels = labelFrame(request, frame, types, progress, source);
+        out.properties.push_back(ClusterPropertiesCalculator::compute(
+            frame, types, labels, request.criterion->linkRange(request.values), source));
+        out.labels.push_back(std::move(labels));
+    }
+    out.ids = frame.ids;
+    return out;
+}
+
+// Reads and labels frames on worker threads; hands them out in frame order. At most
+// `window` frames are labelled ahead of the consumer, bounding memory.
+class OrderedFrameLabeller {
+public:
+    OrderedFrameLabeller(const model::Trajectory& trajectory, const model::ParticleTypes& types,
+                         const std::vector<ClusterRunRequest>& requests, unsigned threads,
+                         model::ProgressToken& progress)
+        : trajectory_(trajectory), types_(types), requests_(requests), progress_(progress),
+          window_(2 * threads), slots_(window_) {
+        for (unsigned t = 0; t < threads; ++t)
+            workers_.emplace_back([this] { work(); });
+    }
+
+    ~OrderedFrameLabeller() {
+        {
+            std::lock_guard lock(mutex_);
+            stopping_ = true;
+        }
+        changed_.notify_all();
+        workers_.clear(); // joins
+    }
+
+    // Frame `index` (the next in order); rethrows a worker's error.
+    LabelledFrame take(std::size_t index) {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [&] { return failure_ || slots_[index % window_].has_value(); });
+        if (failure_)
+            std::rethrow_exception(failure_);
+        LabelledFrame frame = std::move(*slots_[index % window_]);
+        slots_[index % window_].reset();
+        consumed_ = index + 1;
+        lock.unlock();
+        changed_.notify_all();
+        return frame;
+    }
+
+private:
+    void work() {
+        const std::size_t count = trajectory_.frameCount();
+        for (;;) {
+            std::size_t index = 0;
+            {
+                std::unique_lock lock(mutex_);
+                changed_.wait(lock, [&] {
+                    return stopping_ || failure_ || next_ >= count || next_ < consumed_ + window_;
+                });
+                if (stopping_ || failure_ || next_ >= count)
+                    return;
+                index = next_++;
+            }
+            try {
+                const auto frame = trajectory_.frames->readFrame(index);
+                LabelledFrame labelled =
+                    labelAll(requests_, *frame, types_, progress_, trajectory_.path);
+                std::lock_guard lock(mutex_);
+                slots_[index % window_] = std::move(labelled);
+            } catch (...) {
+                std::lock_guard lock(mutex_);
+                if (!failure_)
+                    failure_ = std::current_exception();
+            }
+            changed_.notify_all();
+        }
+    }
+
+    const model::Trajectory& trajectory_;
+    const model::ParticleTypes& types_;
+    const std::vector<ClusterRunRequest>& requests_;
+    model::ProgressToken& progress_;
+    const std::size_t window_;
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::vector<std::optional<LabelledFrame>> slots_;
+    std::size_t next_ = 0;
+    std::size_t consumed_ = 0;
+    bool stopping_ = false;
+    std::exception_ptr failure_;
+    std::vector<std::jthread> workers_; // last: joined before the state above goes away
+};
+
+void checkRequests(const std::vector<ClusterRunRequest>& requests, const std::string& source) {
+    if (requests.empty())
+        throw model::Error("no criterion to run", model::ErrorContext::inFile(source, "criterion"));
+    std::set<std::string> names;
+    for (const ClusterRunRequest& request : requests) {
+        if (!names.insert(request.name).second)
+            throw model::Error("two runs are named '" + request.name +
+                                   "'; give each run its own name=",
+                               model::ErrorContext::inFile(source, "name", request.name));
+        if (request.molecules && !request.criterion->supportsMolecules())
+            throw model::Error("the " + std::string(request.criterion->title()) +
+                                   " criterion works on atoms (its parameters are per atom "
+                                   "type); run it without molecules=true",
+                               model::ErrorContext::inFile(source, "molecules", "true"));
+    }
+}
+
+} // namespace
+
+std::vector<std::shared_ptr<const model::ClusterRun>>
+ClusterAnalysis::run(const model::Trajectory& trajectory, const model::ParticleTypes& types,
+                     const std::vector<ClusterRunRequest>& requests,
+                     const ClusterAnalysisOptions& options, model::ProgressToken& progress) {
+    checkRequests(requests, trajectory.path);
+    const model::ParameterValues observableValues = model::parseParameters(
+        ObservablesCalculator::parameters(), options.observables, "observables");
+    const std::size_t frameCount = trajectory.frameCount();
+    progress.setTotal(frameCount + 1); // + the flow-group pass
+    progress.setDone(0);
+
+    std::vector<RunBuilder> builders;
+    builders.reserve(requests.size());
+    for (const ClusterRunRequest& request : requests)
+        builders.push_back(
+            {&request, {}, ObservablesCalculator(observableValues, trajectory.path), {}, {}});
+    std::vector<std::int64_t> timesteps;
+    {
+        const unsigned threads = std::clamp<std::size_t>(
+            options.threads != 0 ? options.threads : std::thread::hardware_concurrency(), 1,
+            std::max<std::size_t>(frameCount, 1));
+        OrderedFrameLabeller labeller(trajectory, types, requests, threads, progress);
+        for (std::size_t f = 0; f < frameCount; ++f) {
+            progress.throwIfCancelled();
+            LabelledFrame frame = labeller.take(f);
+            timesteps.push_back(frame.timestep);
+            for (std::size_t r = 0; r < builders.size(); ++r) {
+                RunBuilder& run = builders[r];
+                run.tracker.addFrame(frame.ids, frame.labels[r]);
+                run.observables.addFrame(frame.timestep, frame.volume, frame.labels[r]);
+                run.labels.append(frame.ids, frame.labels[r]);
+                run.properties.push_back(std::move(frame.properties[r]));
+            }
+            progress.setDone(f + 1);
+        }
+    }
+
+    std::vector<std::shared_ptr<const model::ClusterRun>> runs;
+    for (RunBuilder& run : builders) {
+        model::ClusterTracks tracks = run.tracker.finish();
+        // Flow groups need each frame's cluster → track map, final only now: a second pass
+        // over the compactly stored labels instead of the trajectory.
+        FlowGroupExtractor extractor(tracks);
+        for (std::size_t f = 0; f < frameCount; ++f) {
+            progress.throwIfCancelled();
+            const model::ClusterLabelSeries::Frame frame = run.labels.frame(f);
+            extractor.addFrame(*frame.ids, frame.labels);
+        }
+        model::FlowGroups flowGroups = extractor.finish();
+        model::Observables observables = run.observables.finish(tracks);
+        const ClusterRunRequest& request = *run.request;
+        model::ClusterRunInfo info{
+            request.name,
+            std::string(request.criterion->kind()),
+            request.parameterText(),
+            request.title(),
+            request.molecules,
+            model::formatParameters(ObservablesCalculator::parameters(), observableValues),
+            trajectory.path};
+        runs.push_back(std::make_shared<const model::ClusterRun>(
+            std::move(info), timesteps, std::move(run.labels), std::move(run.properties),
+            std::move(tracks), std::move(flowGroups), std::move(observables)));
+    }
+    progress.setDone(frameCount + 1);
+    return runs;
+}
+
+} // namespace coalesce::algorithms

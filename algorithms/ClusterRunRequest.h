@@ -1,0 +1,37 @@
+#pragma once
+// One criterion run as a user asks for it, in the one syntax the CLI, the criteria editor and
+// sessions share: "kind:key=value,...", e.g. "geometric:cutoff=1.5,neighbours=4,name=tw".
+// Besides the criterion's own parameters every run takes `name=` (default: the kind; the
+// run's output folder, so letters, digits, '_', '-', '.') and `molecules=` (group atoms by
+// their mol ID and cluster the molecules' centres). Plain value; thread-safe to share.
+
+#include "algorithms/ClusterCriterion.h"
+#include "model/Parameters.h"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace coalesce::algorithms {
+
+struct ClusterRunRequest {
+    const ClusterCriterion* criterion = nullptr; // from CriterionRegistry, never null once parsed
+    model::ParameterValues values;               // the criterion's parameters
+    std::string name;
+    bool molecules = false;
+
+    // Throws model::Error listing the known kinds or the valid keys and ranges.
+    static ClusterRunRequest parse(std::string_view spec);
+    // The keys every run takes besides its criterion's (shown by `coalesce help criteria`
+    // and the editor); `name` is free text and documented there.
+    static const std::vector<model::ParameterDescriptor>& runParameters();
+    // Throws model::Error unless `name` can be a folder name.
+    static void checkName(std::string_view name);
+
+    // Every criterion parameter as canonical "key=value,..." text.
+    std::string parameterText() const;
+    // For people: the kind and the parameters that declare a symbol, "geometric d=1.5 n≥4".
+    std::string title() const;
+};
+
+} // namespace coalesce::algorithms

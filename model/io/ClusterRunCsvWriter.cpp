@@ -1,0 +1,236 @@
+#include "model/io/ClusterRunCsvWriter.h"
+
+#include "model/io/AtomicFileWriter.h"
+
+#include <charconv>
+#include <string_view>
+
+namespace coalesce::model::io {
+
+namespace {
+
+// One CSV file: rows built in a reused string, appended to an atomic file.
+class CsvFile {
+public:
+    CsvFile(const std::string& directory, const char* name, std::string_view header)
+        : writer_(directory + "/" + name) {
+        row_ = header;
+        endRow();
+    }
+
+    CsvFile& operator<<(std::int64_t v) { return number(v); }
+    CsvFile& operator<<(std::uint64_t v) { return number(v); }
+    CsvFile& operator<<(std::uint32_t v) { return number(v); }
+    CsvFile& operator<<(double v) { return number(v); }
+    CsvFile& operator<<(std::string_view text) {
+        separate();
+        row_ += text;
+        return *this;
+    }
+    // A field holding several numbers, separated by spaces ("3 7 12").
+    template <typename Range> CsvFile& list(const Range& values) {
+        separate();
+        bool first = true;
+        for (const auto v : values) {
+            if (!first)
+                row_ += ' ';
+            first = false;
+            append(v);
+        }
+        return *this;
+    }
+    CsvFile& empty() { return *this << std::string_view{}; }
+
+    void endRow() {
+        row_ += '\n';
+        writer_.append(row_.data(), row_.size());
+        row_.clear();
+        fresh_ = true;
+    }
+    void commit() { writer_.commit(); }
+
+private:
+    template <typename T> CsvFile& number(T v) {
+        separate();
+        append(v);
+        return *this;
+    }
+    template <typename T> void append(T v) {
+        char buffer[32];
+        const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
+        row_.append(buffer, result.ptr);
+    }
+    void separate() {
+        if (!fresh_)
+            row_ += ',';
+        fresh_ = false;
+    }
+
+    AtomicFileWriter writer_;
+    std::string row_;
+    bool fresh_ = true;
+};
+
+std::uint64_t u(std::size_t v) {
+    return static_cast<std::uint64_t>(v);
+}
+
+void writeLabels(const ClusterRun& run, const std::string& directory, ProgressToken& progress) {
+    CsvFile csv(directory, "labels.csv", "frame,timestep,id,cluster");
+    for (std::size_t f = 0; f < run.frameCount(); ++f) {
+        progress.throwIfCancelled();
+        const ClusterLabelSeries::Frame frame = run.labels().frame(f);
+        const std::vector<std::int64_t>& ids = *frame.ids; // ascending
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            csv << u(f) << run.timesteps()[f] << ids[i] << frame.labels.label(i);
+            csv.endRow();
+        }
+        progress.setDone(f + 1);
+    }
+    csv.commit();
+}
+
+void writeClusters(const ClusterRun& run, const std::string& directory) {
+    CsvFile csv(directory, "clusters.csv",
+                "frame,timestep,cluster,track,size,growth,mass,centre_x,centre_y,centre_z,"
+                "radius_of_gyration,semi_axis_a,semi_axis_b,semi_axis_c,axis_a_x,axis_a_y,"
+                "axis_a_z,axis_b_x,axis_b_y,axis_b_z,axis_c_x,axis_c_y,axis_c_z");
+    for (std::size_t f = 0; f < run.frameCount(); ++f)
+        for (const ClusterRecord& c : run.properties(f).clusters()) {
+            csv << u(f) << run.timesteps()[f] << c.cluster << run.tracks().trackOf(f, c.cluster)
+                << c.size;
+            if (const auto growth = run.growth(f, c.cluster))
+                csv << *growth;
+            else
+                csv.empty();
+            csv << c.mass << c.centre.x << c.centre.y << c.centre.z << c.radiusOfGyration
+                << c.ellipsoid.radii.x << c.ellipsoid.radii.y << c.ellipsoid.radii.z;
+            for (int axis = 0; axis < 3; ++axis)
+                for (int k = 0; k < 3; ++k)
+                    csv << c.ellipsoid.axes[axis][k];
+            csv.endRow();
+        }
+    csv.commit();
+}
+
+void writeTracks(const ClusterRun& run, const std::string& directory) {
+    CsvFile csv(directory, "tracks.csv",
+                "track,first_frame,last_frame,first_timestep,last_timestep,frames,initial_size,"
+                "final_size,max_size");
+    const auto& tracks = run.tracks().tracks();
+    for (std::size_t t = 0; t < tracks.size(); ++t) {
+        const ClusterTrack& track = tracks[t];
+        std::uint32_t largest = 0;
+        for (const std::uint32_t size : track.sizes)
+            largest = std::max(largest, size);
+        csv << u(t) << u(track.firstFrame) << u(track.lastFrame())
+            << run.timesteps()[track.firstFrame] << run.timesteps()[track.lastFrame()]
+            << u(track.sizes.size()) << track.sizes.front() << track.sizes.back() << largest;
+        csv.endRow();
+    }
+    csv.commit();
+}
+
+std::string_view eventName(TrackEventKind kind) {
+    switch (kind) {
+    case TrackEventKind::Birth:
+        return "birth";
+    case TrackEventKind::Death:
+        return "death";
+    case TrackEventKind::Continuation:
+        return "continuation";
+    case TrackEventKind::Merge:
+        return "merge";
+    case TrackEventKind::Split:
+        return "split";
+    }
+    return "unknown";
+}
+
+void writeEvents(const ClusterRun& run, const std::string& directory) {
+    CsvFile csv(directory, "events.csv", "frame,timestep,event,from_tracks,to_tracks");
+    for (const TrackEvent& event : run.tracks().events()) {
+        csv << u(event.frame) << run.timesteps()[event.frame] << eventName(event.kind);
+        csv.list(event.from).list(event.to);
+        csv.endRow();
+    }
+    csv.commit();
+}
+
+void writeFlowGroups(const ClusterRun& run, const std::string& directory,
+                     const FlowGroupPredicate& keeps) {
+    CsvFile csv(directory, "flowgroups.csv",
+                "from_track,from_frame,to_track,to_frame,from_timestep,to_timestep,"
+                "travel_frames,count,kept,members");
+    for (const FlowGroup& group : run.flowGroups().groups()) {
+        csv << group.fromTrack << u(group.fromFrame) << group.toTrack << u(group.toFrame)
+            << run.timesteps()[group.fromFrame] << run.timesteps()[group.toFrame]
+            << u(group.travelTime()) << u(group.count()) << std::uint32_t(keeps(group) ? 1 : 0);
+        csv.list(group.members);
+        csv.endRow();
+    }
+    csv.commit();
+
+    CsvFile flows(directory, "track_flows.csv",
+                  "track,frame,timestep,size,to_tracks,evaporated,from_tracks,condensed");
+    for (std::uint32_t t = 0; t < run.tracks().trackCount(); ++t) {
+        const ClusterTrack& track = run.tracks().track(t);
+        const TrackFlows& counts = run.flowGroups().trackFlows(t);
+        for (std::size_t k = 0; k < track.sizes.size(); ++k) {
+            const std::size_t f = track.firstFrame + k;
+            flows << t << u(f) << run.timesteps()[f] << track.sizes[k] << counts.toTracks[k]
+                  << counts.evaporated[k] << counts.fromTracks[k] << counts.condensed[k];
+            flows.endRow();
+        }
+    }
+    flows.commit();
+}
+
+void writeObservables(const ClusterRun& run, const std::string& directory) {
+    const Observables& observables = run.observables();
+    CsvFile csv(directory, "observables.csv",
+                "frame,timestep,time,clusters,clusters_at_threshold,largest_cluster,"
+                "in_clusters,in_rate_fit");
+    CsvFile sizes(directory, "size_distribution.csv", "frame,timestep,size,count");
+    const NucleationRate& rate = observables.nucleationRate();
+    for (std::size_t f = 0; f < observables.frames().size(); ++f) {
+        const FrameObservables& frame = observables.frames()[f];
+        std::uint64_t clusters = 0, members = 0;
+        for (const auto& [size, count] : frame.sizeDistribution) {
+            clusters += count;
+            members += std::uint64_t(size) * count;
+            sizes << u(f) << frame.timestep << size << count;
+            sizes.endRow();
+        }
+        const bool fitted = rate.found && f >= rate.firstFrame && f <= rate.lastFrame;
+        csv << u(f) << frame.timestep << frame.time << clusters << frame.clustersAtThreshold
+            << frame.largestCluster << members << std::uint32_t(fitted ? 1 : 0);
+        csv.endRow();
+    }
+    csv.commit();
+    sizes.commit();
+
+    CsvFile growth(directory, "growth.csv", "size,grew,unchanged,shrank,total,growth_probability");
+    for (const GrowthCount& count : observables.criticalSize().perSize) {
+        growth << count.size << count.grew << count.unchanged << count.shrank << count.total()
+               << count.growthProbability();
+        growth.endRow();
+    }
+    growth.commit();
+}
+
+} // namespace
+
+void writeClusterRunCsv(const ClusterRun& run, const std::string& directory,
+                        const FlowGroupPredicate& keepsFlowGroup, ProgressToken& progress) {
+    progress.setTotal(run.frameCount());
+    progress.setDone(0);
+    writeLabels(run, directory, progress);
+    writeClusters(run, directory);
+    writeTracks(run, directory);
+    writeEvents(run, directory);
+    writeFlowGroups(run, directory, keepsFlowGroup);
+    writeObservables(run, directory);
+}
+
+} // namespace coalesce::model::io

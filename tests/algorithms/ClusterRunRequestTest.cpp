@@ -1,0 +1,78 @@
+// The run spec syntax shared by CLI, editor and sessions: parsing, run-level keys, canonical
+// text that parses back, titles, and errors that list what is valid.
+#include "algorithms/ClusterRunRequest.h"
+
+#include "model/data/Error.h"
+
+#include <gtest/gtest.h>
+
+using namespace coalesce;
+using namespace coalesce::algorithms;
+
+namespace {
+
+std::string errorOf(std::string_view spec) {
+    try {
+        ClusterRunRequest::parse(spec);
+    } catch (const model::Error& error) {
+        return error.what();
+    }
+    return {};
+}
+
+} // namespace
+
+TEST(ClusterRunRequestTest, SpecGivesCriterionParametersNameAndMoleculeFlag) {
+    const auto request =
+        ClusterRunRequest::parse("geometric:cutoff=1.4, neighbours=5,name=tw,molecules=true");
+    EXPECT_EQ(request.criterion->kind(), "geometric");
+    EXPECT_DOUBLE_EQ(request.values.real("cutoff"), 1.4);
+    EXPECT_EQ(request.values.integer("neighbours"), 5);
+    EXPECT_EQ(request.name, "tw");
+    EXPECT_TRUE(request.molecules);
+}
+
+TEST(ClusterRunRequestTest, KindAloneGivesDefaultsAndTheKindAsName) {
+    const auto request = ClusterRunRequest::parse("hill");
+    EXPECT_EQ(request.name, "hill");
+    EXPECT_FALSE(request.molecules);
+    EXPECT_EQ(request.parameterText(), "epsilon=1,sigma=1,rc=2.5,shift=false,mass=,min_size=2");
+}
+
+TEST(ClusterRunRequestTest, CanonicalTextParsesBackToTheSameValues) {
+    const auto request = ClusterRunRequest::parse("hill:epsilon=1/0.7,sigma=1/1.1,mass=1/2,rc=2.5");
+    EXPECT_EQ(request.parameterText(),
+              "epsilon=1/0.7,sigma=1/1.1,rc=2.5,shift=false,mass=1/2,min_size=2");
+    const auto again = ClusterRunRequest::parse("hill:" + request.parameterText());
+    EXPECT_EQ(again.values.perType("sigma"), request.values.perType("sigma"));
+    EXPECT_EQ(again.parameterText(), request.parameterText());
+    // Shortest round-trip numbers, not 6 significant digits.
+    EXPECT_EQ(ClusterRunRequest::parse("distance:cutoff=1.23456789").parameterText(),
+              "cutoff=1.23456789,min_size=2");
+}
+
+TEST(ClusterRunRequestTest, TitleShowsTheKindAndItsSymbolicParameters) {
+    EXPECT_EQ(ClusterRunRequest::parse("geometric:cutoff=1.5,neighbours=4").title(),
+              "geometric d=1.5 n≥4");
+    EXPECT_EQ(ClusterRunRequest::parse("distance:cutoff=1.2,molecules=true").title(),
+              "distance d=1.2 (molecules)");
+}
+
+TEST(ClusterRunRequestTest, ErrorsListTheValidKindsKeysAndRanges) {
+    EXPECT_NE(errorOf("voronoi:cutoff=1").find("known criteria: distance, geometric, hill"),
+              std::string::npos);
+    const std::string unknownKey = errorOf("geometric:cut=1.5");
+    EXPECT_NE(unknownKey.find("valid keys:"), std::string::npos) << unknownKey;
+    EXPECT_NE(unknownKey.find("cutoff"), std::string::npos) << unknownKey;
+    EXPECT_NE(unknownKey.find("name, molecules"), std::string::npos) << unknownKey;
+    EXPECT_NE(errorOf("geometric:cutoff=-1").find("outside its range"), std::string::npos);
+    EXPECT_NE(errorOf("distance:molecules=maybe").find("molecules"), std::string::npos);
+    EXPECT_NE(errorOf("distance:name=a,name=b").find("given twice"), std::string::npos);
+}
+
+TEST(ClusterRunRequestTest, NamesMustBeUsableAsFolderNames) {
+    EXPECT_NO_THROW(ClusterRunRequest::parse("distance:name=tw-1.5_b"));
+    for (const char* bad : {"distance:name=", "distance:name=../x", "distance:name=a/b",
+                            "distance:name=.hidden", "distance:name=a b"})
+        EXPECT_NE(errorOf(bad).find("run name"), std::string::npos) << bad;
+}

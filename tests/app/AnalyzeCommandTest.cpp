@@ -1,0 +1,217 @@
+// `coalesce analyze` and `coalesce help criteria` run as a user or a script would: the
+// output folders and CSV contracts, labels identical to the independent references, errors
+// that list what is valid, and Ctrl-C.
+#include "tests/algorithms/ReferencePartitions.h"
+#include "tests/support/CoalesceProcess.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <csignal>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <sstream>
+
+using namespace coalesce;
+
+namespace {
+
+const QString kDemo = QStringLiteral(COALESCE_TEST_DATA_DIR "/dev-small/traj.dump.gz");
+const std::string kData = COALESCE_TEST_DATA_DIR "/dev-small/";
+
+std::vector<std::string> readLines(const QString& path) {
+    std::ifstream in(path.toStdString());
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);)
+        lines.push_back(line);
+    return lines;
+}
+
+std::vector<std::string> split(const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream in(line);
+    for (std::string field; std::getline(in, field, ',');)
+        fields.push_back(field);
+    if (!line.empty() && line.back() == ',')
+        fields.emplace_back();
+    return fields;
+}
+
+// Per frame, labels.csv's (ids, clusters) in file order; checks the order on the way.
+struct FrameRows {
+    std::vector<std::int64_t> ids;
+    std::vector<std::int64_t> clusters;
+};
+std::vector<FrameRows> readLabels(const QString& path) {
+    const std::vector<std::string> lines = readLines(path);
+    EXPECT_FALSE(lines.empty());
+    EXPECT_EQ(lines.front(), "frame,timestep,id,cluster");
+    std::vector<FrameRows> frames;
+    for (std::size_t k = 1; k < lines.size(); ++k) {
+        const auto fields = split(lines[k]);
+        EXPECT_EQ(fields.size(), 4u) << lines[k];
+        const std::size_t frame = std::stoul(fields[0]);
+        EXPECT_TRUE(frame == frames.size() || frame + 1 == frames.size()) << lines[k];
+        if (frame == frames.size())
+            frames.emplace_back();
+        FrameRows& rows = frames.back();
+        const std::int64_t id = std::stoll(fields[2]);
+        EXPECT_TRUE(rows.ids.empty() || rows.ids.back() < id) << "not sorted by id: " << lines[k];
+        rows.ids.push_back(id);
+        rows.clusters.push_back(std::stoll(fields[3]));
+        EXPECT_GE(rows.clusters.back(), 0);
+    }
+    return frames;
+}
+
+std::size_t identicalFrames(const std::vector<FrameRows>& ours,
+                            const std::vector<algorithms::test::FrameLabels>& reference) {
+    EXPECT_EQ(ours.size(), reference.size());
+    std::size_t identical = 0;
+    for (std::size_t f = 0; f < ours.size() && f < reference.size(); ++f) {
+        const std::string difference =
+            algorithms::test::comparePartitions(ours[f].ids, ours[f].clusters, reference[f]);
+        EXPECT_EQ(difference, "") << "frame " << f;
+        identical += difference.empty();
+    }
+    return identical;
+}
+
+class AnalyzeCommand : public ::testing::Test {
+protected:
+    QTemporaryDir cache;
+    QTemporaryDir out;
+    tests::ProcessResult run(const QStringList& arguments) {
+        return tests::runCoalesce(arguments, cache.path());
+    }
+    std::string errorOf(const QStringList& arguments) {
+        const tests::ProcessResult r = run(arguments);
+        EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+        return r.err.toStdString();
+    }
+};
+
+} // namespace
+
+TEST_F(AnalyzeCommand, ThreeCriteriaWriteOneFolderEachWithLabelsIdenticalToTheReferences) {
+    const tests::ProcessResult r =
+        run({"analyze", kDemo, "--criterion", "distance:cutoff=1.5", "--criterion",
+             "geometric:cutoff=1.5,neighbours=4,name=tw", "--criterion",
+             "hill:epsilon=1,sigma=1,mass=1,rc=2.5", "--out", out.path()});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("clustering: done")) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains("tw (geometric d=1.5 n≥4): 101 frames")) << r.out.toStdString();
+    for (const char* run : {"distance", "tw", "hill"})
+        for (const char* file : {"labels.csv", "clusters.csv", "tracks.csv", "events.csv",
+                                 "flowgroups.csv", "track_flows.csv", "observables.csv",
+                                 "size_distribution.csv", "growth.csv", "results.coalesce-run"})
+            EXPECT_TRUE(QFile::exists(out.filePath(QString("%1/%2").arg(run, file))))
+                << run << "/" << file;
+
+    const auto distance = readLabels(out.filePath("distance/labels.csv"));
+    ASSERT_EQ(distance.size(), 101u);
+    EXPECT_EQ(distance.front().ids.size(), 4096u);
+    EXPECT_EQ(identicalFrames(distance, algorithms::test::readDumpLabels(
+                                            kData + "ref_lammps.dump.gz", "c_clu_dist")),
+              101u);
+    EXPECT_EQ(
+        identicalFrames(readLabels(out.filePath("tw/labels.csv")),
+                        algorithms::test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_tw")),
+        101u);
+    EXPECT_EQ(identicalFrames(readLabels(out.filePath("hill/labels.csv")),
+                              algorithms::test::readCsvLabels(kData + "ref_hill.csv.gz")),
+              101u);
+}
+
+TEST_F(AnalyzeCommand, ClusterTableAgreesWithTheLabelsAndTracks) {
+    ASSERT_EQ(run({"analyze", kDemo, "--criterion", "geometric", "--out", out.path()}).exitCode, 0);
+    const auto labels = readLabels(out.filePath("geometric/labels.csv"));
+    // Sizes per (frame, cluster) counted from labels.csv.
+    std::map<std::pair<std::size_t, std::int64_t>, std::size_t> counted;
+    for (std::size_t f = 0; f < labels.size(); ++f)
+        for (const std::int64_t c : labels[f].clusters)
+            if (c != 0)
+                ++counted[{f, c}];
+    const auto clusters = readLines(out.filePath("geometric/clusters.csv"));
+    ASSERT_FALSE(clusters.empty());
+    EXPECT_TRUE(clusters.front().starts_with("frame,timestep,cluster,track,size,growth,mass,"
+                                             "centre_x,centre_y,centre_z"));
+    EXPECT_EQ(clusters.size() - 1, counted.size());
+    std::map<std::string, std::size_t> trackSize; // "track@frame" → size, for growth
+    for (std::size_t k = 1; k < clusters.size(); ++k) {
+        const auto fields = split(clusters[k]);
+        ASSERT_EQ(fields.size(), 23u) << clusters[k];
+        const std::size_t frame = std::stoul(fields[0]), size = std::stoul(fields[4]);
+        EXPECT_EQ(size, (counted[{frame, std::stoll(fields[2])}])) << clusters[k];
+        trackSize[fields[3] + "@" + std::to_string(frame)] = size;
+        if (!fields[5].empty()) {
+            const std::size_t before = trackSize.at(fields[3] + "@" + std::to_string(frame - 1));
+            EXPECT_EQ(std::stoll(fields[5]), std::int64_t(size) - std::int64_t(before));
+        }
+    }
+    const auto events = readLines(out.filePath("geometric/events.csv"));
+    EXPECT_EQ(events.front(), "frame,timestep,event,from_tracks,to_tracks");
+    std::map<std::string, int> kinds;
+    for (std::size_t k = 1; k < events.size(); ++k)
+        ++kinds[split(events[k])[2]];
+    for (const char* kind : {"birth", "death", "continuation", "merge", "split"})
+        EXPECT_GT(kinds[kind], 0) << kind;
+    EXPECT_EQ(readLines(out.filePath("geometric/observables.csv")).size(), 102u);
+}
+
+TEST_F(AnalyzeCommand, HelpCriteriaListsEveryParameterFromItsDeclaration) {
+    const tests::ProcessResult r = run({"help", "criteria"});
+    EXPECT_EQ(r.exitCode, 0);
+    for (const char* text :
+         {"distance - Distance (Stillinger)", "geometric - Geometric", "hill - Energy (Hill)",
+          "cutoff (number in (0, inf), length, default 1.5)", "neighbours", "epsilon", "sigma",
+          "rc", "shift", "mass", "min_size", "molecules", "name", "n_threshold", "min_count"})
+        EXPECT_TRUE(r.out.contains(text)) << text << "\n" << r.out.toStdString();
+}
+
+TEST_F(AnalyzeCommand, BadCriteriaAndParametersAreRefusedListingTheValidOnes) {
+    EXPECT_NE(errorOf({"analyze", kDemo, "--criterion", "voronoi", "--out", out.path()})
+                  .find("known criteria: distance, geometric, hill"),
+              std::string::npos);
+    const std::string key =
+        errorOf({"analyze", kDemo, "--criterion", "geometric:cut=1", "--out", out.path()});
+    EXPECT_NE(key.find("unknown parameter 'cut'; valid keys: cutoff"), std::string::npos) << key;
+    EXPECT_NE(errorOf({"analyze", kDemo, "--criterion", "distance:cutoff=0", "--out", out.path()})
+                  .find("outside its range (0, inf)"),
+              std::string::npos);
+    // Two per-type values for a one-type trajectory.
+    EXPECT_NE(errorOf({"analyze", kDemo, "--criterion", "hill:epsilon=1/0.7", "--out", out.path()})
+                  .find("lists 2 values but the trajectory has 1 particle types"),
+              std::string::npos);
+    EXPECT_NE(errorOf({"analyze", kDemo, "--criterion", "distance:cutoff=30", "--out", out.path()})
+                  .find("exceeds half the periodic box height"),
+              std::string::npos);
+    EXPECT_NE(errorOf({"analyze", "/no/such.dump", "--criterion", "distance", "--out", out.path()})
+                  .find("/no/such.dump"),
+              std::string::npos);
+    EXPECT_EQ(run({"analyze", kDemo, "--criterion", "distance"}).exitCode, 2); // no --out
+    EXPECT_EQ(run({"analyze", kDemo, "--out", out.path()}).exitCode, 2);       // no criterion
+    EXPECT_TRUE(QDir(out.path()).isEmpty()) << "a failed run left files behind";
+}
+
+TEST_F(AnalyzeCommand, CtrlCCancelsWithExitCode130AndLeavesNoPartialTable) {
+    QProcess process;
+    tests::startCoalesce(process,
+                         {"analyze", kDemo, "--criterion", "hill", "--criterion",
+                          "geometric:name=g1", "--criterion", "geometric:cutoff=1.4,name=g2",
+                          "--out", out.path(), "--threads", "1"},
+                         cache.path());
+    ASSERT_TRUE(process.waitForStarted());
+    // Interrupt once the clustering job runs (its first progress line).
+    QByteArray err;
+    while (!err.contains("clustering:") && process.state() == QProcess::Running) {
+        process.waitForReadyRead(100);
+        err += process.readAllStandardError();
+    }
+    ASSERT_TRUE(err.contains("clustering:")) << err.toStdString();
+    ::kill(pid_t(process.processId()), SIGINT);
+    ASSERT_TRUE(process.waitForFinished(60000));
+    EXPECT_EQ(process.exitCode(), 130) << (err + process.readAllStandardError()).toStdString();
+    EXPECT_FALSE(QFile::exists(out.filePath("hill/labels.csv")));
+}

@@ -1,0 +1,385 @@
+// Drives the real main window headless (xvfb-run, Mesa llvmpipe) with the demo trajectory
+// and a geometric cluster run computed in the test: colours by track with vapour hidden and
+// dimmed and checks the 3D view's pixels against the camera's projection (track colours
+// where cluster particles lie in front, background where hidden vapour was, near-background
+// where dimmed vapour is), then the Clusters table (rows, largest first, Ctrl+C as CSV) and
+// the fallback to type colours without an active run.
+// Set COALESCE_SCREENSHOT_DIR to keep images of the window (clusters-*.png).
+
+#include "algorithms/ClusterAnalysis.h"
+#include "algorithms/ClusterRunRequest.h"
+#include "app/MainWindow.h"
+#include "model/Workbench.h"
+#include "views/ClusterTableModel.h"
+#include "views/Colouring.h"
+#include "views/ParticleView.h"
+
+#include <QAbstractItemModel>
+#include <QAction>
+#include <QApplication>
+#include <QClipboard>
+#include <QComboBox>
+#include <QDeadlineTimer>
+#include <QDir>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMenuBar>
+#include <QPainter>
+#include <QPixmap>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTest>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <vector>
+
+using namespace coalesce;
+using app::MainWindow;
+using views::Colouring;
+using views::VapourStyle;
+
+namespace {
+
+constexpr int kJobTimeoutMs = 120000; // indexing, inflating and the first frame
+constexpr int kRenderTimeoutMs = 60000;
+constexpr std::size_t kFrame = 100; // the last frame: the most clusters
+const QString kDemo = QStringLiteral(COALESCE_TEST_DATA_DIR "/dev-small/traj.dump.gz");
+
+// Like QTRY_VERIFY with a wall-clock limit: rendering a frame takes longer than QTRY's sleeps.
+bool eventually(const std::function<bool()>& condition, int timeoutMs) {
+    QDeadlineTimer deadline(timeoutMs);
+    while (!condition()) {
+        if (deadline.hasExpired())
+            return false;
+        QTest::qWait(50);
+    }
+    return true;
+}
+
+glm::vec3 rgb(QRgb pixel) {
+    return glm::vec3(qRed(pixel), qGreen(pixel), qBlue(pixel)) / 255.0f;
+}
+
+// Largest channel difference, 0..255.
+int channelDistance(QRgb pixel, const QColor& colour) {
+    return std::max({std::abs(qRed(pixel) - colour.red()), std::abs(qGreen(pixel) - colour.green()),
+                     std::abs(qBlue(pixel) - colour.blue())});
+}
+
+// A lit sphere's pixel shows its colour scaled by the lighting plus a white highlight:
+// p ≈ s·colour + w·(1, 1, 1) with plausible s and w, which only a colour of that hue fits.
+bool showsColour(QRgb pixel, const glm::vec3& colour) {
+    const glm::dvec3 p = rgb(pixel), c = colour, one(1.0);
+    // Least squares for s and w: the 2×2 normal equations.
+    const double cc = glm::dot(c, c), c1 = glm::dot(c, one), pc = glm::dot(p, c),
+                 p1 = glm::dot(p, one);
+    const double det = cc * 3.0 - c1 * c1;
+    const double s = (pc * 3.0 - c1 * p1) / det, w = (cc * p1 - c1 * pc) / det;
+    const glm::dvec3 off = glm::abs(p - s * c - w * one);
+    return s > 0.5 && s < 1.3 && w > -0.05 && w < 0.35 && std::max({off.r, off.g, off.b}) < 0.04;
+}
+
+// A particle of the shown frame as the camera sees it.
+struct Projected {
+    std::size_t index;
+    glm::dvec2 centre;
+    double depth; // window depth, 0 near .. 1 far
+    double radiusPixels;
+};
+
+} // namespace
+
+class ClusterColouringTest : public QObject {
+    Q_OBJECT
+
+private:
+    std::unique_ptr<model::Workbench> workbench_;
+    std::unique_ptr<MainWindow> window_;
+    std::shared_ptr<const model::ClusterRun> run_;
+    model::ClusterRunId runId_ = model::kNoClusterRun;
+
+    MainWindow& window() { return *window_; }
+    views::ParticleView& view() { return window_->particleView(); }
+
+    template <typename T> T* child(const char* name) {
+        T* widget = window_->findChild<T*>(QString::fromLatin1(name));
+        if (widget == nullptr)
+            QTest::qFail(qPrintable(QStringLiteral("no child named %1").arg(name)), __FILE__,
+                         __LINE__);
+        return widget;
+    }
+
+    // Steps a combo box with the keyboard, as a user would, to the entry starting with `text`.
+    bool chooseEntry(QComboBox* combo, const QString& text) {
+        const int target = combo->findText(text, Qt::MatchStartsWith);
+        if (target < 0 || !combo->isEnabled())
+            return false;
+        while (combo->currentIndex() != target)
+            QTest::keyClick(combo, combo->currentIndex() < target ? Qt::Key_Down : Qt::Key_Up);
+        return true;
+    }
+
+    void keepScreenshot(const QString& tag) {
+        const QByteArray dir = qgetenv("COALESCE_SCREENSHOT_DIR");
+        if (dir.isEmpty())
+            return;
+        QTest::qWait(200);
+        // QWidget::grab() leaves out what the GL widget paints with QPainter (the legend).
+        QPixmap image = window().grab();
+        QPainter painter(&image);
+        painter.drawImage(QRect(view().mapTo(window_.get(), QPoint(0, 0)), view().size()),
+                          view().grabFramebuffer());
+        painter.end();
+        image.save(
+            QDir(QString::fromLocal8Bit(dir)).filePath(QStringLiteral("clusters-%1.png").arg(tag)));
+    }
+
+    std::vector<Projected> projectParticles(const QImage& image) {
+        std::vector<Projected> out;
+        const auto frame = view().frame();
+        const views::Camera& camera = view().camera();
+        const model::ParticleTypes& types = view().particleTypes();
+        for (std::size_t i = 0; i < frame->size(); ++i) {
+            const glm::dvec3 p = frame->positions[i];
+            const auto type = types.find(frame->typeName(i));
+            const double radius = type ? types[*type].radius : 0.5;
+            const glm::dvec3 s = camera.project(p);
+            const glm::dvec3 edge = camera.project(p + radius * camera.right());
+            if (s.z <= 0.0 || s.z >= 1.0 || s.x < 1 || s.y < 1 || s.x >= image.width() - 1 ||
+                s.y >= image.height() - 1)
+                continue;
+            out.push_back({i, glm::dvec2(s), s.z, glm::length(glm::dvec2(edge - s))});
+        }
+        return out;
+    }
+
+    // Whether no particle of `others` that is nearer covers the centre of `p` on screen.
+    static bool inFront(const Projected& p, const std::vector<Projected>& others) {
+        return std::none_of(others.begin(), others.end(), [&](const Projected& q) {
+            return q.index != p.index && q.depth < p.depth &&
+                   glm::length(q.centre - p.centre) < q.radiusPixels + 1.0;
+        });
+    }
+
+    static bool inLegendCorner(const QImage& image, const glm::dvec2& p) {
+        return p.x > image.width() - 340 && p.y < 360;
+    }
+
+    static QRgb pixelAt(const QImage& image, const glm::dvec2& p) {
+        return image.pixel(static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)));
+    }
+
+    std::vector<std::uint32_t> trackCategories() {
+        const auto categories =
+            Colouring::byClusters(Colouring::Source::Track, "").categories(*view().frame(), *run_);
+        if (!categories)
+            QTest::qFail("the shown frame is not in the run", __FILE__, __LINE__);
+        return categories.value_or(std::vector<std::uint32_t>{});
+    }
+
+    // A grab once the view shows what the window last asked for (the first frame after a
+    // change may still be on its way).
+    QImage grabView() {
+        QImage image;
+        eventually(
+            [&] {
+                image = view().grabFramebuffer();
+                return !image.isNull();
+            },
+            kRenderTimeoutMs);
+        return image;
+    }
+
+private Q_SLOTS:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QApplication::setOrganizationName("Coalesce");
+        QApplication::setApplicationName("coalesce-cluster-colouring-test");
+        QSettings().clear();
+        workbench_ = std::make_unique<model::Workbench>();
+        window_ = std::make_unique<MainWindow>(*workbench_);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get(), kRenderTimeoutMs));
+        window().openFiles({kDemo});
+        QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+        const model::DataSet* dataSet = workbench_->currentDataSet();
+        QVERIFY(dataSet != nullptr);
+
+        model::ProgressToken progress;
+        const auto runs = algorithms::ClusterAnalysis::run(
+            dataSet->trajectory(), dataSet->types(),
+            {algorithms::ClusterRunRequest::parse("geometric:cutoff=1.5,name=tw")}, {}, progress);
+        QCOMPARE(runs.size(), 1u);
+        run_ = runs.front();
+        QVERIFY(run_->labels().clusterCount(kFrame) > 3);
+        runId_ = workbench_->addClusterRun(dataSet->id(), run_);
+        workbench_->setActiveClusterRun(runId_);
+        workbench_->setCurrentFrameIndex(kFrame);
+        const std::int64_t step = dataSet->trajectory().frames->timestep(kFrame);
+        QTRY_VERIFY_WITH_TIMEOUT(view().frame() && view().frame()->timestep == step,
+                                 kRenderTimeoutMs);
+        view().setShowBox(false); // its edges would cross the background samples
+    }
+
+    void cleanupTestCase() {
+        window_.reset();
+        workbench_.reset();
+    }
+
+    void theColourMenuOffersClusterAndTrackOfTheActiveRun() {
+        auto* colourBy = child<QComboBox>("colourByCombo");
+        const QString title = QString::fromStdString(run_->info().title);
+        QVERIFY(colourBy->findText(QStringLiteral("cluster (%1)").arg(title)) >= 0);
+        QVERIFY(colourBy->findText(QStringLiteral("track (%1)").arg(title)) >= 0);
+        QCOMPARE(colourBy->currentText(), QStringLiteral("type"));
+        QVERIFY(!child<QComboBox>("vapourCombo")->isEnabled());
+    }
+
+    void trackColouringWithHiddenVapourDrawsOnlyClustersInTheirTrackColours() {
+        QVERIFY(chooseEntry(child<QComboBox>("colourByCombo"), QStringLiteral("track (")));
+        QVERIFY(chooseEntry(child<QComboBox>("vapourCombo"), QStringLiteral("Hide")));
+        QCOMPARE(view().colouring().source, Colouring::Source::Track);
+        QCOMPARE(view().colouring().vapour, VapourStyle::Hide);
+        QCOMPARE(view().shownClusterCount(),
+                 std::optional<std::size_t>(run_->labels().clusterCount(kFrame)));
+
+        const QImage image = grabView();
+        const std::vector<std::uint32_t> categories = trackCategories();
+        std::vector<Projected> clusters, vapour;
+        for (const Projected& p : projectParticles(image))
+            (categories[p.index] != 0 ? clusters : vapour).push_back(p);
+        QVERIFY(!clusters.empty() && clusters.front().radiusPixels > 2.5);
+
+        int coloured = 0;
+        for (const Projected& p : clusters) {
+            if (!inFront(p, clusters) || inLegendCorner(image, p.centre))
+                continue;
+            const QRgb pixel = pixelAt(image, p.centre);
+            const glm::vec3 expected = Colouring::categoryColour(categories[p.index]);
+            QVERIFY2(
+                showsColour(pixel, expected),
+                qPrintable(QStringLiteral("particle %1: rgb(%2, %3, %4), track colour %5")
+                               .arg(p.index)
+                               .arg(qRed(pixel))
+                               .arg(qGreen(pixel))
+                               .arg(qBlue(pixel))
+                               .arg(QColor::fromRgbF(expected.r, expected.g, expected.b).name())));
+            ++coloured;
+        }
+        QVERIFY2(coloured >= 20, qPrintable(QString::number(coloured)));
+
+        int empty = 0;
+        for (const Projected& p : vapour) {
+            const bool covered = std::any_of(clusters.begin(), clusters.end(), [&](const auto& q) {
+                return glm::length(q.centre - p.centre) < q.radiusPixels + 3.0;
+            });
+            if (covered || inLegendCorner(image, p.centre))
+                continue;
+            QVERIFY2(channelDistance(pixelAt(image, p.centre), view().backgroundColour()) <= 3,
+                     qPrintable(QStringLiteral("hidden vapour particle %1 is drawn").arg(p.index)));
+            ++empty;
+        }
+        QVERIFY2(empty > 500, qPrintable(QString::number(empty)));
+        keepScreenshot("track-hide");
+    }
+
+    void dimmedVapourLiesCloseToTheBackground() {
+        // The same vapour particles, in front of everything, shown and then dimmed.
+        QVERIFY(chooseEntry(child<QComboBox>("vapourCombo"), QStringLiteral("Show")));
+        const QImage shown = grabView();
+        QVERIFY(chooseEntry(child<QComboBox>("vapourCombo"), QStringLiteral("Dim")));
+        QCOMPARE(view().colouring().vapour, VapourStyle::Dim);
+        const QImage dimmed = grabView();
+        const std::vector<std::uint32_t> categories = trackCategories();
+        const std::vector<Projected> all = projectParticles(dimmed);
+        const QColor background = view().backgroundColour();
+        int checked = 0;
+        for (std::size_t k = 0; k < all.size(); k += 5) {
+            const Projected& p = all[k];
+            if (categories[p.index] != 0 || !inFront(p, all) || inLegendCorner(dimmed, p.centre))
+                continue;
+            const int before = channelDistance(pixelAt(shown, p.centre), background);
+            const int after = channelDistance(pixelAt(dimmed, p.centre), background);
+            QVERIFY2(after <= 55 && after * 4 < before,
+                     qPrintable(QStringLiteral("vapour particle %1: %2 from the background shown, "
+                                               "%3 dimmed")
+                                    .arg(p.index)
+                                    .arg(before)
+                                    .arg(after)));
+            ++checked;
+        }
+        QVERIFY2(checked >= 50, qPrintable(QString::number(checked)));
+        keepScreenshot("track-dim");
+    }
+
+    void theClusterTableListsTheClustersOfTheShownFrameLargestFirst() {
+        auto* dock = child<QDockWidget>("clusterTableDock");
+        const QList<QAction*> viewMenu = window().menuBar()->actions()[1]->menu()->actions();
+        QVERIFY(viewMenu.contains(dock->toggleViewAction()));
+        dock->raise();
+        auto* table = child<QTableView>("clusterTable");
+        const QAbstractItemModel* rows = table->model();
+        QTRY_VERIFY_WITH_TIMEOUT(table->isVisible(), kRenderTimeoutMs);
+        const model::ClusterProperties& properties = run_->properties(kFrame);
+        QCOMPARE(rows->rowCount(), static_cast<int>(properties.clusterCount()));
+        std::uint32_t largest = 0;
+        for (const model::ClusterRecord& r : properties.clusters())
+            largest = std::max(largest, r.size);
+        const auto sizeAt = [&](int row) {
+            return rows->data(rows->index(row, views::ClusterTableModel::SizeColumn)).toUInt();
+        };
+        QCOMPARE(sizeAt(0), largest);
+        for (int row = 1; row < rows->rowCount(); ++row)
+            QVERIFY(sizeAt(row - 1) >= sizeAt(row));
+        QVERIFY(child<QLabel>("clusterTableCaption")
+                    ->text()
+                    .startsWith(QString::fromStdString(run_->info().title)));
+
+        table->setFocus();
+        table->selectRow(0);
+        QTest::keySequence(table, QKeySequence::Copy);
+        const QStringList lines = QApplication::clipboard()->text().split('\n', Qt::SkipEmptyParts);
+        QVERIFY2(lines.size() == 2, qPrintable(QApplication::clipboard()->text()));
+        QVERIFY(lines[0].startsWith(QStringLiteral("cluster,track,size,")));
+        QCOMPARE(lines[1].split(',')[2], QString::number(largest));
+        keepScreenshot("table");
+
+        workbench_->setCurrentFrameIndex(kFrame - 40);
+        QTRY_COMPARE_WITH_TIMEOUT(rows->rowCount(),
+                                  static_cast<int>(run_->properties(kFrame - 40).clusterCount()),
+                                  kRenderTimeoutMs);
+        workbench_->setCurrentFrameIndex(kFrame);
+        QTRY_COMPARE_WITH_TIMEOUT(rows->rowCount(), static_cast<int>(properties.clusterCount()),
+                                  kRenderTimeoutMs);
+    }
+
+    void withoutAnActiveRunTheViewFallsBackToTypesAndTheTableSaysSo() {
+        workbench_->setActiveClusterRun(model::kNoClusterRun);
+        auto* colourBy = child<QComboBox>("colourByCombo");
+        QCOMPARE(colourBy->findText(QStringLiteral("track ("), Qt::MatchStartsWith), -1);
+        QCOMPARE(view().colouring().source, Colouring::Source::Type);
+        QVERIFY(!view().shownClusterCount().has_value());
+        QVERIFY(!child<QComboBox>("vapourCombo")->isEnabled());
+        QVERIFY(child<QLabel>("clusterTableEmptyHint")->isVisible());
+        QVERIFY(child<QLabel>("clusterTableEmptyHint")->text().contains("No cluster run"));
+
+        // Making the run active again offers track colouring again.
+        workbench_->setActiveClusterRun(runId_);
+        QVERIFY(chooseEntry(colourBy, QStringLiteral("track (")));
+        QCOMPARE(view().shownClusterCount(),
+                 std::optional<std::size_t>(run_->labels().clusterCount(kFrame)));
+    }
+};
+
+int main(int argc, char** argv) {
+    // The default format must be set before the application exists (Qt requirement).
+    QSurfaceFormat::setDefaultFormat(views::ParticleView::defaultSurfaceFormat());
+    QApplication application(argc, argv);
+    ClusterColouringTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "ClusterColouringTest.moc"

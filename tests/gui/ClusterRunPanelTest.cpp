@@ -1,0 +1,340 @@
+// Drives the criteria panel in the real main window headless (xvfb-run): opens the demo
+// trajectory, types parameters into the generated form, runs the geometric criterion as a
+// background job and finds the run in the Workbench and the run list; a bad value disables
+// Run with a message; an edited copy comes back into the editors; a queue of runs can be
+// cancelled with the GUI still answering; a failing run reaches the log and the error
+// dialog; closing the data set during a job drops it.
+// Set COALESCE_SCREENSHOT_DIR to keep an image of the panel (cluster-run-panel-*.png).
+
+#include "views/ClusterRunPanel.h"
+
+#include "algorithms/ClusterRunRequest.h"
+#include "app/MainWindow.h"
+#include "model/Workbench.h"
+#include "views/ParameterEditor.h"
+#include "views/ParticleView.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QToolButton>
+#include <QTreeWidget>
+#include <memory>
+
+using namespace coalesce;
+using app::MainWindow;
+using views::LogPanel;
+
+namespace {
+
+constexpr int kJobTimeoutMs = 180000; // indexing, inflating, or clustering 101 frames
+constexpr int kRenderTimeoutMs = 60000;
+const QString kDemo = QStringLiteral(COALESCE_TEST_DATA_DIR "/dev-small/traj.dump.gz");
+
+} // namespace
+
+class ClusterRunPanelTest : public QObject {
+    Q_OBJECT
+
+private:
+    std::unique_ptr<model::Workbench> workbench_;
+    std::unique_ptr<MainWindow> window_;
+    QTemporaryDir temp_;
+
+    template <typename T> T* child(const char* name) {
+        T* widget = window_->findChild<T*>(QString::fromLatin1(name));
+        if (widget == nullptr)
+            QTest::qFail(qPrintable(QStringLiteral("no child named %1").arg(name)), __FILE__,
+                         __LINE__);
+        return widget;
+    }
+    views::ClusterRunPanel* panel() { return child<views::ClusterRunPanel>("clusterRunPanel"); }
+    views::ParameterEditor* parameters() {
+        return child<views::ParameterEditor>("criterionParameters");
+    }
+    QPushButton* runButton() { return child<QPushButton>("runButton"); }
+    QTreeWidget* runList() { return child<QTreeWidget>("clusterRunList"); }
+    QLineEdit* field(const char* key) {
+        auto* line = qobject_cast<QLineEdit*>(parameters()->field(QString::fromLatin1(key)));
+        if (line == nullptr)
+            QTest::qFail(qPrintable(QStringLiteral("no line edit for %1").arg(key)), __FILE__,
+                         __LINE__);
+        return line;
+    }
+    std::size_t runCount() const {
+        return workbench_->clusterRuns(workbench_->currentDataSetId()).size();
+    }
+
+    // Replaces the field's text the way a user does: select all, type.
+    void typeInto(QLineEdit* line, const QString& text) {
+        line->setFocus();
+        line->selectAll();
+        QTest::keyClicks(line, text);
+    }
+
+    void chooseCriterion(const QString& kind) {
+        auto* combo = child<QComboBox>("criterionCombo");
+        const int index = combo->findData(kind);
+        QVERIFY2(index >= 0, qPrintable(kind));
+        combo->setCurrentIndex(index);
+    }
+
+    QStringList logged(LogPanel::Severity severity, const QString& text) {
+        QStringList found;
+        const LogPanel& log = window_->logPanel();
+        for (int row = 0; row < log.entryCount(); ++row)
+            if (log.entrySeverity(row) == severity && log.entryMessage(row).contains(text))
+                found << log.entryMessage(row);
+        return found;
+    }
+
+    void keepScreenshot(const QString& tag) {
+        const QByteArray dir = qgetenv("COALESCE_SCREENSHOT_DIR");
+        if (dir.isEmpty())
+            return;
+        QTest::qWait(200); // let pending layout requests settle first
+        child<QWidget>("clusterRunDock")
+            ->grab()
+            .save(QDir(QString::fromLocal8Bit(dir))
+                      .filePath(QStringLiteral("cluster-run-panel-%1.png").arg(tag)));
+    }
+
+private Q_SLOTS:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QApplication::setOrganizationName("Coalesce");
+        QApplication::setApplicationName("coalesce-cluster-panel-test");
+        QSettings().clear();
+        QVERIFY(temp_.isValid());
+        QVERIFY(QFile::exists(kDemo));
+        workbench_ = std::make_unique<model::Workbench>();
+        window_ = std::make_unique<MainWindow>(*workbench_);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get(), kRenderTimeoutMs));
+    }
+
+    void cleanupTestCase() {
+        window_.reset();
+        workbench_.reset();
+    }
+
+    void withoutADataSetThePanelIsDisabledWithAHint() {
+        QVERIFY(child<QLabel>("clusterRunEmptyHint")->isVisible());
+        QVERIFY(!runButton()->isEnabled());
+        QVERIFY(!child<QPushButton>("addToQueueButton")->isEnabled());
+        auto* dock = child<QDockWidget>("clusterRunDock");
+        QVERIFY(dock->isVisible());
+        QCOMPARE(dock->widget(), panel());
+        keepScreenshot("empty");
+    }
+
+    void openingTheDemoEnablesThePanel() {
+        window_->openFiles({kDemo});
+        QTRY_VERIFY_WITH_TIMEOUT(window_->jobs().isIdle(), kJobTimeoutMs);
+        QCOMPARE(workbench_->dataSets().size(), 1u);
+        QVERIFY(child<QLabel>("clusterRunEmptyHint")->isHidden());
+        QVERIFY(runButton()->isEnabled());
+        QCOMPARE(runList()->topLevelItemCount(), 0);
+    }
+
+    void aNegativeCutoffDisablesRunWithAMessage() {
+        chooseCriterion("geometric");
+        typeInto(field("cutoff"), "-1");
+        QVERIFY(!runButton()->isEnabled());
+        QVERIFY(!child<QPushButton>("addToQueueButton")->isEnabled());
+        QVERIFY(field("cutoff")->property("invalid").toBool());
+        auto* message = parameters()->findChild<QLabel*>("parameterMessage");
+        QVERIFY(message->isVisible());
+        QVERIFY2(message->text().contains("'cutoff'") && message->text().contains("(0, inf)"),
+                 qPrintable(message->text()));
+        QCOMPARE(runButton()->toolTip(), message->text());
+        QVERIFY(child<QLineEdit>("specPreview")->text().isEmpty());
+        keepScreenshot("invalid");
+    }
+
+    void runningGeometricAddsItsRunToTheWorkbenchAndTheList() {
+        typeInto(field("cutoff"), "1.5");
+        QVERIFY(runButton()->isEnabled());
+        const QString spec = child<QLineEdit>("specPreview")->text();
+        QVERIFY2(spec.startsWith("geometric:cutoff=1.5,neighbours=4,") &&
+                     spec.endsWith(",name=geometric"),
+                 qPrintable(spec));
+        QTest::mouseClick(runButton(), Qt::LeftButton);
+        QVERIFY(!window_->jobs().isIdle());
+        QCOMPARE(window_->jobs().jobs().front().label, QStringLiteral("Clustering geometric…"));
+        // The name is taken while the run is computed, not only once it is in the Workbench.
+        QCOMPARE(child<QLineEdit>("runNameEdit")->placeholderText(), QStringLiteral("geometric-2"));
+        QTRY_VERIFY_WITH_TIMEOUT(window_->jobs().isIdle(), kJobTimeoutMs);
+        QVERIFY2(logged(LogPanel::Severity::Error, {}).isEmpty(),
+                 qPrintable(logged(LogPanel::Severity::Error, {}).join('\n')));
+        QCOMPARE(runCount(), 1u);
+
+        const model::ClusterRunId id = workbench_->clusterRuns(workbench_->currentDataSetId())[0];
+        const auto run = workbench_->clusterRun(id);
+        const auto request = algorithms::ClusterRunRequest::parse(spec.toStdString());
+        QCOMPARE(run->info().title, request.title());
+        QCOMPARE(QString::fromStdString(run->info().title),
+                 QString::fromUtf8("geometric d=1.5 n≥4"));
+        QCOMPARE(run->info().name, std::string("geometric"));
+        const auto last =
+            run->frameOfTimestep(workbench_->currentDataSet()->trajectory().frames->timestep(100));
+        QVERIFY(last.has_value());
+        QVERIFY(run->properties(*last).clusterCount() > 0);
+        QCOMPARE(workbench_->activeClusterRun(), id);
+
+        QCOMPARE(runList()->topLevelItemCount(), 1);
+        QCOMPARE(runList()->topLevelItem(0)->text(0), QString::fromStdString(run->info().title));
+        QCOMPARE(runList()->topLevelItem(0)->text(1), QStringLiteral("geometric"));
+        QVERIFY(runList()->topLevelItem(0)->isSelected());
+        QCOMPARE(logged(LogPanel::Severity::Info, "Clustering finished").size(), 1);
+        keepScreenshot("run");
+    }
+
+    void theNextRunIsNamedAfterTheKindMadeUnique() {
+        QCOMPARE(child<QLineEdit>("runNameEdit")->placeholderText(), QStringLiteral("geometric-2"));
+        QVERIFY(child<QLineEdit>("specPreview")->text().endsWith(",name=geometric-2"));
+        typeInto(child<QLineEdit>("runNameEdit"), "geometric");
+        QVERIFY(!runButton()->isEnabled());
+        QVERIFY(child<QLabel>("runPanelMessage")->isVisible());
+        QVERIFY(child<QLabel>("runPanelMessage")->text().contains("'geometric' exists"));
+        child<QLineEdit>("runNameEdit")->clear();
+        QVERIFY(runButton()->isEnabled());
+    }
+
+    void selectingARunMakesItActive() {
+        workbench_->setActiveClusterRun(model::kNoClusterRun);
+        QVERIFY(runList()->selectedItems().isEmpty());
+        QTreeWidgetItem* item = runList()->topLevelItem(0);
+        QTest::mouseClick(runList()->viewport(), Qt::LeftButton, {},
+                          runList()->visualItemRect(item).center());
+        QCOMPARE(workbench_->activeClusterRun(),
+                 workbench_->clusterRuns(workbench_->currentDataSetId())[0]);
+    }
+
+    void editCopyLoadsTheRunBackUnderANewName() {
+        chooseCriterion("distance");
+        QTest::mouseClick(child<QPushButton>("editCopyButton"), Qt::LeftButton);
+        QCOMPARE(child<QComboBox>("criterionCombo")->currentData().toString(),
+                 QStringLiteral("geometric"));
+        QCOMPARE(field("cutoff")->text(), QStringLiteral("1.5"));
+        QCOMPARE(child<QLineEdit>("runNameEdit")->text(), QStringLiteral("geometric-2"));
+        QVERIFY(runButton()->isEnabled());
+    }
+
+    void cancellingAQueueOfRunsLeavesNoRunAndTheGuiAnswers() {
+        chooseCriterion("geometric");
+        auto* add = child<QPushButton>("addToQueueButton");
+        for (const char* cutoff : {"1.3", "1.4", "1.6", "1.7", "1.8", "1.9"}) {
+            typeInto(field("cutoff"), cutoff);
+            QTest::mouseClick(add, Qt::LeftButton);
+        }
+        QCOMPARE(panel()->queue().size(), 6);
+        QCOMPARE(child<QListWidget>("runQueueList")->count(), 6);
+        QVERIFY(runButton()->text().contains('6'));
+        QTest::mouseClick(runButton(), Qt::LeftButton);
+        QVERIFY(panel()->queue().isEmpty());
+        QCOMPARE(window_->jobs().jobs().size(), 1u); // one job for the whole queue
+
+        // The event loop turns while the job runs: a timer fires, the job is still there.
+        bool ticked = false;
+        QTimer::singleShot(20, this, [&ticked] { ticked = true; });
+        QTRY_VERIFY(ticked);
+        QVERIFY(!window_->jobs().isIdle());
+        QTest::mouseClick(child<QToolButton>("jobCancelButton"), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(window_->jobs().isIdle(), kJobTimeoutMs);
+        QCOMPARE(runCount(), 1u);
+        QCOMPARE(runList()->topLevelItemCount(), 1);
+        QCOMPARE(logged(LogPanel::Severity::Info, "was cancelled").size(), 1);
+        QCOMPARE(child<QLineEdit>("runNameEdit")->placeholderText(),
+                 QStringLiteral("geometric-2")); // the cancelled runs' names are free again
+        QVERIFY(logged(LogPanel::Severity::Error, {}).isEmpty());
+    }
+
+    void removingARunTakesItOutOfTheWorkbenchAndTheList() {
+        QTreeWidgetItem* item = runList()->topLevelItem(0);
+        item->setSelected(true);
+        QTest::mouseClick(child<QPushButton>("removeRunButton"), Qt::LeftButton);
+        QCOMPARE(runCount(), 0u);
+        QCOMPARE(runList()->topLevelItemCount(), 0);
+        QCOMPARE(workbench_->activeClusterRun(), model::kNoClusterRun);
+    }
+
+    void aRunThatFailsIsReportedInTheLogAndADialog() {
+        auto* molecules = qobject_cast<QCheckBox*>(
+            child<views::ParameterEditor>("runParameters")->field("molecules"));
+        QVERIFY(molecules != nullptr);
+        molecules->click(); // the demo has no mol column
+        QVERIFY(child<QLineEdit>("specPreview")->text().contains("molecules=true"));
+        QTest::mouseClick(runButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(window_->jobs().isIdle(), kJobTimeoutMs);
+        const QStringList errors = logged(LogPanel::Severity::Error, "needs a mol column");
+        QCOMPARE(errors.size(), 1);
+        QVERIFY2(errors[0].contains("traj.dump.gz"), qPrintable(errors[0]));
+        auto* dialog = window_->findChild<QMessageBox*>("errorDialog");
+        QVERIFY(dialog != nullptr && dialog->isVisible());
+        QVERIFY(dialog->text().contains("needs a mol column"));
+        dialog->accept();
+        QCOMPARE(runCount(), 0u);
+        molecules->click();
+        QVERIFY(runButton()->isEnabled()); // the name is free again
+        QVERIFY(child<QLineEdit>("specPreview")->text().endsWith(",name=geometric"));
+    }
+
+    void closingTheDataSetDuringAJobDropsItsResult() {
+        const qsizetype errorsBefore = logged(LogPanel::Severity::Error, {}).size();
+        QTest::mouseClick(runButton(), Qt::LeftButton);
+        QVERIFY(!window_->jobs().isIdle());
+        child<QAction>("closeDataSetAction")->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(window_->jobs().isIdle(), kJobTimeoutMs);
+        QVERIFY(workbench_->dataSets().empty());
+        QCOMPARE(logged(LogPanel::Severity::Info, "its data set was closed").size(), 1);
+        QCOMPARE(logged(LogPanel::Severity::Error, {}).size(), errorsBefore);
+        QVERIFY(child<QLabel>("clusterRunEmptyHint")->isVisible());
+        QVERIFY(!runButton()->isEnabled());
+        QCOMPARE(runList()->topLevelItemCount(), 0);
+    }
+
+    void theDockHasAViewMenuToggleAndIsRestoredWithTheLayout() {
+        auto* dock = child<QDockWidget>("clusterRunDock");
+        bool inViewMenu = false;
+        for (const QMenu* menu : window_->menuBar()->findChildren<QMenu*>())
+            inViewMenu |=
+                menu->title() == "&View" && menu->actions().contains(dock->toggleViewAction());
+        QVERIFY(inViewMenu);
+        dock->toggleViewAction()->trigger();
+        QVERIFY(dock->isHidden());
+        QVERIFY(window_->close());
+        window_ = std::make_unique<MainWindow>(*workbench_);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get(), kRenderTimeoutMs));
+        QVERIFY(child<QDockWidget>("clusterRunDock")->isHidden());
+        child<QDockWidget>("clusterRunDock")->toggleViewAction()->trigger();
+        QVERIFY(child<QDockWidget>("clusterRunDock")->isVisible());
+    }
+};
+
+int main(int argc, char** argv) {
+    // The default format must be set before the application exists (Qt requirement).
+    QSurfaceFormat::setDefaultFormat(views::ParticleView::defaultSurfaceFormat());
+    QApplication application(argc, argv);
+    ClusterRunPanelTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "ClusterRunPanelTest.moc"
