@@ -8,8 +8,10 @@
 #include "model/data/Error.h"
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <exception>
+#include <future>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -144,6 +146,37 @@ private:
     std::vector<std::jthread> workers_; // last: joined before the state above goes away
 };
 
+// The second pass of one run: tracks, flow groups (they need each frame's final cluster →
+// track map, so they read the compactly stored labels again, not the trajectory) and the
+// observables; then the immutable run.
+std::shared_ptr<const model::ClusterRun> finishRun(RunBuilder& run,
+                                                   const std::vector<std::int64_t>& timesteps,
+                                                   const model::ParameterValues& observableValues,
+                                                   const std::string& source,
+                                                   model::ProgressToken& progress) {
+    model::ClusterTracks tracks = run.tracker.finish();
+    FlowGroupExtractor extractor(tracks);
+    for (std::size_t f = 0; f < timesteps.size(); ++f) {
+        progress.throwIfCancelled();
+        const model::ClusterLabelSeries::Frame frame = run.labels.frame(f);
+        extractor.addFrame(*frame.ids, frame.labels);
+    }
+    model::FlowGroups flowGroups = extractor.finish();
+    model::Observables observables = run.observables.finish(tracks);
+    const ClusterRunRequest& request = *run.request;
+    model::ClusterRunInfo info{
+        request.name,
+        std::string(request.criterion->kind()),
+        request.parameterText(),
+        request.title(),
+        request.molecules,
+        model::formatParameters(ObservablesCalculator::parameters(), observableValues),
+        source};
+    return std::make_shared<const model::ClusterRun>(
+        std::move(info), timesteps, std::move(run.labels), std::move(run.properties),
+        std::move(tracks), std::move(flowGroups), std::move(observables));
+}
+
 void checkRequests(const std::vector<ClusterRunRequest>& requests, const std::string& source) {
     if (requests.empty())
         throw model::Error("no criterion to run", model::ErrorContext::inFile(source, "criterion"));
@@ -180,11 +213,13 @@ ClusterAnalysis::run(const model::Trajectory& trajectory, const model::ParticleT
         builders.push_back(
             {&request, {}, ObservablesCalculator(observableValues, trajectory.path), {}, {}});
     std::vector<std::int64_t> timesteps;
+    const unsigned threads =
+        std::max(1u, options.threads != 0 ? options.threads : std::thread::hardware_concurrency());
     {
-        const unsigned threads = std::clamp<std::size_t>(
-            options.threads != 0 ? options.threads : std::thread::hardware_concurrency(), 1,
-            std::max<std::size_t>(frameCount, 1));
-        OrderedFrameLabeller labeller(trajectory, types, requests, threads, progress);
+        OrderedFrameLabeller labeller(
+            trajectory, types, requests,
+            unsigned(std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(frameCount, 1))),
+            progress);
         for (std::size_t f = 0; f < frameCount; ++f) {
             progress.throwIfCancelled();
             LabelledFrame frame = labeller.take(f);
@@ -200,32 +235,20 @@ ClusterAnalysis::run(const model::Trajectory& trajectory, const model::ParticleT
         }
     }
 
-    std::vector<std::shared_ptr<const model::ClusterRun>> runs;
-    for (RunBuilder& run : builders) {
-        model::ClusterTracks tracks = run.tracker.finish();
-        // Flow groups need each frame's cluster → track map, final only now: a second pass
-        // over the compactly stored labels instead of the trajectory.
-        FlowGroupExtractor extractor(tracks);
-        for (std::size_t f = 0; f < frameCount; ++f) {
-            progress.throwIfCancelled();
-            const model::ClusterLabelSeries::Frame frame = run.labels.frame(f);
-            extractor.addFrame(*frame.ids, frame.labels);
-        }
-        model::FlowGroups flowGroups = extractor.finish();
-        model::Observables observables = run.observables.finish(tracks);
-        const ClusterRunRequest& request = *run.request;
-        model::ClusterRunInfo info{
-            request.name,
-            std::string(request.criterion->kind()),
-            request.parameterText(),
-            request.title(),
-            request.molecules,
-            model::formatParameters(ObservablesCalculator::parameters(), observableValues),
-            trajectory.path};
-        runs.push_back(std::make_shared<const model::ClusterRun>(
-            std::move(info), timesteps, std::move(run.labels), std::move(run.properties),
-            std::move(tracks), std::move(flowGroups), std::move(observables)));
-    }
+    // The runs' second passes are independent: one thread per run, as many as allowed.
+    std::vector<std::shared_ptr<const model::ClusterRun>> runs(builders.size());
+    std::atomic<std::size_t> nextRun{0};
+    const auto finishRuns = [&] {
+        for (std::size_t r = nextRun++; r < builders.size(); r = nextRun++)
+            runs[r] =
+                finishRun(builders[r], timesteps, observableValues, trajectory.path, progress);
+    };
+    std::vector<std::future<void>> helpers;
+    for (std::size_t t = 1; t < std::min<std::size_t>(threads, builders.size()); ++t)
+        helpers.push_back(std::async(std::launch::async, finishRuns));
+    finishRuns();
+    for (auto& helper : helpers)
+        helper.get(); // rethrows a helper's error
     progress.setDone(frameCount + 1);
     return runs;
 }

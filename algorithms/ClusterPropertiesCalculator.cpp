@@ -34,30 +34,32 @@ Membership membersByCluster(const model::ClusterLabels& labels) {
     return result;
 }
 
-// For each clustered particle (index into Membership::members), the neighbour pairs that link
-// it within its cluster, as CSR into `pairs`.
+// The neighbour pairs that link members of the same cluster, among the member slots `slots`
+// (indices into Membership::members); pairs and the CSR index refer to positions in `slots`.
 struct Links {
-    std::vector<NeighbourPair> pairs; // i, j index Membership::members
+    std::vector<NeighbourPair> pairs;
     std::vector<std::uint32_t> start;
     std::vector<std::uint32_t> pairOf;
 };
 
 Links linksWithinClusters(const model::ParticleFrame& frame, const model::ClusterLabels& labels,
-                          const Membership& membership, double linkCutoff,
-                          const std::string& source) {
+                          const Membership& membership, const std::vector<std::uint32_t>& slots,
+                          double linkCutoff, const std::string& source) {
     std::vector<glm::dvec3> positions;
-    positions.reserve(membership.members.size());
-    for (const std::uint32_t particle : membership.members)
-        positions.push_back(frame.positions[particle]);
+    positions.reserve(slots.size());
+    for (const std::uint32_t slot : slots)
+        positions.push_back(frame.positions[membership.members[slot]]);
     Links links;
     links.start.assign(positions.size() + 1, 0);
     if (positions.empty())
         return links;
     const NeighbourGrid grid(frame.box, positions, linkCutoff, source);
     links.pairs = grid.pairs();
-    std::erase_if(links.pairs, [&](const NeighbourPair& pair) {
-        return labels.label(membership.members[pair.i]) != labels.label(membership.members[pair.j]);
-    });
+    const auto labelOf = [&](std::uint32_t n) {
+        return labels.label(membership.members[slots[n]]);
+    };
+    std::erase_if(links.pairs,
+                  [&](const NeighbourPair& pair) { return labelOf(pair.i) != labelOf(pair.j); });
     for (const NeighbourPair& pair : links.pairs) {
         ++links.start[pair.i + 1];
         ++links.start[pair.j + 1];
@@ -71,6 +73,30 @@ Links linksWithinClusters(const model::ParticleFrame& frame, const model::Cluste
         links.pairOf[next[links.pairs[p].j]++] = p;
     }
     return links;
+}
+
+// Places every member of cluster [first, end) by minimum image relative to the first member
+// and says whether that is its unwrapping. It is when, along every periodic axis, the placed
+// members span less than the box minus two link lengths (in fractional coordinates 1 - 2 s,
+// s = link / height): a connected cluster with a member more than half a box from the first
+// one has members on both sides of that half-way plane, which minimum image puts almost a
+// box apart. Most clusters are far smaller than the box, so the walk is rarely needed.
+bool placeByMinimumImage(const model::ParticleFrame& frame, const Membership& membership,
+                         std::uint32_t first, std::uint32_t end, const glm::dmat3& inverseCell,
+                         const glm::dvec3& linkFraction, std::vector<glm::dvec3>& offset) {
+    const model::Box& box = frame.box;
+    const glm::dvec3 origin = frame.positions[membership.members[first]];
+    glm::dvec3 low(0.0), high(0.0);
+    for (std::uint32_t slot = first; slot < end; ++slot) {
+        offset[slot] = box.minimumImage(frame.positions[membership.members[slot]] - origin);
+        const glm::dvec3 f = inverseCell * offset[slot];
+        low = glm::min(low, f);
+        high = glm::max(high, f);
+    }
+    for (int a = 0; a < 3; ++a)
+        if (box.periodicity()[a] && high[a] - low[a] >= 1.0 - 2.0 * linkFraction[a])
+            return false;
+    return true;
 }
 
 model::ClusterEllipsoid principalEllipsoid(const glm::dvec3& centre, const glm::dmat3& gyration) {
@@ -113,44 +139,73 @@ model::ClusterProperties ClusterPropertiesCalculator::compute(const model::Parti
             model::ErrorContext::inFile(source, "link cut-off", std::to_string(linkCutoff)));
     const std::vector<double> masses = types.massesOf(frame, source);
     const Membership membership = membersByCluster(labels);
-    const Links links = linksWithinClusters(frame, labels, membership, linkCutoff, source);
+    const auto massOf = [&](std::uint32_t slot) {
+        return masses[frame.typeIndices[membership.members[slot]]];
+    };
 
     // Offsets of the unwrapped members from their cluster's first member, by member slot.
     std::vector<glm::dvec3> offset(membership.members.size());
-    std::vector<bool> placed(membership.members.size(), false);
+    const bool periodic = std::find(frame.box.periodicity().begin(), frame.box.periodicity().end(),
+                                    true) != frame.box.periodicity().end();
+    if (periodic && frame.box.isEmpty())
+        throw model::Error("a periodic box with zero volume has no minimum image",
+                           model::ErrorContext::inFile(source, "box"));
+    const glm::dmat3 inverseCell = periodic ? glm::inverse(frame.box.cell()) : glm::dmat3(1.0);
+    const glm::dvec3 linkFraction = periodic ? linkCutoff / frame.box.heights() : glm::dvec3(0.0);
+    std::vector<bool> walked(labels.clusterCount(), false);
+    std::vector<std::uint32_t> walkSlots;
+    for (std::uint32_t k = 0; k < labels.clusterCount(); ++k) {
+        const std::uint32_t first = membership.start[k], end = membership.start[k + 1];
+        if (!placeByMinimumImage(frame, membership, first, end, inverseCell, linkFraction,
+                                 offset)) {
+            walked[k] = true;
+            for (std::uint32_t slot = first; slot < end; ++slot)
+                walkSlots.push_back(slot);
+        }
+    }
+    // The clusters that may reach around the box are unwrapped by walking their links.
+    const Links links =
+        linksWithinClusters(frame, labels, membership, walkSlots, linkCutoff, source);
+    std::vector<std::uint32_t> localOf(membership.members.size(), 0);
+    for (std::uint32_t n = 0; n < walkSlots.size(); ++n)
+        localOf[walkSlots[n]] = n;
+    std::vector<bool> placed(walkSlots.size(), false);
     std::vector<std::uint32_t> toVisit;
+
     std::vector<model::ClusterRecord> records;
     records.reserve(labels.clusterCount());
     for (std::uint32_t k = 0; k < labels.clusterCount(); ++k) {
         const std::uint32_t first = membership.start[k];
         const std::uint32_t end = membership.start[k + 1];
         const glm::dvec3 origin = frame.positions[membership.members[first]];
-        auto massOf = [&](std::uint32_t slot) {
-            return masses[frame.typeIndices[membership.members[slot]]];
-        };
         double mass = 0.0;
         glm::dvec3 moment{0.0};
-        for (std::uint32_t seed = first; seed < end; ++seed) {
-            if (placed[seed])
+        for (std::uint32_t seed = first; seed < end && !walked[k]; ++seed) {
+            mass += massOf(seed);
+            moment += massOf(seed) * offset[seed];
+        }
+        for (std::uint32_t seed = first; seed < end && walked[k]; ++seed) {
+            if (placed[localOf[seed]])
                 continue;
             const glm::dvec3 centreSoFar = mass > 0.0 ? moment / mass : glm::dvec3{0.0};
             offset[seed] =
                 centreSoFar + frame.box.minimumImage(frame.positions[membership.members[seed]] -
                                                      origin - centreSoFar);
-            placed[seed] = true;
-            toVisit.assign(1, seed);
+            placed[localOf[seed]] = true;
+            toVisit.assign(1, localOf[seed]);
             while (!toVisit.empty()) {
-                const std::uint32_t slot = toVisit.back();
+                const std::uint32_t local = toVisit.back();
                 toVisit.pop_back();
+                const std::uint32_t slot = walkSlots[local];
                 mass += massOf(slot);
                 moment += massOf(slot) * offset[slot];
-                for (std::uint32_t l = links.start[slot]; l < links.start[slot + 1]; ++l) {
+                for (std::uint32_t l = links.start[local]; l < links.start[local + 1]; ++l) {
                     const NeighbourPair& pair = links.pairs[links.pairOf[l]];
-                    const bool forward = pair.i == slot;
+                    const bool forward = pair.i == local;
                     const std::uint32_t other = forward ? pair.j : pair.i;
                     if (placed[other])
                         continue;
-                    offset[other] = offset[slot] + (forward ? pair.delta : -pair.delta);
+                    offset[walkSlots[other]] = offset[slot] + (forward ? pair.delta : -pair.delta);
                     placed[other] = true;
                     toVisit.push_back(other);
                 }

@@ -2,14 +2,17 @@
 // Per-cluster geometry of one frame (ClusterProperties) from its particles and cluster labels.
 // Pure and stateless: compute() may run on several threads at once.
 //
-// Unwrapping: each cluster is unwrapped by a graph walk over its members' links, the
-// neighbour pairs closer than `linkCutoff` within the cluster, each member placed at its
-// neighbour's position plus their minimum-image separation. Unlike minimum image relative to
-// one reference member this stays right for clusters longer than half the box (chains,
-// slabs). Limits: a cluster that percolates through a periodic box (connected to its own
-// image) has no unique unwrapping and gets the one the walk finds; members not reachable
-// through links shorter than `linkCutoff` (criteria that bond farther, e.g. Hill) start a new
-// walk placed by minimum image relative to the centre of mass of the members placed so far.
+// Unwrapping: a cluster whose members, placed by minimum image relative to its first member,
+// span less than the box minus two link lengths along every periodic axis is unwrapped by
+// exactly that placement (a connected cluster reaching more than half a box away would span
+// nearly the whole box). Any other cluster is unwrapped by a graph walk over its members'
+// links, the neighbour pairs closer than `linkCutoff` within the cluster, each member placed
+// at its neighbour's position plus their minimum-image separation; this stays right for
+// clusters longer than half the box (chains, slabs). Limits: a cluster that percolates through a
+// periodic box (connected to its own image) has no unique unwrapping and gets the one the walk
+// finds; members not reachable through links shorter than `linkCutoff` (criteria that bond farther,
+// e.g. Hill) start a new walk placed by minimum image relative to the centre of mass of the members
+// placed so far.
 
 #include "model/data/ClusterLabels.h"
 #include "model/data/ClusterProperties.h"

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
+#include <ranges>
 #include <utility>
 
 namespace coalesce::algorithms {
@@ -10,26 +12,10 @@ namespace {
 
 constexpr std::uint32_t kNoTrack = std::numeric_limits<std::uint32_t>::max();
 
-// A candidate best match: overlap first, then the candidate's size, then the lower tie key.
-struct Match {
-    std::uint32_t cluster = 0; // 0 = none yet
-    std::uint32_t overlap = 0;
-    std::uint32_t size = 0;
-    std::uint32_t tieKey = 0;
-
-    bool beatenBy(const Match& other) const {
-        if (other.overlap != overlap)
-            return other.overlap > overlap;
-        if (other.size != size)
-            return other.size > size;
-        return other.tieKey < tieKey;
-    }
-};
-
-std::vector<std::uint32_t> sortedTracks(const std::vector<std::uint32_t>& clusters,
+template <typename Clusters>
+std::vector<std::uint32_t> sortedTracks(const Clusters& clusters,
                                         const std::vector<std::uint32_t>& trackOfCluster) {
     std::vector<std::uint32_t> tracks;
-    tracks.reserve(clusters.size());
     for (const std::uint32_t cluster : clusters)
         tracks.push_back(trackOfCluster[cluster - 1]);
     std::sort(tracks.begin(), tracks.end());
@@ -38,85 +24,132 @@ std::vector<std::uint32_t> sortedTracks(const std::vector<std::uint32_t>& cluste
 
 } // namespace
 
-void ClusterTracker::addFrame(std::span<const std::int64_t> ids,
-                              const model::ClusterLabels& labels) {
+bool ClusterTracker::Match::beatenBy(const Match& other) const {
+    if (other.overlap != overlap)
+        return other.overlap > overlap;
+    if (other.size != size)
+        return other.size > size;
+    return other.tieKey < tieKey;
+}
+
+OverlapMatrix ClusterTracker::overlapWithPrevious(std::span<const std::int64_t> ids,
+                                                  const model::ClusterLabels& labels,
+                                                  bool sameParticles) {
+    if (sameParticles)
+        return OverlapMatrix(previousLabels_, labels);
+    if (!previousSortedValid_)
+        OverlapMatrix::sortById(previousIds_, previousLabels_, previousSorted_);
+    OverlapMatrix::sortById(ids, labels.labels(), currentSorted_);
+    return OverlapMatrix(previousSorted_, currentSorted_);
+}
+
+// New tracks for the clusters of `frame` that continue none, in cluster order.
+void ClusterTracker::bear(std::size_t frame, std::vector<std::uint32_t>& tracks) {
+    for (std::uint32_t& track : tracks) {
+        if (track != kNoTrack)
+            continue;
+        track = std::uint32_t(tracks_.size());
+        tracks_.push_back({frame, {}});
+    }
+}
+
+// Continues tracks into this frame's clusters and records the frame's events.
+void ClusterTracker::link(const OverlapMatrix& overlap, const model::ClusterLabels& labels,
+                          std::vector<std::uint32_t>& tracks) {
     using model::TrackEventKind;
-    OverlapMatrix::LabelIndex current = OverlapMatrix::indexById(ids, labels);
     const std::size_t frame = trackOfCluster_.size();
     const std::vector<std::uint32_t>& sizes = labels.sizes();
-    std::vector<std::uint32_t> tracks(sizes.size(), kNoTrack);
-    std::vector<model::TrackEvent> births;
-    const auto bornTracks = [&] {
-        for (std::size_t c = 0; c < tracks.size(); ++c) {
-            if (tracks[c] != kNoTrack)
-                continue;
-            tracks[c] = std::uint32_t(tracks_.size());
-            tracks_.push_back({frame, {}});
-            births.push_back({frame, TrackEventKind::Birth, {}, {tracks[c]}});
-        }
-    };
-
-    if (frame == 0) {
-        bornTracks();
-    } else {
-        const std::vector<std::uint32_t>& previousTracks = trackOfCluster_.back();
-        const OverlapMatrix overlap(previous_, ids, labels);
-        std::vector<Match> bestSuccessor(previousTracks.size());
-        std::vector<Match> bestPredecessor(sizes.size());
-        std::vector<std::vector<std::uint32_t>> successors(previousTracks.size());
-        std::vector<std::vector<std::uint32_t>> predecessors(sizes.size());
-        for (const OverlapMatrix::Entry& entry : overlap.entries()) {
-            const std::uint32_t previousTrack = previousTracks[entry.earlier - 1];
-            const Match predecessor{entry.earlier, entry.count, tracks_[previousTrack].sizes.back(),
-                                    previousTrack};
-            const Match successor{entry.later, entry.count, sizes[entry.later - 1], entry.later};
-            Match& bestP = bestPredecessor[entry.later - 1];
-            if (bestP.cluster == 0 || bestP.beatenBy(predecessor))
-                bestP = predecessor;
-            Match& bestS = bestSuccessor[entry.earlier - 1];
-            if (bestS.cluster == 0 || bestS.beatenBy(successor))
-                bestS = successor;
-            successors[entry.earlier - 1].push_back(entry.later);
-            predecessors[entry.later - 1].push_back(entry.earlier);
-        }
-
-        std::vector<model::TrackEvent> continuations;
-        std::vector<bool> continued(previousTracks.size(), false);
-        for (std::uint32_t c = 1; c <= sizes.size(); ++c) {
-            const std::uint32_t p = bestPredecessor[c - 1].cluster;
-            if (p == 0 || bestSuccessor[p - 1].cluster != c)
-                continue;
-            tracks[c - 1] = previousTracks[p - 1];
-            continued[p - 1] = true;
-            continuations.push_back(
-                {frame, TrackEventKind::Continuation, {tracks[c - 1]}, {tracks[c - 1]}});
-        }
-        // Merges and splits name the tracks of this frame, so new tracks get their IDs first.
-        bornTracks();
-
-        for (std::size_t p = 0; p < previousTracks.size(); ++p)
-            if (!continued[p])
-                events_.push_back({frame, TrackEventKind::Death, {previousTracks[p]}, {}});
-        events_.insert(events_.end(), continuations.begin(), continuations.end());
-        for (std::size_t c = 0; c < sizes.size(); ++c)
-            if (predecessors[c].size() > 1)
-                events_.push_back({frame,
-                                   TrackEventKind::Merge,
-                                   sortedTracks(predecessors[c], previousTracks),
-                                   {tracks[c]}});
-        for (std::size_t p = 0; p < previousTracks.size(); ++p)
-            if (successors[p].size() > 1)
-                events_.push_back({frame,
-                                   TrackEventKind::Split,
-                                   {previousTracks[p]},
-                                   sortedTracks(successors[p], tracks)});
+    const std::vector<std::uint32_t>& previousTracks = trackOfCluster_.back();
+    const std::span<const OverlapMatrix::Entry> entries = overlap.entries();
+    bestSuccessor_.assign(previousTracks.size(), {});
+    bestPredecessor_.assign(sizes.size(), {});
+    predecessorStart_.assign(sizes.size() + 1, 0);
+    for (const OverlapMatrix::Entry& entry : entries) {
+        const std::uint32_t previousTrack = previousTracks[entry.earlier - 1];
+        const Match predecessor{entry.earlier, entry.count, tracks_[previousTrack].sizes.back(),
+                                previousTrack};
+        const Match successor{entry.later, entry.count, sizes[entry.later - 1], entry.later};
+        Match& bestP = bestPredecessor_[entry.later - 1];
+        if (bestP.cluster == 0 || bestP.beatenBy(predecessor))
+            bestP = predecessor;
+        Match& bestS = bestSuccessor_[entry.earlier - 1];
+        if (bestS.cluster == 0 || bestS.beatenBy(successor))
+            bestS = successor;
+        ++predecessorStart_[entry.later - 1];
     }
-    events_.insert(events_.end(), births.begin(), births.end());
+    // Predecessors grouped by later cluster, a counting sort of the entries; filled from the
+    // back so that each group stays ascending like the entries.
+    std::partial_sum(predecessorStart_.begin(), predecessorStart_.end(), predecessorStart_.begin());
+    predecessors_.resize(entries.size());
+    for (auto entry = entries.rbegin(); entry != entries.rend(); ++entry)
+        predecessors_[--predecessorStart_[entry->later - 1]] = entry->earlier;
 
+    continued_.assign(previousTracks.size(), 0);
+    for (std::uint32_t c = 1; c <= sizes.size(); ++c) {
+        const std::uint32_t p = bestPredecessor_[c - 1].cluster;
+        if (p == 0 || bestSuccessor_[p - 1].cluster != c)
+            continue;
+        tracks[c - 1] = previousTracks[p - 1];
+        continued_[p - 1] = 1;
+    }
+    const std::uint32_t firstBorn = std::uint32_t(tracks_.size());
+    // Merges and splits name the tracks of this frame, so new tracks get their IDs first.
+    bear(frame, tracks);
+
+    for (std::size_t p = 0; p < previousTracks.size(); ++p)
+        if (!continued_[p])
+            events_.push_back({frame, TrackEventKind::Death, {previousTracks[p]}, {}});
+    for (const std::uint32_t track : tracks)
+        if (track < firstBorn)
+            events_.push_back({frame, TrackEventKind::Continuation, {track}, {track}});
+    for (std::size_t c = 0; c < sizes.size(); ++c) {
+        const std::span<const std::uint32_t> from(predecessors_.data() + predecessorStart_[c],
+                                                  predecessorStart_[c + 1] - predecessorStart_[c]);
+        if (from.size() > 1)
+            events_.push_back(
+                {frame, TrackEventKind::Merge, sortedTracks(from, previousTracks), {tracks[c]}});
+    }
+    for (auto run = entries.begin(); run != entries.end();) {
+        const auto next = std::find_if(run, entries.end(), [&](const OverlapMatrix::Entry& e) {
+            return e.earlier != run->earlier;
+        });
+        if (next - run > 1)
+            events_.push_back({frame,
+                               TrackEventKind::Split,
+                               {previousTracks[run->earlier - 1]},
+                               sortedTracks(std::ranges::subrange(run, next) |
+                                                std::views::transform(&OverlapMatrix::Entry::later),
+                                            tracks)});
+        run = next;
+    }
+}
+
+void ClusterTracker::addFrame(std::span<const std::int64_t> ids,
+                              const model::ClusterLabels& labels) {
+    const std::size_t frame = trackOfCluster_.size();
+    const bool sameParticles = frame > 0 && std::ranges::equal(ids, previousIds_);
+    if (!sameParticles)
+        OverlapMatrix::checkFrame(ids, labels);
+    std::vector<std::uint32_t> tracks(labels.clusterCount(), kNoTrack);
+    const std::uint32_t firstBorn = std::uint32_t(tracks_.size());
+    if (frame == 0)
+        bear(frame, tracks);
+    else
+        link(overlapWithPrevious(ids, labels, sameParticles), labels, tracks);
+    for (const std::uint32_t track : tracks)
+        if (track >= firstBorn)
+            events_.push_back({frame, model::TrackEventKind::Birth, {}, {track}});
+
+    const std::vector<std::uint32_t>& sizes = labels.sizes();
     for (std::size_t c = 0; c < sizes.size(); ++c)
         tracks_[tracks[c]].sizes.push_back(sizes[c]);
     trackOfCluster_.push_back(std::move(tracks));
-    previous_ = std::move(current);
+    if (!sameParticles)
+        previousIds_.assign(ids.begin(), ids.end());
+    previousLabels_ = labels.labels();
+    previousSortedValid_ = frame > 0 && !sameParticles;
+    if (previousSortedValid_)
+        std::swap(previousSorted_, currentSorted_);
 }
 
 model::ClusterTracks ClusterTracker::finish() {

@@ -23,9 +23,10 @@ namespace coalesce::algorithms {
 class ClusterTracker {
 public:
     // Adds the next frame: `ids[i]` is the stable ID of the particle labelled labels.label(i).
-    // Particle sets and order may differ between frames; particles are joined by ID. Throws
-    // model::Error when `ids` and `labels` disagree in length or an ID repeats (the tracker
-    // is then unchanged).
+    // Particle sets and order may differ between frames; particles are joined by ID (by
+    // position, without sorting, when the IDs equal the previous frame's). Throws model::Error
+    // when `ids` and `labels` disagree in length or an ID repeats (the tracker is then
+    // unchanged).
     void addFrame(std::span<const std::int64_t> ids, const model::ClusterLabels& labels);
 
     std::size_t frameCount() const { return trackOfCluster_.size(); }
@@ -34,10 +35,41 @@ public:
     model::ClusterTracks finish();
 
 private:
-    OverlapMatrix::LabelIndex previous_;
+    // A candidate best match: overlap first, then the candidate's size, then the lower tie key.
+    struct Match {
+        std::uint32_t cluster = 0; // 0 = none yet
+        std::uint32_t overlap = 0;
+        std::uint32_t size = 0;
+        std::uint32_t tieKey = 0;
+
+        bool beatenBy(const Match& other) const;
+    };
+
+    OverlapMatrix overlapWithPrevious(std::span<const std::int64_t> ids,
+                                      const model::ClusterLabels& labels, bool sameParticles);
+    void link(const OverlapMatrix& overlap, const model::ClusterLabels& labels,
+              std::vector<std::uint32_t>& tracks);
+    void bear(std::size_t frame, std::vector<std::uint32_t>& tracks);
+
     std::vector<std::vector<std::uint32_t>> trackOfCluster_;
     std::vector<model::ClusterTrack> tracks_;
     std::vector<model::TrackEvent> events_;
+
+    // The previous frame as given, to join the next one by position when its IDs are equal.
+    std::vector<std::int64_t> previousIds_;
+    std::vector<std::uint32_t> previousLabels_;
+    // The previous frame sorted by ID, valid when it was itself joined by ID: a run whose
+    // particle order changes every frame sorts each frame once, not twice.
+    OverlapMatrix::SortedLabels previousSorted_;
+    bool previousSortedValid_ = false;
+    OverlapMatrix::SortedLabels currentSorted_;
+
+    // Per-frame scratch, kept to reuse its storage.
+    std::vector<Match> bestSuccessor_;
+    std::vector<Match> bestPredecessor_;
+    std::vector<char> continued_;
+    std::vector<std::uint32_t> predecessorStart_; // cluster c + 1: [start[c], start[c + 1])
+    std::vector<std::uint32_t> predecessors_;     // earlier clusters, grouped by later cluster
 };
 
 } // namespace coalesce::algorithms

@@ -1,9 +1,12 @@
 #include "algorithms/FlowGroupExtractor.h"
 
+#include "algorithms/OverlapMatrix.h"
 #include "model/data/Error.h"
 
 #include <algorithm>
+#include <numeric>
 #include <string>
+#include <tuple>
 
 namespace coalesce::algorithms {
 
@@ -24,11 +27,10 @@ std::vector<model::TrackFlows> emptyFlows(const model::ClusterTracks& tracks) {
 
 } // namespace
 
-FlowGroupExtractor::FlowGroupExtractor(const model::ClusterTracks& tracks)
-    : tracks_(tracks), flows_(emptyFlows(tracks)) {}
+FlowGroupExtractor::FlowGroupExtractor(const model::ClusterTracks& tracks) : tracks_(tracks) {}
 
 void FlowGroupExtractor::validate(std::span<const std::int64_t> ids,
-                                  const model::ClusterLabels& labels) const {
+                                  const model::ClusterLabels& labels, bool sameParticles) const {
     if (frame_ >= tracks_.frameCount())
         throw model::Error("flow groups: the tracks cover " + std::to_string(tracks_.frameCount()) +
                                " frames, got one more",
@@ -44,13 +46,21 @@ void FlowGroupExtractor::validate(std::span<const std::int64_t> ids,
                 std::to_string(labels.clusterCount()) + " clusters but its tracks " +
                 std::to_string(tracks_.tracksOfFrame(frame_).size()),
             model::ErrorContext::inFile({}, "cluster", std::to_string(labels.clusterCount())));
-    std::vector<std::int64_t> sorted(ids.begin(), ids.end());
-    std::sort(sorted.begin(), sorted.end());
-    const auto repeated = std::adjacent_find(sorted.begin(), sorted.end());
-    if (repeated != sorted.end())
-        throw model::Error("particle ID " + std::to_string(*repeated) +
-                               " appears twice in one frame",
-                           model::ErrorContext::inFile({}, "id", std::to_string(*repeated)));
+    // The previous frame's IDs were checked when it came.
+    if (!sameParticles)
+        OverlapMatrix::requireUniqueIds(ids);
+}
+
+// A new particle set: the slot of each particle, new molecules getting a fresh state.
+void FlowGroupExtractor::findMolecules(std::span<const std::int64_t> ids) {
+    previousIds_.assign(ids.begin(), ids.end());
+    slotOfParticle_.resize(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        const auto [slot, added] = slots_.try_emplace(ids[i], std::uint32_t(molecules_.size()));
+        if (added)
+            molecules_.emplace_back();
+        slotOfParticle_[i] = slot->second;
+    }
 }
 
 // The molecule was in state.track at frame - 1 and is in no track at `frame`.
@@ -69,11 +79,11 @@ void FlowGroupExtractor::joinTrack(MoleculeState& state, std::int64_t id, std::u
         model::TrackFlows& from = flows_[state.track];
         ++from.toTracks[frame_ - 1 - from.firstFrame];
         ++to.fromTracks[frame_ - to.firstFrame];
-        groups_[{state.track, frame_ - 1, track, frame_}].push_back(id);
+        memberships_.push_back({frame_ - 1, frame_, id, state.track, track});
     } else {
         ++to.condensed[frame_ - to.firstFrame];
         if (state.lastTrack != kNoTrack)
-            groups_[{state.lastTrack, state.lastFrame, track, frame_}].push_back(id);
+            memberships_.push_back({state.lastFrame, frame_, id, state.lastTrack, track});
     }
     state.track = track;
     state.lastTrack = kNoTrack;
@@ -81,12 +91,17 @@ void FlowGroupExtractor::joinTrack(MoleculeState& state, std::int64_t id, std::u
 
 void FlowGroupExtractor::addFrame(std::span<const std::int64_t> ids,
                                   const model::ClusterLabels& labels) {
-    validate(ids, labels);
+    const bool sameParticles = frame_ > 0 && std::ranges::equal(ids, previousIds_);
+    validate(ids, labels, sameParticles);
+    if (frame_ == 0)
+        flows_ = emptyFlows(tracks_);
+    if (!sameParticles)
+        findMolecules(ids);
     const std::span<const std::uint32_t> trackOf = tracks_.tracksOfFrame(frame_);
     for (std::size_t i = 0; i < ids.size(); ++i) {
         // A molecule absent from earlier frames left its track in the loop below, so it comes
         // back from the vapour.
-        MoleculeState& state = molecules_[ids[i]];
+        MoleculeState& state = molecules_[slotOfParticle_[i]];
         state.seenFrame = frame_ + 1;
         const std::uint32_t cluster = labels.label(i);
         const std::uint32_t track = cluster == 0 ? kNoTrack : trackOf[cluster - 1];
@@ -100,11 +115,55 @@ void FlowGroupExtractor::addFrame(std::span<const std::int64_t> ids,
             joinTrack(state, ids[i], track);
         }
     }
-    // Molecules that vanished from the trajectory leave their track too.
-    for (auto& [id, state] : molecules_)
-        if (state.seenFrame != frame_ + 1 && state.track != kNoTrack)
-            leaveTrack(state, frame_);
+    // Molecules that vanished from the trajectory leave their track too; with unique IDs,
+    // none did when the frame holds every molecule seen so far.
+    if (molecules_.size() != ids.size())
+        for (MoleculeState& state : molecules_)
+            if (state.seenFrame != frame_ + 1 && state.track != kNoTrack)
+                leaveTrack(state, frame_);
     ++frame_;
+}
+
+// Groups the memberships by key (fromTrack, fromFrame, toTrack, toFrame), members ascending:
+// a counting sort by fromTrack, then a sort of each track's few memberships.
+std::vector<model::FlowGroup> FlowGroupExtractor::groupMemberships() {
+    std::vector<std::size_t> start(flows_.size() + 1, 0);
+    for (const Membership& m : memberships_)
+        ++start[m.fromTrack + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<Membership> sorted(memberships_.size());
+    {
+        std::vector<std::size_t> next(start.begin(), start.end() - 1);
+        for (const Membership& m : memberships_)
+            sorted[next[m.fromTrack]++] = m;
+    }
+    memberships_ = {};
+    const auto key = [](const Membership& m) {
+        return std::tie(m.fromTrack, m.fromFrame, m.toTrack, m.toFrame);
+    };
+    for (std::size_t t = 0; t + 1 < start.size(); ++t)
+        std::sort(sorted.begin() + std::ptrdiff_t(start[t]),
+                  sorted.begin() + std::ptrdiff_t(start[t + 1]),
+                  [&](const Membership& a, const Membership& b) {
+                      return std::tuple_cat(key(a), std::tie(a.id)) <
+                             std::tuple_cat(key(b), std::tie(b.id));
+                  });
+    std::size_t groupCount = sorted.empty() ? 0 : 1;
+    for (std::size_t i = 1; i < sorted.size(); ++i)
+        groupCount += key(sorted[i]) != key(sorted[i - 1]);
+    std::vector<model::FlowGroup> groups;
+    groups.reserve(groupCount);
+    for (auto run = sorted.begin(); run != sorted.end();) {
+        const auto end = std::find_if(run, sorted.end(),
+                                      [&](const Membership& m) { return key(m) != key(*run); });
+        model::FlowGroup group{run->fromTrack, run->fromFrame, run->toTrack, run->toFrame, {}};
+        group.members.reserve(std::size_t(end - run));
+        for (auto m = run; m != end; ++m)
+            group.members.push_back(m->id);
+        groups.push_back(std::move(group));
+        run = end;
+    }
+    return groups;
 }
 
 model::FlowGroups FlowGroupExtractor::finish() {
@@ -112,18 +171,14 @@ model::FlowGroups FlowGroupExtractor::finish() {
         throw model::Error("flow groups: " + std::to_string(frame_) + " of " +
                                std::to_string(tracks_.frameCount()) + " frames were added",
                            model::ErrorContext::inFile({}, "frame", std::to_string(frame_)));
-    std::vector<model::FlowGroup> groups;
-    groups.reserve(groups_.size());
-    for (auto& [key, members] : groups_) {
-        std::sort(members.begin(), members.end());
-        const auto [fromTrack, fromFrame, toTrack, toFrame] = key;
-        groups.push_back({fromTrack, fromFrame, toTrack, toFrame, std::move(members)});
-    }
+    std::vector<model::FlowGroup> groups = groupMemberships();
     model::FlowGroups result(std::move(groups), std::move(flows_));
     frame_ = 0;
     molecules_.clear();
-    groups_.clear();
-    flows_ = emptyFlows(tracks_);
+    slots_.clear();
+    previousIds_.clear();
+    slotOfParticle_.clear();
+    flows_.clear();
     return result;
 }
 

@@ -14,9 +14,7 @@
 #include "model/data/FlowGroups.h"
 
 #include <cstdint>
-#include <map>
 #include <span>
-#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -29,7 +27,9 @@ public:
 
     // Adds the next frame. Throws model::Error (leaving the extractor unchanged) when `ids` and
     // `labels` disagree in length, an ID repeats, the labels' cluster count differs from the
-    // tracks' for this frame, or all frames of `tracks` have been added already.
+    // tracks' for this frame, or all frames of `tracks` have been added already. A frame with
+    // the previous frame's IDs in the same order (a ClusterLabelSeries shares them while the
+    // particle set does not change) finds its molecules by position, without a look-up by ID.
     void addFrame(std::span<const std::int64_t> ids, const model::ClusterLabels& labels);
 
     std::size_t frameCount() const { return frame_; }
@@ -46,17 +46,31 @@ private:
         std::size_t lastFrame = 0;          // frame it was last in lastTrack
         std::size_t seenFrame = 0;          // last frame it was present in, plus one
     };
-    using Key = std::tuple<std::uint32_t, std::size_t, std::uint32_t, std::size_t>;
+    // One molecule of one flow group. Collected as the frames come and grouped once in
+    // finish(): far cheaper than a map of growing member lists for ~10^6 tiny groups.
+    struct Membership {
+        std::size_t fromFrame = 0;
+        std::size_t toFrame = 0;
+        std::int64_t id = 0;
+        std::uint32_t fromTrack = 0;
+        std::uint32_t toTrack = 0;
+    };
 
-    void validate(std::span<const std::int64_t> ids, const model::ClusterLabels& labels) const;
+    void validate(std::span<const std::int64_t> ids, const model::ClusterLabels& labels,
+                  bool sameParticles) const;
+    void findMolecules(std::span<const std::int64_t> ids);
     void leaveTrack(MoleculeState& state, std::size_t frame);
     void joinTrack(MoleculeState& state, std::int64_t id, std::uint32_t track);
+    std::vector<model::FlowGroup> groupMemberships();
 
     const model::ClusterTracks& tracks_;
     std::size_t frame_ = 0;
-    std::unordered_map<std::int64_t, MoleculeState> molecules_;
-    std::map<Key, std::vector<std::int64_t>> groups_;
-    std::vector<model::TrackFlows> flows_;
+    std::vector<MoleculeState> molecules_;                  // every molecule seen, by slot
+    std::unordered_map<std::int64_t, std::uint32_t> slots_; // ID → slot, looked up on changes
+    std::vector<std::int64_t> previousIds_;                 // the last frame's IDs ...
+    std::vector<std::uint32_t> slotOfParticle_;             // ... and the slot of each
+    std::vector<Membership> memberships_;
+    std::vector<model::TrackFlows> flows_; // filled at the first frame
 };
 
 } // namespace coalesce::algorithms

@@ -7,7 +7,7 @@
 
 #include <cstdint>
 #include <span>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace coalesce::algorithms {
@@ -22,25 +22,40 @@ public:
         bool operator==(const Entry&) const = default;
     };
 
-    // Particle ID -> cluster number (0 = none) for every particle of one frame. A hash
-    // map rather than a sort by ID: IDs arrive in any order and from any range, and hashing
-    // keeps the join O(N) where sorting both frames would be O(N log N).
-    using LabelIndex = std::unordered_map<std::int64_t, std::uint32_t>;
+    // One frame's particles ascending by ID with their cluster numbers (0 = none): the form
+    // two frames with different particle sets or orders are joined in, by one merge, O(N).
+    struct SortedLabels {
+        std::vector<std::int64_t> ids;
+        std::vector<std::uint32_t> labels;
+    };
 
+    // Fills `out` (reusing its storage) from a frame given in any order, whose IDs are unique
+    // and as many as its labels (checkFrame).
+    static void sortById(std::span<const std::int64_t> ids, std::span<const std::uint32_t> labels,
+                         SortedLabels& out);
+
+    // Throws model::Error naming the first repeated ID, if any. O(N) for ascending IDs (the
+    // usual case), else O(N log N).
+    static void requireUniqueIds(std::span<const std::int64_t> ids);
     // Throws model::Error when `ids` and `labels` disagree in length or an ID repeats.
-    static LabelIndex indexById(std::span<const std::int64_t> ids,
-                                const model::ClusterLabels& labels);
+    static void checkFrame(std::span<const std::int64_t> ids, const model::ClusterLabels& labels);
 
-    // Overlaps between the frame indexed by `earlier` and the frame (`ids`, `labels`), whose
-    // IDs must be unique (indexById checks that). Particles present in only one of the two
-    // frames count towards no entry. O(N). Throws model::Error when the lengths disagree.
-    OverlapMatrix(const LabelIndex& earlier, std::span<const std::int64_t> ids,
-                  const model::ClusterLabels& labels);
+    // Overlaps of two frames holding the same particles in the same order: earlierLabels[i]
+    // and later.label(i) label one particle. O(N + K). Throws model::Error when `later` covers
+    // another number of particles.
+    OverlapMatrix(std::span<const std::uint32_t> earlierLabels, const model::ClusterLabels& later);
+
+    // Overlaps of two frames joined by ID; particles present in only one of them count
+    // towards no entry. O(N + K).
+    OverlapMatrix(const SortedLabels& earlier, const SortedLabels& later);
 
     // Sorted by (earlier, later); one entry per pair sharing at least one particle.
     const std::vector<Entry>& entries() const { return entries_; }
 
 private:
+    using Pair = std::pair<std::uint32_t, std::uint32_t>; // (earlier, later), both non-zero
+    void countPairs(const std::vector<Pair>& pairs, std::uint32_t earlierClusters);
+
     std::vector<Entry> entries_;
 };
 

@@ -8,9 +8,14 @@
 #include "model/io/ClusterRunFile.h"
 #include "model/io/TrajectoryOpener.h"
 
+#include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <filesystem>
+#include <future>
 #include <iostream>
+#include <set>
+#include <sstream>
 
 namespace coalesce::app {
 namespace {
@@ -18,10 +23,13 @@ namespace {
 constexpr const char* kUsage =
     "usage: coalesce analyze TRAJ --criterion KIND:KEY=VALUE,... [--criterion ...] --out DIR\n"
     "                        [--observables KEY=VALUE,...] [--flow-filter KEY=VALUE,...]\n"
-    "                        [--threads N]\n"
+    "                        [--threads N] [--tables GROUP,...]\n"
     "  writes DIR/NAME/ per run (NAME from name=, default the kind): labels.csv, clusters.csv,\n"
     "  tracks.csv, events.csv, flowgroups.csv, track_flows.csv, observables.csv,\n"
     "  size_distribution.csv, growth.csv and results.coalesce-run.\n"
+    "  --tables picks what to write (default all): labels, clusters, tracks (tracks.csv,\n"
+    "  events.csv), flowgroups (flowgroups.csv, track_flows.csv), observables\n"
+    "  (observables.csv, size_distribution.csv, growth.csv), results (results.coalesce-run).\n"
     "  `coalesce help criteria` lists every criterion and parameter.\n";
 
 constexpr const char* kResultsFileName = "results.coalesce-run";
@@ -33,7 +41,31 @@ struct AnalyzeArguments {
     std::string observables;
     std::string flowFilter;
     unsigned threads = 0;
+    std::set<std::string, std::less<>> tables; // empty: all
 };
+
+constexpr std::string_view kResultsTable = "results";
+
+std::set<std::string, std::less<>> parseTables(const std::string& list) {
+    std::vector<std::string> valid = model::io::clusterRunTableGroups();
+    valid.emplace_back(kResultsTable);
+    std::set<std::string, std::less<>> tables;
+    std::stringstream stream(list);
+    for (std::string item; std::getline(stream, item, ',');) {
+        if (std::find(valid.begin(), valid.end(), item) == valid.end()) {
+            std::string names;
+            for (const std::string& name : valid)
+                names += (names.empty() ? "" : ", ") + name;
+            throw model::Error("unknown table group '" + item + "'; valid: " + names,
+                               model::ErrorContext::inFile({}, "--tables", item));
+        }
+        tables.insert(item);
+    }
+    if (tables.empty())
+        throw model::Error("--tables needs at least one group",
+                           model::ErrorContext::inFile({}, "--tables", list));
+    return tables;
+}
 
 // nullopt after printing the usage: a usage error, not a data error.
 std::optional<AnalyzeArguments> parseArguments(const std::vector<std::string>& arguments) {
@@ -50,6 +82,8 @@ std::optional<AnalyzeArguments> parseArguments(const std::vector<std::string>& a
             parsed.observables = arguments[++i];
         else if (a == "--flow-filter" && hasValue)
             parsed.flowFilter = arguments[++i];
+        else if (a == "--tables" && hasValue)
+            parsed.tables = parseTables(arguments[++i]);
         else if (a == "--threads" && hasValue) {
             const std::string& v = arguments[++i];
             const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), parsed.threads);
@@ -89,6 +123,49 @@ void printSummary(const model::ClusterRun& run, const std::string& folder) {
     std::cout << "\n  -> " << folder << "\n";
 }
 
+// One run's folder: the chosen CSV tables and the results file, side by side.
+void writeRun(const model::ClusterRun& run, const std::filesystem::path& folder,
+              const AnalyzeArguments& arguments, const model::io::TrajectoryStamp& stamp,
+              const algorithms::FlowGroupFilter& filter, model::ProgressToken& progress) {
+    const bool all = arguments.tables.empty();
+    std::future<void> results;
+    if (all || arguments.tables.contains(kResultsTable))
+        results = std::async(std::launch::async, [&] {
+            model::io::writeClusterRunFile(run, stamp, (folder / kResultsFileName).string());
+        });
+    std::set<std::string, std::less<>> csv = arguments.tables;
+    csv.erase(std::string(kResultsTable));
+    if (all || !csv.empty())
+        model::io::writeClusterRunCsv(
+            run, folder.string(),
+            [&filter](const model::FlowGroup& group) { return filter.keeps(group); }, progress,
+            csv);
+    if (results.valid())
+        results.get();
+}
+
+// Sums the writers' progress into `shown` and passes a cancel on until all have finished.
+void followProgress(std::vector<std::future<void>>& writers,
+                    std::vector<model::ProgressToken>& progress, model::ProgressToken& shown) {
+    for (;;) {
+        std::uint64_t total = 0, done = 0;
+        for (model::ProgressToken& p : progress) {
+            total += p.total();
+            done += p.done();
+            if (shown.cancelled())
+                p.cancel();
+        }
+        shown.setTotal(total);
+        shown.setDone(done);
+        const bool finished = std::all_of(writers.begin(), writers.end(), [](auto& writer) {
+            return writer.wait_for(std::chrono::milliseconds(0)) == std::future_status::ready;
+        });
+        if (finished)
+            return;
+        writers.front().wait_for(std::chrono::milliseconds(50));
+    }
+}
+
 } // namespace
 
 int runAnalyzeCommand(const std::vector<std::string>& arguments) {
@@ -116,23 +193,32 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
                                                 token);
     });
 
+    const model::io::TrajectoryStamp stamp =
+        model::io::stampOf(parsed->trajectory, trajectory.frameCount());
+    std::vector<std::filesystem::path> folders;
     for (const auto& run : runs) {
-        const std::filesystem::path folder = std::filesystem::path(parsed->out) / run->info().name;
+        folders.push_back(std::filesystem::path(parsed->out) / run->info().name);
         std::error_code error;
-        std::filesystem::create_directories(folder, error);
+        std::filesystem::create_directories(folders.back(), error);
         if (error)
             throw model::Error("cannot create the output folder: " + error.message(),
-                               model::ErrorContext::inFile(folder.string()));
-        runWithProgress("writing " + folder.string(), [&](model::ProgressToken& token) {
-            model::io::writeClusterRunCsv(
-                *run, folder.string(),
-                [&filter](const model::FlowGroup& group) { return filter.keeps(group); }, token);
-        });
-        model::io::writeClusterRunFile(
-            *run, model::io::stampOf(parsed->trajectory, trajectory.frameCount()),
-            (folder / kResultsFileName).string());
-        printSummary(*run, folder.string());
+                               model::ErrorContext::inFile(folders.back().string()));
     }
+    // The runs' tables are written side by side (each its labels beside its other tables):
+    // one run's share of the work is uneven, several together keep both cores busy.
+    runWithProgress("writing " + parsed->out, [&](model::ProgressToken& token) {
+        std::vector<model::ProgressToken> progress(runs.size());
+        std::vector<std::future<void>> writers;
+        for (std::size_t r = 0; r < runs.size(); ++r)
+            writers.push_back(std::async(std::launch::async, [&, r] {
+                writeRun(*runs[r], folders[r], *parsed, stamp, filter, progress[r]);
+            }));
+        followProgress(writers, progress, token);
+        for (auto& writer : writers)
+            writer.get(); // rethrows a writer's error
+    });
+    for (std::size_t r = 0; r < runs.size(); ++r)
+        printSummary(*runs[r], folders[r].string());
     return kExitOk;
 }
 

@@ -46,7 +46,8 @@ views::ClusterRunPanel::SpecCheck ClusterAnalysisController::check(const QString
     }
 }
 
-void ClusterAnalysisController::runs(model::DataSetId dataSet, const QStringList& specs) {
+void ClusterAnalysisController::runs(model::DataSetId dataSet, const QStringList& specs,
+                                     const QString& observables) {
     const model::DataSet* target = workbench_.dataSet(dataSet);
     if (target == nullptr || specs.isEmpty()) {
         Q_EMIT failed(tr("No data set is open to run cluster criteria on."));
@@ -81,8 +82,10 @@ void ClusterAnalysisController::runs(model::DataSetId dataSet, const QStringList
     }
 
     auto work = [trajectory = target->trajectory(), types = target->types(),
-                 requests = std::move(requests)](model::ProgressToken& progress) {
-        return algorithms::ClusterAnalysis::run(trajectory, types, requests, {}, progress);
+                 requests = std::move(requests),
+                 options = algorithms::ClusterAnalysisOptions{observables.toStdString(), 0}](
+                    model::ProgressToken& progress) {
+        return algorithms::ClusterAnalysis::run(trajectory, types, requests, options, progress);
     };
     // The id is known only once the job is started; the callbacks find it through the
     // shared slot, and run on the GUI thread after start() has returned.

@@ -28,10 +28,11 @@ public:
     // The title a spec's run will get, or the parser's reason it cannot run.
     static views::ClusterRunPanel::SpecCheck check(const QString& spec);
 
-    // Starts one job computing every run of `specs` on `dataSet`. Starts nothing and
+    // Starts one job computing every run of `specs` on `dataSet`, with the observables'
+    // parameters `observables` ("key=value,...", empty: defaults). Starts nothing and
     // reports failed() when a spec does not parse or a name is taken by a run of the data
     // set, by a run still being computed for it or by another spec.
-    void runs(model::DataSetId dataSet, const QStringList& specs);
+    void runs(model::DataSetId dataSet, const QStringList& specs, const QString& observables = {});
 
 Q_SIGNALS:
     // The runs are in the Workbench; `titles` as "title (name)", in the order asked for.

@@ -1,5 +1,6 @@
 #include "app/MainWindow.h"
 
+#include "app/AnalysisResultsController.h"
 #include "app/ClusterAnalysisController.h"
 #include "app/JobStatusWidget.h"
 #include "views/ClusterRunPanel.h"
@@ -14,6 +15,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -25,6 +27,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QScreen>
 #include <QSettings>
 #include <QSignalBlocker>
@@ -87,6 +90,7 @@ MainWindow::MainWindow(model::Workbench& workbench, QWidget* parent)
 
     createDocks();
     createActions();
+    createAnalysisResultsActions();
     createMenus();
     createToolBar();
     statusBar()->addPermanentWidget(new JobStatusWidget(*jobs_, this));
@@ -145,7 +149,9 @@ void MainWindow::createClusterRunDock() {
     resizeDocks({clusterRunDock_}, {340}, Qt::Horizontal);
 
     connect(clusterRunPanel_, &views::ClusterRunPanel::runsRequested, clusterAnalysis_,
-            &ClusterAnalysisController::runs);
+            [this](model::DataSetId dataSet, const QStringList& specs) {
+                clusterAnalysis_->runs(dataSet, specs);
+            });
     connect(clusterAnalysis_, &ClusterAnalysisController::pendingNamesChanged, clusterRunPanel_,
             &views::ClusterRunPanel::setPendingNames);
     connect(clusterAnalysis_, &ClusterAnalysisController::finished, this,
@@ -244,6 +250,9 @@ void MainWindow::createMenus() {
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     recentMenu_->setObjectName("recentMenu");
     file->addAction(closeDataSetAction_);
+    file->addSeparator();
+    file->addAction(openResultsAction_);
+    file->addAction(saveResultsAction_);
     file->addSeparator();
     QAction* memory =
         file->addAction(tr("Frame &Memory…"), this, &MainWindow::chooseFrameMemoryBudget);
@@ -405,7 +414,13 @@ void MainWindow::connectModel() {
 }
 
 void MainWindow::openFiles(const QStringList& paths) {
-    opener_->open(paths);
+    QStringList trajectories, results;
+    for (const QString& path : paths)
+        (AnalysisResultsController::isResultsFile(path) ? results : trajectories) << path;
+    if (!trajectories.isEmpty())
+        opener_->open(trajectories);
+    if (!results.isEmpty())
+        analysisResults_->open(results);
 }
 
 void MainWindow::report(Severity severity, const QString& message) {
@@ -441,6 +456,100 @@ void MainWindow::showOpenDialog() {
         return;
     settings.setValue(kLastDirectoryKey, QFileInfo(paths.front()).absolutePath());
     openFiles(paths);
+}
+
+void MainWindow::createAnalysisResultsActions() {
+    analysisResults_ =
+        new AnalysisResultsController(workbench_, *jobs_, *opener_, *clusterAnalysis_, this);
+    openResultsAction_ = new QAction(tr("Open Analysis &Results…"), this);
+    openResultsAction_->setObjectName("openResultsAction");
+    openResultsAction_->setStatusTip(
+        tr("Open cluster runs kept by Save Analysis Results or `coalesce analyze` (*.%1)")
+            .arg(AnalysisResultsController::fileSuffix()));
+    connect(openResultsAction_, &QAction::triggered, this, &MainWindow::showOpenResultsDialog);
+    saveResultsAction_ = new QAction(tr("&Save Analysis Results…"), this);
+    saveResultsAction_->setObjectName("saveResultsAction");
+    saveResultsAction_->setStatusTip(tr("Keep the active cluster run in a file to open later"));
+    saveResultsAction_->setEnabled(false);
+    connect(saveResultsAction_, &QAction::triggered, this, &MainWindow::showSaveResultsDialog);
+    connect(&workbench_, &model::Workbench::activeClusterRunChanged, saveResultsAction_,
+            [this](model::ClusterRunId run) {
+                saveResultsAction_->setEnabled(run != model::kNoClusterRun);
+            });
+
+    connect(analysisResults_, &AnalysisResultsController::added, this,
+            [this](const QString&, model::ClusterRunId, const QString& message) {
+                report(Severity::Info, message);
+                statusBar()->showMessage(message, 5000);
+            });
+    connect(analysisResults_, &AnalysisResultsController::saved, this,
+            [this](const QString&, const QString& message) {
+                report(Severity::Info, message);
+                statusBar()->showMessage(message, 5000);
+            });
+    connect(analysisResults_, &AnalysisResultsController::failed, this,
+            [this](const QString& message) { report(Severity::Error, message); });
+    connect(analysisResults_, &AnalysisResultsController::note, this,
+            [this](const QString& message) { report(Severity::Info, message); });
+    connect(analysisResults_, &AnalysisResultsController::recomputeOffered, this,
+            &MainWindow::askToRecompute);
+}
+
+void MainWindow::showOpenResultsDialog() {
+    auto* dialog = new QFileDialog(
+        this, tr("Open Analysis Results"), QSettings().value(kLastDirectoryKey).toString(),
+        tr("Analysis results (*.%1);;All files (*)").arg(AnalysisResultsController::fileSuffix()));
+    dialog->setObjectName("openResultsDialog");
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setFileMode(QFileDialog::ExistingFiles);
+    connect(dialog, &QFileDialog::filesSelected, this, [this](const QStringList& paths) {
+        QSettings().setValue(kLastDirectoryKey, QFileInfo(paths.front()).absolutePath());
+        analysisResults_->open(paths);
+    });
+    dialog->open(); // no nested event loop: jobs and playback go on behind it
+}
+
+void MainWindow::showSaveResultsDialog() {
+    const model::ClusterRunId id = workbench_.activeClusterRun();
+    const auto run = workbench_.clusterRun(id);
+    if (run == nullptr)
+        return;
+    const QString suffix = AnalysisResultsController::fileSuffix();
+    const QString suggested =
+        QDir(QSettings().value(kLastDirectoryKey).toString())
+            .filePath(QString::fromStdString(run->info().name) + '.' + suffix);
+    auto* dialog = new QFileDialog(this, tr("Save Analysis Results"), suggested,
+                                   tr("Analysis results (*.%1)").arg(suffix));
+    dialog->setObjectName("saveResultsDialog");
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setAcceptMode(QFileDialog::AcceptSave);
+    dialog->setDefaultSuffix(suffix);
+    connect(dialog, &QFileDialog::fileSelected, this, [this, id](const QString& path) {
+        QSettings().setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
+        analysisResults_->save(id, path);
+    });
+    dialog->open();
+}
+
+void MainWindow::askToRecompute(int offer, const QString& message, const QString& question) {
+    log_->append(Severity::Warning, message);
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Coalesce — results out of date"), message,
+                                QMessageBox::NoButton, this);
+    box->setObjectName("staleResultsDialog");
+    box->setInformativeText(question);
+    QPushButton* recompute = box->addButton(tr("Recompute"), QMessageBox::AcceptRole);
+    box->addButton(QMessageBox::Cancel);
+    box->setDefaultButton(recompute);
+    box->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setWindowModality(Qt::WindowModal);
+    connect(box, &QDialog::finished, this, [this, box, recompute, offer] {
+        if (box->clickedButton() == recompute)
+            analysisResults_->acceptOffer(offer);
+        else
+            analysisResults_->declineOffer(offer);
+    });
+    box->open();
 }
 
 namespace {

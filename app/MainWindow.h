@@ -36,6 +36,7 @@ class TimelinePanel;
 
 namespace coalesce::app {
 
+class AnalysisResultsController;
 class ClusterAnalysisController;
 
 class MainWindow : public QMainWindow {
@@ -45,7 +46,7 @@ public:
     explicit MainWindow(model::Workbench& workbench, QWidget* parent = nullptr);
 
     // Opens files as background jobs: File ▸ Open, recent files, drag & drop and the
-    // command line all end here.
+    // command line all end here. Results files (*.coalesce-run) open their runs.
     void openFiles(const QStringList& paths);
 
     model::Workbench& workbench() { return workbench_; }
@@ -68,6 +69,13 @@ private:
     // The "Clusters" dock: the table of the active run's clusters at the shown frame.
     void createClusterTableDock();
     void createActions();
+    // File ▸ Open / Save Analysis Results and the controller behind them, which needs the
+    // open and cluster-analysis controllers.
+    void createAnalysisResultsActions();
+    void showOpenResultsDialog();
+    void showSaveResultsDialog();
+    // Asks whether to recompute results that belong to no open trajectory as it is now.
+    void askToRecompute(int offer, const QString& message, const QString& question);
     void createMenus();
     void createToolBar();
     void connectModel();
@@ -101,6 +109,9 @@ private:
     QDockWidget* timelineDock_ = nullptr;
     QDockWidget* logDock_ = nullptr;
     ClusterAnalysisController* clusterAnalysis_ = nullptr;
+    AnalysisResultsController* analysisResults_ = nullptr;
+    QAction* openResultsAction_ = nullptr;
+    QAction* saveResultsAction_ = nullptr;
     views::ClusterRunPanel* clusterRunPanel_ = nullptr;
     QDockWidget* clusterRunDock_ = nullptr;
     views::ClusterTablePanel* clusterTable_ = nullptr;

@@ -14,21 +14,36 @@ namespace {
 struct OpenedTrajectory {
     model::Trajectory trajectory;
     std::shared_ptr<model::io::FrameCache> frames;
+    model::io::TrajectoryStamp stamp;
 };
-
-// The key that tells "the same file": absolute, with symbolic links resolved when the
-// file exists.
-QString canonical(const QString& path) {
-    const QFileInfo info(path);
-    const QString resolved = info.canonicalFilePath();
-    return resolved.isEmpty() ? info.absoluteFilePath() : resolved;
-}
 
 } // namespace
 
 OpenController::OpenController(model::Workbench& workbench, JobRunner& jobs, QObject* parent)
     : QObject(parent), workbench_(workbench), jobs_(jobs) {
     connect(&jobs_, &JobRunner::jobCancelled, this, &OpenController::forgetCancelled);
+    connect(&workbench_, &model::Workbench::dataSetRemoved, this,
+            [this](model::DataSetId id) { stamps_.remove(id); });
+}
+
+QString OpenController::canonicalPath(const QString& path) {
+    const QFileInfo info(path);
+    const QString resolved = info.canonicalFilePath();
+    return resolved.isEmpty() ? info.absoluteFilePath() : resolved;
+}
+
+model::DataSetId OpenController::openDataSet(const QString& path) const {
+    const QString key = canonicalPath(path);
+    for (const model::DataSet* dataSet : workbench_.dataSets())
+        if (canonicalPath(
+                QFile::decodeName(QByteArray::fromStdString(dataSet->trajectory().path))) == key)
+            return dataSet->id();
+    return model::kNoDataSet;
+}
+
+const model::io::TrajectoryStamp* OpenController::stampAtOpen(model::DataSetId id) const {
+    const auto it = stamps_.constFind(id);
+    return it == stamps_.cend() ? nullptr : &it.value();
 }
 
 void OpenController::open(const QStringList& paths) {
@@ -37,13 +52,12 @@ void OpenController::open(const QStringList& paths) {
 }
 
 void OpenController::openOne(const QString& path) {
-    const QString key = canonical(path);
-    for (const model::DataSet* dataSet : workbench_.dataSets())
-        if (canonical(QString::fromStdString(dataSet->trajectory().path)) == key) {
-            workbench_.setCurrentDataSet(dataSet->id());
-            Q_EMIT alreadyOpen(path, dataSet->id());
-            return;
-        }
+    const QString key = canonicalPath(path);
+    if (const model::DataSetId open = openDataSet(path); open != model::kNoDataSet) {
+        workbench_.setCurrentDataSet(open);
+        Q_EMIT alreadyOpen(path, open);
+        return;
+    }
     if (inFlight_.contains(key))
         return;
 
@@ -53,8 +67,10 @@ void OpenController::openOne(const QString& path) {
     model::io::FrameCache::Options cacheOptions;
     cacheOptions.budgetBytes = workbench_.frameMemoryBudget() / (workbench_.dataSets().size() + 1);
     auto work = [nativePath, cacheOptions](model::ProgressToken& progress) {
-        OpenedTrajectory result{model::io::openTrajectory(nativePath, progress), nullptr};
+        OpenedTrajectory result{model::io::openTrajectory(nativePath, progress), nullptr, {}};
         progress.throwIfCancelled();
+        // As `coalesce analyze` stamps its results: the file as named, .gz included.
+        result.stamp = model::io::stampOf(nativePath, result.trajectory.frameCount());
         result.frames =
             std::make_shared<model::io::FrameCache>(result.trajectory.frames, cacheOptions);
         // The first frame is what the user sees first: load it here, off the GUI thread.
@@ -68,6 +84,7 @@ void OpenController::openOne(const QString& path) {
         const std::vector<std::string> warnings = result.trajectory.warnings;
         const model::DataSetId id =
             workbench_.addDataSet(std::move(result.trajectory), std::move(result.frames));
+        stamps_.insert(id, std::move(result.stamp));
         for (const std::string& text : warnings)
             Q_EMIT warning(QString::fromStdString(text));
         Q_EMIT opened(path, id);

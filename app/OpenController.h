@@ -2,11 +2,14 @@
 // Opens trajectory files for the GUI: each file is indexed (openTrajectory) and its
 // first frame loaded as a background job, then the data set goes into the Workbench on
 // the GUI thread. The File menu, drag & drop and the command line all come through here.
-// GUI thread only; references the Workbench and JobRunner, which must outlive it.
+// Keeps the stamp (size, mtime, frames) each file had when opened, which results files are
+// checked against. GUI thread only; references the Workbench and JobRunner, which must
+// outlive it.
 
 #include "app/JobRunner.h"
 #include "model/DataSet.h"
 #include "model/Workbench.h"
+#include "model/io/ClusterRunFile.h"
 
 #include <QHash>
 #include <QObject>
@@ -25,6 +28,15 @@ public:
     // being opened is not started twice.
     void open(const QStringList& paths);
 
+    // The key that tells "the same file": absolute, with symbolic links resolved when the
+    // file exists.
+    static QString canonicalPath(const QString& path);
+    // The open data set whose trajectory is the file at `path`; kNoDataSet when none is.
+    model::DataSetId openDataSet(const QString& path) const;
+    // The trajectory file as it was when its data set was opened here; nullptr for a data
+    // set this controller did not open.
+    const model::io::TrajectoryStamp* stampAtOpen(model::DataSetId id) const;
+
 Q_SIGNALS:
     void opened(const QString& path, coalesce::model::DataSetId id);
     void alreadyOpen(const QString& path, coalesce::model::DataSetId id);
@@ -42,6 +54,7 @@ private:
     JobRunner& jobs_;
     QHash<QString, JobRunner::JobId> inFlight_; // canonical path → its job
     QHash<QString, QString> pathsAsGiven_;      // canonical path → as the user named it
+    QHash<model::DataSetId, model::io::TrajectoryStamp> stamps_;
 };
 
 } // namespace coalesce::app

@@ -10,31 +10,25 @@
 // cluster/atom report.
 
 #include "algorithms/CriterionRegistry.h"
+#include "bench/BenchSupport.h"
+#include "model/data/ClusterLabelSeries.h"
 #include "model/data/Error.h"
 #include "model/io/FrameMemoryPolicy.h"
-#include "model/io/TrajectoryOpener.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
-#include <ctime>
-#include <filesystem>
 #include <sched.h>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace {
 
 using namespace coalesce;
 
-int usage() {
-    std::fprintf(stderr, "usage: coalesce_bench_cluster FILE [--threads N] [--repeats R] "
-                         "[--criteria a,b,...] [--cutoff RC] [--neighbours K] [--min-size M]\n");
-    return 2;
-}
+constexpr char kSynopsis[] = "coalesce_bench_cluster FILE [--threads N] [--repeats R] "
+                             "[--criteria a,b,...] [--cutoff RC] [--neighbours K] [--min-size M]";
 
 cpu_set_t affinity() {
     cpu_set_t current;
@@ -59,19 +53,6 @@ void pinToCpus(unsigned threads) {
                            model::ErrorContext::inFile({}, "--threads", std::to_string(threads)));
     if (sched_setaffinity(0, sizeof pinned, &pinned) != 0)
         throw model::Error("cannot set the CPU affinity");
-}
-
-// Process CPU time, all threads: beside the wall time it shows how much a busy machine took.
-double cpuMilliseconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
-}
-
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    const std::size_t half = values.size() / 2;
-    return values.size() % 2 == 1 ? values[half] : 0.5 * (values[half - 1] + values[half]);
 }
 
 std::vector<std::string> split(const std::string& list) {
@@ -102,62 +83,44 @@ int main(int argc, char** argv) {
     std::string path, criteria = "distance,geometric", cutoff = "1.5", neighbours = "4",
                       minSize = "1";
     unsigned threads = 0, repeats = 5;
-    for (int i = 1; i < argc; ++i) {
-        const bool hasValue = i + 1 < argc;
-        if (std::strcmp(argv[i], "--threads") == 0 && hasValue)
-            threads = static_cast<unsigned>(std::stoul(argv[++i]));
-        else if (std::strcmp(argv[i], "--repeats") == 0 && hasValue)
-            repeats = static_cast<unsigned>(std::stoul(argv[++i]));
-        else if (std::strcmp(argv[i], "--criteria") == 0 && hasValue)
-            criteria = argv[++i];
-        else if (std::strcmp(argv[i], "--cutoff") == 0 && hasValue)
-            cutoff = argv[++i];
-        else if (std::strcmp(argv[i], "--neighbours") == 0 && hasValue)
-            neighbours = argv[++i];
-        else if (std::strcmp(argv[i], "--min-size") == 0 && hasValue)
-            minSize = argv[++i];
-        else if (path.empty() && argv[i][0] != '-')
-            path = argv[i];
-        else
-            return usage();
-    }
-    if (path.empty() || repeats == 0)
-        return usage();
+    if (!bench::parseArguments(argc, argv, path,
+                               {{"--threads", bench::into(threads)},
+                                {"--repeats", bench::into(repeats)},
+                                {"--criteria", bench::into(criteria)},
+                                {"--cutoff", bench::into(cutoff)},
+                                {"--neighbours", bench::into(neighbours)},
+                                {"--min-size", bench::into(minSize)}}) ||
+        path.empty() || repeats == 0)
+        return bench::usage(kSynopsis);
 
-    std::error_code ignored;
-    const std::filesystem::path cache = std::filesystem::temp_directory_path() /
-                                        ("coalesce_bench_cluster." + std::to_string(getpid()));
+    const bench::ScratchDirectory cache("coalesce_bench_cluster");
     try {
         if (threads != 0)
             pinToCpus(threads);
         const cpu_set_t cpus = affinity();
         const int usable = CPU_COUNT(&cpus);
-        model::io::OpenOptions options;
-        options.cacheDirectory = cache;
-        options.useIndexCache = false;
         model::ProgressToken progress;
-        const model::Trajectory trajectory = model::io::openTrajectory(path, progress, options);
+        const model::Trajectory trajectory = bench::openCold(path, cache, progress);
         const auto frame = trajectory.frames->readFrame(0);
         for (const std::string& kind : split(criteria)) {
             const algorithms::ClusterCriterion& criterion =
                 algorithms::CriterionRegistry::instance().get(kind);
             const model::ParameterValues values =
                 criterion.parse(parameterText(kind, cutoff, neighbours, minSize));
-            if (kind == "energy" && !frame->hasVelocities()) {
-                std::printf("{\"criterion\": \"energy\", \"skipped\": \"no velocities\"}\n");
+            if (kind == "hill" && !frame->hasVelocities()) {
+                std::printf("{\"criterion\": \"hill\", \"skipped\": \"no velocities\"}\n");
                 continue;
             }
             model::ClusterLabels labels;
             std::vector<double> ms, cpuMs;
             for (unsigned r = 0; r <= repeats; ++r) {
-                const double cpuStart = cpuMilliseconds();
+                const double cpuStart = bench::cpuSeconds();
                 const auto start = std::chrono::steady_clock::now();
                 labels = criterion.label(*frame, trajectory.types, values, progress, path);
-                const std::chrono::duration<double, std::milli> took =
-                    std::chrono::steady_clock::now() - start;
+                const double took = bench::millisecondsSince(start);
                 if (r > 0) { // the first run warms caches and the allocator
-                    ms.push_back(took.count());
-                    cpuMs.push_back(cpuMilliseconds() - cpuStart);
+                    ms.push_back(took);
+                    cpuMs.push_back(1e3 * (bench::cpuSeconds() - cpuStart));
                 }
             }
             std::sort(ms.begin(), ms.end());
@@ -167,20 +130,26 @@ int main(int argc, char** argv) {
             std::size_t clustered = 0;
             for (const std::uint32_t size : sizes)
                 clustered += size;
+            // What a run keeps of each further frame in its compact label store (the ID list
+            // is shared while the particle set does not change).
+            model::ClusterLabelSeries store;
+            store.append(frame->ids, labels);
+            const std::size_t oneFrame = store.memoryBytes();
+            store.append(frame->ids, labels);
+            const std::size_t labelBytes = store.memoryBytes() - oneFrame;
             std::printf("{\"criterion\": \"%s\", \"parameters\": \"%s\", \"threads\": %d, "
                         "\"particles\": %zu, \"clusters\": %zu, \"largest\": %u, "
                         "\"clustered\": %zu, \"repeats\": %u, \"ms_median\": %.2f, "
-                        "\"ms_min\": %.2f, \"ms_max\": %.2f, \"cpu_ms_median\": %.2f}\n",
+                        "\"ms_min\": %.2f, \"ms_max\": %.2f, \"cpu_ms_median\": %.2f, "
+                        "\"label_bytes_per_frame\": %zu}\n",
                         kind.c_str(), parameterText(kind, cutoff, neighbours, minSize).c_str(),
                         usable, frame->size(), labels.clusterCount(), largest, clustered, repeats,
-                        median(ms), ms.front(), ms.back(), median(cpuMs));
+                        bench::median(ms), ms.front(), ms.back(), bench::median(cpuMs), labelBytes);
             std::fflush(stdout);
         }
     } catch (const std::exception& error) {
         std::fprintf(stderr, "coalesce_bench_cluster: %s\n", error.what());
-        std::filesystem::remove_all(cache, ignored);
         return 1;
     }
-    std::filesystem::remove_all(cache, ignored);
     return 0;
 }

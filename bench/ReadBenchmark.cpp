@@ -5,6 +5,7 @@
 // atom lines split over M threads. Prints one JSON line; mb_per_s counts both phases, the
 // same span the peer tools' t_read covers (open -> all frames in memory).
 
+#include "bench/BenchSupport.h"
 #include "model/data/Error.h"
 #include "model/io/FormatRegistry.h"
 #include "model/io/FrameMemoryPolicy.h"
@@ -14,24 +15,13 @@
 
 #include <chrono>
 #include <cstdio>
-#include <cstring>
-#include <ctime>
 #include <memory>
 #include <string>
 
 namespace {
 
 using namespace coalesce::model;
-
-double seconds(std::chrono::steady_clock::time_point since) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
-double cpuSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+namespace bench = coalesce::bench;
 
 double positionSum(const ParticleFrame& frame) {
     double sum = 0.0;
@@ -40,12 +30,8 @@ double positionSum(const ParticleFrame& frame) {
     return sum;
 }
 
-int usage() {
-    std::fprintf(
-        stderr,
-        "usage: coalesce_bench_read FILE [--threads N] [--chunk-threads M] [--format KEY]\n");
-    return 2;
-}
+constexpr char kSynopsis[] =
+    "coalesce_bench_read FILE [--threads N] [--chunk-threads M] [--format KEY]";
 
 } // namespace
 
@@ -56,25 +42,16 @@ int main(int argc, char** argv) {
     unsigned threads = 1;
     unsigned chunkThreads = 1;
     std::string formatKey;
-    for (int i = 1; i < argc; ++i) {
-        const bool hasValue = i + 1 < argc;
-        if (std::strcmp(argv[i], "--threads") == 0 && hasValue)
-            threads = static_cast<unsigned>(std::stoul(argv[++i]));
-        else if (std::strcmp(argv[i], "--chunk-threads") == 0 && hasValue)
-            chunkThreads = static_cast<unsigned>(std::stoul(argv[++i]));
-        else if (std::strcmp(argv[i], "--format") == 0 && i + 1 < argc)
-            formatKey = argv[++i];
-        else if (path.empty() && argv[i][0] != '-')
-            path = argv[i];
-        else
-            return usage();
-    }
-    if (path.empty() || threads == 0 || chunkThreads == 0)
-        return usage();
+    if (!bench::parseArguments(argc, argv, path,
+                               {{"--threads", bench::into(threads)},
+                                {"--chunk-threads", bench::into(chunkThreads)},
+                                {"--format", bench::into(formatKey)}}) ||
+        path.empty() || threads == 0 || chunkThreads == 0)
+        return bench::usage(kSynopsis);
 
     try {
         const auto start = std::chrono::steady_clock::now();
-        const double cpuStart = cpuSeconds();
+        const double cpuStart = bench::cpuSeconds();
         auto file = std::make_shared<const io::RandomAccessFile>(path);
         const io::LammpsDumpFormat lammps(io::LammpsDumpFormat::Options{chunkThreads});
         const io::TrajectoryFormat* format =
@@ -84,7 +61,7 @@ int main(int argc, char** argv) {
         io::FrameIndex index;
         ProgressToken progress;
         format->index(*file, path, index, progress);
-        const double tIndex = seconds(start);
+        const double tIndex = bench::secondsSince(start);
 
         const io::IndexedFrameSource source(file, path, index, *format);
         io::ParallelFrameReader reader(source, io::ParallelFrameReader::Options{threads});
@@ -100,8 +77,8 @@ int main(int argc, char** argv) {
             if (i + 1 == source.frameCount())
                 sumLast = positionSum(*frame);
         });
-        const double tRead = seconds(readStart);
-        const double tCpu = cpuSeconds() - cpuStart;
+        const double tRead = bench::secondsSince(readStart);
+        const double tCpu = bench::cpuSeconds() - cpuStart;
         const double bytes = static_cast<double>(file->size());
         std::printf("{\"tool\": \"coalesce\", \"threads\": %u, "
                     "\"chunk_threads\": %u, \"frames\": %zu, \"atoms\": %zu, \"has_vel\": %s, "

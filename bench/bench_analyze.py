@@ -51,12 +51,16 @@ COALESCE_CRITERIA = {
     "hill": "hill:epsilon=1,sigma=1,mass=1,rc=2.5",
 }
 # Coalesce configurations timed: name -> criteria kinds.
+# (name, criteria, --tables): the full analysis writes every table; the "labels only" rows
+# write what the peers write (one label per atom and frame) after the same full analysis.
 CONFIGS = [
-    ("all three", ["distance", "geometric", "hill"]),
-    ("distance + geometric", ["distance", "geometric"]),
-    ("distance", ["distance"]),
-    ("geometric", ["geometric"]),
-    ("hill", ["hill"]),
+    ("all three", ["distance", "geometric", "hill"], None),
+    ("distance + geometric", ["distance", "geometric"], None),
+    ("distance", ["distance"], None),
+    ("geometric", ["geometric"], None),
+    ("hill", ["hill"], None),
+    ("distance + geometric, labels only", ["distance", "geometric"], "labels"),
+    ("hill, labels only", ["hill"], "labels"),
 ]
 TARGET_ALL_S = 5.0
 TARGET_RATIO = 10.0
@@ -169,8 +173,9 @@ def run_python(traj, work):
     return stats, out
 
 
-def run_coalesce(exe, traj, work, name, kinds):
-    folder = os.path.join(work, "coalesce", name.replace(" + ", "+").replace(" ", "-"))
+def run_coalesce(exe, traj, work, name, kinds, tables):
+    folder = os.path.join(work, "coalesce",
+                          name.replace(" + ", "+").replace(", ", "_").replace(" ", "-"))
     cache = folder + ".cache"
     for path in (folder, cache):
         shutil.rmtree(path, ignore_errors=True)
@@ -179,6 +184,8 @@ def run_coalesce(exe, traj, work, name, kinds):
     for kind in kinds:
         cmd += ["--criterion", COALESCE_CRITERIA[kind]]
     cmd += ["--out", folder]
+    if tables:
+        cmd += ["--tables", tables]
     stats, _ = timed(cmd, folder + ".out", env={"XDG_CACHE_HOME": cache})
     for kind in kinds:
         labels = os.path.join(folder, kind, "labels.csv")
@@ -246,10 +253,10 @@ def main():
           f"load1={python['load1']:.2f}", file=sys.stderr, flush=True)
 
     rows = []  # (name, kinds, runs, output folder of the last run)
-    for name, kinds in CONFIGS:
+    for name, kinds, tables in CONFIGS:
         runs, folder = [], None
         for r in range(a.runs):
-            stats, folder = run_coalesce(exe, traj, work, name, kinds)
+            stats, folder = run_coalesce(exe, traj, work, name, kinds, tables)
             runs.append(stats)
             print(f"#   Coalesce {name} run {r}: {stats['wall']:.3f} s, cpu {stats['cpu']:.2f} s, "
                   f"load1={stats['load1']:.2f}", file=sys.stderr, flush=True)
@@ -292,6 +299,9 @@ def main():
         (">= 10x LAMMPS rerun (distance + geometric)", x_lammps, x_lammps >= TARGET_RATIO),
         (">= 10x hill_reference.py (hill)", x_python, x_python >= TARGET_RATIO),
     ]
+    print(f"\nLike for like (labels only, as the peers write): x LAMMPS "
+          f"{lammps['wall'] / medians['distance + geometric, labels only']:.1f}, x Python "
+          f"{python['wall'] / medians['hill, labels only']:.1f}")
     all_folder = rows[0][3]
     comparisons = [
         ("distance vs LAMMPS c_clu_dist", os.path.join(all_folder, "distance", "labels.csv"),

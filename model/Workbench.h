@@ -16,6 +16,7 @@
 #include <QString>
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace coalesce::model {
@@ -85,6 +86,11 @@ public:
     std::vector<ClusterRunId> clusterRuns(DataSetId id) const;            // in the order added
     std::shared_ptr<const ClusterRun> clusterRun(ClusterRunId run) const; // nullptr if unknown
     DataSetId dataSetOfClusterRun(ClusterRunId run) const;                // kNoDataSet if unknown
+    // `base` when no run of the data set and none of `alsoTaken` has that name, else the first
+    // free of ROOT-2, ROOT-3, ... where ROOT is `base` without a "-N" suffix: a copy of
+    // "geometric-2" is "geometric-3", not "geometric-2-2". Names only, nothing is reserved.
+    std::string freeClusterRunName(DataSetId id, const std::string& base,
+                                   const std::vector<std::string>& alsoTaken = {}) const;
     // The run whose clusters the views show (colours, table); kNoClusterRun for none. Set to
     // a run of another data set, that data set becomes current.
     ClusterRunId activeClusterRun() const { return activeRun_; }

@@ -60,6 +60,8 @@ coalesce_add_gui_test(ClusterColouringTest gui/ClusterColouringTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(ClusterRunPanelTest gui/ClusterRunPanelTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(OpenResultsTest gui/OpenResultsTest.cpp
+    LIBS coalesce_gui coalesce_algorithms)
 # app (GUI shell)
 coalesce_add_unit_test(JobRunnerTest app/JobRunnerTest.cpp LIBS coalesce_gui)
 # app (command line): runs the real executable
@@ -77,6 +79,7 @@ coalesce_add_unit_test(CriteriaTest algorithms/CriteriaTest.cpp LIBS coalesce_al
 coalesce_add_unit_test(ClusterPropertiesCalculatorTest algorithms/ClusterPropertiesCalculatorTest.cpp
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(ClusterTrackerTest algorithms/ClusterTrackerTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(OverlapMatrixTest algorithms/OverlapMatrixTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(ObservablesCalculatorTest algorithms/ObservablesCalculatorTest.cpp
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(FlowGroupExtractorTest algorithms/FlowGroupExtractorTest.cpp

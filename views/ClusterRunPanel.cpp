@@ -12,7 +12,6 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QSignalBlocker>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -285,26 +284,18 @@ void ClusterRunPanel::setPendingNames(model::DataSetId dataSet, const QStringLis
     syncPreview();
 }
 
-QStringList ClusterRunPanel::takenNames() const {
-    QStringList names = pendingNames_.value(workbench_.currentDataSetId());
-    for (const model::ClusterRunId id : workbench_.clusterRuns(workbench_.currentDataSetId()))
-        if (const auto run = workbench_.clusterRun(id))
-            names << toQt(run->info().name);
+std::vector<std::string> ClusterRunPanel::unfinishedNames() const {
+    std::vector<std::string> names;
+    for (const QString& name : pendingNames_.value(workbench_.currentDataSetId()))
+        names.push_back(name.toStdString());
     for (const Queued& q : queue_)
-        names << q.name;
+        names.push_back(q.name.toStdString());
     return names;
 }
 
 QString ClusterRunPanel::uniqueName(const QString& base) const {
-    const QStringList taken = takenNames();
-    if (!taken.contains(base))
-        return base;
-    // A copy of "geometric-2" is "geometric-3", not "geometric-2-2".
-    QString root = base;
-    root.remove(QRegularExpression(QStringLiteral("-\\d+$")));
-    for (int n = 2;; ++n)
-        if (const QString name = QStringLiteral("%1-%2").arg(root).arg(n); !taken.contains(name))
-            return name;
+    return toQt(workbench_.freeClusterRunName(workbench_.currentDataSetId(), base.toStdString(),
+                                              unfinishedNames()));
 }
 
 void ClusterRunPanel::syncName() {
@@ -322,7 +313,7 @@ void ClusterRunPanel::syncPreview() {
         error = parameters_->errorText();
     else if (!runParameters_->isValid())
         error = runParameters_->errorText();
-    else if (takenNames().contains(name()))
+    else if (uniqueName(name()) != name())
         error = tr("A run named '%1' exists, is being computed or is queued; choose another name.")
                     .arg(name());
     else if (check_) {

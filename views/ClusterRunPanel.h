@@ -12,6 +12,7 @@
 #include <QStringList>
 #include <QWidget>
 #include <functional>
+#include <string>
 #include <vector>
 
 class QComboBox;
@@ -82,8 +83,10 @@ private:
     void removeSelectedRun();
     void editCopyOfSelectedRun();
     model::ClusterRunId selectedRun() const;
-    // Names of the current data set's runs and of the queue: a new run needs another one.
-    QStringList takenNames() const;
+    // Names of the current data set's runs being computed and of the queue: taken like those
+    // of its finished runs.
+    std::vector<std::string> unfinishedNames() const;
+    // `base`, or the Workbench's next free name for it when a run has or will have it.
     QString uniqueName(const QString& base) const;
 
     model::Workbench& workbench_;

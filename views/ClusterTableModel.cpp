@@ -11,7 +11,16 @@ struct ColumnText {
     const char* header;
     const char* csv;
     const char* tooltip;
+    const char* tooltipArgument = nullptr; // fills the tooltip's %1, translated
 };
+
+// The three centre columns and the three semi-axis columns differ only in the axis they name.
+constexpr const char* kCentreTooltip =
+    QT_TRANSLATE_NOOP("ClusterTableModel", "Centre of mass %1, unwrapped across periodic "
+                                           "boundaries, in the trajectory's length unit (σ)");
+constexpr const char* kSemiAxisTooltip =
+    QT_TRANSLATE_NOOP("ClusterTableModel", "%1 semi-axis of the cluster's PCA ellipsoid, in the "
+                                           "trajectory's length unit (σ)");
 
 // Indexed by ClusterTableModel::Column.
 constexpr ColumnText kColumns[] = {
@@ -31,27 +40,18 @@ constexpr ColumnText kColumns[] = {
     {QT_TRANSLATE_NOOP("ClusterTableModel", "Mass"), "mass",
      QT_TRANSLATE_NOOP("ClusterTableModel",
                        "Total mass, in the trajectory's mass unit (m in LJ reduced units)")},
-    {QT_TRANSLATE_NOOP("ClusterTableModel", "x"), "x",
-     QT_TRANSLATE_NOOP("ClusterTableModel", "Centre of mass x, unwrapped across periodic "
-                                            "boundaries, in the trajectory's length unit (σ)")},
-    {QT_TRANSLATE_NOOP("ClusterTableModel", "y"), "y",
-     QT_TRANSLATE_NOOP("ClusterTableModel", "Centre of mass y, unwrapped across periodic "
-                                            "boundaries, in the trajectory's length unit (σ)")},
-    {QT_TRANSLATE_NOOP("ClusterTableModel", "z"), "z",
-     QT_TRANSLATE_NOOP("ClusterTableModel", "Centre of mass z, unwrapped across periodic "
-                                            "boundaries, in the trajectory's length unit (σ)")},
+    {QT_TRANSLATE_NOOP("ClusterTableModel", "x"), "x", kCentreTooltip, "x"},
+    {QT_TRANSLATE_NOOP("ClusterTableModel", "y"), "y", kCentreTooltip, "y"},
+    {QT_TRANSLATE_NOOP("ClusterTableModel", "z"), "z", kCentreTooltip, "z"},
     {QT_TRANSLATE_NOOP("ClusterTableModel", "Rg"), "rg",
      QT_TRANSLATE_NOOP("ClusterTableModel",
                        "Radius of gyration (mass-weighted), in the trajectory's length unit (σ)")},
-    {QT_TRANSLATE_NOOP("ClusterTableModel", "a"), "a",
-     QT_TRANSLATE_NOOP("ClusterTableModel", "Largest semi-axis of the cluster's PCA ellipsoid, "
-                                            "in the trajectory's length unit (σ)")},
-    {QT_TRANSLATE_NOOP("ClusterTableModel", "b"), "b",
-     QT_TRANSLATE_NOOP("ClusterTableModel", "Middle semi-axis of the cluster's PCA ellipsoid, "
-                                            "in the trajectory's length unit (σ)")},
-    {QT_TRANSLATE_NOOP("ClusterTableModel", "c"), "c",
-     QT_TRANSLATE_NOOP("ClusterTableModel", "Smallest semi-axis of the cluster's PCA ellipsoid, "
-                                            "in the trajectory's length unit (σ)")},
+    {QT_TRANSLATE_NOOP("ClusterTableModel", "a"), "a", kSemiAxisTooltip,
+     QT_TRANSLATE_NOOP("ClusterTableModel", "Largest")},
+    {QT_TRANSLATE_NOOP("ClusterTableModel", "b"), "b", kSemiAxisTooltip,
+     QT_TRANSLATE_NOOP("ClusterTableModel", "Middle")},
+    {QT_TRANSLATE_NOOP("ClusterTableModel", "c"), "c", kSemiAxisTooltip,
+     QT_TRANSLATE_NOOP("ClusterTableModel", "Smallest")},
 };
 static_assert(std::size(kColumns) == ClusterTableModel::ColumnCount);
 
@@ -171,8 +171,11 @@ QVariant ClusterTableModel::headerData(int section, Qt::Orientation orientation,
     switch (role) {
     case Qt::DisplayRole:
         return tr(kColumns[section].header);
-    case Qt::ToolTipRole:
-        return tr(kColumns[section].tooltip);
+    case Qt::ToolTipRole: {
+        const ColumnText& column = kColumns[section];
+        const QString tooltip = tr(column.tooltip);
+        return column.tooltipArgument ? tooltip.arg(tr(column.tooltipArgument)) : tooltip;
+    }
     default:
         return {};
     }

@@ -3,6 +3,7 @@
 #include "model/io/AtomicFileWriter.h"
 
 #include <charconv>
+#include <future>
 #include <string_view>
 
 namespace coalesce::model::io {
@@ -22,6 +23,8 @@ public:
     CsvFile& operator<<(std::uint64_t v) { return number(v); }
     CsvFile& operator<<(std::uint32_t v) { return number(v); }
     CsvFile& operator<<(double v) { return number(v); }
+    // Geometry derived from positions stored with ~7 digits: float precision is all it has.
+    CsvFile& geometry(double v) { return number(static_cast<float>(v)); }
     CsvFile& operator<<(std::string_view text) {
         separate();
         row_ += text;
@@ -103,11 +106,13 @@ void writeClusters(const ClusterRun& run, const std::string& directory) {
                 csv << *growth;
             else
                 csv.empty();
-            csv << c.mass << c.centre.x << c.centre.y << c.centre.z << c.radiusOfGyration
-                << c.ellipsoid.radii.x << c.ellipsoid.radii.y << c.ellipsoid.radii.z;
+            csv << c.mass;
+            for (const double v : {c.centre.x, c.centre.y, c.centre.z, c.radiusOfGyration,
+                                   c.ellipsoid.radii.x, c.ellipsoid.radii.y, c.ellipsoid.radii.z})
+                csv.geometry(v);
             for (int axis = 0; axis < 3; ++axis)
                 for (int k = 0; k < 3; ++k)
-                    csv << c.ellipsoid.axes[axis][k];
+                    csv.geometry(c.ellipsoid.axes[axis][k]);
             csv.endRow();
         }
     csv.commit();
@@ -221,16 +226,37 @@ void writeObservables(const ClusterRun& run, const std::string& directory) {
 
 } // namespace
 
+const std::vector<std::string>& clusterRunTableGroups() {
+    static const std::vector<std::string> groups{"labels", "clusters", "tracks", "flowgroups",
+                                                 "observables"};
+    return groups;
+}
+
 void writeClusterRunCsv(const ClusterRun& run, const std::string& directory,
-                        const FlowGroupPredicate& keepsFlowGroup, ProgressToken& progress) {
+                        const FlowGroupPredicate& keepsFlowGroup, ProgressToken& progress,
+                        const std::set<std::string, std::less<>>& groups) {
+    const auto wanted = [&](std::string_view group) {
+        return groups.empty() || groups.contains(group);
+    };
     progress.setTotal(run.frameCount());
     progress.setDone(0);
-    writeLabels(run, directory, progress);
-    writeClusters(run, directory);
-    writeTracks(run, directory);
-    writeEvents(run, directory);
-    writeFlowGroups(run, directory, keepsFlowGroup);
-    writeObservables(run, directory);
+    // labels.csv is the largest table by far: written beside the others.
+    std::future<void> labels;
+    if (wanted("labels"))
+        labels = std::async(std::launch::async, [&] { writeLabels(run, directory, progress); });
+    if (wanted("clusters"))
+        writeClusters(run, directory);
+    if (wanted("tracks")) {
+        writeTracks(run, directory);
+        writeEvents(run, directory);
+    }
+    if (wanted("flowgroups"))
+        writeFlowGroups(run, directory, keepsFlowGroup);
+    if (wanted("observables"))
+        writeObservables(run, directory);
+    if (labels.valid())
+        labels.get(); // rethrows its error
+    progress.setDone(run.frameCount());
 }
 
 } // namespace coalesce::model::io

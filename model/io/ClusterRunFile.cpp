@@ -97,13 +97,23 @@ std::string utcTime(std::int64_t nanoseconds) {
 // ---- writing ---------------------------------------------------------------------------
 
 // Appends one section after another, keeping the CRC-32 and extent of the current one.
+// Values are staged in a block: zlib's crc32 costs far more per call than per byte.
 class SectionWriter {
 public:
-    explicit SectionWriter(AtomicFileWriter& out) : out_(out), start_(out.size()) {}
+    explicit SectionWriter(AtomicFileWriter& out) : out_(out), start_(out.size()) {
+        staged_.reserve(kBlockBytes);
+    }
 
     void bytes(const void* data, std::size_t count) {
-        out_.append(data, count);
-        crc_ = crcUpdate(crc_, data, count);
+        if (staged_.size() + count > kBlockBytes)
+            flush();
+        if (count >= kBlockBytes) {
+            out_.append(data, count);
+            crc_ = crcUpdate(crc_, data, count);
+            return;
+        }
+        const auto* p = static_cast<const char*>(data);
+        staged_.insert(staged_.end(), p, p + count);
     }
     void u8(std::uint8_t v) { bytes(&v, sizeof v); }
     void u32(std::uint32_t v) { bytes(&v, sizeof v); }
@@ -131,6 +141,7 @@ public:
     }
 
     TableEntry finish() {
+        flush();
         const TableEntry entry{crc_, start_, out_.size() - start_};
         start_ = out_.size();
         crc_ = 0;
@@ -138,9 +149,18 @@ public:
     }
 
 private:
+    static constexpr std::size_t kBlockBytes = 1 << 16;
+
+    void flush() {
+        out_.append(staged_.data(), staged_.size());
+        crc_ = crcUpdate(crc_, staged_.data(), staged_.size());
+        staged_.clear();
+    }
+
     AtomicFileWriter& out_;
     std::uint64_t start_;
     std::uint32_t crc_ = 0;
+    std::vector<char> staged_;
 };
 
 json headerOf(const ClusterRun& run, const TrajectoryStamp& stamp) {

@@ -6,12 +6,12 @@
 #include "model/data/Error.h"
 #include "model/io/TrajectoryOpener.h"
 #include "tests/support/DevTrajectory.h"
+#include "tests/support/FrameBuilder.h"
 
 #include <QTemporaryDir>
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
-#include <numeric>
 
 using namespace coalesce;
 using namespace coalesce::algorithms;
@@ -20,30 +20,12 @@ namespace {
 
 constexpr auto kIneligible = model::ClusterLabels::kIneligible;
 
-// A frame of particles of one type "A" (mass 1) unless `typeIndices` says otherwise.
+// A frame of particles with IDs 1, 2, ... of one type "A" unless `typeIndices` says otherwise.
 model::ParticleFrame makeFrame(const model::Box& box, std::vector<glm::dvec3> positions,
                                std::vector<std::uint32_t> typeIndices = {},
                                std::vector<std::string> typeNames = {"A"}) {
-    model::ParticleFrame frame;
-    frame.box = box;
-    frame.positions = std::move(positions);
-    frame.ids.resize(frame.positions.size());
-    std::iota(frame.ids.begin(), frame.ids.end(), 1);
-    frame.typeIndices =
-        typeIndices.empty() ? std::vector<std::uint32_t>(frame.size(), 0) : std::move(typeIndices);
-    frame.typeNames = std::move(typeNames);
-    return frame;
-}
-
-model::ParticleTypes typesWithMasses(const std::vector<std::pair<std::string, double>>& masses) {
-    model::ParticleTypes types;
-    for (const auto& [name, mass] : masses) {
-        const std::size_t index = types.ensure(name);
-        model::ParticleType type = types[index];
-        type.mass = mass;
-        types.set(index, type);
-    }
-    return types;
+    return tests::frameOfParticles(box, std::move(positions), 1, std::move(typeIndices),
+                                   std::move(typeNames));
 }
 
 // Every particle in one cluster.
@@ -64,7 +46,7 @@ TEST(ClusterPropertiesCalculatorTest, HandComputedPointsGiveTheExactMassWeighted
     const model::ParticleFrame frame = makeFrame(
         kOpenBox, {base, base + glm::dvec3{4, 0, 0}, base + glm::dvec3{3, 2, 0}, {1, 1, 1}},
         {0, 1, 2, 0}, {"A", "B", "C"});
-    const model::ParticleTypes types = typesWithMasses({{"A", 1.0}, {"B", 3.0}, {"C", 2.0}});
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}, {"B", 3.0}, {"C", 2.0}});
     const model::ClusterLabels labels({0, 0, 0, kIneligible}, 2);
 
     const model::ClusterProperties properties =
@@ -111,7 +93,7 @@ TEST(ClusterPropertiesCalculatorTest, SampledSolidEllipsoidGivesBackItsSemiAxesA
                     points.push_back(kOpenBox.centre() + rotation * p);
             }
     const model::ParticleFrame frame = makeFrame(kOpenBox, points);
-    const model::ParticleTypes types = typesWithMasses({{"A", 1.0}});
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}});
 
     const model::ClusterProperties properties = ClusterPropertiesCalculator::compute(
         frame, types, oneCluster(points.size()), 1.5 * spacing, "ellipsoid");
@@ -133,7 +115,7 @@ TEST(ClusterPropertiesCalculatorTest, ClusterAcrossAPeriodicCornerGetsItsCentreA
     // which wraps to (0.05, 0.05, 5); averaging the wrapped positions would give (5.05, 5.05, 5).
     const model::ParticleFrame frame = makeFrame(
         kPeriodicBox, {{9.6, 9.7, 5.0}, {9.9, 0.4, 5.0}, {0.2, 9.8, 5.0}, {0.5, 0.3, 5.0}});
-    const model::ParticleTypes types = typesWithMasses({{"A", 1.0}});
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}});
 
     const model::ClusterProperties properties =
         ClusterPropertiesCalculator::compute(frame, types, oneCluster(4), 1.0, "corner");
@@ -153,7 +135,7 @@ TEST(ClusterPropertiesCalculatorTest, ChainLongerThanHalfTheBoxIsUnwrappedAlongI
     for (int n = 0; n < 18; ++n)
         points.push_back(kPeriodicBox.wrap({7.0 + 0.4 * n, 5.0, 5.0}));
     const model::ParticleFrame frame = makeFrame(kPeriodicBox, points);
-    const model::ParticleTypes types = typesWithMasses({{"A", 1.0}});
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}});
 
     const model::ClusterProperties properties =
         ClusterPropertiesCalculator::compute(frame, types, oneCluster(points.size()), 0.5, "chain");
@@ -169,7 +151,7 @@ TEST(ClusterPropertiesCalculatorTest, MembersBeyondTheLinkCutoffArePlacedByMinim
     // the second pair is placed by minimum image relative to the first.
     const model::ParticleFrame frame = makeFrame(
         kPeriodicBox, {{9.0, 5.0, 5.0}, {9.2, 5.0, 5.0}, {1.0, 5.0, 5.0}, {1.2, 5.0, 5.0}});
-    const model::ParticleTypes types = typesWithMasses({{"A", 1.0}});
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}});
 
     const model::ClusterProperties properties =
         ClusterPropertiesCalculator::compute(frame, types, oneCluster(4), 0.5, "pairs");
@@ -180,7 +162,7 @@ TEST(ClusterPropertiesCalculatorTest, MembersBeyondTheLinkCutoffArePlacedByMinim
 TEST(ClusterPropertiesCalculatorTest, SeveralClustersAreNumberedAsTheirLabels) {
     const model::ParticleFrame frame = makeFrame(
         kOpenBox, {{1, 1, 1}, {15, 15, 15}, {1.5, 1, 1}, {15.5, 15, 15}, {16, 15, 15}, {8, 8, 8}});
-    const model::ParticleTypes types = typesWithMasses({{"A", 2.0}});
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 2.0}});
     const model::ClusterLabels labels({0, 1, 0, 1, 1, 5}, 2);
 
     const model::ClusterProperties properties =
@@ -196,7 +178,7 @@ TEST(ClusterPropertiesCalculatorTest, SeveralClustersAreNumberedAsTheirLabels) {
 
 TEST(ClusterPropertiesCalculatorTest, LabelsOfAnotherFrameAreRejectedWithTheSourceNamed) {
     const model::ParticleFrame frame = makeFrame(kOpenBox, {{1, 1, 1}, {1.5, 1, 1}});
-    const model::ParticleTypes types = typesWithMasses({{"A", 1.0}});
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}});
     try {
         ClusterPropertiesCalculator::compute(frame, types, oneCluster(3), 1.0, "run.dump");
         FAIL() << "no error";
@@ -208,7 +190,7 @@ TEST(ClusterPropertiesCalculatorTest, LabelsOfAnotherFrameAreRejectedWithTheSour
 
 TEST(ClusterPropertiesCalculatorTest, TypeMissingFromTheTableIsRejected) {
     const model::ParticleFrame frame = makeFrame(kOpenBox, {{1, 1, 1}, {1.5, 1, 1}});
-    const model::ParticleTypes types = typesWithMasses({{"B", 1.0}});
+    const model::ParticleTypes types = tests::typesWithMasses({{"B", 1.0}});
     try {
         ClusterPropertiesCalculator::compute(frame, types, oneCluster(2), 1.0, "run.dump");
         FAIL() << "no error";
@@ -220,7 +202,7 @@ TEST(ClusterPropertiesCalculatorTest, TypeMissingFromTheTableIsRejected) {
 
 TEST(ClusterPropertiesCalculatorTest, NonPositiveLinkCutoffIsRejected) {
     const model::ParticleFrame frame = makeFrame(kOpenBox, {{1, 1, 1}, {1.5, 1, 1}});
-    const model::ParticleTypes types = typesWithMasses({{"A", 1.0}});
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}});
     EXPECT_THROW(ClusterPropertiesCalculator::compute(frame, types, oneCluster(2), 0.0, "x"),
                  model::Error);
     EXPECT_THROW(

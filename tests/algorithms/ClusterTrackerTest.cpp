@@ -3,11 +3,14 @@
 #include "algorithms/ClusterTracker.h"
 
 #include "model/data/Error.h"
+#include "tests/support/GroupedFrame.h"
 
 #include <algorithm>
 #include <gtest/gtest.h>
+#include <limits>
 #include <map>
 #include <random>
+#include <tuple>
 
 using namespace coalesce;
 using namespace coalesce::algorithms;
@@ -25,18 +28,12 @@ struct Frame {
 // one cluster (of any size, minSize 1).
 Frame frameOf(const std::vector<std::pair<std::int64_t, int>>& members) {
     Frame frame;
-    std::map<int, std::uint32_t> representative;
-    std::vector<std::uint32_t> component;
+    std::vector<int> groups;
     for (const auto& [id, group] : members) {
         frame.ids.push_back(id);
-        if (group == 0) {
-            component.push_back(model::ClusterLabels::kIneligible);
-            continue;
-        }
-        const auto found = representative.emplace(group, std::uint32_t(component.size())).first;
-        component.push_back(found->second);
+        groups.push_back(group);
     }
-    frame.labels = model::ClusterLabels(component, 1);
+    frame.labels = tests::labelsOfGroups(groups);
     return frame;
 }
 
@@ -333,3 +330,120 @@ TEST(ClusterTrackerTest, RandomSequencesAccountForEveryMembershipOnceAndFollowTh
 }
 
 } // namespace
+
+namespace {
+
+// The track rule and event order of ClusterTracker.h, written out plainly with maps, to check
+// the tracker's joins by position and by sorted ID against.
+model::ClusterTracks referenceTracks(const std::vector<Frame>& frames) {
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::vector<std::uint32_t>> trackOf;
+    std::vector<model::ClusterTrack> tracks;
+    std::vector<TrackEvent> events;
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+        const model::ClusterLabels& now = frames[f].labels;
+        std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> overlap;
+        if (f > 0) {
+            std::map<std::int64_t, std::uint32_t> earlier;
+            for (std::size_t i = 0; i < frames[f - 1].ids.size(); ++i)
+                earlier[frames[f - 1].ids[i]] = frames[f - 1].labels.label(i);
+            for (std::size_t i = 0; i < frames[f].ids.size(); ++i)
+                if (earlier.contains(frames[f].ids[i]) && earlier[frames[f].ids[i]] != 0 &&
+                    now.label(i) != 0)
+                    ++overlap[{earlier[frames[f].ids[i]], now.label(i)}];
+        }
+        const std::vector<std::uint32_t> none;
+        const std::vector<std::uint32_t>& previous = f > 0 ? trackOf[f - 1] : none;
+        std::map<std::uint32_t,
+                 std::pair<std::uint32_t, std::tuple<std::uint32_t, std::uint32_t, int>>>
+            bestP, bestS;
+        std::map<std::uint32_t, std::vector<std::uint32_t>> predecessors, successors;
+        for (const auto& [pair, count] : overlap) {
+            const auto [p, c] = pair;
+            const auto pKey =
+                std::make_tuple(count, frames[f - 1].labels.sizes()[p - 1], -int(previous[p - 1]));
+            const auto sKey = std::make_tuple(count, now.sizes()[c - 1], -int(c));
+            if (!bestP.contains(c) || pKey > bestP[c].second)
+                bestP[c] = {p, pKey};
+            if (!bestS.contains(p) || sKey > bestS[p].second)
+                bestS[p] = {c, sKey};
+            predecessors[c].push_back(previous[p - 1]);
+            successors[p].push_back(c);
+        }
+        std::vector<std::uint32_t> current(now.clusterCount(), kNone);
+        std::vector<bool> continued(previous.size(), false);
+        for (std::uint32_t c = 1; c <= now.clusterCount(); ++c)
+            if (bestP.contains(c) && bestS[bestP[c].first].first == c) {
+                current[c - 1] = previous[bestP[c].first - 1];
+                continued[bestP[c].first - 1] = true;
+            }
+        std::vector<TrackEvent> births;
+        for (std::uint32_t& t : current)
+            if (t == kNone) {
+                t = std::uint32_t(tracks.size());
+                tracks.push_back({f, {}});
+                births.push_back({f, TrackEventKind::Birth, {}, {t}});
+            }
+        for (std::size_t p = 0; p < previous.size(); ++p)
+            if (!continued[p])
+                events.push_back({f, TrackEventKind::Death, {previous[p]}, {}});
+        for (std::uint32_t c = 1; c <= now.clusterCount(); ++c)
+            if (current[c - 1] < tracks.size() - births.size())
+                events.push_back(
+                    {f, TrackEventKind::Continuation, {current[c - 1]}, {current[c - 1]}});
+        for (auto& [c, from] : predecessors)
+            if (from.size() > 1) {
+                std::sort(from.begin(), from.end());
+                events.push_back({f, TrackEventKind::Merge, from, {current[c - 1]}});
+            }
+        for (const auto& [p, to] : successors)
+            if (to.size() > 1) {
+                std::vector<std::uint32_t> toTracks;
+                for (const std::uint32_t c : to)
+                    toTracks.push_back(current[c - 1]);
+                std::sort(toTracks.begin(), toTracks.end());
+                events.push_back({f, TrackEventKind::Split, {previous[p - 1]}, toTracks});
+            }
+        events.insert(events.end(), births.begin(), births.end());
+        for (std::uint32_t c = 1; c <= now.clusterCount(); ++c)
+            tracks[current[c - 1]].sizes.push_back(now.sizes()[c - 1]);
+        trackOf.push_back(std::move(current));
+    }
+    return model::ClusterTracks(std::move(trackOf), std::move(tracks), std::move(events));
+}
+
+// Random frames whose particle set and order mostly stay as they were (the tracker then joins
+// by position) and now and then are reshuffled or lose and gain particles (a join by ID).
+std::vector<Frame> framesWithOccasionalSetChanges(std::mt19937& rng, std::size_t frameCount) {
+    std::vector<Frame> frames;
+    for (tests::GroupedFrame& frame : tests::framesWithOccasionalSetChanges(rng, frameCount, 1))
+        frames.push_back({std::move(frame.ids), frame.labels()});
+    return frames;
+}
+
+} // namespace
+
+TEST(ClusterTrackerTest, JoinsByPositionAndByIdGiveTheReferenceTracksWhenTheParticleSetChanges) {
+    std::size_t positional = 0, byId = 0;
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+        std::mt19937 rng(seed);
+        const std::vector<Frame> frames = framesWithOccasionalSetChanges(rng, 30);
+        for (std::size_t f = 1; f < frames.size(); ++f)
+            (frames[f].ids == frames[f - 1].ids ? positional : byId) += 1;
+        const Tracked run = track(frames);
+        const model::ClusterTracks reference = referenceTracks(frames);
+        ASSERT_EQ(run.tracks.frameCount(), reference.frameCount());
+        for (std::size_t f = 0; f < frames.size(); ++f)
+            EXPECT_TRUE(std::ranges::equal(run.tracks.tracksOfFrame(f), reference.tracksOfFrame(f)))
+                << "seed " << seed << " frame " << f;
+        ASSERT_EQ(run.tracks.trackCount(), reference.trackCount()) << "seed " << seed;
+        for (std::uint32_t t = 0; t < reference.trackCount(); ++t) {
+            EXPECT_EQ(run.tracks.track(t).firstFrame, reference.track(t).firstFrame);
+            EXPECT_EQ(run.tracks.track(t).sizes, reference.track(t).sizes);
+        }
+        EXPECT_EQ(run.tracks.events(), reference.events()) << "seed " << seed;
+    }
+    // Both joins must have been exercised, many times.
+    EXPECT_GT(positional, 200u);
+    EXPECT_GT(byId, 50u);
+}

@@ -8,31 +8,22 @@
 #include "model/data/Error.h"
 #include "model/io/TrajectoryOpener.h"
 #include "tests/support/DevTrajectory.h"
+#include "tests/support/GroupedFrame.h"
 
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 #include <map>
+#include <random>
+#include <set>
+#include <tuple>
 
 using namespace coalesce;
 using namespace coalesce::algorithms;
 
 namespace {
 
-// One frame by hand: particle IDs and per particle a cluster tag (0 = vapour); equal tags
-// form one cluster.
-struct Frame {
-    std::vector<std::int64_t> ids;
-    std::vector<int> tags;
-
-    model::ClusterLabels labels() const {
-        std::map<int, std::uint32_t> representative;
-        std::vector<std::uint32_t> component(tags.size(), model::ClusterLabels::kIneligible);
-        for (std::size_t i = 0; i < tags.size(); ++i)
-            if (tags[i] != 0)
-                component[i] = representative.try_emplace(tags[i], std::uint32_t(i)).first->second;
-        return model::ClusterLabels(component, 1);
-    }
-};
+// One frame by hand: particle IDs and per particle a cluster group (0 = vapour).
+using Frame = tests::GroupedFrame;
 
 struct Extracted {
     model::ClusterTracks tracks;
@@ -270,4 +261,114 @@ TEST(FlowGroupExtractorTest, EveryTrackSizeBalancesWithItsFlowsOnTheDevData) {
     EXPECT_GT(direct, 0u);
     EXPECT_GT(excursions, 0u);
     EXPECT_GT(evaporated, 0u);
+}
+
+namespace {
+
+// DESIGN.md §6's flow-group rules written out plainly with maps, to check the extractor's
+// look-ups by position and by ID against.
+model::FlowGroups referenceFlows(const model::ClusterTracks& tracks,
+                                 const std::vector<Frame>& frames) {
+    constexpr std::uint32_t kNone = UINT32_MAX;
+    struct State {
+        std::uint32_t track = kNone, lastTrack = kNone;
+        std::size_t lastFrame = 0;
+    };
+    std::map<std::int64_t, State> states;
+    std::map<std::tuple<std::uint32_t, std::size_t, std::uint32_t, std::size_t>,
+             std::vector<std::int64_t>>
+        members;
+    std::vector<model::TrackFlows> flows(tracks.trackCount());
+    for (std::uint32_t t = 0; t < tracks.trackCount(); ++t) {
+        const std::size_t span = tracks.track(t).sizes.size();
+        flows[t] = {tracks.track(t).firstFrame, std::vector<std::uint32_t>(span),
+                    std::vector<std::uint32_t>(span), std::vector<std::uint32_t>(span),
+                    std::vector<std::uint32_t>(span)};
+    }
+    const auto at = [](std::vector<std::uint32_t>& counts, const model::TrackFlows& track,
+                       std::size_t frame) -> std::uint32_t& {
+        return counts[frame - track.firstFrame];
+    };
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+        const model::ClusterLabels labels = frames[f].labels();
+        std::set<std::int64_t> present;
+        for (std::size_t i = 0; i < frames[f].ids.size(); ++i) {
+            const std::int64_t id = frames[f].ids[i];
+            present.insert(id);
+            State& state = states[id];
+            const std::uint32_t track =
+                labels.label(i) == 0 ? kNone : tracks.trackOf(f, labels.label(i));
+            if (f == 0 || track == state.track) {
+                state.track = track;
+                continue;
+            }
+            if (track == kNone) {
+                ++at(flows[state.track].evaporated, flows[state.track], f - 1);
+                state = {kNone, state.track, f - 1};
+            } else if (state.track != kNone) {
+                ++at(flows[state.track].toTracks, flows[state.track], f - 1);
+                ++at(flows[track].fromTracks, flows[track], f);
+                members[{state.track, f - 1, track, f}].push_back(id);
+                state = {track, kNone, 0};
+            } else {
+                ++at(flows[track].condensed, flows[track], f);
+                if (state.lastTrack != kNone)
+                    members[{state.lastTrack, state.lastFrame, track, f}].push_back(id);
+                state = {track, kNone, 0};
+            }
+        }
+        for (auto& [id, state] : states)
+            if (!present.contains(id) && state.track != kNone) {
+                ++at(flows[state.track].evaporated, flows[state.track], f - 1);
+                state = {kNone, state.track, f - 1};
+            }
+    }
+    std::vector<model::FlowGroup> groups;
+    for (auto& [key, ids] : members) {
+        std::sort(ids.begin(), ids.end());
+        groups.push_back(
+            {std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key), ids});
+    }
+    return model::FlowGroups(std::move(groups), std::move(flows));
+}
+
+} // namespace
+
+TEST(FlowGroupExtractorTest, LookupsByPositionAndByIdGiveTheReferenceGroupsWhenTheSetChanges) {
+    std::size_t positional = 0, byId = 0, groups = 0;
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+        std::mt19937 rng(seed);
+        const std::vector<Frame> frames = tests::framesWithOccasionalSetChanges(rng, 30, 10);
+        for (std::size_t f = 1; f < frames.size(); ++f)
+            (frames[f].ids == frames[f - 1].ids ? positional : byId) += 1;
+        const Extracted run = extract(frames);
+        const model::FlowGroups reference = referenceFlows(run.tracks, frames);
+        EXPECT_EQ(run.flows.groups(), reference.groups()) << "seed " << seed;
+        groups += reference.groups().size();
+        ASSERT_EQ(run.flows.trackCount(), reference.trackCount());
+        for (std::uint32_t t = 0; t < reference.trackCount(); ++t) {
+            const model::TrackFlows& got = run.flows.trackFlows(t);
+            const model::TrackFlows& want = reference.trackFlows(t);
+            EXPECT_EQ(got.firstFrame, want.firstFrame);
+            EXPECT_EQ(got.toTracks, want.toTracks) << "seed " << seed << " track " << t;
+            EXPECT_EQ(got.evaporated, want.evaporated) << "seed " << seed << " track " << t;
+            EXPECT_EQ(got.fromTracks, want.fromTracks) << "seed " << seed << " track " << t;
+            EXPECT_EQ(got.condensed, want.condensed) << "seed " << seed << " track " << t;
+        }
+    }
+    EXPECT_GT(positional, 200u);
+    EXPECT_GT(byId, 50u);
+    EXPECT_GT(groups, 500u);
+}
+
+TEST(FlowGroupExtractorTest, FinishedExtractorGivesTheSameGroupsForTheSameTracksAgain) {
+    std::mt19937 rng(7);
+    const std::vector<Frame> frames = tests::framesWithOccasionalSetChanges(rng, 20, 10);
+    const Extracted run = extract(frames);
+    FlowGroupExtractor extractor(run.tracks);
+    for (int pass = 0; pass < 2; ++pass) {
+        for (const Frame& f : frames)
+            extractor.addFrame(f.ids, f.labels());
+        EXPECT_EQ(extractor.finish().groups(), run.flows.groups()) << "pass " << pass;
+    }
 }

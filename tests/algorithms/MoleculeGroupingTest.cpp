@@ -4,12 +4,12 @@
 
 #include "algorithms/CriterionRegistry.h"
 #include "model/data/Error.h"
+#include "tests/support/FrameBuilder.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
 #include <limits>
 #include <map>
-#include <numeric>
 
 using namespace coalesce;
 using namespace coalesce::algorithms;
@@ -25,31 +25,14 @@ model::ParticleFrame atomsOf(const model::Box& box, std::vector<glm::dvec3> posi
                              std::vector<std::int64_t> moleculeIds,
                              std::vector<std::uint32_t> typeIndices = {},
                              std::vector<std::string> typeNames = {"A"}) {
-    model::ParticleFrame frame;
+    model::ParticleFrame frame = tests::frameOfParticles(
+        box, std::move(positions), 101, std::move(typeIndices), std::move(typeNames));
     frame.timestep = 4200;
-    frame.box = box;
-    frame.positions = std::move(positions);
-    frame.ids.resize(frame.positions.size());
-    std::iota(frame.ids.begin(), frame.ids.end(), 101);
     frame.moleculeIds = std::move(moleculeIds);
-    frame.typeIndices =
-        typeIndices.empty() ? std::vector<std::uint32_t>(frame.size(), 0) : std::move(typeIndices);
-    frame.typeNames = std::move(typeNames);
     return frame;
 }
 
-model::ParticleTypes typesWithMasses(const std::vector<std::pair<std::string, double>>& masses) {
-    model::ParticleTypes types;
-    for (const auto& [name, mass] : masses) {
-        const std::size_t index = types.ensure(name);
-        model::ParticleType type = types[index];
-        type.mass = mass;
-        types.set(index, type);
-    }
-    return types;
-}
-
-const model::ParticleTypes kUnitMass = typesWithMasses({{"A", 1.0}});
+const model::ParticleTypes kUnitMass = tests::typesWithMasses({{"A", 1.0}});
 const model::Box kPeriodicBox = model::Box::orthogonal({0, 0, 0}, {10, 10, 10}, {true, true, true});
 const model::Box kOpenBox = model::Box::orthogonal({0, 0, 0}, {10, 10, 10}, {false, false, false});
 
@@ -104,7 +87,7 @@ TEST(MoleculeGroupingTest, MoleculeStraddlingATiltedFaceIsUnwrappedAlongTheTilte
 
 TEST(MoleculeGroupingTest, CentreIsMassWeightedAndMassIsTheSumOfTheAtoms) {
     // Masses 1 and 3 at x = 2 and x = 6: the centre is three quarters of the way, at x = 5.
-    const auto types = typesWithMasses({{"H", 1.0}, {"X", 3.0}});
+    const auto types = tests::typesWithMasses({{"H", 1.0}, {"X", 3.0}});
     const auto atoms = atomsOf(kOpenBox, {{2, 5, 5}, {6, 5, 5}}, {1, 1}, {0, 1}, {"H", "X"});
     const MoleculeFrame grouping = groupIntoMolecules(atoms, types, kSource);
     ASSERT_EQ(grouping.molecules.size(), 1u);
@@ -113,7 +96,7 @@ TEST(MoleculeGroupingTest, CentreIsMassWeightedAndMassIsTheSumOfTheAtoms) {
 }
 
 TEST(MoleculeGroupingTest, VelocityIsTheCentreOfMassVelocityAndAbsentWithoutAtomVelocities) {
-    const auto types = typesWithMasses({{"H", 1.0}, {"X", 3.0}});
+    const auto types = tests::typesWithMasses({{"H", 1.0}, {"X", 3.0}});
     auto atoms = atomsOf(kPeriodicBox, {{2, 5, 5}, {3, 5, 5}}, {1, 1}, {0, 1}, {"H", "X"});
     EXPECT_TRUE(groupIntoMolecules(atoms, types, kSource).molecules.velocities.empty());
     // (1·(1, 0, 0) + 3·(-1, 2, 0)) / 4
@@ -172,7 +155,7 @@ TEST(MoleculeGroupingTest, TypeMissingFromTheTableOrWithoutPositiveMassIsRefused
     std::string message = errorOf(atoms, kUnitMass);
     EXPECT_NE(message.find("missing from the type table"), std::string::npos) << message;
     EXPECT_NE(message.find("'B'"), std::string::npos) << message;
-    message = errorOf(atoms, typesWithMasses({{"A", 1.0}, {"B", 0.0}}));
+    message = errorOf(atoms, tests::typesWithMasses({{"A", 1.0}, {"B", 0.0}}));
     EXPECT_NE(message.find("no positive mass"), std::string::npos) << message;
     EXPECT_NE(message.find("mass of type B"), std::string::npos) << message;
     EXPECT_NE(message.find(kSource), std::string::npos) << message;

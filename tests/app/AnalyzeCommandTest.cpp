@@ -215,3 +215,19 @@ TEST_F(AnalyzeCommand, CtrlCCancelsWithExitCode130AndLeavesNoPartialTable) {
     EXPECT_EQ(process.exitCode(), 130) << (err + process.readAllStandardError()).toStdString();
     EXPECT_FALSE(QFile::exists(out.filePath("hill/labels.csv")));
 }
+
+TEST_F(AnalyzeCommand, TablesOptionWritesOnlyTheChosenGroups) {
+    const tests::ProcessResult r = run({"analyze", kDemo, "--criterion", "geometric", "--out",
+                                        out.path(), "--tables", "labels,observables"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    QStringList files = QDir(out.filePath("geometric")).entryList(QDir::Files);
+    files.sort();
+    EXPECT_EQ(files, QStringList(
+                         {"growth.csv", "labels.csv", "observables.csv", "size_distribution.csv"}));
+    const std::string error = errorOf(
+        {"analyze", kDemo, "--criterion", "geometric", "--out", out.path(), "--tables", "lables"});
+    EXPECT_NE(error.find("unknown table group 'lables'; valid: labels, clusters, tracks, "
+                         "flowgroups, observables, results"),
+              std::string::npos)
+        << error;
+}

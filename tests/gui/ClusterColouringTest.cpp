@@ -10,6 +10,7 @@
 #include "algorithms/ClusterRunRequest.h"
 #include "app/MainWindow.h"
 #include "model/Workbench.h"
+#include "tests/support/MainWindowHarness.h"
 #include "views/ClusterTableModel.h"
 #include "views/Colouring.h"
 #include "views/ParticleView.h"
@@ -19,45 +20,26 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
-#include <QDeadlineTimer>
-#include <QDir>
 #include <QDockWidget>
 #include <QLabel>
 #include <QMenuBar>
-#include <QPainter>
-#include <QPixmap>
-#include <QSettings>
-#include <QStandardPaths>
 #include <QTableView>
 #include <QTest>
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <memory>
 #include <vector>
 
 using namespace coalesce;
-using app::MainWindow;
+using tests::pixelAt;
+using tests::ProjectedParticle;
 using views::Colouring;
 using views::VapourStyle;
 
 namespace {
 
 constexpr int kJobTimeoutMs = 120000; // indexing, inflating and the first frame
-constexpr int kRenderTimeoutMs = 60000;
-constexpr std::size_t kFrame = 100; // the last frame: the most clusters
-const QString kDemo = QStringLiteral(COALESCE_TEST_DATA_DIR "/dev-small/traj.dump.gz");
-
-// Like QTRY_VERIFY with a wall-clock limit: rendering a frame takes longer than QTRY's sleeps.
-bool eventually(const std::function<bool()>& condition, int timeoutMs) {
-    QDeadlineTimer deadline(timeoutMs);
-    while (!condition()) {
-        if (deadline.hasExpired())
-            return false;
-        QTest::qWait(50);
-    }
-    return true;
-}
+constexpr std::size_t kFrame = 100;   // the last frame: the most clusters
 
 glm::vec3 rgb(QRgb pixel) {
     return glm::vec3(qRed(pixel), qGreen(pixel), qBlue(pixel)) / 255.0f;
@@ -82,35 +64,14 @@ bool showsColour(QRgb pixel, const glm::vec3& colour) {
     return s > 0.5 && s < 1.3 && w > -0.05 && w < 0.35 && std::max({off.r, off.g, off.b}) < 0.04;
 }
 
-// A particle of the shown frame as the camera sees it.
-struct Projected {
-    std::size_t index;
-    glm::dvec2 centre;
-    double depth; // window depth, 0 near .. 1 far
-    double radiusPixels;
-};
-
 } // namespace
 
-class ClusterColouringTest : public QObject {
+class ClusterColouringTest : public QObject, public tests::MainWindowHarness {
     Q_OBJECT
 
 private:
-    std::unique_ptr<model::Workbench> workbench_;
-    std::unique_ptr<MainWindow> window_;
     std::shared_ptr<const model::ClusterRun> run_;
     model::ClusterRunId runId_ = model::kNoClusterRun;
-
-    MainWindow& window() { return *window_; }
-    views::ParticleView& view() { return window_->particleView(); }
-
-    template <typename T> T* child(const char* name) {
-        T* widget = window_->findChild<T*>(QString::fromLatin1(name));
-        if (widget == nullptr)
-            QTest::qFail(qPrintable(QStringLiteral("no child named %1").arg(name)), __FILE__,
-                         __LINE__);
-        return widget;
-    }
 
     // Steps a combo box with the keyboard, as a user would, to the entry starting with `text`.
     bool chooseEntry(QComboBox* combo, const QString& text) {
@@ -123,42 +84,12 @@ private:
     }
 
     void keepScreenshot(const QString& tag) {
-        const QByteArray dir = qgetenv("COALESCE_SCREENSHOT_DIR");
-        if (dir.isEmpty())
-            return;
-        QTest::qWait(200);
-        // QWidget::grab() leaves out what the GL widget paints with QPainter (the legend).
-        QPixmap image = window().grab();
-        QPainter painter(&image);
-        painter.drawImage(QRect(view().mapTo(window_.get(), QPoint(0, 0)), view().size()),
-                          view().grabFramebuffer());
-        painter.end();
-        image.save(
-            QDir(QString::fromLocal8Bit(dir)).filePath(QStringLiteral("clusters-%1.png").arg(tag)));
-    }
-
-    std::vector<Projected> projectParticles(const QImage& image) {
-        std::vector<Projected> out;
-        const auto frame = view().frame();
-        const views::Camera& camera = view().camera();
-        const model::ParticleTypes& types = view().particleTypes();
-        for (std::size_t i = 0; i < frame->size(); ++i) {
-            const glm::dvec3 p = frame->positions[i];
-            const auto type = types.find(frame->typeName(i));
-            const double radius = type ? types[*type].radius : 0.5;
-            const glm::dvec3 s = camera.project(p);
-            const glm::dvec3 edge = camera.project(p + radius * camera.right());
-            if (s.z <= 0.0 || s.z >= 1.0 || s.x < 1 || s.y < 1 || s.x >= image.width() - 1 ||
-                s.y >= image.height() - 1)
-                continue;
-            out.push_back({i, glm::dvec2(s), s.z, glm::length(glm::dvec2(edge - s))});
-        }
-        return out;
+        keepWindowScreenshot(QStringLiteral("clusters-%1.png").arg(tag));
     }
 
     // Whether no particle of `others` that is nearer covers the centre of `p` on screen.
-    static bool inFront(const Projected& p, const std::vector<Projected>& others) {
-        return std::none_of(others.begin(), others.end(), [&](const Projected& q) {
+    static bool inFront(const ProjectedParticle& p, const std::vector<ProjectedParticle>& others) {
+        return std::none_of(others.begin(), others.end(), [&](const ProjectedParticle& q) {
             return q.index != p.index && q.depth < p.depth &&
                    glm::length(q.centre - p.centre) < q.radiusPixels + 1.0;
         });
@@ -166,10 +97,6 @@ private:
 
     static bool inLegendCorner(const QImage& image, const glm::dvec2& p) {
         return p.x > image.width() - 340 && p.y < 360;
-    }
-
-    static QRgb pixelAt(const QImage& image, const glm::dvec2& p) {
-        return image.pixel(static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)));
     }
 
     std::vector<std::uint32_t> trackCategories() {
@@ -184,7 +111,7 @@ private:
     // change may still be on its way).
     QImage grabView() {
         QImage image;
-        eventually(
+        tests::eventually(
             [&] {
                 image = view().grabFramebuffer();
                 return !image.isNull();
@@ -195,14 +122,8 @@ private:
 
 private Q_SLOTS:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        QApplication::setOrganizationName("Coalesce");
-        QApplication::setApplicationName("coalesce-cluster-colouring-test");
-        QSettings().clear();
-        workbench_ = std::make_unique<model::Workbench>();
-        window_ = std::make_unique<MainWindow>(*workbench_);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get(), kRenderTimeoutMs));
+        QVERIFY(startWorkbench("coalesce-cluster-colouring-test"));
+        QVERIFY(showNewWindow());
         window().openFiles({kDemo});
         QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
         const model::DataSet* dataSet = workbench_->currentDataSet();
@@ -218,9 +139,7 @@ private Q_SLOTS:
         runId_ = workbench_->addClusterRun(dataSet->id(), run_);
         workbench_->setActiveClusterRun(runId_);
         workbench_->setCurrentFrameIndex(kFrame);
-        const std::int64_t step = dataSet->trajectory().frames->timestep(kFrame);
-        QTRY_VERIFY_WITH_TIMEOUT(view().frame() && view().frame()->timestep == step,
-                                 kRenderTimeoutMs);
+        QVERIFY(waitForCurrentFrame());
         view().setShowBox(false); // its edges would cross the background samples
     }
 
@@ -248,13 +167,13 @@ private Q_SLOTS:
 
         const QImage image = grabView();
         const std::vector<std::uint32_t> categories = trackCategories();
-        std::vector<Projected> clusters, vapour;
-        for (const Projected& p : projectParticles(image))
+        std::vector<ProjectedParticle> clusters, vapour;
+        for (const ProjectedParticle& p : projectParticles(image, 1))
             (categories[p.index] != 0 ? clusters : vapour).push_back(p);
         QVERIFY(!clusters.empty() && clusters.front().radiusPixels > 2.5);
 
         int coloured = 0;
-        for (const Projected& p : clusters) {
+        for (const ProjectedParticle& p : clusters) {
             if (!inFront(p, clusters) || inLegendCorner(image, p.centre))
                 continue;
             const QRgb pixel = pixelAt(image, p.centre);
@@ -272,7 +191,7 @@ private Q_SLOTS:
         QVERIFY2(coloured >= 20, qPrintable(QString::number(coloured)));
 
         int empty = 0;
-        for (const Projected& p : vapour) {
+        for (const ProjectedParticle& p : vapour) {
             const bool covered = std::any_of(clusters.begin(), clusters.end(), [&](const auto& q) {
                 return glm::length(q.centre - p.centre) < q.radiusPixels + 3.0;
             });
@@ -294,11 +213,11 @@ private Q_SLOTS:
         QCOMPARE(view().colouring().vapour, VapourStyle::Dim);
         const QImage dimmed = grabView();
         const std::vector<std::uint32_t> categories = trackCategories();
-        const std::vector<Projected> all = projectParticles(dimmed);
+        const std::vector<ProjectedParticle> all = projectParticles(dimmed, 1);
         const QColor background = view().backgroundColour();
         int checked = 0;
         for (std::size_t k = 0; k < all.size(); k += 5) {
-            const Projected& p = all[k];
+            const ProjectedParticle& p = all[k];
             if (categories[p.index] != 0 || !inFront(p, all) || inLegendCorner(dimmed, p.centre))
                 continue;
             const int before = channelDistance(pixelAt(shown, p.centre), background);
@@ -375,11 +294,7 @@ private Q_SLOTS:
 };
 
 int main(int argc, char** argv) {
-    // The default format must be set before the application exists (Qt requirement).
-    QSurfaceFormat::setDefaultFormat(views::ParticleView::defaultSurfaceFormat());
-    QApplication application(argc, argv);
-    ClusterColouringTest test;
-    return QTest::qExec(&test, argc, argv);
+    return tests::runMainWindowTest<ClusterColouringTest>(argc, argv);
 }
 
 #include "ClusterColouringTest.moc"

@@ -11,14 +11,12 @@
 #include "algorithms/ClusterRunRequest.h"
 #include "app/MainWindow.h"
 #include "model/Workbench.h"
+#include "tests/support/MainWindowHarness.h"
 #include "views/ParameterEditor.h"
-#include "views/ParticleView.h"
 
 #include <QAction>
-#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDir>
 #include <QDockWidget>
 #include <QFile>
 #include <QLabel>
@@ -28,9 +26,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSettings>
-#include <QStandardPaths>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <QToolButton>
@@ -38,32 +33,18 @@
 #include <memory>
 
 using namespace coalesce;
-using app::MainWindow;
 using views::LogPanel;
 
 namespace {
 
 constexpr int kJobTimeoutMs = 180000; // indexing, inflating, or clustering 101 frames
-constexpr int kRenderTimeoutMs = 60000;
-const QString kDemo = QStringLiteral(COALESCE_TEST_DATA_DIR "/dev-small/traj.dump.gz");
 
 } // namespace
 
-class ClusterRunPanelTest : public QObject {
+class ClusterRunPanelTest : public QObject, public tests::MainWindowHarness {
     Q_OBJECT
 
 private:
-    std::unique_ptr<model::Workbench> workbench_;
-    std::unique_ptr<MainWindow> window_;
-    QTemporaryDir temp_;
-
-    template <typename T> T* child(const char* name) {
-        T* widget = window_->findChild<T*>(QString::fromLatin1(name));
-        if (widget == nullptr)
-            QTest::qFail(qPrintable(QStringLiteral("no child named %1").arg(name)), __FILE__,
-                         __LINE__);
-        return widget;
-    }
     views::ClusterRunPanel* panel() { return child<views::ClusterRunPanel>("clusterRunPanel"); }
     views::ParameterEditor* parameters() {
         return child<views::ParameterEditor>("criterionParameters");
@@ -95,38 +76,15 @@ private:
         combo->setCurrentIndex(index);
     }
 
-    QStringList logged(LogPanel::Severity severity, const QString& text) {
-        QStringList found;
-        const LogPanel& log = window_->logPanel();
-        for (int row = 0; row < log.entryCount(); ++row)
-            if (log.entrySeverity(row) == severity && log.entryMessage(row).contains(text))
-                found << log.entryMessage(row);
-        return found;
-    }
-
     void keepScreenshot(const QString& tag) {
-        const QByteArray dir = qgetenv("COALESCE_SCREENSHOT_DIR");
-        if (dir.isEmpty())
-            return;
-        QTest::qWait(200); // let pending layout requests settle first
-        child<QWidget>("clusterRunDock")
-            ->grab()
-            .save(QDir(QString::fromLocal8Bit(dir))
-                      .filePath(QStringLiteral("cluster-run-panel-%1.png").arg(tag)));
+        keepWidgetScreenshot(*child<QWidget>("clusterRunDock"),
+                             QStringLiteral("cluster-run-panel-%1.png").arg(tag));
     }
 
 private Q_SLOTS:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        QApplication::setOrganizationName("Coalesce");
-        QApplication::setApplicationName("coalesce-cluster-panel-test");
-        QSettings().clear();
-        QVERIFY(temp_.isValid());
-        QVERIFY(QFile::exists(kDemo));
-        workbench_ = std::make_unique<model::Workbench>();
-        window_ = std::make_unique<MainWindow>(*workbench_);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get(), kRenderTimeoutMs));
+        QVERIFY(startWorkbench("coalesce-cluster-panel-test"));
+        QVERIFY(showNewWindow());
     }
 
     void cleanupTestCase() {
@@ -320,9 +278,7 @@ private Q_SLOTS:
         dock->toggleViewAction()->trigger();
         QVERIFY(dock->isHidden());
         QVERIFY(window_->close());
-        window_ = std::make_unique<MainWindow>(*workbench_);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get(), kRenderTimeoutMs));
+        QVERIFY(showNewWindow());
         QVERIFY(child<QDockWidget>("clusterRunDock")->isHidden());
         child<QDockWidget>("clusterRunDock")->toggleViewAction()->trigger();
         QVERIFY(child<QDockWidget>("clusterRunDock")->isVisible());
@@ -330,11 +286,7 @@ private Q_SLOTS:
 };
 
 int main(int argc, char** argv) {
-    // The default format must be set before the application exists (Qt requirement).
-    QSurfaceFormat::setDefaultFormat(views::ParticleView::defaultSurfaceFormat());
-    QApplication application(argc, argv);
-    ClusterRunPanelTest test;
-    return QTest::qExec(&test, argc, argv);
+    return tests::runMainWindowTest<ClusterRunPanelTest>(argc, argv);
 }
 
 #include "ClusterRunPanelTest.moc"

@@ -9,15 +9,13 @@
 #include "app/MainWindow.h"
 
 #include "model/Workbench.h"
+#include "tests/support/MainWindowHarness.h"
 #include "views/ParticleView.h"
 
 #include <QAction>
-#include <QApplication>
 #include <QColorDialog>
 #include <QComboBox>
-#include <QDeadlineTimer>
 #include <QDialogButtonBox>
-#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -25,32 +23,23 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
-#include <QMimeData>
-#include <QPainter>
-#include <QPixmap>
 #include <QPushButton>
 #include <QSettings>
 #include <QSlider>
-#include <QStandardPaths>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
-#include <QUrl>
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <memory>
 #include <vector>
 
 using namespace coalesce;
-using app::MainWindow;
+using tests::ProjectedParticle;
 using views::LogPanel;
 
 namespace {
 
 constexpr int kJobTimeoutMs = 120000; // indexing, inflating and the first frame
-constexpr int kRenderTimeoutMs = 60000;
-const QString kDemo = QStringLiteral(COALESCE_TEST_DATA_DIR "/dev-small/traj.dump.gz");
 
 QString withoutSpaces(QString text) {
     return text.remove(QChar(0x2009)).remove(' ');
@@ -69,88 +58,16 @@ double distanceToSegment(const glm::dvec2& p, const glm::dvec2& a, const glm::dv
     return glm::length(p - (a + t * ab));
 }
 
-// Like QTRY_VERIFY, but the limit is wall-clock time: QTRY counts only its sleeps, and
-// a condition that renders a frame takes far longer than the sleep.
-bool eventually(const std::function<bool()>& condition, int timeoutMs) {
-    QDeadlineTimer deadline(timeoutMs);
-    while (!condition()) {
-        if (deadline.hasExpired())
-            return false;
-        QTest::qWait(50);
-    }
-    return true;
-}
-
-// Where the particles of a frame land on screen, and how big they are there.
-struct Projected {
-    glm::dvec2 centre;
-    double radiusPixels;
-};
-
 } // namespace
 
-class MainWindowTest : public QObject {
+class MainWindowTest : public QObject, public tests::MainWindowHarness {
     Q_OBJECT
 
 private:
-    std::unique_ptr<model::Workbench> workbench_;
-    std::unique_ptr<MainWindow> window_;
-    QTemporaryDir temp_;
-
-    MainWindow& window() { return *window_; }
-    views::ParticleView& view() { return window_->particleView(); }
-
-    template <typename T> T* child(const char* name) {
-        T* widget = window_->findChild<T*>(QString::fromLatin1(name));
-        if (widget == nullptr)
-            QTest::qFail(qPrintable(QStringLiteral("no child named %1").arg(name)), __FILE__,
-                         __LINE__);
-        return widget;
-    }
-
-    void createWindow() {
-        window_ = std::make_unique<MainWindow>(*workbench_);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get(), kRenderTimeoutMs));
-    }
-
-    // Rows of the log with this severity whose message contains `text`.
-    QStringList logged(LogPanel::Severity severity, const QString& text) {
-        QStringList found;
-        const LogPanel& log = window_->logPanel();
-        for (int row = 0; row < log.entryCount(); ++row)
-            if (log.entrySeverity(row) == severity && log.entryMessage(row).contains(text))
-                found << log.entryMessage(row);
-        return found;
-    }
-
-    // The particles of the frame the view draws that project inside the image.
-    std::vector<Projected> projectParticles(const QImage& image) {
-        std::vector<Projected> out;
-        const auto frame = view().frame();
-        const views::Camera& camera = view().camera();
-        const model::ParticleTypes& types = view().particleTypes();
-        for (std::size_t i = 0; i < frame->size(); ++i) {
-            const glm::dvec3 p = frame->positions[i];
-            const auto type = types.find(frame->typeName(i));
-            const double radius = type ? types[*type].radius : 0.5;
-            const glm::dvec3 s = camera.project(p);
-            const glm::dvec3 edge = camera.project(p + radius * camera.right());
-            if (s.z <= 0.0 || s.z >= 1.0 || s.x < 0 || s.y < 0 || s.x >= image.width() ||
-                s.y >= image.height())
-                continue;
-            out.push_back({glm::dvec2(s), glm::length(glm::dvec2(edge - s))});
-        }
-        return out;
-    }
-
-    QRgb pixelAt(const QImage& image, const glm::dvec2& p) {
-        return image.pixel(static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)));
-    }
-
     // Pixels of the image far from every particle and every box edge, and outside the
     // legend's corner: there only the background may show.
-    std::vector<QPoint> emptyPixels(const QImage& image, const std::vector<Projected>& particles) {
+    std::vector<QPoint> emptyPixels(const QImage& image,
+                                    const std::vector<ProjectedParticle>& particles) {
         std::vector<std::pair<glm::dvec2, glm::dvec2>> edges;
         const auto corners = view().frame()->box.corners();
         for (int i = 0; i < 8; ++i)
@@ -166,7 +83,7 @@ private:
                 const glm::dvec2 p(x + 0.5, y + 0.5);
                 const bool clear =
                     std::all_of(particles.begin(), particles.end(),
-                                [&](const Projected& q) {
+                                [&](const ProjectedParticle& q) {
                                     return glm::length(p - q.centre) > q.radiusPixels * 1.5 + 3.0;
                                 }) &&
                     std::all_of(edges.begin(), edges.end(), [&](const auto& e) {
@@ -178,56 +95,18 @@ private:
         return out;
     }
 
-    // Waits until the view has the workbench's current frame (it arrives from the cache's
-    // loader thread).
-    void waitForCurrentFrame() {
-        const std::int64_t step = workbench_->currentDataSet()->trajectory().frames->timestep(
-            workbench_->currentFrameIndex());
-        QTRY_VERIFY_WITH_TIMEOUT(view().frame() && view().frame()->timestep == step,
-                                 kRenderTimeoutMs);
-    }
-
     void keepScreenshot(const QString& tag) {
-        const QByteArray dir = qgetenv("COALESCE_SCREENSHOT_DIR");
-        if (dir.isEmpty())
-            return;
-        QTest::qWait(200); // let pending layout requests settle first
-        // QWidget::grab() leaves out what the GL widget paints with QPainter (the legend):
-        // lay the view's own framebuffer over its place in the window image.
-        QPixmap image = window().grab();
-        QPainter painter(&image);
-        painter.drawImage(QRect(view().mapTo(window_.get(), QPoint(0, 0)), view().size()),
-                          view().grabFramebuffer());
-        painter.end();
-        image.save(QDir(QString::fromLocal8Bit(dir))
-                       .filePath(QStringLiteral("mainwindow-%1.png").arg(tag)));
+        keepWindowScreenshot(QStringLiteral("mainwindow-%1.png").arg(tag));
     }
 
-    void dropOnWindow(const QString& path) {
-        QMimeData mime;
-        mime.setUrls({QUrl::fromLocalFile(path)});
-        const QPoint centre = window().rect().center();
-        QDragEnterEvent enter(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(window_.get(), &enter);
-        QVERIFY(enter.isAccepted());
-        QDropEvent drop(QPointF(centre), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(window_.get(), &drop);
-        QVERIFY(drop.isAccepted());
-    }
+    void dropOnWindow(const QString& path) { QVERIFY(tests::dropFiles(window(), {path})); }
 
 private Q_SLOTS:
     void initTestCase() {
-        // Settings and the index cache go to a throw-away test location.
-        QStandardPaths::setTestModeEnabled(true);
-        QApplication::setOrganizationName("Coalesce");
-        QApplication::setApplicationName("coalesce-gui-test");
-        QSettings().clear();
-        QVERIFY(temp_.isValid());
-        QVERIFY(QFile::exists(kDemo));
-        workbench_ = std::make_unique<model::Workbench>();
+        QVERIFY(startWorkbench("coalesce-gui-test"));
         workbench_->setTypeDefaults(
             std::make_shared<model::TypeDefaults>(temp_.filePath("type-defaults.ini")));
-        createWindow();
+        QVERIFY(showNewWindow());
     }
 
     void cleanupTestCase() {
@@ -274,15 +153,14 @@ private Q_SLOTS:
     }
 
     void theViewDrawsParticlesWhereTheyProjectAndBackgroundElsewhere() {
-        waitForCurrentFrame();
-        if (QTest::currentTestFailed())
-            return;
+        QVERIFY(waitForCurrentFrame());
         const QImage image = view().grabFramebuffer();
-        const std::vector<Projected> particles = projectParticles(image);
+        const std::vector<ProjectedParticle> particles = projectParticles(image);
         QVERIFY2(particles.size() > 1000, qPrintable(QString::number(particles.size())));
         for (std::size_t i = 0; i < particles.size(); i += 37)
-            QVERIFY2(!near(pixelAt(image, particles[i].centre), view().backgroundColour(), 12),
-                     qPrintable(QStringLiteral("background at particle %1").arg(i)));
+            QVERIFY2(
+                !near(tests::pixelAt(image, particles[i].centre), view().backgroundColour(), 12),
+                qPrintable(QStringLiteral("background at particle %1").arg(i)));
         const std::vector<QPoint> empty = emptyPixels(image, particles);
         QVERIFY2(empty.size() > 30, qPrintable(QString::number(empty.size())));
         for (const QPoint& p : empty)
@@ -294,16 +172,14 @@ private Q_SLOTS:
     void choosingATypeColourRecoloursItsParticles() {
         const auto blueOver = [&](const QImage& image) {
             int blue = 0, samples = 0;
-            for (const Projected& p : projectParticles(image)) {
-                const QRgb pixel = pixelAt(image, p.centre);
+            for (const ProjectedParticle& p : projectParticles(image)) {
+                const QRgb pixel = tests::pixelAt(image, p.centre);
                 blue += qBlue(pixel) > qRed(pixel) + 20;
                 ++samples;
             }
             return samples > 0 ? double(blue) / samples : 0.0;
         };
-        waitForCurrentFrame();
-        if (QTest::currentTestFailed())
-            return;
+        QVERIFY(waitForCurrentFrame());
         QVERIFY(blueOver(view().grabFramebuffer()) < 0.1); // the default colour is orange
 
         QTest::mouseClick(child<QToolButton>("colourButton0"), Qt::LeftButton);
@@ -320,8 +196,8 @@ private Q_SLOTS:
                      .name(),
                  QStringLiteral("#143cff"));
         QCOMPARE(child<QToolButton>("colourButton0")->text(), QStringLiteral("#143cff"));
-        QVERIFY(
-            eventually([&] { return blueOver(view().grabFramebuffer()) > 0.9; }, kRenderTimeoutMs));
+        QVERIFY(tests::eventually([&] { return blueOver(view().grabFramebuffer()) > 0.9; },
+                                  kRenderTimeoutMs));
     }
 
     void colouringBySpeedUsesTheColourMapAndBack() {
@@ -449,7 +325,7 @@ private Q_SLOTS:
         window().resize(1111, 777);
         const QSize size = window().size();
         QVERIFY(window().close());
-        createWindow();
+        QVERIFY(showNewWindow());
         QVERIFY(child<QDockWidget>("logDock")->isHidden());
         QVERIFY(child<QDockWidget>("timelineDock")->isVisible());
         QCOMPARE(window().size(), size);
@@ -473,11 +349,7 @@ private Q_SLOTS:
 };
 
 int main(int argc, char** argv) {
-    // The default format must be set before the application exists (Qt requirement).
-    QSurfaceFormat::setDefaultFormat(views::ParticleView::defaultSurfaceFormat());
-    QApplication application(argc, argv);
-    MainWindowTest test;
-    return QTest::qExec(&test, argc, argv);
+    return tests::runMainWindowTest<MainWindowTest>(argc, argv);
 }
 
 #include "MainWindowTest.moc"

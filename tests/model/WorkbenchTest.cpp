@@ -443,6 +443,27 @@ TEST(Workbench, ClusterRunsBelongToTheirDataSetAndNeedUniqueNames) {
     EXPECT_EQ(workbench.clusterRun(12345), nullptr);
 }
 
+TEST(Workbench, AFreeRunNameCountsUpFromTheBaseWithoutItsNumberAndSkipsTheNamesAlsoTaken) {
+    Workbench workbench;
+    const DataSetId a = addSynthetic(workbench, 3);
+    const DataSetId b = addSynthetic(workbench, 3, "/data/other.dump");
+    EXPECT_EQ(workbench.freeClusterRunName(a, "geometric"), "geometric");
+    workbench.addClusterRun(a, emptyRun("geometric"));
+    EXPECT_EQ(workbench.freeClusterRunName(a, "geometric"), "geometric-2");
+    EXPECT_EQ(workbench.freeClusterRunName(b, "geometric"), "geometric"); // other data set
+    // Names of runs still being computed are taken too.
+    EXPECT_EQ(workbench.freeClusterRunName(a, "geometric", {"geometric-2", "geometric-3"}),
+              "geometric-4");
+    EXPECT_EQ(workbench.freeClusterRunName(a, "distance", {"distance"}), "distance-2");
+    // A copy of a numbered name counts on from the root, not "geometric-2-2".
+    workbench.addClusterRun(a, emptyRun("geometric-2"));
+    EXPECT_EQ(workbench.freeClusterRunName(a, "geometric-2"), "geometric-3");
+    EXPECT_EQ(workbench.freeClusterRunName(a, "geometric-7"), "geometric-7"); // free as it is
+    // A dash without digits after it is part of the root.
+    workbench.addClusterRun(a, emptyRun("run-"));
+    EXPECT_EQ(workbench.freeClusterRunName(a, "run-"), "run--2");
+}
+
 TEST(Workbench, ActivatingARunMakesItsDataSetCurrentAndSwitchingAwayDeactivatesIt) {
     Workbench workbench;
     const DataSetId a = addSynthetic(workbench, 3);
