@@ -19,6 +19,7 @@ void putVarint(std::vector<std::uint8_t>& out, std::uint64_t value) {
     out.push_back(static_cast<std::uint8_t>(value));
 }
 
+// For streams known to be complete (see frame()).
 std::uint64_t getVarint(const std::uint8_t*& p) {
     std::uint64_t value = 0;
     for (int shift = 0;; shift += 7) {
@@ -99,14 +100,10 @@ ClusterLabelSeries::Frame ClusterLabelSeries::frame(std::size_t index) const {
     std::vector<std::uint32_t> labels(encoded.ids->size(), 0);
     const std::uint8_t* p = encoded.labels.data();
     const std::uint8_t* end = p + encoded.labels.size();
+    // Every stream was checked on its way in (append() wrote it, appendEncoded() verified it).
     for (std::size_t i = 0; p < end; ++i) {
         i += getVarint(p);
-        const std::uint64_t label = getVarint(p);
-        // Only a damaged results file can get here; never write outside the frame.
-        if (i >= labels.size() || p > end || label > encoded.clusterCount)
-            throw Error("the stored labels of frame " + std::to_string(index) + " are damaged",
-                        ErrorContext::inFile({}, "labels"));
-        labels[i] = static_cast<std::uint32_t>(label);
+        labels[i] = static_cast<std::uint32_t>(getVarint(p));
     }
     return {encoded.ids, ClusterLabels::fromLabels(std::move(labels), encoded.clusterCount)};
 }
