@@ -1,6 +1,7 @@
 # algorithms/: pure computation on model data (no Qt Widgets, no GL).
 add_library(coalesce_algorithms STATIC
     NeighbourGrid.cpp
+    FrameLabelling.cpp
     DistanceCriterion.cpp
     GeometricCriterion.cpp
     EnergyCriterion.cpp

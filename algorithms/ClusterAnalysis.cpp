@@ -3,6 +3,7 @@
 #include "algorithms/ClusterPropertiesCalculator.h"
 #include "algorithms/ClusterTracker.h"
 #include "algorithms/FlowGroupExtractor.h"
+#include "algorithms/FrameLabelling.h"
 #include "algorithms/MoleculeGrouping.h"
 #include "algorithms/ObservablesCalculator.h"
 #include "model/data/Error.h"
@@ -27,7 +28,7 @@ struct LabelledFrame {
     std::int64_t timestep = 0;
     double volume = 0.0;
     std::vector<model::ClusterLabels> labels;         // per run
-    std::vector<model::ClusterProperties> properties; // per run
+    std::vector<model::ClusterProperties> properties; // per run; empty in a labels-only pass
 };
 
 // The growing result of one run while frames stream through it in order.
@@ -39,29 +40,53 @@ struct RunBuilder {
     std::vector<model::ClusterProperties> properties;
 };
 
-model::ClusterLabels labelFrame(const ClusterRunRequest& request, const model::ParticleFrame& frame,
-                                const model::ParticleTypes& types, model::ProgressToken& progress,
-                                const std::string& source) {
-    if (!request.molecules)
-        return request.criterion->label(frame, types, request.values, progress, source);
-    const MoleculeFrame grouping = groupIntoMolecules(frame, types, source);
-    return expandToAtoms(
-        request.criterion->label(grouping.molecules, types, request.values, progress, source),
-        grouping);
+// Every run's labels of one frame: runs on atoms and runs on molecule centres each share
+// their neighbour searches (labelWithEach), and the molecules are grouped once.
+std::vector<model::ClusterLabels> labelRuns(const std::vector<ClusterRunRequest>& requests,
+                                            const model::ParticleFrame& frame,
+                                            const model::ParticleTypes& types,
+                                            model::ProgressToken& progress,
+                                            const std::string& source) {
+    std::vector<model::ClusterLabels> labels(requests.size());
+    for (const bool molecules : {false, true}) {
+        std::vector<CriterionUse> uses;
+        std::vector<std::size_t> runs;
+        for (std::size_t r = 0; r < requests.size(); ++r)
+            if (requests[r].molecules == molecules) {
+                uses.push_back({requests[r].criterion, &requests[r].values});
+                runs.push_back(r);
+            }
+        if (uses.empty())
+            continue;
+        if (!molecules) {
+            std::vector<model::ClusterLabels> own =
+                labelWithEach(frame, types, uses, progress, source);
+            for (std::size_t k = 0; k < runs.size(); ++k)
+                labels[runs[k]] = std::move(own[k]);
+            continue;
+        }
+        const MoleculeFrame grouping = groupIntoMolecules(frame, types, source);
+        std::vector<model::ClusterLabels> own =
+            labelWithEach(grouping.molecules, types, uses, progress, source);
+        for (std::size_t k = 0; k < runs.size(); ++k)
+            labels[runs[k]] = expandToAtoms(own[k], grouping);
+    }
+    return labels;
 }
 
 LabelledFrame labelAll(const std::vector<ClusterRunRequest>& requests,
                        const model::ParticleFrame& frame, const model::ParticleTypes& types,
-                       model::ProgressToken& progress, const std::string& source) {
+                       bool withProperties, model::ProgressToken& progress,
+                       const std::string& source) {
     LabelledFrame out;
     out.timestep = frame.timestep;
     out.volume = frame.box.volume();
-    for (const ClusterRunRequest& request : requests) {
-        model::ClusterLabels labels = labelFrame(request, frame, types, progress, source);
-        out.properties.push_back(ClusterPropertiesCalculator::compute(
-            frame, types, labels, request.criterion->linkRange(request.values), source));
-        out.labels.push_back(std::move(labels));
-    }
+    out.labels = labelRuns(requests, frame, types, progress, source);
+    if (withProperties)
+        for (std::size_t r = 0; r < requests.size(); ++r)
+            out.properties.push_back(ClusterPropertiesCalculator::compute(
+                frame, types, out.labels[r], requests[r].criterion->linkRange(requests[r].values),
+                source));
     out.ids = frame.ids;
     return out;
 }
@@ -71,10 +96,11 @@ LabelledFrame labelAll(const std::vector<ClusterRunRequest>& requests,
 class OrderedFrameLabeller {
 public:
     OrderedFrameLabeller(const model::Trajectory& trajectory, const model::ParticleTypes& types,
-                         const std::vector<ClusterRunRequest>& requests, unsigned threads,
-                         model::ProgressToken& progress)
-        : trajectory_(trajectory), types_(types), requests_(requests), progress_(progress),
-          window_(2 * threads), slots_(window_) {
+                         const std::vector<ClusterRunRequest>& requests, bool withProperties,
+                         unsigned threads, model::ProgressToken& progress)
+        : trajectory_(trajectory), types_(types), requests_(requests),
+          withProperties_(withProperties), progress_(progress), window_(2 * threads),
+          slots_(window_) {
         for (unsigned t = 0; t < threads; ++t)
             workers_.emplace_back([this] { work(); });
     }
@@ -118,8 +144,8 @@ private:
             }
             try {
                 const auto frame = trajectory_.frames->readFrame(index);
-                LabelledFrame labelled =
-                    labelAll(requests_, *frame, types_, progress_, trajectory_.path);
+                LabelledFrame labelled = labelAll(requests_, *frame, types_, withProperties_,
+                                                  progress_, trajectory_.path);
                 std::lock_guard lock(mutex_);
                 slots_[index % window_] = std::move(labelled);
             } catch (...) {
@@ -134,6 +160,7 @@ private:
     const model::Trajectory& trajectory_;
     const model::ParticleTypes& types_;
     const std::vector<ClusterRunRequest>& requests_;
+    const bool withProperties_;
     model::ProgressToken& progress_;
     const std::size_t window_;
     std::mutex mutex_;
@@ -194,6 +221,13 @@ void checkRequests(const std::vector<ClusterRunRequest>& requests, const std::st
     }
 }
 
+// Labelling threads: as asked (0: one per core), at most one per frame.
+unsigned labellingThreads(unsigned requested, std::size_t frameCount) {
+    const unsigned threads =
+        std::max(1u, requested != 0 ? requested : std::thread::hardware_concurrency());
+    return unsigned(std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(frameCount, 1)));
+}
+
 } // namespace
 
 std::vector<std::shared_ptr<const model::ClusterRun>>
@@ -213,13 +247,9 @@ ClusterAnalysis::run(const model::Trajectory& trajectory, const model::ParticleT
         builders.push_back(
             {&request, {}, ObservablesCalculator(observableValues, trajectory.path), {}, {}});
     std::vector<std::int64_t> timesteps;
-    const unsigned threads =
-        std::max(1u, options.threads != 0 ? options.threads : std::thread::hardware_concurrency());
+    const unsigned threads = labellingThreads(options.threads, frameCount);
     {
-        OrderedFrameLabeller labeller(
-            trajectory, types, requests,
-            unsigned(std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(frameCount, 1))),
-            progress);
+        OrderedFrameLabeller labeller(trajectory, types, requests, true, threads, progress);
         for (std::size_t f = 0; f < frameCount; ++f) {
             progress.throwIfCancelled();
             LabelledFrame frame = labeller.take(f);
@@ -251,6 +281,23 @@ ClusterAnalysis::run(const model::Trajectory& trajectory, const model::ParticleT
         helper.get(); // rethrows a helper's error
     progress.setDone(frameCount + 1);
     return runs;
+}
+
+void ClusterAnalysis::label(const model::Trajectory& trajectory, const model::ParticleTypes& types,
+                            const std::vector<ClusterRunRequest>& requests, unsigned threads,
+                            model::ProgressToken& progress, const FrameLabelsSink& sink) {
+    checkRequests(requests, trajectory.path);
+    const std::size_t frameCount = trajectory.frameCount();
+    progress.setTotal(frameCount);
+    progress.setDone(0);
+    OrderedFrameLabeller labeller(trajectory, types, requests, false,
+                                  labellingThreads(threads, frameCount), progress);
+    for (std::size_t f = 0; f < frameCount; ++f) {
+        progress.throwIfCancelled();
+        const LabelledFrame frame = labeller.take(f);
+        sink({f, frame.timestep, frame.ids, frame.labels});
+        progress.setDone(f + 1);
+    }
 }
 
 } // namespace coalesce::algorithms

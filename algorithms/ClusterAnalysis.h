@@ -11,7 +11,9 @@
 #include "model/data/ProgressToken.h"
 #include "model/data/Trajectory.h"
 
+#include <functional>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace coalesce::algorithms {
@@ -21,6 +23,16 @@ struct ClusterAnalysisOptions {
     std::string observables;
     unsigned threads = 0; // 0: one per core
 };
+
+// One frame's labels from every run of a labelling pass.
+struct FrameLabels {
+    std::size_t frame = 0; // index into the trajectory
+    std::int64_t timestep = 0;
+    std::span<const std::int64_t> ids;            // the frame's particle IDs, in its own order
+    std::span<const model::ClusterLabels> labels; // per request, over `ids`
+};
+// Receives the frames in order, on one thread (the caller's); may throw, which ends the pass.
+using FrameLabelsSink = std::function<void(const FrameLabels&)>;
 
 class ClusterAnalysis {
 public:
@@ -32,6 +44,13 @@ public:
     run(const model::Trajectory& trajectory, const model::ParticleTypes& types,
         const std::vector<ClusterRunRequest>& requests, const ClusterAnalysisOptions& options,
         model::ProgressToken& progress);
+
+    // Only the labels (what e.g. LAMMPS' compute cluster/atom gives), handed to `sink` frame
+    // by frame and not kept: no geometry, tracks, flow groups or observables, memory a few
+    // frames whatever the trajectory's length. Same errors as run(); progress counts frames.
+    static void label(const model::Trajectory& trajectory, const model::ParticleTypes& types,
+                      const std::vector<ClusterRunRequest>& requests, unsigned threads,
+                      model::ProgressToken& progress, const FrameLabelsSink& sink);
 };
 
 } // namespace coalesce::algorithms

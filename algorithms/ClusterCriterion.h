@@ -1,7 +1,12 @@
 #pragma once
 // The one interface of a cluster-detection criterion: its kind, its declared parameters and
 // a pure labelling of one frame. Implementations are stateless and thread-safe.
+//
+// A labelling is a pass that consumes the frame's neighbour pairs: the criterion says how far
+// it needs to look, and a caller labelling one frame with several criteria searches once for
+// all passes that share a cut-off (runs compared side by side usually do).
 
+#include "algorithms/NeighbourGrid.h"
 #include "model/Parameters.h"
 #include "model/data/ClusterLabels.h"
 #include "model/data/ParticleFrame.h"
@@ -9,11 +14,28 @@
 #include "model/data/ProgressToken.h"
 
 #include <limits>
+#include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace coalesce::algorithms {
+
+// One frame being labelled by one criterion.
+class CriterionPass {
+public:
+    virtual ~CriterionPass() = default;
+    // Every pair closer than this (strictly) must reach consume(); no farther pair may.
+    virtual double cutoff() const = 0;
+    // Once, before the first consume(): the search hands pairs to `threads` workers.
+    virtual void prepare(unsigned threads) { (void)threads; }
+    // As a NeighbourGrid::PairVisitor: calls with one thread index come one after another,
+    // calls with different ones concurrently; must not throw.
+    virtual void consume(unsigned thread, std::span<const NeighbourPair> batch) = 0;
+    // Once, after the last pair.
+    virtual model::ClusterLabels finish() = 0;
+};
 
 class ClusterCriterion {
 public:
@@ -23,12 +45,18 @@ public:
     virtual std::string_view title() const = 0; // for people, e.g. "Distance (Stillinger)"
     virtual const std::vector<model::ParameterDescriptor>& parameters() const = 0;
 
-    // `source` names the trajectory (file) in errors. Throws Error or Cancelled.
-    virtual model::ClusterLabels label(const model::ParticleFrame& frame,
-                                       const model::ParticleTypes& types,
-                                       const model::ParameterValues& values,
-                                       model::ProgressToken& progress,
-                                       const std::string& source) const = 0;
+    // Starts labelling `frame`, which must outlive the pass. Throws Error (naming `source`, the
+    // trajectory) when the frame cannot be labelled with these values.
+    virtual std::unique_ptr<CriterionPass> begin(const model::ParticleFrame& frame,
+                                                 const model::ParticleTypes& types,
+                                                 const model::ParameterValues& values,
+                                                 const std::string& source) const = 0;
+
+    // This criterion alone on one frame (labelWithEach() labels with several). Throws Error
+    // or Cancelled.
+    model::ClusterLabels label(const model::ParticleFrame& frame, const model::ParticleTypes& types,
+                               const model::ParameterValues& values, model::ProgressToken& progress,
+                               const std::string& source) const;
 
     // The farthest two particles can be apart and still be linked: cluster geometry walks
     // links up to this length to unwrap clusters across periodic boundaries.

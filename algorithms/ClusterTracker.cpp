@@ -48,8 +48,8 @@ void ClusterTracker::bear(std::size_t frame, std::vector<std::uint32_t>& tracks)
     for (std::uint32_t& track : tracks) {
         if (track != kNoTrack)
             continue;
-        track = std::uint32_t(tracks_.size());
-        tracks_.push_back({frame, {}});
+        track = std::uint32_t(firstFrames_.size());
+        firstFrames_.push_back(frame);
     }
 }
 
@@ -60,13 +60,14 @@ void ClusterTracker::link(const OverlapMatrix& overlap, const model::ClusterLabe
     const std::size_t frame = trackOfCluster_.size();
     const std::vector<std::uint32_t>& sizes = labels.sizes();
     const std::vector<std::uint32_t>& previousTracks = trackOfCluster_.back();
+    const std::vector<std::uint32_t>& previousSizes = clusterSizes_.back();
     const std::span<const OverlapMatrix::Entry> entries = overlap.entries();
     bestSuccessor_.assign(previousTracks.size(), {});
     bestPredecessor_.assign(sizes.size(), {});
     predecessorStart_.assign(sizes.size() + 1, 0);
     for (const OverlapMatrix::Entry& entry : entries) {
         const std::uint32_t previousTrack = previousTracks[entry.earlier - 1];
-        const Match predecessor{entry.earlier, entry.count, tracks_[previousTrack].sizes.back(),
+        const Match predecessor{entry.earlier, entry.count, previousSizes[entry.earlier - 1],
                                 previousTrack};
         const Match successor{entry.later, entry.count, sizes[entry.later - 1], entry.later};
         Match& bestP = bestPredecessor_[entry.later - 1];
@@ -92,34 +93,34 @@ void ClusterTracker::link(const OverlapMatrix& overlap, const model::ClusterLabe
         tracks[c - 1] = previousTracks[p - 1];
         continued_[p - 1] = 1;
     }
-    const std::uint32_t firstBorn = std::uint32_t(tracks_.size());
+    const std::uint32_t firstBorn = std::uint32_t(firstFrames_.size());
     // Merges and splits name the tracks of this frame, so new tracks get their IDs first.
     bear(frame, tracks);
 
     for (std::size_t p = 0; p < previousTracks.size(); ++p)
         if (!continued_[p])
-            events_.push_back({frame, TrackEventKind::Death, {previousTracks[p]}, {}});
+            events_.add(frame, TrackEventKind::Death, {previousTracks[p]}, {});
     for (const std::uint32_t track : tracks)
         if (track < firstBorn)
-            events_.push_back({frame, TrackEventKind::Continuation, {track}, {track}});
+            events_.add(frame, TrackEventKind::Continuation, {track}, {track});
     for (std::size_t c = 0; c < sizes.size(); ++c) {
         const std::span<const std::uint32_t> from(predecessors_.data() + predecessorStart_[c],
                                                   predecessorStart_[c + 1] - predecessorStart_[c]);
         if (from.size() > 1)
-            events_.push_back(
-                {frame, TrackEventKind::Merge, sortedTracks(from, previousTracks), {tracks[c]}});
+            events_.add(frame, TrackEventKind::Merge, sortedTracks(from, previousTracks),
+                        std::span(&tracks[c], 1));
     }
     for (auto run = entries.begin(); run != entries.end();) {
         const auto next = std::find_if(run, entries.end(), [&](const OverlapMatrix::Entry& e) {
             return e.earlier != run->earlier;
         });
-        if (next - run > 1)
-            events_.push_back({frame,
-                               TrackEventKind::Split,
-                               {previousTracks[run->earlier - 1]},
-                               sortedTracks(std::ranges::subrange(run, next) |
-                                                std::views::transform(&OverlapMatrix::Entry::later),
-                                            tracks)});
+        if (next - run > 1) {
+            const std::uint32_t split = previousTracks[run->earlier - 1];
+            events_.add(frame, TrackEventKind::Split, std::span(&split, 1),
+                        sortedTracks(std::ranges::subrange(run, next) |
+                                         std::views::transform(&OverlapMatrix::Entry::later),
+                                     tracks));
+        }
         run = next;
     }
 }
@@ -131,19 +132,16 @@ void ClusterTracker::addFrame(std::span<const std::int64_t> ids,
     if (!sameParticles)
         OverlapMatrix::checkFrame(ids, labels);
     std::vector<std::uint32_t> tracks(labels.clusterCount(), kNoTrack);
-    const std::uint32_t firstBorn = std::uint32_t(tracks_.size());
+    const std::uint32_t firstBorn = std::uint32_t(firstFrames_.size());
     if (frame == 0)
         bear(frame, tracks);
     else
         link(overlapWithPrevious(ids, labels, sameParticles), labels, tracks);
     for (const std::uint32_t track : tracks)
         if (track >= firstBorn)
-            events_.push_back({frame, model::TrackEventKind::Birth, {}, {track}});
-
-    const std::vector<std::uint32_t>& sizes = labels.sizes();
-    for (std::size_t c = 0; c < sizes.size(); ++c)
-        tracks_[tracks[c]].sizes.push_back(sizes[c]);
+            events_.add(frame, model::TrackEventKind::Birth, {}, {track});
     trackOfCluster_.push_back(std::move(tracks));
+    clusterSizes_.push_back(labels.sizes());
     if (!sameParticles)
         previousIds_.assign(ids.begin(), ids.end());
     previousLabels_ = labels.labels();
@@ -153,7 +151,26 @@ void ClusterTracker::addFrame(std::span<const std::int64_t> ids,
 }
 
 model::ClusterTracks ClusterTracker::finish() {
-    model::ClusterTracks result(std::move(trackOfCluster_), std::move(tracks_), std::move(events_));
+    // Each track's sizes in one row: rows laid out by track length, then filled frame by frame.
+    std::vector<std::size_t> length(firstFrames_.size(), 0);
+    std::size_t total = 0;
+    for (const auto& frame : trackOfCluster_) {
+        for (const std::uint32_t track : frame)
+            ++length[track];
+        total += frame.size();
+    }
+    model::JaggedArray<std::uint32_t> sizes;
+    sizes.reserve(length.size(), total);
+    for (const std::size_t n : length)
+        sizes.pushBack(n, 0u);
+    for (std::size_t f = 0; f < trackOfCluster_.size(); ++f)
+        for (std::size_t c = 0; c < trackOfCluster_[f].size(); ++c) {
+            const std::uint32_t track = trackOfCluster_[f][c];
+            sizes.mutableRow(track)[f - firstFrames_[track]] = clusterSizes_[f][c];
+        }
+    events_.shrinkToFit();
+    model::ClusterTracks result(std::move(trackOfCluster_), std::move(firstFrames_),
+                                std::move(sizes), std::move(events_));
     *this = ClusterTracker();
     return result;
 }

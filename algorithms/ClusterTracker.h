@@ -52,8 +52,9 @@ private:
     void bear(std::size_t frame, std::vector<std::uint32_t>& tracks);
 
     std::vector<std::vector<std::uint32_t>> trackOfCluster_;
-    std::vector<model::ClusterTrack> tracks_;
-    std::vector<model::TrackEvent> events_;
+    std::vector<std::vector<std::uint32_t>> clusterSizes_; // per frame; the tracks' sizes
+    std::vector<std::size_t> firstFrames_;                 // per track
+    model::TrackEventList events_;
 
     // The previous frame as given, to join the next one by position when its IDs are equal.
     std::vector<std::int64_t> previousIds_;

@@ -15,19 +15,36 @@ const std::vector<model::ParameterDescriptor>& DistanceCriterion::parameters() c
     return declarations;
 }
 
-model::ClusterLabels DistanceCriterion::label(const model::ParticleFrame& frame,
-                                              const model::ParticleTypes&,
-                                              const model::ParameterValues& values,
-                                              model::ProgressToken& progress,
-                                              const std::string& source) const {
-    UnionFind components(frame.size());
-    forEachNeighbourPair(frame, values.real("cutoff"), progress, source,
-                         [&](unsigned, std::span<const NeighbourPair> batch) {
-                             for (const NeighbourPair& pair : batch)
-                                 components.unite(pair.i, pair.j);
-                         });
-    return model::ClusterLabels(components.representatives(),
-                                static_cast<std::size_t>(values.integer("min_size")));
+namespace {
+
+class DistancePass : public CriterionPass {
+public:
+    DistancePass(std::size_t particles, double cutoff, std::size_t minSize)
+        : components_(particles), cutoff_(cutoff), minSize_(minSize) {}
+
+    double cutoff() const override { return cutoff_; }
+    void consume(unsigned, std::span<const NeighbourPair> batch) override {
+        for (const NeighbourPair& pair : batch)
+            components_.unite(pair.i, pair.j);
+    }
+    model::ClusterLabels finish() override {
+        return model::ClusterLabels(components_.representatives(), minSize_);
+    }
+
+private:
+    UnionFind components_;
+    double cutoff_;
+    std::size_t minSize_;
+};
+
+} // namespace
+
+std::unique_ptr<CriterionPass> DistanceCriterion::begin(const model::ParticleFrame& frame,
+                                                        const model::ParticleTypes&,
+                                                        const model::ParameterValues& values,
+                                                        const std::string&) const {
+    return std::make_unique<DistancePass>(frame.size(), values.real("cutoff"),
+                                          static_cast<std::size_t>(values.integer("min_size")));
 }
 
 } // namespace coalesce::algorithms

@@ -45,11 +45,58 @@ const std::vector<model::ParameterDescriptor>& EnergyCriterion::parameters() con
     return declarations;
 }
 
-model::ClusterLabels EnergyCriterion::label(const model::ParticleFrame& frame,
-                                            const model::ParticleTypes& types,
-                                            const model::ParameterValues& values,
-                                            model::ProgressToken& progress,
-                                            const std::string& source) const {
+namespace {
+
+struct PairParameters {
+    double epsilon4, sigma2, cutoff2, shift, halfMu;
+};
+
+class EnergyPass : public CriterionPass {
+public:
+    // `table` holds the parameters of every pair of the frame's own type indices.
+    EnergyPass(const model::ParticleFrame& frame, std::vector<PairParameters> table, double cutoff,
+               std::size_t minSize)
+        : frame_(frame), types_(frame.typeNames.size()), table_(std::move(table)), cutoff_(cutoff),
+          components_(frame.size()), minSize_(minSize) {}
+
+    double cutoff() const override { return cutoff_; }
+    void consume(unsigned, std::span<const NeighbourPair> batch) override {
+        for (const NeighbourPair& pair : batch)
+            if (bound(pair))
+                components_.unite(pair.i, pair.j);
+    }
+    model::ClusterLabels finish() override {
+        return model::ClusterLabels(components_.representatives(), minSize_);
+    }
+
+private:
+    bool bound(const NeighbourPair& pair) const {
+        const PairParameters& p =
+            table_[frame_.typeIndices[pair.i] * types_ + frame_.typeIndices[pair.j]];
+        if (!(pair.r2 < p.cutoff2))
+            return false;
+        const double s2 = p.sigma2 / pair.r2;
+        const double sr6 = s2 * s2 * s2;
+        const double potential = p.epsilon4 * (sr6 * sr6 - sr6) - p.shift;
+        const glm::dvec3 dv = frame_.velocities[pair.i] - frame_.velocities[pair.j];
+        const double kinetic = p.halfMu * glm::dot(dv, dv);
+        return potential + kinetic < 0.0;
+    }
+
+    const model::ParticleFrame& frame_;
+    std::size_t types_;
+    std::vector<PairParameters> table_;
+    double cutoff_;
+    UnionFind components_;
+    std::size_t minSize_;
+};
+
+} // namespace
+
+std::unique_ptr<CriterionPass> EnergyCriterion::begin(const model::ParticleFrame& frame,
+                                                      const model::ParticleTypes& types,
+                                                      const model::ParameterValues& values,
+                                                      const std::string& source) const {
     if (!frame.hasVelocities())
         throw model::Error("the energy (Hill) criterion needs velocities, but the frame at "
                            "timestep " +
@@ -80,9 +127,6 @@ model::ClusterLabels EnergyCriterion::label(const model::ParticleFrame& frame,
                                model::ErrorContext::inFile(source, "mass", frame.typeNames[k]));
         typeOf[k] = *index;
     }
-    struct PairParameters {
-        double epsilon4, sigma2, cutoff2, shift, halfMu;
-    };
     std::vector<PairParameters> table(nt * nt);
     double maxCutoff = 0.0;
     for (std::size_t a = 0; a < nt; ++a)
@@ -98,26 +142,8 @@ model::ClusterLabels EnergyCriterion::label(const model::ParticleFrame& frame,
             maxCutoff = std::max(maxCutoff, cut);
         }
 
-    UnionFind components(frame.size());
-    const auto bound = [&](const NeighbourPair& pair) {
-        const PairParameters& p = table[frame.typeIndices[pair.i] * nt + frame.typeIndices[pair.j]];
-        if (!(pair.r2 < p.cutoff2))
-            return false;
-        const double s2 = p.sigma2 / pair.r2;
-        const double sr6 = s2 * s2 * s2;
-        const double potential = p.epsilon4 * (sr6 * sr6 - sr6) - p.shift;
-        const glm::dvec3 dv = frame.velocities[pair.i] - frame.velocities[pair.j];
-        const double kinetic = p.halfMu * glm::dot(dv, dv);
-        return potential + kinetic < 0.0;
-    };
-    forEachNeighbourPair(frame, maxCutoff, progress, source,
-                         [&](unsigned, std::span<const NeighbourPair> batch) {
-                             for (const NeighbourPair& pair : batch)
-                                 if (bound(pair))
-                                     components.unite(pair.i, pair.j);
-                         });
-    return model::ClusterLabels(components.representatives(),
-                                static_cast<std::size_t>(values.integer("min_size")));
+    return std::make_unique<EnergyPass>(frame, std::move(table), maxCutoff,
+                                        static_cast<std::size_t>(values.integer("min_size")));
 }
 
 } // namespace coalesce::algorithms

@@ -14,9 +14,10 @@ public:
     std::string_view kind() const override { return "hill"; }
     std::string_view title() const override { return "Energy (Hill)"; }
     const std::vector<model::ParameterDescriptor>& parameters() const override;
-    model::ClusterLabels label(const model::ParticleFrame& frame, const model::ParticleTypes& types,
-                               const model::ParameterValues& values, model::ProgressToken& progress,
-                               const std::string& source) const override;
+    std::unique_ptr<CriterionPass> begin(const model::ParticleFrame& frame,
+                                         const model::ParticleTypes& types,
+                                         const model::ParameterValues& values,
+                                         const std::string& source) const override;
     // ε, σ and the masses are per atom type; molecule centres have no such potential.
     bool supportsMolecules() const override { return false; }
     // Pairs interact up to rc σ_ij, and σ_ij never exceeds the largest σ.

@@ -12,17 +12,11 @@ namespace coalesce::algorithms {
 
 namespace {
 
-std::vector<model::TrackFlows> emptyFlows(const model::ClusterTracks& tracks) {
-    std::vector<model::TrackFlows> flows(tracks.trackCount());
-    for (std::uint32_t t = 0; t < tracks.trackCount(); ++t) {
-        const std::size_t span = tracks.track(t).sizes.size();
-        flows[t].firstFrame = tracks.track(t).firstFrame;
-        flows[t].toTracks.assign(span, 0);
-        flows[t].evaporated.assign(span, 0);
-        flows[t].fromTracks.assign(span, 0);
-        flows[t].condensed.assign(span, 0);
-    }
-    return flows;
+model::JaggedArray<model::FlowCounts> emptyCounts(const model::ClusterTracks& tracks) {
+    model::JaggedArray<model::FlowCounts> counts;
+    for (const model::ClusterTrack& track : tracks.tracks())
+        counts.pushBack(track.sizes.size(), {});
+    return counts;
 }
 
 } // namespace
@@ -63,10 +57,13 @@ void FlowGroupExtractor::findMolecules(std::span<const std::int64_t> ids) {
     }
 }
 
+model::FlowCounts& FlowGroupExtractor::countsAt(std::uint32_t track, std::size_t frame) {
+    return counts_.mutableRow(track)[frame - tracks_.track(track).firstFrame];
+}
+
 // The molecule was in state.track at frame - 1 and is in no track at `frame`.
 void FlowGroupExtractor::leaveTrack(MoleculeState& state, std::size_t frame) {
-    model::TrackFlows& from = flows_[state.track];
-    ++from.evaporated[frame - 1 - from.firstFrame];
+    ++countsAt(state.track, frame - 1).evaporated;
     state.lastTrack = state.track;
     state.lastFrame = frame - 1;
     state.track = kNoTrack;
@@ -74,14 +71,13 @@ void FlowGroupExtractor::leaveTrack(MoleculeState& state, std::size_t frame) {
 
 // The molecule is in `track` at frame_ and was not there at frame_ - 1.
 void FlowGroupExtractor::joinTrack(MoleculeState& state, std::int64_t id, std::uint32_t track) {
-    model::TrackFlows& to = flows_[track];
+    model::FlowCounts& to = countsAt(track, frame_);
     if (state.track != kNoTrack) {
-        model::TrackFlows& from = flows_[state.track];
-        ++from.toTracks[frame_ - 1 - from.firstFrame];
-        ++to.fromTracks[frame_ - to.firstFrame];
+        ++countsAt(state.track, frame_ - 1).toTracks;
+        ++to.fromTracks;
         memberships_.push_back({frame_ - 1, frame_, id, state.track, track});
     } else {
-        ++to.condensed[frame_ - to.firstFrame];
+        ++to.condensed;
         if (state.lastTrack != kNoTrack)
             memberships_.push_back({state.lastFrame, frame_, id, state.lastTrack, track});
     }
@@ -94,7 +90,7 @@ void FlowGroupExtractor::addFrame(std::span<const std::int64_t> ids,
     const bool sameParticles = frame_ > 0 && std::ranges::equal(ids, previousIds_);
     validate(ids, labels, sameParticles);
     if (frame_ == 0)
-        flows_ = emptyFlows(tracks_);
+        counts_ = emptyCounts(tracks_);
     if (!sameParticles)
         findMolecules(ids);
     const std::span<const std::uint32_t> trackOf = tracks_.tracksOfFrame(frame_);
@@ -126,8 +122,8 @@ void FlowGroupExtractor::addFrame(std::span<const std::int64_t> ids,
 
 // Groups the memberships by key (fromTrack, fromFrame, toTrack, toFrame), members ascending:
 // a counting sort by fromTrack, then a sort of each track's few memberships.
-std::vector<model::FlowGroup> FlowGroupExtractor::groupMemberships() {
-    std::vector<std::size_t> start(flows_.size() + 1, 0);
+model::FlowGroupList FlowGroupExtractor::groupMemberships() {
+    std::vector<std::size_t> start(tracks_.trackCount() + 1, 0);
     for (const Membership& m : memberships_)
         ++start[m.fromTrack + 1];
     std::partial_sum(start.begin(), start.end(), start.begin());
@@ -151,17 +147,13 @@ std::vector<model::FlowGroup> FlowGroupExtractor::groupMemberships() {
     std::size_t groupCount = sorted.empty() ? 0 : 1;
     for (std::size_t i = 1; i < sorted.size(); ++i)
         groupCount += key(sorted[i]) != key(sorted[i - 1]);
-    std::vector<model::FlowGroup> groups;
-    groups.reserve(groupCount);
-    for (auto run = sorted.begin(); run != sorted.end();) {
-        const auto end = std::find_if(run, sorted.end(),
-                                      [&](const Membership& m) { return key(m) != key(*run); });
-        model::FlowGroup group{run->fromTrack, run->fromFrame, run->toTrack, run->toFrame, {}};
-        group.members.reserve(std::size_t(end - run));
-        for (auto m = run; m != end; ++m)
-            group.members.push_back(m->id);
-        groups.push_back(std::move(group));
-        run = end;
+    model::FlowGroupList groups;
+    groups.reserve(groupCount, sorted.size());
+    for (std::size_t i = 0; i < sorted.size(); ++i) {
+        const Membership& m = sorted[i];
+        if (i == 0 || key(m) != key(sorted[i - 1]))
+            groups.startGroup(m.fromTrack, m.fromFrame, m.toTrack, m.toFrame);
+        groups.addMember(m.id);
     }
     return groups;
 }
@@ -171,14 +163,17 @@ model::FlowGroups FlowGroupExtractor::finish() {
         throw model::Error("flow groups: " + std::to_string(frame_) + " of " +
                                std::to_string(tracks_.frameCount()) + " frames were added",
                            model::ErrorContext::inFile({}, "frame", std::to_string(frame_)));
-    std::vector<model::FlowGroup> groups = groupMemberships();
-    model::FlowGroups result(std::move(groups), std::move(flows_));
+    std::vector<std::size_t> firstFrames;
+    firstFrames.reserve(tracks_.trackCount());
+    for (const model::ClusterTrack& track : tracks_.tracks())
+        firstFrames.push_back(track.firstFrame);
+    model::FlowGroups result(groupMemberships(), std::move(firstFrames), std::move(counts_));
     frame_ = 0;
     molecules_.clear();
     slots_.clear();
     previousIds_.clear();
     slotOfParticle_.clear();
-    flows_.clear();
+    counts_ = {};
     return result;
 }
 

@@ -61,7 +61,8 @@ private:
     void findMolecules(std::span<const std::int64_t> ids);
     void leaveTrack(MoleculeState& state, std::size_t frame);
     void joinTrack(MoleculeState& state, std::int64_t id, std::uint32_t track);
-    std::vector<model::FlowGroup> groupMemberships();
+    model::FlowCounts& countsAt(std::uint32_t track, std::size_t frame);
+    model::FlowGroupList groupMemberships();
 
     const model::ClusterTracks& tracks_;
     std::size_t frame_ = 0;
@@ -70,7 +71,7 @@ private:
     std::vector<std::int64_t> previousIds_;                 // the last frame's IDs ...
     std::vector<std::uint32_t> slotOfParticle_;             // ... and the slot of each
     std::vector<Membership> memberships_;
-    std::vector<model::TrackFlows> flows_; // filled at the first frame
+    model::JaggedArray<model::FlowCounts> counts_; // per track over its span; laid out at frame 0
 };
 
 } // namespace coalesce::algorithms

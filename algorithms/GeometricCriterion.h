@@ -12,9 +12,10 @@ public:
     std::string_view kind() const override { return "geometric"; }
     std::string_view title() const override { return "Geometric (ten Wolde-Frenkel)"; }
     const std::vector<model::ParameterDescriptor>& parameters() const override;
-    model::ClusterLabels label(const model::ParticleFrame& frame, const model::ParticleTypes& types,
-                               const model::ParameterValues& values, model::ProgressToken& progress,
-                               const std::string& source) const override;
+    std::unique_ptr<CriterionPass> begin(const model::ParticleFrame& frame,
+                                         const model::ParticleTypes& types,
+                                         const model::ParameterValues& values,
+                                         const std::string& source) const override;
     double linkRange(const model::ParameterValues& values) const override {
         return values.real("cutoff");
     }

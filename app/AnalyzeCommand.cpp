@@ -6,6 +6,7 @@
 #include "model/data/Error.h"
 #include "model/io/ClusterRunCsvWriter.h"
 #include "model/io/ClusterRunFile.h"
+#include "model/io/LabelsCsvWriter.h"
 #include "model/io/TrajectoryOpener.h"
 
 #include <algorithm>
@@ -144,6 +145,78 @@ void writeRun(const model::ClusterRun& run, const std::filesystem::path& folder,
         results.get();
 }
 
+// The folder of every run, created before the long work starts so that a bad --out fails at
+// once. Unless kept, the folders this created are removed again (when still empty), so that a
+// failed or cancelled analysis leaves nothing behind.
+class RunFolders {
+public:
+    RunFolders(const std::string& out, const std::vector<algorithms::ClusterRunRequest>& requests) {
+        for (const algorithms::ClusterRunRequest& request : requests) {
+            const std::filesystem::path folder = std::filesystem::path(out) / request.name;
+            paths_.push_back(folder);
+            // Every missing folder on the way, deepest first, to remove in that order.
+            std::vector<std::filesystem::path> missing;
+            for (std::filesystem::path p = folder; !p.empty() && !std::filesystem::exists(p);
+                 p = p.parent_path())
+                missing.push_back(p);
+            std::error_code error;
+            std::filesystem::create_directories(folder, error);
+            if (error)
+                throw model::Error("cannot create the output folder: " + error.message(),
+                                   model::ErrorContext::inFile(folder.string()));
+            created_.insert(created_.begin(), missing.begin(), missing.end());
+        }
+    }
+    RunFolders(const RunFolders&) = delete;
+    RunFolders& operator=(const RunFolders&) = delete;
+    ~RunFolders() {
+        if (kept_)
+            return;
+        std::error_code ignored; // a folder that is not empty (or gone) stays as it is
+        for (const std::filesystem::path& folder : created_)
+            std::filesystem::remove(folder, ignored);
+    }
+
+    const std::vector<std::filesystem::path>& paths() const { return paths_; }
+    void keep() { kept_ = true; }
+
+private:
+    std::vector<std::filesystem::path> paths_;   // per run
+    std::vector<std::filesystem::path> created_; // deepest first
+    bool kept_ = false;
+};
+
+// --tables labels: one labelling pass streams every run's labels.csv, and nothing else is
+// computed or kept (the work of LAMMPS' compute cluster/atom, in memory a few frames).
+void writeLabelsOnly(const model::Trajectory& trajectory,
+                     const std::vector<algorithms::ClusterRunRequest>& requests,
+                     const std::vector<std::filesystem::path>& folders, unsigned threads) {
+    std::vector<std::unique_ptr<model::io::LabelsCsvWriter>> writers;
+    for (const auto& folder : folders)
+        writers.push_back(std::make_unique<model::io::LabelsCsvWriter>(folder.string()));
+    std::vector<std::uint32_t> largest(requests.size(), 0);
+    runWithProgress("clustering", [&](model::ProgressToken& token) {
+        algorithms::ClusterAnalysis::label(
+            trajectory, trajectory.types, requests, threads, token,
+            [&](const algorithms::FrameLabels& frame) {
+                const model::ParticleIdOrder order =
+                    model::ascendingIdOrder(frame.ids, "frame " + std::to_string(frame.frame));
+                for (std::size_t r = 0; r < requests.size(); ++r) {
+                    const model::ClusterLabels& labels = frame.labels[r];
+                    writers[r]->appendFrame(frame.frame, frame.timestep, frame.ids, order, labels);
+                    for (const std::uint32_t size : labels.sizes())
+                        largest[r] = std::max(largest[r], size);
+                }
+            });
+        for (const auto& writer : writers)
+            writer->commit();
+    });
+    for (std::size_t r = 0; r < requests.size(); ++r)
+        std::cout << requests[r].name << " (" << requests[r].title()
+                  << "): " << trajectory.frameCount() << " frames labelled, largest cluster "
+                  << largest[r] << "\n  -> " << folders[r].string() << "\n";
+}
+
 // Sums the writers' progress into `shown` and passes a cancel on until all have finished.
 void followProgress(std::vector<std::future<void>>& writers,
                     std::vector<model::ProgressToken>& progress, model::ProgressToken& shown) {
@@ -187,23 +260,21 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
     for (const auto& warning : trajectory.warnings)
         std::cerr << "warning: " << warning << '\n';
 
+    RunFolders runFolders(parsed->out, requests);
+    const std::vector<std::filesystem::path>& folders = runFolders.paths();
+    if (parsed->tables == std::set<std::string, std::less<>>{"labels"}) {
+        writeLabelsOnly(trajectory, requests, folders, parsed->threads);
+        runFolders.keep();
+        return kExitOk;
+    }
+
     std::vector<std::shared_ptr<const model::ClusterRun>> runs;
     runWithProgress("clustering", [&](model::ProgressToken& token) {
         runs = algorithms::ClusterAnalysis::run(trajectory, trajectory.types, requests, options,
                                                 token);
     });
-
     const model::io::TrajectoryStamp stamp =
         model::io::stampOf(parsed->trajectory, trajectory.frameCount());
-    std::vector<std::filesystem::path> folders;
-    for (const auto& run : runs) {
-        folders.push_back(std::filesystem::path(parsed->out) / run->info().name);
-        std::error_code error;
-        std::filesystem::create_directories(folders.back(), error);
-        if (error)
-            throw model::Error("cannot create the output folder: " + error.message(),
-                               model::ErrorContext::inFile(folders.back().string()));
-    }
     // The runs' tables are written side by side (each its labels beside its other tables):
     // one run's share of the work is uneven, several together keep both cores busy.
     runWithProgress("writing " + parsed->out, [&](model::ProgressToken& token) {
@@ -217,6 +288,7 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
         for (auto& writer : writers)
             writer.get(); // rethrows a writer's error
     });
+    runFolders.keep();
     for (std::size_t r = 0; r < runs.size(); ++r)
         printSummary(*runs[r], folders[r].string());
     return kExitOk;

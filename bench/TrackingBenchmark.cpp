@@ -72,11 +72,14 @@ std::uint64_t checksum(const model::ClusterTracks& tracks, const model::FlowGrou
         sum.addAll(group.members);
     }
     for (std::uint32_t t = 0; t < flows.trackCount(); ++t) {
-        const model::TrackFlows& track = flows.trackFlows(t);
-        sum.addAll(track.toTracks);
-        sum.addAll(track.evaporated);
-        sum.addAll(track.fromTracks);
-        sum.addAll(track.condensed);
+        // Field by field, as the counts were once stored: checksums stay comparable.
+        const model::TrackFlows track = flows.trackFlows(t);
+        for (const auto field : {&model::FlowCounts::toTracks, &model::FlowCounts::evaporated,
+                                 &model::FlowCounts::fromTracks, &model::FlowCounts::condensed}) {
+            sum.add(track.frames.size());
+            for (const model::FlowCounts& counts : track.frames)
+                sum.add(std::uint64_t(counts.*field));
+        }
     }
     return sum.value();
 }

@@ -11,6 +11,7 @@ add_library(coalesce_model STATIC
     data/Observables.cpp
     data/Error.cpp
     data/ParticleFrame.cpp
+    data/ParticleIdOrder.cpp
     data/ParticleTypes.cpp
     # io/ framework
     io/FormatRegistry.cpp
@@ -22,6 +23,7 @@ add_library(coalesce_model STATIC
     io/AtomicFileWriter.cpp
     io/ClusterRunFile.cpp
     io/ClusterRunCsvWriter.cpp
+    io/LabelsCsvWriter.cpp
     io/CacheFormat.cpp
     io/CacheFormatWriter.cpp
     io/ExtendedXyzFormat.cpp

@@ -32,6 +32,7 @@ coalesce_add_unit_test(BoxTest model/data/BoxTest.cpp)
 coalesce_add_unit_test(ParticleTypesTest model/data/ParticleTypesTest.cpp)
 coalesce_add_unit_test(ClusterLabelsTest model/data/ClusterLabelsTest.cpp)
 coalesce_add_unit_test(ClusterLabelSeriesTest model/data/ClusterLabelSeriesTest.cpp)
+coalesce_add_unit_test(JaggedArrayTest model/data/JaggedArrayTest.cpp)
 # model/io
 coalesce_add_unit_test(LammpsDumpFormatTest model/io/LammpsDumpFormatTest.cpp)
 coalesce_add_unit_test(ParallelFrameReaderTest model/io/ParallelFrameReaderTest.cpp)
@@ -47,6 +48,7 @@ coalesce_add_unit_test(GroFormatTest model/io/GroFormatTest.cpp LIBS GTest::gmoc
 coalesce_add_unit_test(MmpldFormatTest model/io/MmpldFormatTest.cpp LIBS GTest::gmock)
 coalesce_add_unit_test(MmpldWriterTest model/io/MmpldWriterTest.cpp LIBS GTest::gmock)
 coalesce_add_unit_test(ClusterRunFileTest model/io/ClusterRunFileTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(LabelsCsvWriterTest model/io/LabelsCsvWriterTest.cpp)
 # views
 coalesce_add_unit_test(CameraTest views/CameraTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ColourMapTest views/ColourMapTest.cpp LIBS coalesce_views)

@@ -1,10 +1,10 @@
 #include "model/data/ClusterLabelSeries.h"
 
 #include "model/data/Error.h"
+#include "model/data/ParticleIdOrder.h"
 
 #include <algorithm>
 #include <functional>
-#include <numeric>
 #include <string>
 
 namespace coalesce::model {
@@ -54,35 +54,26 @@ void ClusterLabelSeries::append(std::span<const std::int64_t> ids, const Cluster
         throw Error("frame " + std::to_string(frames_.size()) + " has " + std::to_string(n) +
                         " particle IDs but " + std::to_string(labels.particleCount()) + " labels",
                     ErrorContext::inFile({}, "labels"));
-    std::vector<std::uint32_t> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    if (!std::is_sorted(ids.begin(), ids.end()))
-        std::sort(order.begin(), order.end(),
-                  [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
-    for (std::size_t k = 1; k < n; ++k)
-        if (ids[order[k]] == ids[order[k - 1]])
-            throw Error("particle ID " + std::to_string(ids[order[k]]) +
-                            " appears twice in frame " + std::to_string(frames_.size()),
-                        ErrorContext::inFile({}, "id", std::to_string(ids[order[k]])));
+    const ParticleIdOrder order = ascendingIdOrder(ids, "frame " + std::to_string(frames_.size()));
 
     Encoded encoded;
     encoded.clusterCount = static_cast<std::uint32_t>(labels.clusterCount());
     // Most frames of a run have the particle set of the previous one: share it.
     const auto* previous = frames_.empty() ? nullptr : frames_.back().ids.get();
-    const bool sameIds = previous && previous->size() == n &&
-                         std::equal(order.begin(), order.end(), previous->begin(),
-                                    [&](std::uint32_t k, std::int64_t id) { return ids[k] == id; });
+    bool sameIds = previous && previous->size() == n;
+    for (std::size_t k = 0; sameIds && k < n; ++k)
+        sameIds = ids[order(k)] == (*previous)[k];
     if (sameIds) {
         encoded.ids = frames_.back().ids;
     } else {
         auto sorted = std::make_shared<std::vector<std::int64_t>>(n);
         for (std::size_t k = 0; k < n; ++k)
-            (*sorted)[k] = ids[order[k]];
+            (*sorted)[k] = ids[order(k)];
         encoded.ids = std::move(sorted);
     }
     std::uint64_t zeros = 0;
-    for (const std::uint32_t k : order) {
-        const std::uint32_t label = labels.label(k);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t label = labels.label(order(k));
         if (label == 0) {
             ++zeros;
             continue;

@@ -59,7 +59,7 @@ std::optional<std::size_t> ClusterRun::frameOfTimestep(std::int64_t timestep) co
 }
 
 std::optional<std::int64_t> ClusterRun::growth(std::size_t frame, std::uint32_t cluster) const {
-    const ClusterTrack& track = tracks_.track(tracks_.trackOf(frame, cluster));
+    const ClusterTrack track = tracks_.track(tracks_.trackOf(frame, cluster));
     if (frame == track.firstFrame)
         return std::nullopt;
     return std::int64_t(track.sizeAt(frame)) - std::int64_t(track.sizeAt(frame - 1));

@@ -4,7 +4,9 @@
 
 namespace coalesce::model {
 
-FlowGroups::FlowGroups(std::vector<FlowGroup> groups, std::vector<TrackFlows> trackFlows)
-    : groups_(std::move(groups)), trackFlows_(std::move(trackFlows)) {}
+FlowGroups::FlowGroups(FlowGroupList groups, std::vector<std::size_t> firstFrames,
+                       JaggedArray<FlowCounts> counts)
+    : groups_(std::move(groups)), firstFrames_(std::move(firstFrames)), counts_(std::move(counts)) {
+}
 
 } // namespace coalesce::model

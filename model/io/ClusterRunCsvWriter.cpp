@@ -1,6 +1,7 @@
 #include "model/io/ClusterRunCsvWriter.h"
 
 #include "model/io/AtomicFileWriter.h"
+#include "model/io/LabelsCsvWriter.h"
 
 #include <charconv>
 #include <future>
@@ -79,15 +80,12 @@ std::uint64_t u(std::size_t v) {
 }
 
 void writeLabels(const ClusterRun& run, const std::string& directory, ProgressToken& progress) {
-    CsvFile csv(directory, "labels.csv", "frame,timestep,id,cluster");
+    LabelsCsvWriter csv(directory);
     for (std::size_t f = 0; f < run.frameCount(); ++f) {
         progress.throwIfCancelled();
         const ClusterLabelSeries::Frame frame = run.labels().frame(f);
-        const std::vector<std::int64_t>& ids = *frame.ids; // ascending
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-            csv << u(f) << run.timesteps()[f] << ids[i] << frame.labels.label(i);
-            csv.endRow();
-        }
+        // The series keeps the IDs ascending: the identity order.
+        csv.appendFrame(f, run.timesteps()[f], *frame.ids, {}, frame.labels);
         progress.setDone(f + 1);
     }
     csv.commit();
@@ -122,9 +120,8 @@ void writeTracks(const ClusterRun& run, const std::string& directory) {
     CsvFile csv(directory, "tracks.csv",
                 "track,first_frame,last_frame,first_timestep,last_timestep,frames,initial_size,"
                 "final_size,max_size");
-    const auto& tracks = run.tracks().tracks();
-    for (std::size_t t = 0; t < tracks.size(); ++t) {
-        const ClusterTrack& track = tracks[t];
+    for (std::uint32_t t = 0; t < run.tracks().trackCount(); ++t) {
+        const ClusterTrack track = run.tracks().track(t);
         std::uint32_t largest = 0;
         for (const std::uint32_t size : track.sizes)
             largest = std::max(largest, size);
@@ -179,12 +176,13 @@ void writeFlowGroups(const ClusterRun& run, const std::string& directory,
     CsvFile flows(directory, "track_flows.csv",
                   "track,frame,timestep,size,to_tracks,evaporated,from_tracks,condensed");
     for (std::uint32_t t = 0; t < run.tracks().trackCount(); ++t) {
-        const ClusterTrack& track = run.tracks().track(t);
-        const TrackFlows& counts = run.flowGroups().trackFlows(t);
+        const ClusterTrack track = run.tracks().track(t);
+        const TrackFlows counts = run.flowGroups().trackFlows(t);
         for (std::size_t k = 0; k < track.sizes.size(); ++k) {
             const std::size_t f = track.firstFrame + k;
-            flows << t << u(f) << run.timesteps()[f] << track.sizes[k] << counts.toTracks[k]
-                  << counts.evaporated[k] << counts.fromTracks[k] << counts.condensed[k];
+            const FlowCounts& c = counts.frames[k];
+            flows << t << u(f) << run.timesteps()[f] << track.sizes[k] << c.toTracks << c.evaporated
+                  << c.fromTracks << c.condensed;
             flows.endRow();
         }
     }

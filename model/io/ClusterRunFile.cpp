@@ -97,6 +97,10 @@ std::string utcTime(std::int64_t nanoseconds) {
 // ---- writing ---------------------------------------------------------------------------
 
 // Appends one section after another, keeping the CRC-32 and extent of the current one.
+// The FLOW section's per-track arrays, in their order in the file.
+constexpr std::array kFlowCountFields{&FlowCounts::toTracks, &FlowCounts::evaporated,
+                                      &FlowCounts::fromTracks, &FlowCounts::condensed};
+
 // Values are staged in a block: zlib's crc32 costs far more per call than per byte.
 class SectionWriter {
 public:
@@ -120,8 +124,11 @@ public:
     void u64(std::uint64_t v) { bytes(&v, sizeof v); }
     void i64(std::int64_t v) { bytes(&v, sizeof v); }
     void f64(double v) { bytes(&v, sizeof v); }
+    template <typename T> void array(std::span<const T> values) {
+        bytes(values.data(), values.size_bytes());
+    }
     template <typename T> void array(const std::vector<T>& values) {
-        bytes(values.data(), values.size() * sizeof(T));
+        array(std::span<const T>(values));
     }
     void text(const std::string& s) {
         u64(s.size());
@@ -135,7 +142,7 @@ public:
         for (int column = 0; column < 3; ++column)
             vector3(m[column]);
     }
-    void trackList(const std::vector<std::uint32_t>& tracks) {
+    void trackList(std::span<const std::uint32_t> tracks) {
         u64(tracks.size());
         array(tracks);
     }
@@ -246,11 +253,10 @@ void writeFlows(SectionWriter& w, const FlowGroups& flows) {
         w.array(group.members);
     }
     for (std::uint32_t t = 0; t < flows.trackCount(); ++t) {
-        const TrackFlows& track = flows.trackFlows(t);
-        w.array(track.toTracks);
-        w.array(track.evaporated);
-        w.array(track.fromTracks);
-        w.array(track.condensed);
+        const TrackFlows track = flows.trackFlows(t);
+        for (const auto field : kFlowCountFields)
+            for (const FlowCounts& counts : track.frames)
+                w.u32(counts.*field);
     }
 }
 
@@ -546,18 +552,18 @@ std::vector<ClusterProperties> readProperties(SectionReader& r, const ClusterLab
 ClusterTracks readTracks(SectionReader& r, const Counts& counts, const ClusterLabelSeries& labels) {
     // Each track takes at least 20 bytes: this bounds the reservation by the section's size.
     r.require(counts.tracks, 20, "tracks");
-    std::vector<ClusterTrack> tracks(counts.tracks);
-    for (ClusterTrack& track : tracks) {
+    std::vector<std::size_t> firstFrames(counts.tracks);
+    JaggedArray<std::uint32_t> sizes;
+    for (std::size_t& firstFrame : firstFrames) {
         const std::uint64_t at = r.offset();
-        track.firstFrame = r.read<std::uint64_t>("first frame");
+        firstFrame = r.read<std::uint64_t>("first frame");
         const std::uint64_t length = r.count("track length", 4);
-        if (length == 0 || track.firstFrame >= counts.frames ||
-            length > counts.frames - track.firstFrame)
+        if (length == 0 || firstFrame >= counts.frames || length > counts.frames - firstFrame)
             r.fail(at, "track span",
                    "a track must span 1 or more of the run's " + std::to_string(counts.frames) +
                        " frames",
-                   std::to_string(track.firstFrame) + "+" + std::to_string(length));
-        track.sizes = r.array<std::uint32_t>(length, "track sizes");
+                   std::to_string(firstFrame) + "+" + std::to_string(length));
+        sizes.pushBack(r.array<std::uint32_t>(length, "track sizes"));
     }
     std::vector<std::vector<std::uint32_t>> trackOfCluster(labels.frameCount());
     for (std::size_t f = 0; f < labels.frameCount(); ++f) {
@@ -565,7 +571,7 @@ ClusterTracks readTracks(SectionReader& r, const Counts& counts, const ClusterLa
         trackOfCluster[f] = r.array<std::uint32_t>(labels.clusterCount(f), "track of cluster");
         for (std::size_t k = 0; k < trackOfCluster[f].size(); ++k) {
             const std::uint32_t t = trackOfCluster[f][k];
-            if (t >= tracks.size() || !tracks[t].existsAt(f))
+            if (t >= firstFrames.size() || !ClusterTrack{firstFrames[t], sizes[t]}.existsAt(f))
                 r.fail(at + 4 * k, "track of cluster",
                        "cluster " + std::to_string(k + 1) + " of frame " + std::to_string(f) +
                            " names a track that does not exist at that frame",
@@ -574,66 +580,72 @@ ClusterTracks readTracks(SectionReader& r, const Counts& counts, const ClusterLa
     }
     // Each event takes at least 25 bytes.
     r.require(counts.events, 25, "events");
-    std::vector<TrackEvent> events(counts.events);
-    for (TrackEvent& event : events) {
+    TrackEventList events;
+    for (std::uint64_t e = 0; e < counts.events; ++e) {
         const std::uint64_t at = r.offset();
-        event.frame = r.read<std::uint64_t>("event frame");
-        if (event.frame >= counts.frames)
+        const auto frame = r.read<std::uint64_t>("event frame");
+        if (frame >= counts.frames)
             r.fail(at, "event frame", "an event must lie within the run's frames",
-                   std::to_string(event.frame));
+                   std::to_string(frame));
         const auto kind = r.read<std::uint8_t>("event kind");
         if (kind > static_cast<std::uint8_t>(TrackEventKind::Split))
             r.fail(at + 8, "event kind", "unknown track event kind", std::to_string(kind));
-        event.kind = static_cast<TrackEventKind>(kind);
-        event.from = r.trackList("event from", tracks.size());
-        event.to = r.trackList("event to", tracks.size());
+        const std::vector<std::uint32_t> from = r.trackList("event from", firstFrames.size());
+        const std::vector<std::uint32_t> to = r.trackList("event to", firstFrames.size());
+        events.add(frame, static_cast<TrackEventKind>(kind), from, to);
     }
-    return ClusterTracks(std::move(trackOfCluster), std::move(tracks), std::move(events));
+    events.shrinkToFit();
+    return ClusterTracks(std::move(trackOfCluster), std::move(firstFrames), std::move(sizes),
+                         std::move(events));
 }
 
 FlowGroups readFlows(SectionReader& r, const Counts& counts, const ClusterTracks& tracks) {
     r.require(counts.flowGroups, 32, "groups"); // each takes at least 32 bytes
-    std::vector<FlowGroup> groups(counts.flowGroups);
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-        FlowGroup& group = groups[g];
+    FlowGroupList groups;
+    for (std::uint64_t g = 0; g < counts.flowGroups; ++g) {
         const std::uint64_t at = r.offset();
-        group.fromTrack = r.read<std::uint32_t>("from track");
-        group.fromFrame = r.read<std::uint64_t>("from frame");
-        group.toTrack = r.read<std::uint32_t>("to track");
-        group.toFrame = r.read<std::uint64_t>("to frame");
+        const auto fromTrack = r.read<std::uint32_t>("from track");
+        const auto fromFrame = r.read<std::uint64_t>("from frame");
+        const auto toTrack = r.read<std::uint32_t>("to track");
+        const auto toFrame = r.read<std::uint64_t>("to frame");
         const auto exists = [&](std::uint32_t track, std::size_t frame) {
             return track < tracks.trackCount() && tracks.track(track).existsAt(frame);
         };
-        if (group.fromFrame >= group.toFrame || !exists(group.fromTrack, group.fromFrame) ||
-            !exists(group.toTrack, group.toFrame))
-            r.fail(
-                at, "group", "a flow group must go forward in time between tracks that exist then",
-                std::to_string(group.fromTrack) + "@" + std::to_string(group.fromFrame) + " -> " +
-                    std::to_string(group.toTrack) + "@" + std::to_string(group.toFrame));
-        const auto key = [](const FlowGroup& x) {
-            return std::tie(x.fromTrack, x.fromFrame, x.toTrack, x.toFrame);
-        };
-        if (g > 0 && key(groups[g - 1]) >= key(group))
-            r.fail(at, "group", "flow groups must be sorted by (from, to) without repeats");
+        if (fromFrame >= toFrame || !exists(fromTrack, fromFrame) || !exists(toTrack, toFrame))
+            r.fail(at, "group",
+                   "a flow group must go forward in time between tracks that exist then",
+                   std::to_string(fromTrack) + "@" + std::to_string(fromFrame) + " -> " +
+                       std::to_string(toTrack) + "@" + std::to_string(toFrame));
+        if (g > 0) {
+            const FlowGroup previous = groups[g - 1];
+            if (std::tie(previous.fromTrack, previous.fromFrame, previous.toTrack,
+                         previous.toFrame) >= std::tie(fromTrack, fromFrame, toTrack, toFrame))
+                r.fail(at, "group", "flow groups must be sorted by (from, to) without repeats");
+        }
         const std::uint64_t n = r.count("member count", 8);
         const std::uint64_t membersAt = r.offset();
-        group.members = r.array<std::int64_t>(n, "members");
+        const std::vector<std::int64_t> members = r.array<std::int64_t>(n, "members");
         const auto repeat =
-            std::adjacent_find(group.members.begin(), group.members.end(), std::greater_equal<>());
-        if (repeat != group.members.end())
-            r.fail(membersAt + 8 * std::uint64_t(repeat - group.members.begin() + 1), "members",
+            std::adjacent_find(members.begin(), members.end(), std::greater_equal<>());
+        if (repeat != members.end())
+            r.fail(membersAt + 8 * std::uint64_t(repeat - members.begin() + 1), "members",
                    "members must be strictly ascending particle IDs");
+        groups.add(fromTrack, fromFrame, toTrack, toFrame, members);
     }
-    std::vector<TrackFlows> flows(tracks.trackCount());
-    for (std::uint32_t t = 0; t < flows.size(); ++t) {
-        const ClusterTrack& track = tracks.track(t);
-        flows[t].firstFrame = track.firstFrame;
-        flows[t].toTracks = r.array<std::uint32_t>(track.sizes.size(), "to tracks");
-        flows[t].evaporated = r.array<std::uint32_t>(track.sizes.size(), "evaporated");
-        flows[t].fromTracks = r.array<std::uint32_t>(track.sizes.size(), "from tracks");
-        flows[t].condensed = r.array<std::uint32_t>(track.sizes.size(), "condensed");
+    std::vector<std::size_t> firstFrames;
+    JaggedArray<FlowCounts> flowCounts;
+    for (const ClusterTrack& track : tracks.tracks()) {
+        firstFrames.push_back(track.firstFrame);
+        flowCounts.pushBack(track.sizes.size(), {});
+        const std::span<FlowCounts> frames = flowCounts.mutableRow(flowCounts.size() - 1);
+        for (const auto field : kFlowCountFields) {
+            const std::vector<std::uint32_t> values =
+                r.array<std::uint32_t>(frames.size(), "track flow counts");
+            for (std::size_t k = 0; k < frames.size(); ++k)
+                frames[k].*field = values[k];
+        }
     }
-    return FlowGroups(std::move(groups), std::move(flows));
+    return FlowGroups(std::move(groups), std::move(firstFrames), std::move(flowCounts));
 }
 
 Observables readObservables(SectionReader& r, const std::vector<std::int64_t>& timesteps) {

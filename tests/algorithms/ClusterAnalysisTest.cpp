@@ -82,8 +82,8 @@ TEST(ClusterAnalysisTest, ResultsDoNotDependOnTheNumberOfThreads) {
         EXPECT_EQ(one->labels().frame(f).labels.labels(), three->labels().frame(f).labels.labels());
         EXPECT_EQ(one->tracks().tracksOfFrame(f).size(), three->tracks().tracksOfFrame(f).size());
     }
-    EXPECT_EQ(one->tracks().events(), three->tracks().events());
-    EXPECT_EQ(one->flowGroups().groups(), three->flowGroups().groups());
+    EXPECT_TRUE(one->tracks() == three->tracks());
+    EXPECT_TRUE(one->flowGroups() == three->flowGroups());
 }
 
 TEST(ClusterAnalysisTest, RunPartsAgreeWithEachOther) {
@@ -99,7 +99,7 @@ TEST(ClusterAnalysisTest, RunPartsAgreeWithEachOther) {
             EXPECT_EQ(record.size, frame.labels.sizes()[record.cluster - 1]);
         EXPECT_EQ(run->timesteps()[f], dev->trajectory.frames->timestep(f));
     }
-    EXPECT_EQ(tracker.finish().events(), run->tracks().events());
+    EXPECT_TRUE(tracker.finish() == run->tracks());
     // The observables count what the labels hold.
     const auto& last = run->observables().frames().back();
     const auto sizes = run->labels().frame(run->frameCount() - 1).labels.sizes();

@@ -4,6 +4,7 @@
 
 #include "model/data/Error.h"
 #include "tests/support/GroupedFrame.h"
+#include "tests/support/RunValues.h"
 
 #include <algorithm>
 #include <gtest/gtest.h>
@@ -14,7 +15,7 @@
 
 using namespace coalesce;
 using namespace coalesce::algorithms;
-using model::TrackEvent;
+using Event = tests::EventValue;
 using model::TrackEventKind;
 
 namespace {
@@ -50,11 +51,11 @@ struct Tracked {
     std::uint32_t track(std::size_t f, std::int64_t id) const {
         return tracks.trackOf(f, clusterOf(frames[f], id));
     }
-    std::vector<TrackEvent> eventsAt(std::size_t f) const {
-        std::vector<TrackEvent> result;
-        for (const TrackEvent& event : tracks.events())
+    std::vector<Event> eventsAt(std::size_t f) const {
+        std::vector<Event> result;
+        for (const model::TrackEvent& event : tracks.events())
             if (event.frame == f)
-                result.push_back(event);
+                result.push_back(tests::valueOf(event));
         return result;
     }
 };
@@ -71,9 +72,9 @@ TEST(ClusterTrackerTest, ClustersOfTheFirstFrameAreBornInClusterOrder) {
     ASSERT_EQ(run.tracks.trackCount(), 2u);
     EXPECT_EQ(run.track(0, 1), 0u);
     EXPECT_EQ(run.track(0, 3), 1u);
-    EXPECT_EQ(run.tracks.track(0).sizes, std::vector<std::uint32_t>{2});
-    EXPECT_EQ(run.eventsAt(0), (std::vector<TrackEvent>{{0, TrackEventKind::Birth, {}, {0}},
-                                                        {0, TrackEventKind::Birth, {}, {1}}}));
+    EXPECT_EQ(tests::valuesOf(run.tracks.track(0).sizes), std::vector<std::uint32_t>{2});
+    EXPECT_EQ(run.eventsAt(0), (std::vector<Event>{{0, TrackEventKind::Birth, {}, {0}},
+                                                   {0, TrackEventKind::Birth, {}, {1}}}));
 }
 
 TEST(ClusterTrackerTest, BirthContinuationAndDeathAcrossReorderedFrames) {
@@ -85,16 +86,15 @@ TEST(ClusterTrackerTest, BirthContinuationAndDeathAcrossReorderedFrames) {
     EXPECT_EQ(run.track(1, 2), a);
     EXPECT_NE(b, a);
     EXPECT_EQ(run.track(2, 5), b);
-    EXPECT_EQ(run.eventsAt(1), (std::vector<TrackEvent>{{1, TrackEventKind::Continuation, {a}, {a}},
-                                                        {1, TrackEventKind::Birth, {}, {b}}}));
-    EXPECT_EQ(run.eventsAt(2),
-              (std::vector<TrackEvent>{{2, TrackEventKind::Death, {a}, {}},
-                                       {2, TrackEventKind::Continuation, {b}, {b}}}));
+    EXPECT_EQ(run.eventsAt(1), (std::vector<Event>{{1, TrackEventKind::Continuation, {a}, {a}},
+                                                   {1, TrackEventKind::Birth, {}, {b}}}));
+    EXPECT_EQ(run.eventsAt(2), (std::vector<Event>{{2, TrackEventKind::Death, {a}, {}},
+                                                   {2, TrackEventKind::Continuation, {b}, {b}}}));
     EXPECT_EQ(run.tracks.track(a).firstFrame, 0u);
     EXPECT_EQ(run.tracks.track(a).lastFrame(), 1u);
-    EXPECT_EQ(run.tracks.track(a).sizes, (std::vector<std::uint32_t>{3, 3}));
+    EXPECT_EQ(tests::valuesOf(run.tracks.track(a).sizes), (std::vector<std::uint32_t>{3, 3}));
     EXPECT_EQ(run.tracks.track(b).firstFrame, 1u);
-    EXPECT_EQ(run.tracks.track(b).sizes, (std::vector<std::uint32_t>{2, 2}));
+    EXPECT_EQ(tests::valuesOf(run.tracks.track(b).sizes), (std::vector<std::uint32_t>{2, 2}));
 }
 
 TEST(ClusterTrackerTest, MergeOfTwoTracksKeepsTheLargerOnesId) {
@@ -103,12 +103,12 @@ TEST(ClusterTrackerTest, MergeOfTwoTracksKeepsTheLargerOnesId) {
     const std::uint32_t large = run.track(0, 1);
     const std::uint32_t small = run.track(0, 5);
     EXPECT_EQ(run.track(1, 5), large);
-    EXPECT_EQ(run.tracks.track(large).sizes, (std::vector<std::uint32_t>{4, 6}));
+    EXPECT_EQ(tests::valuesOf(run.tracks.track(large).sizes), (std::vector<std::uint32_t>{4, 6}));
     EXPECT_EQ(run.tracks.track(small).lastFrame(), 0u);
     EXPECT_EQ(run.eventsAt(1),
-              (std::vector<TrackEvent>{{1, TrackEventKind::Death, {small}, {}},
-                                       {1, TrackEventKind::Continuation, {large}, {large}},
-                                       {1, TrackEventKind::Merge, {large, small}, {large}}}));
+              (std::vector<Event>{{1, TrackEventKind::Death, {small}, {}},
+                                  {1, TrackEventKind::Continuation, {large}, {large}},
+                                  {1, TrackEventKind::Merge, {large, small}, {large}}}));
 }
 
 TEST(ClusterTrackerTest, EqualOverlapsInAMergeGoToTheLargerPredecessor) {
@@ -139,7 +139,7 @@ TEST(ClusterTrackerTest, SplitContinuesIntoTheLargestPartAndBirthsTheOthers) {
     const std::uint32_t offshoot = run.track(1, 5);
     EXPECT_NE(offshoot, a);
     EXPECT_EQ(run.eventsAt(1),
-              (std::vector<TrackEvent>{
+              (std::vector<Event>{
                   {1, TrackEventKind::Continuation, {a}, {a}},
                   {1, TrackEventKind::Split, {a}, {std::min(a, offshoot), std::max(a, offshoot)}},
                   {1, TrackEventKind::Birth, {}, {offshoot}}}));
@@ -157,7 +157,7 @@ TEST(ClusterTrackerTest, MergeAndSplitInTheSameFramePair) {
     EXPECT_EQ(run.track(1, 5), b);
     EXPECT_EQ(run.tracks.trackCount(), 2u);
     EXPECT_EQ(run.eventsAt(1),
-              (std::vector<TrackEvent>{
+              (std::vector<Event>{
                   {1, TrackEventKind::Continuation, {a}, {a}},
                   {1, TrackEventKind::Continuation, {b}, {b}},
                   {1, TrackEventKind::Merge, {std::min(a, b), std::max(a, b)}, {b}},
@@ -172,7 +172,7 @@ TEST(ClusterTrackerTest, ParticlesThatAppearOrVanishAreJoinedByIdOnly) {
                                frameOf({{60, 3}, {50, 2}, {40, 2}, {30, 2}, {10, 2}, {61, 3}})});
     const std::uint32_t a = run.track(0, 10);
     EXPECT_EQ(run.track(1, 50), a);
-    EXPECT_EQ(run.tracks.track(a).sizes, (std::vector<std::uint32_t>{3, 4}));
+    EXPECT_EQ(tests::valuesOf(run.tracks.track(a).sizes), (std::vector<std::uint32_t>{3, 4}));
     const std::uint32_t fresh = run.track(1, 60);
     EXPECT_NE(fresh, a);
     EXPECT_EQ(run.tracks.track(fresh).firstFrame, 1u);
@@ -183,8 +183,8 @@ TEST(ClusterTrackerTest, AFrameWithoutClustersEndsEveryTrack) {
         track({frameOf({{1, 1}, {2, 1}}), frameOf({{1, 0}, {2, 0}}), frameOf({{1, 1}, {2, 1}})});
     EXPECT_EQ(run.tracks.tracksOfFrame(1).size(), 0u);
     EXPECT_EQ(run.tracks.trackCount(), 2u);
-    EXPECT_EQ(run.eventsAt(1), (std::vector<TrackEvent>{{1, TrackEventKind::Death, {0}, {}}}));
-    EXPECT_EQ(run.eventsAt(2), (std::vector<TrackEvent>{{2, TrackEventKind::Birth, {}, {1}}}));
+    EXPECT_EQ(run.eventsAt(1), (std::vector<Event>{{1, TrackEventKind::Death, {0}, {}}}));
+    EXPECT_EQ(run.eventsAt(2), (std::vector<Event>{{2, TrackEventKind::Birth, {}, {1}}}));
 }
 
 TEST(ClusterTrackerTest, MalformedFramesAreRefusedAndLeaveTheTrackerUnchanged) {
@@ -201,7 +201,7 @@ TEST(ClusterTrackerTest, MalformedFramesAreRefusedAndLeaveTheTrackerUnchanged) {
     tracker.addFrame(good.ids, good.labels);
     const model::ClusterTracks tracks = tracker.finish();
     EXPECT_EQ(tracks.trackCount(), 1u);
-    EXPECT_EQ(tracks.track(0).sizes, (std::vector<std::uint32_t>{2, 2}));
+    EXPECT_EQ(tests::valuesOf(tracks.track(0).sizes), (std::vector<std::uint32_t>{2, 2}));
     EXPECT_EQ(tracker.frameCount(), 0u);
 }
 
@@ -288,7 +288,7 @@ TEST(ClusterTrackerTest, RandomSequencesAccountForEveryMembershipOnceAndFollowTh
         const Tracked run = track(randomFrames(rng, 12));
         ASSERT_EQ(run.tracks.frameCount(), run.frames.size());
         std::size_t births = 0, deaths = 0;
-        for (const TrackEvent& event : run.tracks.events()) {
+        for (const model::TrackEvent& event : run.tracks.events()) {
             births += event.kind == TrackEventKind::Birth;
             deaths += event.kind == TrackEventKind::Death;
             ++kindsSeen[event.kind];
@@ -338,8 +338,8 @@ namespace {
 model::ClusterTracks referenceTracks(const std::vector<Frame>& frames) {
     constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::vector<std::uint32_t>> trackOf;
-    std::vector<model::ClusterTrack> tracks;
-    std::vector<TrackEvent> events;
+    std::vector<tests::TrackValue> tracks;
+    std::vector<Event> events;
     for (std::size_t f = 0; f < frames.size(); ++f) {
         const model::ClusterLabels& now = frames[f].labels;
         std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> overlap;
@@ -377,7 +377,7 @@ model::ClusterTracks referenceTracks(const std::vector<Frame>& frames) {
                 current[c - 1] = previous[bestP[c].first - 1];
                 continued[bestP[c].first - 1] = true;
             }
-        std::vector<TrackEvent> births;
+        std::vector<Event> births;
         for (std::uint32_t& t : current)
             if (t == kNone) {
                 t = std::uint32_t(tracks.size());
@@ -409,7 +409,7 @@ model::ClusterTracks referenceTracks(const std::vector<Frame>& frames) {
             tracks[current[c - 1]].sizes.push_back(now.sizes()[c - 1]);
         trackOf.push_back(std::move(current));
     }
-    return model::ClusterTracks(std::move(trackOf), std::move(tracks), std::move(events));
+    return tests::tracksOf(std::move(trackOf), tracks, events);
 }
 
 // Random frames whose particle set and order mostly stay as they were (the tracker then joins
@@ -439,9 +439,10 @@ TEST(ClusterTrackerTest, JoinsByPositionAndByIdGiveTheReferenceTracksWhenThePart
         ASSERT_EQ(run.tracks.trackCount(), reference.trackCount()) << "seed " << seed;
         for (std::uint32_t t = 0; t < reference.trackCount(); ++t) {
             EXPECT_EQ(run.tracks.track(t).firstFrame, reference.track(t).firstFrame);
-            EXPECT_EQ(run.tracks.track(t).sizes, reference.track(t).sizes);
+            EXPECT_EQ(tests::valuesOf(run.tracks.track(t).sizes),
+                      tests::valuesOf(reference.track(t).sizes));
         }
-        EXPECT_EQ(run.tracks.events(), reference.events()) << "seed " << seed;
+        EXPECT_EQ(tests::eventValues(run.tracks), tests::eventValues(reference)) << "seed " << seed;
     }
     // Both joins must have been exercised, many times.
     EXPECT_GT(positional, 200u);

@@ -1,6 +1,7 @@
 // The three criteria against independent references on the dev-small LAMMPS run, every frame.
 #include "ReferencePartitions.h"
 #include "algorithms/CriterionRegistry.h"
+#include "algorithms/FrameLabelling.h"
 #include "model/io/TrajectoryOpener.h"
 
 #include <QTemporaryDir>
@@ -65,6 +66,42 @@ TEST_F(CriteriaReferenceTest, EnergyCriterionMatchesThePythonHillReferenceInEver
     const auto reference = test::readCsvLabels(kData + "ref_hill.csv.gz");
     EXPECT_EQ(identicalFrames("hill", "epsilon=1,sigma=1,rc=2.5,shift=false,mass=1", reference),
               101u);
+}
+
+// Runs compared side by side share neighbour searches (distance and geometric at 1.5 here,
+// Hill at 2.5 alone); each must still give exactly its own reference labels.
+TEST_F(CriteriaReferenceTest, LabellingWithSeveralCriteriaAtOnceMatchesEachReference) {
+    const auto& registry = CriterionRegistry::instance();
+    const ClusterCriterion& distance = registry.get("distance");
+    const ClusterCriterion& geometric = registry.get("geometric");
+    const ClusterCriterion& hill = registry.get("hill");
+    const model::ParameterValues distanceValues = distance.parse("cutoff=1.5");
+    const model::ParameterValues geometricValues = geometric.parse("cutoff=1.5,neighbours=4");
+    const model::ParameterValues hillValues =
+        hill.parse("epsilon=1,sigma=1,rc=2.5,shift=false,mass=1");
+    const std::vector<CriterionUse> uses{
+        {&geometric, &geometricValues}, {&hill, &hillValues}, {&distance, &distanceValues}};
+    const std::vector<std::vector<test::FrameLabels>> references{
+        test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_tw"),
+        test::readCsvLabels(kData + "ref_hill.csv.gz"),
+        test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_dist")};
+    model::ProgressToken progress;
+    std::vector<std::size_t> identical(uses.size(), 0);
+    for (std::size_t f = 0; f < trajectory_.frameCount(); ++f) {
+        const auto frame = trajectory_.frames->readFrame(f);
+        const std::vector<model::ClusterLabels> labels =
+            labelWithEach(*frame, trajectory_.types, uses, progress, trajectory_.path);
+        ASSERT_EQ(labels.size(), uses.size());
+        for (std::size_t u = 0; u < uses.size(); ++u) {
+            const std::vector<std::int64_t> ours(labels[u].labels().begin(),
+                                                 labels[u].labels().end());
+            const std::string difference =
+                test::comparePartitions(frame->ids, ours, references[u][f]);
+            EXPECT_EQ(difference, "") << uses[u].criterion->kind() << " frame " << f;
+            identical[u] += difference.empty();
+        }
+    }
+    EXPECT_EQ(identical, std::vector<std::size_t>(uses.size(), 101u));
 }
 
 TEST_F(CriteriaReferenceTest, ComparisonReportsAPerturbedLabelling) {

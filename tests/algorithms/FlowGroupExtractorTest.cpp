@@ -9,6 +9,7 @@
 #include "model/io/TrajectoryOpener.h"
 #include "tests/support/DevTrajectory.h"
 #include "tests/support/GroupedFrame.h"
+#include "tests/support/RunValues.h"
 
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
@@ -61,12 +62,12 @@ TEST(FlowGroupExtractorTest, MoleculeMovingBetweenClustersInConsecutiveFramesFor
     const std::uint32_t a = run.trackOf(frames, 0, 1);
     const std::uint32_t b = run.trackOf(frames, 0, 5);
     ASSERT_EQ(run.flows.groups().size(), 1u);
-    EXPECT_EQ(run.flows.groups()[0], (model::FlowGroup{a, 0, b, 1, {4}}));
-    EXPECT_EQ(run.flows.groups()[0].travelTime(), 1u);
-    EXPECT_EQ(run.flows.trackFlows(a).toTracks[0], 1u);
-    EXPECT_EQ(run.flows.trackFlows(b).fromTracks[1], 1u);
-    EXPECT_EQ(run.flows.trackFlows(a).evaporated[0], 0u);
-    EXPECT_EQ(run.flows.trackFlows(b).condensed[1], 0u);
+    EXPECT_EQ(tests::groupValues(run.flows)[0], (tests::FlowGroupValue{a, 0, b, 1, {4}}));
+    EXPECT_EQ(run.flows.group(0).travelTime(), 1u);
+    EXPECT_EQ(run.flows.trackFlows(a).frames[0].toTracks, 1u);
+    EXPECT_EQ(run.flows.trackFlows(b).frames[1].fromTracks, 1u);
+    EXPECT_EQ(run.flows.trackFlows(a).frames[0].evaporated, 0u);
+    EXPECT_EQ(run.flows.trackFlows(b).frames[1].condensed, 0u);
 }
 
 TEST(FlowGroupExtractorTest, ExcursionThroughTheVapourBackToTheSameTrackFormsASlowGroup) {
@@ -79,9 +80,11 @@ TEST(FlowGroupExtractorTest, ExcursionThroughTheVapourBackToTheSameTrackFormsASl
     const std::uint32_t a = run.trackOf(frames, 0, 1);
     ASSERT_EQ(run.tracks.trackCount(), 1u);
     ASSERT_EQ(run.flows.groups().size(), 1u);
-    EXPECT_EQ(run.flows.groups()[0], (model::FlowGroup{a, 0, a, 3, {4}}));
-    EXPECT_EQ(run.flows.trackFlows(a).evaporated, (std::vector<std::uint32_t>{1, 0, 0, 0}));
-    EXPECT_EQ(run.flows.trackFlows(a).condensed, (std::vector<std::uint32_t>{0, 0, 0, 1}));
+    EXPECT_EQ(tests::groupValues(run.flows)[0], (tests::FlowGroupValue{a, 0, a, 3, {4}}));
+    EXPECT_EQ(tests::column(run.flows.trackFlows(a), &model::FlowCounts::evaporated),
+              (std::vector<std::uint32_t>{1, 0, 0, 0}));
+    EXPECT_EQ(tests::column(run.flows.trackFlows(a), &model::FlowCounts::condensed),
+              (std::vector<std::uint32_t>{0, 0, 0, 1}));
 }
 
 TEST(FlowGroupExtractorTest, EvaporatedMoleculeJoiningAnotherTrackLaterFormsASlowGroup) {
@@ -92,10 +95,10 @@ TEST(FlowGroupExtractorTest, EvaporatedMoleculeJoiningAnotherTrackLaterFormsASlo
     const std::uint32_t a = run.trackOf(frames, 0, 1);
     const std::uint32_t b = run.trackOf(frames, 0, 5);
     ASSERT_EQ(run.flows.groups().size(), 1u);
-    EXPECT_EQ(run.flows.groups()[0], (model::FlowGroup{a, 0, b, 2, {4}}));
-    EXPECT_EQ(run.flows.trackFlows(a).evaporated[0], 1u);
-    EXPECT_EQ(run.flows.trackFlows(b).condensed[2], 1u);
-    EXPECT_EQ(run.flows.trackFlows(b).fromTracks[2], 0u);
+    EXPECT_EQ(tests::groupValues(run.flows)[0], (tests::FlowGroupValue{a, 0, b, 2, {4}}));
+    EXPECT_EQ(run.flows.trackFlows(a).frames[0].evaporated, 1u);
+    EXPECT_EQ(run.flows.trackFlows(b).frames[2].condensed, 1u);
+    EXPECT_EQ(run.flows.trackFlows(b).frames[2].fromTracks, 0u);
 }
 
 TEST(FlowGroupExtractorTest, EvaporationWithoutReturnIsCountedButFormsNoGroup) {
@@ -104,7 +107,8 @@ TEST(FlowGroupExtractorTest, EvaporationWithoutReturnIsCountedButFormsNoGroup) {
         {ids, {1, 1, 1, 1}}, {ids, {1, 1, 1, 0}}, {ids, {1, 1, 1, 0}}};
     const Extracted run = extract(frames);
     EXPECT_TRUE(run.flows.groups().empty());
-    EXPECT_EQ(run.flows.trackFlows(0).evaporated, (std::vector<std::uint32_t>{1, 0, 0}));
+    EXPECT_EQ(tests::column(run.flows.trackFlows(0), &model::FlowCounts::evaporated),
+              (std::vector<std::uint32_t>{1, 0, 0}));
     EXPECT_EQ(run.flows.trackFlows(0).outflowAt(0), 1u);
 }
 
@@ -114,7 +118,8 @@ TEST(FlowGroupExtractorTest, CondensationOfAMoleculeInTheVapourFromTheStartForms
         {ids, {1, 1, 1, 0}}, {ids, {1, 1, 1, 0}}, {ids, {1, 1, 1, 1}}};
     const Extracted run = extract(frames);
     EXPECT_TRUE(run.flows.groups().empty());
-    EXPECT_EQ(run.flows.trackFlows(0).condensed, (std::vector<std::uint32_t>{0, 0, 1}));
+    EXPECT_EQ(tests::column(run.flows.trackFlows(0), &model::FlowCounts::condensed),
+              (std::vector<std::uint32_t>{0, 0, 1}));
     EXPECT_EQ(run.flows.trackFlows(0).inflowAt(2), 1u);
 }
 
@@ -123,9 +128,9 @@ TEST(FlowGroupExtractorTest, MoleculeMissingFromAFrameCountsAsAnExcursionThrough
         {{1, 2, 3, 4}, {1, 1, 1, 1}}, {{3, 1, 2}, {1, 1, 1}}, {{4, 3, 2, 1}, {1, 1, 1, 1}}};
     const Extracted run = extract(frames);
     ASSERT_EQ(run.flows.groups().size(), 1u);
-    EXPECT_EQ(run.flows.groups()[0], (model::FlowGroup{0, 0, 0, 2, {4}}));
-    EXPECT_EQ(run.flows.trackFlows(0).evaporated[0], 1u);
-    EXPECT_EQ(run.flows.trackFlows(0).condensed[2], 1u);
+    EXPECT_EQ(tests::groupValues(run.flows)[0], (tests::FlowGroupValue{0, 0, 0, 2, {4}}));
+    EXPECT_EQ(run.flows.trackFlows(0).frames[0].evaporated, 1u);
+    EXPECT_EQ(run.flows.trackFlows(0).frames[2].condensed, 1u);
 }
 
 TEST(FlowGroupExtractorTest, GroupMembersAreSortedIdsOfAllMoleculesSharingTheKey) {
@@ -135,7 +140,7 @@ TEST(FlowGroupExtractorTest, GroupMembersAreSortedIdsOfAllMoleculesSharingTheKey
     const std::uint32_t a = run.trackOf(frames, 0, 1);
     const std::uint32_t b = run.trackOf(frames, 0, 6);
     ASSERT_EQ(run.flows.groups().size(), 1u);
-    EXPECT_EQ(run.flows.groups()[0], (model::FlowGroup{a, 0, b, 1, {4, 5}}));
+    EXPECT_EQ(tests::groupValues(run.flows)[0], (tests::FlowGroupValue{a, 0, b, 1, {4, 5}}));
 }
 
 TEST(FlowGroupExtractorTest, InconsistentFramesAreRejectedAndLeaveTheExtractorUnchanged) {
@@ -174,11 +179,9 @@ TEST(FlowGroupFilterTest, SmallAndSlowGroupsAreDroppedUnlessShortLivedOrLarge) {
         FlowGroupFilter::parameters(), "min_count=3,max_travel=4,short_time=2,large_group=6",
         "flow groups");
     const FlowGroupFilter filter(values);
-    const auto group = [](std::size_t travel, std::size_t count) {
-        model::FlowGroup g{0, 10, 1, 10 + travel, {}};
-        for (std::size_t i = 0; i < count; ++i)
-            g.members.push_back(std::int64_t(i));
-        return g;
+    const std::vector<std::int64_t> ids{0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
+    const auto group = [&](std::size_t travel, std::size_t count) {
+        return model::FlowGroup{0, 10, 1, 10 + travel, std::span(ids).first(count)};
     };
     EXPECT_TRUE(filter.keeps(group(3, 3)));  // big enough and fast enough
     EXPECT_FALSE(filter.keeps(group(3, 2))); // too small, not short-lived
@@ -196,10 +199,13 @@ TEST(FlowGroupFilterTest, SmallAndSlowGroupsAreDroppedUnlessShortLivedOrLarge) {
     EXPECT_FALSE(loose.keeps(group(2, 3)));
     EXPECT_TRUE(loose.keeps(group(9, 6)));
 
-    const model::FlowGroups all({group(3, 2), group(5, 6)}, {});
+    model::FlowGroupList list;
+    for (const model::FlowGroup& g : {group(3, 2), group(5, 6)})
+        list.add(g.fromTrack, g.fromFrame, g.toTrack, g.toFrame, g.members);
+    const model::FlowGroups all(std::move(list), {}, {});
     const model::FlowGroups kept = filter.apply(all);
-    ASSERT_EQ(kept.groups().size(), 1u);
-    EXPECT_EQ(kept.groups()[0].count(), 6u);
+    ASSERT_EQ(kept.groupCount(), 1u);
+    EXPECT_EQ(kept.group(0).count(), 6u);
 }
 
 TEST(FlowGroupExtractorTest, EveryTrackSizeBalancesWithItsFlowsOnTheDevData) {
@@ -228,16 +234,16 @@ TEST(FlowGroupExtractorTest, EveryTrackSizeBalancesWithItsFlowsOnTheDevData) {
 
     std::size_t direct = 0, excursions = 0, evaporated = 0;
     for (std::uint32_t t = 0; t < tracks.trackCount(); ++t) {
-        const model::ClusterTrack& track = tracks.track(t);
-        const model::TrackFlows& flow = flows.trackFlows(t);
+        const model::ClusterTrack track = tracks.track(t);
+        const model::TrackFlows flow = flows.trackFlows(t);
         const auto size = [&](std::size_t f) { return track.existsAt(f) ? track.sizeAt(f) : 0u; };
         const auto out = [&](std::size_t f) { return track.existsAt(f) ? flow.outflowAt(f) : 0u; };
         const auto in = [&](std::size_t f) { return track.existsAt(f) ? flow.inflowAt(f) : 0u; };
         const std::size_t first = track.firstFrame == 0 ? 0 : track.firstFrame - 1;
         for (std::size_t f = first; f <= track.lastFrame() && f + 1 < tracks.frameCount(); ++f)
             EXPECT_EQ(size(f + 1) + out(f), size(f) + in(f + 1)) << "track " << t << " frame " << f;
-        for (const std::uint32_t n : flow.evaporated)
-            evaporated += n;
+        for (const model::FlowCounts& counts : flow.frames)
+            evaporated += counts.evaporated;
     }
     std::vector<std::size_t> toTracks(tracks.trackCount(), 0);
     for (const model::FlowGroup& group : flows.groups()) {
@@ -253,8 +259,8 @@ TEST(FlowGroupExtractorTest, EveryTrackSizeBalancesWithItsFlowsOnTheDevData) {
     }
     for (std::uint32_t t = 0; t < tracks.trackCount(); ++t) {
         std::size_t total = 0;
-        for (const std::uint32_t n : flows.trackFlows(t).toTracks)
-            total += n;
+        for (const model::FlowCounts& counts : flows.trackFlows(t).frames)
+            total += counts.toTracks;
         EXPECT_EQ(total, toTracks[t]) << "track " << t;
     }
     // A nucleation run exchanges molecules in both ways; an empty result would balance too.
@@ -267,8 +273,13 @@ namespace {
 
 // DESIGN.md §6's flow-group rules written out plainly with maps, to check the extractor's
 // look-ups by position and by ID against.
-model::FlowGroups referenceFlows(const model::ClusterTracks& tracks,
-                                 const std::vector<Frame>& frames) {
+struct ReferenceFlows {
+    std::vector<tests::FlowGroupValue> groups;
+    std::vector<std::vector<model::FlowCounts>> counts; // per track over its span
+};
+
+ReferenceFlows referenceFlows(const model::ClusterTracks& tracks,
+                              const std::vector<Frame>& frames) {
     constexpr std::uint32_t kNone = UINT32_MAX;
     struct State {
         std::uint32_t track = kNone, lastTrack = kNone;
@@ -278,16 +289,11 @@ model::FlowGroups referenceFlows(const model::ClusterTracks& tracks,
     std::map<std::tuple<std::uint32_t, std::size_t, std::uint32_t, std::size_t>,
              std::vector<std::int64_t>>
         members;
-    std::vector<model::TrackFlows> flows(tracks.trackCount());
-    for (std::uint32_t t = 0; t < tracks.trackCount(); ++t) {
-        const std::size_t span = tracks.track(t).sizes.size();
-        flows[t] = {tracks.track(t).firstFrame, std::vector<std::uint32_t>(span),
-                    std::vector<std::uint32_t>(span), std::vector<std::uint32_t>(span),
-                    std::vector<std::uint32_t>(span)};
-    }
-    const auto at = [](std::vector<std::uint32_t>& counts, const model::TrackFlows& track,
-                       std::size_t frame) -> std::uint32_t& {
-        return counts[frame - track.firstFrame];
+    ReferenceFlows out;
+    for (std::uint32_t t = 0; t < tracks.trackCount(); ++t)
+        out.counts.emplace_back(tracks.track(t).sizes.size());
+    const auto at = [&](std::uint32_t track, std::size_t frame) -> model::FlowCounts& {
+        return out.counts[track][frame - tracks.track(track).firstFrame];
     };
     for (std::size_t f = 0; f < frames.size(); ++f) {
         const model::ClusterLabels labels = frames[f].labels();
@@ -303,15 +309,15 @@ model::FlowGroups referenceFlows(const model::ClusterTracks& tracks,
                 continue;
             }
             if (track == kNone) {
-                ++at(flows[state.track].evaporated, flows[state.track], f - 1);
+                ++at(state.track, f - 1).evaporated;
                 state = {kNone, state.track, f - 1};
             } else if (state.track != kNone) {
-                ++at(flows[state.track].toTracks, flows[state.track], f - 1);
-                ++at(flows[track].fromTracks, flows[track], f);
+                ++at(state.track, f - 1).toTracks;
+                ++at(track, f).fromTracks;
                 members[{state.track, f - 1, track, f}].push_back(id);
                 state = {track, kNone, 0};
             } else {
-                ++at(flows[track].condensed, flows[track], f);
+                ++at(track, f).condensed;
                 if (state.lastTrack != kNone)
                     members[{state.lastTrack, state.lastFrame, track, f}].push_back(id);
                 state = {track, kNone, 0};
@@ -319,17 +325,16 @@ model::FlowGroups referenceFlows(const model::ClusterTracks& tracks,
         }
         for (auto& [id, state] : states)
             if (!present.contains(id) && state.track != kNone) {
-                ++at(flows[state.track].evaporated, flows[state.track], f - 1);
+                ++at(state.track, f - 1).evaporated;
                 state = {kNone, state.track, f - 1};
             }
     }
-    std::vector<model::FlowGroup> groups;
     for (auto& [key, ids] : members) {
         std::sort(ids.begin(), ids.end());
-        groups.push_back(
+        out.groups.push_back(
             {std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<3>(key), ids});
     }
-    return model::FlowGroups(std::move(groups), std::move(flows));
+    return out;
 }
 
 } // namespace
@@ -342,18 +347,15 @@ TEST(FlowGroupExtractorTest, LookupsByPositionAndByIdGiveTheReferenceGroupsWhenT
         for (std::size_t f = 1; f < frames.size(); ++f)
             (frames[f].ids == frames[f - 1].ids ? positional : byId) += 1;
         const Extracted run = extract(frames);
-        const model::FlowGroups reference = referenceFlows(run.tracks, frames);
-        EXPECT_EQ(run.flows.groups(), reference.groups()) << "seed " << seed;
-        groups += reference.groups().size();
-        ASSERT_EQ(run.flows.trackCount(), reference.trackCount());
-        for (std::uint32_t t = 0; t < reference.trackCount(); ++t) {
-            const model::TrackFlows& got = run.flows.trackFlows(t);
-            const model::TrackFlows& want = reference.trackFlows(t);
-            EXPECT_EQ(got.firstFrame, want.firstFrame);
-            EXPECT_EQ(got.toTracks, want.toTracks) << "seed " << seed << " track " << t;
-            EXPECT_EQ(got.evaporated, want.evaporated) << "seed " << seed << " track " << t;
-            EXPECT_EQ(got.fromTracks, want.fromTracks) << "seed " << seed << " track " << t;
-            EXPECT_EQ(got.condensed, want.condensed) << "seed " << seed << " track " << t;
+        const ReferenceFlows reference = referenceFlows(run.tracks, frames);
+        EXPECT_EQ(tests::groupValues(run.flows), reference.groups) << "seed " << seed;
+        groups += reference.groups.size();
+        ASSERT_EQ(run.flows.trackCount(), reference.counts.size());
+        for (std::uint32_t t = 0; t < run.flows.trackCount(); ++t) {
+            const model::TrackFlows got = run.flows.trackFlows(t);
+            EXPECT_EQ(got.firstFrame, run.tracks.track(t).firstFrame);
+            EXPECT_EQ(tests::valuesOf(got.frames), reference.counts[t])
+                << "seed " << seed << " track " << t;
         }
     }
     EXPECT_GT(positional, 200u);
@@ -369,6 +371,6 @@ TEST(FlowGroupExtractorTest, FinishedExtractorGivesTheSameGroupsForTheSameTracks
     for (int pass = 0; pass < 2; ++pass) {
         for (const Frame& f : frames)
             extractor.addFrame(f.ids, f.labels());
-        EXPECT_EQ(extractor.finish().groups(), run.flows.groups()) << "pass " << pass;
+        EXPECT_TRUE(extractor.finish() == run.flows) << "pass " << pass;
     }
 }

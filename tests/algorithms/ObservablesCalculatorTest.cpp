@@ -6,6 +6,7 @@
 #include "algorithms/DistanceCriterion.h"
 #include "model/data/Error.h"
 #include "model/io/TrajectoryOpener.h"
+#include "tests/support/RunValues.h"
 
 #include <QTemporaryDir>
 #include <fstream>
@@ -36,9 +37,8 @@ model::ClusterLabels labelsWithSizes(const std::vector<std::uint32_t>& sizes) {
 }
 
 // Tracks that carry no per-frame assignment: enough for observables, which only read sizes.
-model::ClusterTracks tracksOver(std::size_t frames, std::vector<model::ClusterTrack> tracks) {
-    return model::ClusterTracks(std::vector<std::vector<std::uint32_t>>(frames), std::move(tracks),
-                                {});
+model::ClusterTracks tracksOver(std::size_t frames, const std::vector<tests::TrackValue>& tracks) {
+    return tests::tracksOf(std::vector<std::vector<std::uint32_t>>(frames), tracks, {});
 }
 
 // N(>= 3): 0 for frames 0..4, then 2 per frame up to 20 at frame 14, then 20 until frame 19.
@@ -146,7 +146,7 @@ TEST(ObservablesCalculatorTest, CriticalSizeInterpolatesTheGrowthProbabilityCros
         {8, 7, 1, 2},  // P = 0.7
         {10, 9, 0, 1}, // P = 0.9
     };
-    std::vector<model::ClusterTrack> tracks;
+    std::vector<tests::TrackValue> tracks;
     for (const Row& row : table) {
         for (std::uint32_t i = 0; i < row.grew; ++i)
             tracks.push_back({0, {row.size, row.size + 2}});
@@ -175,7 +175,7 @@ TEST(ObservablesCalculatorTest, CriticalSizeInterpolatesTheGrowthProbabilityCros
 }
 
 TEST(ObservablesCalculatorTest, GrowthProbabilityThatNeverCrossesHalfGivesNoCriticalSize) {
-    std::vector<model::ClusterTrack> tracks(10, {0, {5, 4}});
+    std::vector<tests::TrackValue> tracks(10, {0, {5, 4}});
     ObservablesCalculator calculator(parameters("growth_min_samples=1"), "shrinking");
     calculator.addFrame(0, 1.0, labelsWithSizes({5}));
     calculator.addFrame(1, 1.0, labelsWithSizes({4}));

@@ -124,6 +124,39 @@ TEST_F(AnalyzeCommand, ThreeCriteriaWriteOneFolderEachWithLabelsIdenticalToTheRe
               101u);
 }
 
+// Labels only: one streaming pass with no tracks or geometry, the same labels as the full run.
+TEST_F(AnalyzeCommand, LabelsOnlyStreamsTheReferenceLabelsAndWritesNothingElse) {
+    const tests::ProcessResult r =
+        run({"analyze", kDemo, "--criterion", "distance:cutoff=1.5", "--criterion",
+             "geometric:cutoff=1.5,neighbours=4,name=tw", "--criterion",
+             "hill:epsilon=1,sigma=1,mass=1,rc=2.5", "--tables", "labels", "--out", out.path()});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains("tw (geometric d=1.5 n≥4): 101 frames labelled, largest cluster"))
+        << r.out.toStdString();
+    for (const char* run : {"distance", "tw", "hill"})
+        EXPECT_EQ(QDir(out.filePath(run)).entryList(QDir::Files), QStringList{"labels.csv"}) << run;
+    EXPECT_EQ(identicalFrames(
+                  readLabels(out.filePath("distance/labels.csv")),
+                  algorithms::test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_dist")),
+              101u);
+    EXPECT_EQ(
+        identicalFrames(readLabels(out.filePath("tw/labels.csv")),
+                        algorithms::test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_tw")),
+        101u);
+    EXPECT_EQ(identicalFrames(readLabels(out.filePath("hill/labels.csv")),
+                              algorithms::test::readCsvLabels(kData + "ref_hill.csv.gz")),
+              101u);
+
+    // Byte for byte what the full analysis writes.
+    QTemporaryDir full;
+    ASSERT_EQ(run({"analyze", kDemo, "--criterion", "hill:epsilon=1,sigma=1,mass=1,rc=2.5", "--out",
+                   full.path()})
+                  .exitCode,
+              0);
+    EXPECT_EQ(readLines(full.filePath("hill/labels.csv")),
+              readLines(out.filePath("hill/labels.csv")));
+}
+
 TEST_F(AnalyzeCommand, ClusterTableAgreesWithTheLabelsAndTracks) {
     ASSERT_EQ(run({"analyze", kDemo, "--criterion", "geometric", "--out", out.path()}).exitCode, 0);
     const auto labels = readLabels(out.filePath("geometric/labels.csv"));
@@ -185,6 +218,11 @@ TEST_F(AnalyzeCommand, BadCriteriaAndParametersAreRefusedListingTheValidOnes) {
                   .find("lists 2 values but the trajectory has 1 particle types"),
               std::string::npos);
     EXPECT_NE(errorOf({"analyze", kDemo, "--criterion", "distance:cutoff=30", "--out", out.path()})
+                  .find("exceeds half the periodic box height"),
+              std::string::npos);
+    // The same, found while the labels stream into their table: folder and table go again.
+    EXPECT_NE(errorOf({"analyze", kDemo, "--criterion", "distance:cutoff=30", "--tables", "labels",
+                       "--out", out.filePath("new/deeper")})
                   .find("exceeds half the periodic box height"),
               std::string::npos);
     EXPECT_NE(errorOf({"analyze", "/no/such.dump", "--criterion", "distance", "--out", out.path()})

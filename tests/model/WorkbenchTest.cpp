@@ -416,10 +416,10 @@ std::shared_ptr<const coalesce::model::ClusterRun> emptyRun(const std::string& n
     ClusterRunInfo info;
     info.name = name;
     info.kind = "distance";
-    return std::make_shared<const ClusterRun>(info, std::vector<std::int64_t>{0}, std::move(labels),
-                                              std::vector<ClusterProperties>(1),
-                                              ClusterTracks({{}}, {}, {}), FlowGroups({}, {}),
-                                              Observables(10, {FrameObservables{}}, {}, {}));
+    return std::make_shared<const ClusterRun>(
+        info, std::vector<std::int64_t>{0}, std::move(labels), std::vector<ClusterProperties>(1),
+        ClusterTracks({{}}, {}, {}, {}), FlowGroups({}, {}, {}),
+        Observables(10, {FrameObservables{}}, {}, {}));
 }
 
 } // namespace

@@ -45,9 +45,10 @@ inline std::shared_ptr<const model::ClusterRun> handBuiltClusterRun() {
             handBuiltRecord(3, 2, {15.0, 16.0, 17.0}, 0.5, {0.5, 0.2, 0.1})},
         "frame 1");
 
-    std::vector<model::ClusterTrack> tracks{{0, {3, 2}}, {0, {5, 6}}, {1, {2}}};
-    model::ClusterTracks clusterTracks({{0, 1}, {1, 0, 2}}, std::move(tracks),
-                                       {{1, model::TrackEventKind::Birth, {}, {2}}});
+    model::TrackEventList events;
+    events.add(1, model::TrackEventKind::Birth, {}, {2});
+    model::ClusterTracks clusterTracks({{0, 1}, {1, 0, 2}}, {0, 0, 1}, {{3, 2}, {5, 6}, {2}},
+                                       std::move(events));
 
     std::vector<model::FrameObservables> frames(2);
     frames[0].timestep = 0;
@@ -60,7 +61,7 @@ inline std::shared_ptr<const model::ClusterRun> handBuiltClusterRun() {
     return std::make_shared<const model::ClusterRun>(
         std::move(info), std::vector<std::int64_t>{0, 100}, std::move(labels),
         std::move(properties), std::move(clusterTracks),
-        model::FlowGroups({}, std::vector<model::TrackFlows>(3)),
+        model::FlowGroups({}, {0, 0, 1}, {{{}, {}}, {{}, {}}, {{}}}),
         model::Observables(2, std::move(frames), {}, {}));
 }
 

@@ -104,14 +104,17 @@ model::ClusterRun smallRun() {
     properties.emplace_back(std::vector{record(1, 3, 2.5)}, "small");
     properties.emplace_back(std::vector{record(1, 2, 3.75)}, "small");
     using Kind = model::TrackEventKind;
-    model::ClusterTracks tracks({{0, 1}, {0}, {0}}, {{0, {2, 3, 2}}, {0, {1}}},
-                                {{0, Kind::Birth, {}, {0}},
-                                 {0, Kind::Birth, {}, {1}},
-                                 {1, Kind::Merge, {0, 1}, {0}},
-                                 {2, Kind::Continuation, {0}, {0}}});
-    model::FlowGroups flows(
-        {{0, 1, 0, 2, {30}}, {1, 0, 0, 1, {40}}},
-        {{0, {0, 1, 0}, {0, 1, 0}, {0, 1, 0}, {0, 0, 1}}, {0, {1}, {0}, {0}, {1}}});
+    model::TrackEventList events;
+    events.add(0, Kind::Birth, {}, {0});
+    events.add(0, Kind::Birth, {}, {1});
+    events.add(1, Kind::Merge, {0, 1}, {0});
+    events.add(2, Kind::Continuation, {0}, {0});
+    model::ClusterTracks tracks({{0, 1}, {0}, {0}}, {0, 0}, {{2, 3, 2}, {1}}, std::move(events));
+    model::FlowGroupList groups;
+    groups.add(0, 1, 0, 2, std::vector<std::int64_t>{30});
+    groups.add(1, 0, 0, 1, std::vector<std::int64_t>{40});
+    model::FlowGroups flows(std::move(groups), {0, 0},
+                            {{{0, 0, 0, 0}, {1, 1, 1, 0}, {0, 0, 0, 1}}, {{1, 0, 0, 1}}});
     model::NucleationRate rate{true,
                                0,
                                2,
@@ -182,21 +185,9 @@ void expectSameRun(const model::ClusterRun& a, const model::ClusterRun& b) {
         const auto tb = b.tracks().tracksOfFrame(f);
         EXPECT_TRUE(std::equal(ta.begin(), ta.end(), tb.begin(), tb.end())) << "frame " << f;
     }
-    ASSERT_EQ(a.tracks().trackCount(), b.tracks().trackCount());
-    for (std::uint32_t t = 0; t < a.tracks().trackCount(); ++t) {
-        EXPECT_EQ(a.tracks().track(t).firstFrame, b.tracks().track(t).firstFrame);
-        EXPECT_EQ(a.tracks().track(t).sizes, b.tracks().track(t).sizes);
-        const model::TrackFlows& fa = a.flowGroups().trackFlows(t);
-        const model::TrackFlows& fb = b.flowGroups().trackFlows(t);
-        EXPECT_EQ(fa.firstFrame, fb.firstFrame);
-        EXPECT_EQ(fa.toTracks, fb.toTracks);
-        EXPECT_EQ(fa.evaporated, fb.evaporated);
-        EXPECT_EQ(fa.fromTracks, fb.fromTracks);
-        EXPECT_EQ(fa.condensed, fb.condensed);
-    }
-    EXPECT_EQ(a.tracks().events(), b.tracks().events());
-    EXPECT_EQ(a.flowGroups().trackCount(), b.flowGroups().trackCount());
-    EXPECT_EQ(a.flowGroups().groups(), b.flowGroups().groups());
+    // Tracks, events, flow groups and counts as a whole.
+    EXPECT_TRUE(a.tracks() == b.tracks());
+    EXPECT_TRUE(a.flowGroups() == b.flowGroups());
     const model::Observables& oa = a.observables();
     const model::Observables& ob = b.observables();
     EXPECT_EQ(oa.threshold(), ob.threshold());

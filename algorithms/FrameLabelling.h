@@ -1,0 +1,26 @@
+#pragma once
+// Labels one frame with several criteria at once: the passes that need the same neighbour
+// cut-off are fed from one search, which is most of a criterion's cost on vapour-like
+// (sparse) frames. Pure computation; thread-safe for different frames.
+
+#include "algorithms/ClusterCriterion.h"
+
+#include <span>
+#include <vector>
+
+namespace coalesce::algorithms {
+
+struct CriterionUse {
+    const ClusterCriterion* criterion = nullptr;
+    const model::ParameterValues* values = nullptr;
+};
+
+// The labels of `frame` by each use, in the order given; identical to labelling with each
+// criterion alone. Throws Error (naming `source`) or Cancelled.
+std::vector<model::ClusterLabels> labelWithEach(const model::ParticleFrame& frame,
+                                                const model::ParticleTypes& types,
+                                                std::span<const CriterionUse> uses,
+                                                model::ProgressToken& progress,
+                                                const std::string& source);
+
+} // namespace coalesce::algorithms

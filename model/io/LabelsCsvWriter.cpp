@@ -1,0 +1,45 @@
+#include "model/io/LabelsCsvWriter.h"
+
+#include "model/data/Error.h"
+
+#include <charconv>
+
+namespace coalesce::model::io {
+
+LabelsCsvWriter::LabelsCsvWriter(const std::string& directory)
+    : file_(directory + "/" + kFileName) {
+    rows_ = std::string(kHeader) + '\n';
+    file_.append(rows_.data(), rows_.size());
+}
+
+void LabelsCsvWriter::appendFrame(std::size_t frame, std::int64_t timestep,
+                                  std::span<const std::int64_t> ids, const ParticleIdOrder& order,
+                                  const ClusterLabels& labels) {
+    if (labels.particleCount() != ids.size())
+        throw Error("frame " + std::to_string(frame) + " has " + std::to_string(ids.size()) +
+                        " particle IDs but " + std::to_string(labels.particleCount()) + " labels",
+                    ErrorContext::inFile(file_.path(), "labels"));
+    // Every row starts with the same "frame,timestep,"; formatted once.
+    char prefix[48];
+    char* p = std::to_chars(prefix, prefix + 20, static_cast<std::uint64_t>(frame)).ptr;
+    *p++ = ',';
+    p = std::to_chars(p, p + 20, timestep).ptr;
+    *p++ = ',';
+    const std::size_t prefixLength = static_cast<std::size_t>(p - prefix);
+    // Rows are formatted straight into one buffer sized for the longest possible row:
+    // prefix, a 20-character ID, ',', a 10-digit label, '\n'.
+    const std::size_t longestRow = prefixLength + 20 + 1 + 10 + 1;
+    rows_.resize(ids.size() * longestRow);
+    char* out = rows_.data();
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+        const std::size_t i = order(k);
+        out = std::copy(prefix, prefix + prefixLength, out);
+        out = std::to_chars(out, out + 20, ids[i]).ptr;
+        *out++ = ',';
+        out = std::to_chars(out, out + 10, labels.label(i)).ptr;
+        *out++ = '\n';
+    }
+    file_.append(rows_.data(), static_cast<std::size_t>(out - rows_.data()));
+}
+
+} // namespace coalesce::model::io
