@@ -3,8 +3,8 @@
 // a pure labelling of one frame. Implementations are stateless and thread-safe.
 //
 // A labelling is a pass that consumes the frame's neighbour pairs: the criterion says how far
-// it needs to look, and a caller labelling one frame with several criteria searches once for
-// all passes that share a cut-off (runs compared side by side usually do).
+// it needs to look, and a caller labelling one frame with several criteria can feed several
+// passes from one search (labelWithEach).
 
 #include "algorithms/NeighbourGrid.h"
 #include "model/Parameters.h"
@@ -26,7 +26,8 @@ namespace coalesce::algorithms {
 class CriterionPass {
 public:
     virtual ~CriterionPass() = default;
-    // Every pair closer than this (strictly) must reach consume(); no farther pair may.
+    // Every pair closer than this (strictly) reaches consume(); so may farther ones (from a
+    // search shared with a pass that looks farther), which the pass must ignore.
     virtual double cutoff() const = 0;
     // Once, before the first consume(): the search hands pairs to `threads` workers.
     virtual void prepare(unsigned threads) { (void)threads; }

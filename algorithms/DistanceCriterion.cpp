@@ -20,12 +20,13 @@ namespace {
 class DistancePass : public CriterionPass {
 public:
     DistancePass(std::size_t particles, double cutoff, std::size_t minSize)
-        : components_(particles), cutoff_(cutoff), minSize_(minSize) {}
+        : components_(particles), cutoff_(cutoff), cutoff2_(cutoff * cutoff), minSize_(minSize) {}
 
     double cutoff() const override { return cutoff_; }
     void consume(unsigned, std::span<const NeighbourPair> batch) override {
         for (const NeighbourPair& pair : batch)
-            components_.unite(pair.i, pair.j);
+            if (pair.r2 < cutoff2_)
+                components_.unite(pair.i, pair.j);
     }
     model::ClusterLabels finish() override {
         return model::ClusterLabels(components_.representatives(), minSize_);
@@ -34,6 +35,7 @@ public:
 private:
     UnionFind components_;
     double cutoff_;
+    double cutoff2_;
     std::size_t minSize_;
 };
 

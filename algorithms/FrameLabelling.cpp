@@ -1,8 +1,28 @@
 #include "algorithms/FrameLabelling.h"
 
+#include <algorithm>
+#include <array>
+#include <functional>
 #include <map>
 
 namespace coalesce::algorithms {
+
+namespace {
+
+// Whether a search at `cutoff` finds few candidates per particle: on average at most two
+// particles in a cube of the cut-off's edge. The cost of a search on such a (vapour-like) frame
+// is walking its mostly empty cells, not testing pairs, so passes with a smaller cut-off are
+// fed from the larger search (and drop its farther pairs) rather than walking the cells again.
+bool sparseAt(const model::ParticleFrame& frame, double cutoff) {
+    const double volume = frame.box.volume();
+    const std::array<bool, 3> periodic = frame.box.periodicity();
+    // Open boxes do not bound their particles: no density to judge by.
+    if (!(volume > 0.0) || !(periodic[0] && periodic[1] && periodic[2]))
+        return false;
+    return double(frame.size()) / volume * cutoff * cutoff * cutoff <= 2.0;
+}
+
+} // namespace
 
 std::vector<model::ClusterLabels> labelWithEach(const model::ParticleFrame& frame,
                                                 const model::ParticleTypes& types,
@@ -10,13 +30,25 @@ std::vector<model::ClusterLabels> labelWithEach(const model::ParticleFrame& fram
                                                 model::ProgressToken& progress,
                                                 const std::string& source) {
     std::vector<std::unique_ptr<CriterionPass>> passes;
-    // Passes by cut-off: equal cut-offs (bit for bit) share a search.
-    std::map<double, std::vector<CriterionPass*>> byCutoff;
-    for (const CriterionUse& use : uses) {
+    for (const CriterionUse& use : uses)
         passes.push_back(use.criterion->begin(frame, types, *use.values, source));
-        byCutoff[passes.back()->cutoff()].push_back(passes.back().get());
+    // Searches by cut-off, largest first: equal cut-offs (bit for bit) share one, and on a
+    // sparse frame a smaller cut-off also rides along with a larger one (see below).
+    std::vector<CriterionPass*> byCutoff;
+    for (const auto& pass : passes)
+        byCutoff.push_back(pass.get());
+    std::stable_sort(byCutoff.begin(), byCutoff.end(), [](CriterionPass* a, CriterionPass* b) {
+        return a->cutoff() > b->cutoff();
+    });
+    std::map<double, std::vector<CriterionPass*>, std::greater<>> searches;
+    for (CriterionPass* pass : byCutoff) {
+        const auto largest = searches.begin();
+        if (largest != searches.end() && sparseAt(frame, largest->first))
+            largest->second.push_back(pass);
+        else
+            searches[pass->cutoff()].push_back(pass);
     }
-    for (const auto& [cutoff, group] : byCutoff) {
+    for (const auto& [cutoff, group] : searches) {
         const NeighbourGrid grid(frame.box, frame.positions, cutoff, source);
         const unsigned threads = grid.threadCount();
         for (CriterionPass* pass : group)

@@ -1,7 +1,8 @@
 #pragma once
-// Labels one frame with several criteria at once: the passes that need the same neighbour
-// cut-off are fed from one search, which is most of a criterion's cost on vapour-like
-// (sparse) frames. Pure computation; thread-safe for different frames.
+// Labels one frame with several criteria at once: passes that need the same neighbour cut-off
+// are fed from one search, and on a vapour-like (sparse) frame, where the search is most of a
+// criterion's cost, passes with a smaller cut-off are fed from the largest search too. Pure
+// computation; thread-safe for different frames.
 
 #include "algorithms/ClusterCriterion.h"
 

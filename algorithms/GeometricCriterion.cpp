@@ -30,13 +30,15 @@ class GeometricPass : public CriterionPass {
 public:
     GeometricPass(std::size_t particles, double cutoff, std::uint32_t neighbours,
                   std::size_t minSize)
-        : coordination_(particles, 0), cutoff_(cutoff), neighbours_(neighbours), minSize_(minSize) {
-    }
+        : coordination_(particles, 0), cutoff_(cutoff), cutoff2_(cutoff * cutoff),
+          neighbours_(neighbours), minSize_(minSize) {}
 
     double cutoff() const override { return cutoff_; }
     void prepare(unsigned threads) override { pairs_.resize(threads); }
     void consume(unsigned thread, std::span<const NeighbourPair> batch) override {
         for (const NeighbourPair& pair : batch) {
+            if (!(pair.r2 < cutoff2_))
+                continue;
             std::atomic_ref(coordination_[pair.i]).fetch_add(1, std::memory_order_relaxed);
             std::atomic_ref(coordination_[pair.j]).fetch_add(1, std::memory_order_relaxed);
             pairs_[thread].push_back({pair.i, pair.j});
@@ -66,6 +68,7 @@ private:
     std::vector<std::uint32_t> coordination_;
     std::vector<std::vector<std::array<std::uint32_t, 2>>> pairs_{1}; // per worker
     double cutoff_;
+    double cutoff2_;
     std::uint32_t neighbours_;
     std::size_t minSize_;
 };

@@ -96,34 +96,40 @@ std::string utcTime(std::int64_t nanoseconds) {
 
 // ---- writing ---------------------------------------------------------------------------
 
-// Appends one section after another, keeping the CRC-32 and extent of the current one.
 // The FLOW section's per-track arrays, in their order in the file.
 constexpr std::array kFlowCountFields{&FlowCounts::toTracks, &FlowCounts::evaporated,
                                       &FlowCounts::fromTracks, &FlowCounts::condensed};
 
+// Appends one section after another, keeping the CRC-32 and extent of the current one.
 // Values are staged in a block: zlib's crc32 costs far more per call than per byte.
 class SectionWriter {
 public:
-    explicit SectionWriter(AtomicFileWriter& out) : out_(out), start_(out.size()) {
-        staged_.reserve(kBlockBytes);
-    }
+    explicit SectionWriter(AtomicFileWriter& out)
+        : out_(out), start_(out.size()), staged_(kBlockBytes) {}
 
     void bytes(const void* data, std::size_t count) {
-        if (staged_.size() + count > kBlockBytes)
+        if (used_ + count > kBlockBytes)
             flush();
         if (count >= kBlockBytes) {
             out_.append(data, count);
             crc_ = crcUpdate(crc_, data, count);
             return;
         }
-        const auto* p = static_cast<const char*>(data);
-        staged_.insert(staged_.end(), p, p + count);
+        std::memcpy(staged_.data() + used_, data, count);
+        used_ += count;
     }
-    void u8(std::uint8_t v) { bytes(&v, sizeof v); }
-    void u32(std::uint32_t v) { bytes(&v, sizeof v); }
-    void u64(std::uint64_t v) { bytes(&v, sizeof v); }
-    void i64(std::int64_t v) { bytes(&v, sizeof v); }
-    void f64(double v) { bytes(&v, sizeof v); }
+    // Fixed-size values: a copy the compiler inlines (millions of them per run).
+    template <typename T> void value(T v) {
+        if (used_ + sizeof v > kBlockBytes)
+            flush();
+        put(staged_.data() + used_, v);
+        used_ += sizeof v;
+    }
+    void u8(std::uint8_t v) { value(v); }
+    void u32(std::uint32_t v) { value(v); }
+    void u64(std::uint64_t v) { value(v); }
+    void i64(std::int64_t v) { value(v); }
+    void f64(double v) { value(v); }
     template <typename T> void array(std::span<const T> values) {
         bytes(values.data(), values.size_bytes());
     }
@@ -159,15 +165,16 @@ private:
     static constexpr std::size_t kBlockBytes = 1 << 16;
 
     void flush() {
-        out_.append(staged_.data(), staged_.size());
-        crc_ = crcUpdate(crc_, staged_.data(), staged_.size());
-        staged_.clear();
+        out_.append(staged_.data(), used_);
+        crc_ = crcUpdate(crc_, staged_.data(), used_);
+        used_ = 0;
     }
 
     AtomicFileWriter& out_;
     std::uint64_t start_;
     std::uint32_t crc_ = 0;
-    std::vector<char> staged_;
+    std::vector<char> staged_; // kBlockBytes, of which used_ hold values
+    std::size_t used_ = 0;
 };
 
 json headerOf(const ClusterRun& run, const TrajectoryStamp& stamp) {

@@ -1,8 +1,10 @@
 // Hand-made cases for the three criteria and the registry.
 #include "algorithms/CriterionRegistry.h"
+#include "algorithms/FrameLabelling.h"
 #include "model/data/Error.h"
 
 #include <gtest/gtest.h>
+#include <random>
 
 using namespace coalesce;
 using namespace coalesce::algorithms;
@@ -136,5 +138,41 @@ TEST(CriteriaTest, RegistryKnowsTheThreeCriteriaAndListsThemForAnUnknownKind) {
         FAIL() << "no error";
     } catch (const model::Error& e) {
         EXPECT_NE(e.message().find("distance, geometric, hill"), std::string::npos);
+    }
+}
+
+// Labelling with several criteria at once shares searches: on a dense frame only between
+// equal cut-offs, on a sparse one also with the largest cut-off. Either way each criterion
+// must give exactly what it gives alone.
+TEST(CriteriaTest, LabellingTogetherGivesEachCriterionsOwnLabelsOnDenseAndSparseFrames) {
+    const auto& registry = CriterionRegistry::instance();
+    const std::vector<std::pair<std::string_view, std::string_view>> runs{
+        {"distance", "cutoff=1.2,min_size=1"},
+        {"geometric", "cutoff=1.5,neighbours=3"},
+        {"distance", "cutoff=1.5"},
+        {"geometric", "cutoff=1.2,neighbours=2"}};
+    std::vector<model::ParameterValues> values;
+    for (const auto& [kind, parameters] : runs)
+        values.push_back(registry.get(kind).parse(parameters));
+    std::vector<CriterionUse> uses;
+    for (std::size_t r = 0; r < runs.size(); ++r)
+        uses.push_back({&registry.get(runs[r].first), &values[r]});
+
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> coordinate(0.0, 10.0);
+    for (const std::size_t particles : {150u, 2500u}) { // 0.15 and 2.5 per unit volume
+        std::vector<glm::dvec3> positions(particles);
+        for (glm::dvec3& p : positions)
+            p = {coordinate(rng), coordinate(rng), coordinate(rng)};
+        const auto frame = frameOf(positions, kBox);
+        model::ProgressToken progress;
+        const std::vector<model::ClusterLabels> together =
+            labelWithEach(frame, twoTypes(), uses, progress, "test.dump");
+        ASSERT_EQ(together.size(), runs.size());
+        for (std::size_t r = 0; r < runs.size(); ++r) {
+            const model::ClusterLabels alone = run(runs[r].first, runs[r].second, frame);
+            EXPECT_EQ(together[r].labels(), alone.labels()) << particles << " " << runs[r].second;
+            EXPECT_GT(alone.clusterCount(), 0u) << particles << " " << runs[r].second;
+        }
     }
 }
