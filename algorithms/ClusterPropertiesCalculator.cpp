@@ -99,14 +99,13 @@ bool placeByMinimumImage(const model::ParticleFrame& frame, const Membership& me
     return true;
 }
 
-model::ClusterEllipsoid principalEllipsoid(const glm::dvec3& centre, const glm::dmat3& gyration) {
+model::ClusterEllipsoid principalEllipsoid(const glm::dmat3& gyration) {
     Eigen::Matrix3d tensor;
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c)
             tensor(r, c) = gyration[c][r];
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(tensor);
     model::ClusterEllipsoid ellipsoid;
-    ellipsoid.centre = centre;
     // Eigen sorts eigenvalues increasingly; the record lists the major axis first.
     for (int k = 0; k < 3; ++k) {
         const int source = 2 - k;
@@ -224,9 +223,8 @@ model::ClusterProperties ClusterPropertiesCalculator::compute(const model::Parti
         record.size = end - first;
         record.mass = mass;
         record.centre = frame.box.wrap(origin + centre);
-        record.gyration = gyration;
         record.radiusOfGyration = std::sqrt(gyration[0][0] + gyration[1][1] + gyration[2][2]);
-        record.ellipsoid = principalEllipsoid(record.centre, gyration);
+        record.ellipsoid = principalEllipsoid(gyration);
         records.push_back(record);
     }
     return model::ClusterProperties(std::move(records), source);

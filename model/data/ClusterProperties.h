@@ -10,15 +10,16 @@
 
 namespace coalesce::model {
 
-// The ellipsoid of a cluster's principal components. radii[k] = sqrt(5 λ_k), λ_k the k-th
-// eigenvalue of the mass-weighted gyration tensor: the points of a uniformly filled solid
-// ellipsoid have second moment a²/5 along a semi-axis a, so this gives its semi-axes back.
+// The ellipsoid of a cluster's principal components, centred on the cluster's centre of mass.
+// radii[k] = sqrt(5 λ_k), λ_k the k-th eigenvalue of the mass-weighted gyration tensor: the
+// points of a uniformly filled solid ellipsoid have second moment a²/5 along a semi-axis a, so
+// this gives its semi-axes back.
 struct ClusterEllipsoid {
-    glm::dvec3 centre{0.0}; // the centre of mass, inside the box on periodic axes
-    glm::dmat3 axes{1.0};   // orthonormal columns, right-handed, major axis first
-    glm::dvec3 radii{0.0};  // semi-axis along each column of axes, decreasing
+    glm::dmat3 axes{1.0};  // orthonormal columns, right-handed, major axis first
+    glm::dvec3 radii{0.0}; // semi-axis along each column of axes, decreasing
 };
 
+// One record per cluster and frame, ~10^6 per run: only what cannot be derived is stored.
 struct ClusterRecord {
     std::uint32_t cluster = 0; // the cluster number of ClusterLabels (1..K)
     std::uint32_t size = 0;    // number of particles
@@ -26,10 +27,18 @@ struct ClusterRecord {
     // Centre of mass of the cluster unwrapped across periodic boundaries, then wrapped
     // into the box, so it lies among the members even when they straddle a box face.
     glm::dvec3 centre{0.0};
-    // Σ m (r - centre)(r - centre)ᵀ / Σ m over the unwrapped members; symmetric.
-    glm::dmat3 gyration{0.0};
-    double radiusOfGyration = 0.0; // sqrt(trace(gyration))
+    double radiusOfGyration = 0.0; // sqrt(trace(gyration()))
     ClusterEllipsoid ellipsoid;
+
+    // Σ m (r - centre)(r - centre)ᵀ / Σ m over the unwrapped members, rebuilt from its
+    // eigen-decomposition (the ellipsoid): Σ_k (radii[k]² / 5) axes[k] axes[k]ᵀ.
+    glm::dmat3 gyration() const {
+        glm::dmat3 tensor(0.0);
+        for (int k = 0; k < 3; ++k)
+            tensor += (ellipsoid.radii[k] * ellipsoid.radii[k] / 5.0) *
+                      glm::outerProduct(ellipsoid.axes[k], ellipsoid.axes[k]);
+        return tensor;
+    }
 };
 
 class ClusterProperties {

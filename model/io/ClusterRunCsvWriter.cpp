@@ -4,6 +4,7 @@
 #include "model/io/LabelsCsvWriter.h"
 
 #include <charconv>
+#include <exception>
 #include <future>
 #include <string_view>
 
@@ -238,22 +239,32 @@ void writeClusterRunCsv(const ClusterRun& run, const std::string& directory,
     };
     progress.setTotal(run.frameCount());
     progress.setDone(0);
-    // labels.csv is the largest table by far: written beside the others.
-    std::future<void> labels;
-    if (wanted("labels"))
-        labels = std::async(std::launch::async, [&] { writeLabels(run, directory, progress); });
-    if (wanted("clusters"))
-        writeClusters(run, directory);
-    if (wanted("tracks")) {
+    // The tables are independent: written side by side, so that a run's largest tables
+    // (labels, clusters) do not queue behind each other.
+    std::vector<std::future<void>> tables;
+    const auto write = [&](std::string_view group, auto writer) {
+        if (wanted(group))
+            tables.push_back(std::async(std::launch::async, writer));
+    };
+    write("labels", [&] { writeLabels(run, directory, progress); });
+    write("clusters", [&] { writeClusters(run, directory); });
+    write("tracks", [&] {
         writeTracks(run, directory);
         writeEvents(run, directory);
+    });
+    write("flowgroups", [&] { writeFlowGroups(run, directory, keepsFlowGroup); });
+    write("observables", [&] { writeObservables(run, directory); });
+    std::exception_ptr failure;
+    for (std::future<void>& table : tables) {
+        try {
+            table.get();
+        } catch (...) {
+            if (!failure)
+                failure = std::current_exception();
+        }
     }
-    if (wanted("flowgroups"))
-        writeFlowGroups(run, directory, keepsFlowGroup);
-    if (wanted("observables"))
-        writeObservables(run, directory);
-    if (labels.valid())
-        labels.get(); // rethrows its error
+    if (failure)
+        std::rethrow_exception(failure);
     progress.setDone(run.frameCount());
 }
 

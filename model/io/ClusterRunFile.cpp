@@ -44,7 +44,7 @@ constexpr std::array<SectionKind, 6> kSections{{{{'T', 'I', 'M', 'E'}, "timestep
                                                 {{'O', 'B', 'S', 'V'}, "observables"}}};
 constexpr std::uint64_t kTableEntryBytes = 24;
 constexpr std::uint64_t kTableBytes = kSections.size() * kTableEntryBytes + 4;
-constexpr std::uint64_t kRecordBytes = 4 + 29 * 8;
+constexpr std::uint64_t kRecordBytes = 4 + 17 * 8;
 
 struct TableEntry {
     std::uint32_t crc = 0;
@@ -224,9 +224,7 @@ void writeProperties(SectionWriter& w, const ClusterRun& run) {
             w.u32(record.size);
             w.f64(record.mass);
             w.vector3(record.centre);
-            w.matrix3(record.gyration);
             w.f64(record.radiusOfGyration);
-            w.vector3(record.ellipsoid.centre);
             w.matrix3(record.ellipsoid.axes);
             w.vector3(record.ellipsoid.radii);
         }
@@ -545,9 +543,7 @@ std::vector<ClusterProperties> readProperties(SectionReader& r, const ClusterLab
             record.size = r.read<std::uint32_t>("size");
             record.mass = r.read<double>("mass");
             record.centre = r.vector3("centre");
-            record.gyration = r.matrix3("gyration");
             record.radiusOfGyration = r.read<double>("radius of gyration");
-            record.ellipsoid.centre = r.vector3("ellipsoid centre");
             record.ellipsoid.axes = r.matrix3("ellipsoid axes");
             record.ellipsoid.radii = r.vector3("ellipsoid radii");
         }
@@ -815,7 +811,9 @@ ClusterRunFileContents readClusterRunFile(const std::string& path) {
                         ", this build reads up to " + std::to_string(kClusterRunFileVersion) + ")",
                     ErrorContext::atByte(path, 8, "version", std::to_string(version)));
     if (version != kClusterRunFileVersion)
-        throw Error("has an unknown format version " + std::to_string(version),
+        throw Error("was written by an earlier Coalesce (format " + std::to_string(version) +
+                        ", this build reads " + std::to_string(kClusterRunFileVersion) +
+                        "); compute the analysis again",
                     ErrorContext::atByte(path, 8, "version", std::to_string(version)));
     const auto jsonBytes = cursor.read<std::uint32_t>("JSON header length");
     const auto recordedSize = cursor.read<std::uint64_t>("file length");

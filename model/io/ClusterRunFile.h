@@ -5,11 +5,13 @@
 // refuses a newer, damaged or truncated file with an Error naming file, byte offset and field.
 // Free functions, no state: thread-safe for different files.
 //
-// Byte layout, format version 1 (integers and floats little-endian, doubles bit for bit):
+// Byte layout, format version 2 (integers and floats little-endian, doubles bit for bit).
+// Version 1 also stored each cluster's gyration tensor and a second copy of its centre; its
+// files are refused with a request to compute again.
 //
 // Fixed header, 28 bytes
 //   0   8 B   magic "COALRUN\0"
-//   8   u32   format version (1); read before anything else, so a newer file says so
+//   8   u32   format version (2); read before anything else, so a newer file says so
 //   12  u32   JSON header length H (at most 16 MiB)
 //   16  u64   file length in bytes (a shorter file was truncated)
 //   24  u32   CRC-32 (zlib) of bytes 0..23 followed by the H bytes of the JSON header
@@ -25,9 +27,9 @@
 //   LABL  per frame: u8 ID set (1: a new set follows, 0: the previous frame's IDs; frame 0
 //         has 1), [u64 N, N × i64 particle IDs ascending], u32 K_f, u64 B, B bytes of
 //         ClusterLabelSeries' varint (gap, label) stream
-//   PROP  per frame K_f records of 236 bytes, for clusters 1..K_f: u32 size, f64 mass,
-//         3 f64 centre, 9 f64 gyration (column-major), f64 radius of gyration,
-//         3 f64 ellipsoid centre, 9 f64 ellipsoid axes (column-major), 3 f64 radii
+//   PROP  per frame K_f records of 140 bytes, for clusters 1..K_f: u32 size, f64 mass,
+//         3 f64 centre, f64 radius of gyration, 9 f64 ellipsoid axes (column-major),
+//         3 f64 radii
 //   TRAK  T tracks: u64 first frame, u64 length L ≥ 1, L × u32 sizes; then per frame K_f ×
 //         u32 track of cluster k (the track exists at that frame); then E events: u64 frame,
 //         u8 kind (TrackEventKind 0..4), u64 n, n × u32 from-tracks, u64 m, m × u32 to-tracks
@@ -77,7 +79,7 @@ struct ClusterRunFileContents {
     TrajectoryStamp stamp;
 };
 
-inline constexpr std::uint32_t kClusterRunFileVersion = 1;
+inline constexpr std::uint32_t kClusterRunFileVersion = 2;
 
 // Writes atomically: on any Error (naming `path`) an existing file at `path` is unchanged and
 // no temporary file is left.

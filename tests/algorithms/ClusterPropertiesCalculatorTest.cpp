@@ -63,7 +63,7 @@ TEST(ClusterPropertiesCalculatorTest, HandComputedPointsGiveTheExactMassWeighted
     const glm::dmat3 expected{{2.0, 0.0, 0.0}, {0.0, 8.0 / 9.0, 0.0}, {0.0, 0.0, 0.0}};
     for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r)
-            EXPECT_NEAR(cluster.gyration[c][r], expected[c][r], 1e-12) << r << "," << c;
+            EXPECT_NEAR(cluster.gyration()[c][r], expected[c][r], 1e-12) << r << "," << c;
     EXPECT_NEAR(cluster.radiusOfGyration, std::sqrt(26.0 / 9.0), 1e-12);
     // Principal axes are x then y; a planar cluster has a zero third radius.
     EXPECT_NEAR(std::abs(cluster.ellipsoid.axes[0].x), 1.0, 1e-12);
@@ -100,7 +100,7 @@ TEST(ClusterPropertiesCalculatorTest, SampledSolidEllipsoidGivesBackItsSemiAxesA
 
     ASSERT_EQ(properties.clusterCount(), 1u);
     const model::ClusterEllipsoid& ellipsoid = properties.cluster(1).ellipsoid;
-    EXPECT_LT(glm::length(ellipsoid.centre - kOpenBox.centre()), 0.01);
+    EXPECT_LT(glm::length(properties.cluster(1).centre - kOpenBox.centre()), 0.01);
     for (int k = 0; k < 3; ++k) {
         EXPECT_NEAR(ellipsoid.radii[k], semiAxes[k], 0.02 * semiAxes[k]) << "axis " << k;
         EXPECT_GT(std::abs(glm::dot(ellipsoid.axes[k], rotation[k])), 0.999) << "axis " << k;

@@ -275,7 +275,7 @@ private Q_SLOTS:
         QByteArray damaged = bytes;
         damaged[damaged.size() / 2] = char(damaged[damaged.size() / 2] ^ 0x40);
         QByteArray newer = bytes;
-        newer[8] = 2; // the format version
+        newer[8] = char(model::io::kClusterRunFileVersion + 1); // the format version
         const QString corrupt = write("corrupt.coalesce-run", damaged);
         const QString future = write("newer.coalesce-run", newer);
         const QString foreign = write("notes.coalesce-run", "ITEM: TIMESTEP\n0\n");

@@ -21,7 +21,6 @@ inline model::ClusterRecord handBuiltRecord(std::uint32_t cluster, std::uint32_t
     r.mass = size;
     r.centre = centre;
     r.radiusOfGyration = rg;
-    r.ellipsoid.centre = centre;
     r.ellipsoid.radii = radii;
     return r;
 }

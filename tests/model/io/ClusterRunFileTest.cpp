@@ -82,10 +82,9 @@ model::ClusterRecord record(std::uint32_t cluster, std::uint32_t size, double se
     r.size = size;
     r.mass = seed;
     r.centre = {seed, -0.0, 1e-310}; // a negative zero and a subnormal must survive
-    r.gyration = glm::dmat3(seed + 0.5);
     r.radiusOfGyration = std::sqrt(seed);
-    r.ellipsoid.centre = {seed, seed / 3, std::numeric_limits<double>::quiet_NaN()};
     r.ellipsoid.axes = glm::dmat3(1.0);
+    r.ellipsoid.axes[2][1] = std::numeric_limits<double>::quiet_NaN();
     r.ellipsoid.radii = {3 * seed, 2 * seed, seed};
     return r;
 }
@@ -149,12 +148,9 @@ std::vector<std::uint64_t> bitsOf(const model::ClusterRecord& r) {
             bits.push_back(std::bit_cast<std::uint64_t>(v[i]));
     };
     add(r.centre);
-    add(r.ellipsoid.centre);
     add(r.ellipsoid.radii);
-    for (int c = 0; c < 3; ++c) {
-        add(r.gyration[c]);
+    for (int c = 0; c < 3; ++c)
         add(r.ellipsoid.axes[c]);
-    }
     return bits;
 }
 
@@ -324,6 +320,21 @@ TEST_F(ClusterRunFileTest, NewerFormatVersionIsRefusedNamingBothVersions) {
     EXPECT_EQ(error->message(), "written by a newer Coalesce (format " + std::to_string(newer) +
                                     ", this build reads up to " +
                                     std::to_string(model::io::kClusterRunFileVersion) + ")");
+    EXPECT_EQ(error->context().byteOffset, 8);
+}
+
+TEST_F(ClusterRunFileTest, OlderFormatVersionIsRefusedAskingForANewAnalysis) {
+    std::string bytes = readBytes(writeSmall());
+    const std::uint32_t older = model::io::kClusterRunFileVersion - 1;
+    std::memcpy(bytes.data() + 8, &older, sizeof older);
+    const std::string path = pathOf("older");
+    writeBytes(path, bytes);
+    const std::optional<model::Error> error = refusalOf(path);
+    ASSERT_TRUE(error);
+    EXPECT_EQ(error->message(), "was written by an earlier Coalesce (format " +
+                                    std::to_string(older) + ", this build reads " +
+                                    std::to_string(model::io::kClusterRunFileVersion) +
+                                    "); compute the analysis again");
     EXPECT_EQ(error->context().byteOffset, 8);
 }
 
