@@ -3,21 +3,24 @@
 #include "model/io/AtomicFileWriter.h"
 #include "model/io/LabelsCsvWriter.h"
 
+#include <algorithm>
 #include <charconv>
 #include <exception>
 #include <future>
 #include <string_view>
+#include <vector>
 
 namespace coalesce::model::io {
 
 namespace {
 
-// One CSV file: rows built in a reused string, appended to an atomic file.
+// One CSV file, formatted straight into a block that goes to an atomic file when full: the
+// tables have millions of short fields, so per-field string work would dominate.
 class CsvFile {
 public:
     CsvFile(const std::string& directory, const char* name, std::string_view header)
-        : writer_(directory + "/" + name) {
-        row_ = header;
+        : writer_(directory + "/" + name), block_(kBlockBytes + kLongestField) {
+        *this << header;
         endRow();
     }
 
@@ -29,7 +32,13 @@ public:
     CsvFile& geometry(double v) { return number(static_cast<float>(v)); }
     CsvFile& operator<<(std::string_view text) {
         separate();
-        row_ += text;
+        for (std::size_t done = 0; done < text.size();) {
+            const std::size_t chunk = std::min(text.size() - done, kLongestField);
+            room();
+            std::copy_n(text.data() + done, chunk, block_.data() + used_);
+            used_ += chunk;
+            done += chunk;
+        }
         return *this;
     }
     // A field holding several numbers, separated by spaces ("3 7 12").
@@ -37,8 +46,10 @@ public:
         separate();
         bool first = true;
         for (const auto v : values) {
-            if (!first)
-                row_ += ' ';
+            if (!first) {
+                room();
+                block_[used_++] = ' ';
+            }
             first = false;
             append(v);
         }
@@ -47,32 +58,50 @@ public:
     CsvFile& empty() { return *this << std::string_view{}; }
 
     void endRow() {
-        row_ += '\n';
-        writer_.append(row_.data(), row_.size());
-        row_.clear();
+        room();
+        block_[used_++] = '\n';
         fresh_ = true;
     }
-    void commit() { writer_.commit(); }
+    void commit() {
+        flush();
+        writer_.commit();
+    }
 
 private:
+    static constexpr std::size_t kBlockBytes = 1 << 16;
+    // Room kept past the block for one field: a number, a separator, or a chunk of text.
+    static constexpr std::size_t kLongestField = 64;
+
     template <typename T> CsvFile& number(T v) {
         separate();
         append(v);
         return *this;
     }
     template <typename T> void append(T v) {
-        char buffer[32];
-        const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-        row_.append(buffer, result.ptr);
+        room();
+        char* const at = block_.data() + used_;
+        used_ += std::size_t(std::to_chars(at, at + kLongestField, v).ptr - at);
     }
     void separate() {
-        if (!fresh_)
-            row_ += ',';
+        if (!fresh_) {
+            room();
+            block_[used_++] = ',';
+        }
         fresh_ = false;
+    }
+    // Makes sure one field fits after used_.
+    void room() {
+        if (used_ >= kBlockBytes)
+            flush();
+    }
+    void flush() {
+        writer_.append(block_.data(), used_);
+        used_ = 0;
     }
 
     AtomicFileWriter writer_;
-    std::string row_;
+    std::vector<char> block_;
+    std::size_t used_ = 0;
     bool fresh_ = true;
 };
 
