@@ -168,7 +168,6 @@ model::ClusterTracks ClusterTracker::finish() {
             const std::uint32_t track = trackOfCluster_[f][c];
             sizes.mutableRow(track)[f - firstFrames_[track]] = clusterSizes_[f][c];
         }
-    events_.shrinkToFit();
     model::ClusterTracks result(std::move(trackOfCluster_), std::move(firstFrames_),
                                 std::move(sizes), std::move(events_));
     *this = ClusterTracker();

@@ -127,7 +127,7 @@ model::FlowGroupList FlowGroupExtractor::groupMemberships() {
     for (const Membership& m : memberships_)
         ++start[m.fromTrack + 1];
     std::partial_sum(start.begin(), start.end(), start.begin());
-    std::vector<Membership> sorted(memberships_.size());
+    model::HugePageVector<Membership> sorted(memberships_.size());
     {
         std::vector<std::size_t> next(start.begin(), start.end() - 1);
         for (const Membership& m : memberships_)

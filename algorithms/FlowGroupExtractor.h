@@ -12,6 +12,7 @@
 #include "model/data/ClusterLabels.h"
 #include "model/data/ClusterTracks.h"
 #include "model/data/FlowGroups.h"
+#include "model/data/HugePages.h"
 
 #include <cstdint>
 #include <span>
@@ -70,7 +71,7 @@ private:
     std::unordered_map<std::int64_t, std::uint32_t> slots_; // ID → slot, looked up on changes
     std::vector<std::int64_t> previousIds_;                 // the last frame's IDs ...
     std::vector<std::uint32_t> slotOfParticle_;             // ... and the slot of each
-    std::vector<Membership> memberships_;
+    model::HugePageVector<Membership> memberships_;
     model::JaggedArray<model::FlowCounts> counts_; // per track over its span; laid out at frame 0
 };
 

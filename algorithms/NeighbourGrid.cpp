@@ -1,7 +1,7 @@
 #include "algorithms/NeighbourGrid.h"
 
 #include "model/data/Error.h"
-#include "model/io/HugePages.h"
+#include "model/data/HugePages.h"
 
 #include <algorithm>
 #include <cmath>
@@ -145,8 +145,8 @@ NeighbourGrid::NeighbourGrid(const model::Box& box, std::span<const glm::dvec3> 
     const std::size_t rowCount = std::size_t(cells_.y) * cells_.z;
     std::vector<std::uint32_t> rowOf;
     std::vector<std::uint16_t> xOf;
-    model::io::resizeWithHugePages(rowOf, n);
-    model::io::resizeWithHugePages(xOf, n);
+    model::resizeWithHugePages(rowOf, n);
+    model::resizeWithHugePages(xOf, n);
     const unsigned workers = automaticThreads(n);
     inSlices(n, workers, [&](std::size_t first, std::size_t end) {
         for (std::size_t i = first; i < end; ++i) {
@@ -172,7 +172,7 @@ NeighbourGrid::NeighbourGrid(const model::Box& box, std::span<const glm::dvec3> 
     // sort over all cells would miss it on nearly every particle; and no array over all
     // cells is needed, which sparse (vapour-like) sets would mostly leave empty.
     std::vector<std::uint32_t> byX;
-    model::io::resizeWithHugePages(byX, n);
+    model::resizeWithHugePages(byX, n);
     {
         std::vector<std::uint32_t> start(std::size_t(cells_.x) + 1, 0);
         for (std::size_t i = 0; i < n; ++i)
@@ -187,14 +187,14 @@ NeighbourGrid::NeighbourGrid(const model::Box& box, std::span<const glm::dvec3> 
         ++rowStart_[rowOf[i] + 1];
     for (std::size_t r = 0; r < rowCount; ++r)
         rowStart_[r + 1] += rowStart_[r];
-    model::io::resizeWithHugePages(particles_, n);
+    model::resizeWithHugePages(particles_, n);
     {
         std::vector<std::uint32_t> next(rowStart_.begin(), rowStart_.end() - 1);
         for (const std::uint32_t i : byX)
             particles_[next[rowOf[i]]++] = i;
     }
-    model::io::resizeWithHugePages(sorted_, n);
-    model::io::resizeWithHugePages(x_, n);
+    model::resizeWithHugePages(sorted_, n);
+    model::resizeWithHugePages(x_, n);
     inSlices(n, workers, [&](std::size_t first, std::size_t end) {
         for (std::size_t k = first; k < end; ++k) {
             sorted_[k] = positions[particles_[k]];

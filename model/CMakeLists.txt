@@ -12,10 +12,10 @@ add_library(coalesce_model STATIC
     data/Error.cpp
     data/ParticleFrame.cpp
     data/ParticleIdOrder.cpp
+    data/HugePages.cpp
     data/ParticleTypes.cpp
     # io/ framework
     io/FormatRegistry.cpp
-    io/HugePages.cpp
     io/IndexedFrameSource.cpp
     io/RandomAccessFile.cpp
     io/TrajectoryFormat.cpp

@@ -4,12 +4,6 @@
 
 namespace coalesce::model {
 
-void TrackEventList::shrinkToFit() {
-    headers_.shrink_to_fit();
-    from_.shrinkToFit();
-    to_.shrinkToFit();
-}
-
 std::size_t TrackEventList::memoryBytes() const {
     return headers_.capacity() * sizeof(Header) + from_.memoryBytes() + to_.memoryBytes();
 }

@@ -64,7 +64,6 @@ public:
     TrackEvent operator[](std::size_t i) const {
         return {headers_[i].frame, headers_[i].kind, from_[i], to_[i]};
     }
-    void shrinkToFit();
     std::size_t memoryBytes() const;
     bool operator==(const TrackEventList&) const = default;
 
@@ -74,7 +73,7 @@ private:
         TrackEventKind kind;
         bool operator==(const Header&) const = default;
     };
-    std::vector<Header> headers_;
+    HugePageVector<Header> headers_;
     JaggedArray<std::uint32_t> from_;
     JaggedArray<std::uint32_t> to_;
 };

@@ -93,7 +93,7 @@ private:
         std::size_t fromFrame, toFrame;
         bool operator==(const Key&) const = default;
     };
-    std::vector<Key> keys_;
+    HugePageVector<Key> keys_;
     JaggedArray<std::int64_t> members_;
 };
 

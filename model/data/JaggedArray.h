@@ -4,6 +4,8 @@
 // of each flow group). One heap block per array instead of one per row saves memory, page
 // faults and allocator time. Append-only; immutable once published, then thread-safe to read.
 
+#include "model/data/HugePages.h"
+
 #include <cstddef>
 #include <initializer_list>
 #include <span>
@@ -50,10 +52,6 @@ public:
         offsets_.reserve(rows + 1);
         values_.reserve(values);
     }
-    void shrinkToFit() {
-        offsets_.shrink_to_fit();
-        values_.shrink_to_fit();
-    }
     std::size_t memoryBytes() const {
         return offsets_.capacity() * sizeof(std::size_t) + values_.capacity() * sizeof(T);
     }
@@ -61,8 +59,8 @@ public:
     bool operator==(const JaggedArray&) const = default;
 
 private:
-    std::vector<std::size_t> offsets_{0}; // row r is values_[offsets_[r], offsets_[r + 1])
-    std::vector<T> values_;
+    HugePageVector<std::size_t> offsets_{0}; // row r is values_[offsets_[r], offsets_[r + 1])
+    HugePageVector<T> values_;
 };
 
 } // namespace coalesce::model

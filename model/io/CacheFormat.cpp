@@ -1,7 +1,7 @@
 #include "model/io/CacheFormat.h"
 
+#include "model/data/HugePages.h"
 #include "model/io/ByteCursor.h"
-#include "model/io/HugePages.h"
 
 #include <cmath>
 #include <cstring>

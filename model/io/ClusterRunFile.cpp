@@ -597,7 +597,6 @@ ClusterTracks readTracks(SectionReader& r, const Counts& counts, const ClusterLa
         const std::vector<std::uint32_t> to = r.trackList("event to", firstFrames.size());
         events.add(frame, static_cast<TrackEventKind>(kind), from, to);
     }
-    events.shrinkToFit();
     return ClusterTracks(std::move(trackOfCluster), std::move(firstFrames), std::move(sizes),
                          std::move(events));
 }

@@ -1,6 +1,6 @@
 #include "model/io/LammpsDumpFormat.h"
 
-#include "model/io/HugePages.h"
+#include "model/data/HugePages.h"
 #include "model/io/LammpsAtomParser.h"
 #include "model/io/LammpsDumpHeader.h"
 #include "model/io/LammpsDumpScanner.h"

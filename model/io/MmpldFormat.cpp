@@ -1,7 +1,7 @@
 #include "model/io/MmpldFormat.h"
 
+#include "model/data/HugePages.h"
 #include "model/io/ByteCursor.h"
-#include "model/io/HugePages.h"
 
 #include <array>
 #include <cmath>

@@ -1,7 +1,8 @@
 #include "model/io/TrajectoryFormat.h"
 
-#include "model/io/HugePages.h"
+#include "model/data/HugePages.h"
 
+#include <algorithm>
 #include <memory>
 
 namespace coalesce::model::io {
@@ -9,14 +10,15 @@ namespace {
 
 // The bytes of the frame being parsed, kept per thread and reused: a fresh buffer per
 // frame would be zero-filled and page-faulted in every time, which cost more than the
-// parsing itself. Grows to the largest frame a thread has read; never shrinks.
+// parsing itself. Grows by half at least, since text frames tend to grow a little frame
+// after frame (image flags gain digits); never shrinks.
 class FrameBytes {
 public:
     char* reserve(std::size_t bytes) {
         if (bytes > capacity_) {
-            data_.reset(new char[bytes]); // default-initialised: not zero-filled
-            capacity_ = bytes;
-            adviseHugePages(data_.get(), bytes);
+            capacity_ = std::max(bytes, capacity_ + capacity_ / 2);
+            data_.reset(new char[capacity_]); // default-initialised: not zero-filled
+            adviseHugePages(data_.get(), capacity_);
         }
         return data_.get();
     }

@@ -1,9 +1,9 @@
-#include "model/io/HugePages.h"
+#include "model/data/HugePages.h"
 
 #include <cstdint>
 #include <sys/mman.h>
 
-namespace coalesce::model::io {
+namespace coalesce::model {
 
 void adviseHugePages(void* data, std::size_t bytes) {
     constexpr std::size_t kHuge = std::size_t(2) << 20;
@@ -16,4 +16,4 @@ void adviseHugePages(void* data, std::size_t bytes) {
         ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 }
 
-} // namespace coalesce::model::io
+} // namespace coalesce::model
