@@ -30,7 +30,8 @@ constexpr const char* kUsage =
     "  size_distribution.csv, growth.csv and results.coalesce-run.\n"
     "  --tables picks what to write (default all): labels, clusters, tracks (tracks.csv,\n"
     "  events.csv), flowgroups (flowgroups.csv, track_flows.csv), observables\n"
-    "  (observables.csv, size_distribution.csv, growth.csv), results (results.coalesce-run).\n"
+    "  (observables.csv, size_distribution.csv, growth.csv), results (results.coalesce-run);\n"
+    "  --tables labels alone computes only the criteria and streams labels.csv.\n"
     "  `coalesce help criteria` lists every criterion and parameter.\n";
 
 constexpr const char* kResultsFileName = "results.coalesce-run";
