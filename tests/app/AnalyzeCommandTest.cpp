@@ -78,6 +78,26 @@ std::size_t identicalFrames(const std::vector<FrameRows>& ours,
     return identical;
 }
 
+// The three criteria, as the references computed them, in folders distance, tw and hill.
+const QStringList kThreeRuns = {"--criterion", "distance:cutoff=1.5",
+                                "--criterion", "geometric:cutoff=1.5,neighbours=4,name=tw",
+                                "--criterion", "hill:epsilon=1,sigma=1,mass=1,rc=2.5"};
+
+// Every frame of the three runs' labels.csv under `out` equals its reference.
+void expectReferenceLabels(const QTemporaryDir& out) {
+    EXPECT_EQ(identicalFrames(
+                  readLabels(out.filePath("distance/labels.csv")),
+                  algorithms::test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_dist")),
+              101u);
+    EXPECT_EQ(
+        identicalFrames(readLabels(out.filePath("tw/labels.csv")),
+                        algorithms::test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_tw")),
+        101u);
+    EXPECT_EQ(identicalFrames(readLabels(out.filePath("hill/labels.csv")),
+                              algorithms::test::readCsvLabels(kData + "ref_hill.csv.gz")),
+              101u);
+}
+
 class AnalyzeCommand : public ::testing::Test {
 protected:
     QTemporaryDir cache;
@@ -96,9 +116,7 @@ protected:
 
 TEST_F(AnalyzeCommand, ThreeCriteriaWriteOneFolderEachWithLabelsIdenticalToTheReferences) {
     const tests::ProcessResult r =
-        run({"analyze", kDemo, "--criterion", "distance:cutoff=1.5", "--criterion",
-             "geometric:cutoff=1.5,neighbours=4,name=tw", "--criterion",
-             "hill:epsilon=1,sigma=1,mass=1,rc=2.5", "--out", out.path()});
+        run(QStringList{"analyze", kDemo} + kThreeRuns + QStringList{"--out", out.path()});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("clustering: done")) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains("tw (geometric d=1.5 n≥4): 101 frames")) << r.out.toStdString();
@@ -112,40 +130,19 @@ TEST_F(AnalyzeCommand, ThreeCriteriaWriteOneFolderEachWithLabelsIdenticalToTheRe
     const auto distance = readLabels(out.filePath("distance/labels.csv"));
     ASSERT_EQ(distance.size(), 101u);
     EXPECT_EQ(distance.front().ids.size(), 4096u);
-    EXPECT_EQ(identicalFrames(distance, algorithms::test::readDumpLabels(
-                                            kData + "ref_lammps.dump.gz", "c_clu_dist")),
-              101u);
-    EXPECT_EQ(
-        identicalFrames(readLabels(out.filePath("tw/labels.csv")),
-                        algorithms::test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_tw")),
-        101u);
-    EXPECT_EQ(identicalFrames(readLabels(out.filePath("hill/labels.csv")),
-                              algorithms::test::readCsvLabels(kData + "ref_hill.csv.gz")),
-              101u);
+    expectReferenceLabels(out);
 }
 
 // Labels only: one streaming pass with no tracks or geometry, the same labels as the full run.
 TEST_F(AnalyzeCommand, LabelsOnlyStreamsTheReferenceLabelsAndWritesNothingElse) {
-    const tests::ProcessResult r =
-        run({"analyze", kDemo, "--criterion", "distance:cutoff=1.5", "--criterion",
-             "geometric:cutoff=1.5,neighbours=4,name=tw", "--criterion",
-             "hill:epsilon=1,sigma=1,mass=1,rc=2.5", "--tables", "labels", "--out", out.path()});
+    const tests::ProcessResult r = run(QStringList{"analyze", kDemo} + kThreeRuns +
+                                       QStringList{"--tables", "labels", "--out", out.path()});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains("tw (geometric d=1.5 n≥4): 101 frames labelled, largest cluster"))
         << r.out.toStdString();
     for (const char* run : {"distance", "tw", "hill"})
         EXPECT_EQ(QDir(out.filePath(run)).entryList(QDir::Files), QStringList{"labels.csv"}) << run;
-    EXPECT_EQ(identicalFrames(
-                  readLabels(out.filePath("distance/labels.csv")),
-                  algorithms::test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_dist")),
-              101u);
-    EXPECT_EQ(
-        identicalFrames(readLabels(out.filePath("tw/labels.csv")),
-                        algorithms::test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_tw")),
-        101u);
-    EXPECT_EQ(identicalFrames(readLabels(out.filePath("hill/labels.csv")),
-                              algorithms::test::readCsvLabels(kData + "ref_hill.csv.gz")),
-              101u);
+    expectReferenceLabels(out);
 
     // Byte for byte what the full analysis writes.
     QTemporaryDir full;
