@@ -17,6 +17,7 @@ target_compile_definitions(coalesce_cli PRIVATE COALESCE_VERSION="${PROJECT_VERS
 qt_add_resources(COALESCE_APP_RESOURCES app.qrc ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 add_library(coalesce_gui STATIC
     AnalysisResultsController.cpp
+    BenchRenderCommand.cpp
     ClusterAnalysisController.cpp
     GuiMain.cpp
     JobRunner.cpp
@@ -27,6 +28,7 @@ add_library(coalesce_gui STATIC
 )
 target_link_libraries(coalesce_gui PUBLIC coalesce_views coalesce_model Qt6::Widgets Qt6::Concurrent)
 target_link_libraries(coalesce_gui PRIVATE coalesce_algorithms) # ClusterAnalysisController
+target_link_libraries(coalesce_gui PRIVATE coalesce_cli) # BenchRenderCommand: exit codes
 target_compile_definitions(coalesce_gui PRIVATE COALESCE_VERSION="${PROJECT_VERSION}")
 
 add_executable(coalesce main.cpp)

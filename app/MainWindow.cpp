@@ -242,6 +242,11 @@ void MainWindow::createActions() {
     showLegendAction_->setIconText(tr("Legend"));
     showLegendAction_->setCheckable(true);
     connect(showLegendAction_, &QAction::toggled, view_, &views::ParticleView::setShowLegend);
+    cullingAction_ = new QAction(tr("Occlusion &Culling"), this);
+    cullingAction_->setCheckable(true);
+    cullingAction_->setStatusTip(
+        tr("Skip grid cells hidden behind others: the same image, faster on dense data"));
+    connect(cullingAction_, &QAction::toggled, view_, &views::ParticleView::setOcclusionCulling);
 }
 
 void MainWindow::createMenus() {
@@ -277,6 +282,7 @@ void MainWindow::createMenus() {
     view->addAction(showBoxAction_);
     view->addAction(boxAxesAction_);
     view->addAction(showLegendAction_);
+    view->addAction(cullingAction_);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* about = help->addAction(tr("&About Coalesce"), this, &MainWindow::showAbout);
@@ -693,10 +699,12 @@ void MainWindow::syncViewActions() {
     projection->setChecked(true);
     projectionButton_->setIcon(projection->icon());
     projectionButton_->setText(projection->text().remove('&'));
-    const QSignalBlocker box(showBoxAction_), axes(boxAxesAction_), legend(showLegendAction_);
+    const QSignalBlocker box(showBoxAction_), axes(boxAxesAction_), legend(showLegendAction_),
+        culling(cullingAction_);
     showBoxAction_->setChecked(view_->showBox());
     boxAxesAction_->setChecked(view_->boxColouredByAxis());
     showLegendAction_->setChecked(view_->showLegend());
+    cullingAction_->setChecked(view_->occlusionCulling());
 }
 
 void MainWindow::syncPlaybackClock() {

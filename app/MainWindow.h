@@ -129,6 +129,7 @@ private:
     QAction* showBoxAction_ = nullptr;
     QAction* boxAxesAction_ = nullptr;
     QAction* showLegendAction_ = nullptr;
+    QAction* cullingAction_ = nullptr;
 
     QToolButton* projectionButton_ = nullptr;
     QComboBox* colourBy_ = nullptr;

@@ -26,7 +26,6 @@ const float kAmbient = 0.2;
 const float kKey = 0.72;
 const float kFill = 0.18;
 const float kSpecular = 0.28;
-const float kShininess = 48.0;
 
 void main() {
     vec2 ndc = gl_FragCoord.xy / viewportSize * 2.0 - 1.0;
@@ -76,8 +75,14 @@ void main() {
     vec3 toEye = -direction;
     float key = max(dot(n, kKeyLight), 0.0);
     float fill = max(dot(n, kFillLight), 0.0);
-    float specular = key > 0.0 ? pow(max(dot(n, normalize(kKeyLight + toEye)), 0.0), kShininess)
-                               : 0.0;
+    // The highlight's power 48 = 32 + 16 by squaring: five products instead of pow()'s
+    // exp(log()), which dominates a fragment on software rasterisers.
+    float h1 = max(dot(n, normalize(kKeyLight + toEye)), 0.0);
+    float h16 = h1 * h1;
+    h16 *= h16;
+    h16 *= h16;
+    h16 *= h16;
+    float specular = key > 0.0 ? h16 * h16 * h16 : 0.0;
     vec3 shaded = sphereColour * (kAmbient + kKey * key + kFill * fill) +
                   kSpecular * sphereGloss * specular;
     fragColour = vec4(shaded, 1.0);

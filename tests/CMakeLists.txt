@@ -55,6 +55,7 @@ coalesce_add_unit_test(ColourMapTest views/ColourMapTest.cpp LIBS coalesce_views
 coalesce_add_unit_test(ColouringTest views/ColouringTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ParameterEditorTest views/ParameterEditorTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ClusterTableModelTest views/ClusterTableModelTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(SphereCellsTest views/SphereCellsTest.cpp LIBS coalesce_views)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)
@@ -72,6 +73,11 @@ target_compile_definitions(CommandLineTest PRIVATE COALESCE_EXECUTABLE="$<TARGET
 coalesce_add_unit_test(AnalyzeCommandTest app/AnalyzeCommandTest.cpp
                        algorithms/ReferencePartitions.cpp LIBS Qt6::Core)
 target_compile_definitions(AnalyzeCommandTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
+coalesce_add_unit_test(BenchRenderCommandTest app/BenchRenderCommandTest.cpp LIBS Qt6::Gui)
+target_compile_definitions(BenchRenderCommandTest PRIVATE
+                           COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
+# It renders through the X server that ctest runs under (xvfb-run).
+add_dependencies(BenchRenderCommandTest coalesce)
 add_dependencies(CommandLineTest coalesce)
 # algorithms
 coalesce_add_unit_test(CriteriaReferenceTest algorithms/CriteriaReferenceTest.cpp

@@ -11,6 +11,7 @@ add_library(coalesce_views STATIC
     render/BoxOutlineRenderer.cpp
     render/GlDebug.cpp
     render/ShaderProgram.cpp
+    render/SphereCells.cpp
     render/SphereRenderer.cpp
     # panels of the main window
     ClusterTableModel.cpp

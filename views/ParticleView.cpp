@@ -136,6 +136,15 @@ void ParticleView::setShowLegend(bool show) {
     update();
 }
 
+void ParticleView::setOcclusionCulling(bool on) {
+    occlusionCulling_ = on;
+    update();
+}
+
+render::SphereRenderer::Statistics ParticleView::renderStatistics() const {
+    return spheres_ ? spheres_->statistics() : render::SphereRenderer::Statistics{};
+}
+
 void ParticleView::setBackgroundColour(const QColor& colour) {
     background_ = colour;
     if (colouring_.usesClusters() && colouring_.vapour == VapourStyle::Dim) {
@@ -492,6 +501,7 @@ void ParticleView::paintGL() {
                                 boxColouredByAxis_);
             boxDirty_ = false;
         }
+        spheres_->setCulling(occlusionCulling_);
         spheres_->draw(camera_, dataOffset_);
         if (showBox_)
             boxOutline_->draw(camera_, dataOffset_,

@@ -13,6 +13,7 @@
 #include "model/data/ParticleTypes.h"
 #include "views/Camera.h"
 #include "views/Colouring.h"
+#include "views/render/SphereRenderer.h"
 
 #include <QColor>
 #include <QOpenGLWidget>
@@ -26,7 +27,6 @@ class QOpenGLFunctions_4_5_Core;
 namespace coalesce::views {
 
 namespace render {
-class SphereRenderer;
 class BoxOutlineRenderer;
 class GlDebug;
 } // namespace render
@@ -74,6 +74,11 @@ public:
     bool boxColouredByAxis() const { return boxColouredByAxis_; }
     void setShowLegend(bool show);
     bool showLegend() const { return showLegend_; }
+    // Occlusion culling of hidden grid cells (on by default): the same image, faster on
+    // dense data. What the last paint drew, for the statistics and tests.
+    void setOcclusionCulling(bool on);
+    bool occlusionCulling() const { return occlusionCulling_; }
+    render::SphereRenderer::Statistics renderStatistics() const;
     void setBackgroundColour(const QColor& colour);
     QColor backgroundColour() const { return background_; }
 
@@ -147,6 +152,7 @@ private:
     bool showBox_ = true;
     bool boxColouredByAxis_ = true;
     bool showLegend_ = true;
+    bool occlusionCulling_ = true;
     QColor background_{QColor::fromRgbF(0.11f, 0.12f, 0.14f)};
     QString glRendererInfo_;
 

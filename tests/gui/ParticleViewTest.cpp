@@ -516,6 +516,62 @@ private Q_SLOTS:
         QVERIFY(red > 200 && blue > 200);
     }
 
+    // Culling skips hidden grid cells but must never change the image: not for the first
+    // view (the nearest cells stand in for those seen before), not while the camera moves
+    // (the cells seen last time go first), not for a new frame.
+    void occlusionCullingDrawsTheSameImageWithFewerSpheres() {
+        constexpr std::size_t n = 60000;
+        const auto denseBlock = [&](std::uint64_t seed) {
+            auto frame = std::make_shared<model::ParticleFrame>();
+            frame->typeNames = {"R", "B"};
+            std::mt19937_64 random(seed);
+            std::uniform_real_distribution<double> coordinate(0.0, 30.0);
+            for (std::size_t i = 0; i < n; ++i) {
+                frame->ids.push_back(static_cast<std::int64_t>(i + 1));
+                frame->positions.push_back(
+                    {coordinate(random), coordinate(random), coordinate(random)});
+                frame->typeIndices.push_back(static_cast<std::uint32_t>(i % 2));
+            }
+            frame->validate("dense block");
+            return frame;
+        };
+        view().setParticleTypes(redAndBlueTypes(0.6));
+        view().resize(240, 180);
+        view().setFrame(denseBlock(3));
+        // The first paint learns the viewport and fits the camera to it; without culling, so
+        // that step 0 is a culled frame with no cells seen before.
+        view().setOcclusionCulling(false);
+        grab();
+        views::CameraState state = view().cameraState();
+        for (int step = 0; step < 4; ++step) {
+            if (step == 2)
+                view().setFrame(denseBlock(4));
+            state.yaw += 0.2;
+            view().setCameraState(state);
+            view().setOcclusionCulling(false);
+            const QImage off = grab(QStringLiteral("off-%1").arg(step));
+            QCOMPARE(view().renderStatistics().spheresDrawn, n);
+            view().setOcclusionCulling(true);
+            const QImage on = grab(QStringLiteral("on-%1").arg(step));
+            const auto culled = view().renderStatistics();
+            // 6^3 cells seen obliquely: the 4^3 inner ones are hidden.
+            QVERIFY2(culled.cells > 100 && culled.cellsDrawn < culled.cells * 3 / 4 &&
+                         culled.spheresDrawn < n * 3 / 4,
+                     qPrintable(QStringLiteral("%1 of %2 cells, %3 spheres")
+                                    .arg(culled.cellsDrawn)
+                                    .arg(culled.cells)
+                                    .arg(culled.spheresDrawn)));
+            QCOMPARE(on.size(), off.size());
+            int differing = 0;
+            for (int y = 0; y < on.height(); ++y)
+                for (int x = 0; x < on.width(); ++x)
+                    differing += on.pixel(x, y) != off.pixel(x, y);
+            QVERIFY2(
+                differing == 0,
+                qPrintable(QStringLiteral("step %1: %2 pixels differ").arg(step).arg(differing)));
+        }
+    }
+
     void interactionMovesTheCameraAndSaysSo() {
         view().setParticleTypes(redAndBlueTypes());
         view().setFrame(frameOf({{{0.0, 0.0, 0.0}, 0}, {{5.0, 5.0, 5.0}, 1}}));

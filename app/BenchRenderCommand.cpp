@@ -1,0 +1,280 @@
+#include "app/BenchRenderCommand.h"
+
+#include "app/CliSupport.h"
+#include "model/data/Error.h"
+#include "views/Camera.h"
+#include "views/render/SphereRenderer.h"
+
+#include <QGuiApplication>
+#include <QImage>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions_4_5_Core>
+#include <QOpenGLVersionFunctionsFactory>
+#include <QSurfaceFormat>
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace coalesce::app {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: coalesce bench render --spheres N [--size WxH] [--frames F] [--scene random|crystal]\n"
+    "                             [--culling on|off] [--image FILE.png]\n"
+    "  renders N spheres offscreen (default 1280x720, 20 frames after one warm-up frame) and\n"
+    "  prints one JSON line: ms_median, ms_min, ms_max per frame, t_first_ms, n, gl_renderer.\n"
+    "  random: N uniform random centres in the unit cube (seed 1), radius 0.5 N^(-1/3), as\n"
+    "  ParaView's pv_render.py; crystal: a simple cubic block of N sites filling the unit cube,\n"
+    "  spheres touching. The camera looks face-on, fitted to the cube, and orbits 1 degree per\n"
+    "  frame; each frame ends with glFinish; --image saves the last one. --culling on draws\n"
+    "  with occlusion culling. Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
+
+enum class Scene { Random, Crystal };
+
+struct BenchOptions {
+    std::size_t spheres = 0;
+    int width = 1280;
+    int height = 720;
+    int frames = 20;
+    Scene scene = Scene::Random;
+    bool culling = false;
+    std::string image; // the last frame as an image file, when not empty
+};
+
+template <typename T> bool parseNumber(const std::string& text, T& out) {
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && end == text.data() + text.size();
+}
+
+model::Error badValue(const std::string& option, const std::string& value, const std::string& why) {
+    return model::Error(option + " " + why, model::ErrorContext::inFile({}, option, value));
+}
+
+BenchOptions parseOptions(const std::vector<std::string>& arguments) {
+    BenchOptions options;
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+        const std::string& a = arguments[i];
+        if (a == "--ao")
+            throw model::Error("--ao is not available yet: ambient occlusion comes with the 3D "
+                               "view's next steps",
+                               model::ErrorContext::inFile({}, a));
+        if (i + 1 >= arguments.size())
+            throw model::Error("option " + a + " needs a value\n\n" + kUsage);
+        const std::string& v = arguments[++i];
+        if (a == "--spheres") {
+            if (!parseNumber(v, options.spheres) || options.spheres == 0 ||
+                options.spheres > 1'000'000'000)
+                throw badValue(a, v, "expects a number of spheres from 1 to 10^9");
+        } else if (a == "--size") {
+            const auto x = v.find('x');
+            if (x == std::string::npos || !parseNumber(v.substr(0, x), options.width) ||
+                !parseNumber(v.substr(x + 1), options.height) || options.width < 1 ||
+                options.height < 1 || options.width > 16384 || options.height > 16384)
+                throw badValue(a, v, "expects WIDTHxHEIGHT in pixels, each 1 to 16384");
+        } else if (a == "--frames") {
+            if (!parseNumber(v, options.frames) || options.frames < 1 || options.frames > 100000)
+                throw badValue(a, v, "expects a number of frames from 1 to 100000");
+        } else if (a == "--scene") {
+            if (v == "random")
+                options.scene = Scene::Random;
+            else if (v == "crystal")
+                options.scene = Scene::Crystal;
+            else
+                throw badValue(a, v, "expects random or crystal");
+        } else if (a == "--image") {
+            options.image = v;
+        } else if (a == "--culling") {
+            if (v != "on" && v != "off")
+                throw badValue(a, v, "expects on or off");
+            options.culling = v == "on";
+        } else {
+            throw model::Error("unknown option " + a + "\n\n" + kUsage);
+        }
+    }
+    if (options.spheres == 0)
+        throw model::Error(std::string("--spheres is required\n\n") + kUsage);
+    return options;
+}
+
+// Centres (w = radius) of the benchmark scene, all inside the unit cube.
+std::vector<glm::vec4> sceneSpheres(const BenchOptions& options) {
+    const std::size_t n = options.spheres;
+    std::vector<glm::vec4> spheres(n);
+    if (options.scene == Scene::Random) {
+        const float radius = 0.5f * float(std::pow(double(n), -1.0 / 3.0));
+        std::mt19937_64 random(1);
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        for (glm::vec4& s : spheres)
+            s = {unit(random), unit(random), unit(random), radius};
+        return spheres;
+    }
+    // The smallest cubic lattice holding n sites, filled row by row from one face.
+    const auto side = static_cast<std::size_t>(std::ceil(std::cbrt(double(n)) - 1e-9));
+    const float spacing = 1.0f / float(side);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t x = i % side, y = (i / side) % side, z = i / (side * side);
+        spheres[i] = {(float(x) + 0.5f) * spacing, (float(y) + 0.5f) * spacing,
+                      (float(z) + 0.5f) * spacing, 0.5f * spacing};
+    }
+    return spheres;
+}
+
+QSurfaceFormat benchFormat() {
+    QSurfaceFormat format;
+    format.setRenderableType(QSurfaceFormat::OpenGL);
+    format.setVersion(4, 5);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    return format;
+}
+
+std::string jsonString(const std::string& text) {
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\')
+            out += '\\';
+        if (static_cast<unsigned char>(c) >= 0x20)
+            out += c;
+    }
+    return out + "\"";
+}
+
+int benchRender(const BenchOptions& options) {
+    QOpenGLContext context;
+    context.setFormat(benchFormat());
+    if (!context.create() || context.format().version() < qMakePair(4, 5))
+        throw model::Error("no OpenGL 4.5 core context: run under an X server with OpenGL "
+                           "4.5 (e.g. xvfb-run with Mesa)");
+    QOffscreenSurface surface;
+    surface.setFormat(context.format());
+    surface.create();
+    if (!context.makeCurrent(&surface))
+        throw model::Error("cannot make the OpenGL context current");
+    auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(&context);
+    if (gl == nullptr)
+        throw model::Error("the OpenGL context has no 4.5 core functions");
+
+    using Clock = std::chrono::steady_clock;
+    const auto milliseconds = [](Clock::duration d) {
+        return std::chrono::duration<double, std::milli>(d).count();
+    };
+    const std::vector<glm::vec4> spheres = sceneSpheres(options);
+    // ParaView's solid colour: light grey, full highlight.
+    const std::vector<std::uint32_t> colours(spheres.size(), 0xffd0d0d0u);
+
+    QOpenGLFramebufferObjectFormat targetFormat;
+    targetFormat.setAttachment(QOpenGLFramebufferObject::Depth);
+    QOpenGLFramebufferObject target(options.width, options.height, targetFormat);
+    if (!target.isValid() || !target.bind())
+        throw model::Error("cannot create a " + std::to_string(options.width) + "x" +
+                           std::to_string(options.height) + " offscreen framebuffer");
+
+    views::Camera camera;
+    camera.setViewport(options.width, options.height);
+    camera.setSceneBounds(glm::dvec3(0.0), glm::dvec3(1.0));
+    views::CameraState state;
+    state.target = glm::dvec3(0.5);
+    state.yaw = std::numbers::pi / 2; // face-on, looking along +y, as ParaView's reset camera
+    state.pitch = 0.0;
+    state.fovY = 30.0 * std::numbers::pi / 180; // ParaView's view angle
+    camera.setState(state);
+    std::vector<glm::dvec3> corners;
+    for (int i = 0; i < 8; ++i)
+        corners.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+    camera.fit(corners);
+
+    const auto start = Clock::now();
+    views::render::SphereRenderer renderer(*gl);
+    renderer.setCulling(options.culling);
+    renderer.setSpheres(spheres);
+    renderer.setColours(colours);
+    const auto drawFrame = [&] {
+        gl->glViewport(0, 0, options.width, options.height);
+        gl->glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
+        gl->glClearDepth(1.0);
+        gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        renderer.draw(camera, glm::dvec3(0.0));
+        gl->glFinish();
+    };
+    drawFrame(); // upload and shader compilation land here, as ParaView's warm-up render
+    const double firstMs = milliseconds(Clock::now() - start);
+    std::vector<double> frameMs;
+    for (int f = 0; f < options.frames; ++f) {
+        camera.orbit(std::numbers::pi / 180.0, 0.0);
+        const auto before = Clock::now();
+        drawFrame();
+        frameMs.push_back(milliseconds(Clock::now() - before));
+    }
+    if (const GLenum error = gl->glGetError(); error != GL_NO_ERROR)
+        throw model::Error("OpenGL error " + std::to_string(error) + " while rendering");
+
+    std::vector<double> sorted = frameMs;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted.size() % 2
+                              ? sorted[sorted.size() / 2]
+                              : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
+    const auto glString = [&](GLenum name) {
+        const auto* text = reinterpret_cast<const char*>(gl->glGetString(name));
+        return std::string(text != nullptr ? text : "");
+    };
+    char line[1024];
+    std::snprintf(line, sizeof line,
+                  "{\"tool\": \"coalesce\", \"n\": %zu, \"scene\": \"%s\", \"width\": %d, "
+                  "\"height\": %d, \"frames\": %d, \"ms_median\": %.2f, \"ms_min\": %.2f, "
+                  "\"ms_max\": %.2f, \"t_first_ms\": %.1f, \"culling\": \"%s\", "
+                  "\"cells\": %zu, \"cells_drawn\": %zu, \"spheres_drawn\": %zu, \"ao\": false, ",
+                  spheres.size(), options.scene == Scene::Random ? "random" : "crystal",
+                  options.width, options.height, options.frames, median, sorted.front(),
+                  sorted.back(), firstMs, options.culling ? "on" : "off",
+                  renderer.statistics().cells, renderer.statistics().cellsDrawn,
+                  renderer.statistics().spheresDrawn);
+    std::cout << line << "\"gl_renderer\": " << jsonString(glString(GL_RENDERER))
+              << ", \"gl_version\": " << jsonString(glString(GL_VERSION)) << "}" << std::endl;
+    if (!options.image.empty() && !target.toImage().save(QString::fromStdString(options.image)))
+        throw model::Error("cannot write the image", model::ErrorContext::inFile(options.image));
+    target.release();
+    context.doneCurrent();
+    return kExitOk;
+}
+
+} // namespace
+
+bool isBenchInvocation(int argc, char** argv) {
+    return argc >= 2 && std::strcmp(argv[1], "bench") == 0;
+}
+
+int runBenchCommand(int argc, char** argv) {
+    QGuiApplication application(argc, argv);
+    // arguments() without Qt's own options (-platform, ...).
+    const QStringList all = QGuiApplication::arguments();
+    std::vector<std::string> arguments;
+    for (qsizetype i = 2; i < all.size(); ++i)
+        arguments.push_back(all[i].toStdString());
+    if (arguments.empty() || arguments.front() != "render") {
+        std::cerr << kUsage;
+        return kExitUsage;
+    }
+    arguments.erase(arguments.begin());
+    return guarded([&] {
+        BenchOptions options;
+        try {
+            options = parseOptions(arguments);
+        } catch (const model::Error& e) {
+            std::cerr << "coalesce bench render: " << e.what() << "\n";
+            return int(kExitUsage);
+        }
+        return benchRender(options);
+    });
+}
+
+} // namespace coalesce::app

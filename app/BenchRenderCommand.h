@@ -1,0 +1,13 @@
+#pragma once
+// `coalesce bench render`: renders a fixed sphere scene offscreen and prints one JSON line of
+// frame times, the scene ParaView's baseline (shared/tools/peers/pv_render.py) renders, so
+// the two can be compared on the same machine. Needs an OpenGL 4.5 core context (an X
+// server, e.g. xvfb-run); unlike the other subcommands it starts a Qt GUI application.
+
+namespace coalesce::app {
+
+// Whether argv asks for `coalesce bench ...`.
+bool isBenchInvocation(int argc, char** argv);
+int runBenchCommand(int argc, char** argv);
+
+} // namespace coalesce::app

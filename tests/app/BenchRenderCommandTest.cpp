@@ -1,0 +1,103 @@
+// `coalesce bench render` run as the benchmark driver runs it: one JSON line with the fields
+// scripts read, for both scenes; usage errors that name the option. Needs an X server with
+// OpenGL 4.5 (ctest under xvfb-run).
+#include "tests/support/CoalesceProcess.h"
+
+#include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <gtest/gtest.h>
+
+using namespace coalesce;
+
+namespace {
+
+class BenchRenderCommand : public ::testing::Test {
+protected:
+    QTemporaryDir cache;
+    tests::ProcessResult run(const QStringList& arguments) {
+        return tests::runCoalesce(QStringList{"bench", "render"} + arguments, cache.path());
+    }
+};
+
+QJsonObject lastJsonLine(const QByteArray& out) {
+    const QList<QByteArray> lines = out.trimmed().split('\n');
+    QJsonParseError error;
+    const QJsonDocument document = QJsonDocument::fromJson(lines.back(), &error);
+    EXPECT_EQ(error.error, QJsonParseError::NoError) << out.toStdString();
+    return document.object();
+}
+
+} // namespace
+
+TEST_F(BenchRenderCommand, PrintsFrameTimesAndTheRendererForBothScenesWithAndWithoutCulling) {
+    for (const char* scene : {"random", "crystal"})
+        for (const char* culling : {"off", "on"}) {
+            const tests::ProcessResult r = run({"--spheres", "8000", "--size", "160x90", "--frames",
+                                                "3", "--scene", scene, "--culling", culling});
+            ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+            const QJsonObject json = lastJsonLine(r.out);
+            EXPECT_EQ(json["tool"].toString(), "coalesce");
+            EXPECT_EQ(json["n"].toInt(), 8000);
+            EXPECT_EQ(json["scene"].toString(), scene);
+            EXPECT_EQ(json["culling"].toString(), culling);
+            EXPECT_EQ(json["width"].toInt(), 160);
+            EXPECT_EQ(json["height"].toInt(), 90);
+            EXPECT_EQ(json["frames"].toInt(), 3);
+            EXPECT_GT(json["ms_min"].toDouble(), 0.0);
+            EXPECT_LE(json["ms_min"].toDouble(), json["ms_median"].toDouble());
+            EXPECT_LE(json["ms_median"].toDouble(), json["ms_max"].toDouble());
+            EXPECT_GT(json["t_first_ms"].toDouble(), 0.0);
+            EXPECT_FALSE(json["gl_renderer"].toString().isEmpty());
+            EXPECT_TRUE(json["gl_version"].toString().startsWith("4.")) << r.out.toStdString();
+            // Culling leaves out hidden cells of these dense blocks; without it all is drawn.
+            const int drawn = json["spheres_drawn"].toInt();
+            if (std::string(culling) == "on")
+                EXPECT_LT(drawn, 8000) << scene;
+            else
+                EXPECT_EQ(drawn, 8000) << scene;
+        }
+}
+
+// The camera is fitted to the cube: the spheres fill the middle of the image, its corners
+// show the background.
+TEST_F(BenchRenderCommand, TheLastFrameShowsTheCubeOfSpheresInTheMiddle) {
+    const QString image = cache.filePath("frame.png");
+    const tests::ProcessResult r =
+        run({"--spheres", "20000", "--size", "320x180", "--frames", "1", "--image", image});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QImage frame(image);
+    ASSERT_EQ(frame.size(), QSize(320, 180));
+    const QRgb background = frame.pixel(1, 1);
+    EXPECT_EQ(frame.pixel(318, 178), background);
+    EXPECT_NE(frame.pixel(160, 90), background);
+    int covered = 0;
+    for (int y = 0; y < 180; ++y)
+        for (int x = 0; x < 320; ++x)
+            covered += frame.pixel(x, y) != background;
+    EXPECT_GT(covered, 320 * 180 / 5);
+    EXPECT_LT(covered, 320 * 180 * 9 / 10);
+}
+
+TEST_F(BenchRenderCommand, BadOptionsAreUsageErrorsNamingTheOption) {
+    const struct {
+        QStringList arguments;
+        const char* message;
+    } cases[] = {
+        {{"--spheres", "0"}, "--spheres expects a number of spheres from 1 to 10^9"},
+        {{"--spheres", "10", "--size", "640"}, "--size expects WIDTHxHEIGHT"},
+        {{"--spheres", "10", "--frames", "-1"}, "--frames expects a number of frames"},
+        {{"--spheres", "10", "--scene", "fcc"}, "--scene expects random or crystal"},
+        {{"--spheres", "10", "--culling", "maybe"}, "--culling expects on or off"},
+        {{"--spheres", "10", "--ao"}, "--ao is not available yet"},
+        {{"--size", "64x64"}, "--spheres is required"},
+        {{"--spheres", "10", "--colour", "red"}, "unknown option --colour"},
+    };
+    for (const auto& c : cases) {
+        const tests::ProcessResult r = run(c.arguments);
+        EXPECT_EQ(r.exitCode, 2) << c.arguments.join(' ').toStdString();
+        EXPECT_TRUE(r.err.contains(c.message)) << r.err.toStdString();
+    }
+    EXPECT_EQ(tests::runCoalesce({"bench"}, cache.path()).exitCode, 2);
+}

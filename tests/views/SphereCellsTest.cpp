@@ -1,0 +1,66 @@
+// Binning spheres into culling cells: a permutation, contiguous cells, boxes that hold their
+// spheres whole, and grids shaped by the data.
+#include "views/render/SphereCells.h"
+
+#include <algorithm>
+#include <gtest/gtest.h>
+#include <numeric>
+#include <random>
+
+using coalesce::views::render::SphereCells;
+
+namespace {
+
+std::vector<glm::vec4> randomSpheres(std::size_t n, glm::vec3 extent, std::uint64_t seed) {
+    std::mt19937_64 random(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<glm::vec4> spheres(n);
+    for (glm::vec4& s : spheres)
+        s = {unit(random) * extent.x, unit(random) * extent.y, unit(random) * extent.z,
+             0.1f + 0.2f * unit(random)};
+    return spheres;
+}
+
+} // namespace
+
+TEST(SphereCellsTest, EverySphereLiesInExactlyOneCellWhoseBoxHoldsIt) {
+    const std::vector<glm::vec4> spheres = randomSpheres(20000, {10, 10, 10}, 1);
+    const SphereCells cells(spheres, 100, 16);
+    std::vector<std::uint32_t> order = cells.order();
+    ASSERT_EQ(order.size(), spheres.size());
+    std::sort(order.begin(), order.end());
+    std::vector<std::uint32_t> all(spheres.size());
+    std::iota(all.begin(), all.end(), 0u);
+    EXPECT_EQ(order, all);
+
+    std::uint32_t next = 0;
+    std::uint32_t previousId = 0;
+    for (std::size_t c = 0; c < cells.cells().size(); ++c) {
+        const SphereCells::Cell& cell = cells.cells()[c];
+        EXPECT_EQ(cell.first, next); // contiguous, in grid order, none empty
+        EXPECT_GT(cell.count, 0u);
+        if (c > 0) {
+            EXPECT_GT(cell.id, previousId);
+        }
+        previousId = cell.id;
+        next += cell.count;
+        for (std::uint32_t k = cell.first; k < cell.first + cell.count; ++k) {
+            const glm::vec4& s = spheres[cells.order()[k]];
+            EXPECT_TRUE(glm::all(glm::lessThanEqual(cell.low, glm::vec3(s) - s.w)));
+            EXPECT_TRUE(glm::all(glm::greaterThanEqual(cell.high, glm::vec3(s) + s.w)));
+        }
+    }
+    EXPECT_EQ(next, spheres.size());
+    EXPECT_EQ(cells.dimensions(), glm::ivec3(6)); // 200 cells of 100 wanted: 5.8 per axis
+}
+
+TEST(SphereCellsTest, GridFollowsTheShapeOfTheDataAndItsLimit) {
+    const SphereCells slab(randomSpheres(40000, {40, 10, 1}, 2), 100, 16);
+    EXPECT_EQ(slab.dimensions().x, 16); // 400 cells of edge ~1: 40 along x, capped at 16
+    EXPECT_EQ(slab.dimensions().y, 10);
+    EXPECT_EQ(slab.dimensions().z, 1);
+    const SphereCells few(randomSpheres(50, {10, 10, 10}, 3), 512, 16);
+    EXPECT_EQ(few.dimensions(), glm::ivec3(1));
+    EXPECT_EQ(few.cells().size(), 1u);
+    EXPECT_TRUE(SphereCells(std::vector<glm::vec4>{}).cells().empty());
+}

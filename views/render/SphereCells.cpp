@@ -1,0 +1,64 @@
+#include "views/render/SphereCells.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace coalesce::views::render {
+
+SphereCells::SphereCells(std::span<const glm::vec4> spheres, std::size_t perCell, int maxPerAxis) {
+    const std::size_t n = spheres.size();
+    if (n == 0)
+        return;
+    glm::vec3 low(std::numeric_limits<float>::max());
+    glm::vec3 high(std::numeric_limits<float>::lowest());
+    for (const glm::vec4& s : spheres) {
+        low = glm::min(low, glm::vec3(s));
+        high = glm::max(high, glm::vec3(s));
+    }
+    // Cubic cells where the bounds allow: the axis share follows the extent.
+    const glm::vec3 extent = glm::max(high - low, glm::vec3(1e-30f));
+    const double cells = std::max(1.0, double(n) / double(std::max<std::size_t>(perCell, 1)));
+    const double edge = std::cbrt(double(extent.x) * extent.y * extent.z / cells);
+    for (int a = 0; a < 3; ++a)
+        dimensions_[a] =
+            std::clamp(int(std::lround(extent[a] / std::max(edge, 1e-30))), 1, maxPerAxis);
+    const glm::vec3 scale = glm::vec3(dimensions_) / extent;
+
+    const auto cellOf = [&](const glm::vec4& s) {
+        const glm::ivec3 c =
+            glm::clamp(glm::ivec3((glm::vec3(s) - low) * scale), glm::ivec3(0), dimensions_ - 1);
+        return std::size_t(c.x) +
+               std::size_t(dimensions_.x) * (c.y + std::size_t(dimensions_.y) * c.z);
+    };
+    const std::size_t total = std::size_t(dimensions_.x) * dimensions_.y * dimensions_.z;
+    std::vector<std::uint32_t> start(total + 1, 0);
+    std::vector<std::uint32_t> cellOfSphere(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        cellOfSphere[i] = static_cast<std::uint32_t>(cellOf(spheres[i]));
+        ++start[cellOfSphere[i] + 1];
+    }
+    for (std::size_t c = 0; c < total; ++c)
+        start[c + 1] += start[c];
+    order_.resize(n);
+    {
+        std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+        for (std::size_t i = 0; i < n; ++i)
+            order_[next[cellOfSphere[i]]++] = static_cast<std::uint32_t>(i);
+    }
+    for (std::size_t c = 0; c < total; ++c) {
+        if (start[c] == start[c + 1])
+            continue;
+        Cell cell{static_cast<std::uint32_t>(c), start[c], start[c + 1] - start[c],
+                  glm::vec3(std::numeric_limits<float>::max()),
+                  glm::vec3(std::numeric_limits<float>::lowest())};
+        for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
+            const glm::vec4& s = spheres[order_[k]];
+            cell.low = glm::min(cell.low, glm::vec3(s) - s.w);
+            cell.high = glm::max(cell.high, glm::vec3(s) + s.w);
+        }
+        cells_.push_back(cell);
+    }
+}
+
+} // namespace coalesce::views::render
