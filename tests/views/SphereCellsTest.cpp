@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <gtest/gtest.h>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -63,4 +64,18 @@ TEST(SphereCellsTest, GridFollowsTheShapeOfTheDataAndItsLimit) {
     EXPECT_EQ(few.dimensions(), glm::ivec3(1));
     EXPECT_EQ(few.cells().size(), 1u);
     EXPECT_TRUE(SphereCells(std::vector<glm::vec4>{}).cells().empty());
+}
+
+TEST(SphereCellsTest, SpheresWithoutAFinitePositionNeitherShapeTheGridNorStretchABox) {
+    std::vector<glm::vec4> spheres = randomSpheres(5000, {10, 10, 10}, 4);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    spheres[10] = {nan, 1.0f, 1.0f, 0.2f};
+    spheres[20] = {std::numeric_limits<float>::infinity(), 0.0f, 0.0f, 0.2f};
+    const SphereCells cells(spheres, 100, 16);
+    EXPECT_EQ(cells.order().size(), spheres.size());
+    for (const SphereCells::Cell& cell : cells.cells()) {
+        EXPECT_TRUE(glm::all(glm::greaterThanEqual(cell.low, glm::vec3(-0.5f))));
+        EXPECT_TRUE(glm::all(glm::lessThanEqual(cell.high, glm::vec3(10.5f))));
+    }
+    EXPECT_EQ(cells.dimensions(), glm::ivec3(4)); // 50 cells of 100 wanted
 }

@@ -10,24 +10,34 @@ SphereCells::SphereCells(std::span<const glm::vec4> spheres, std::size_t perCell
     const std::size_t n = spheres.size();
     if (n == 0)
         return;
+    const auto finite = [](const glm::vec4& s) {
+        return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z);
+    };
     glm::vec3 low(std::numeric_limits<float>::max());
     glm::vec3 high(std::numeric_limits<float>::lowest());
-    for (const glm::vec4& s : spheres) {
-        low = glm::min(low, glm::vec3(s));
-        high = glm::max(high, glm::vec3(s));
-    }
+    for (const glm::vec4& s : spheres)
+        if (finite(s)) {
+            low = glm::min(low, glm::vec3(s));
+            high = glm::max(high, glm::vec3(s));
+        }
+    if (low.x > high.x) // nothing finite: one cell
+        low = high = glm::vec3(0.0f);
     // Cubic cells where the bounds allow: the axis share follows the extent.
     const glm::vec3 extent = glm::max(high - low, glm::vec3(1e-30f));
     const double cells = std::max(1.0, double(n) / double(std::max<std::size_t>(perCell, 1)));
     const double edge = std::cbrt(double(extent.x) * extent.y * extent.z / cells);
     for (int a = 0; a < 3; ++a)
-        dimensions_[a] =
-            std::clamp(int(std::lround(extent[a] / std::max(edge, 1e-30))), 1, maxPerAxis);
+        dimensions_[a] = int(std::clamp(std::round(extent[a] / std::max(edge, 1e-30)), 1.0,
+                                        double(std::max(maxPerAxis, 1))));
     const glm::vec3 scale = glm::vec3(dimensions_) / extent;
 
+    // A sphere the renderer cannot place (non-finite centre) goes to the first cell.
     const auto cellOf = [&](const glm::vec4& s) {
-        const glm::ivec3 c =
-            glm::clamp(glm::ivec3((glm::vec3(s) - low) * scale), glm::ivec3(0), dimensions_ - 1);
+        glm::ivec3 c(0);
+        for (int a = 0; a < 3; ++a) {
+            const float f = (s[a] - low[a]) * scale[a];
+            c[a] = f > 0.0f ? int(std::min(f, float(dimensions_[a] - 1))) : 0;
+        }
         return std::size_t(c.x) +
                std::size_t(dimensions_.x) * (c.y + std::size_t(dimensions_.y) * c.z);
     };
@@ -54,9 +64,13 @@ SphereCells::SphereCells(std::span<const glm::vec4> spheres, std::size_t perCell
                   glm::vec3(std::numeric_limits<float>::lowest())};
         for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
             const glm::vec4& s = spheres[order_[k]];
+            if (!finite(s) || !std::isfinite(s.w))
+                continue; // not drawn by the shaders either
             cell.low = glm::min(cell.low, glm::vec3(s) - s.w);
             cell.high = glm::max(cell.high, glm::vec3(s) + s.w);
         }
+        if (cell.low.x > cell.high.x) // nothing drawable: an empty box, never visible
+            cell.low = cell.high = glm::vec3(0.0f);
         cells_.push_back(cell);
     }
 }
