@@ -247,6 +247,10 @@ void MainWindow::createActions() {
     cullingAction_->setStatusTip(
         tr("Skip grid cells hidden behind others: the same image, faster on dense data"));
     connect(cullingAction_, &QAction::toggled, view_, &views::ParticleView::setOcclusionCulling);
+    statisticsAction_ = new QAction(tr("Rendering &Statistics"), this);
+    statisticsAction_->setCheckable(true);
+    statisticsAction_->setStatusTip(tr("Show what each frame draws and how long it takes"));
+    connect(statisticsAction_, &QAction::toggled, view_, &views::ParticleView::setShowStatistics);
 }
 
 void MainWindow::createMenus() {
@@ -283,6 +287,7 @@ void MainWindow::createMenus() {
     view->addAction(boxAxesAction_);
     view->addAction(showLegendAction_);
     view->addAction(cullingAction_);
+    view->addAction(statisticsAction_);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* about = help->addAction(tr("&About Coalesce"), this, &MainWindow::showAbout);
@@ -700,11 +705,12 @@ void MainWindow::syncViewActions() {
     projectionButton_->setIcon(projection->icon());
     projectionButton_->setText(projection->text().remove('&'));
     const QSignalBlocker box(showBoxAction_), axes(boxAxesAction_), legend(showLegendAction_),
-        culling(cullingAction_);
+        culling(cullingAction_), statistics(statisticsAction_);
     showBoxAction_->setChecked(view_->showBox());
     boxAxesAction_->setChecked(view_->boxColouredByAxis());
     showLegendAction_->setChecked(view_->showLegend());
     cullingAction_->setChecked(view_->occlusionCulling());
+    statisticsAction_->setChecked(view_->showStatistics());
 }
 
 void MainWindow::syncPlaybackClock() {

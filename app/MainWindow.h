@@ -130,6 +130,7 @@ private:
     QAction* boxAxesAction_ = nullptr;
     QAction* showLegendAction_ = nullptr;
     QAction* cullingAction_ = nullptr;
+    QAction* statisticsAction_ = nullptr;
 
     QToolButton* projectionButton_ = nullptr;
     QComboBox* colourBy_ = nullptr;

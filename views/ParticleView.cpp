@@ -6,7 +6,9 @@
 #include "views/render/GlDebug.h"
 #include "views/render/SphereRenderer.h"
 
+#include <QElapsedTimer>
 #include <QKeyEvent>
+#include <QLocale>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
@@ -143,6 +145,28 @@ void ParticleView::setOcclusionCulling(bool on) {
 
 render::SphereRenderer::Statistics ParticleView::renderStatistics() const {
     return spheres_ ? spheres_->statistics() : render::SphereRenderer::Statistics{};
+}
+
+void ParticleView::setShowStatistics(bool show) {
+    showStatistics_ = show;
+    update();
+}
+
+QString ParticleView::statisticsText() const {
+    const render::SphereRenderer::Statistics s = renderStatistics();
+    const QLocale locale;
+    const std::size_t spheres = spheres_ ? spheres_->count() : 0;
+    QString text =
+        tr("spheres %1 of %2")
+            .arg(locale.toString(qulonglong(s.spheresDrawn)), locale.toString(qulonglong(spheres)));
+    if (occlusionCulling_ && s.cells > 1)
+        text += tr(" · cells %1 of %2 (%3 %)")
+                    .arg(locale.toString(qulonglong(s.cellsDrawn)),
+                         locale.toString(qulonglong(s.cells)))
+                    .arg(100.0 * double(s.cellsDrawn) / double(s.cells), 0, 'f', 0);
+    else
+        text += occlusionCulling_ ? tr(" · culling: one cell") : tr(" · culling off");
+    return text + tr(" · %1 ms").arg(sphereMilliseconds_, 0, 'f', 1);
 }
 
 void ParticleView::setBackgroundColour(const QColor& colour) {
@@ -502,7 +526,13 @@ void ParticleView::paintGL() {
             boxDirty_ = false;
         }
         spheres_->setCulling(occlusionCulling_);
+        QElapsedTimer timer;
+        timer.start();
         spheres_->draw(camera_, dataOffset_);
+        if (showStatistics_) {
+            gl_->glFinish();
+            sphereMilliseconds_ = double(timer.nsecsElapsed()) * 1e-6;
+        }
         if (showBox_)
             boxOutline_->draw(camera_, dataOffset_,
                               kBoxLineWidth * static_cast<float>(devicePixelRatioF()));
@@ -510,6 +540,15 @@ void ParticleView::paintGL() {
     if (showLegend_ && !legend_->isEmpty()) {
         QPainter painter(this);
         legend_->paint(painter, rect());
+    }
+    if (showStatistics_) {
+        QPainter painter(this);
+        const QString text = statisticsText();
+        const QRect box = painter.fontMetrics().boundingRect(text).adjusted(-6, -4, 6, 4);
+        const QRect placed = box.translated(8 - box.left(), height() - 8 - box.bottom());
+        painter.fillRect(placed, QColor(0, 0, 0, 160));
+        painter.setPen(Qt::white);
+        painter.drawText(placed, Qt::AlignCenter, text);
     }
 }
 

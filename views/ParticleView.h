@@ -79,6 +79,11 @@ public:
     void setOcclusionCulling(bool on);
     bool occlusionCulling() const { return occlusionCulling_; }
     render::SphereRenderer::Statistics renderStatistics() const;
+    // An overlay at the bottom left with what the last paint drew and how long the spheres
+    // took (each paint then waits for the GPU to finish, to time it).
+    void setShowStatistics(bool show);
+    bool showStatistics() const { return showStatistics_; }
+    QString statisticsText() const;
     void setBackgroundColour(const QColor& colour);
     QColor backgroundColour() const { return background_; }
 
@@ -153,6 +158,8 @@ private:
     bool boxColouredByAxis_ = true;
     bool showLegend_ = true;
     bool occlusionCulling_ = true;
+    bool showStatistics_ = false;
+    double sphereMilliseconds_ = 0.0; // of the last paint, when timed
     QColor background_{QColor::fromRgbF(0.11f, 0.12f, 0.14f)};
     QString glRendererInfo_;
 

@@ -572,6 +572,29 @@ private Q_SLOTS:
         }
     }
 
+    // The overlay says what was drawn: all spheres without culling, cells with it.
+    void statisticsOverlayShowsWhatTheFrameDrew() {
+        view().setParticleTypes(redAndBlueTypes(0.6));
+        view().resize(320, 200);
+        view().setFrame(frameOf({{{0.0, 0.0, 0.0}, 0}, {{2.0, 0.0, 0.0}, 1}}));
+        view().setShowLegend(false);
+        const QImage plain = grab(QStringLiteral("plain"));
+        view().setShowStatistics(true);
+        const QImage shown = grab(QStringLiteral("shown"));
+        int changed = 0;
+        for (int y = shown.height() - 40; y < shown.height(); ++y)
+            for (int x = 0; x < shown.width() / 2; ++x)
+                changed += shown.pixel(x, y) != plain.pixel(x, y);
+        QVERIFY2(changed > 100, qPrintable(QString::number(changed)));
+        const QString text = view().statisticsText();
+        QVERIFY2(text.startsWith(QStringLiteral("spheres 2 of 2")) && text.endsWith(" ms"),
+                 qPrintable(text));
+        view().setOcclusionCulling(false);
+        grab();
+        QVERIFY2(view().statisticsText().contains(QStringLiteral("culling off")),
+                 qPrintable(view().statisticsText()));
+    }
+
     void interactionMovesTheCameraAndSaysSo() {
         view().setParticleTypes(redAndBlueTypes());
         view().setFrame(frameOf({{{0.0, 0.0, 0.0}, 0}, {{5.0, 5.0, 5.0}, 1}}));

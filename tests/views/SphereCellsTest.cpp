@@ -60,6 +60,13 @@ TEST(SphereCellsTest, GridFollowsTheShapeOfTheDataAndItsLimit) {
     EXPECT_EQ(slab.dimensions().x, 16); // 400 cells of edge ~1: 40 along x, capped at 16
     EXPECT_EQ(slab.dimensions().y, 10);
     EXPECT_EQ(slab.dimensions().z, 1);
+    // A monolayer: its flat axis gets one cell, the others share the cells.
+    std::vector<glm::vec4> layer = randomSpheres(6400, {8, 8, 1}, 5);
+    for (glm::vec4& s : layer)
+        s.z = 2.0f;
+    EXPECT_EQ(SphereCells(layer, 100, 16).dimensions(), glm::ivec3(8, 8, 1));
+    const SphereCells pair(std::vector<glm::vec4>{{0, 0, 0, 0.5f}, {2, 0, 0, 0.5f}}, 256, 24);
+    EXPECT_EQ(pair.dimensions(), glm::ivec3(1));
     const SphereCells few(randomSpheres(50, {10, 10, 10}, 3), 512, 16);
     EXPECT_EQ(few.dimensions(), glm::ivec3(1));
     EXPECT_EQ(few.cells().size(), 1u);

@@ -22,13 +22,24 @@ SphereCells::SphereCells(std::span<const glm::vec4> spheres, std::size_t perCell
         }
     if (low.x > high.x) // nothing finite: one cell
         low = high = glm::vec3(0.0f);
-    // Cubic cells where the bounds allow: the axis share follows the extent.
+    // Cubic cells where the bounds allow: the axis share follows the extent. Axes along which
+    // the data is flat (a monolayer, a line) get one cell and leave the edge to the others.
     const glm::vec3 extent = glm::max(high - low, glm::vec3(1e-30f));
     const double cells = std::max(1.0, double(n) / double(std::max<std::size_t>(perCell, 1)));
-    const double edge = std::cbrt(double(extent.x) * extent.y * extent.z / cells);
+    const float longest = std::max({extent.x, extent.y, extent.z});
+    double measure = 1.0;
+    int spread = 0;
     for (int a = 0; a < 3; ++a)
-        dimensions_[a] = int(std::clamp(std::round(extent[a] / std::max(edge, 1e-30)), 1.0,
-                                        double(std::max(maxPerAxis, 1))));
+        if (extent[a] > 1e-6f * longest) {
+            measure *= extent[a];
+            ++spread;
+        }
+    const double edge = std::pow(measure / cells, 1.0 / spread);
+    for (int a = 0; a < 3; ++a)
+        dimensions_[a] = extent[a] > 1e-6f * longest
+                             ? int(std::clamp(std::round(extent[a] / std::max(edge, 1e-30)), 1.0,
+                                              double(std::max(maxPerAxis, 1))))
+                             : 1;
     const glm::vec3 scale = glm::vec3(dimensions_) / extent;
 
     // A sphere the renderer cannot place (non-finite centre) goes to the first cell.
