@@ -26,12 +26,18 @@ void LabelsCsvWriter::appendFrame(std::size_t frame, std::int64_t timestep,
     p = std::to_chars(p, p + 20, timestep).ptr;
     *p++ = ',';
     const std::size_t prefixLength = static_cast<std::size_t>(p - prefix);
-    // Rows are formatted straight into one buffer sized for the longest possible row:
-    // prefix, a 20-character ID, ',', a 10-digit label, '\n'.
+    // Rows are formatted straight into a block, flushed whenever another row of the longest
+    // possible kind (prefix, a 20-character ID, ',', a 10-digit label, '\n') might not fit:
+    // a 10^6-particle frame never needs its whole table in memory.
     const std::size_t longestRow = prefixLength + 20 + 1 + 10 + 1;
-    rows_.resize(ids.size() * longestRow);
-    char* out = rows_.data();
+    rows_.resize(kBlockBytes + longestRow);
+    char* const begin = rows_.data();
+    char* out = begin;
     for (std::size_t k = 0; k < ids.size(); ++k) {
+        if (std::size_t(out - begin) >= kBlockBytes) {
+            file_.append(begin, std::size_t(out - begin));
+            out = begin;
+        }
         const std::size_t i = order(k);
         out = std::copy(prefix, prefix + prefixLength, out);
         out = std::to_chars(out, out + 20, ids[i]).ptr;
@@ -39,7 +45,7 @@ void LabelsCsvWriter::appendFrame(std::size_t frame, std::int64_t timestep,
         out = std::to_chars(out, out + 10, labels.label(i)).ptr;
         *out++ = '\n';
     }
-    file_.append(rows_.data(), static_cast<std::size_t>(out - rows_.data()));
+    file_.append(begin, std::size_t(out - begin));
 }
 
 } // namespace coalesce::model::io

@@ -30,8 +30,10 @@ public:
     void commit() { file_.commit(); }
 
 private:
+    static constexpr std::size_t kBlockBytes = 1 << 20;
+
     AtomicFileWriter file_;
-    std::string rows_; // reused between frames
+    std::string rows_; // one block of rows, reused
 };
 
 } // namespace coalesce::model::io

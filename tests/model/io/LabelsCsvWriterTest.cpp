@@ -79,3 +79,33 @@ TEST(LabelsCsvWriterTest, MismatchedLabelsAreRefusedAndNoTableAppearsWithoutComm
     }
     EXPECT_TRUE(QDir(dir.path()).isEmpty());
 }
+
+// A frame larger than the writer's block (1 MiB) goes out in pieces, row boundaries intact.
+TEST(LabelsCsvWriterTest, AFrameLargerThanOneBlockIsWrittenWhole) {
+    QTemporaryDir dir;
+    const std::string folder = dir.path().toStdString();
+    constexpr std::size_t n = 200000; // ~27 bytes a row: over 5 MB
+    std::vector<std::int64_t> ids(n);
+    std::vector<std::uint32_t> labels(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        ids[i] = std::int64_t(n - i); // descending: the order permutes every row
+        labels[i] = std::uint32_t(i % 7 == 0 ? 1 : 0);
+    }
+    model::io::LabelsCsvWriter writer(folder);
+    writer.appendFrame(3, 123456789, ids, model::ascendingIdOrder(ids, "frame 3"),
+                       model::ClusterLabels::fromLabels(labels, 1));
+    writer.commit();
+    std::ifstream in(folder + "/labels.csv");
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "frame,timestep,id,cluster");
+    std::size_t rows = 0;
+    while (std::getline(in, line)) {
+        ++rows;
+        const std::int64_t id = std::int64_t(rows);
+        const std::size_t i = n - std::size_t(id);
+        ASSERT_EQ(line, "3,123456789," + std::to_string(id) + "," + std::to_string(labels[i]))
+            << "row " << rows;
+    }
+    EXPECT_EQ(rows, n);
+}
