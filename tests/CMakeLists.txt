@@ -78,6 +78,9 @@ target_compile_definitions(BenchRenderCommandTest PRIVATE
                            COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 # It renders through the X server that ctest runs under (xvfb-run).
 add_dependencies(BenchRenderCommandTest coalesce)
+coalesce_add_unit_test(RenderCommandTest app/RenderCommandTest.cpp LIBS Qt6::Gui)
+target_compile_definitions(RenderCommandTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
+add_dependencies(RenderCommandTest coalesce)
 add_dependencies(CommandLineTest coalesce)
 # algorithms
 coalesce_add_unit_test(CriteriaReferenceTest algorithms/CriteriaReferenceTest.cpp

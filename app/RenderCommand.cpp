@@ -1,0 +1,168 @@
+#include "app/RenderCommand.h"
+
+#include "app/CliSupport.h"
+#include "model/TypeDefaults.h"
+#include "model/data/Error.h"
+#include "model/io/TrajectoryOpener.h"
+#include "views/Colouring.h"
+#include "views/ParticleView.h"
+
+#include <QApplication>
+#include <QImage>
+#include <QSurfaceFormat>
+#include <charconv>
+#include <iostream>
+
+namespace coalesce::app {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: coalesce render TRAJ --frame N --size WxH --out IMAGE [--colour-by COLUMN]\n"
+    "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
+    "  camera fitted to the data) and saves IMAGE (.png, .jpg, .bmp). --colour-by names a\n"
+    "  column or quantity as the colour menu does (e.g. vx, speed, c_pe). Needs OpenGL 4.5\n"
+    "  (an X server; xvfb-run works).\n";
+
+struct RenderOptions {
+    std::string trajectory;
+    std::size_t frame = 0;
+    bool frameGiven = false;
+    int width = 0;
+    int height = 0;
+    std::string out;
+    std::string colourBy;
+};
+
+template <typename T> bool parseNumber(const std::string& text, T& out) {
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && end == text.data() + text.size();
+}
+
+model::Error usageError(const std::string& message, const std::string& field = {},
+                        const std::string& value = {}) {
+    return model::Error(message, model::ErrorContext::inFile({}, field, value));
+}
+
+RenderOptions parseOptions(const std::vector<std::string>& arguments) {
+    RenderOptions options;
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+        const std::string& a = arguments[i];
+        if (a == "--ao")
+            throw usageError("--ao is not available yet: ambient occlusion comes with the 3D "
+                             "view's next steps",
+                             a);
+        if (!a.starts_with("--")) {
+            if (!options.trajectory.empty())
+                throw usageError("one trajectory only\n\n" + std::string(kUsage), "TRAJ", a);
+            options.trajectory = a;
+            continue;
+        }
+        if (i + 1 >= arguments.size())
+            throw usageError("option " + a + " needs a value\n\n" + kUsage);
+        const std::string& v = arguments[++i];
+        if (a == "--frame") {
+            if (!parseNumber(v, options.frame))
+                throw usageError("--frame expects a frame index from 0", a, v);
+            options.frameGiven = true;
+        } else if (a == "--size") {
+            const auto x = v.find('x');
+            if (x == std::string::npos || !parseNumber(v.substr(0, x), options.width) ||
+                !parseNumber(v.substr(x + 1), options.height) || options.width < 1 ||
+                options.height < 1 || options.width > 16384 || options.height > 16384)
+                throw usageError("--size expects WIDTHxHEIGHT in pixels, each 1 to 16384", a, v);
+        } else if (a == "--out") {
+            options.out = v;
+        } else if (a == "--colour-by") {
+            options.colourBy = v;
+        } else {
+            throw usageError("unknown option " + a + "\n\n" + kUsage);
+        }
+    }
+    if (options.trajectory.empty() || !options.frameGiven || options.width == 0 ||
+        options.out.empty())
+        throw usageError(std::string("TRAJ, --frame, --size and --out are required\n\n") + kUsage);
+    return options;
+}
+
+// The colouring whose menu label is `name`; throws listing the valid ones.
+views::Colouring colouringNamed(const std::string& name, const model::ParticleFrame& frame,
+                                const std::string& path) {
+    std::string valid;
+    for (const views::Colouring& colouring : views::Colouring::available(frame)) {
+        if (colouring.label() == name)
+            return colouring;
+        valid += (valid.empty() ? "" : ", ") + colouring.label();
+    }
+    throw model::Error("cannot colour by '" + name + "'; this frame has: " + valid,
+                       model::ErrorContext::inFile(path, "--colour-by", name));
+}
+
+int render(const RenderOptions& options) {
+    model::Trajectory trajectory;
+    runWithProgress("indexing " + options.trajectory, [&](model::ProgressToken& token) {
+        trajectory = model::io::openTrajectory(options.trajectory, token);
+    });
+    if (options.frame >= trajectory.frameCount())
+        throw model::Error("has " + std::to_string(trajectory.frameCount()) + " frames (0 to " +
+                               std::to_string(trajectory.frameCount() - 1) + "), not frame " +
+                               std::to_string(options.frame),
+                           model::ErrorContext::inFile(options.trajectory, "--frame",
+                                                       std::to_string(options.frame)));
+    const auto frame = trajectory.frames->readFrame(options.frame);
+    model::TypeDefaults().applyTo(trajectory.types);
+
+    views::ParticleView view;
+    view.setParticleTypes(trajectory.types);
+    view.setFrame(frame);
+    if (!options.colourBy.empty())
+        view.setColouring(colouringNamed(options.colourBy, *frame, options.trajectory));
+    QString glError;
+    QObject::connect(&view, &views::ParticleView::renderError,
+                     [&](const QString& message) { glError = message; });
+    view.resize(options.width, options.height);
+    // A widget needs its window to get an OpenGL context; this one is never mapped.
+    view.setAttribute(Qt::WA_DontShowOnScreen);
+    view.show();
+    // The first paint learns the viewport and fits the camera to it (as the window's first
+    // show does); the second is the picture.
+    view.grabFramebuffer();
+    const QImage image = view.grabFramebuffer();
+    if (!glError.isEmpty())
+        throw model::Error("cannot render: " + glError.toStdString());
+    if (image.isNull() || !image.save(QString::fromStdString(options.out)))
+        throw model::Error("cannot write the image (a .png, .jpg or .bmp name in a writable "
+                           "folder)",
+                           model::ErrorContext::inFile(options.out));
+    std::cout << options.out << ": frame " << options.frame << " (timestep " << frame->timestep
+              << "), " << image.width() << "x" << image.height() << "\n";
+    return kExitOk;
+}
+
+} // namespace
+
+bool isRenderInvocation(int argc, char** argv) {
+    return argc >= 2 && std::string(argv[1]) == "render";
+}
+
+int runRenderCommand(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(views::ParticleView::defaultSurfaceFormat());
+    QApplication application(argc, argv);
+    QApplication::setOrganizationName("Coalesce");
+    QApplication::setApplicationName("coalesce");
+    const QStringList all = QApplication::arguments();
+    std::vector<std::string> arguments;
+    for (qsizetype i = 2; i < all.size(); ++i)
+        arguments.push_back(all[i].toStdString());
+    return guarded([&] {
+        RenderOptions options;
+        try {
+            options = parseOptions(arguments);
+        } catch (const model::Error& e) {
+            std::cerr << "coalesce render: " << e.what() << "\n";
+            return int(kExitUsage);
+        }
+        return render(options);
+    });
+}
+
+} // namespace coalesce::app

@@ -1,0 +1,12 @@
+#pragma once
+// `coalesce render TRAJ --frame N --size WxH --out IMAGE [--colour-by COLUMN]`: one frame
+// of a trajectory drawn by the application's 3D view (same types, colours and camera fit as
+// opening it), saved as an image without a window. Needs OpenGL 4.5 (an X server; xvfb-run).
+
+namespace coalesce::app {
+
+// Whether argv asks for `coalesce render ...`.
+bool isRenderInvocation(int argc, char** argv);
+int runRenderCommand(int argc, char** argv);
+
+} // namespace coalesce::app
