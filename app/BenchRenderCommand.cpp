@@ -14,7 +14,6 @@
 #include <QOpenGLVersionFunctionsFactory>
 #include <QSurfaceFormat>
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +22,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace coalesce::app {
@@ -51,11 +51,6 @@ struct BenchOptions {
     std::string image; // the last frame as an image file, when not empty
 };
 
-template <typename T> bool parseNumber(const std::string& text, T& out) {
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return ec == std::errc() && end == text.data() + text.size();
-}
-
 model::Error badValue(const std::string& option, const std::string& value, const std::string& why) {
     return model::Error(option + " " + why, model::ErrorContext::inFile({}, option, value));
 }
@@ -72,17 +67,14 @@ BenchOptions parseOptions(const std::vector<std::string>& arguments) {
             throw model::Error("option " + a + " needs a value\n\n" + kUsage);
         const std::string& v = arguments[++i];
         if (a == "--spheres") {
-            if (!parseNumber(v, options.spheres) || options.spheres == 0 ||
+            if (!parseWholeNumber(v, options.spheres) || options.spheres == 0 ||
                 options.spheres > 1'000'000'000)
                 throw badValue(a, v, "expects a number of spheres from 1 to 10^9");
         } else if (a == "--size") {
-            const auto x = v.find('x');
-            if (x == std::string::npos || !parseNumber(v.substr(0, x), options.width) ||
-                !parseNumber(v.substr(x + 1), options.height) || options.width < 1 ||
-                options.height < 1 || options.width > 16384 || options.height > 16384)
-                throw badValue(a, v, "expects WIDTHxHEIGHT in pixels, each 1 to 16384");
+            std::tie(options.width, options.height) = parseImageSize(a, v);
         } else if (a == "--frames") {
-            if (!parseNumber(v, options.frames) || options.frames < 1 || options.frames > 100000)
+            if (!parseWholeNumber(v, options.frames) || options.frames < 1 ||
+                options.frames > 100000)
                 throw badValue(a, v, "expects a number of frames from 1 to 100000");
         } else if (a == "--scene") {
             if (v == "random")
@@ -265,16 +257,7 @@ int runBenchCommand(int argc, char** argv) {
         return kExitUsage;
     }
     arguments.erase(arguments.begin());
-    return guarded([&] {
-        BenchOptions options;
-        try {
-            options = parseOptions(arguments);
-        } catch (const model::Error& e) {
-            std::cerr << "coalesce bench render: " << e.what() << "\n";
-            return int(kExitUsage);
-        }
-        return benchRender(options);
-    });
+    return runParsed("bench render", arguments, &parseOptions, &benchRender);
 }
 
 } // namespace coalesce::app

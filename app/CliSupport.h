@@ -4,8 +4,13 @@
 
 #include "model/data/ProgressToken.h"
 
+#include <charconv>
+#include <cstdio>
+#include <exception>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace coalesce::app {
 
@@ -20,5 +25,32 @@ void runWithProgress(const std::string& label,
 // Calls `command`, turning model::Error and std::exception into a message on stderr and
 // kExitError, model::Cancelled into kExitCancelled.
 int guarded(const std::function<int()>& command);
+
+// A number exactly as written: no trailing characters, no sign where T is unsigned.
+template <typename T> bool parseWholeNumber(const std::string& text, T& out) {
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+    return ec == std::errc() && end == text.data() + text.size();
+}
+
+// "WIDTHxHEIGHT" in pixels, each 1 to 16384; throws model::Error naming `option` otherwise.
+std::pair<int, int> parseImageSize(const std::string& option, const std::string& value);
+
+// For subcommands that parse their own options: `parse` turns the arguments into options,
+// a model::Error it throws is a usage error (printed after "coalesce NAME: ", kExitUsage);
+// then `run` is called guarded.
+template <typename Options>
+int runParsed(const std::string& name, const std::vector<std::string>& arguments,
+              Options (*parse)(const std::vector<std::string>&), int (*run)(const Options&)) {
+    return guarded([&] {
+        Options options;
+        try {
+            options = parse(arguments);
+        } catch (const std::exception& e) {
+            std::fputs(("coalesce " + name + ": " + e.what() + "\n").c_str(), stderr);
+            return int(kExitUsage);
+        }
+        return run(options);
+    });
+}
 
 } // namespace coalesce::app

@@ -10,8 +10,8 @@
 #include <QApplication>
 #include <QImage>
 #include <QSurfaceFormat>
-#include <charconv>
 #include <iostream>
+#include <tuple>
 
 namespace coalesce::app {
 namespace {
@@ -32,11 +32,6 @@ struct RenderOptions {
     std::string out;
     std::string colourBy;
 };
-
-template <typename T> bool parseNumber(const std::string& text, T& out) {
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-    return ec == std::errc() && end == text.data() + text.size();
-}
 
 model::Error usageError(const std::string& message, const std::string& field = {},
                         const std::string& value = {}) {
@@ -61,15 +56,11 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
             throw usageError("option " + a + " needs a value\n\n" + kUsage);
         const std::string& v = arguments[++i];
         if (a == "--frame") {
-            if (!parseNumber(v, options.frame))
+            if (!parseWholeNumber(v, options.frame))
                 throw usageError("--frame expects a frame index from 0", a, v);
             options.frameGiven = true;
         } else if (a == "--size") {
-            const auto x = v.find('x');
-            if (x == std::string::npos || !parseNumber(v.substr(0, x), options.width) ||
-                !parseNumber(v.substr(x + 1), options.height) || options.width < 1 ||
-                options.height < 1 || options.width > 16384 || options.height > 16384)
-                throw usageError("--size expects WIDTHxHEIGHT in pixels, each 1 to 16384", a, v);
+            std::tie(options.width, options.height) = parseImageSize(a, v);
         } else if (a == "--out") {
             options.out = v;
         } else if (a == "--colour-by") {
@@ -153,16 +144,7 @@ int runRenderCommand(int argc, char** argv) {
     std::vector<std::string> arguments;
     for (qsizetype i = 2; i < all.size(); ++i)
         arguments.push_back(all[i].toStdString());
-    return guarded([&] {
-        RenderOptions options;
-        try {
-            options = parseOptions(arguments);
-        } catch (const model::Error& e) {
-            std::cerr << "coalesce render: " << e.what() << "\n";
-            return int(kExitUsage);
-        }
-        return render(options);
-    });
+    return runParsed("render", arguments, &parseOptions, &render);
 }
 
 } // namespace coalesce::app
