@@ -16,26 +16,20 @@ constexpr std::size_t kMaxNameLength = 64;
 std::string extract(std::string_view text, std::string_view key, std::string& value, bool& found) {
     std::string rest;
     found = false;
-    while (!text.empty()) {
-        const std::size_t comma = text.find(',');
-        std::string_view item = text.substr(0, comma);
-        text = comma == std::string_view::npos ? std::string_view{} : text.substr(comma + 1);
-        std::string_view trimmed = item;
-        while (!trimmed.empty() && trimmed.front() == ' ')
-            trimmed.remove_prefix(1);
-        if (trimmed.starts_with(key) && trimmed.substr(key.size()).starts_with('=')) {
+    for (const model::ParameterItem& item : model::splitParameterItems(text)) {
+        if (item.hasValue && item.key == key) {
             if (found)
                 throw model::Error("parameter '" + std::string(key) + "' is given twice",
                                    model::ErrorContext::inFile({}, std::string(key)));
             found = true;
-            value = std::string(trimmed.substr(key.size() + 1));
+            value = std::string(item.value);
             while (!value.empty() && value.back() == ' ')
                 value.pop_back();
             continue;
         }
         if (!rest.empty())
             rest += ',';
-        rest += item;
+        rest += item.item;
     }
     return rest;
 }

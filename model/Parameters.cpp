@@ -144,6 +144,24 @@ const std::vector<double>& ParameterValues::perType(std::string_view key) const 
                 ErrorContext::inFile({}, std::string(key)));
 }
 
+std::vector<ParameterItem> splitParameterItems(std::string_view text) {
+    std::vector<ParameterItem> items;
+    std::string_view rest = trim(text);
+    while (!rest.empty()) {
+        const std::size_t comma = rest.find(',');
+        ParameterItem item;
+        item.item = trim(rest.substr(0, comma));
+        rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+        const std::size_t eq = item.item.find('=');
+        item.hasValue = eq != std::string_view::npos;
+        item.key = trim(item.item.substr(0, eq));
+        if (item.hasValue)
+            item.value = item.item.substr(eq + 1);
+        items.push_back(item);
+    }
+    return items;
+}
+
 ParameterValues parseParameters(const std::vector<ParameterDescriptor>& declarations,
                                 std::string_view text, const std::string& owner) {
     std::map<std::string, ParameterValue, std::less<>> values;
@@ -151,30 +169,25 @@ ParameterValues parseParameters(const std::vector<ParameterDescriptor>& declarat
         values[d.key] = parseValue(owner, d, d.defaultValue);
 
     std::map<std::string, bool, std::less<>> given;
-    std::string_view rest = trim(text);
-    while (!rest.empty()) {
-        const std::size_t comma = rest.find(',');
-        const std::string_view item = trim(rest.substr(0, comma));
-        rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
-        const std::size_t eq = item.find('=');
-        if (eq == std::string_view::npos)
-            throw Error(owner + ": expected key=value, got '" + std::string(item) +
+    for (const ParameterItem& p : splitParameterItems(text)) {
+        const std::string item(p.item);
+        if (!p.hasValue)
+            throw Error(owner + ": expected key=value, got '" + item +
                             "'; valid keys: " + validKeys(declarations),
-                        ErrorContext::inFile({}, {}, std::string(item)));
-        const std::string_view key = trim(item.substr(0, eq));
+                        ErrorContext::inFile({}, {}, item));
         const ParameterDescriptor* declaration = nullptr;
         for (const auto& d : declarations)
-            if (d.key == key)
+            if (d.key == p.key)
                 declaration = &d;
         if (!declaration)
-            throw Error(owner + ": unknown parameter '" + std::string(key) +
+            throw Error(owner + ": unknown parameter '" + std::string(p.key) +
                             "'; valid keys: " + validKeys(declarations),
-                        ErrorContext::inFile({}, std::string(key), std::string(item)));
-        if (given[std::string(key)])
-            throw Error(owner + ": parameter '" + std::string(key) + "' is given twice",
-                        ErrorContext::inFile({}, std::string(key), std::string(item)));
-        given[std::string(key)] = true;
-        values[declaration->key] = parseValue(owner, *declaration, item.substr(eq + 1));
+                        ErrorContext::inFile({}, std::string(p.key), item));
+        if (given[std::string(p.key)])
+            throw Error(owner + ": parameter '" + std::string(p.key) + "' is given twice",
+                        ErrorContext::inFile({}, std::string(p.key), item));
+        given[std::string(p.key)] = true;
+        values[declaration->key] = parseValue(owner, *declaration, p.value);
     }
     return ParameterValues(std::move(values));
 }

@@ -53,6 +53,17 @@ private:
     std::map<std::string, ParameterValue, std::less<>> values_;
 };
 
+// One item of a "key=value,key=value" text, trimmed of spaces; `hasValue` false when it
+// has no '='. The views point into the text.
+struct ParameterItem {
+    std::string_view item;
+    std::string_view key;
+    std::string_view value;
+    bool hasValue = false;
+};
+// The items in order; empty items between commas are kept (they are errors to the reader).
+std::vector<ParameterItem> splitParameterItems(std::string_view text);
+
 // Parses `text` ("key=value,key=value", empty = all defaults) against `declarations`;
 // `owner` names the algorithm in error messages. Unknown keys, malformed or out-of-range
 // values throw Error listing the valid keys or the range.
