@@ -16,9 +16,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
 #include <string>
@@ -130,15 +130,9 @@ QSurfaceFormat benchFormat() {
     return format;
 }
 
-std::string jsonString(const std::string& text) {
-    std::string out = "\"";
-    for (const char c : text) {
-        if (c == '"' || c == '\\')
-            out += '\\';
-        if (static_cast<unsigned char>(c) >= 0x20)
-            out += c;
-    }
-    return out + "\"";
+// Milliseconds to 0.01: finer than the timer's noise is only clutter.
+double centi(double milliseconds) {
+    return std::round(milliseconds * 100.0) / 100.0;
 }
 
 int benchRender(const BenchOptions& options) {
@@ -219,19 +213,27 @@ int benchRender(const BenchOptions& options) {
         const auto* text = reinterpret_cast<const char*>(gl->glGetString(name));
         return std::string(text != nullptr ? text : "");
     };
-    char line[1024];
-    std::snprintf(line, sizeof line,
-                  "{\"tool\": \"coalesce\", \"n\": %zu, \"scene\": \"%s\", \"width\": %d, "
-                  "\"height\": %d, \"frames\": %d, \"ms_median\": %.2f, \"ms_min\": %.2f, "
-                  "\"ms_max\": %.2f, \"t_first_ms\": %.1f, \"culling\": \"%s\", "
-                  "\"cells\": %zu, \"cells_drawn\": %zu, \"spheres_drawn\": %zu, \"ao\": false, ",
-                  spheres.size(), options.scene == Scene::Random ? "random" : "crystal",
-                  options.width, options.height, options.frames, median, sorted.front(),
-                  sorted.back(), firstMs, options.culling ? "on" : "off",
-                  renderer.statistics().cells, renderer.statistics().cellsDrawn,
-                  renderer.statistics().spheresDrawn);
-    std::cout << line << "\"gl_renderer\": " << jsonString(glString(GL_RENDERER))
-              << ", \"gl_version\": " << jsonString(glString(GL_VERSION)) << "}" << std::endl;
+    const views::render::SphereRenderer::Statistics& statistics = renderer.statistics();
+    const nlohmann::ordered_json line = {
+        {"tool", "coalesce"},
+        {"n", spheres.size()},
+        {"scene", options.scene == Scene::Random ? "random" : "crystal"},
+        {"width", options.width},
+        {"height", options.height},
+        {"frames", options.frames},
+        {"ms_median", centi(median)},
+        {"ms_min", centi(sorted.front())},
+        {"ms_max", centi(sorted.back())},
+        {"t_first_ms", centi(firstMs)},
+        {"culling", options.culling ? "on" : "off"},
+        {"cells", statistics.cells},
+        {"cells_drawn", statistics.cellsDrawn},
+        {"spheres_drawn", statistics.spheresDrawn},
+        {"ao", false},
+        {"gl_renderer", glString(GL_RENDERER)},
+        {"gl_version", glString(GL_VERSION)}};
+    // Driver strings need not be UTF-8: replaced rather than refused.
+    std::cout << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
     if (!options.image.empty() && !target.toImage().save(QString::fromStdString(options.image)))
         throw model::Error("cannot write the image", model::ErrorContext::inFile(options.image));
     target.release();

@@ -30,6 +30,7 @@ add_library(coalesce_gui STATIC
 target_link_libraries(coalesce_gui PUBLIC coalesce_views coalesce_model Qt6::Widgets Qt6::Concurrent)
 target_link_libraries(coalesce_gui PRIVATE coalesce_algorithms) # ClusterAnalysisController
 target_link_libraries(coalesce_gui PRIVATE coalesce_cli) # bench / render commands: exit codes
+target_link_libraries(coalesce_gui PRIVATE nlohmann_json::nlohmann_json) # bench render's line
 target_compile_definitions(coalesce_gui PRIVATE COALESCE_VERSION="${PROJECT_VERSION}")
 
 add_executable(coalesce main.cpp)

@@ -19,9 +19,13 @@ SphereCells::SphereCells(std::span<const glm::vec4> spheres, std::size_t perCell
         if (finite(s)) {
             low = glm::min(low, glm::vec3(s));
             high = glm::max(high, glm::vec3(s));
+            if (std::isfinite(s.w))
+                maxRadius_ = std::max(maxRadius_, s.w);
         }
     if (low.x > high.x) // nothing finite: one cell
         low = high = glm::vec3(0.0f);
+    centreLow_ = low;
+    centreHigh_ = high;
     // Cubic cells where the bounds allow: the axis share follows the extent. Axes along which
     // the data is flat (a monolayer, a line) get one cell and leave the edge to the others.
     const glm::vec3 extent = glm::max(high - low, glm::vec3(1e-30f));

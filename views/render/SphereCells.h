@@ -32,11 +32,18 @@ public:
     // Non-empty cells only, in grid order.
     const std::vector<Cell>& cells() const { return cells_; }
     glm::ivec3 dimensions() const { return dimensions_; }
+    // Bounds of the finite centres and the largest finite radius (zero without spheres).
+    glm::vec3 centreLow() const { return centreLow_; }
+    glm::vec3 centreHigh() const { return centreHigh_; }
+    float maxRadius() const { return maxRadius_; }
 
 private:
     std::vector<std::uint32_t> order_;
     std::vector<Cell> cells_;
     glm::ivec3 dimensions_{1};
+    glm::vec3 centreLow_{0.0f};
+    glm::vec3 centreHigh_{0.0f};
+    float maxRadius_ = 0.0f;
 };
 
 } // namespace coalesce::views::render

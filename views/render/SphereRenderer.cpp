@@ -107,19 +107,6 @@ void SphereRenderer::setSpheres(std::span<const glm::vec4> centreRadius) {
         ordered[k] = centreRadius[cells_.order()[k]];
     writeBuffer(gl_, sphereBuffer_, sphereCount_, ordered.size(), sizeof(glm::vec4),
                 ordered.data());
-    glm::vec3 low(0.0f), high(0.0f);
-    float maxRadius = 0.0f;
-    if (!centreRadius.empty()) {
-        low = high = glm::vec3(centreRadius[0]);
-        for (const glm::vec4& s : centreRadius) {
-            low = glm::min(low, glm::vec3(s));
-            high = glm::max(high, glm::vec3(s));
-            maxRadius = std::max(maxRadius, s.w);
-        }
-    }
-    centreLow_ = low;
-    centreHigh_ = high;
-    maxRadius_ = maxRadius;
     // The new order applies to the colours too.
     if (colours_.size() == ordered.size())
         uploadColours();
@@ -146,7 +133,7 @@ void SphereRenderer::uploadColours() {
 }
 
 bool SphereRenderer::mayExceedPointSize(const Camera& camera, const glm::dvec3& offset) const {
-    const double r = maxRadius_;
+    const double r = cells_.maxRadius();
     const double pixelsPerUnit = 1.0 / camera.worldPerPixelAtTarget();
     const double slack = 2.0; // pixels: the shader adds half a pixel, plus float rounding
     if (camera.projection() == Projection::Orthographic)
@@ -156,9 +143,9 @@ bool SphereRenderer::mayExceedPointSize(const Camera& camera, const glm::dvec3& 
     const glm::dvec3 eye = camera.eye(), forward = camera.forward();
     double depth = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 8; ++i) {
-        const glm::dvec3 corner(i & 1 ? centreHigh_.x : centreLow_.x,
-                                i & 2 ? centreHigh_.y : centreLow_.y,
-                                i & 4 ? centreHigh_.z : centreLow_.z);
+        const glm::vec3 low = cells_.centreLow(), high = cells_.centreHigh();
+        const glm::dvec3 corner(i & 1 ? high.x : low.x, i & 2 ? high.y : low.y,
+                                i & 4 ? high.z : low.z);
         depth = std::min(depth, glm::dot(corner + offset - eye, forward));
     }
     if (depth <= 2.0 * r)

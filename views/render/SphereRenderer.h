@@ -72,9 +72,6 @@ private:
     GLuint quadArray_ = 0;  // one instance per sphere
     std::size_t sphereCount_ = 0;
     std::size_t colourCount_ = 0;
-    glm::vec3 centreLow_{0.0f};
-    glm::vec3 centreHigh_{0.0f};
-    float maxRadius_ = 0.0f;
     float maxPointSize_ = 1.0f;
 
     bool culling_ = false;
