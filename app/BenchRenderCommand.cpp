@@ -201,6 +201,11 @@ int benchRender(const BenchOptions& options) {
         drawFrame();
         frameMs.push_back(milliseconds(Clock::now() - before));
     }
+    // One more frame, untimed as a whole, for what each stage costs: waiting for the GPU
+    // between stages would distort the frame times above.
+    renderer.setTimeStages(true);
+    camera.orbit(std::numbers::pi / 180.0, 0.0);
+    drawFrame();
     if (const GLenum error = gl->glGetError(); error != GL_NO_ERROR)
         throw model::Error("OpenGL error " + std::to_string(error) + " while rendering");
 
@@ -229,6 +234,13 @@ int benchRender(const BenchOptions& options) {
         {"cells", statistics.cells},
         {"cells_drawn", statistics.cellsDrawn},
         {"spheres_drawn", statistics.spheresDrawn},
+        {"occluder_spheres", statistics.occluderSpheres},
+        {"spheres_shaded", statistics.spheresShaded.value_or(0)},
+        {"stage_ms",
+         {{"occluders", centi(statistics.milliseconds.occluders)},
+          {"pyramid", centi(statistics.milliseconds.pyramid)},
+          {"cells", centi(statistics.milliseconds.cells)},
+          {"shading", centi(statistics.milliseconds.shading)}}},
         {"ao", false},
         {"gl_renderer", glString(GL_RENDERER)},
         {"gl_version", glString(GL_VERSION)}};

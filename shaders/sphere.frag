@@ -3,6 +3,9 @@
 // writes the hit's true depth and shades it (Blinn-Phong headlight + fill + ambient).
 // With a multisampled target the silhouette is anti-aliased by an analytic sample mask.
 
+// With OCCLUDER_DEPTH defined it is the occluder pass of occlusion culling: the same
+// coverage and depth, no shading.
+
 // Hits are never nearer than the sphere's front depth, which the vertex shader gave as
 // the rasterised depth: early depth tests stay valid where the driver uses them.
 layout(depth_greater) out float gl_FragDepth;
@@ -70,7 +73,7 @@ void main() {
     if (depth < -1.0 || depth > 1.0)
         discard; // in front of the near plane or beyond the far plane
     gl_FragDepth = 0.5 * depth + 0.5;
-
+#ifndef OCCLUDER_DEPTH
     vec3 n = (hit - sphereCentre) / sphereRadius;
     vec3 toEye = -direction;
     float key = max(dot(n, kKeyLight), 0.0);
@@ -86,4 +89,5 @@ void main() {
     vec3 shaded = sphereColour * (kAmbient + kKey * key + kFill * fill) +
                   kSpecular * sphereGloss * specular;
     fragColour = vec4(shaded, 1.0);
+#endif
 }

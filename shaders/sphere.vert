@@ -3,6 +3,9 @@
 // rectangle of the sphere's silhouette (tangent planes through the eye for perspective,
 // centre ± radius for orthographic), clamped to the viewport, and emits it either as a
 // point sprite (gl_PointSize) or, in quad mode, as one instanced 4-vertex strip.
+//
+// With hzbTest on, spheres that the max-depth pyramid of occlusion culling proves hidden
+// are culled here, before they cost a fragment.
 
 layout(location = 0) in vec4 centreRadius; // xyz relative to the data offset, w radius
 layout(location = 1) in vec4 colour;       // RGBA8, normalised: rgb colour, a gloss
@@ -13,6 +16,8 @@ uniform vec2 viewportSize; // pixels
 uniform bool orthographic;
 uniform bool quads;
 uniform float maxPointSize;
+uniform bool hzbTest;
+layout(binding = 0) uniform sampler2D hzb; // see views/render/DepthPyramid.h
 
 out flat vec3 sphereCentre; // eye space
 out flat float sphereRadius;
@@ -32,6 +37,26 @@ vec2 perspectiveInterval(float a, float d, float r, float scale) {
     float lo = denLo > 0.0 ? scale * (a * t - r * d) / denLo : -1e30;
     float hi = denHi > 0.0 ? scale * (a * t + r * d) / denHi : 1e30;
     return vec2(lo, hi);
+}
+
+// True when the pyramid proves the sphere hidden: its nearest window depth lies behind the
+// farthest occluder depth over its screen rectangle [lo, hi] (NDC). The level is the finest
+// whose texels are at least half as large as the rectangle, so 3 × 3 texels cover it: one
+// level finer than 2 × 2 would need, which culls far more behind a rough front.
+bool hiddenByPyramid(vec2 lo, vec2 hi, float nearestDepth) {
+    vec2 pixelLo = (0.5 * lo + 0.5) * viewportSize;
+    vec2 pixelHi = (0.5 * hi + 0.5) * viewportSize;
+    vec2 extent = pixelHi - pixelLo;
+    int top = textureQueryLevels(hzb) - 1;
+    int level = clamp(int(ceil(log2(max(max(extent.x, extent.y), 1.0)))) - 1, 0, top);
+    ivec2 last = textureSize(hzb, level) - 1;
+    ivec2 a = clamp(ivec2(floor(pixelLo)) >> level, ivec2(0), last);
+    ivec2 b = clamp(ivec2(floor(pixelHi)) >> level, ivec2(0), last);
+    for (int y = a.y; y <= b.y; ++y)
+        for (int x = a.x; x <= b.x; ++x)
+            if (!(nearestDepth > texelFetch(hzb, ivec2(x, y), level).r))
+                return false;
+    return true;
 }
 
 void main() {
@@ -80,7 +105,8 @@ void main() {
     vec2 pixel = 2.0 / viewportSize;
     lo = max(lo - 0.25 * pixel, vec2(-1.0));
     hi = min(hi + 0.25 * pixel, vec2(1.0));
-    if (r <= 0.0 || any(greaterThan(lo, hi))) {
+    if (r <= 0.0 || any(greaterThan(lo, hi)) ||
+        (hzbTest && hiddenByPyramid(lo, hi, 0.5 * frontDepth + 0.5))) {
         gl_Position = kCulled;
         gl_PointSize = 1.0;
         return;

@@ -9,6 +9,8 @@ add_library(coalesce_views STATIC
     Colouring.cpp
     ParticleView.cpp
     render/BoxOutlineRenderer.cpp
+    render/DepthPyramid.cpp
+    render/DepthPyramidLevel.cpp
     render/GlDebug.cpp
     render/ShaderProgram.cpp
     render/SphereCells.cpp

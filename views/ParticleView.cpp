@@ -155,18 +155,24 @@ void ParticleView::setShowStatistics(bool show) {
 QString ParticleView::statisticsText() const {
     const render::SphereRenderer::Statistics s = renderStatistics();
     const QLocale locale;
+    const auto number = [&](std::size_t n) { return locale.toString(qulonglong(n)); };
+    const auto ms = [](double milliseconds) { return QString::number(milliseconds, 'f', 1); };
     const std::size_t spheres = spheres_ ? spheres_->count() : 0;
-    QString text =
-        tr("spheres %1 of %2")
-            .arg(locale.toString(qulonglong(s.spheresDrawn)), locale.toString(qulonglong(spheres)));
-    if (occlusionCulling_ && s.cells > 1)
-        text += tr(" · cells %1 of %2 (%3 %)")
-                    .arg(locale.toString(qulonglong(s.cellsDrawn)),
-                         locale.toString(qulonglong(s.cells)))
-                    .arg(100.0 * double(s.cellsDrawn) / double(s.cells), 0, 'f', 0);
-    else
+    QString text = tr("spheres %1 of %2").arg(number(s.spheresDrawn), number(spheres));
+    if (s.spheresShaded)
+        text += tr(", %1 shaded").arg(number(*s.spheresShaded));
+    if (occlusionCulling_ && s.cells > 1) {
+        text += tr(" · cells %1 of %2 (%3 %) · occluders %4")
+                    .arg(number(s.cellsDrawn), number(s.cells))
+                    .arg(100.0 * double(s.cellsDrawn) / double(s.cells), 0, 'f', 0)
+                    .arg(number(s.occluderSpheres));
+        const auto& t = s.milliseconds;
+        text += tr(" · ms: occluders %1, pyramid %2, cells %3, shading %4")
+                    .arg(ms(t.occluders), ms(t.pyramid), ms(t.cells), ms(t.shading));
+    } else {
         text += occlusionCulling_ ? tr(" · culling: one cell") : tr(" · culling off");
-    return text + tr(" · %1 ms").arg(sphereMilliseconds_, 0, 'f', 1);
+    }
+    return text + tr(" · total %1 ms").arg(ms(sphereMilliseconds_));
 }
 
 void ParticleView::setBackgroundColour(const QColor& colour) {
@@ -526,6 +532,7 @@ void ParticleView::paintGL() {
             boxDirty_ = false;
         }
         spheres_->setCulling(occlusionCulling_);
+        spheres_->setTimeStages(showStatistics_);
         QElapsedTimer timer;
         timer.start();
         spheres_->draw(camera_, dataOffset_);

@@ -6,6 +6,7 @@
 #include <QOpenGLShaderProgram>
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -16,12 +17,17 @@ namespace {
 
 constexpr GLuint kSphereBinding = 0;
 constexpr GLuint kColourBinding = 1;
-constexpr GLint kMaxSamples = 16; // size of the shader's sampleOffsets array
+constexpr GLint kMaxSamples = 16;  // size of the shader's sampleOffsets array
+constexpr GLuint kPyramidUnit = 0; // sphere.vert's hzb sampler binding
 // Culling cells: measured on 10^6 random spheres in a cube (llvmpipe), 256 spheres and at
 // most 24 cells per axis drew the fewest spheres for the least query cost (512 / 16 and
 // 128 / 32 were 1-20 % slower, finer grids far slower: a query costs about a box of work).
 constexpr std::size_t kSpheresPerCell = 256;
 constexpr int kMaxCellsPerAxis = 24;
+// Cells are tested against the pyramid's finest level at most this many texels wide and
+// high (640 × 360 at 1280 × 720): coarser levels keep the farthest of a rough front over
+// too many pixels and prove too few cells hidden.
+constexpr int kCellTestTexels = 1024;
 
 // Replaces a buffer's contents, reallocating only when the size changes.
 void writeBuffer(QOpenGLFunctions_4_5_Core& gl, GLuint buffer, std::size_t& count,
@@ -36,18 +42,26 @@ void writeBuffer(QOpenGLFunctions_4_5_Core& gl, GLuint buffer, std::size_t& coun
 
 } // namespace
 
+SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Core& gl,
+                                                        GLuint program) {
+    return {gl.glGetUniformLocation(program, "modelView"),
+            gl.glGetUniformLocation(program, "projection"),
+            gl.glGetUniformLocation(program, "viewportSize"),
+            gl.glGetUniformLocation(program, "orthographic"),
+            gl.glGetUniformLocation(program, "quads"),
+            gl.glGetUniformLocation(program, "maxPointSize"),
+            gl.glGetUniformLocation(program, "sampleCount"),
+            gl.glGetUniformLocation(program, "sampleOffsets"),
+            gl.glGetUniformLocation(program, "hzbTest")};
+}
+
 SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
-    program_ = buildShaderProgram(QStringLiteral(":/shaders/sphere.vert"),
-                                  QStringLiteral(":/shaders/sphere.frag"));
-    const GLuint id = program_->programId();
-    uniforms_ = {gl_.glGetUniformLocation(id, "modelView"),
-                 gl_.glGetUniformLocation(id, "projection"),
-                 gl_.glGetUniformLocation(id, "viewportSize"),
-                 gl_.glGetUniformLocation(id, "orthographic"),
-                 gl_.glGetUniformLocation(id, "quads"),
-                 gl_.glGetUniformLocation(id, "maxPointSize"),
-                 gl_.glGetUniformLocation(id, "sampleCount"),
-                 gl_.glGetUniformLocation(id, "sampleOffsets")};
+    const QString vertex = QStringLiteral(":/shaders/sphere.vert");
+    const QString fragment = QStringLiteral(":/shaders/sphere.frag");
+    program_ = buildShaderProgram(vertex, fragment);
+    uniforms_ = lookUpUniforms(gl_, program_->programId());
+    occluderProgram_ = buildShaderProgram(vertex, fragment, {QStringLiteral("OCCLUDER_DEPTH")});
+    occluderUniforms_ = lookUpUniforms(gl_, occluderProgram_->programId());
 
     cellBoxProgram_ = buildShaderProgram(QStringLiteral(":/shaders/cellbox.vert"),
                                          QStringLiteral(":/shaders/cellbox.frag"));
@@ -60,6 +74,7 @@ SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
     gl_.glGetFloatv(GL_POINT_SIZE_RANGE, range);
     maxPointSize_ = range[1];
 
+    gl_.glGenQueries(1, &shadedQuery_);
     gl_.glCreateBuffers(1, &sphereBuffer_);
     gl_.glCreateBuffers(1, &colourBuffer_);
     GLuint arrays[2];
@@ -81,6 +96,9 @@ SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
 }
 
 SphereRenderer::~SphereRenderer() {
+    if (!boxQueries_.empty())
+        gl_.glDeleteQueries(static_cast<GLsizei>(boxQueries_.size()), boxQueries_.data());
+    gl_.glDeleteQueries(1, &shadedQuery_);
     if (!queries_.empty())
         gl_.glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
     const GLuint arrays[2] = {pointArray_, quadArray_};
@@ -95,12 +113,9 @@ void SphereRenderer::setSpheres(std::span<const glm::vec4> centreRadius) {
     // Cells keep what was seen of them while the grid stays (playback, small motions).
     const std::size_t gridCells =
         std::size_t(cells_.dimensions().x) * cells_.dimensions().y * cells_.dimensions().z;
-    if (cells_.dimensions() != dimensions || visibleCells_.size() != gridCells)
+    if (cells_.dimensions() != dimensions || visibleCells_.size() != gridCells) {
+        resolveVisibleCells(); // the queries must end before they are reused
         visibleCells_.assign(gridCells, 0);
-    if (queries_.size() < cells_.cells().size()) {
-        const std::size_t had = queries_.size();
-        queries_.resize(cells_.cells().size());
-        gl_.glGenQueries(static_cast<GLsizei>(queries_.size() - had), queries_.data() + had);
     }
     std::vector<glm::vec4> ordered(centreRadius.size());
     for (std::size_t k = 0; k < ordered.size(); ++k)
@@ -166,6 +181,7 @@ void SphereRenderer::setSampleUniforms() {
     GLint samples = 0;
     gl_.glGetIntegerv(GL_SAMPLES, &samples);
     samples = std::clamp(samples, 0, kMaxSamples);
+    sampleCount_ = samples;
     std::array<glm::vec2, kMaxSamples> offsets{};
     for (GLint i = 0; i < samples; ++i) {
         gl_.glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(i),
@@ -174,29 +190,65 @@ void SphereRenderer::setSampleUniforms() {
     }
     const GLuint id = program_->programId();
     gl_.glProgramUniform1i(id, uniforms_.sampleCount, samples);
+    // Occluders cover the samples the view's spheres cover.
+    gl_.glProgramUniform1i(occluderProgram_->programId(), occluderUniforms_.sampleCount, samples);
+    if (samples > 1)
+        gl_.glProgramUniform2fv(occluderProgram_->programId(), occluderUniforms_.sampleOffsets,
+                                samples, glm::value_ptr(offsets[0]));
     if (samples > 1)
         gl_.glProgramUniform2fv(id, uniforms_.sampleOffsets, samples, glm::value_ptr(offsets[0]));
+}
+
+void SphereRenderer::setViewUniforms(GLuint program, const Uniforms& uniforms, const Camera& camera,
+                                     const glm::dvec3& offset, bool quads) {
+    const glm::mat4 mv(camera.viewMatrix() * glm::translate(glm::dmat4(1.0), offset));
+    const glm::mat4 p(camera.projectionMatrix());
+    gl_.glProgramUniformMatrix4fv(program, uniforms.modelView, 1, GL_FALSE, glm::value_ptr(mv));
+    gl_.glProgramUniformMatrix4fv(program, uniforms.projection, 1, GL_FALSE, glm::value_ptr(p));
+    gl_.glProgramUniform2f(program, uniforms.viewportSize, float(camera.viewportWidth()),
+                           float(camera.viewportHeight()));
+    gl_.glProgramUniform1i(program, uniforms.orthographic,
+                           camera.projection() == Projection::Orthographic);
+    gl_.glProgramUniform1i(program, uniforms.quads, quads);
+    gl_.glProgramUniform1f(program, uniforms.maxPointSize, maxPointSize_);
+    gl_.glProgramUniform1i(program, uniforms.hzbTest, 0);
+}
+
+void SphereRenderer::beginCountingShaded() {
+    if (timeStages_)
+        gl_.glBeginQuery(GL_CLIPPING_OUTPUT_PRIMITIVES, shadedQuery_);
+}
+
+void SphereRenderer::endCountingShaded(bool quads) {
+    if (!timeStages_) {
+        statistics_.spheresShaded.reset();
+        return;
+    }
+    gl_.glEndQuery(GL_CLIPPING_OUTPUT_PRIMITIVES);
+    GLuint64 primitives = 0;
+    gl_.glGetQueryObjectui64v(shadedQuery_, GL_QUERY_RESULT, &primitives);
+    // Culled spheres lie outside the clip volume; a quad is two triangles.
+    statistics_.spheresShaded = std::size_t(quads ? primitives / 2 : primitives);
+}
+
+double SphereRenderer::stageMilliseconds(std::int64_t& since) {
+    if (!timeStages_)
+        return 0.0;
+    gl_.glFinish();
+    const std::int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                 std::chrono::steady_clock::now().time_since_epoch())
+                                 .count();
+    const double milliseconds = 1e-6 * double(now - since);
+    since = now;
+    return milliseconds;
 }
 
 void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
     const std::size_t n = count();
     if (n == 0)
         return;
-    const glm::dmat4 modelView = camera.viewMatrix() * glm::translate(glm::dmat4(1.0), offset);
-    const glm::dmat4 projection = camera.projectionMatrix();
-    const glm::mat4 mv(modelView), p(projection);
     const bool quads = mayExceedPointSize(camera, offset);
-    const GLuint id = program_->programId();
-
-    gl_.glUseProgram(id);
-    gl_.glProgramUniformMatrix4fv(id, uniforms_.modelView, 1, GL_FALSE, glm::value_ptr(mv));
-    gl_.glProgramUniformMatrix4fv(id, uniforms_.projection, 1, GL_FALSE, glm::value_ptr(p));
-    gl_.glProgramUniform2f(id, uniforms_.viewportSize, float(camera.viewportWidth()),
-                           float(camera.viewportHeight()));
-    gl_.glProgramUniform1i(id, uniforms_.orthographic,
-                           camera.projection() == Projection::Orthographic);
-    gl_.glProgramUniform1i(id, uniforms_.quads, quads);
-    gl_.glProgramUniform1f(id, uniforms_.maxPointSize, maxPointSize_);
+    setViewUniforms(program_->programId(), uniforms_, camera, offset, quads);
     setSampleUniforms();
 
     gl_.glEnable(GL_DEPTH_TEST);
@@ -204,9 +256,15 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
     gl_.glDepthMask(GL_TRUE);
     gl_.glDisable(GL_BLEND);
     gl_.glEnable(GL_PROGRAM_POINT_SIZE);
+    std::int64_t since = 0;
+    stageMilliseconds(since);
     if (culling_ && cells_.cells().size() > 1 && n == cells_.order().size()) {
+        setViewUniforms(occluderProgram_->programId(), occluderUniforms_, camera, offset, quads);
         drawCulled(camera, offset, quads);
     } else {
+        gl_.glUseProgram(program_->programId());
+        statistics_ = {1, 1, n, 0, {}, {}};
+        beginCountingShaded();
         if (quads) {
             gl_.glBindVertexArray(quadArray_);
             gl_.glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
@@ -214,58 +272,147 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
             gl_.glBindVertexArray(pointArray_);
             gl_.glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
         }
-        statistics_ = {1, 1, n};
+        endCountingShaded(quads);
+        statistics_.milliseconds.shading = stageMilliseconds(since);
     }
     gl_.glBindVertexArray(0);
     gl_.glUseProgram(0);
 }
 
-void SphereRenderer::drawCells(std::span<const std::uint32_t> cells, bool quads) {
+void SphereRenderer::drawCells(std::span<const std::uint32_t> cells, bool quads,
+                               std::span<const GLuint> queries) {
     if (cells.empty())
         return;
     const std::vector<SphereCells::Cell>& all = cells_.cells();
-    if (quads) {
-        gl_.glBindVertexArray(quadArray_);
-        for (const std::uint32_t c : cells)
-            gl_.glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4,
-                                                  static_cast<GLsizei>(all[c].count), all[c].first);
+    gl_.glBindVertexArray(quads ? quadArray_ : pointArray_);
+    if (!quads && queries.empty()) {
+        std::vector<GLint> firsts;
+        std::vector<GLsizei> counts;
+        for (const std::uint32_t c : cells) {
+            firsts.push_back(static_cast<GLint>(all[c].first));
+            counts.push_back(static_cast<GLsizei>(all[c].count));
+        }
+        gl_.glMultiDrawArrays(GL_POINTS, firsts.data(), counts.data(),
+                              static_cast<GLsizei>(cells.size()));
         return;
     }
-    std::vector<GLint> firsts;
-    std::vector<GLsizei> counts;
-    for (const std::uint32_t c : cells) {
-        firsts.push_back(static_cast<GLint>(all[c].first));
-        counts.push_back(static_cast<GLsizei>(all[c].count));
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const SphereCells::Cell& cell = all[cells[k]];
+        if (!queries.empty())
+            gl_.glBeginQuery(GL_ANY_SAMPLES_PASSED, queries[k]);
+        if (quads)
+            gl_.glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4,
+                                                  static_cast<GLsizei>(cell.count), cell.first);
+        else
+            gl_.glDrawArrays(GL_POINTS, static_cast<GLint>(cell.first),
+                             static_cast<GLsizei>(cell.count));
+        if (!queries.empty())
+            gl_.glEndQuery(GL_ANY_SAMPLES_PASSED);
     }
-    gl_.glBindVertexArray(pointArray_);
-    gl_.glMultiDrawArrays(GL_POINTS, firsts.data(), counts.data(),
-                          static_cast<GLsizei>(cells.size()));
+}
+
+std::vector<std::uint32_t> SphereRenderer::queryBoxes(const Camera& camera,
+                                                      const glm::dvec3& offset,
+                                                      std::span<const std::uint32_t> cells) {
+    const std::vector<SphereCells::Cell>& all = cells_.cells();
+    if (boxQueries_.size() < cells.size()) {
+        const std::size_t had = boxQueries_.size();
+        boxQueries_.resize(cells.size());
+        gl_.glGenQueries(static_cast<GLsizei>(boxQueries_.size() - had), boxQueries_.data() + had);
+    }
+    const glm::mat4 mvp(camera.projectionMatrix() * camera.viewMatrix() *
+                        glm::translate(glm::dmat4(1.0), offset));
+    const GLuint boxId = cellBoxProgram_->programId();
+    gl_.glUseProgram(boxId);
+    gl_.glProgramUniformMatrix4fv(boxId, cellBoxUniforms_.modelViewProjection, 1, GL_FALSE,
+                                  glm::value_ptr(mvp));
+    gl_.glDepthMask(GL_FALSE);
+    gl_.glDepthFunc(GL_LEQUAL); // a box face may touch an occluder: still counts as seen
+    // Only the faces towards the eye (wound counter-clockwise seen from outside): the back
+    // faces lie behind them and cannot pass where the front ones fail.
+    gl_.glEnable(GL_CULL_FACE);
+    gl_.glCullFace(GL_BACK);
+    gl_.glFrontFace(GL_CCW);
+    gl_.glBindVertexArray(pointArray_); // any VAO: the box shader reads no attributes
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const SphereCells::Cell& cell = all[cells[k]];
+        gl_.glProgramUniform3fv(boxId, cellBoxUniforms_.low, 1, glm::value_ptr(cell.low));
+        gl_.glProgramUniform3fv(boxId, cellBoxUniforms_.high, 1, glm::value_ptr(cell.high));
+        gl_.glBeginQuery(GL_ANY_SAMPLES_PASSED, boxQueries_[k]);
+        gl_.glDrawArrays(GL_TRIANGLES, 0, 36);
+        gl_.glEndQuery(GL_ANY_SAMPLES_PASSED);
+    }
+    gl_.glDisable(GL_CULL_FACE);
+    gl_.glDepthMask(GL_TRUE);
+    gl_.glDepthFunc(GL_LESS);
+    std::vector<std::uint32_t> seen;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        GLuint passed = 0;
+        gl_.glGetQueryObjectuiv(boxQueries_[k], GL_QUERY_RESULT, &passed);
+        if (passed != 0)
+            seen.push_back(cells[k]);
+    }
+    return seen;
+}
+
+void SphereRenderer::resolveVisibleCells() {
+    for (std::size_t k = 0; k < queriedCells_.size(); ++k) {
+        GLuint passed = 0;
+        gl_.glGetQueryObjectuiv(queries_[k], GL_QUERY_RESULT, &passed);
+        visibleCells_[queriedCells_[k]] = passed != 0;
+    }
+    queriedCells_.clear();
 }
 
 void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, bool quads) {
+    resolveVisibleCells();
     const std::vector<SphereCells::Cell>& cells = cells_.cells();
-    // Boxes cut by the near plane cannot answer a query (their front is clipped away):
-    // such cells are always drawn.
-    const glm::dvec3 eye = camera.eye(), forward = camera.forward();
-    const double nearEnough = 1.001 * camera.nearPlane();
-    const auto nearEye = [&](const SphereCells::Cell& cell) {
-        double depth = std::numeric_limits<double>::infinity();
+    const glm::dmat4 modelViewProjection =
+        camera.projectionMatrix() * camera.viewMatrix() * glm::translate(glm::dmat4(1.0), offset);
+    const glm::dvec2 viewportSize(camera.viewportWidth(), camera.viewportHeight());
+    // Window rectangle and nearest window depth of a cell's box; nullopt when the box
+    // reaches the eye plane, where its projection is unbounded.
+    struct Footprint {
+        glm::dvec2 low, high;
+        double nearestDepth;
+    };
+    const auto footprint = [&](const SphereCells::Cell& cell) -> std::optional<Footprint> {
+        Footprint f{glm::dvec2(std::numeric_limits<double>::infinity()),
+                    glm::dvec2(-std::numeric_limits<double>::infinity()),
+                    std::numeric_limits<double>::infinity()};
         for (int i = 0; i < 8; ++i) {
-            const glm::dvec3 corner(i & 1 ? cell.high.x : cell.low.x,
-                                    i & 2 ? cell.high.y : cell.low.y,
-                                    i & 4 ? cell.high.z : cell.low.z);
-            depth = std::min(depth, glm::dot(corner + offset - eye, forward));
+            const glm::dvec4 clip =
+                modelViewProjection * glm::dvec4(i & 1 ? cell.high.x : cell.low.x,
+                                                 i & 2 ? cell.high.y : cell.low.y,
+                                                 i & 4 ? cell.high.z : cell.low.z, 1.0);
+            if (!(clip.w > 0.0))
+                return std::nullopt;
+            const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+            const glm::dvec2 window = (0.5 * glm::dvec2(ndc) + 0.5) * viewportSize;
+            f.low = glm::min(f.low, window);
+            f.high = glm::max(f.high, window);
+            f.nearestDepth = std::min(f.nearestDepth, 0.5 * ndc.z + 0.5);
         }
-        return depth < nearEnough;
+        return f;
     };
-    const auto depthOf = [&](const SphereCells::Cell& cell) {
-        return glm::dot(0.5 * glm::dvec3(cell.low + cell.high) + offset - eye, forward);
-    };
-    // Without cells seen before (the first frame, a new grid) the nearest quarter of the
-    // cells' depth range stands in: on dense data they hide most of the rest.
+    // Cells in front of the near plane, even in part, are always drawn: their spheres may
+    // be cut open there, and occluders do not stand for what the cut reveals.
+    std::vector<std::optional<Footprint>> footprints;
+    footprints.reserve(cells.size());
+    for (const SphereCells::Cell& cell : cells) {
+        std::optional<Footprint> f = footprint(cell);
+        footprints.push_back(f && f->nearestDepth > 0.0 ? f : std::nullopt);
+    }
+    // Without cells seen before (the first frame, a new grid, everything out of view) the
+    // nearest quarter of the cells' depth range stands in: on dense data they hide most
+    // of the rest.
     const bool cold = std::none_of(cells.begin(), cells.end(), [&](const SphereCells::Cell& c) {
         return visibleCells_[c.id] != 0;
     });
+    const glm::dvec3 eye = camera.eye(), forward = camera.forward();
+    const auto depthOf = [&](const SphereCells::Cell& cell) {
+        return glm::dot(0.5 * glm::dvec3(cell.low + cell.high) + offset - eye, forward);
+    };
     double seedDepth = -std::numeric_limits<double>::infinity();
     if (cold) {
         double nearest = std::numeric_limits<double>::infinity();
@@ -276,64 +423,76 @@ void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, 
         }
         seedDepth = nearest + 0.25 * (farthest - nearest);
     }
-    std::vector<char> near(cells.size(), 0), drawn(cells.size(), 0);
-    std::vector<std::uint32_t> first;
+    std::vector<std::uint32_t> occluders;
+    std::size_t occluderSpheres = 0;
     for (std::uint32_t c = 0; c < cells.size(); ++c) {
-        near[c] = nearEye(cells[c]);
-        if (visibleCells_[cells[c].id] || near[c] || depthOf(cells[c]) <= seedDepth) {
-            drawn[c] = 1;
-            first.push_back(c);
+        if (visibleCells_[cells[c].id] || !footprints[c] || depthOf(cells[c]) <= seedDepth) {
+            occluders.push_back(c);
+            occluderSpheres += cells[c].count;
         }
     }
-    // 1. What was seen last frame (or the seed), fully shaded: most of this frame's occluders.
-    drawCells(first, quads);
+    GLint target = 0;
+    gl_.glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    GLint viewport[4] = {};
+    gl_.glGetIntegerv(GL_VIEWPORT, viewport);
+    if (!pyramid_)
+        pyramid_ = std::make_unique<DepthPyramid>(gl_);
+    std::int64_t since = 0;
+    stageMilliseconds(since);
+    Statistics::StageTimes& times = statistics_.milliseconds;
 
-    // 2. Every cell's box against that depth, writing nothing.
-    const glm::mat4 mvp(camera.projectionMatrix() * camera.viewMatrix() *
-                        glm::translate(glm::dmat4(1.0), offset));
-    const GLuint boxId = cellBoxProgram_->programId();
-    gl_.glUseProgram(boxId);
-    gl_.glProgramUniformMatrix4fv(boxId, cellBoxUniforms_.modelViewProjection, 1, GL_FALSE,
-                                  glm::value_ptr(mvp));
-    gl_.glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    gl_.glDepthMask(GL_FALSE);
-    gl_.glDepthFunc(GL_LEQUAL); // a box face may touch a sphere: still counts as seen
-    // Only the faces towards the eye (wound counter-clockwise seen from outside): the back
-    // faces lie behind them and cannot pass where the front ones fail.
-    gl_.glEnable(GL_CULL_FACE);
-    gl_.glCullFace(GL_BACK);
-    gl_.glFrontFace(GL_CCW);
-    gl_.glBindVertexArray(pointArray_); // any VAO: the box shader reads no attributes
+    // 1. What was seen last frame (or the seed) as occluders, their depth pyramid, and
+    // every cell's box against a coarse level of it.
+    pyramid_->beginOccluders(camera.viewportWidth(), camera.viewportHeight(), sampleCount_);
+    gl_.glUseProgram(occluderProgram_->programId());
+    drawCells(occluders, quads, {});
+    times.occluders = stageMilliseconds(since);
+    pyramid_->build();
+    const DepthPyramidLevel coarse = pyramid_->readLevel(kCellTestTexels);
+    times.pyramid = stageMilliseconds(since);
+    // The rectangle test is cheap but coarse (a box seen obliquely fills a fraction of its
+    // rectangle, at its nearest depth throughout): what it leaves, the box queries decide.
+    std::vector<std::uint32_t> unproven, candidates;
     for (std::uint32_t c = 0; c < cells.size(); ++c) {
-        gl_.glProgramUniform3fv(boxId, cellBoxUniforms_.low, 1, glm::value_ptr(cells[c].low));
-        gl_.glProgramUniform3fv(boxId, cellBoxUniforms_.high, 1, glm::value_ptr(cells[c].high));
-        gl_.glBeginQuery(GL_ANY_SAMPLES_PASSED, queries_[c]);
-        gl_.glDrawArrays(GL_TRIANGLES, 0, 36);
-        gl_.glEndQuery(GL_ANY_SAMPLES_PASSED);
+        visibleCells_[cells[c].id] = 0; // until this frame's queries say otherwise
+        const std::optional<Footprint>& f = footprints[c];
+        if (!f)
+            candidates.push_back(c);
+        else if (!coarse.hides(f->low, f->high, f->nearestDepth))
+            unproven.push_back(c);
     }
-    gl_.glDisable(GL_CULL_FACE);
-    gl_.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    gl_.glDepthMask(GL_TRUE);
-    gl_.glDepthFunc(GL_LESS);
-
-    // 3. The cells that came into view.
-    std::vector<std::uint32_t> second;
+    const std::vector<std::uint32_t> seen = queryBoxes(camera, offset, unproven);
+    candidates.insert(candidates.end(), seen.begin(), seen.end());
     std::size_t spheres = 0;
-    for (std::uint32_t c = 0; c < cells.size(); ++c) {
-        GLuint seen = 0;
-        gl_.glGetQueryObjectuiv(queries_[c], GL_QUERY_RESULT, &seen);
-        // A cell drawn but hidden now is dropped next frame.
-        visibleCells_[cells[c].id] = seen != 0 || near[c];
-        if (seen != 0 && !drawn[c]) {
-            second.push_back(c);
-            drawn[c] = 1;
-        }
-        if (drawn[c])
-            spheres += cells[c].count;
+    for (const std::uint32_t c : candidates)
+        spheres += cells[c].count;
+    times.cells = stageMilliseconds(since);
+
+    // 2. Those cells, sphere by sphere against the pyramid, each in an occlusion query
+    // that tells the next frame which cells showed anything.
+    gl_.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
+    gl_.glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    const GLuint id = program_->programId();
+    gl_.glUseProgram(id);
+    gl_.glProgramUniform1i(id, uniforms_.hzbTest, 1);
+    gl_.glBindTextureUnit(kPyramidUnit, pyramid_->pyramidTexture());
+    if (queries_.size() < candidates.size()) {
+        const std::size_t had = queries_.size();
+        queries_.resize(candidates.size());
+        gl_.glGenQueries(static_cast<GLsizei>(queries_.size() - had), queries_.data() + had);
     }
-    gl_.glUseProgram(program_->programId());
-    drawCells(second, quads);
-    statistics_ = {cells.size(), first.size() + second.size(), spheres};
+    beginCountingShaded();
+    drawCells(candidates, quads, std::span(queries_).first(candidates.size()));
+    endCountingShaded(quads);
+    for (const std::uint32_t c : candidates)
+        queriedCells_.push_back(cells[c].id);
+    gl_.glBindTextureUnit(kPyramidUnit, 0);
+    gl_.glProgramUniform1i(id, uniforms_.hzbTest, 0);
+    times.shading = stageMilliseconds(since);
+    statistics_.cells = cells.size();
+    statistics_.cellsDrawn = candidates.size();
+    statistics_.spheresDrawn = spheres;
+    statistics_.occluderSpheres = occluderSpheres;
 }
 
 } // namespace coalesce::views::render

@@ -4,17 +4,24 @@
 // to the eye). Buffers are rewritten only through setSpheres() / setColours(). Needs the
 // current 4.5 core context in every call, including the destructor; GUI thread.
 //
-// With occlusion culling on (DESIGN.md §4) the spheres are drawn by grid cell: first the
-// cells seen in the previous frame, then an occlusion query of every cell's box against
-// that depth, then the cells that came into view. A cell with any visible sphere has a
-// visible box, so the image is the same as without culling; hidden cells cost a box.
+// With occlusion culling on (DESIGN.md §4) the spheres are binned into grid cells and each
+// frame goes in two stages. (1) The cells that showed anything in the previous frame are
+// drawn as depth-only occluders into a private target with the view's samples, a
+// max-depth pyramid is built from it, and every cell's box is tested against a fine level
+// of the pyramid on the CPU, then, where that cannot prove it hidden, by an occlusion
+// query. (2) The cells not proven hidden are drawn, each sphere first tested against the
+// pyramid in the vertex shader and each cell inside an occlusion query whose result picks
+// the next frame's occluders. Occluders cover exactly what the spheres they stand for
+// cover, at the same depth, so the image is the same as without culling.
 
+#include "views/render/DepthPyramid.h"
 #include "views/render/SphereCells.h"
 
 #include <QOpenGLFunctions_4_5_Core>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -46,26 +53,58 @@ public:
     bool culling() const { return culling_; }
     // What the last draw() did.
     struct Statistics {
-        std::size_t cells = 0;        // non-empty grid cells (1 without culling)
-        std::size_t cellsDrawn = 0;   // of them drawn
-        std::size_t spheresDrawn = 0; // sent to the rasteriser
+        std::size_t cells = 0;           // non-empty grid cells (1 without culling)
+        std::size_t cellsDrawn = 0;      // of them drawn
+        std::size_t spheresDrawn = 0;    // sent to the shading pass
+        std::size_t occluderSpheres = 0; // drawn as occluders (culling only)
+        // Of spheresDrawn, those that passed the pyramid and the view's bounds; counted only
+        // when stages are timed (a pipeline statistics query).
+        std::optional<std::size_t> spheresShaded;
+        // Milliseconds per stage, when timed: occluders, depth pyramid (with the read
+        // back of its coarse level), cell tests, shading pass (the whole draw without culling).
+        struct StageTimes {
+            double occluders = 0.0, pyramid = 0.0, cells = 0.0, shading = 0.0;
+        } milliseconds;
     };
     const Statistics& statistics() const { return statistics_; }
+    // Waits for the GPU after each stage to time it (slower: for the statistics overlay).
+    void setTimeStages(bool on) { timeStages_ = on; }
 
     // Draws with depth test and depth writes into the bound framebuffer.
     void draw(const Camera& camera, const glm::dvec3& offset);
 
 private:
+    struct Uniforms {
+        GLint modelView, projection, viewportSize, orthographic, quads, maxPointSize, sampleCount,
+            sampleOffsets, hzbTest;
+    };
+    static Uniforms lookUpUniforms(QOpenGLFunctions_4_5_Core& gl, GLuint program);
     bool mayExceedPointSize(const Camera& camera, const glm::dvec3& offset) const;
+    void setViewUniforms(GLuint program, const Uniforms& uniforms, const Camera& camera,
+                         const glm::dvec3& offset, bool quads);
     void setSampleUniforms();
-    // The spheres of `cells` (indices into cells_.cells()), with the sphere program bound.
-    void drawCells(std::span<const std::uint32_t> cells, bool quads);
+    // The spheres of `cells` (indices into cells_.cells()), with a sphere program bound;
+    // each cell inside an occlusion query of `queries` (same length) unless that is empty.
+    void drawCells(std::span<const std::uint32_t> cells, bool quads,
+                   std::span<const GLuint> queries);
     void drawCulled(const Camera& camera, const glm::dvec3& offset, bool quads);
+    // Of `cells`, those whose box shows a sample against the bound depth (occlusion queries).
+    std::vector<std::uint32_t> queryBoxes(const Camera& camera, const glm::dvec3& offset,
+                                          std::span<const std::uint32_t> cells);
+    // The last culled draw's query results into visibleCells_.
+    void resolveVisibleCells();
+    // Milliseconds since `since` after the GPU finished, when timing stages; 0 otherwise.
+    double stageMilliseconds(std::int64_t& since);
     void uploadColours();
+    // Around the shading pass: counts the spheres that leave the clipper when timing.
+    void beginCountingShaded();
+    void endCountingShaded(bool quads);
 
     QOpenGLFunctions_4_5_Core& gl_;
     std::unique_ptr<QOpenGLShaderProgram> program_;
+    std::unique_ptr<QOpenGLShaderProgram> occluderProgram_; // variant OCCLUDER_DEPTH
     std::unique_ptr<QOpenGLShaderProgram> cellBoxProgram_;
+    std::unique_ptr<DepthPyramid> pyramid_; // made on the first culled draw
     GLuint sphereBuffer_ = 0;
     GLuint colourBuffer_ = 0;
     GLuint pointArray_ = 0; // one vertex per sphere
@@ -73,19 +112,22 @@ private:
     std::size_t sphereCount_ = 0;
     std::size_t colourCount_ = 0;
     float maxPointSize_ = 1.0f;
+    int sampleCount_ = 0; // of the framebuffer drawn into, as of the last draw()
 
     bool culling_ = false;
-    SphereCells cells_;                  // the spheres in the buffer are in cells_.order()
-    std::vector<char> visibleCells_;     // per grid cell (Cell::id), seen in the previous frame
-    std::vector<GLuint> queries_;        // one occlusion query per non-empty cell
-    std::vector<std::uint32_t> colours_; // as given, in the caller's sphere order
+    bool timeStages_ = false;
+    SphereCells cells_;              // the spheres in the buffer are in cells_.order()
+    std::vector<char> visibleCells_; // per grid cell (Cell::id), seen in the previous frame
+    std::vector<GLuint> queries_;    // occlusion queries, one per cell drawn
+    std::vector<GLuint> boxQueries_; // occlusion queries of cell boxes
+    std::vector<std::uint32_t> queriedCells_; // grid cell of queries_[k], until resolved
+    GLuint shadedQuery_ = 0;                  // primitives the clipper passes, when timing
+    std::vector<std::uint32_t> colours_;      // as given, in the caller's sphere order
 
     Statistics statistics_;
 
-    struct Uniforms {
-        GLint modelView, projection, viewportSize, orthographic, quads, maxPointSize, sampleCount,
-            sampleOffsets;
-    } uniforms_{};
+    Uniforms uniforms_{};
+    Uniforms occluderUniforms_{};
     struct CellBoxUniforms {
         GLint modelViewProjection, low, high;
     } cellBoxUniforms_{};
