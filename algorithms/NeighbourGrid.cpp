@@ -2,12 +2,12 @@
 
 #include "model/data/Error.h"
 #include "model/data/HugePages.h"
+#include "model/data/Slices.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <sched.h>
 #include <thread>
 
 namespace coalesce::algorithms {
@@ -28,26 +28,8 @@ std::string number(double v) {
     return buffer;
 }
 
-// Cores this process may run on: honours taskset and container CPU sets, which
-// std::thread::hardware_concurrency() ignores.
-unsigned usableCores() {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0)
-        return static_cast<unsigned>(CPU_COUNT(&set));
-    return std::max(1u, std::thread::hardware_concurrency());
-}
-
 unsigned automaticThreads(std::size_t particles) {
-    return particles < kParallelThreshold ? 1 : usableCores();
-}
-
-// Runs body(first, end) on `threads` consecutive slices of [0, n), one thread each.
-template <typename Body> void inSlices(std::size_t n, unsigned threads, const Body& body) {
-    std::vector<std::jthread> workers;
-    for (unsigned t = 1; t < threads; ++t)
-        workers.emplace_back([&, t] { body(n * t / threads, n * (t + 1) / threads); });
-    body(0, n / threads);
+    return particles < kParallelThreshold ? 1 : model::usableCores();
 }
 
 } // namespace
@@ -148,7 +130,7 @@ NeighbourGrid::NeighbourGrid(const model::Box& box, std::span<const glm::dvec3> 
     model::resizeWithHugePages(rowOf, n);
     model::resizeWithHugePages(xOf, n);
     const unsigned workers = automaticThreads(n);
-    inSlices(n, workers, [&](std::size_t first, std::size_t end) {
+    model::inSlices(n, workers, [&](std::size_t first, std::size_t end, unsigned) {
         for (std::size_t i = first; i < end; ++i) {
             glm::dvec3 f = inverse * (positions[i] - origin);
             glm::ivec3 c;
@@ -195,7 +177,7 @@ NeighbourGrid::NeighbourGrid(const model::Box& box, std::span<const glm::dvec3> 
     }
     model::resizeWithHugePages(sorted_, n);
     model::resizeWithHugePages(x_, n);
-    inSlices(n, workers, [&](std::size_t first, std::size_t end) {
+    model::inSlices(n, workers, [&](std::size_t first, std::size_t end, unsigned) {
         for (std::size_t k = first; k < end; ++k) {
             sorted_[k] = positions[particles_[k]];
             x_[k] = xOf[particles_[k]];

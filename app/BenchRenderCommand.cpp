@@ -30,14 +30,15 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: coalesce bench render --spheres N [--size WxH] [--frames F] [--scene random|crystal]\n"
-    "                             [--culling on|off] [--image FILE.png]\n"
+    "                             [--culling on|off] [--ao] [--image FILE.png]\n"
     "  renders N spheres offscreen (default 1280x720, 20 frames after one warm-up frame) and\n"
     "  prints one JSON line: ms_median, ms_min, ms_max per frame, t_first_ms, n, gl_renderer.\n"
     "  random: N uniform random centres in the unit cube (seed 1), radius 0.5 N^(-1/3), as\n"
     "  ParaView's pv_render.py; crystal: a simple cubic block of N sites filling the unit cube,\n"
     "  spheres touching. The camera looks face-on, fitted to the cube, and orbits 1 degree per\n"
     "  frame; each frame ends with glFinish; --image saves the last one. --culling on draws\n"
-    "  with occlusion culling. Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
+    "  with occlusion culling, --ao with ambient occlusion (the view's default settings).\n"
+    "  Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
 
 enum class Scene { Random, Crystal };
 
@@ -48,7 +49,8 @@ struct BenchOptions {
     int frames = 20;
     Scene scene = Scene::Random;
     bool culling = false;
-    std::string image; // the last frame as an image file, when not empty
+    bool ambientOcclusion = false; // with the application's default settings
+    std::string image;             // the last frame as an image file, when not empty
 };
 
 model::Error badValue(const std::string& option, const std::string& value, const std::string& why) {
@@ -59,22 +61,21 @@ BenchOptions parseOptions(const std::vector<std::string>& arguments) {
     BenchOptions options;
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& a = arguments[i];
-        if (a == "--ao")
-            throw model::Error("--ao is not available yet: ambient occlusion comes with the 3D "
-                               "view's next steps",
-                               model::ErrorContext::inFile({}, a));
+        if (a == "--ao") {
+            options.ambientOcclusion = true;
+            continue;
+        }
         if (i + 1 >= arguments.size())
             throw model::Error("option " + a + " needs a value\n\n" + kUsage);
         const std::string& v = arguments[++i];
         if (a == "--spheres") {
-            if (!parseWholeNumber(v, options.spheres) || options.spheres == 0 ||
+            if (!parseNumber(v, options.spheres) || options.spheres == 0 ||
                 options.spheres > 1'000'000'000)
                 throw badValue(a, v, "expects a number of spheres from 1 to 10^9");
         } else if (a == "--size") {
             std::tie(options.width, options.height) = parseImageSize(a, v);
         } else if (a == "--frames") {
-            if (!parseWholeNumber(v, options.frames) || options.frames < 1 ||
-                options.frames > 100000)
+            if (!parseNumber(v, options.frames) || options.frames < 1 || options.frames > 100000)
                 throw badValue(a, v, "expects a number of frames from 1 to 100000");
         } else if (a == "--scene") {
             if (v == "random")
@@ -184,6 +185,10 @@ int benchRender(const BenchOptions& options) {
     renderer.setCulling(options.culling);
     renderer.setSpheres(spheres);
     renderer.setColours(colours);
+    if (options.ambientOcclusion)
+        renderer.setOcclusionVolume(
+            views::render::OcclusionVolume(spheres, glm::vec3(0.0f), glm::vec3(1.0f),
+                                           views::render::AmbientOcclusionSettings{}.resolution));
     const auto drawFrame = [&] {
         gl->glViewport(0, 0, options.width, options.height);
         gl->glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
@@ -241,7 +246,7 @@ int benchRender(const BenchOptions& options) {
           {"pyramid", centi(statistics.milliseconds.pyramid)},
           {"cells", centi(statistics.milliseconds.cells)},
           {"shading", centi(statistics.milliseconds.shading)}}},
-        {"ao", false},
+        {"ao", options.ambientOcclusion},
         {"gl_renderer", glString(GL_RENDERER)},
         {"gl_version", glString(GL_VERSION)}};
     // Driver strings need not be UTF-8: replaced rather than refused.

@@ -16,6 +16,7 @@ target_compile_definitions(coalesce_cli PRIVATE COALESCE_VERSION="${PROJECT_VERS
 # A library too, so the GUI test drives the same window the executable shows.
 qt_add_resources(COALESCE_APP_RESOURCES app.qrc ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 add_library(coalesce_gui STATIC
+    AmbientOcclusionDialog.cpp
     AnalysisResultsController.cpp
     BenchRenderCommand.cpp
     ClusterAnalysisController.cpp

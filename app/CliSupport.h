@@ -26,8 +26,9 @@ void runWithProgress(const std::string& label,
 // kExitError, model::Cancelled into kExitCancelled.
 int guarded(const std::function<int()>& command);
 
-// A number exactly as written: no trailing characters, no sign where T is unsigned.
-template <typename T> bool parseWholeNumber(const std::string& text, T& out) {
+// A number exactly as written: no trailing characters, no sign where T is unsigned, no
+// fraction where T is integral.
+template <typename T> bool parseNumber(const std::string& text, T& out) {
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
     return ec == std::errc() && end == text.data() + text.size();
 }

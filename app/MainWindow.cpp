@@ -1,5 +1,6 @@
 #include "app/MainWindow.h"
 
+#include "app/AmbientOcclusionDialog.h"
 #include "app/AnalysisResultsController.h"
 #include "app/ClusterAnalysisController.h"
 #include "app/JobStatusWidget.h"
@@ -247,6 +248,25 @@ void MainWindow::createActions() {
     cullingAction_->setStatusTip(
         tr("Skip grid cells hidden behind others: the same image, faster on dense data"));
     connect(cullingAction_, &QAction::toggled, view_, &views::ParticleView::setOcclusionCulling);
+    ambientOcclusionAction_ = new QAction(tr("&Ambient Occlusion"), this);
+    ambientOcclusionAction_->setObjectName("ambientOcclusionAction");
+    ambientOcclusionAction_->setCheckable(true);
+    ambientOcclusionAction_->setStatusTip(
+        tr("Darken what dense surroundings shut in: shows cavities and depth"));
+    connect(ambientOcclusionAction_, &QAction::toggled, this, [this](bool on) {
+        views::render::AmbientOcclusionSettings settings = view_->ambientOcclusion();
+        settings.enabled = on;
+        view_->setAmbientOcclusion(settings);
+    });
+    ambientOcclusionSettingsAction_ = new QAction(tr("Ambient Occlusion &Settings…"), this);
+    ambientOcclusionSettingsAction_->setObjectName("ambientOcclusionSettingsAction");
+    connect(ambientOcclusionSettingsAction_, &QAction::triggered, this, [this] {
+        auto* dialog = new AmbientOcclusionDialog(view_->ambientOcclusion(), this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        connect(dialog, &QDialog::accepted, this,
+                [this, dialog] { view_->setAmbientOcclusion(dialog->settings()); });
+        dialog->open();
+    });
     statisticsAction_ = new QAction(tr("Rendering &Statistics"), this);
     statisticsAction_->setCheckable(true);
     statisticsAction_->setStatusTip(tr("Show what each frame draws and how long it takes"));
@@ -287,6 +307,8 @@ void MainWindow::createMenus() {
     view->addAction(boxAxesAction_);
     view->addAction(showLegendAction_);
     view->addAction(cullingAction_);
+    view->addAction(ambientOcclusionAction_);
+    view->addAction(ambientOcclusionSettingsAction_);
     view->addAction(statisticsAction_);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -705,12 +727,13 @@ void MainWindow::syncViewActions() {
     projectionButton_->setIcon(projection->icon());
     projectionButton_->setText(projection->text().remove('&'));
     const QSignalBlocker box(showBoxAction_), axes(boxAxesAction_), legend(showLegendAction_),
-        culling(cullingAction_), statistics(statisticsAction_);
+        culling(cullingAction_), statistics(statisticsAction_), occlusion(ambientOcclusionAction_);
     showBoxAction_->setChecked(view_->showBox());
     boxAxesAction_->setChecked(view_->boxColouredByAxis());
     showLegendAction_->setChecked(view_->showLegend());
     cullingAction_->setChecked(view_->occlusionCulling());
     statisticsAction_->setChecked(view_->showStatistics());
+    ambientOcclusionAction_->setChecked(view_->ambientOcclusion().enabled);
 }
 
 void MainWindow::syncPlaybackClock() {

@@ -131,6 +131,8 @@ private:
     QAction* showLegendAction_ = nullptr;
     QAction* cullingAction_ = nullptr;
     QAction* statisticsAction_ = nullptr;
+    QAction* ambientOcclusionAction_ = nullptr;
+    QAction* ambientOcclusionSettingsAction_ = nullptr;
 
     QToolButton* projectionButton_ = nullptr;
     QComboBox* colourBy_ = nullptr;

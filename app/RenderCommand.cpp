@@ -17,11 +17,14 @@ namespace coalesce::app {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: coalesce render TRAJ --frame N --size WxH --out IMAGE [--colour-by COLUMN]\n"
+    "usage: coalesce render TRAJ --frame N --size WxH --out IMAGE [--colour-by COLUMN] [--ao]\n"
+    "                       [--ao-resolution CELLS] [--ao-strength S]\n"
     "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
     "  camera fitted to the data) and saves IMAGE (.png, .jpg, .bmp). --colour-by names a\n"
-    "  column or quantity as the colour menu does (e.g. vx, speed, c_pe). Needs OpenGL 4.5\n"
-    "  (an X server; xvfb-run works).\n";
+    "  column or quantity as the colour menu does (e.g. vx, speed, c_pe). --ao adds ambient\n"
+    "  occlusion: a density volume of CELLS along the data's longest axis (default 64, 4 to\n"
+    "  256) darkening by strength S (default 1, 0 to 10). Needs OpenGL 4.5 (an X server;\n"
+    "  xvfb-run works).\n";
 
 struct RenderOptions {
     std::string trajectory;
@@ -31,6 +34,7 @@ struct RenderOptions {
     int height = 0;
     std::string out;
     std::string colourBy;
+    views::render::AmbientOcclusionSettings ambientOcclusion;
 };
 
 model::Error usageError(const std::string& message, const std::string& field = {},
@@ -42,10 +46,10 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
     RenderOptions options;
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& a = arguments[i];
-        if (a == "--ao")
-            throw usageError("--ao is not available yet: ambient occlusion comes with the 3D "
-                             "view's next steps",
-                             a);
+        if (a == "--ao") {
+            options.ambientOcclusion.enabled = true;
+            continue;
+        }
         if (!a.starts_with("--")) {
             if (!options.trajectory.empty())
                 throw usageError("one trajectory only\n\n" + std::string(kUsage), "TRAJ", a);
@@ -56,7 +60,7 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
             throw usageError("option " + a + " needs a value\n\n" + kUsage);
         const std::string& v = arguments[++i];
         if (a == "--frame") {
-            if (!parseWholeNumber(v, options.frame))
+            if (!parseNumber(v, options.frame))
                 throw usageError("--frame expects a frame index from 0", a, v);
             options.frameGiven = true;
         } else if (a == "--size") {
@@ -65,6 +69,19 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
             options.out = v;
         } else if (a == "--colour-by") {
             options.colourBy = v;
+        } else if (a == "--ao-resolution") {
+            using views::render::OcclusionVolume;
+            int cells = 0;
+            if (!parseNumber(v, cells) || cells < OcclusionVolume::kMinResolution ||
+                cells > OcclusionVolume::kMaxResolution)
+                throw usageError("--ao-resolution expects 4 to 256 cells", a, v);
+            options.ambientOcclusion.resolution = cells;
+        } else if (a == "--ao-strength") {
+            double strength = 0.0;
+            if (!parseNumber(v, strength) || !(strength >= 0.0) ||
+                strength > views::render::AmbientOcclusionSettings::kMaxStrength)
+                throw usageError("--ao-strength expects a number from 0 to 10", a, v);
+            options.ambientOcclusion.strength = strength;
         } else {
             throw usageError("unknown option " + a + "\n\n" + kUsage);
         }
@@ -107,6 +124,7 @@ int render(const RenderOptions& options) {
     view.setFrame(frame);
     if (!options.colourBy.empty())
         view.setColouring(colouringNamed(options.colourBy, *frame, options.trajectory));
+    view.setAmbientOcclusion(options.ambientOcclusion);
     QString glError;
     QObject::connect(&view, &views::ParticleView::renderError,
                      [&](const QString& message) { glError = message; });

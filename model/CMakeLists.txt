@@ -13,6 +13,7 @@ add_library(coalesce_model STATIC
     data/ParticleFrame.cpp
     data/ParticleIdOrder.cpp
     data/HugePages.cpp
+    data/Slices.cpp
     data/ParticleTypes.cpp
     # io/ framework
     io/FormatRegistry.cpp

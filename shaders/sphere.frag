@@ -20,6 +20,12 @@ uniform vec2 viewportSize;
 uniform bool orthographic;
 uniform int sampleCount;         // of the framebuffer; ≤ 1 without multisampling
 uniform vec2 sampleOffsets[16];  // sample positions relative to the pixel centre, pixels
+// Object-space ambient occlusion (views/render/OcclusionVolume.h).
+uniform bool ambientOcclusion;
+layout(binding = 1) uniform sampler3D occlusion; // filled fraction of each cell
+uniform mat4 eyeToVolume;      // eye space → texture coordinates of the volume
+uniform float occlusionStep;   // half a cell: how far out from the surface to look
+uniform float occlusionStrength;
 
 out vec4 fragColour;
 
@@ -29,6 +35,16 @@ const float kAmbient = 0.2;
 const float kKey = 0.72;
 const float kFill = 0.18;
 const float kSpecular = 0.28;
+// With ambient occlusion the ambient and fill light carry more of the shading, or the
+// darkening of dense surroundings would hardly show under the key light.
+const float kOccludedAmbient = 0.45;
+const float kOccludedKey = 0.5;
+
+// 1 in the open, towards 0 deep inside dense matter.
+float ambientVisibility(vec3 hit, vec3 n) {
+    vec3 at = (eyeToVolume * vec4(hit + occlusionStep * n, 1.0)).xyz;
+    return clamp(1.0 - occlusionStrength * texture(occlusion, at).r, 0.0, 1.0);
+}
 
 void main() {
     vec2 ndc = gl_FragCoord.xy / viewportSize * 2.0 - 1.0;
@@ -86,8 +102,12 @@ void main() {
     h16 *= h16;
     h16 *= h16;
     float specular = key > 0.0 ? h16 * h16 * h16 : 0.0;
-    vec3 shaded = sphereColour * (kAmbient + kKey * key + kFill * fill) +
-                  kSpecular * sphereGloss * specular;
+    vec3 diffuse;
+    if (ambientOcclusion)
+        diffuse = vec3(ambientVisibility(hit, n) * (kOccludedAmbient + kFill * fill) + kOccludedKey * key);
+    else
+        diffuse = vec3(kAmbient + kKey * key + kFill * fill);
+    vec3 shaded = sphereColour * diffuse + kSpecular * sphereGloss * specular;
     fragColour = vec4(shaded, 1.0);
 #endif
 }

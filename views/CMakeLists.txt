@@ -12,6 +12,7 @@ add_library(coalesce_views STATIC
     render/DepthPyramid.cpp
     render/DepthPyramidLevel.cpp
     render/GlDebug.cpp
+    render/OcclusionVolume.cpp
     render/ShaderProgram.cpp
     render/SphereCells.cpp
     render/SphereRenderer.cpp

@@ -175,6 +175,14 @@ QString ParticleView::statisticsText() const {
     return text + tr(" · total %1 ms").arg(ms(sphereMilliseconds_));
 }
 
+void ParticleView::setAmbientOcclusion(const render::AmbientOcclusionSettings& settings) {
+    if (settings == ambientOcclusion_)
+        return;
+    ambientOcclusion_ = settings;
+    geometryDirty_ = true; // the volume is built from the uploaded spheres
+    update();
+}
+
 void ParticleView::setBackgroundColour(const QColor& colour) {
     background_ = colour;
     if (colouring_.usesClusters() && colouring_.vapour == VapourStyle::Dim) {
@@ -445,6 +453,13 @@ void ParticleView::uploadGeometry() {
                                shown ? radii[type] : 0.0f);
     }
     spheres_->setSpheres(spheres);
+    if (ambientOcclusion_.enabled && hasParticleBounds_)
+        spheres_->setOcclusionVolume(render::OcclusionVolume(
+            spheres, glm::vec3(particleLow_ - dataOffset_), glm::vec3(particleHigh_ - dataOffset_),
+            ambientOcclusion_.resolution));
+    else
+        spheres_->setOcclusionVolume({});
+    spheres_->setOcclusionStrength(float(ambientOcclusion_.strength));
 }
 
 void ParticleView::initializeGL() {

@@ -84,6 +84,10 @@ public:
     void setShowStatistics(bool show);
     bool showStatistics() const { return showStatistics_; }
     QString statisticsText() const;
+    // Object-space ambient occlusion (off by default): the density volume is rebuilt with
+    // the spheres, so each frame change costs a pass over them while it is on.
+    void setAmbientOcclusion(const render::AmbientOcclusionSettings& settings);
+    const render::AmbientOcclusionSettings& ambientOcclusion() const { return ambientOcclusion_; }
     void setBackgroundColour(const QColor& colour);
     QColor backgroundColour() const { return background_; }
 
@@ -158,6 +162,7 @@ private:
     bool boxColouredByAxis_ = true;
     bool showLegend_ = true;
     bool occlusionCulling_ = true;
+    render::AmbientOcclusionSettings ambientOcclusion_;
     bool showStatistics_ = false;
     double sphereMilliseconds_ = 0.0; // of the last paint, when timed
     QColor background_{QColor::fromRgbF(0.11f, 0.12f, 0.14f)};

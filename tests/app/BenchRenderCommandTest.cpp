@@ -80,6 +80,18 @@ TEST_F(BenchRenderCommand, TheLastFrameShowsTheCubeOfSpheresInTheMiddle) {
     EXPECT_LT(covered, 320 * 180 * 9 / 10);
 }
 
+TEST_F(BenchRenderCommand, AmbientOcclusionIsReportedAndDrawn) {
+    const QString plain = cache.filePath("plain.png"), occluded = cache.filePath("ao.png");
+    ASSERT_EQ(
+        run({"--spheres", "20000", "--size", "160x90", "--frames", "1", "--image", plain}).exitCode,
+        0);
+    const tests::ProcessResult r = run(
+        {"--spheres", "20000", "--size", "160x90", "--frames", "1", "--ao", "--image", occluded});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(lastJsonLine(r.out)["ao"].toBool()) << r.out.toStdString();
+    EXPECT_NE(QImage(plain), QImage(occluded));
+}
+
 TEST_F(BenchRenderCommand, BadOptionsAreUsageErrorsNamingTheOption) {
     const struct {
         QStringList arguments;
@@ -90,7 +102,6 @@ TEST_F(BenchRenderCommand, BadOptionsAreUsageErrorsNamingTheOption) {
         {{"--spheres", "10", "--frames", "-1"}, "--frames expects a number of frames"},
         {{"--spheres", "10", "--scene", "fcc"}, "--scene expects random or crystal"},
         {{"--spheres", "10", "--culling", "maybe"}, "--culling expects on or off"},
-        {{"--spheres", "10", "--ao"}, "--ao is not available yet"},
         {{"--size", "64x64"}, "--spheres is required"},
         {{"--spheres", "10", "--colour", "red"}, "unknown option --colour"},
     };

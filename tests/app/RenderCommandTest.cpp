@@ -55,6 +55,32 @@ TEST_F(RenderCommand, WritesTheFrameAtTheRequestedSize) {
     EXPECT_GT(coveredInTheMiddle(byVx), 320 * 180 / 9 / 4);
 }
 
+// Ambient occlusion darkens by density: at strength 3 no pixel is brighter than at
+// strength 0 (the same lighting, nothing occluded), many are darker, the outline is the same.
+TEST_F(RenderCommand, AmbientOcclusionDarkensByItsStrength) {
+    const QString open = cache.filePath("open.png"), occluded = cache.filePath("ao.png");
+    for (const auto& [file, strength] : {std::pair{open, "0"}, std::pair{occluded, "3"}}) {
+        const tests::ProcessResult r = run({kDemo, "--frame", "100", "--size", "320x180", "--out",
+                                            file, "--ao", "--ao-strength", strength});
+        ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    }
+    const QImage a(open), b(occluded);
+    ASSERT_EQ(a.size(), b.size());
+    const QRgb background = a.pixel(1, a.height() - 2);
+    int particlePixels = 0, darker = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            if (a.pixel(x, y) == background) {
+                EXPECT_EQ(b.pixel(x, y), background) << x << ", " << y;
+                continue;
+            }
+            ++particlePixels;
+            EXPECT_LE(qGray(b.pixel(x, y)), qGray(a.pixel(x, y)) + 1) << x << ", " << y;
+            darker += qGray(b.pixel(x, y)) + 2 < qGray(a.pixel(x, y));
+        }
+    EXPECT_GT(darker, particlePixels / 4) << darker << " of " << particlePixels;
+}
+
 TEST_F(RenderCommand, ErrorsNameTheOptionOrTheFile) {
     const QString out = cache.filePath("x.png");
     const tests::ProcessResult column =
@@ -78,7 +104,10 @@ TEST_F(RenderCommand, ErrorsNameTheOptionOrTheFile) {
          {QStringList{kDemo, "--frame", "0", "--size", "64x64"},
           QStringList{kDemo, "--frame", "x", "--size", "64x64", "--out", out},
           QStringList{kDemo, "--frame", "0", "--size", "0x64", "--out", out},
-          QStringList{kDemo, "--frame", "0", "--size", "64x64", "--out", out, "--ao"}}) {
+          QStringList{kDemo, "--frame", "0", "--size", "64x64", "--out", out, "--ao-resolution",
+                      "3"},
+          QStringList{kDemo, "--frame", "0", "--size", "64x64", "--out", out, "--ao-strength",
+                      "nan"}}) {
         const tests::ProcessResult r = run(arguments);
         EXPECT_EQ(r.exitCode, 2) << arguments.join(' ').toStdString() << "\n"
                                  << r.err.toStdString();

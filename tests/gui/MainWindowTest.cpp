@@ -26,6 +26,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSlider>
+#include <QSpinBox>
 #include <QTest>
 #include <QToolButton>
 #include <algorithm>
@@ -284,6 +285,27 @@ private Q_SLOTS:
         QCOMPARE(workbench_->frameMemoryBudget(), std::size_t(512) << 20);
         QCOMPARE(workbench_->currentDataSet()->frames().budgetBytes(), std::size_t(512) << 20);
         QCOMPARE(QSettings().value("frameMemory/budgetMiB").toInt(), 512);
+    }
+
+    void ambientOcclusionIsSwitchedAndSetInTheViewMenu() {
+        auto* toggle = window().findChild<QAction*>("ambientOcclusionAction");
+        QVERIFY(!view().ambientOcclusion().enabled && !toggle->isChecked());
+        window().findChild<QAction*>("ambientOcclusionSettingsAction")->trigger();
+        QDialog* dialog = nullptr;
+        QTRY_VERIFY((dialog = window().findChild<QDialog*>("ambientOcclusionDialog")) &&
+                    dialog->isVisible());
+        dialog->findChild<QSpinBox*>("aoResolution")->setValue(300); // clamped to the range
+        dialog->findChild<QDoubleSpinBox*>("aoStrength")->setValue(2.5);
+        QTest::mouseClick(dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok),
+                          Qt::LeftButton);
+        QCOMPARE(view().ambientOcclusion().resolution, 256);
+        QCOMPARE(view().ambientOcclusion().strength, 2.5);
+        QVERIFY(!view().ambientOcclusion().enabled); // settings alone do not switch it on
+        toggle->trigger();
+        QVERIFY(view().ambientOcclusion().enabled);
+        QCOMPARE(view().ambientOcclusion().resolution, 256);
+        toggle->trigger();
+        QVERIFY(!view().ambientOcclusion().enabled);
     }
 
     void playAdvancesFramesAndPauseStopsThem() {

@@ -572,6 +572,59 @@ private Q_SLOTS:
         }
     }
 
+    // Object-space ambient occlusion: the floor of a narrow well in a dense block darkens
+    // against the block's open top, which keeps its brightness, as does a lone sphere;
+    // without it both floors shade alike (the same normal towards the same light).
+    void ambientOcclusionDarkensACavityAndNotAnIsolatedSphere() {
+        // Touching unit spheres, 12 × 12 × 6, with a 2 × 2 well from the top down to the
+        // bottom layer; a lone sphere far off to the side.
+        std::vector<Sphere> spheres;
+        for (int z = 0; z < 6; ++z)
+            for (int y = 0; y < 12; ++y)
+                for (int x = 0; x < 12; ++x)
+                    if (z == 0 || x < 5 || x > 6 || y < 5 || y > 6)
+                        spheres.push_back({{2.0 * x, 2.0 * y, 2.0 * z}, 0});
+        const glm::dvec3 lone{46.0, 11.0, 10.0};
+        spheres.push_back({lone, 0});
+        view().setParticleTypes(redAndBlueTypes(1.0));
+        view().setFrame(frameOf(spheres));
+        view().setShowLegend(false);
+        view().setCameraState(topDown({23.0, 11.0, 5.0}, 60.0, Projection::Orthographic));
+        const glm::dvec3 wellFloor{10.0, 10.0, 1.0}, top{2.0, 2.0, 11.0};
+        // Mean red over 3 × 3 pixels: the highlight varies fast around the centre pixel.
+        const auto brightness = [&](const QImage& image, const glm::dvec3& at) {
+            int sum = 0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    sum += qRed(pixelAt(image, at, {dx, dy}));
+            return sum / 9;
+        };
+        const QImage plain = grab(QStringLiteral("plain"));
+        QVERIFY(isRed(pixelAt(plain, wellFloor)) && isRed(pixelAt(plain, top)));
+        // The pixel grid falls differently on the two spheres: compare ratios.
+        const double plainRatio = double(brightness(plain, wellFloor)) / brightness(plain, top);
+
+        view().setAmbientOcclusion({true, 8, 1.0});
+        const QImage occluded = grab(QStringLiteral("occluded"));
+        const int floorLevel = brightness(occluded, wellFloor),
+                  topLevel = brightness(occluded, top);
+        QVERIFY2(double(floorLevel) / topLevel < 0.75 * plainRatio,
+                 qPrintable(QStringLiteral("well floor %1, top %2; ratio %3 without")
+                                .arg(floorLevel)
+                                .arg(topLevel)
+                                .arg(plainRatio)));
+        QVERIFY2(brightness(occluded, top) >= 0.95 * brightness(plain, top),
+                 qPrintable(QStringLiteral("open top %1 with, %2 without")
+                                .arg(topLevel)
+                                .arg(brightness(plain, top))));
+        QVERIFY2(brightness(occluded, lone) >= 0.95 * brightness(plain, lone),
+                 qPrintable(QStringLiteral("lone sphere %1 with, %2 without")
+                                .arg(brightness(occluded, lone))
+                                .arg(brightness(plain, lone))));
+        view().setAmbientOcclusion({});
+        QCOMPARE(grab(), plain);
+    }
+
     // The overlay says what was drawn: all spheres without culling, cells with it.
     void statisticsOverlayShowsWhatTheFrameDrew() {
         view().setParticleTypes(redAndBlueTypes(0.6));

@@ -86,3 +86,18 @@ TEST(SphereCellsTest, SpheresWithoutAFinitePositionNeitherShapeTheGridNorStretch
     }
     EXPECT_EQ(cells.dimensions(), glm::ivec3(4)); // 50 cells of 100 wanted
 }
+
+// Levels of detail draw the first spheres of each cell: a file sorted along x must still
+// give a prefix spread over the whole cell, and the same one every time.
+TEST(SphereCellsTest, APrefixOfACellIsAnEvenSampleOfItInAFixedOrder) {
+    std::vector<glm::vec4> spheres;
+    for (int i = 0; i < 4096; ++i)
+        spheres.push_back({float(i) / 4096.0f, 0.5f, 0.5f, 0.001f}); // sorted along x
+    const SphereCells cells(spheres, 4096, 1);
+    ASSERT_EQ(cells.cells().size(), 1u);
+    EXPECT_EQ(SphereCells(spheres, 4096, 1).order(), cells.order());
+    double sum = 0.0;
+    for (std::size_t k = 0; k < 256; ++k)
+        sum += spheres[cells.order()[k]].x;
+    EXPECT_NEAR(sum / 256.0, 0.5, 0.05); // the first 256 of 4096 in order would give 0.03
+}

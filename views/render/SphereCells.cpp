@@ -5,6 +5,24 @@
 #include <limits>
 
 namespace coalesce::views::render {
+namespace {
+
+// A fixed pseudo-random permutation (Fisher-Yates, splitmix64 seeded by `seed`): the same
+// spheres always come out in the same order, and any prefix is an even sample of the whole
+// whatever order the file had (often sorted along space or by molecule).
+void shuffle(std::span<std::uint32_t> items, std::uint64_t seed) {
+    std::uint64_t state = seed * 0x9e3779b97f4a7c15ull + 1;
+    for (std::size_t i = items.size(); i > 1; --i) {
+        state += 0x9e3779b97f4a7c15ull;
+        std::uint64_t z = state;
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        z ^= z >> 31;
+        std::swap(items[i - 1], items[z % i]);
+    }
+}
+
+} // namespace
 
 SphereCells::SphereCells(std::span<const glm::vec4> spheres, std::size_t perCell, int maxPerAxis) {
     const std::size_t n = spheres.size();
@@ -74,6 +92,7 @@ SphereCells::SphereCells(std::span<const glm::vec4> spheres, std::size_t perCell
     for (std::size_t c = 0; c < total; ++c) {
         if (start[c] == start[c + 1])
             continue;
+        shuffle(std::span(order_).subspan(start[c], start[c + 1] - start[c]), c);
         Cell cell{static_cast<std::uint32_t>(c), start[c], start[c + 1] - start[c],
                   glm::vec3(std::numeric_limits<float>::max()),
                   glm::vec3(std::numeric_limits<float>::lowest())};

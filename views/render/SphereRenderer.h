@@ -15,6 +15,7 @@
 // cover, at the same depth, so the image is the same as without culling.
 
 #include "views/render/DepthPyramid.h"
+#include "views/render/OcclusionVolume.h"
 #include "views/render/SphereCells.h"
 
 #include <QOpenGLFunctions_4_5_Core>
@@ -49,6 +50,13 @@ public:
     void setColours(std::span<const std::uint32_t> rgba);
     std::size_t count() const { return std::min(sphereCount_, colourCount_); }
 
+    // Object-space ambient occlusion from `volume` (built from the same spheres, in the
+    // same coordinates); an empty volume turns it off. Strength scales the darkening: 1
+    // makes a cell filled to a fraction f shade with 1 − f of the ambient light.
+    void setOcclusionVolume(const OcclusionVolume& volume);
+    void setOcclusionStrength(float strength) { occlusionStrength_ = strength; }
+    bool ambientOcclusion() const { return occlusionTexture_ != 0; }
+
     void setCulling(bool on) { culling_ = on; }
     bool culling() const { return culling_; }
     // What the last draw() did.
@@ -76,7 +84,7 @@ public:
 private:
     struct Uniforms {
         GLint modelView, projection, viewportSize, orthographic, quads, maxPointSize, sampleCount,
-            sampleOffsets, hzbTest;
+            sampleOffsets, hzbTest, ambientOcclusion, eyeToVolume, occlusionStep, occlusionStrength;
     };
     static Uniforms lookUpUniforms(QOpenGLFunctions_4_5_Core& gl, GLuint program);
     bool mayExceedPointSize(const Camera& camera, const glm::dvec3& offset) const;
@@ -113,6 +121,11 @@ private:
     std::size_t colourCount_ = 0;
     float maxPointSize_ = 1.0f;
     int sampleCount_ = 0; // of the framebuffer drawn into, as of the last draw()
+
+    GLuint occlusionTexture_ = 0; // 3D, R32F; 0 without ambient occlusion
+    glm::mat4 textureFromData_{1.0f};
+    float occlusionStep_ = 0.0f;
+    float occlusionStrength_ = 1.0f;
 
     bool culling_ = false;
     bool timeStages_ = false;
