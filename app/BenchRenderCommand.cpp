@@ -3,6 +3,7 @@
 #include "app/CliSupport.h"
 #include "model/data/Error.h"
 #include "views/Camera.h"
+#include "views/render/ReducedResolutionTarget.h"
 #include "views/render/SphereRenderer.h"
 
 #include <QGuiApplication>
@@ -30,7 +31,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: coalesce bench render --spheres N [--size WxH] [--frames F] [--scene random|crystal]\n"
-    "                             [--culling on|off] [--ao] [--image FILE.png]\n"
+    "                             [--culling on|off] [--ao] [--budget MS] [--image FILE.png]\n"
     "  renders N spheres offscreen (default 1280x720, 20 frames after one warm-up frame) and\n"
     "  prints one JSON line: ms_median, ms_min, ms_max per frame, t_first_ms, n, gl_renderer.\n"
     "  random: N uniform random centres in the unit cube (seed 1), radius 0.5 N^(-1/3), as\n"
@@ -38,6 +39,8 @@ constexpr const char* kUsage =
     "  spheres touching. The camera looks face-on, fitted to the cube, and orbits 1 degree per\n"
     "  frame; each frame ends with glFinish; --image saves the last one. --culling on draws\n"
     "  with occlusion culling, --ao with ambient occlusion (the view's default settings).\n"
+    "  --budget draws every frame as the view does while it moves: at the level of detail\n"
+    "  that aims at MS milliseconds (pixel_scale and sphere_fraction report the last one).\n"
     "  Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
 
 enum class Scene { Random, Crystal };
@@ -49,8 +52,9 @@ struct BenchOptions {
     int frames = 20;
     Scene scene = Scene::Random;
     bool culling = false;
-    bool ambientOcclusion = false; // with the application's default settings
-    std::string image;             // the last frame as an image file, when not empty
+    bool ambientOcclusion = false;   // with the application's default settings
+    double budgetMilliseconds = 0.0; // > 0: every frame drawn as while the view moves
+    std::string image;               // the last frame as an image file, when not empty
 };
 
 model::Error badValue(const std::string& option, const std::string& value, const std::string& why) {
@@ -68,7 +72,11 @@ BenchOptions parseOptions(const std::vector<std::string>& arguments) {
         if (i + 1 >= arguments.size())
             throw model::Error("option " + a + " needs a value\n\n" + kUsage);
         const std::string& v = arguments[++i];
-        if (a == "--spheres") {
+        if (a == "--budget") {
+            if (!parseNumber(v, options.budgetMilliseconds) ||
+                !(options.budgetMilliseconds > 0.0) || options.budgetMilliseconds > 1e6)
+                throw badValue(a, v, "expects a frame budget in milliseconds above 0");
+        } else if (a == "--spheres") {
             if (!parseNumber(v, options.spheres) || options.spheres == 0 ||
                 options.spheres > 1'000'000'000)
                 throw badValue(a, v, "expects a number of spheres from 1 to 10^9");
@@ -189,13 +197,23 @@ int benchRender(const BenchOptions& options) {
         renderer.setOcclusionVolume(
             views::render::OcclusionVolume(spheres, glm::vec3(0.0f), glm::vec3(1.0f),
                                            views::render::AmbientOcclusionSettings{}.resolution));
+    views::render::ReducedResolutionTarget reduced(*gl);
+    views::render::DetailController controller(options.budgetMilliseconds);
+    views::render::DetailController::Detail detail;
+    const QColor background = QColor::fromRgbF(0.1f, 0.1f, 0.12f);
     const auto drawFrame = [&] {
+        const auto before = Clock::now();
+        detail =
+            controller.enabled() ? controller.detail() : views::render::DetailController::Detail{};
+        target.bind();
         gl->glViewport(0, 0, options.width, options.height);
-        gl->glClearColor(0.1f, 0.1f, 0.12f, 1.0f);
+        gl->glClearColor(background.redF(), background.greenF(), background.blueF(), 1.0f);
         gl->glClearDepth(1.0);
         gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        renderer.draw(camera, glm::dvec3(0.0));
+        views::render::drawSpheresAtDetail(renderer, reduced, camera, glm::dvec3(0.0), detail,
+                                           target.handle(), background);
         gl->glFinish();
+        controller.frameTook(milliseconds(Clock::now() - before));
     };
     drawFrame(); // upload and shader compilation land here, as ParaView's warm-up render
     const double firstMs = milliseconds(Clock::now() - start);
@@ -247,6 +265,9 @@ int benchRender(const BenchOptions& options) {
           {"cells", centi(statistics.milliseconds.cells)},
           {"shading", centi(statistics.milliseconds.shading)}}},
         {"ao", options.ambientOcclusion},
+        {"budget_ms", options.budgetMilliseconds},
+        {"pixel_scale", centi(detail.pixelScale)},
+        {"sphere_fraction", detail.sphereFraction},
         {"gl_renderer", glString(GL_RENDERER)},
         {"gl_version", glString(GL_VERSION)}};
     // Driver strings need not be UTF-8: replaced rather than refused.

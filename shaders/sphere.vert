@@ -16,6 +16,7 @@ uniform vec2 viewportSize; // pixels
 uniform bool orthographic;
 uniform bool quads;
 uniform float maxPointSize;
+uniform float radiusScale; // > 1 for a subsample that keeps the density (level of detail)
 uniform bool hzbTest;
 layout(binding = 0) uniform sampler2D hzb; // see views/render/DepthPyramid.h
 
@@ -61,7 +62,7 @@ bool hiddenByPyramid(vec2 lo, vec2 hi, float nearestDepth) {
 
 void main() {
     vec3 c = (modelView * vec4(centreRadius.xyz, 1.0)).xyz;
-    float r = centreRadius.w;
+    float r = centreRadius.w * radiusScale;
     sphereCentre = c;
     sphereRadius = r;
     sphereColour = colour.rgb;

@@ -58,6 +58,7 @@ coalesce_add_unit_test(ClusterTableModelTest views/ClusterTableModelTest.cpp LIB
 coalesce_add_unit_test(SphereCellsTest views/SphereCellsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(DepthPyramidLevelTest views/DepthPyramidLevelTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(OcclusionVolumeTest views/OcclusionVolumeTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(DetailControllerTest views/DetailControllerTest.cpp LIBS coalesce_views)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)

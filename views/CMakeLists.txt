@@ -10,9 +10,11 @@ add_library(coalesce_views STATIC
     ParticleView.cpp
     render/BoxOutlineRenderer.cpp
     render/DepthPyramid.cpp
+    render/DetailController.cpp
     render/DepthPyramidLevel.cpp
     render/GlDebug.cpp
     render/OcclusionVolume.cpp
+    render/ReducedResolutionTarget.cpp
     render/ShaderProgram.cpp
     render/SphereCells.cpp
     render/SphereRenderer.cpp

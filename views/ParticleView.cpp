@@ -4,6 +4,7 @@
 #include "views/ColourLegend.h"
 #include "views/render/BoxOutlineRenderer.h"
 #include "views/render/GlDebug.h"
+#include "views/render/ReducedResolutionTarget.h"
 #include "views/render/SphereRenderer.h"
 
 #include <QElapsedTimer>
@@ -30,6 +31,8 @@ namespace coalesce::views {
 namespace {
 
 constexpr double kRadiansPerPixel = 0.01;
+// Motion ends when no camera event came for this long; then a full-quality frame follows.
+constexpr int kRefineAfterMs = 250;
 constexpr double kKeyOrbitStep = 10.0 * std::numbers::pi / 180.0;
 constexpr double kKeyPanFraction = 0.05; // of the viewport height per key press
 constexpr double kZoomStep = 0.85;       // distance factor per wheel notch or key press
@@ -54,6 +57,13 @@ ParticleView::ParticleView(QWidget* parent)
     : QOpenGLWidget(parent), legend_(std::make_unique<ColourLegend>()) {
     initShaderResources();
     setFocusPolicy(Qt::StrongFocus);
+    refineTimer_ = new QTimer(this);
+    refineTimer_->setSingleShot(true);
+    refineTimer_->setInterval(kRefineAfterMs);
+    connect(refineTimer_, &QTimer::timeout, this, [this] {
+        moving_ = false;
+        update();
+    });
 }
 
 ParticleView::~ParticleView() {
@@ -172,6 +182,10 @@ QString ParticleView::statisticsText() const {
     } else {
         text += occlusionCulling_ ? tr(" · culling: one cell") : tr(" · culling off");
     }
+    if (lastDetail_.pixelScale > 1.0 || lastDetail_.sphereFraction < 1.0)
+        text += tr(" · moving: 1/%1 resolution, %2 % of spheres")
+                    .arg(lastDetail_.pixelScale, 0, 'f', 2)
+                    .arg(100.0 * lastDetail_.sphereFraction, 0, 'f', 1);
     return text + tr(" · total %1 ms").arg(ms(sphereMilliseconds_));
 }
 
@@ -181,6 +195,16 @@ void ParticleView::setAmbientOcclusion(const render::AmbientOcclusionSettings& s
     ambientOcclusion_ = settings;
     geometryDirty_ = true; // the volume is built from the uploaded spheres
     update();
+}
+
+void ParticleView::setFrameBudget(double milliseconds) {
+    detail_.setBudget(milliseconds);
+    update();
+}
+
+void ParticleView::noteMotion() {
+    moving_ = true;
+    refineTimer_->start();
 }
 
 void ParticleView::setBackgroundColour(const QColor& colour) {
@@ -494,15 +518,34 @@ void ParticleView::initializeGL() {
     try {
         spheres_ = std::make_unique<render::SphereRenderer>(*gl_);
         boxOutline_ = std::make_unique<render::BoxOutlineRenderer>(*gl_);
+        reduced_ = std::make_unique<render::ReducedResolutionTarget>(*gl_);
     } catch (const model::Error& error) {
         spheres_.reset();
         boxOutline_.reset();
+        reduced_.reset();
         Q_EMIT renderError(QString::fromStdString(error.what()));
     }
     geometryDirty_ = coloursDirty_ = boxDirty_ = true;
 }
 
+void ParticleView::drawSpheres() {
+    const bool reduce = moving_ && detail_.enabled();
+    lastDetail_ = reduce ? detail_.detail() : render::DetailController::Detail{};
+    QElapsedTimer timer;
+    timer.start();
+    render::drawSpheresAtDetail(*spheres_, *reduced_, camera_, dataOffset_, lastDetail_,
+                                defaultFramebufferObject(), background_);
+    // Frame times need the GPU finished; without a budget to keep, only for the statistics.
+    if (reduce || showStatistics_) {
+        gl_->glFinish();
+        sphereMilliseconds_ = double(timer.nsecsElapsed()) * 1e-6;
+    }
+    if (reduce)
+        detail_.frameTook(sphereMilliseconds_);
+}
+
 void ParticleView::releaseGl() {
+    reduced_.reset();
     spheres_.reset();
     boxOutline_.reset();
     glDebug_.reset();
@@ -532,7 +575,7 @@ void ParticleView::paintGL() {
     gl_->glClearDepth(1.0);
     gl_->glDepthMask(GL_TRUE);
     gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (spheres_ && boxOutline_) {
+    if (spheres_ && boxOutline_ && reduced_) {
         if (geometryDirty_) {
             uploadGeometry();
             geometryDirty_ = false;
@@ -548,13 +591,7 @@ void ParticleView::paintGL() {
         }
         spheres_->setCulling(occlusionCulling_);
         spheres_->setTimeStages(showStatistics_);
-        QElapsedTimer timer;
-        timer.start();
-        spheres_->draw(camera_, dataOffset_);
-        if (showStatistics_) {
-            gl_->glFinish();
-            sphereMilliseconds_ = double(timer.nsecsElapsed()) * 1e-6;
-        }
+        drawSpheres();
         if (showBox_)
             boxOutline_->draw(camera_, dataOffset_,
                               kBoxLineWidth * static_cast<float>(devicePixelRatioF()));
@@ -597,6 +634,7 @@ void ParticleView::mouseMoveEvent(QMouseEvent* event) {
         const qreal ratio = devicePixelRatioF();
         camera_.pan(delta.x() * ratio, delta.y() * ratio);
     }
+    noteMotion();
     changeCamera();
     event->accept();
 }
@@ -615,6 +653,7 @@ void ParticleView::wheelEvent(QWheelEvent* event) {
     const qreal ratio = devicePixelRatioF();
     camera_.zoom(std::pow(kZoomStep, notches), event->position().x() * ratio,
                  event->position().y() * ratio);
+    noteMotion();
     changeCamera();
     event->accept();
 }
@@ -623,6 +662,10 @@ void ParticleView::keyPressEvent(QKeyEvent* event) {
     const bool shift = event->modifiers() & Qt::ShiftModifier;
     const double panStep = kKeyPanFraction * camera_.viewportHeight();
     const double centreX = 0.5 * camera_.viewportWidth(), centreY = 0.5 * camera_.viewportHeight();
+    // A held key moves the camera continuously; a single press is one step, drawn at full
+    // quality.
+    if (event->isAutoRepeat())
+        noteMotion();
     switch (event->key()) {
     case Qt::Key_F:
         fitToData();

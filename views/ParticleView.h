@@ -13,12 +13,14 @@
 #include "model/data/ParticleTypes.h"
 #include "views/Camera.h"
 #include "views/Colouring.h"
+#include "views/render/DetailController.h"
 #include "views/render/SphereRenderer.h"
 
 #include <QColor>
 #include <QOpenGLWidget>
 #include <QString>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <memory>
 #include <optional>
 
@@ -29,6 +31,7 @@ namespace coalesce::views {
 namespace render {
 class BoxOutlineRenderer;
 class GlDebug;
+class ReducedResolutionTarget;
 } // namespace render
 class ColourLegend;
 
@@ -88,6 +91,16 @@ public:
     // the spheres, so each frame change costs a pass over them while it is on.
     void setAmbientOcclusion(const render::AmbientOcclusionSettings& settings);
     const render::AmbientOcclusionSettings& ambientOcclusion() const { return ambientOcclusion_; }
+    // Level of detail while the view moves (camera drags, wheel, keys, noteMotion()): such
+    // frames aim at this many milliseconds (default 50; 0 turns it off) by fewer pixels and
+    // fewer, larger spheres, and a full-quality frame follows once the motion stops.
+    void setFrameBudget(double milliseconds);
+    double frameBudget() const { return detail_.budget(); }
+    // Playback and other continuous changes: the next frames count as motion too.
+    void noteMotion();
+    bool moving() const { return moving_; }
+    // What the last paint drew at: {1, 1} at full quality.
+    render::DetailController::Detail lastDetail() const { return lastDetail_; }
     void setBackgroundColour(const QColor& colour);
     QColor backgroundColour() const { return background_; }
 
@@ -145,6 +158,8 @@ private:
     // Corners of everything drawn: the box and the particles' bounds grown by their radii.
     std::vector<glm::dvec3> dataCorners() const;
     void changeCamera(); // after any camera edit: repaint + cameraChanged()
+    // The spheres at the level of detail the motion allows (full quality when still).
+    void drawSpheres();
 
     std::shared_ptr<const model::ParticleFrame> frame_;
     model::ParticleTypes types_;
@@ -163,6 +178,10 @@ private:
     bool showLegend_ = true;
     bool occlusionCulling_ = true;
     render::AmbientOcclusionSettings ambientOcclusion_;
+    render::DetailController detail_;
+    render::DetailController::Detail lastDetail_;
+    bool moving_ = false;
+    QTimer* refineTimer_ = nullptr; // ends the motion; child of this
     bool showStatistics_ = false;
     double sphereMilliseconds_ = 0.0; // of the last paint, when timed
     QColor background_{QColor::fromRgbF(0.11f, 0.12f, 0.14f)};
@@ -186,6 +205,7 @@ private:
     std::unique_ptr<render::GlDebug> glDebug_;
     std::unique_ptr<render::SphereRenderer> spheres_;
     std::unique_ptr<render::BoxOutlineRenderer> boxOutline_;
+    std::unique_ptr<render::ReducedResolutionTarget> reduced_;
     std::unique_ptr<ColourLegend> legend_;
 
     enum class Drag { None, Orbit, Pan };

@@ -11,6 +11,7 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QSignalSpy>
@@ -623,6 +624,54 @@ private Q_SLOTS:
                                 .arg(brightness(plain, lone))));
         view().setAmbientOcclusion({});
         QCOMPARE(grab(), plain);
+    }
+
+    // While the camera is dragged, frames aim at the budget with fewer pixels and spheres;
+    // once the motion stops, a full-quality frame shows exactly the still image.
+    void movingDrawsAtAReducedDetailThenRefines() {
+        constexpr std::size_t n = 60000;
+        std::vector<Sphere> spheres;
+        std::mt19937_64 random(11);
+        std::uniform_real_distribution<double> coordinate(0.0, 30.0);
+        for (std::size_t i = 0; i < n; ++i)
+            spheres.push_back({{coordinate(random), coordinate(random), coordinate(random)},
+                               std::uint32_t(i % 2)});
+        view().setParticleTypes(redAndBlueTypes(0.6));
+        view().setFrame(frameOf(spheres));
+        view().setShowLegend(false);
+        view().setFrameBudget(1.0); // far below what any frame takes here
+        grab();
+        QVERIFY(!view().moving());
+        QCOMPARE(view().lastDetail(), (views::render::DetailController::Detail{}));
+
+        const QPoint centre(kWidth / 2, kHeight / 2);
+        QTest::mousePress(&view(), Qt::LeftButton, {}, centre);
+        for (int step = 1; step <= 6; ++step) {
+            QMouseEvent move(QEvent::MouseMove, QPointF(centre + QPoint(4 * step, 0)),
+                             view().mapToGlobal(QPointF(centre + QPoint(4 * step, 0))),
+                             Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(&view(), &move);
+            grab(QStringLiteral("moving-%1").arg(step));
+        }
+        QTest::mouseRelease(&view(), Qt::LeftButton, {}, centre + QPoint(24, 0));
+        QVERIFY(view().moving());
+        const auto moving = view().lastDetail();
+        QVERIFY2(moving.pixelScale > 1.0 && moving.sphereFraction < 1.0,
+                 qPrintable(QStringLiteral("scale %1, fraction %2")
+                                .arg(moving.pixelScale)
+                                .arg(moving.sphereFraction)));
+        QVERIFY(view().renderStatistics().spheresDrawn < n);
+        const QImage reduced = view().grabFramebuffer();
+
+        QTRY_VERIFY_WITH_TIMEOUT(!view().moving(), 5000);
+        const QImage refined = grab(QStringLiteral("refined"));
+        QCOMPARE(view().lastDetail(), (views::render::DetailController::Detail{}));
+        QVERIFY(refined != reduced);
+        // The same camera without any motion draws the same picture.
+        const views::CameraState state = view().cameraState();
+        view().setFrameBudget(0.0);
+        view().setCameraState(state);
+        QCOMPARE(grab(), refined);
     }
 
     // The overlay says what was drawn: all spheres without culling, cells with it.

@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
+#include <numeric>
 
 namespace coalesce::views::render {
 namespace {
@@ -53,6 +54,7 @@ SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Cor
             gl.glGetUniformLocation(program, "maxPointSize"),
             gl.glGetUniformLocation(program, "sampleCount"),
             gl.glGetUniformLocation(program, "sampleOffsets"),
+            gl.glGetUniformLocation(program, "radiusScale"),
             gl.glGetUniformLocation(program, "hzbTest"),
             gl.glGetUniformLocation(program, "ambientOcclusion"),
             gl.glGetUniformLocation(program, "eyeToVolume"),
@@ -154,6 +156,20 @@ void SphereRenderer::setOcclusionVolume(const OcclusionVolume& volume) {
     occlusionStep_ = 0.5f * volume.cellSize();
 }
 
+void SphereRenderer::setDetail(double fraction) {
+    detailFraction_ = std::isfinite(fraction) ? std::clamp(fraction, 1e-6, 1.0) : 1.0;
+}
+
+float SphereRenderer::radiusScale() const {
+    return float(std::cbrt(1.0 / detailFraction_));
+}
+
+std::uint32_t SphereRenderer::drawnOf(std::uint32_t count) const {
+    if (detailFraction_ >= 1.0)
+        return count;
+    return std::max<std::uint32_t>(1, std::uint32_t(std::ceil(double(count) * detailFraction_)));
+}
+
 void SphereRenderer::setColours(std::span<const std::uint32_t> rgba) {
     colours_.assign(rgba.begin(), rgba.end());
     uploadColours();
@@ -175,7 +191,7 @@ void SphereRenderer::uploadColours() {
 }
 
 bool SphereRenderer::mayExceedPointSize(const Camera& camera, const glm::dvec3& offset) const {
-    const double r = cells_.maxRadius();
+    const double r = cells_.maxRadius() * radiusScale();
     const double pixelsPerUnit = 1.0 / camera.worldPerPixelAtTarget();
     const double slack = 2.0; // pixels: the shader adds half a pixel, plus float rounding
     if (camera.projection() == Projection::Orthographic)
@@ -239,6 +255,7 @@ void SphereRenderer::setViewUniforms(GLuint program, const Uniforms& uniforms, c
                            camera.projection() == Projection::Orthographic);
     gl_.glProgramUniform1i(program, uniforms.quads, quads);
     gl_.glProgramUniform1f(program, uniforms.maxPointSize, maxPointSize_);
+    gl_.glProgramUniform1f(program, uniforms.radiusScale, radiusScale());
     gl_.glProgramUniform1i(program, uniforms.hzbTest, 0);
     gl_.glProgramUniform1i(program, uniforms.ambientOcclusion, occlusionTexture_ != 0);
     if (occlusionTexture_ != 0) {
@@ -302,7 +319,15 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
         gl_.glUseProgram(program_->programId());
         statistics_ = {1, 1, n, 0, {}, {}};
         beginCountingShaded();
-        if (quads) {
+        const bool subsample = detailFraction_ < 1.0 && n == cells_.order().size();
+        if (subsample) {
+            std::vector<std::uint32_t> all(cells_.cells().size());
+            std::iota(all.begin(), all.end(), 0u);
+            drawCells(all, quads, {});
+            statistics_.spheresDrawn = 0;
+            for (const SphereCells::Cell& cell : cells_.cells())
+                statistics_.spheresDrawn += drawnOf(cell.count);
+        } else if (quads) {
             gl_.glBindVertexArray(quadArray_);
             gl_.glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
         } else {
@@ -328,7 +353,7 @@ void SphereRenderer::drawCells(std::span<const std::uint32_t> cells, bool quads,
         std::vector<GLsizei> counts;
         for (const std::uint32_t c : cells) {
             firsts.push_back(static_cast<GLint>(all[c].first));
-            counts.push_back(static_cast<GLsizei>(all[c].count));
+            counts.push_back(static_cast<GLsizei>(drawnOf(all[c].count)));
         }
         gl_.glMultiDrawArrays(GL_POINTS, firsts.data(), counts.data(),
                               static_cast<GLsizei>(cells.size()));
@@ -339,11 +364,11 @@ void SphereRenderer::drawCells(std::span<const std::uint32_t> cells, bool quads,
         if (!queries.empty())
             gl_.glBeginQuery(GL_ANY_SAMPLES_PASSED, queries[k]);
         if (quads)
-            gl_.glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4,
-                                                  static_cast<GLsizei>(cell.count), cell.first);
+            gl_.glDrawArraysInstancedBaseInstance(
+                GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(drawnOf(cell.count)), cell.first);
         else
             gl_.glDrawArrays(GL_POINTS, static_cast<GLint>(cell.first),
-                             static_cast<GLsizei>(cell.count));
+                             static_cast<GLsizei>(drawnOf(cell.count)));
         if (!queries.empty())
             gl_.glEndQuery(GL_ANY_SAMPLES_PASSED);
     }
@@ -466,7 +491,7 @@ void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, 
     for (std::uint32_t c = 0; c < cells.size(); ++c) {
         if (visibleCells_[cells[c].id] || !footprints[c] || depthOf(cells[c]) <= seedDepth) {
             occluders.push_back(c);
-            occluderSpheres += cells[c].count;
+            occluderSpheres += drawnOf(cells[c].count);
         }
     }
     GLint target = 0;
@@ -503,7 +528,7 @@ void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, 
     candidates.insert(candidates.end(), seen.begin(), seen.end());
     std::size_t spheres = 0;
     for (const std::uint32_t c : candidates)
-        spheres += cells[c].count;
+        spheres += drawnOf(cells[c].count);
     times.cells = stageMilliseconds(since);
 
     // 2. Those cells, sphere by sphere against the pyramid, each in an occlusion query

@@ -57,6 +57,12 @@ public:
     void setOcclusionStrength(float strength) { occlusionStrength_ = strength; }
     bool ambientOcclusion() const { return occlusionTexture_ != 0; }
 
+    // Level of detail: draws the first `fraction` (0, 1] of each cell's spheres, an even
+    // subsample (SphereCells shuffles each cell), with radii grown by fraction^(−1/3) to
+    // keep the volume they fill. 1 draws everything as it is.
+    void setDetail(double fraction);
+    double detail() const { return detailFraction_; }
+
     void setCulling(bool on) { culling_ = on; }
     bool culling() const { return culling_; }
     // What the last draw() did.
@@ -84,10 +90,13 @@ public:
 private:
     struct Uniforms {
         GLint modelView, projection, viewportSize, orthographic, quads, maxPointSize, sampleCount,
-            sampleOffsets, hzbTest, ambientOcclusion, eyeToVolume, occlusionStep, occlusionStrength;
+            sampleOffsets, radiusScale, hzbTest, ambientOcclusion, eyeToVolume, occlusionStep,
+            occlusionStrength;
     };
     static Uniforms lookUpUniforms(QOpenGLFunctions_4_5_Core& gl, GLuint program);
     bool mayExceedPointSize(const Camera& camera, const glm::dvec3& offset) const;
+    float radiusScale() const;                        // for the level of detail
+    std::uint32_t drawnOf(std::uint32_t count) const; // of a cell's spheres, at the detail
     void setViewUniforms(GLuint program, const Uniforms& uniforms, const Camera& camera,
                          const glm::dvec3& offset, bool quads);
     void setSampleUniforms();
@@ -127,6 +136,7 @@ private:
     float occlusionStep_ = 0.0f;
     float occlusionStrength_ = 1.0f;
 
+    double detailFraction_ = 1.0;
     bool culling_ = false;
     bool timeStages_ = false;
     SphereCells cells_;              // the spheres in the buffer are in cells_.order()
