@@ -390,8 +390,12 @@ void MainWindow::createToolBar() {
 }
 
 void MainWindow::connectModel() {
-    connect(&workbench_, &model::Workbench::shownFrameChanged, this,
-            [this] { view_->setFrame(workbench_.shownFrame()); });
+    connect(&workbench_, &model::Workbench::shownFrameChanged, this, [this] {
+        // Playback is motion: its frames keep to the view's frame budget.
+        if (workbench_.isPlaying())
+            view_->noteMotion();
+        view_->setFrame(workbench_.shownFrame());
+    });
     connect(&workbench_, &model::Workbench::shownFrameChanged, this,
             &MainWindow::syncColouringChoices);
     connect(&workbench_, &model::Workbench::activeClusterRunChanged, this,
