@@ -44,6 +44,7 @@ add_library(coalesce_model STATIC
     DataSet.cpp
     Parameters.cpp
     TypeDefaults.cpp
+    Selection.cpp
     Workbench.cpp
 )
 target_link_libraries(coalesce_model PUBLIC Qt6::Core glm::glm ZLIB::ZLIB Threads::Threads)

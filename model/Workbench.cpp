@@ -101,7 +101,16 @@ void Workbench::removeDataSet(DataSetId id) {
         changeCurrent(entries_.empty() ? kNoDataSet : entries_.back()->dataSet->id(),
                       entries_.empty() ? 0 : entries_.back()->frame);
     }
+    if (selection_.dataSet == id)
+        setSelection({});
     Q_EMIT dataSetRemoved(id);
+}
+
+void Workbench::setSelection(Selection selection) {
+    if (selection == selection_)
+        return;
+    selection_ = std::move(selection);
+    Q_EMIT selectionChanged();
 }
 
 std::vector<const DataSet*> Workbench::dataSets() const {

@@ -1,10 +1,11 @@
 #pragma once
 // The shared model every view observes (DESIGN.md §2): the open data sets, the current
-// data set and frame, playback state. GUI-thread object; every change emits one signal.
-// Frames are never loaded here: the shown frame is the cache's nearest loaded one, and it
+// data set and frame, playback state, the selection. GUI-thread object; every change emits one
+// signal. Frames are never loaded here: the shown frame is the cache's nearest loaded one, and it
 // is replaced (on the GUI thread) when a closer frame arrives, so the caller never blocks.
 
 #include "model/DataSet.h"
+#include "model/Selection.h"
 #include "model/TypeDefaults.h"
 #include "model/data/ClusterRun.h"
 #include "model/data/ParticleFrame.h"
@@ -108,7 +109,13 @@ public:
     // else stops playing. Does nothing while paused.
     void advancePlayback();
 
+    // --- selection ---
+    // One selection for all views; cleared when its data set closes.
+    const Selection& selection() const { return selection_; }
+    void setSelection(Selection selection);
+
 Q_SIGNALS:
+    void selectionChanged();
     void dataSetAdded(coalesce::model::DataSetId id);
     void dataSetRemoved(coalesce::model::DataSetId id);
     void currentDataSetChanged(coalesce::model::DataSetId id); // kNoDataSet when none
@@ -146,6 +153,7 @@ private:
     std::size_t currentFrame_ = 0;
     std::shared_ptr<const ParticleFrame> shownFrame_;
     bool playing_ = false;
+    Selection selection_;
     double framesPerSecond_ = 10.0;
     bool loops_ = false;
     std::shared_ptr<TypeDefaults> typeDefaults_;

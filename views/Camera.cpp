@@ -105,6 +105,15 @@ glm::dvec3 Camera::project(const glm::dvec3& world) const {
     return {(ndc.x + 1.0) * 0.5 * width_, (1.0 - ndc.y) * 0.5 * height_, (ndc.z + 1.0) * 0.5};
 }
 
+Camera::Ray Camera::rayThrough(double xPixel, double yPixel) const {
+    const double tanY = std::tan(0.5 * state_.fovY);
+    const double x = (2.0 * xPixel / width_ - 1.0) * tanY * aspect();
+    const double y = (1.0 - 2.0 * yPixel / height_) * tanY;
+    if (state_.projection == Projection::Orthographic)
+        return {eye() + state_.distance * (x * right() + y * up()), forward()};
+    return {eye(), glm::normalize(forward() + x * right() + y * up())};
+}
+
 double Camera::worldPerPixelAtTarget() const {
     return 2.0 * state_.distance * std::tan(0.5 * state_.fovY) / height_;
 }

@@ -57,6 +57,13 @@ public:
 
     // World point → window pixel (x right, y down, origin top-left) and depth in [0, 1].
     glm::dvec3 project(const glm::dvec3& world) const;
+    // The view ray through a window pixel (x right, y down, origin top-left, as project()):
+    // from the eye (perspective) or the image plane (orthographic), unit direction.
+    struct Ray {
+        glm::dvec3 origin;
+        glm::dvec3 direction;
+    };
+    Ray rayThrough(double xPixel, double yPixel) const;
     // World length of one pixel at the target's depth (pan and zoom speeds).
     double worldPerPixelAtTarget() const;
 

@@ -22,6 +22,7 @@ using coalesce::model::kNoDataSet;
 using coalesce::model::ParticleFrame;
 using coalesce::model::ParticleType;
 using coalesce::model::ParticleTypes;
+using coalesce::model::Selection;
 using coalesce::model::Trajectory;
 using coalesce::model::TypeDefaults;
 using coalesce::model::Workbench;
@@ -494,4 +495,26 @@ TEST(Workbench, ClosingADataSetRemovesItsRuns) {
     EXPECT_EQ(removed, std::vector<ClusterRunId>{run});
     EXPECT_EQ(workbench.activeClusterRun(), kNoClusterRun);
     EXPECT_EQ(workbench.clusterRun(run), nullptr);
+}
+
+TEST(Workbench, TheSelectionIsSharedSignalledOnChangeAndClearedWithItsDataSet) {
+    Workbench workbench;
+    const DataSetId first = addSynthetic(workbench, 3);
+    const DataSetId second = addSynthetic(workbench, 3, "/data/other.dump");
+    int changes = 0;
+    QObject::connect(&workbench, &Workbench::selectionChanged, [&] { ++changes; });
+    const Selection picked = Selection::ofParticles(first, {7, 3, 7, 5});
+    EXPECT_EQ(picked.particleIds, (std::vector<std::int64_t>{3, 5, 7}));
+    EXPECT_TRUE(picked.contains(5) && !picked.contains(4));
+    workbench.setSelection(picked);
+    workbench.setSelection(picked); // no change, no signal
+    EXPECT_EQ(changes, 1);
+    EXPECT_EQ(workbench.selection(), picked);
+    workbench.removeDataSet(second); // another data set: the selection stays
+    EXPECT_EQ(workbench.selection(), picked);
+    workbench.removeDataSet(first);
+    EXPECT_TRUE(workbench.selection().isEmpty());
+    EXPECT_EQ(changes, 2);
+    EXPECT_TRUE(Selection::ofParticles(first, {}).isEmpty());
+    EXPECT_EQ(Selection::ofParticles(first, {}).origin, Selection::Origin::None);
 }

@@ -269,3 +269,27 @@ TEST(CameraTest, SetStateClampsInvalidValues) {
     EXPECT_GT(camera.state().distance, 0.0);
     EXPECT_GT(camera.state().fovY, 0.0);
 }
+
+// Every point on the ray through a pixel projects back onto that pixel, in both projections.
+TEST(CameraTest, TheRayThroughAPixelProjectsBackOntoIt) {
+    for (const Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+        Camera camera;
+        camera.setViewport(640, 480);
+        camera.setSceneBounds(glm::dvec3(-5.0), glm::dvec3(5.0));
+        CameraState state;
+        state.target = {1.0, 2.0, 3.0};
+        state.distance = 20.0;
+        state.projection = projection;
+        camera.setState(state);
+        for (const glm::dvec2 pixel :
+             {glm::dvec2(320.0, 240.0), glm::dvec2(10.5, 470.25), glm::dvec2(600.0, 33.0)}) {
+            const Camera::Ray ray = camera.rayThrough(pixel.x, pixel.y);
+            EXPECT_NEAR(glm::length(ray.direction), 1.0, 1e-12);
+            for (const double t : {5.0, 20.0, 30.0}) {
+                const glm::dvec3 s = camera.project(ray.origin + t * ray.direction);
+                EXPECT_NEAR(s.x, pixel.x, 1e-6);
+                EXPECT_NEAR(s.y, pixel.y, 1e-6);
+            }
+        }
+    }
+}
