@@ -1,6 +1,6 @@
 #version 450 core
 // Sphere impostor: intersects this pixel's view ray with the sphere, discards misses,
-// writes the hit's true depth and shades it (Blinn-Phong headlight + fill + ambient).
+// writes the hit's true depth and shades it (shadeSurface of lighting.glsl).
 // With a multisampled target the silhouette is anti-aliased by an analytic sample mask.
 
 // Hits are never nearer than the sphere's front depth, which the vertex shader gave as
@@ -19,13 +19,6 @@ uniform int sampleCount;         // of the framebuffer; ≤ 1 without multisampl
 uniform vec2 sampleOffsets[16];  // sample positions relative to the pixel centre, pixels
 
 out vec4 fragColour;
-
-const vec3 kKeyLight = normalize(vec3(-0.45, 0.6, 1.0)); // upper left, behind the viewer
-const vec3 kFillLight = normalize(vec3(0.6, -0.3, 0.75));
-const float kAmbient = 0.2;
-const float kKey = 0.72;
-const float kFill = 0.18;
-const float kSpecular = 0.28;
 
 void main() {
     vec2 ndc = gl_FragCoord.xy / viewportSize * 2.0 - 1.0;
@@ -72,18 +65,5 @@ void main() {
     gl_FragDepth = 0.5 * depth + 0.5;
 
     vec3 n = (hit - sphereCentre) / sphereRadius;
-    vec3 toEye = -direction;
-    float key = max(dot(n, kKeyLight), 0.0);
-    float fill = max(dot(n, kFillLight), 0.0);
-    // The highlight's power 48 = 32 + 16 by squaring: five products instead of pow()'s
-    // exp(log()), which dominates a fragment on software rasterisers.
-    float h1 = max(dot(n, normalize(kKeyLight + toEye)), 0.0);
-    float h16 = h1 * h1;
-    h16 *= h16;
-    h16 *= h16;
-    h16 *= h16;
-    float specular = key > 0.0 ? h16 * h16 * h16 : 0.0;
-    vec3 shaded = sphereColour * (kAmbient + kKey * key + kFill * fill) +
-                  kSpecular * sphereGloss * specular;
-    fragColour = vec4(shaded, 1.0);
+    fragColour = vec4(shadeSurface(sphereColour, sphereGloss, n, -direction), 1.0);
 }

@@ -8,11 +8,16 @@ add_library(coalesce_views STATIC
     ColourMap.cpp
     Colouring.cpp
     ParticleView.cpp
+    render/ArrowRenderer.cpp
     render/BoxOutlineRenderer.cpp
+    render/CatmullRom.cpp
+    render/EllipsoidRenderer.cpp
     render/GlDebug.cpp
+    render/InstancedGlyphs.cpp
     render/ShaderProgram.cpp
     render/SphereCells.cpp
     render/SphereRenderer.cpp
+    render/TubeRenderer.cpp
     # panels of the main window
     ClusterTableModel.cpp
     ClusterTablePanel.cpp

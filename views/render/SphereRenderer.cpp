@@ -37,8 +37,9 @@ void writeBuffer(QOpenGLFunctions_4_5_Core& gl, GLuint buffer, std::size_t& coun
 } // namespace
 
 SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
-    program_ = buildShaderProgram(QStringLiteral(":/shaders/sphere.vert"),
-                                  QStringLiteral(":/shaders/sphere.frag"));
+    program_ = buildShaderProgram(
+        QStringLiteral(":/shaders/sphere.vert"),
+        {QStringLiteral(":/shaders/sphere.frag"), {QStringLiteral(":/shaders/lighting.glsl")}});
     const GLuint id = program_->programId();
     uniforms_ = {gl_.glGetUniformLocation(id, "modelView"),
                  gl_.glGetUniformLocation(id, "projection"),

@@ -1,0 +1,27 @@
+// Lighting of every ray-cast glyph (spheres, ellipsoids, arrows, tubes), so all of them are
+// lit alike: a key light from the upper left behind the viewer, a fill light, ambient, and a
+// Blinn-Phong highlight of the key light scaled by the glyph's gloss. A library without
+// #version: the shader loader puts it after the including shader's #version line.
+// All vectors in eye space, unit length.
+
+const vec3 kKeyLight = normalize(vec3(-0.45, 0.6, 1.0)); // upper left, behind the viewer
+const vec3 kFillLight = normalize(vec3(0.6, -0.3, 0.75));
+const float kAmbient = 0.2;
+const float kKey = 0.72;
+const float kFill = 0.18;
+const float kSpecular = 0.28;
+
+// `gloss` 1 gives the full highlight; dimmed glyphs use less so they do not glint.
+vec3 shadeSurface(vec3 colour, float gloss, vec3 normal, vec3 toEye) {
+    float key = max(dot(normal, kKeyLight), 0.0);
+    float fill = max(dot(normal, kFillLight), 0.0);
+    // The highlight's power 48 = 32 + 16 by squaring: five products instead of pow()'s
+    // exp(log()), which dominates a fragment on software rasterisers.
+    float h1 = max(dot(normal, normalize(kKeyLight + toEye)), 0.0);
+    float h16 = h1 * h1;
+    h16 *= h16;
+    h16 *= h16;
+    h16 *= h16;
+    float specular = key > 0.0 ? h16 * h16 * h16 : 0.0;
+    return colour * (kAmbient + kKey * key + kFill * fill) + kSpecular * gloss * specular;
+}
