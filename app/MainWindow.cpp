@@ -242,6 +242,14 @@ void MainWindow::createActions() {
     showLegendAction_->setIconText(tr("Legend"));
     showLegendAction_->setCheckable(true);
     connect(showLegendAction_, &QAction::toggled, view_, &views::ParticleView::setShowLegend);
+    clusterEllipsoidsAction_ = new QAction(tr("Cluster &Ellipsoids"), this);
+    clusterEllipsoidsAction_->setObjectName("clusterEllipsoidsAction");
+    clusterEllipsoidsAction_->setCheckable(true);
+    clusterEllipsoidsAction_->setStatusTip(
+        tr("Draw each cluster as its ellipsoid instead of its particles (colouring by cluster "
+           "or track)"));
+    connect(clusterEllipsoidsAction_, &QAction::toggled, view_,
+            &views::ParticleView::setShowClusterEllipsoids);
     cullingAction_ = new QAction(tr("Occlusion &Culling"), this);
     cullingAction_->setCheckable(true);
     cullingAction_->setStatusTip(
@@ -286,6 +294,7 @@ void MainWindow::createMenus() {
     view->addAction(showBoxAction_);
     view->addAction(boxAxesAction_);
     view->addAction(showLegendAction_);
+    view->addAction(clusterEllipsoidsAction_);
     view->addAction(cullingAction_);
     view->addAction(statisticsAction_);
 
@@ -705,12 +714,14 @@ void MainWindow::syncViewActions() {
     projectionButton_->setIcon(projection->icon());
     projectionButton_->setText(projection->text().remove('&'));
     const QSignalBlocker box(showBoxAction_), axes(boxAxesAction_), legend(showLegendAction_),
-        culling(cullingAction_), statistics(statisticsAction_);
+        culling(cullingAction_), statistics(statisticsAction_),
+        ellipsoids(clusterEllipsoidsAction_);
     showBoxAction_->setChecked(view_->showBox());
     boxAxesAction_->setChecked(view_->boxColouredByAxis());
     showLegendAction_->setChecked(view_->showLegend());
     cullingAction_->setChecked(view_->occlusionCulling());
     statisticsAction_->setChecked(view_->showStatistics());
+    clusterEllipsoidsAction_->setChecked(view_->showClusterEllipsoids());
 }
 
 void MainWindow::syncPlaybackClock() {

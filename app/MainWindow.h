@@ -129,6 +129,7 @@ private:
     QAction* showBoxAction_ = nullptr;
     QAction* boxAxesAction_ = nullptr;
     QAction* showLegendAction_ = nullptr;
+    QAction* clusterEllipsoidsAction_ = nullptr;
     QAction* cullingAction_ = nullptr;
     QAction* statisticsAction_ = nullptr;
 

@@ -1,6 +1,7 @@
 #include "views/ParticleView.h"
 
 #include "model/data/Error.h"
+#include "views/ClusterEllipsoids.h"
 #include "views/ColourLegend.h"
 #include "views/render/BoxOutlineRenderer.h"
 #include "views/render/GlDebug.h"
@@ -18,7 +19,6 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <numbers>
 
 // Q_INIT_RESOURCE must be used outside any namespace; the shaders live in a static library.
@@ -38,14 +38,7 @@ constexpr float kDimmedGloss = 0.15f;    // dimmed vapour must not catch the eye
 
 // `gloss` goes to the alpha byte: the sphere shader scales its specular highlight by it.
 std::uint32_t packColour(const glm::vec3& c, float gloss = 1.0f) {
-    const auto byte = [](float v) {
-        return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-    };
-    // Bytes r, g, b, a in memory order, as GL_UNSIGNED_BYTE × 4 reads them on any host.
-    const std::uint8_t bytes[4] = {byte(c.r), byte(c.g), byte(c.b), byte(gloss)};
-    std::uint32_t packed;
-    std::memcpy(&packed, bytes, sizeof packed);
-    return packed;
+    return render::packRgba8(c, gloss);
 }
 
 } // namespace
@@ -117,6 +110,15 @@ void ParticleView::setClusterRun(std::shared_ptr<const model::ClusterRun> run) {
     if (run == clusterRun_)
         return; // runs are immutable: same pointer, same content
     clusterRun_ = std::move(run);
+    rebuildColours();
+    coloursDirty_ = true;
+    update();
+}
+
+void ParticleView::setShowClusterEllipsoids(bool show) {
+    if (show == showClusterEllipsoids_)
+        return;
+    showClusterEllipsoids_ = show;
     rebuildColours();
     coloursDirty_ = true;
     update();
@@ -310,6 +312,7 @@ void ParticleView::rebuildColours() {
         colourByType(); // also the fallback of cluster colourings without labels
     else
         range = colourByMap();
+    rebuildClusterEllipsoids(categories, hidden);
     if (hidden != hidden_) {
         hidden_ = std::move(hidden);
         geometryDirty_ = true;
@@ -318,6 +321,23 @@ void ParticleView::rebuildColours() {
         colourRange_ = range;
         Q_EMIT colourRangeChanged();
     }
+}
+
+void ParticleView::rebuildClusterEllipsoids(
+    const std::optional<std::vector<std::uint32_t>>& categories, std::vector<bool>& hidden) {
+    clusterEllipsoids_.clear();
+    ellipsoidsDirty_ = true;
+    if (!showClusterEllipsoids_ || !categories)
+        return;
+    auto glyphs = clusterEllipsoids(*frame_, *clusterRun_, colouring_, dataOffset_, maxRadius_);
+    if (!glyphs)
+        return;
+    clusterEllipsoids_ = std::move(*glyphs);
+    // The ellipsoids stand for their clusters' particles.
+    hidden.resize(drawnCount(), false);
+    for (std::size_t i = 0; i < hidden.size() && i < categories->size(); ++i)
+        if ((*categories)[i] != 0)
+            hidden[i] = true;
 }
 
 void ParticleView::colourByType() {
@@ -472,17 +492,20 @@ void ParticleView::initializeGL() {
 
     try {
         spheres_ = std::make_unique<render::SphereRenderer>(*gl_);
+        ellipsoids_ = std::make_unique<render::EllipsoidRenderer>(*gl_);
         boxOutline_ = std::make_unique<render::BoxOutlineRenderer>(*gl_);
     } catch (const model::Error& error) {
         spheres_.reset();
+        ellipsoids_.reset();
         boxOutline_.reset();
         Q_EMIT renderError(QString::fromStdString(error.what()));
     }
-    geometryDirty_ = coloursDirty_ = boxDirty_ = true;
+    geometryDirty_ = coloursDirty_ = boxDirty_ = ellipsoidsDirty_ = true;
 }
 
 void ParticleView::releaseGl() {
     spheres_.reset();
+    ellipsoids_.reset();
     boxOutline_.reset();
     glDebug_.reset();
     gl_ = nullptr;
@@ -511,7 +534,7 @@ void ParticleView::paintGL() {
     gl_->glClearDepth(1.0);
     gl_->glDepthMask(GL_TRUE);
     gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (spheres_ && boxOutline_) {
+    if (spheres_ && ellipsoids_ && boxOutline_) {
         if (geometryDirty_) {
             uploadGeometry();
             geometryDirty_ = false;
@@ -519,6 +542,10 @@ void ParticleView::paintGL() {
         if (coloursDirty_) {
             spheres_->setColours(packedColours_);
             coloursDirty_ = false;
+        }
+        if (ellipsoidsDirty_) {
+            ellipsoids_->setEllipsoids(clusterEllipsoids_);
+            ellipsoidsDirty_ = false;
         }
         if (boxDirty_) {
             boxOutline_->setBox(hasBox() ? frame_->box : model::Box(), dataOffset_,
@@ -533,6 +560,7 @@ void ParticleView::paintGL() {
             gl_->glFinish();
             sphereMilliseconds_ = double(timer.nsecsElapsed()) * 1e-6;
         }
+        ellipsoids_->draw(camera_, dataOffset_);
         if (showBox_)
             boxOutline_->draw(camera_, dataOffset_,
                               kBoxLineWidth * static_cast<float>(devicePixelRatioF()));

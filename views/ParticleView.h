@@ -1,6 +1,7 @@
 #pragma once
 // The 3D particle view: ray-cast sphere impostors (one vertex per sphere, true depth),
-// the periodic box outline and a colour legend, with an orbit camera. Knows nothing of
+// optionally cluster ellipsoids, the periodic box outline and a colour legend, with an
+// orbit camera. Knows nothing of
 // the Workbench: the owner feeds it frames, types, colouring and the cluster run through
 // setters and listens to its signals. GUI thread only. Frames and runs are shared, never
 // copied or changed; GPU buffers are rebuilt only when one of those inputs changes.
@@ -13,6 +14,7 @@
 #include "model/data/ParticleTypes.h"
 #include "views/Camera.h"
 #include "views/Colouring.h"
+#include "views/render/EllipsoidRenderer.h"
 #include "views/render/SphereRenderer.h"
 
 #include <QColor>
@@ -66,6 +68,13 @@ public:
     // How many clusters the frame shows in cluster / track colours; nullopt while another
     // colouring (or the type fallback) is in use.
     std::optional<std::size_t> shownClusterCount() const { return shownClusterCount_; }
+
+    // Each cluster of the shown frame as its ellipsoid in its cluster / track colour instead
+    // of its particles (off by default). Only while colouring by cluster or track; vapour
+    // still follows the colouring's vapour style.
+    void setShowClusterEllipsoids(bool show);
+    bool showClusterEllipsoids() const { return showClusterEllipsoids_; }
+    std::size_t clusterEllipsoidCount() const { return clusterEllipsoids_.size(); }
 
     void setShowBox(bool show);
     bool showBox() const { return showBox_; }
@@ -137,6 +146,10 @@ private:
     std::optional<ValueRange> colourByMap(); // the range applied, if the frame has values
     // Colours per cluster or track category; returns the particles to hide (empty: none).
     std::vector<bool> colourByCategories(const std::vector<std::uint32_t>& categories);
+    // The cluster ellipsoids when shown (and the categories exist); their particles are added
+    // to `hidden`.
+    void rebuildClusterEllipsoids(const std::optional<std::vector<std::uint32_t>>& categories,
+                                  std::vector<bool>& hidden);
     void uploadGeometry();
     // Corners of everything drawn: the box and the particles' bounds grown by their radii.
     std::vector<glm::dvec3> dataCorners() const;
@@ -159,7 +172,9 @@ private:
     bool showLegend_ = true;
     bool occlusionCulling_ = true;
     bool showStatistics_ = false;
-    double sphereMilliseconds_ = 0.0; // of the last paint, when timed
+    bool showClusterEllipsoids_ = false;
+    std::vector<render::Ellipsoid> clusterEllipsoids_; // of the shown frame, when shown
+    double sphereMilliseconds_ = 0.0;                  // of the last paint, when timed
     QColor background_{QColor::fromRgbF(0.11f, 0.12f, 0.14f)};
     QString glRendererInfo_;
 
@@ -175,11 +190,13 @@ private:
     bool geometryDirty_ = true;
     bool coloursDirty_ = true;
     bool boxDirty_ = true;
+    bool ellipsoidsDirty_ = true;
     std::vector<std::uint32_t> packedColours_; // RGBA8 per particle, ready to upload
 
     QOpenGLFunctions_4_5_Core* gl_ = nullptr; // owned by the context
     std::unique_ptr<render::GlDebug> glDebug_;
     std::unique_ptr<render::SphereRenderer> spheres_;
+    std::unique_ptr<render::EllipsoidRenderer> ellipsoids_;
     std::unique_ptr<render::BoxOutlineRenderer> boxOutline_;
     std::unique_ptr<ColourLegend> legend_;
 

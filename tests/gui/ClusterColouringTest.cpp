@@ -234,6 +234,38 @@ private Q_SLOTS:
         keepScreenshot("track-dim");
     }
 
+    void theViewMenuTogglesClusterEllipsoidsInPlaceOfTheClusters() {
+        auto* action = window().findChild<QAction*>("clusterEllipsoidsAction");
+        QVERIFY(action != nullptr);
+        const QList<QAction*> viewMenu = window().menuBar()->actions()[1]->menu()->actions();
+        QVERIFY(viewMenu.contains(action));
+        QVERIFY(action->isCheckable() && !action->isChecked()); // off by default
+        QCOMPARE(view().clusterEllipsoidCount(), 0u);
+
+        action->trigger();
+        QVERIFY(view().showClusterEllipsoids());
+        QCOMPARE(view().clusterEllipsoidCount(), run_->labels().clusterCount(kFrame));
+        // The largest cluster's centre shows its track colour, in front of the dimmed vapour.
+        const model::ClusterProperties& properties = run_->properties(kFrame);
+        const auto largest =
+            std::max_element(properties.clusters().begin(), properties.clusters().end(),
+                             [](const auto& a, const auto& b) { return a.size < b.size; });
+        const std::uint32_t track = run_->tracks().tracksOfFrame(kFrame)[largest->cluster - 1];
+        const QImage image = grabView();
+        const glm::dvec3 centre = view().camera().project(largest->centre);
+        const QRgb pixel = image.pixel(int(centre.x), int(centre.y));
+        QVERIFY2(showsColour(pixel, Colouring::categoryColour(track + 1)),
+                 qPrintable(QStringLiteral("rgb(%1, %2, %3)")
+                                .arg(qRed(pixel))
+                                .arg(qGreen(pixel))
+                                .arg(qBlue(pixel))));
+        keepScreenshot("track-ellipsoids");
+
+        action->trigger();
+        QVERIFY(!view().showClusterEllipsoids());
+        QCOMPARE(view().clusterEllipsoidCount(), 0u);
+    }
+
     void theClusterTableListsTheClustersOfTheShownFrameLargestFirst() {
         auto* dock = child<QDockWidget>("clusterTableDock");
         const QList<QAction*> viewMenu = window().menuBar()->actions()[1]->menu()->actions();

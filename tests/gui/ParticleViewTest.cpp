@@ -7,6 +7,7 @@
 
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"
+#include "tests/support/HandBuiltClusterRun.h"
 #include "views/ColourMap.h"
 
 #include <QApplication>
@@ -639,6 +640,55 @@ private Q_SLOTS:
         // A later first frame does not override the camera the owner restored.
         view().setFrame(frameOf({{{50.0, 50.0, 50.0}, 0}}));
         QCOMPARE(view().cameraState(), state);
+    }
+
+    // The hand-built run's frame 0: cluster 1 = IDs 1-3 at (1, 2, 3), cluster 2 = IDs 4-8 at
+    // (9.5, 4, 5) with semi-axes 1.6, 1.2, 1.0 along x, y, z; 9 and 10 are vapour.
+    void clusterEllipsoidsReplaceTheirClustersParticles() {
+        auto frame = std::make_shared<model::ParticleFrame>();
+        frame->typeNames = {"R", "B"};
+        const std::vector<glm::dvec3> positions{{0.5, 2, 3}, {1.5, 2, 3}, {1, 2.5, 3}, {13, 4, 5},
+                                                {9, 4, 5},   {10, 4, 5},  {9.5, 3, 5}, {9.5, 5, 5},
+                                                {5, 8, 5},   {5, 0, 5}};
+        for (std::size_t i = 0; i < positions.size(); ++i) {
+            frame->ids.push_back(static_cast<std::int64_t>(i + 1));
+            frame->positions.push_back(positions[i]);
+            frame->typeIndices.push_back(1);
+        }
+        frame->validate("test frame");
+        const auto run = tests::handBuiltClusterRun();
+        view().setParticleTypes(redAndBlueTypes(0.3));
+        view().setFrame(frame);
+        view().setClusterRun(run);
+        view().setColouring(Colouring::byClusters(Colouring::Source::Cluster, run->info().title));
+        view().setCameraState(topDown({7.0, 4.0, 5.0}, 30.0, Projection::Orthographic));
+
+        const glm::dvec3 outsider(13, 4, 5), vapour(5, 8, 5), centre(9.5, 4, 5);
+        QImage image = grab(QStringLiteral("particles"));
+        QCOMPARE(view().clusterEllipsoidCount(), 0u);
+        QVERIFY(!near(pixelAt(image, outsider), view().backgroundColour()));
+
+        view().setShowClusterEllipsoids(true);
+        image = grab(QStringLiteral("ellipsoids"));
+        QCOMPARE(view().clusterEllipsoidCount(), 2u);
+        // The member outside its ellipsoid is gone; the vapour stays.
+        QVERIFY(near(pixelAt(image, outsider), view().backgroundColour()));
+        QVERIFY(isBlue(pixelAt(image, vapour)));
+        // The ellipsoid reaches 1.6 along x and shows cluster 2's colour.
+        const glm::vec3 colour = Colouring::categoryColour(2);
+        const QRgb middle = pixelAt(image, centre);
+        QCOMPARE(channelOrder(qRed(middle), qGreen(middle), qBlue(middle))[0],
+                 channelOrder(colour.r, colour.g, colour.b)[0]);
+        QVERIFY(!near(pixelAt(image, centre + glm::dvec3(1.45, 0, 0)), view().backgroundColour()));
+        QVERIFY(near(pixelAt(image, centre + glm::dvec3(1.75, 0, 0)), view().backgroundColour()));
+        QVERIFY(!near(pixelAt(image, centre + glm::dvec3(0, 1.05, 0)), view().backgroundColour()));
+        QVERIFY(near(pixelAt(image, centre + glm::dvec3(0, 1.35, 0)), view().backgroundColour()));
+
+        // Type colouring has no clusters to draw: the particles are back.
+        view().setColouring(Colouring::byType());
+        image = grab(QStringLiteral("type"));
+        QCOMPARE(view().clusterEllipsoidCount(), 0u);
+        QVERIFY(!near(pixelAt(image, outsider), view().backgroundColour()));
     }
 
     void glErrorsReachTheRenderErrorSignal() {

@@ -1,0 +1,54 @@
+#include "views/ClusterEllipsoids.h"
+
+#include "tests/support/HandBuiltClusterRun.h"
+
+#include <gtest/gtest.h>
+
+using namespace coalesce;
+using views::Colouring;
+
+namespace {
+
+model::ParticleFrame frameAt(std::int64_t timestep) {
+    model::ParticleFrame frame;
+    frame.timestep = timestep;
+    return frame;
+}
+
+} // namespace
+
+TEST(ClusterEllipsoidsTest, OneEllipsoidPerClusterOfTheFrameInItsTrackColour) {
+    const auto run = tests::handBuiltClusterRun();
+    const glm::dvec3 offset(1.0, 2.0, 3.0);
+    const auto glyphs = views::clusterEllipsoids(
+        frameAt(100), *run, Colouring::byClusters(Colouring::Source::Track, ""), offset, 0.25);
+    ASSERT_TRUE(glyphs.has_value());
+    ASSERT_EQ(glyphs->size(), 3u);
+    // Frame 1: cluster 1 continues track 1, cluster 2 track 0, cluster 3 is track 2.
+    const std::uint32_t tracks[3] = {1, 0, 2};
+    for (std::size_t k = 0; k < 3; ++k)
+        EXPECT_EQ((*glyphs)[k].rgba,
+                  views::render::packRgba8(Colouring::categoryColour(tracks[k] + 1)));
+    const views::render::Ellipsoid& first = (*glyphs)[0];
+    EXPECT_EQ(first.centre, glm::vec3(glm::dvec3(9.5, 4.25, 5.5) - offset));
+    EXPECT_EQ(first.radii, glm::vec3(1.75f, 1.25f, 1.0f));
+    EXPECT_NEAR(std::abs(first.orientation.w), 1.0f, 1e-6f); // identity axes
+    // Cluster 3's semi-axes 0.5, 0.2, 0.1: the thin ones grow to the members' radius.
+    EXPECT_EQ((*glyphs)[2].radii, glm::vec3(0.5f, 0.25f, 0.25f));
+}
+
+TEST(ClusterEllipsoidsTest, ClusterColouringUsesTheClusterNumbers) {
+    const auto run = tests::handBuiltClusterRun();
+    const auto glyphs = views::clusterEllipsoids(
+        frameAt(0), *run, Colouring::byClusters(Colouring::Source::Cluster, ""), {}, 0.0);
+    ASSERT_TRUE(glyphs.has_value());
+    ASSERT_EQ(glyphs->size(), 2u);
+    EXPECT_EQ((*glyphs)[1].rgba, views::render::packRgba8(Colouring::categoryColour(2)));
+}
+
+TEST(ClusterEllipsoidsTest, NothingWithoutClusterColouringOrForAnotherTimestep) {
+    const auto run = tests::handBuiltClusterRun();
+    EXPECT_FALSE(views::clusterEllipsoids(frameAt(0), *run, Colouring::byType(), {}, 0.0));
+    EXPECT_FALSE(views::clusterEllipsoids(
+        frameAt(50), *run, Colouring::byClusters(Colouring::Source::Cluster, ""), {}, 0.0));
+}

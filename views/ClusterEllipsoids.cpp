@@ -1,0 +1,32 @@
+#include "views/ClusterEllipsoids.h"
+
+namespace coalesce::views {
+
+std::optional<std::vector<render::Ellipsoid>>
+clusterEllipsoids(const model::ParticleFrame& frame, const model::ClusterRun& run,
+                  const Colouring& colouring, const glm::dvec3& offset, double minimumSemiAxis) {
+    if (!colouring.usesClusters())
+        return std::nullopt;
+    const auto runFrame = run.frameOfTimestep(frame.timestep);
+    if (!runFrame)
+        return std::nullopt;
+    const auto tracks = run.tracks().tracksOfFrame(*runFrame);
+    const bool byTrack = colouring.source == Colouring::Source::Track;
+    std::vector<render::Ellipsoid> out;
+    for (const model::ClusterRecord& record : run.properties(*runFrame).clusters()) {
+        // The categories of Colouring::categories(): cluster number, or track ID + 1.
+        const std::uint32_t category = !byTrack ? record.cluster
+                                       : record.cluster <= tracks.size()
+                                           ? tracks[record.cluster - 1] + 1
+                                           : 0;
+        if (category == 0)
+            continue;
+        out.push_back({glm::vec3(record.centre - offset),
+                       glm::quat(glm::quat_cast(record.ellipsoid.axes)),
+                       glm::vec3(glm::max(record.ellipsoid.radii, glm::dvec3(minimumSemiAxis))),
+                       render::packRgba8(Colouring::categoryColour(category))});
+    }
+    return out;
+}
+
+} // namespace coalesce::views
