@@ -228,13 +228,14 @@ private:
             for (int x = 0; x < kSize; ++x) {
                 const double cx = x + 0.5, cy = y + 0.5;
                 const Channel expected = nearestGlyph(glyphs, rayThrough(cx, cy));
+                // Rings of rays up to the margin: thin slivers (cusps) count as edges too.
                 bool interior = true;
-                for (int k = 0; k < 8 && interior; ++k) {
+                for (int k = 0; k < 24 && interior; ++k) {
                     const double angle = k * std::numbers::pi / 4.0;
-                    interior = nearestGlyph(glyphs,
-                                            rayThrough(cx + kEdgeMarginPixels * std::cos(angle),
-                                                       cy + kEdgeMarginPixels * std::sin(angle))) ==
-                               expected;
+                    const double reach = kEdgeMarginPixels * double(k / 8 + 1) / 3.0;
+                    interior =
+                        nearestGlyph(glyphs, rayThrough(cx + reach * std::cos(angle),
+                                                        cy + reach * std::sin(angle))) == expected;
                 }
                 if (!interior)
                     continue;
@@ -420,6 +421,22 @@ private Q_SLOTS:
                                 .arg(QString::fromLatin1(QTest::currentDataTag())));
     }
 
+    // A needle reaching from below the scene to behind the eye: its screen bound is the whole
+    // view, and what lies in front of the near plane is cut away (the rays here start on it).
+    void aGlyphReachingBehindTheEyeIsCutAtTheNearPlane() {
+        const glm::dvec3 centre(1.0, 0.5, 5.0), radii(0.5, 0.5, 8.0);
+        render::EllipsoidRenderer ellipsoids(*gl_);
+        const render::Ellipsoid needle{glm::vec3(centre), glm::quat(1, 0, 0, 0), glm::vec3(radii),
+                                       render::packRgba8(kGreen)};
+        ellipsoids.setEllipsoids({&needle, 1});
+        placeTopDown(Projection::Perspective); // the eye at z = 10, beside the needle's axis
+        QVERIFY(camera_.eye().z < centre.z + radii.z);
+        const QImage image = render([&] { ellipsoids.draw(camera_, glm::dvec3(0.0)); });
+        verifyAgainstGeometry(
+            image, {{[=](const Ray& r) { return rayEllipsoid(r, centre, glm::dmat3(1.0), radii); },
+                     GreenChannel}});
+    }
+
     // The tolerance must not swallow a real error: the ellipsoid moved by 0.05 (≈ 2 px).
     void aGlyphMovedByTwoPixelsFailsTheGoldenComparison() {
         EllipsoidScene scene;
@@ -434,6 +451,70 @@ private Q_SLOTS:
                  qPrintable(QStringLiteral("moved glyph passes: %1 % loud, mean %2")
                                 .arg(100.0 * d.loudFraction)
                                 .arg(d.meanDifference)));
+    }
+
+    // Lighting and geometry are shared: an ellipsoid with three equal radii and a tube of one
+    // point are the sphere, pixel for pixel up to rounding (the rim's anti-aliasing differs:
+    // spheres linearise their coverage, glyphs cast a ray per sample).
+    void aRoundEllipsoidAndAOnePointTubeLookLikeTheSphere() {
+        const glm::vec3 centre(0.3f, -0.2f, 0.1f);
+        const float radius = 1.7f;
+        placeOblique();
+        render::SphereRenderer spheres(*gl_);
+        const glm::vec4 sphere(centre, radius);
+        const std::uint32_t colour = render::packRgba8(kGreen);
+        spheres.setSpheres({&sphere, 1});
+        spheres.setColours({&colour, 1});
+        const QImage expected = render([&] { spheres.draw(camera_, glm::dvec3(0.0)); });
+
+        render::EllipsoidRenderer ellipsoids(*gl_);
+        const render::Ellipsoid round{centre,
+                                      glm::angleAxis(0.9f, glm::normalize(glm::vec3(1, 2, 3))),
+                                      glm::vec3(radius), colour};
+        ellipsoids.setEllipsoids({&round, 1});
+        render::TubeRenderer tubes(*gl_);
+        const render::TubePolyline point{{centre, radius, kGreen}};
+        tubes.setTubes({&point, 1});
+        QCOMPARE(tubes.segmentCount(), 1u);
+
+        const std::pair<QString, QImage> glyphs[] = {
+            {QStringLiteral("ellipsoid"),
+             render([&] { ellipsoids.draw(camera_, glm::dvec3(0.0)); })},
+            {QStringLiteral("tube"), render([&] { tubes.draw(camera_, glm::dvec3(0.0)); })}};
+        for (const auto& [name, image] : glyphs) {
+            int interior = 0, worst = 0;
+            for (int y = 0; y < kSize; ++y)
+                for (int x = 0; x < kSize; ++x) {
+                    // Away from the rim: the rays 1.5 px around hit as well.
+                    bool inside = true;
+                    for (int k = 0; k < 8 && inside; ++k) {
+                        const double angle = k * std::numbers::pi / 4.0;
+                        inside =
+                            raySphere(rayThrough(x + 0.5 + kEdgeMarginPixels * std::cos(angle),
+                                                 y + 0.5 + kEdgeMarginPixels * std::sin(angle)),
+                                      glm::dvec3(centre), radius)
+                                .has_value();
+                    }
+                    if (!inside)
+                        continue;
+                    ++interior;
+                    const QRgb a = image.pixel(x, y), b = expected.pixel(x, y);
+                    worst =
+                        std::max({worst, std::abs(qRed(a) - qRed(b)),
+                                  std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))});
+                }
+            QVERIFY(interior > 5000);
+            QVERIFY2(worst <= 2, qPrintable(QStringLiteral("the %1 differs from the sphere by up "
+                                                           "to %2 in a channel")
+                                                .arg(name)
+                                                .arg(worst)));
+            const GoldenDifference d = compareImages(image, expected);
+            QVERIFY2(d.loudFraction <= kMaxLoudFraction && d.meanDifference <= kMeanDifference,
+                     qPrintable(QStringLiteral("%1: %2 % loud, mean %3")
+                                    .arg(name)
+                                    .arg(100.0 * d.loudFraction)
+                                    .arg(d.meanDifference)));
+        }
     }
 
     // (c) An arrow over a capped cylinder (head length 0), seen from above in orthographic
