@@ -2,6 +2,7 @@
 
 #include "views/render/CatmullRom.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
