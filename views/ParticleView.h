@@ -1,10 +1,10 @@
 #pragma once
 // The 3D particle view: ray-cast sphere impostors (one vertex per sphere, true depth),
 // optionally cluster ellipsoids, the periodic box outline and a colour legend, with an
-// orbit camera. Knows nothing of
-// the Workbench: the owner feeds it frames, types, colouring and the cluster run through
-// setters and listens to its signals. GUI thread only. Frames and runs are shared, never
-// copied or changed; GPU buffers are rebuilt only when one of those inputs changes.
+// orbit camera. Knows nothing of the Workbench: the owner feeds it frames, types, colouring
+// and the cluster run through setters and listens to its signals. GUI thread only. Frames
+// and runs are shared, never copied or changed; GPU buffers are rebuilt only when one of
+// those inputs changes.
 //
 // Mouse: left drag orbits, right drag or Shift+left drag pans, wheel zooms toward the
 // cursor. Keys: F fit, arrows orbit (Shift+arrows pan), +/- zoom, 1..6 presets
@@ -173,8 +173,7 @@ private:
     bool occlusionCulling_ = true;
     bool showStatistics_ = false;
     bool showClusterEllipsoids_ = false;
-    std::vector<render::Ellipsoid> clusterEllipsoids_; // of the shown frame, when shown
-    double sphereMilliseconds_ = 0.0;                  // of the last paint, when timed
+    double sphereMilliseconds_ = 0.0; // of the last paint, when timed
     QColor background_{QColor::fromRgbF(0.11f, 0.12f, 0.14f)};
     QString glRendererInfo_;
 
@@ -191,6 +190,8 @@ private:
     bool coloursDirty_ = true;
     bool boxDirty_ = true;
     bool ellipsoidsDirty_ = true;
+    // Of the shown frame while shown, else empty.
+    std::vector<render::Ellipsoid> clusterEllipsoids_;
     std::vector<std::uint32_t> packedColours_; // RGBA8 per particle, ready to upload
 
     QOpenGLFunctions_4_5_Core* gl_ = nullptr; // owned by the context
