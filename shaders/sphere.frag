@@ -1,6 +1,6 @@
 #version 450 core
 // Sphere impostor: intersects this pixel's view ray with the sphere, discards misses,
-// writes the hit's true depth and shades it (Blinn-Phong headlight + fill + ambient).
+// writes the hit's true depth and shades it (shadeSurface of lighting.glsl).
 // With a multisampled target the silhouette is anti-aliased by an analytic sample mask.
 
 // With OCCLUDER_DEPTH defined it is the occluder pass of occlusion culling: the same
@@ -28,17 +28,6 @@ uniform float occlusionStep;   // half a cell: how far out from the surface to l
 uniform float occlusionStrength;
 
 out vec4 fragColour;
-
-const vec3 kKeyLight = normalize(vec3(-0.45, 0.6, 1.0)); // upper left, behind the viewer
-const vec3 kFillLight = normalize(vec3(0.6, -0.3, 0.75));
-const float kAmbient = 0.2;
-const float kKey = 0.72;
-const float kFill = 0.18;
-const float kSpecular = 0.28;
-// With ambient occlusion the ambient and fill light carry more of the shading, or the
-// darkening of dense surroundings would hardly show under the key light.
-const float kOccludedAmbient = 0.45;
-const float kOccludedKey = 0.5;
 
 // 1 in the open, towards 0 deep inside dense matter.
 float ambientVisibility(vec3 hit, vec3 n) {
@@ -91,23 +80,7 @@ void main() {
     gl_FragDepth = 0.5 * depth + 0.5;
 #ifndef OCCLUDER_DEPTH
     vec3 n = (hit - sphereCentre) / sphereRadius;
-    vec3 toEye = -direction;
-    float key = max(dot(n, kKeyLight), 0.0);
-    float fill = max(dot(n, kFillLight), 0.0);
-    // The highlight's power 48 = 32 + 16 by squaring: five products instead of pow()'s
-    // exp(log()), which dominates a fragment on software rasterisers.
-    float h1 = max(dot(n, normalize(kKeyLight + toEye)), 0.0);
-    float h16 = h1 * h1;
-    h16 *= h16;
-    h16 *= h16;
-    h16 *= h16;
-    float specular = key > 0.0 ? h16 * h16 * h16 : 0.0;
-    vec3 diffuse;
-    if (ambientOcclusion)
-        diffuse = vec3(ambientVisibility(hit, n) * (kOccludedAmbient + kFill * fill) + kOccludedKey * key);
-    else
-        diffuse = vec3(kAmbient + kKey * key + kFill * fill);
-    vec3 shaded = sphereColour * diffuse + kSpecular * sphereGloss * specular;
-    fragColour = vec4(shaded, 1.0);
+    float visibility = ambientOcclusion ? ambientVisibility(hit, n) : -1.0;
+    fragColour = vec4(shadeSurface(sphereColour, sphereGloss, n, -direction, visibility), 1.0);
 #endif
 }

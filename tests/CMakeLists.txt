@@ -59,8 +59,11 @@ coalesce_add_unit_test(SphereCellsTest views/SphereCellsTest.cpp LIBS coalesce_v
 coalesce_add_unit_test(DepthPyramidLevelTest views/DepthPyramidLevelTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(OcclusionVolumeTest views/OcclusionVolumeTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(DetailControllerTest views/DetailControllerTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(ClusterEllipsoidsTest views/ClusterEllipsoidsTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(CatmullRomTest views/CatmullRomTest.cpp LIBS coalesce_views)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
+coalesce_add_gui_test(GlyphGoldenTest gui/GlyphGoldenTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(ClusterColouringTest gui/ClusterColouringTest.cpp
     LIBS coalesce_gui coalesce_algorithms)

@@ -4,20 +4,26 @@ qt_add_resources(COALESCE_SHADER_RESOURCES ${PROJECT_SOURCE_DIR}/shaders/shaders
 add_library(coalesce_views STATIC
     # 3D particle view
     Camera.cpp
+    ClusterEllipsoids.cpp
     ColourLegend.cpp
     ColourMap.cpp
     Colouring.cpp
     ParticleView.cpp
+    render/ArrowRenderer.cpp
     render/BoxOutlineRenderer.cpp
+    render/CatmullRom.cpp
     render/DepthPyramid.cpp
-    render/DetailController.cpp
     render/DepthPyramidLevel.cpp
+    render/DetailController.cpp
+    render/EllipsoidRenderer.cpp
     render/GlDebug.cpp
+    render/InstancedGlyphs.cpp
     render/OcclusionVolume.cpp
     render/ReducedResolutionTarget.cpp
     render/ShaderProgram.cpp
     render/SphereCells.cpp
     render/SphereRenderer.cpp
+    render/TubeRenderer.cpp
     # panels of the main window
     ClusterTableModel.cpp
     ClusterTablePanel.cpp

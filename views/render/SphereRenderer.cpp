@@ -1,6 +1,7 @@
 #include "views/render/SphereRenderer.h"
 
 #include "views/Camera.h"
+#include "views/render/InstancedGlyphs.h"
 #include "views/render/ShaderProgram.h"
 
 #include <QOpenGLShaderProgram>
@@ -18,7 +19,6 @@ namespace {
 
 constexpr GLuint kSphereBinding = 0;
 constexpr GLuint kColourBinding = 1;
-constexpr GLint kMaxSamples = 16;    // size of the shader's sampleOffsets array
 constexpr GLuint kPyramidUnit = 0;   // sphere.vert's hzb sampler binding
 constexpr GLuint kOcclusionUnit = 1; // sphere.frag's occlusion sampler binding
 // Culling cells: measured on 10^6 random spheres in a cube (llvmpipe), 256 spheres and at
@@ -64,7 +64,8 @@ SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Cor
 
 SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
     const QString vertex = QStringLiteral(":/shaders/sphere.vert");
-    const QString fragment = QStringLiteral(":/shaders/sphere.frag");
+    const ShaderStage fragment(QStringLiteral(":/shaders/sphere.frag"),
+                               {QStringLiteral(":/shaders/lighting.glsl")});
     program_ = buildShaderProgram(vertex, fragment);
     uniforms_ = lookUpUniforms(gl_, program_->programId());
     occluderProgram_ = buildShaderProgram(vertex, fragment, {QStringLiteral("OCCLUDER_DEPTH")});
@@ -220,26 +221,17 @@ bool SphereRenderer::mayExceedPointSize(const Camera& camera, const glm::dvec3& 
 
 void SphereRenderer::setSampleUniforms() {
     // The bound framebuffer decides: QOpenGLWidget's is multisampled when the surface
-    // format asks for samples. Positions are where the driver puts them, not assumed.
-    GLint samples = 0;
-    gl_.glGetIntegerv(GL_SAMPLES, &samples);
-    samples = std::clamp(samples, 0, kMaxSamples);
-    sampleCount_ = samples;
-    std::array<glm::vec2, kMaxSamples> offsets{};
-    for (GLint i = 0; i < samples; ++i) {
-        gl_.glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(i),
-                               glm::value_ptr(offsets[i]));
-        offsets[i] -= glm::vec2(0.5f);
+    // format asks for samples. Occluders cover the samples the view's spheres cover.
+    const FramebufferSamples samples = framebufferSamples(gl_);
+    sampleCount_ = samples.count;
+    for (const auto& [program, uniforms] :
+         {std::pair{program_->programId(), uniforms_},
+          std::pair{occluderProgram_->programId(), occluderUniforms_}}) {
+        gl_.glProgramUniform1i(program, uniforms.sampleCount, samples.count);
+        if (samples.count > 1)
+            gl_.glProgramUniform2fv(program, uniforms.sampleOffsets, samples.count,
+                                    glm::value_ptr(samples.offsets[0]));
     }
-    const GLuint id = program_->programId();
-    gl_.glProgramUniform1i(id, uniforms_.sampleCount, samples);
-    // Occluders cover the samples the view's spheres cover.
-    gl_.glProgramUniform1i(occluderProgram_->programId(), occluderUniforms_.sampleCount, samples);
-    if (samples > 1)
-        gl_.glProgramUniform2fv(occluderProgram_->programId(), occluderUniforms_.sampleOffsets,
-                                samples, glm::value_ptr(offsets[0]));
-    if (samples > 1)
-        gl_.glProgramUniform2fv(id, uniforms_.sampleOffsets, samples, glm::value_ptr(offsets[0]));
 }
 
 void SphereRenderer::setViewUniforms(GLuint program, const Uniforms& uniforms, const Camera& camera,
