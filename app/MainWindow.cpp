@@ -243,6 +243,11 @@ void MainWindow::createActions() {
     showLegendAction_->setIconText(tr("Legend"));
     showLegendAction_->setCheckable(true);
     connect(showLegendAction_, &QAction::toggled, view_, &views::ParticleView::setShowLegend);
+    showAxesAction_ = new QAction(tr("Show A&xes"), this);
+    showAxesAction_->setObjectName("showAxesAction");
+    showAxesAction_->setCheckable(true);
+    showAxesAction_->setStatusTip(tr("The x, y, z directions in the bottom-right corner"));
+    connect(showAxesAction_, &QAction::toggled, view_, &views::ParticleView::setShowAxes);
     clusterEllipsoidsAction_ = new QAction(tr("Cluster &Ellipsoids"), this);
     clusterEllipsoidsAction_->setObjectName("clusterEllipsoidsAction");
     clusterEllipsoidsAction_->setCheckable(true);
@@ -314,6 +319,7 @@ void MainWindow::createMenus() {
     view->addAction(showBoxAction_);
     view->addAction(boxAxesAction_);
     view->addAction(showLegendAction_);
+    view->addAction(showAxesAction_);
     view->addAction(clusterEllipsoidsAction_);
     view->addAction(cullingAction_);
     view->addAction(ambientOcclusionAction_);
@@ -740,11 +746,12 @@ void MainWindow::syncViewActions() {
     projectionButton_->setIcon(projection->icon());
     projectionButton_->setText(projection->text().remove('&'));
     const QSignalBlocker box(showBoxAction_), axes(boxAxesAction_), legend(showLegendAction_),
-        culling(cullingAction_), statistics(statisticsAction_), occlusion(ambientOcclusionAction_),
-        ellipsoids(clusterEllipsoidsAction_);
+        gizmo(showAxesAction_), culling(cullingAction_), statistics(statisticsAction_),
+        occlusion(ambientOcclusionAction_), ellipsoids(clusterEllipsoidsAction_);
     showBoxAction_->setChecked(view_->showBox());
     boxAxesAction_->setChecked(view_->boxColouredByAxis());
     showLegendAction_->setChecked(view_->showLegend());
+    showAxesAction_->setChecked(view_->showAxes());
     cullingAction_->setChecked(view_->occlusionCulling());
     statisticsAction_->setChecked(view_->showStatistics());
     ambientOcclusionAction_->setChecked(view_->ambientOcclusion().enabled);

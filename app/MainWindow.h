@@ -132,6 +132,7 @@ private:
     QAction* clusterEllipsoidsAction_ = nullptr;
     QAction* cullingAction_ = nullptr;
     QAction* statisticsAction_ = nullptr;
+    QAction* showAxesAction_ = nullptr;
     QAction* ambientOcclusionAction_ = nullptr;
     QAction* ambientOcclusionSettingsAction_ = nullptr;
 

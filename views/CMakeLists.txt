@@ -3,6 +3,7 @@ qt_add_resources(COALESCE_SHADER_RESOURCES ${PROJECT_SOURCE_DIR}/shaders/shaders
 
 add_library(coalesce_views STATIC
     # 3D particle view
+    AxesGizmo.cpp
     Camera.cpp
     ClusterEllipsoids.cpp
     ColourLegend.cpp

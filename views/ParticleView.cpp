@@ -1,6 +1,7 @@
 #include "views/ParticleView.h"
 
 #include "model/data/Error.h"
+#include "views/AxesGizmo.h"
 #include "views/ClusterEllipsoids.h"
 #include "views/ColourLegend.h"
 #include "views/render/BoxOutlineRenderer.h"
@@ -142,6 +143,11 @@ void ParticleView::setShowBox(bool show) {
 void ParticleView::setBoxColouredByAxis(bool byAxis) {
     boxColouredByAxis_ = byAxis;
     boxDirty_ = true;
+    update();
+}
+
+void ParticleView::setShowAxes(bool show) {
+    showAxes_ = show;
     update();
 }
 
@@ -623,6 +629,10 @@ void ParticleView::paintGL() {
         if (showBox_)
             boxOutline_->draw(camera_, dataOffset_,
                               kBoxLineWidth * static_cast<float>(devicePixelRatioF()));
+    }
+    if (showAxes_) {
+        QPainter painter(this);
+        AxesGizmo::paint(painter, rect(), camera_);
     }
     if (showLegend_ && !legend_->isEmpty()) {
         QPainter painter(this);

@@ -84,6 +84,9 @@ public:
     // Periodic cell axes in red / green / blue, non-periodic ones grey; else all one colour.
     void setBoxColouredByAxis(bool byAxis);
     bool boxColouredByAxis() const { return boxColouredByAxis_; }
+    // The axes gizmo in the bottom-right corner (on by default).
+    void setShowAxes(bool show);
+    bool showAxes() const { return showAxes_; }
     void setShowLegend(bool show);
     bool showLegend() const { return showLegend_; }
     // Occlusion culling of hidden grid cells (on by default): the same image, faster on
@@ -189,6 +192,7 @@ private:
     bool showBox_ = true;
     bool boxColouredByAxis_ = true;
     bool showLegend_ = true;
+    bool showAxes_ = true;
     bool occlusionCulling_ = true;
     render::AmbientOcclusionSettings ambientOcclusion_;
     render::DetailController detail_;

@@ -8,6 +8,7 @@
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"
 #include "tests/support/HandBuiltClusterRun.h"
+#include "views/AxesGizmo.h"
 #include "views/ColourMap.h"
 
 #include <QApplication>
@@ -673,6 +674,32 @@ private Q_SLOTS:
         view().setFrameBudget(0.0);
         view().setCameraState(state);
         QCOMPARE(grab(), refined);
+    }
+
+    // The gizmo shows the axes as the camera sees them: looking down −z, x points right
+    // (red) and y up (green); z points at the eye and shows only as its label.
+    void theAxesGizmoPointsAlongTheWorldAxes() {
+        view().setFrame(frameOf({{{0.0, 0.0, 0.0}, 0}}));
+        view().setShowLegend(false);
+        view().setCameraState(topDown({0.0, 0.0, 0.0}, 20.0, Projection::Perspective));
+        const QImage image = grab();
+        const QRect box = views::AxesGizmo::boundsIn(QRect(QPoint(0, 0), view().size()));
+        const QPoint centre = box.center();
+        const auto countNear = [&](QPoint at, int channel) {
+            int n = 0;
+            for (int dy = -3; dy <= 3; ++dy)
+                for (int dx = -3; dx <= 3; ++dx)
+                    n += dominated(image.pixel(at + QPoint(dx, dy)), channel);
+            return n;
+        };
+        const int reach = int(0.3 * views::AxesGizmo::kSize);
+        QVERIFY(countNear(centre + QPoint(reach, 0), 0) > 0);  // x: red, to the right
+        QVERIFY(countNear(centre + QPoint(0, -reach), 1) > 0); // y: green, upwards
+        QCOMPARE(countNear(centre + QPoint(-reach, 0), 0), 0);
+        QCOMPARE(countNear(centre + QPoint(0, reach), 1), 0);
+        view().setShowAxes(false);
+        const QImage hidden = grab();
+        QVERIFY(near(hidden.pixel(centre + QPoint(reach, 0)), view().backgroundColour()));
     }
 
     // The overlay says what was drawn: all spheres without culling, cells with it.
