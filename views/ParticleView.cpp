@@ -599,6 +599,13 @@ void ParticleView::paintGL() {
         f->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         return;
     }
+    // QPainter (legend, gizmo, statistics) leaves its own state behind from the last paint;
+    // the renderers expect OpenGL's defaults, multisampling on.
+    gl_->glEnable(GL_MULTISAMPLE);
+    for (const GLenum capability :
+         {GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_BLEND, GL_CULL_FACE, GL_SAMPLE_ALPHA_TO_COVERAGE})
+        gl_->glDisable(capability);
+    gl_->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl_->glViewport(0, 0, camera_.viewportWidth(), camera_.viewportHeight());
     gl_->glClearColor(background_.redF(), background_.greenF(), background_.blueF(), 1.0f);
     gl_->glClearDepth(1.0);
@@ -630,7 +637,7 @@ void ParticleView::paintGL() {
             boxOutline_->draw(camera_, dataOffset_,
                               kBoxLineWidth * static_cast<float>(devicePixelRatioF()));
     }
-    if (showAxes_) {
+    if (showAxes_ && frame_ && (drawnCount() > 0 || hasBox())) { // nothing to orient without data
         QPainter painter(this);
         AxesGizmo::paint(painter, rect(), camera_);
     }

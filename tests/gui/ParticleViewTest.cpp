@@ -625,6 +625,7 @@ private Q_SLOTS:
                                 .arg(brightness(occluded, lone))
                                 .arg(brightness(plain, lone))));
         view().setAmbientOcclusion({});
+        // Off again: the same picture (also after the overlays' QPainter state).
         QCOMPARE(grab(), plain);
     }
 
