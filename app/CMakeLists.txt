@@ -26,6 +26,7 @@ add_library(coalesce_gui STATIC
     MainWindow.cpp
     OpenController.cpp
     RenderCommand.cpp
+    SlabDialog.cpp
     ${COALESCE_APP_RESOURCES}
 )
 target_link_libraries(coalesce_gui PUBLIC coalesce_views coalesce_model Qt6::Widgets Qt6::Concurrent)

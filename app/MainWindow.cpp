@@ -4,6 +4,7 @@
 #include "app/AnalysisResultsController.h"
 #include "app/ClusterAnalysisController.h"
 #include "app/JobStatusWidget.h"
+#include "app/SlabDialog.h"
 #include "views/ClusterRunPanel.h"
 #include "views/ClusterTablePanel.h"
 #include "views/ColourMap.h"
@@ -280,6 +281,17 @@ void MainWindow::createActions() {
                 [this, dialog] { view_->setAmbientOcclusion(dialog->settings()); });
         dialog->open();
     });
+    slabAction_ = new QAction(tr("S&lab…"), this);
+    slabAction_->setObjectName("slabAction");
+    slabAction_->setStatusTip(tr("Show only a slab of the data, to look inside a dense block"));
+    connect(slabAction_, &QAction::triggered, this, [this] {
+        if (!slabDialog_) {
+            slabDialog_ = new SlabDialog(view_->slab(), this);
+            connect(slabDialog_, &SlabDialog::slabChanged, view_, &views::ParticleView::setSlab);
+        }
+        slabDialog_->show();
+        slabDialog_->raise();
+    });
     statisticsAction_ = new QAction(tr("Rendering &Statistics"), this);
     statisticsAction_->setCheckable(true);
     statisticsAction_->setStatusTip(tr("Show what each frame draws and how long it takes"));
@@ -324,6 +336,7 @@ void MainWindow::createMenus() {
     view->addAction(cullingAction_);
     view->addAction(ambientOcclusionAction_);
     view->addAction(ambientOcclusionSettingsAction_);
+    view->addAction(slabAction_);
     view->addAction(statisticsAction_);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));

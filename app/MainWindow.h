@@ -37,6 +37,7 @@ class TimelinePanel;
 namespace coalesce::app {
 
 class AnalysisResultsController;
+class SlabDialog;
 class ClusterAnalysisController;
 
 class MainWindow : public QMainWindow {
@@ -133,6 +134,8 @@ private:
     QAction* cullingAction_ = nullptr;
     QAction* statisticsAction_ = nullptr;
     QAction* showAxesAction_ = nullptr;
+    QAction* slabAction_ = nullptr;
+    SlabDialog* slabDialog_ = nullptr; // made on first use; child of this
     QAction* ambientOcclusionAction_ = nullptr;
     QAction* ambientOcclusionSettingsAction_ = nullptr;
 

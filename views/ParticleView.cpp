@@ -21,6 +21,7 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 // Q_INIT_RESOURCE must be used outside any namespace; the shaders live in a static library.
@@ -143,6 +144,18 @@ void ParticleView::setShowBox(bool show) {
 void ParticleView::setBoxColouredByAxis(bool byAxis) {
     boxColouredByAxis_ = byAxis;
     boxDirty_ = true;
+    update();
+}
+
+void ParticleView::setSlab(const Slab& slab) {
+    Slab valid = slab;
+    valid.axis = std::clamp(slab.axis, 0, 2);
+    valid.from = std::isfinite(slab.from) ? std::clamp(slab.from, 0.0, 1.0) : 0.0;
+    valid.to = std::isfinite(slab.to) ? std::clamp(slab.to, valid.from, 1.0) : 1.0;
+    if (valid == slab_)
+        return;
+    slab_ = valid;
+    geometryDirty_ = true;
     update();
 }
 
@@ -491,14 +504,29 @@ void ParticleView::uploadGeometry() {
     std::vector<float> radii;
     for (const auto& type : frameTypes())
         radii.push_back(std::isfinite(type.radius) ? static_cast<float>(type.radius) : 0.0f);
+    // The slab's bounds along its axis, from the data's extent; everything without a slab.
+    double slabLow = -std::numeric_limits<double>::infinity(), slabHigh = -slabLow;
+    if (slab_.enabled) {
+        const std::vector<glm::dvec3> corners = dataCorners();
+        double low = std::numeric_limits<double>::infinity(), high = -low;
+        for (const glm::dvec3& c : corners) {
+            low = std::min(low, c[slab_.axis]);
+            high = std::max(high, c[slab_.axis]);
+        }
+        if (low <= high) {
+            slabLow = low + slab_.from * (high - low);
+            slabHigh = low + slab_.to * (high - low);
+        }
+    }
     std::vector<glm::vec4> spheres(drawnCount());
     for (std::size_t i = 0; i < spheres.size(); ++i) {
         const glm::dvec3& p = frame_->positions[i];
         const std::uint32_t type = frame_->typeIndices[i];
-        // Radius 0 hides what the shaders cannot place (a "nan" in the dump) or size, and
-        // hidden vapour.
+        // Radius 0 hides what the shaders cannot place (a "nan" in the dump) or size, hidden
+        // vapour, and what lies outside the slab.
         const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-        const bool shown = finite && type < radii.size() && (i >= hidden_.size() || !hidden_[i]);
+        const bool shown = finite && type < radii.size() && (i >= hidden_.size() || !hidden_[i]) &&
+                           p[slab_.axis] >= slabLow && p[slab_.axis] <= slabHigh;
         spheres[i] = glm::vec4(glm::vec3(finite ? p - dataOffset_ : glm::dvec3(0.0)),
                                shown ? radii[type] : 0.0f);
     }

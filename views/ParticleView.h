@@ -84,6 +84,18 @@ public:
     // Periodic cell axes in red / green / blue, non-periodic ones grey; else all one colour.
     void setBoxColouredByAxis(bool byAxis);
     bool boxColouredByAxis() const { return boxColouredByAxis_; }
+    // A slab view to look inside a dense block: only particles whose centres lie between
+    // `from` and `to` (fractions of the data's extent: the box, else the particles' bounds)
+    // along an axis are shown. Off by default.
+    struct Slab {
+        bool enabled = false;
+        int axis = 2; // 0 x, 1 y, 2 z
+        double from = 0.0;
+        double to = 1.0;
+        bool operator==(const Slab&) const = default;
+    };
+    void setSlab(const Slab& slab);
+    const Slab& slab() const { return slab_; }
     // The axes gizmo in the bottom-right corner (on by default).
     void setShowAxes(bool show);
     bool showAxes() const { return showAxes_; }
@@ -193,6 +205,7 @@ private:
     bool boxColouredByAxis_ = true;
     bool showLegend_ = true;
     bool showAxes_ = true;
+    Slab slab_;
     bool occlusionCulling_ = true;
     render::AmbientOcclusionSettings ambientOcclusion_;
     render::DetailController detail_;

@@ -13,6 +13,7 @@
 #include "views/ParticleView.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -306,6 +307,21 @@ private Q_SLOTS:
         QCOMPARE(view().ambientOcclusion().resolution, 256);
         toggle->trigger();
         QVERIFY(!view().ambientOcclusion().enabled);
+    }
+
+    void theSlabDialogNarrowsTheViewAsItIsEdited() {
+        window().findChild<QAction*>("slabAction")->trigger();
+        QDialog* dialog = nullptr;
+        QTRY_VERIFY((dialog = window().findChild<QDialog*>("slabDialog")) && dialog->isVisible());
+        dialog->findChild<QComboBox*>("slabAxis")->setCurrentIndex(0);
+        dialog->findChild<QDoubleSpinBox*>("slabFrom")->setValue(25.0);
+        dialog->findChild<QDoubleSpinBox*>("slabTo")->setValue(10.0); // held at "from"
+        QVERIFY(!view().slab().enabled);
+        dialog->findChild<QCheckBox*>("slabEnabled")->setChecked(true);
+        QCOMPARE(view().slab(), (views::ParticleView::Slab{true, 0, 0.25, 0.25}));
+        dialog->findChild<QCheckBox*>("slabEnabled")->setChecked(false);
+        QVERIFY(!view().slab().enabled);
+        dialog->close();
     }
 
     void playAdvancesFramesAndPauseStopsThem() {

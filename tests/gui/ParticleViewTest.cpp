@@ -703,6 +703,31 @@ private Q_SLOTS:
         QVERIFY(near(hidden.pixel(centre + QPoint(reach, 0)), view().backgroundColour()));
     }
 
+    // A slab along x shows only the spheres whose centres lie in it; off shows all again.
+    void aSlabShowsOnlyWhatLiesInIt() {
+        std::vector<Sphere> row;
+        for (int i = 0; i <= 10; ++i)
+            row.push_back({{2.0 * i, 0.0, 0.0}, 0});
+        view().setParticleTypes(redAndBlueTypes(0.5));
+        view().setFrame(frameOf(row)); // extent −0.5 … 20.5 with the radii
+        view().setShowLegend(false);
+        view().setCameraState(topDown({10.0, 0.0, 0.0}, 40.0, Projection::Orthographic));
+        const QImage all = grab();
+        for (const Sphere& s : row)
+            QVERIFY(isRed(pixelAt(all, s.position)));
+        view().setSlab({true, 0, 0.4, 0.6}); // x from 7.9 to 12.1
+        const QImage slab = grab();
+        for (const Sphere& s : row) {
+            const bool inside = s.position.x >= 7.9 && s.position.x <= 12.1;
+            QVERIFY2(isRed(pixelAt(slab, s.position)) == inside,
+                     qPrintable(QStringLiteral("x = %1").arg(s.position.x)));
+        }
+        view().setSlab({true, 0, 0.9, 0.2}); // turned over: clamped to an empty slab at 0.9
+        QCOMPARE(view().slab().to, 0.9);
+        view().setSlab({});
+        QCOMPARE(grab(), all);
+    }
+
     // The overlay says what was drawn: all spheres without culling, cells with it.
     void statisticsOverlayShowsWhatTheFrameDrew() {
         view().setParticleTypes(redAndBlueTypes(0.6));
