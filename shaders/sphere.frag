@@ -12,7 +12,7 @@ in flat float sphereRadius;
 in flat vec3 sphereColour;
 in flat float sphereGloss; // 1 full highlight; less for dimmed spheres, which must not glint
 
-uniform mat4 projection; // symmetric frustum or box: only the diagonal terms and z row
+uniform mat4 projection; // frustum or box, possibly off-centre (a tile of a larger image)
 uniform vec2 viewportSize;
 uniform bool orthographic;
 uniform int sampleCount;         // of the framebuffer; ≤ 1 without multisampling
@@ -37,7 +37,9 @@ void main() {
         direction = vec3(0.0, 0.0, -1.0);
     } else {
         origin = vec3(0.0);
-        direction = normalize(vec3(ndc / vec2(projection[0][0], projection[1][1]), -1.0));
+        vec2 shift = vec2(projection[2][0], projection[2][1]); // 0 for a centred frustum
+        direction =
+            normalize(vec3((ndc + shift) / vec2(projection[0][0], projection[1][1]), -1.0));
     }
 
     // Distance of the centre from the ray via the perpendicular offset, not b² − c: the

@@ -63,8 +63,10 @@ void main() {
         } else {
             vec2 x = perspectiveInterval(c.x, d, r, projection[0][0]);
             vec2 y = perspectiveInterval(c.y, d, r, projection[1][1]);
-            lo = vec2(x.x, y.x);
-            hi = vec2(x.y, y.y);
+            // An off-centre frustum (one tile of a larger image) shifts NDC by −[2].xy.
+            vec2 shift = -vec2(projection[2][0], projection[2][1]);
+            lo = vec2(x.x, y.x) + shift;
+            hi = vec2(x.y, y.y) + shift;
         }
     }
     // The sphere's nearest depth, as the rasterised depth: the fragment shader only

@@ -13,6 +13,7 @@ add_library(coalesce_views STATIC
     render/ShaderProgram.cpp
     render/SphereCells.cpp
     render/SphereRenderer.cpp
+    render/TileGrid.cpp
     # panels of the main window
     ClusterTableModel.cpp
     ClusterTablePanel.cpp

@@ -91,6 +91,29 @@ double Camera::nearPlane() const {
 }
 
 glm::dmat4 Camera::projectionMatrix() const {
+    return tile_ ? tileProjectionMatrix(*tile_) : fullProjectionMatrix();
+}
+
+glm::dmat4 Camera::tileProjectionMatrix(const PixelRect& tile) const {
+    // The tile's interval of normalised device coordinates, [low, high] per axis (y up),
+    // scaled and shifted onto [-1, 1] in clip space (applied before the w divide).
+    const double lowX = 2.0 * tile.x / width_ - 1.0;
+    const double highX = 2.0 * (tile.x + tile.width) / width_ - 1.0;
+    const double highY = 1.0 - 2.0 * tile.y / height_;
+    const double lowY = 1.0 - 2.0 * (tile.y + tile.height) / height_;
+    glm::dmat4 window(1.0);
+    window[0][0] = 2.0 / (highX - lowX);
+    window[1][1] = 2.0 / (highY - lowY);
+    window[3][0] = -(highX + lowX) / (highX - lowX);
+    window[3][1] = -(highY + lowY) / (highY - lowY);
+    return window * fullProjectionMatrix();
+}
+
+PixelRect Camera::renderedRect() const {
+    return tile_.value_or(PixelRect{0, 0, width_, height_});
+}
+
+glm::dmat4 Camera::fullProjectionMatrix() const {
     const double near = nearPlane(), far = farPlane();
     if (state_.projection == Projection::Perspective)
         return glm::perspective(state_.fovY, aspect(), near, far);
@@ -100,7 +123,7 @@ glm::dmat4 Camera::projectionMatrix() const {
 }
 
 glm::dvec3 Camera::project(const glm::dvec3& world) const {
-    const glm::dvec4 clip = projectionMatrix() * viewMatrix() * glm::dvec4(world, 1.0);
+    const glm::dvec4 clip = fullProjectionMatrix() * viewMatrix() * glm::dvec4(world, 1.0);
     const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
     return {(ndc.x + 1.0) * 0.5 * width_, (1.0 - ndc.y) * 0.5 * height_, (ndc.z + 1.0) * 0.5};
 }

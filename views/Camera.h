@@ -4,6 +4,7 @@
 // in double precision (no GL, no Qt Gui): unit-testable, cheap to copy, not thread-safe.
 
 #include <glm/glm.hpp>
+#include <optional>
 #include <span>
 
 namespace coalesce::views {
@@ -28,6 +29,17 @@ struct CameraState {
     bool operator==(const CameraState&) const = default;
 };
 
+// A rectangle of viewport pixels, origin at the top left (rows counted downwards, as in
+// an image), e.g. one tile of an image too large to render at once.
+struct PixelRect {
+    int x = 0;
+    int y = 0;
+    int width = 0;
+    int height = 0;
+
+    bool operator==(const PixelRect&) const = default;
+};
+
 class Camera {
 public:
     const CameraState& state() const { return state_; }
@@ -50,8 +62,21 @@ public:
     glm::dvec3 up() const;      // unit, screen +y
     glm::dvec3 eye() const;
 
-    glm::dmat4 viewMatrix() const;       // world → eye space (right-handed, looking down −z)
-    glm::dmat4 projectionMatrix() const; // eye → clip space, OpenGL conventions
+    glm::dmat4 viewMatrix() const; // world → eye space (right-handed, looking down −z)
+    // Eye → clip space (OpenGL conventions) of what is rendered: the whole viewport, or
+    // the tile set by setTile().
+    glm::dmat4 projectionMatrix() const;
+    // The off-centre sub-frustum of the whole viewport's projection that maps `tile` (in
+    // viewport pixels) onto the full clip square: rendering every tile of a viewport with
+    // its matrix into a target of the tile's size and placing the results side by side
+    // gives the image of the whole viewport.
+    glm::dmat4 tileProjectionMatrix(const PixelRect& tile) const;
+    // Renders only `tile` of the viewport (projectionMatrix() becomes its sub-frustum,
+    // renderedRect() the tile); nullopt renders the whole viewport. Everything else —
+    // pixel scale, project(), pan and zoom — still refers to the whole viewport.
+    void setTile(std::optional<PixelRect> tile) { tile_ = tile; }
+    // The part of the viewport the render target holds (its size is the GL viewport's).
+    PixelRect renderedRect() const;
     double nearPlane() const;
     double farPlane() const;
 
@@ -73,11 +98,14 @@ public:
     void setPreset(ViewPreset preset);
 
 private:
+    glm::dmat4 fullProjectionMatrix() const; // of the whole viewport
+
     CameraState state_;
     int width_ = 1;
     int height_ = 1;
     glm::dvec3 sceneLow_{-1.0};
     glm::dvec3 sceneHigh_{1.0};
+    std::optional<PixelRect> tile_;
 };
 
 } // namespace coalesce::views

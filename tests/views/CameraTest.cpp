@@ -3,8 +3,10 @@
 #include "model/data/Box.h"
 
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 using coalesce::model::Box;
@@ -268,4 +270,75 @@ TEST(CameraTest, SetStateClampsInvalidValues) {
     EXPECT_DOUBLE_EQ(camera.state().pitch, kPi / 2.0);
     EXPECT_GT(camera.state().distance, 0.0);
     EXPECT_GT(camera.state().fovY, 0.0);
+}
+
+namespace {
+
+// Where `world` lands in the pixels of a target of the tile's size rendered with `matrix`.
+glm::dvec3 projectIntoTile(const Camera& camera, const glm::dmat4& matrix,
+                           const coalesce::views::PixelRect& tile, const glm::dvec3& world) {
+    const glm::dvec4 clip = matrix * camera.viewMatrix() * glm::dvec4(world, 1.0);
+    const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+    return {(ndc.x + 1.0) * 0.5 * tile.width, (1.0 - ndc.y) * 0.5 * tile.height,
+            (ndc.z + 1.0) * 0.5};
+}
+
+} // namespace
+
+TEST(CameraTile, EveryPointLandsInTheTileWhereTheWholeViewportShowsIt) {
+    using coalesce::views::PixelRect;
+    for (const Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+        Camera camera = topDownCamera(projection);
+        const PixelRect tile{120, 30, 50, 40}; // right of centre, above the middle
+        const glm::dmat4 matrix = camera.tileProjectionMatrix(tile);
+        for (const glm::dvec3 world : {glm::dvec3(5.0, 1.0, 0.0), glm::dvec3(12.0, -3.0, 4.0),
+                                       glm::dvec3(-7.0, 2.0, -6.0)}) {
+            const glm::dvec3 whole = camera.project(world);
+            const glm::dvec3 inTile = projectIntoTile(camera, matrix, tile, world);
+            expectNear(inTile + glm::dvec3(tile.x, tile.y, 0.0), whole, 1e-9);
+        }
+    }
+}
+
+TEST(CameraTile, AWholeViewportTileIsThePlainProjection) {
+    for (const Projection projection : {Projection::Perspective, Projection::Orthographic}) {
+        Camera camera = topDownCamera(projection);
+        const glm::dmat4 whole = camera.projectionMatrix();
+        const glm::dmat4 tile = camera.tileProjectionMatrix({0, 0, 200, 100});
+        for (int column = 0; column < 4; ++column)
+            for (int row = 0; row < 4; ++row)
+                EXPECT_NEAR(tile[column][row], whole[column][row], 1e-12);
+    }
+}
+
+TEST(CameraTile, APerspectiveTileIsTheOffCentreFrustumOfItsPixels) {
+    Camera camera = topDownCamera(Projection::Perspective); // 90°: tan = 1, 200 × 100 pixels
+    const double n = camera.nearPlane(), f = camera.farPlane();
+    // Pixels 150..200 × 0..25 (top right): x from 0.5 to 1 of the half width, y from 0.5 to 1.
+    const glm::dmat4 expected = glm::frustum(n, 2.0 * n, 0.5 * n, n, n, f);
+    const glm::dmat4 tile = camera.tileProjectionMatrix({150, 0, 50, 25});
+    for (int column = 0; column < 4; ++column)
+        for (int row = 0; row < 4; ++row)
+            EXPECT_NEAR(tile[column][row], expected[column][row], 1e-9) << column << "," << row;
+    EXPECT_NE(tile[2][0], 0.0); // the off-centre terms the sphere shaders read
+    EXPECT_NE(tile[2][1], 0.0);
+}
+
+TEST(CameraTile, SetTileChangesOnlyWhatIsRendered) {
+    Camera camera = topDownCamera(Projection::Perspective);
+    const glm::dvec3 world(3.0, 4.0, 1.0);
+    const glm::dvec3 before = camera.project(world);
+    const double pixel = camera.worldPerPixelAtTarget();
+    EXPECT_EQ(camera.renderedRect(), (coalesce::views::PixelRect{0, 0, 200, 100}));
+
+    const coalesce::views::PixelRect tile{40, 20, 60, 30};
+    camera.setTile(tile);
+    EXPECT_EQ(camera.renderedRect(), tile);
+    EXPECT_EQ(camera.projectionMatrix(), camera.tileProjectionMatrix(tile));
+    expectNear(camera.project(world), before, 1e-12); // still whole-viewport pixels
+    EXPECT_EQ(camera.worldPerPixelAtTarget(), pixel);
+    EXPECT_EQ(camera.viewportWidth(), 200);
+
+    camera.setTile(std::nullopt);
+    EXPECT_EQ(camera.renderedRect(), (coalesce::views::PixelRect{0, 0, 200, 100}));
 }

@@ -85,8 +85,8 @@ void BoxOutlineRenderer::draw(const Camera& camera, const glm::dvec3& offset, fl
     gl_.glUseProgram(id);
     gl_.glProgramUniformMatrix4fv(id, uniforms_.modelViewProjection, 1, GL_FALSE,
                                   glm::value_ptr(mvp));
-    gl_.glProgramUniform2f(id, uniforms_.viewportSize, float(camera.viewportWidth()),
-                           float(camera.viewportHeight()));
+    const PixelRect target = camera.renderedRect();
+    gl_.glProgramUniform2f(id, uniforms_.viewportSize, float(target.width), float(target.height));
     gl_.glProgramUniform1f(id, uniforms_.widthPixels, widthPixels);
 
     // Depth-tested against the spheres but not written: the fringes blend over them.

@@ -191,8 +191,8 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
     gl_.glUseProgram(id);
     gl_.glProgramUniformMatrix4fv(id, uniforms_.modelView, 1, GL_FALSE, glm::value_ptr(mv));
     gl_.glProgramUniformMatrix4fv(id, uniforms_.projection, 1, GL_FALSE, glm::value_ptr(p));
-    gl_.glProgramUniform2f(id, uniforms_.viewportSize, float(camera.viewportWidth()),
-                           float(camera.viewportHeight()));
+    const PixelRect target = camera.renderedRect();
+    gl_.glProgramUniform2f(id, uniforms_.viewportSize, float(target.width), float(target.height));
     gl_.glProgramUniform1i(id, uniforms_.orthographic,
                            camera.projection() == Projection::Orthographic);
     gl_.glProgramUniform1i(id, uniforms_.quads, quads);
