@@ -57,6 +57,8 @@ coalesce_add_unit_test(ParameterEditorTest views/ParameterEditorTest.cpp LIBS co
 coalesce_add_unit_test(ClusterTableModelTest views/ClusterTableModelTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(SphereCellsTest views/SphereCellsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(TileGridTest views/TileGridTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(ImageFileWriterTest views/ImageFileWriterTest.cpp
+    LIBS coalesce_views OpenImageIO::OpenImageIO)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)

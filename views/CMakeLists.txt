@@ -10,10 +10,13 @@ add_library(coalesce_views STATIC
     ParticleView.cpp
     render/BoxOutlineRenderer.cpp
     render/GlDebug.cpp
+    render/OffscreenTarget.cpp
     render/ShaderProgram.cpp
     render/SphereCells.cpp
     render/SphereRenderer.cpp
     render/TileGrid.cpp
+    # images of the 3D view in files
+    image/ImageFileWriter.cpp
     # panels of the main window
     ClusterTableModel.cpp
     ClusterTablePanel.cpp
@@ -25,3 +28,4 @@ add_library(coalesce_views STATIC
     ${COALESCE_SHADER_RESOURCES}
 )
 target_link_libraries(coalesce_views PUBLIC coalesce_model Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
+target_link_libraries(coalesce_views PRIVATE OpenImageIO::OpenImageIO) # image/ImageFileWriter

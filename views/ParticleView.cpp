@@ -4,7 +4,9 @@
 #include "views/ColourLegend.h"
 #include "views/render/BoxOutlineRenderer.h"
 #include "views/render/GlDebug.h"
+#include "views/render/OffscreenTarget.h"
 #include "views/render/SphereRenderer.h"
+#include "views/render/TileGrid.h"
 
 #include <QElapsedTimer>
 #include <QKeyEvent>
@@ -20,6 +22,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <string>
 
 // Q_INIT_RESOURCE must be used outside any namespace; the shaders live in a static library.
 static void initShaderResources() {
@@ -35,6 +38,9 @@ constexpr double kKeyPanFraction = 0.05; // of the viewport height per key press
 constexpr double kZoomStep = 0.85;       // distance factor per wheel notch or key press
 constexpr float kBoxLineWidth = 1.6f;    // logical pixels
 constexpr float kDimmedGloss = 0.15f;    // dimmed vapour must not catch the eye with highlights
+// Offscreen images are rendered in tiles of at most this side: a 2048² tile with 4 samples
+// of 16-bit colour and depth-stencil takes 200 MB, enough for software rasterisers.
+constexpr int kMaxTileSide = 2048;
 
 // `gloss` goes to the alpha byte: the sphere shader scales its specular highlight by it.
 std::uint32_t packColour(const glm::vec3& c, float gloss = 1.0f) {
@@ -512,30 +518,14 @@ void ParticleView::paintGL() {
     gl_->glDepthMask(GL_TRUE);
     gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (spheres_ && boxOutline_) {
-        if (geometryDirty_) {
-            uploadGeometry();
-            geometryDirty_ = false;
-        }
-        if (coloursDirty_) {
-            spheres_->setColours(packedColours_);
-            coloursDirty_ = false;
-        }
-        if (boxDirty_) {
-            boxOutline_->setBox(hasBox() ? frame_->box : model::Box(), dataOffset_,
-                                boxColouredByAxis_);
-            boxDirty_ = false;
-        }
-        spheres_->setCulling(occlusionCulling_);
+        uploadChanges();
         QElapsedTimer timer;
         timer.start();
-        spheres_->draw(camera_, dataOffset_);
+        drawScene(camera_, kBoxLineWidth * static_cast<float>(devicePixelRatioF()));
         if (showStatistics_) {
             gl_->glFinish();
             sphereMilliseconds_ = double(timer.nsecsElapsed()) * 1e-6;
         }
-        if (showBox_)
-            boxOutline_->draw(camera_, dataOffset_,
-                              kBoxLineWidth * static_cast<float>(devicePixelRatioF()));
     }
     if (showLegend_ && !legend_->isEmpty()) {
         QPainter painter(this);
@@ -550,6 +540,90 @@ void ParticleView::paintGL() {
         painter.setPen(Qt::white);
         painter.drawText(placed, Qt::AlignCenter, text);
     }
+}
+
+void ParticleView::uploadChanges() {
+    if (geometryDirty_) {
+        uploadGeometry();
+        geometryDirty_ = false;
+    }
+    if (coloursDirty_) {
+        spheres_->setColours(packedColours_);
+        coloursDirty_ = false;
+    }
+    if (boxDirty_) {
+        boxOutline_->setBox(hasBox() ? frame_->box : model::Box(), dataOffset_, boxColouredByAxis_);
+        boxDirty_ = false;
+    }
+}
+
+void ParticleView::drawScene(const Camera& camera, float boxLineWidthPixels) {
+    spheres_->setCulling(occlusionCulling_);
+    spheres_->draw(camera, dataOffset_);
+    if (showBox_)
+        boxOutline_->draw(camera, dataOffset_, boxLineWidthPixels);
+}
+
+QImage ParticleView::renderImage(const ImageRequest& request) {
+    if (!gl_ || !spheres_ || !boxOutline_)
+        throw model::Error("cannot render an image: the 3D view has no working OpenGL 4.5 "
+                           "context (not shown yet, or the driver lacks it)");
+    if (request.width < 1 || request.height < 1)
+        throw model::Error("cannot render an image of " + std::to_string(request.width) + "x" +
+                           std::to_string(request.height) + " pixels");
+    QImage image(request.width, request.height,
+                 request.sixteenBits ? QImage::Format_RGBA64_Premultiplied
+                                     : QImage::Format_RGBA8888_Premultiplied);
+    if (image.isNull())
+        throw model::Error("not enough memory for a " + std::to_string(request.width) + "x" +
+                           std::to_string(request.height) + " image");
+
+    makeCurrent();
+    int tileSide = std::min(render::OffscreenTarget::maxSide(*gl_), kMaxTileSide);
+    if (request.maxTileSide > 0)
+        tileSide = std::min(tileSide, request.maxTileSide);
+    const std::vector<PixelRect> tiles = render::tileGrid(request.width, request.height, tileSide);
+    Camera camera = camera_;
+    camera.setViewport(request.width, request.height);
+    const QColor clear = request.transparent ? QColor(Qt::transparent) : background_;
+    const float lineWidth =
+        kBoxLineWidth * static_cast<float>(devicePixelRatioF() * request.overlayScale);
+    try {
+        uploadChanges();
+        // One target of the first (largest) tile's size serves every tile.
+        render::OffscreenTarget target(*gl_, tiles.front().width, tiles.front().height,
+                                       std::max(format().samples(), 0), request.sixteenBits);
+        for (const PixelRect& tile : tiles) {
+            // A single tile is the whole image: the plain projection, no sub-frustum.
+            camera.setTile(tiles.size() > 1 ? std::optional(tile) : std::nullopt);
+            target.bind(tile.width, tile.height);
+            gl_->glClearColor(clear.redF(), clear.greenF(), clear.blueF(), clear.alphaF());
+            gl_->glClearDepth(1.0);
+            gl_->glDepthMask(GL_TRUE);
+            gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+            drawScene(camera, lineWidth);
+            target.readInto(image, tile);
+        }
+    } catch (...) {
+        gl_->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+        doneCurrent();
+        throw;
+    }
+    gl_->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+    doneCurrent();
+
+    if (showLegend_ && !legend_->isEmpty()) {
+        // Laid out in the view's logical pixels, scaled up to the image's.
+        const double scale = devicePixelRatioF() * request.overlayScale;
+        image.setDotsPerMeterX(qRound(logicalDpiX() / 0.0254));
+        image.setDotsPerMeterY(qRound(logicalDpiY() / 0.0254));
+        QPainter painter(&image);
+        painter.setFont(font());
+        painter.scale(scale, scale);
+        legend_->paint(painter,
+                       QRect(0, 0, int(request.width / scale), int(request.height / scale)));
+    }
+    return image;
 }
 
 void ParticleView::mousePressEvent(QMouseEvent* event) {

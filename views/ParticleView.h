@@ -16,6 +16,7 @@
 #include "views/render/SphereRenderer.h"
 
 #include <QColor>
+#include <QImage>
 #include <QOpenGLWidget>
 #include <QString>
 #include <QSurfaceFormat>
@@ -31,6 +32,19 @@ class BoxOutlineRenderer;
 class GlDebug;
 } // namespace render
 class ColourLegend;
+
+// What ParticleView::renderImage() draws.
+struct ImageRequest {
+    int width = 0; // pixels
+    int height = 0;
+    bool transparent = false; // alpha 0 where nothing is drawn, instead of the background
+    bool sixteenBits = false; // 16 bits per channel (QImage::Format_RGBA64_Premultiplied)
+    // Box lines and the colour legend at this multiple of their size on screen, e.g. the
+    // image height over the view's height to look like an enlarged screenshot.
+    double overlayScale = 1.0;
+    // Largest tile side in pixels; 0 for the GL limits only (tests force tiles with less).
+    int maxTileSide = 0;
+};
 
 class ParticleView : public QOpenGLWidget {
     Q_OBJECT
@@ -98,6 +112,15 @@ public:
     // Camera with the current viewport (device pixels), for picking and tests.
     const Camera& camera() const { return camera_; }
 
+    // The view as it is now — frame, colours, box, camera (direction, target, vertical
+    // field of view or orthographic height; the width follows the image's aspect) — drawn
+    // into an image of any size, in tiles where it exceeds a GL limit or the tile memory
+    // cap. The legend is drawn when shown (scaled by overlayScale), the statistics overlay
+    // never. Colours are sRGB with premultiplied alpha, the QImage format
+    // RGBA8888_Premultiplied or RGBA64_Premultiplied. Needs the GL context, i.e. the widget
+    // was shown once; throws model::Error when it is missing or the image cannot be made.
+    QImage renderImage(const ImageRequest& request);
+
     // The GL_RENDERER / GL_VERSION line once the context exists, else empty.
     QString glRendererInfo() const { return glRendererInfo_; }
 
@@ -138,6 +161,10 @@ private:
     // Colours per cluster or track category; returns the particles to hide (empty: none).
     std::vector<bool> colourByCategories(const std::vector<std::uint32_t>& categories);
     void uploadGeometry();
+    // Brings the GPU copies of geometry, colours and box up to date (context current).
+    void uploadChanges();
+    // Spheres and box into the bound framebuffer, already cleared.
+    void drawScene(const Camera& camera, float boxLineWidthPixels);
     // Corners of everything drawn: the box and the particles' bounds grown by their radii.
     std::vector<glm::dvec3> dataCorners() const;
     void changeCamera(); // after any camera edit: repaint + cameraChanged()

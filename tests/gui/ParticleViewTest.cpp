@@ -641,6 +641,121 @@ private Q_SLOTS:
         QCOMPARE(view().cameraState(), state);
     }
 
+    // Forty spheres in a periodic box, some cut by the image border and by tile borders.
+    void showScatteredSpheres(Projection projection) {
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> coordinate(0.0, 10.0);
+        std::vector<Sphere> spheres;
+        for (std::uint32_t i = 0; i < 40; ++i)
+            spheres.push_back(
+                {{coordinate(random), coordinate(random), coordinate(random)}, i % 2});
+        view().setParticleTypes(redAndBlueTypes(0.9));
+        view().setFrame(
+            frameOf(spheres, model::Box(glm::dvec3(0.0), glm::dmat3(10.0), {true, true, true})));
+        view().setShowLegend(false);
+        view().setProjection(projection);
+        view().fitToData();
+        view().setCameraState([&] {
+            views::CameraState state = view().cameraState();
+            state.distance *= 0.8; // spheres cut by the border
+            return state;
+        }());
+    }
+
+    void aTiledImageEqualsTheUntiledOne_data() {
+        QTest::addColumn<Projection>("projection");
+        QTest::newRow("perspective") << Projection::Perspective;
+        QTest::newRow("orthographic") << Projection::Orthographic;
+    }
+    void aTiledImageEqualsTheUntiledOne() {
+        QFETCH(Projection, projection);
+        showScatteredSpheres(projection);
+        views::ImageRequest request;
+        request.width = 330;
+        request.height = 250;
+        const QImage whole = view().renderImage(request);
+        request.maxTileSide = 64; // 6 × 4 tiles, the last ones narrower
+        const QImage tiled = view().renderImage(request);
+        QCOMPARE(tiled.size(), whole.size());
+        QCOMPARE(tiled.format(), QImage::Format_RGBA8888_Premultiplied);
+
+        // Sub-frusta give each pixel the same ray up to float rounding, which may change a
+        // colour's last bit (measured: at most 1 of 255 on llvmpipe); 2 is the tolerance.
+        int covered = 0, largest = 0;
+        const QRgb background = whole.pixel(0, 0);
+        for (int y = 0; y < whole.height(); ++y) {
+            const uchar* a = whole.constScanLine(y);
+            const uchar* b = tiled.constScanLine(y);
+            for (int x = 0; x < whole.width(); ++x) {
+                for (int c = 0; c < 4; ++c)
+                    largest = std::max(largest, std::abs(a[4 * x + c] - b[4 * x + c]));
+                covered += whole.pixel(x, y) != background;
+            }
+        }
+        QVERIFY2(covered > whole.width() * whole.height() / 10, "too few spheres to compare");
+        QVERIFY2(largest <= 2,
+                 qPrintable(QStringLiteral("pixels differ by up to %1").arg(largest)));
+    }
+
+    void anImageOfAnotherSizeKeepsTheFraming() {
+        view().setParticleTypes(redAndBlueTypes());
+        view().setFrame(frameOf({{{-4.0, -2.0, 0.0}, 0}, {{3.0, 2.5, 1.0}, 1}}));
+        view().setShowLegend(false);
+        view().setCameraState(topDown({0.0, 0.0, 0.0}, 30.0, Projection::Perspective));
+        grab(); // the viewport is known
+        views::ImageRequest request;
+        request.width = 3 * kWidth; // wider than the view: more is seen left and right
+        request.height = 2 * kHeight;
+        request.maxTileSide = 256;
+        const QImage image = view().renderImage(request);
+        QCOMPARE(image.size(), QSize(request.width, request.height));
+        // The same vertical field of view: each sphere at twice its view position relative
+        // to the centre, and twice its radius.
+        for (const auto& [centre, red] : {std::pair{glm::dvec3(-4.0, -2.0, 0.0), true},
+                                          std::pair{glm::dvec3(3.0, 2.5, 1.0), false}}) {
+            const glm::dvec3 s = view().camera().project(centre);
+            const glm::dvec2 scaled(request.width / 2.0 + 2.0 * (s.x - kWidth / 2.0),
+                                    request.height / 2.0 + 2.0 * (s.y - kHeight / 2.0));
+            const double r = 2.0 * pixelRadius(centre, 1.0);
+            for (const glm::dvec2 shift : {glm::dvec2(0, 0), glm::dvec2(0.85 * r, 0)}) {
+                const QRgb p = image.pixel(int(scaled.x + shift.x), int(scaled.y + shift.y));
+                QVERIFY2(red ? isRed(p) : isBlue(p), qPrintable(describe(p)));
+            }
+            const QRgb outside = image.pixel(int(scaled.x + 1.15 * r), int(scaled.y));
+            QVERIFY2(near(outside, view().backgroundColour()), qPrintable(describe(outside)));
+        }
+    }
+
+    void aTransparentBackgroundHasAlphaZeroWhereNothingIsDrawn_data() {
+        QTest::addColumn<bool>("sixteenBits");
+        QTest::newRow("8 bits") << false;
+        QTest::newRow("16 bits") << true;
+    }
+    void aTransparentBackgroundHasAlphaZeroWhereNothingIsDrawn() {
+        QFETCH(bool, sixteenBits);
+        view().setParticleTypes(redAndBlueTypes());
+        view().setFrame(frameOf({{{0.0, 0.0, 0.0}, 0}}));
+        view().setShowLegend(false);
+        view().setCameraState(topDown({0.0, 0.0, 0.0}, 10.0, Projection::Perspective));
+        views::ImageRequest request;
+        request.width = 200;
+        request.height = 160;
+        request.transparent = true;
+        request.sixteenBits = sixteenBits;
+        request.maxTileSide = 128;
+        const QImage image = view().renderImage(request);
+        QCOMPARE(image.format(), sixteenBits ? QImage::Format_RGBA64_Premultiplied
+                                             : QImage::Format_RGBA8888_Premultiplied);
+        QCOMPARE(image.pixelColor(2, 2).alpha(), 0);
+        QCOMPARE(image.pixelColor(request.width - 3, request.height - 3).alpha(), 0);
+        const QColor centre = image.pixelColor(request.width / 2, request.height / 2);
+        QCOMPARE(centre.alpha(), 255);
+        QVERIFY2(isRed(centre.rgb()), qPrintable(describe(centre.rgb())));
+        if (sixteenBits)
+            QCOMPARE(image.pixelColor(request.width / 2, request.height / 2).rgba64().alpha(),
+                     quint16(65535));
+    }
+
     void glErrorsReachTheRenderErrorSignal() {
         QSignalSpy spy(&view(), &ParticleView::renderError);
         view().makeCurrent();
