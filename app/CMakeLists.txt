@@ -7,6 +7,7 @@ add_library(coalesce_cli STATIC
     CommandLine.cpp
     ConvertCommand.cpp
     CriteriaHelp.cpp
+    FrameFilePattern.cpp
     InfoCommand.cpp
 )
 target_link_libraries(coalesce_cli PUBLIC coalesce_model coalesce_algorithms)

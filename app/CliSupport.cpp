@@ -93,13 +93,15 @@ int guarded(const std::function<int()>& command) {
     }
 }
 
-std::pair<int, int> parseImageSize(const std::string& option, const std::string& value) {
+std::pair<int, int> parseImageSize(const std::string& option, const std::string& value,
+                                   int maxSide) {
     int width = 0, height = 0;
     const auto x = value.find('x');
     if (x == std::string::npos || !parseWholeNumber(value.substr(0, x), width) ||
         !parseWholeNumber(value.substr(x + 1), height) || width < 1 || height < 1 ||
-        width > 16384 || height > 16384)
-        throw model::Error(option + " expects WIDTHxHEIGHT in pixels, each 1 to 16384",
+        width > maxSide || height > maxSide)
+        throw model::Error(option + " expects WIDTHxHEIGHT in pixels, each 1 to " +
+                               std::to_string(maxSide),
                            model::ErrorContext::inFile({}, option, value));
     return {width, height};
 }

@@ -32,8 +32,9 @@ template <typename T> bool parseWholeNumber(const std::string& text, T& out) {
     return ec == std::errc() && end == text.data() + text.size();
 }
 
-// "WIDTHxHEIGHT" in pixels, each 1 to 16384; throws model::Error naming `option` otherwise.
-std::pair<int, int> parseImageSize(const std::string& option, const std::string& value);
+// "WIDTHxHEIGHT" in pixels, each 1 to `maxSide`; throws model::Error naming `option` otherwise.
+std::pair<int, int> parseImageSize(const std::string& option, const std::string& value,
+                                   int maxSide = 16384);
 
 // For subcommands that parse their own options: `parse` turns the arguments into options,
 // a model::Error it throws is a usage error (printed after "coalesce NAME: ", kExitUsage);

@@ -1,41 +1,84 @@
 #include "app/RenderCommand.h"
 
 #include "app/CliSupport.h"
+#include "app/FrameFilePattern.h"
 #include "model/TypeDefaults.h"
 #include "model/data/Error.h"
 #include "model/io/TrajectoryOpener.h"
 #include "views/Colouring.h"
 #include "views/ParticleView.h"
+#include "views/image/ImageFileWriter.h"
 
 #include <QApplication>
 #include <QImage>
 #include <QSurfaceFormat>
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <optional>
 #include <tuple>
 
 namespace coalesce::app {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: coalesce render TRAJ --frame N --size WxH --out IMAGE [--colour-by COLUMN]\n"
+    "usage: coalesce render TRAJ (--frame N | --frames FIRST:LAST[:STEP]) --size WxH\n"
+    "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
     "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
-    "  camera fitted to the data) and saves IMAGE (.png, .jpg, .bmp). --colour-by names a\n"
-    "  column or quantity as the colour menu does (e.g. vx, speed, c_pe). Needs OpenGL 4.5\n"
-    "  (an X server; xvfb-run works).\n";
+    "  camera fitted to the data) and saves IMAGE as .png, .tif/.tiff, .exr (16-bit half\n"
+    "  float, linear light) or .jpg, by its extension. --frames draws frames FIRST to LAST\n"
+    "  (inclusive, every STEP-th) with one camera, into files named by IMAGE with its run of\n"
+    "  '#' replaced by the zero-padded frame number (out/frame_####.png: out/frame_0007.png);\n"
+    "  progress goes to stderr, Ctrl-C stops after the image being written. --transparent\n"
+    "  leaves alpha 0 where nothing is drawn (not for .jpg); --bits 16 keeps 16 bits per\n"
+    "  channel in .png and .tif. Sizes up to 32768 per side (drawn in tiles beyond the OpenGL\n"
+    "  limits). --colour-by names a column or quantity as the colour menu does (e.g. vx,\n"
+    "  speed, c_pe). Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
+
+// Tiled rendering makes any size possible; this keeps one image within a few GiB.
+constexpr int kMaxImageSide = 32768;
+// The hidden widget only provides the GL context and the camera fit for the image's aspect.
+constexpr int kMaxWidgetSide = 1024;
+
+struct FrameRange {
+    std::size_t first = 0;
+    std::size_t last = 0;
+    std::size_t step = 1;
+};
 
 struct RenderOptions {
     std::string trajectory;
-    std::size_t frame = 0;
-    bool frameGiven = false;
+    std::optional<std::size_t> frame;
+    std::optional<FrameRange> frames;
     int width = 0;
     int height = 0;
     std::string out;
     std::string colourBy;
+    views::image::ImageFileOptions file;
 };
 
 model::Error usageError(const std::string& message, const std::string& field = {},
                         const std::string& value = {}) {
     return model::Error(message, model::ErrorContext::inFile({}, field, value));
+}
+
+FrameRange parseFrameRange(const std::string& option, const std::string& value) {
+    std::vector<std::string> parts{{}};
+    for (const char c : value) {
+        if (c == ':')
+            parts.emplace_back();
+        else
+            parts.back().push_back(c);
+    }
+    FrameRange range;
+    if ((parts.size() != 2 && parts.size() != 3) || !parseWholeNumber(parts[0], range.first) ||
+        !parseWholeNumber(parts[1], range.last) ||
+        (parts.size() == 3 && !parseWholeNumber(parts[2], range.step)) || range.step == 0 ||
+        range.first > range.last)
+        throw usageError("expects FIRST:LAST[:STEP], frame indices from 0 with FIRST <= LAST "
+                         "and STEP >= 1",
+                         option, value);
+    return range;
 }
 
 RenderOptions parseOptions(const std::vector<std::string>& arguments) {
@@ -46,6 +89,10 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
             throw usageError("--ao is not available yet: ambient occlusion comes with the 3D "
                              "view's next steps",
                              a);
+        if (a == "--transparent") {
+            options.file.transparent = true;
+            continue;
+        }
         if (!a.starts_with("--")) {
             if (!options.trajectory.empty())
                 throw usageError("one trajectory only\n\n" + std::string(kUsage), "TRAJ", a);
@@ -56,22 +103,37 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
             throw usageError("option " + a + " needs a value\n\n" + kUsage);
         const std::string& v = arguments[++i];
         if (a == "--frame") {
-            if (!parseWholeNumber(v, options.frame))
+            std::size_t frame = 0;
+            if (!parseWholeNumber(v, frame))
                 throw usageError("--frame expects a frame index from 0", a, v);
-            options.frameGiven = true;
+            options.frame = frame;
+        } else if (a == "--frames") {
+            options.frames = parseFrameRange(a, v);
         } else if (a == "--size") {
-            std::tie(options.width, options.height) = parseImageSize(a, v);
+            std::tie(options.width, options.height) = parseImageSize(a, v, kMaxImageSide);
         } else if (a == "--out") {
             options.out = v;
         } else if (a == "--colour-by") {
             options.colourBy = v;
+        } else if (a == "--bits") {
+            int bits = 0;
+            if (!parseWholeNumber(v, bits) || (bits != 8 && bits != 16))
+                throw usageError("--bits expects 8 or 16", a, v);
+            options.file.bitsPerChannel = bits;
         } else {
             throw usageError("unknown option " + a + "\n\n" + kUsage);
         }
     }
-    if (options.trajectory.empty() || !options.frameGiven || options.width == 0 ||
+    if (options.trajectory.empty() || (!options.frame && !options.frames) || options.width == 0 ||
         options.out.empty())
-        throw usageError(std::string("TRAJ, --frame, --size and --out are required\n\n") + kUsage);
+        throw usageError(std::string("TRAJ, --frame (or --frames), --size and --out are "
+                                     "required\n\n") +
+                         kUsage);
+    if (options.frame && options.frames)
+        throw usageError("--frame and --frames exclude each other: one image or a sequence");
+    if (options.frames)
+        FrameFilePattern{options.out};                        // throws without a placeholder
+    views::image::ImageFileWriter(options.out, options.file); // throws for a bad name or depth
     return options;
 }
 
@@ -88,44 +150,100 @@ views::Colouring colouringNamed(const std::string& name, const model::ParticleFr
                        model::ErrorContext::inFile(path, "--colour-by", name));
 }
 
+void checkFrameIndex(const model::Trajectory& trajectory, std::size_t frame,
+                     const RenderOptions& options) {
+    if (frame >= trajectory.frameCount())
+        throw model::Error("has " + std::to_string(trajectory.frameCount()) + " frames (0 to " +
+                               std::to_string(trajectory.frameCount() - 1) + "), not frame " +
+                               std::to_string(frame),
+                           model::ErrorContext::inFile(options.trajectory,
+                                                       options.frames ? "--frames" : "--frame",
+                                                       std::to_string(frame)));
+}
+
+// The hidden view that draws every image: shown once at the image's aspect ratio (scaled
+// down), so its first paint fits the camera to the first frame as opening the file does.
+class FrameRenderer {
+public:
+    FrameRenderer(const RenderOptions& options, const model::ParticleTypes& types,
+                  std::shared_ptr<const model::ParticleFrame> first)
+        : options_(options) {
+        view_.setParticleTypes(types);
+        view_.setFrame(first);
+        if (!options.colourBy.empty())
+            view_.setColouring(colouringNamed(options.colourBy, *first, options.trajectory));
+        QObject::connect(&view_, &views::ParticleView::renderError,
+                         [this](const QString& message) { glError_ = message; });
+        const double shrink =
+            std::min(1.0, double(kMaxWidgetSide) / std::max(options.width, options.height));
+        view_.resize(std::max(1, int(std::lround(options.width * shrink))),
+                     std::max(1, int(std::lround(options.height * shrink))));
+        // A widget needs its window to get an OpenGL context; this one is never mapped.
+        view_.setAttribute(Qt::WA_DontShowOnScreen);
+        view_.show();
+        view_.grabFramebuffer(); // initialises GL, learns the viewport, fits the camera
+        throwOnGlError();
+    }
+
+    // Draws `frame` and writes it to `path`; prints the line scripts read.
+    void write(std::size_t index, std::shared_ptr<const model::ParticleFrame> frame,
+               const std::string& path) {
+        const views::image::ImageFileWriter writer(path, options_.file);
+        view_.setFrame(frame);
+        views::ImageRequest request;
+        request.width = options_.width;
+        request.height = options_.height;
+        request.transparent = options_.file.transparent;
+        request.sixteenBits = writer.wantsSixteenBits();
+        const QImage image = view_.renderImage(request);
+        throwOnGlError();
+        writer.write(image);
+        std::cout << path << ": frame " << index << " (timestep " << frame->timestep << "), "
+                  << image.width() << "x" << image.height() << std::endl;
+    }
+
+private:
+    void throwOnGlError() const {
+        if (!glError_.isEmpty())
+            throw model::Error("cannot render: " + glError_.toStdString());
+    }
+
+    const RenderOptions& options_;
+    views::ParticleView view_;
+    QString glError_;
+};
+
 int render(const RenderOptions& options) {
     model::Trajectory trajectory;
     runWithProgress("indexing " + options.trajectory, [&](model::ProgressToken& token) {
         trajectory = model::io::openTrajectory(options.trajectory, token);
     });
-    if (options.frame >= trajectory.frameCount())
-        throw model::Error("has " + std::to_string(trajectory.frameCount()) + " frames (0 to " +
-                               std::to_string(trajectory.frameCount() - 1) + "), not frame " +
-                               std::to_string(options.frame),
-                           model::ErrorContext::inFile(options.trajectory, "--frame",
-                                                       std::to_string(options.frame)));
-    const auto frame = trajectory.frames->readFrame(options.frame);
     model::TypeDefaults().applyTo(trajectory.types);
+    if (options.frame) {
+        checkFrameIndex(trajectory, *options.frame, options);
+        const auto frame = trajectory.frames->readFrame(*options.frame);
+        FrameRenderer(options, trajectory.types, frame).write(*options.frame, frame, options.out);
+        return kExitOk;
+    }
 
-    views::ParticleView view;
-    view.setParticleTypes(trajectory.types);
-    view.setFrame(frame);
-    if (!options.colourBy.empty())
-        view.setColouring(colouringNamed(options.colourBy, *frame, options.trajectory));
-    QString glError;
-    QObject::connect(&view, &views::ParticleView::renderError,
-                     [&](const QString& message) { glError = message; });
-    view.resize(options.width, options.height);
-    // A widget needs its window to get an OpenGL context; this one is never mapped.
-    view.setAttribute(Qt::WA_DontShowOnScreen);
-    view.show();
-    // The first paint learns the viewport and fits the camera to it (as the window's first
-    // show does); the second is the picture.
-    view.grabFramebuffer();
-    const QImage image = view.grabFramebuffer();
-    if (!glError.isEmpty())
-        throw model::Error("cannot render: " + glError.toStdString());
-    if (image.isNull() || !image.save(QString::fromStdString(options.out)))
-        throw model::Error("cannot write the image (a .png, .jpg or .bmp name in a writable "
-                           "folder)",
-                           model::ErrorContext::inFile(options.out));
-    std::cout << options.out << ": frame " << options.frame << " (timestep " << frame->timestep
-              << "), " << image.width() << "x" << image.height() << "\n";
+    const FrameRange range = *options.frames;
+    checkFrameIndex(trajectory, range.last, options);
+    const FrameFilePattern pattern(options.out);
+    std::shared_ptr<const model::ParticleFrame> frame = trajectory.frames->readFrame(range.first);
+    FrameRenderer renderer(options, trajectory.types, frame);
+    const std::size_t count = (range.last - range.first) / range.step + 1;
+    runWithProgress("rendering " + std::to_string(count) + " frames",
+                    [&](model::ProgressToken& token) {
+                        token.setTotal(count);
+                        for (std::size_t k = 0; k < count; ++k) {
+                            token.throwIfCancelled();
+                            const std::size_t index = range.first + k * range.step;
+                            if (k > 0)
+                                frame = trajectory.frames->readFrame(index);
+                            renderer.write(index, frame, pattern.fileFor(index));
+                            token.setDone(k + 1);
+                        }
+                    });
     return kExitOk;
 }
 

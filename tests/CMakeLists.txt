@@ -70,6 +70,7 @@ coalesce_add_gui_test(OpenResultsTest gui/OpenResultsTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 # app (GUI shell)
 coalesce_add_unit_test(JobRunnerTest app/JobRunnerTest.cpp LIBS coalesce_gui)
+coalesce_add_unit_test(FrameFilePatternTest app/FrameFilePatternTest.cpp LIBS coalesce_cli)
 # app (command line): runs the real executable
 coalesce_add_unit_test(CommandLineTest app/CommandLineTest.cpp LIBS Qt6::Core)
 target_compile_definitions(CommandLineTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
@@ -81,7 +82,8 @@ target_compile_definitions(BenchRenderCommandTest PRIVATE
                            COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 # It renders through the X server that ctest runs under (xvfb-run).
 add_dependencies(BenchRenderCommandTest coalesce)
-coalesce_add_unit_test(RenderCommandTest app/RenderCommandTest.cpp LIBS Qt6::Gui)
+coalesce_add_unit_test(RenderCommandTest app/RenderCommandTest.cpp
+    LIBS Qt6::Gui OpenImageIO::OpenImageIO)
 target_compile_definitions(RenderCommandTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 add_dependencies(RenderCommandTest coalesce)
 add_dependencies(CommandLineTest coalesce)

@@ -1,11 +1,18 @@
 // `coalesce render` as a script would run it: an image of the requested size showing the
-// frame's particles, colouring by a named quantity, and errors that name what is wrong.
-// Needs an X server with OpenGL 4.5 (ctest under xvfb-run).
+// frame's particles, colouring by a named quantity, PNG / TIFF / OpenEXR read back with
+// OpenImageIO, transparency, tiles beyond the tile limit, image sequences with progress and
+// Ctrl-C, and errors that name what is wrong. Needs an X server with OpenGL 4.5 (ctest
+// under xvfb-run).
 #include "tests/support/CoalesceProcess.h"
 
+#include <OpenImageIO/imageio.h>
+#include <QDir>
 #include <QImage>
 #include <QTemporaryDir>
+#include <cmath>
+#include <csignal>
 #include <gtest/gtest.h>
+#include <vector>
 
 using namespace coalesce;
 
@@ -29,6 +36,33 @@ int coveredInTheMiddle(const QImage& image) {
         for (int x = image.width() / 3; x < 2 * image.width() / 3; ++x)
             covered += image.pixel(x, y) != background;
     return covered;
+}
+
+struct StoredImage {
+    int width = 0, height = 0, channels = 0;
+    OIIO::TypeDesc format;
+    std::vector<float> pixels; // as stored, 0..1 for integer formats
+    float at(int x, int y, int c) const {
+        return pixels[(std::size_t(y) * width + x) * channels + c];
+    }
+};
+
+StoredImage readWithOpenImageIo(const QString& path) {
+    StoredImage image;
+    auto input = OIIO::ImageInput::open(path.toStdString());
+    EXPECT_TRUE(input) << OIIO::geterror();
+    if (!input)
+        return image;
+    const OIIO::ImageSpec& spec = input->spec();
+    image.width = spec.width, image.height = spec.height, image.channels = spec.nchannels;
+    image.format = spec.format;
+    image.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
+    input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data());
+    return image;
+}
+
+float linearToSrgb(float c) {
+    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
 } // namespace
@@ -83,4 +117,153 @@ TEST_F(RenderCommand, ErrorsNameTheOptionOrTheFile) {
         EXPECT_EQ(r.exitCode, 2) << arguments.join(' ').toStdString() << "\n"
                                  << r.err.toStdString();
     }
+}
+
+TEST_F(RenderCommand, TiffAndOpenExrHoldTheSamePictureAsThePng) {
+    const QStringList frame{kDemo, "--frame", "100", "--size", "160x90", "--out"};
+    const QString png = cache.filePath("f.png"), tif = cache.filePath("f.tif"),
+                  exr = cache.filePath("f.exr");
+    ASSERT_EQ(run(frame + QStringList{png}).exitCode, 0);
+    const tests::ProcessResult tiff = run(frame + QStringList{tif, "--bits", "16"});
+    ASSERT_EQ(tiff.exitCode, 0) << tiff.err.toStdString();
+    const tests::ProcessResult openExr = run(frame + QStringList{exr});
+    ASSERT_EQ(openExr.exitCode, 0) << openExr.err.toStdString();
+    EXPECT_TRUE(openExr.out.contains("f.exr: frame 100 (timestep 160000), 160x90"));
+
+    const QImage reference = QImage(png).convertToFormat(QImage::Format_RGB888);
+    const StoredImage t = readWithOpenImageIo(tif), e = readWithOpenImageIo(exr);
+    for (const StoredImage* image : {&t, &e}) {
+        EXPECT_EQ(image->width, 160);
+        EXPECT_EQ(image->height, 90);
+        EXPECT_EQ(image->channels, 3);
+    }
+    EXPECT_EQ(t.format, OIIO::TypeDesc::UINT16);
+    EXPECT_EQ(e.format, OIIO::TypeDesc::HALF);
+    // 16-bit TIFF is the PNG with finer steps (shading and the multisample resolve round
+    // less); OpenEXR is linear light: encoded back to sRGB it matches too.
+    int compared = 0;
+    for (int y = 0; y < 90; y += 3)
+        for (int x = 0; x < 160; x += 3) {
+            const uchar* p = reference.constScanLine(y) + 3 * x;
+            for (int c = 0; c < 3; ++c) {
+                ASSERT_NEAR(t.at(x, y, c) * 255.0f, p[c], 2.0f) << x << "," << y;
+                ASSERT_NEAR(linearToSrgb(e.at(x, y, c)) * 255.0f, p[c], 2.0f) << x << "," << y;
+            }
+            ++compared;
+        }
+    EXPECT_GT(compared, 1000);
+    EXPECT_GT(coveredInTheMiddle(reference), 160 * 90 / 9 / 4);
+}
+
+TEST_F(RenderCommand, TransparentBackgroundHasAlphaZeroAroundTheParticles) {
+    const QString out = cache.filePath("t.png");
+    const tests::ProcessResult r =
+        run({kDemo, "--frame", "100", "--size", "200x150", "--out", out, "--transparent"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const StoredImage image = readWithOpenImageIo(out);
+    ASSERT_EQ(image.channels, 4);
+    int opaque = 0, clear = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            opaque += image.at(x, y, 3) == 1.0f;
+            clear += image.at(x, y, 3) == 0.0f;
+        }
+    EXPECT_EQ(image.at(0, 0, 3), 0.0f);
+    EXPECT_GT(opaque, 200 * 150 / 20);
+    EXPECT_GT(clear, 200 * 150 / 20);
+}
+
+TEST_F(RenderCommand, ImagesWiderThanATileAreDrawnInTiles) {
+    // The renderer's tiles are at most 2048 pixels wide: this image takes two, and the data,
+    // fitted to the height in the middle, lies on both sides of their border at x = 2048.
+    const QString out = cache.filePath("wide.png");
+    const tests::ProcessResult r =
+        run({kDemo, "--frame", "100", "--size", "4096x100", "--out", out});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QImage image(out);
+    ASSERT_EQ(image.size(), QSize(4096, 100));
+    const QRgb background = image.pixel(0, 0);
+    int left = 0, right = 0;
+    for (int y = 0; y < 100; ++y)
+        for (int dx = 0; dx < 40; ++dx) {
+            left += image.pixel(2047 - dx, y) != background;
+            right += image.pixel(2048 + dx, y) != background;
+        }
+    EXPECT_GT(left, 400);
+    EXPECT_GT(right, 400);
+}
+
+TEST_F(RenderCommand, FramesWritesOneNumberedImagePerFrameWithProgress) {
+    QDir(cache.path()).mkdir("seq");
+    const tests::ProcessResult r = run({kDemo, "--frames", "10:14:2", "--size", "96x64", "--out",
+                                        cache.filePath("seq/frame_###.png")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(QDir(cache.filePath("seq")).entryList(QDir::Files),
+              (QStringList{"frame_010.png", "frame_012.png", "frame_014.png"}));
+    for (const char* name : {"frame_010.png", "frame_012.png", "frame_014.png"})
+        EXPECT_EQ(QImage(cache.filePath(QString("seq/") + name)).size(), QSize(96, 64)) << name;
+    EXPECT_TRUE(r.out.contains("frame_012.png: frame 12 (timestep ")) << r.out.toStdString();
+    EXPECT_TRUE(r.err.contains("rendering 3 frames: done")) << r.err.toStdString();
+    // One camera for the whole sequence: frames differ, the box stays where it was.
+    EXPECT_NE(QImage(cache.filePath("seq/frame_010.png")),
+              QImage(cache.filePath("seq/frame_014.png")));
+}
+
+TEST_F(RenderCommand, CtrlCStopsASequenceBetweenImages) {
+    QDir(cache.path()).mkdir("seq");
+    QProcess process;
+    tests::startCoalesce(process,
+                         {"render", kDemo, "--frames", "0:100", "--size", "320x240", "--out",
+                          cache.filePath("seq/f_###.png")},
+                         cache.path());
+    ASSERT_TRUE(process.waitForStarted());
+    QByteArray out;
+    while (!out.contains("f_000.png") && process.state() == QProcess::Running) {
+        process.waitForReadyRead(100);
+        out += process.readAllStandardOutput();
+    }
+    ASSERT_TRUE(out.contains("f_000.png")) << process.readAllStandardError().toStdString();
+    ::kill(pid_t(process.processId()), SIGINT);
+    ASSERT_TRUE(process.waitForFinished(60000));
+    EXPECT_EQ(process.exitCode(), 130) << process.readAllStandardError().toStdString();
+    const QStringList files = QDir(cache.filePath("seq")).entryList(QDir::Files);
+    EXPECT_LT(files.size(), 101);
+    for (const QString& file : files) { // complete images only, no temporary file
+        EXPECT_TRUE(file.endsWith(".png")) << file.toStdString();
+        EXPECT_EQ(QImage(cache.filePath("seq/" + file)).size(), QSize(320, 240))
+            << file.toStdString();
+    }
+}
+
+TEST_F(RenderCommand, FormatAndSequenceErrorsNameTheOptionOrTheFile) {
+    const auto expectUsageError = [&](const QStringList& arguments, const char* message) {
+        const tests::ProcessResult r = run(arguments);
+        EXPECT_EQ(r.exitCode, 2) << arguments.join(' ').toStdString();
+        EXPECT_TRUE(r.err.contains(message)) << r.err.toStdString();
+    };
+    const QString png = cache.filePath("x.png");
+    expectUsageError({kDemo, "--frame", "0", "--size", "64x64", "--out", cache.filePath("x.bmp")},
+                     "x.bmp: unknown image format '.bmp'; valid: .png, .tif, .tiff, .exr, .jpg");
+    expectUsageError({kDemo, "--frame", "0", "--size", "64x64", "--out", cache.filePath("x.jpg"),
+                      "--transparent"},
+                     "JPEG has no alpha channel");
+    expectUsageError({kDemo, "--frame", "0", "--size", "64x64", "--out", png, "--bits", "12"},
+                     "--bits expects 8 or 16");
+    expectUsageError({kDemo, "--frames", "0:2", "--size", "64x64", "--out", png},
+                     "x.png: an image sequence needs a run of '#'");
+    expectUsageError({kDemo, "--frames", "3:1", "--size", "64x64", "--out", "f_#.png"},
+                     "expects FIRST:LAST[:STEP]");
+    expectUsageError({kDemo, "--frames", "0:2:0", "--size", "64x64", "--out", "f_#.png"},
+                     "expects FIRST:LAST[:STEP]");
+    expectUsageError(
+        {kDemo, "--frame", "0", "--frames", "0:2", "--size", "64x64", "--out", "f_#.png"},
+        "--frame and --frames exclude each other");
+    expectUsageError({kDemo, "--frame", "0", "--size", "40000x64", "--out", png},
+                     "each 1 to 32768");
+    const tests::ProcessResult range =
+        run({kDemo, "--frames", "99:101", "--size", "64x64", "--out", cache.filePath("f_#.png")});
+    EXPECT_EQ(range.exitCode, 1);
+    EXPECT_TRUE(range.err.contains("has 101 frames (0 to 100), not frame 101"))
+        << range.err.toStdString();
+    EXPECT_TRUE(QDir(cache.path()).entryList({"*.png", "*.tmp-*"}, QDir::Files).isEmpty());
 }
