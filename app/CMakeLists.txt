@@ -21,6 +21,8 @@ add_library(coalesce_gui STATIC
     BenchRenderCommand.cpp
     ClusterAnalysisController.cpp
     GuiMain.cpp
+    ImageExportController.cpp
+    ImageExportDialog.cpp
     JobRunner.cpp
     JobStatusWidget.cpp
     MainWindow.cpp

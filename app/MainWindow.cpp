@@ -2,6 +2,7 @@
 
 #include "app/AnalysisResultsController.h"
 #include "app/ClusterAnalysisController.h"
+#include "app/ImageExportController.h"
 #include "app/JobStatusWidget.h"
 #include "views/ClusterRunPanel.h"
 #include "views/ClusterTablePanel.h"
@@ -91,6 +92,7 @@ MainWindow::MainWindow(model::Workbench& workbench, QWidget* parent)
     createDocks();
     createActions();
     createAnalysisResultsActions();
+    createImageExportActions();
     createMenus();
     createToolBar();
     statusBar()->addPermanentWidget(new JobStatusWidget(*jobs_, this));
@@ -262,6 +264,9 @@ void MainWindow::createMenus() {
     file->addSeparator();
     file->addAction(openResultsAction_);
     file->addAction(saveResultsAction_);
+    file->addSeparator();
+    file->addAction(exportImageAction_);
+    file->addAction(exportSequenceAction_);
     file->addSeparator();
     QAction* memory =
         file->addAction(tr("Frame &Memory…"), this, &MainWindow::chooseFrameMemoryBudget);
@@ -504,6 +509,29 @@ void MainWindow::createAnalysisResultsActions() {
             [this](const QString& message) { report(Severity::Info, message); });
     connect(analysisResults_, &AnalysisResultsController::recomputeOffered, this,
             &MainWindow::askToRecompute);
+}
+
+void MainWindow::createImageExportActions() {
+    imageExport_ = new ImageExportController(workbench_, *view_, this);
+    exportImageAction_ = new QAction(tr("Export &Image…"), this);
+    exportImageAction_->setObjectName("exportImageAction");
+    exportImageAction_->setStatusTip(
+        tr("Save the 3D view as PNG, TIFF, OpenEXR or JPEG at any size"));
+    connect(exportImageAction_, &QAction::triggered, imageExport_,
+            &ImageExportController::showImageDialog);
+    exportSequenceAction_ = new QAction(tr("Export Image Se&quence…"), this);
+    exportSequenceAction_->setObjectName("exportSequenceAction");
+    exportSequenceAction_->setStatusTip(tr("Save a range of frames as numbered image files"));
+    connect(exportSequenceAction_, &QAction::triggered, imageExport_,
+            &ImageExportController::showSequenceDialog);
+    connect(imageExport_, &ImageExportController::finished, this, [this](const QString& message) {
+        report(Severity::Info, message);
+        statusBar()->showMessage(message, 5000);
+    });
+    connect(imageExport_, &ImageExportController::failed, this,
+            [this](const QString& message) { report(Severity::Error, message); });
+    connect(imageExport_, &ImageExportController::cancelled, this,
+            [this](const QString& message) { report(Severity::Info, message); });
 }
 
 void MainWindow::showOpenResultsDialog() {

@@ -38,6 +38,7 @@ namespace coalesce::app {
 
 class AnalysisResultsController;
 class ClusterAnalysisController;
+class ImageExportController;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -53,6 +54,7 @@ public:
     JobRunner& jobs() { return *jobs_; }
     views::ParticleView& particleView() { return *view_; }
     views::LogPanel& logPanel() { return *log_; }
+    ImageExportController& imageExport() { return *imageExport_; }
 
     // Writes a message to the log; errors also open (or extend) the error dialog.
     void report(views::LogPanel::Severity severity, const QString& message);
@@ -74,6 +76,8 @@ private:
     void createAnalysisResultsActions();
     void showOpenResultsDialog();
     void showSaveResultsDialog();
+    // File ▸ Export Image / Image Sequence and the controller behind them.
+    void createImageExportActions();
     // Asks whether to recompute results that belong to no open trajectory as it is now.
     void askToRecompute(int offer, const QString& message, const QString& question);
     void createMenus();
@@ -112,6 +116,9 @@ private:
     AnalysisResultsController* analysisResults_ = nullptr;
     QAction* openResultsAction_ = nullptr;
     QAction* saveResultsAction_ = nullptr;
+    ImageExportController* imageExport_ = nullptr;
+    QAction* exportImageAction_ = nullptr;
+    QAction* exportSequenceAction_ = nullptr;
     views::ClusterRunPanel* clusterRunPanel_ = nullptr;
     QDockWidget* clusterRunDock_ = nullptr;
     views::ClusterTablePanel* clusterTable_ = nullptr;

@@ -68,6 +68,7 @@ coalesce_add_gui_test(ClusterRunPanelTest gui/ClusterRunPanelTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(OpenResultsTest gui/OpenResultsTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(ImageExportTest gui/ImageExportTest.cpp LIBS coalesce_gui)
 # app (GUI shell)
 coalesce_add_unit_test(JobRunnerTest app/JobRunnerTest.cpp LIBS coalesce_gui)
 coalesce_add_unit_test(FrameFilePatternTest app/FrameFilePatternTest.cpp LIBS coalesce_cli)
