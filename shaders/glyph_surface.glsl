@@ -36,8 +36,10 @@ void viewRay(vec2 window, out vec3 origin, out vec3 direction) {
         origin = vec3((ndc - vec2(projection[3][0], projection[3][1])) / scale, 0.0);
         direction = vec3(0.0, 0.0, -1.0);
     } else {
+        // An off-centre frustum (a tile of a larger image) shifts NDC by −[2].xy.
+        vec2 shift = vec2(projection[2][0], projection[2][1]);
         origin = vec3(0.0);
-        direction = normalize(vec3(ndc / scale, -1.0));
+        direction = normalize(vec3((ndc + shift) / scale, -1.0));
     }
 }
 

@@ -61,6 +61,9 @@ coalesce_add_unit_test(OcclusionVolumeTest views/OcclusionVolumeTest.cpp LIBS co
 coalesce_add_unit_test(DetailControllerTest views/DetailControllerTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ClusterEllipsoidsTest views/ClusterEllipsoidsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(CatmullRomTest views/CatmullRomTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(TileGridTest views/TileGridTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(ImageFileWriterTest views/ImageFileWriterTest.cpp
+    LIBS coalesce_views OpenImageIO::OpenImageIO)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(GlyphGoldenTest gui/GlyphGoldenTest.cpp LIBS coalesce_views)
@@ -71,8 +74,10 @@ coalesce_add_gui_test(ClusterRunPanelTest gui/ClusterRunPanelTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(OpenResultsTest gui/OpenResultsTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(ImageExportTest gui/ImageExportTest.cpp LIBS coalesce_gui)
 # app (GUI shell)
 coalesce_add_unit_test(JobRunnerTest app/JobRunnerTest.cpp LIBS coalesce_gui)
+coalesce_add_unit_test(FrameFilePatternTest app/FrameFilePatternTest.cpp LIBS coalesce_cli)
 # app (command line): runs the real executable
 coalesce_add_unit_test(CommandLineTest app/CommandLineTest.cpp LIBS Qt6::Core)
 target_compile_definitions(CommandLineTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
@@ -84,7 +89,8 @@ target_compile_definitions(BenchRenderCommandTest PRIVATE
                            COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 # It renders through the X server that ctest runs under (xvfb-run).
 add_dependencies(BenchRenderCommandTest coalesce)
-coalesce_add_unit_test(RenderCommandTest app/RenderCommandTest.cpp LIBS Qt6::Gui)
+coalesce_add_unit_test(RenderCommandTest app/RenderCommandTest.cpp
+    LIBS Qt6::Gui OpenImageIO::OpenImageIO)
 target_compile_definitions(RenderCommandTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 add_dependencies(RenderCommandTest coalesce)
 add_dependencies(CommandLineTest coalesce)

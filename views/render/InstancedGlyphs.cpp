@@ -74,8 +74,8 @@ void InstancedGlyphs::draw(const Camera& camera, const glm::dvec3& offset) {
     gl_.glProgramUniformMatrix4fv(id, uniforms_.modelView, 1, GL_FALSE, glm::value_ptr(modelView));
     gl_.glProgramUniformMatrix4fv(id, uniforms_.projection, 1, GL_FALSE,
                                   glm::value_ptr(projection));
-    gl_.glProgramUniform2f(id, uniforms_.viewportSize, float(camera.viewportWidth()),
-                           float(camera.viewportHeight()));
+    const PixelRect target = camera.renderedRect(); // the viewport, or a tile of an image
+    gl_.glProgramUniform2f(id, uniforms_.viewportSize, float(target.width), float(target.height));
     gl_.glProgramUniform1i(id, uniforms_.orthographic,
                            camera.projection() == Projection::Orthographic);
     const FramebufferSamples samples = framebufferSamples(gl_);

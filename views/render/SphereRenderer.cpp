@@ -241,8 +241,10 @@ void SphereRenderer::setViewUniforms(GLuint program, const Uniforms& uniforms, c
     const glm::mat4 p(camera.projectionMatrix());
     gl_.glProgramUniformMatrix4fv(program, uniforms.modelView, 1, GL_FALSE, glm::value_ptr(mv));
     gl_.glProgramUniformMatrix4fv(program, uniforms.projection, 1, GL_FALSE, glm::value_ptr(p));
-    gl_.glProgramUniform2f(program, uniforms.viewportSize, float(camera.viewportWidth()),
-                           float(camera.viewportHeight()));
+    // The pixels rendered: the viewport, or the tile of a larger image being drawn.
+    const PixelRect target = camera.renderedRect();
+    gl_.glProgramUniform2f(program, uniforms.viewportSize, float(target.width),
+                           float(target.height));
     gl_.glProgramUniform1i(program, uniforms.orthographic,
                            camera.projection() == Projection::Orthographic);
     gl_.glProgramUniform1i(program, uniforms.quads, quads);
@@ -424,7 +426,8 @@ void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, 
     const std::vector<SphereCells::Cell>& cells = cells_.cells();
     const glm::dmat4 modelViewProjection =
         camera.projectionMatrix() * camera.viewMatrix() * glm::translate(glm::dmat4(1.0), offset);
-    const glm::dvec2 viewportSize(camera.viewportWidth(), camera.viewportHeight());
+    const PixelRect rendered = camera.renderedRect();
+    const glm::dvec2 viewportSize(rendered.width, rendered.height);
     // Window rectangle and nearest window depth of a cell's box; nullopt when the box
     // reaches the eye plane, where its projection is unbounded.
     struct Footprint {
@@ -498,7 +501,7 @@ void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, 
 
     // 1. What was seen last frame (or the seed) as occluders, their depth pyramid, and
     // every cell's box against a coarse level of it.
-    pyramid_->beginOccluders(camera.viewportWidth(), camera.viewportHeight(), sampleCount_);
+    pyramid_->beginOccluders(rendered.width, rendered.height, sampleCount_);
     gl_.glUseProgram(occluderProgram_->programId());
     drawCells(occluders, quads, {});
     times.occluders = stageMilliseconds(since);
