@@ -26,6 +26,8 @@ constexpr GLuint kOcclusionUnit = 1; // sphere.frag's occlusion sampler binding
 // 128 / 32 were 1-20 % slower, finer grids far slower: a query costs about a box of work).
 constexpr std::size_t kSpheresPerCell = 256;
 constexpr int kMaxCellsPerAxis = 24;
+// Below this many drawn spheres per cell on average, culling costs more than it saves.
+constexpr double kMinSpheresPerCulledCell = 32.0;
 // Cells are tested against the pyramid's finest level at most this many texels wide and
 // high (640 × 360 at 1280 × 720): coarser levels keep the farthest of a rough front over
 // too many pixels and prove too few cells hidden.
@@ -306,7 +308,11 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
     gl_.glBindTextureUnit(kOcclusionUnit, occlusionTexture_);
     std::int64_t since = 0;
     stageMilliseconds(since);
-    if (culling_ && cells_.cells().size() > 1 && n == cells_.order().size()) {
+    // A sparse subsample (level of detail) is cheaper drawn whole: culling costs a draw
+    // and a query per cell, whatever the cell holds.
+    const bool cull = culling_ && cells_.cells().size() > 1 && n == cells_.order().size() &&
+                      detailFraction_ * double(kSpheresPerCell) >= kMinSpheresPerCulledCell;
+    if (cull) {
         setViewUniforms(occluderProgram_->programId(), occluderUniforms_, camera, offset, quads);
         drawCulled(camera, offset, quads);
     } else {
