@@ -283,6 +283,11 @@ void MainWindow::createActions() {
                 [this, dialog] { view_->setAmbientOcclusion(dialog->settings()); });
         dialog->open();
     });
+    depthCueingAction_ = new QAction(tr("&Depth Cueing"), this);
+    depthCueingAction_->setObjectName("depthCueingAction");
+    depthCueingAction_->setCheckable(true);
+    depthCueingAction_->setStatusTip(tr("Fade particles towards the background with distance"));
+    connect(depthCueingAction_, &QAction::toggled, view_, &views::ParticleView::setDepthCueing);
     slabAction_ = new QAction(tr("S&lab…"), this);
     slabAction_->setObjectName("slabAction");
     slabAction_->setStatusTip(tr("Show only a slab of the data, to look inside a dense block"));
@@ -341,6 +346,7 @@ void MainWindow::createMenus() {
     view->addAction(cullingAction_);
     view->addAction(ambientOcclusionAction_);
     view->addAction(ambientOcclusionSettingsAction_);
+    view->addAction(depthCueingAction_);
     view->addAction(slabAction_);
     view->addAction(statisticsAction_);
 
@@ -787,12 +793,14 @@ void MainWindow::syncViewActions() {
     projectionButton_->setIcon(projection->icon());
     projectionButton_->setText(projection->text().remove('&'));
     const QSignalBlocker box(showBoxAction_), axes(boxAxesAction_), legend(showLegendAction_),
-        gizmo(showAxesAction_), culling(cullingAction_), statistics(statisticsAction_),
-        occlusion(ambientOcclusionAction_), ellipsoids(clusterEllipsoidsAction_);
+        gizmo(showAxesAction_), cueing(depthCueingAction_), culling(cullingAction_),
+        statistics(statisticsAction_), occlusion(ambientOcclusionAction_),
+        ellipsoids(clusterEllipsoidsAction_);
     showBoxAction_->setChecked(view_->showBox());
     boxAxesAction_->setChecked(view_->boxColouredByAxis());
     showLegendAction_->setChecked(view_->showLegend());
     showAxesAction_->setChecked(view_->showAxes());
+    depthCueingAction_->setChecked(view_->depthCueing());
     cullingAction_->setChecked(view_->occlusionCulling());
     statisticsAction_->setChecked(view_->showStatistics());
     ambientOcclusionAction_->setChecked(view_->ambientOcclusion().enabled);

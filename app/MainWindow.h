@@ -142,6 +142,7 @@ private:
     QAction* statisticsAction_ = nullptr;
     QAction* showAxesAction_ = nullptr;
     QAction* slabAction_ = nullptr;
+    QAction* depthCueingAction_ = nullptr;
     SlabDialog* slabDialog_ = nullptr; // made on first use; child of this
     QAction* ambientOcclusionAction_ = nullptr;
     QAction* ambientOcclusionSettingsAction_ = nullptr;

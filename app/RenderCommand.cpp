@@ -24,7 +24,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: coalesce render TRAJ (--frame N | --frames FIRST:LAST[:STEP]) --size WxH\n"
     "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
-    "                       [--ao] [--ao-resolution CELLS] [--ao-strength S]\n"
+    "                       [--ao] [--ao-resolution CELLS] [--ao-strength S] [--depth-cueing]\n"
     "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
     "  camera fitted to the data) and saves IMAGE as .png, .tif/.tiff, .exr (16-bit half\n"
     "  float, linear light) or .jpg, by its extension. --frames draws frames FIRST to LAST\n"
@@ -36,6 +36,7 @@ constexpr const char* kUsage =
     "  limits). --colour-by names a column or quantity as the colour menu does (e.g. vx,\n"
     "  speed, c_pe). --ao adds ambient occlusion: a density volume of CELLS along the data's\n"
     "  longest axis (default 64, 4 to 256) darkening by strength S (default 1, 0 to 10).\n"
+    "  --depth-cueing fades particles towards the background with their distance.\n"
     "  Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
 
 // Tiled rendering makes any size possible; this keeps one image within a few GiB.
@@ -58,6 +59,7 @@ struct RenderOptions {
     std::string out;
     std::string colourBy;
     views::render::AmbientOcclusionSettings ambientOcclusion;
+    bool depthCueing = false;
     views::image::ImageFileOptions file;
 };
 
@@ -91,6 +93,10 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
         const std::string& a = arguments[i];
         if (a == "--ao") {
             options.ambientOcclusion.enabled = true;
+            continue;
+        }
+        if (a == "--depth-cueing") {
+            options.depthCueing = true;
             continue;
         }
         if (a == "--transparent") {
@@ -190,6 +196,7 @@ public:
         if (!options.colourBy.empty())
             view_.setColouring(colouringNamed(options.colourBy, *first, options.trajectory));
         view_.setAmbientOcclusion(options.ambientOcclusion);
+        view_.setDepthCueing(options.depthCueing);
         QObject::connect(&view_, &views::ParticleView::renderError,
                          [this](const QString& message) { glError_ = message; });
         const double shrink =

@@ -76,5 +76,6 @@ void main() {
     if (depth < -1.0 || depth > 1.0)
         discard; // in front of the near plane or beyond the far plane
     gl_FragDepth = 0.5 * depth + 0.5;
-    fragColour = vec4(shadeSurface(hit.colour.rgb, hit.colour.a, hit.normal, -direction), 1.0);
+    vec3 shaded = shadeSurface(hit.colour.rgb, hit.colour.a, hit.normal, -direction);
+    fragColour = vec4(depthCued(shaded, -position.z), 1.0);
 }

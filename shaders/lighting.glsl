@@ -38,3 +38,17 @@ vec3 shadeSurface(vec3 colour, float gloss, vec3 normal, vec3 toEye, float visib
 vec3 shadeSurface(vec3 colour, float gloss, vec3 normal, vec3 toEye) {
     return shadeSurface(colour, gloss, normal, toEye, -1.0);
 }
+
+// Depth cueing (views/render/DepthCueing.h): the shaded colour faded towards cueColour
+// with the eye-space distance along the view axis, linearly over cueRange.
+uniform bool depthCueing;
+uniform vec3 cueColour;
+uniform vec2 cueRange;
+uniform float cueStrength;
+
+vec3 depthCued(vec3 colour, float eyeDepth) {
+    if (!depthCueing)
+        return colour;
+    float t = clamp((eyeDepth - cueRange.x) / max(cueRange.y - cueRange.x, 1e-6), 0.0, 1.0);
+    return mix(colour, cueColour, cueStrength * t);
+}

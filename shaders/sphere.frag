@@ -83,6 +83,7 @@ void main() {
 #ifndef OCCLUDER_DEPTH
     vec3 n = (hit - sphereCentre) / sphereRadius;
     float visibility = ambientOcclusion ? ambientVisibility(hit, n) : -1.0;
-    fragColour = vec4(shadeSurface(sphereColour, sphereGloss, n, -direction, visibility), 1.0);
+    vec3 shaded = shadeSurface(sphereColour, sphereGloss, n, -direction, visibility);
+    fragColour = vec4(depthCued(shaded, -hit.z), 1.0);
 #endif
 }

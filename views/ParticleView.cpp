@@ -165,6 +165,30 @@ void ParticleView::setSlab(const Slab& slab) {
     update();
 }
 
+void ParticleView::setDepthCueing(bool on) {
+    depthCueing_ = on;
+    update();
+}
+
+render::DepthCueing ParticleView::depthCueingFor(const Camera& camera) const {
+    render::DepthCueing cueing;
+    const std::vector<glm::dvec3> corners = dataCorners();
+    if (!depthCueing_ || corners.empty())
+        return cueing;
+    double nearest = std::numeric_limits<double>::infinity(), farthest = -nearest;
+    for (const glm::dvec3& corner : corners) {
+        const double depth = glm::dot(corner - camera.eye(), camera.forward());
+        nearest = std::min(nearest, depth);
+        farthest = std::max(farthest, depth);
+    }
+    cueing.enabled = true;
+    cueing.colour = {float(background_.redF()), float(background_.greenF()),
+                     float(background_.blueF())};
+    cueing.nearDepth = float(std::max(nearest, 0.0));
+    cueing.farDepth = float(std::max(farthest, 0.0));
+    return cueing;
+}
+
 void ParticleView::setShowAxes(bool show) {
     showAxes_ = show;
     update();
@@ -643,6 +667,7 @@ void ParticleView::paintGL() {
         uploadChanges();
         spheres_->setCulling(occlusionCulling_);
         spheres_->setTimeStages(showStatistics_);
+        spheres_->setDepthCueing(depthCueingFor(camera_));
         drawSpheres();
         drawOverSpheres(camera_, kBoxLineWidth * static_cast<float>(devicePixelRatioF()));
     }
@@ -694,13 +719,14 @@ void ParticleView::uploadChanges() {
 
 void ParticleView::drawScene(const Camera& camera, float boxLineWidthPixels) {
     spheres_->setCulling(occlusionCulling_);
+    spheres_->setDepthCueing(depthCueingFor(camera));
     spheres_->setDetail(1.0);
     spheres_->draw(camera, dataOffset_);
     drawOverSpheres(camera, boxLineWidthPixels);
 }
 
 void ParticleView::drawOverSpheres(const Camera& camera, float boxLineWidthPixels) {
-    ellipsoids_->draw(camera, dataOffset_);
+    ellipsoids_->draw(camera, dataOffset_, depthCueingFor(camera));
     if (showBox_)
         boxOutline_->draw(camera, dataOffset_, boxLineWidthPixels);
 }

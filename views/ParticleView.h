@@ -110,6 +110,10 @@ public:
     };
     void setSlab(const Slab& slab);
     const Slab& slab() const { return slab_; }
+    // Depth cueing (off by default): particles fade towards the background colour from the
+    // nearest to the farthest depth of the data.
+    void setDepthCueing(bool on);
+    bool depthCueing() const { return depthCueing_; }
     // The axes gizmo in the bottom-right corner (on by default).
     void setShowAxes(bool show);
     bool showAxes() const { return showAxes_; }
@@ -212,6 +216,8 @@ private:
     void drawScene(const Camera& camera, float boxLineWidthPixels);
     // What is drawn after the spheres: cluster ellipsoids, the box outline.
     void drawOverSpheres(const Camera& camera, float boxLineWidthPixels);
+    // The depth-cueing setting for `camera`: its range spans the data's depths.
+    render::DepthCueing depthCueingFor(const Camera& camera) const;
     // QPainter (legend, gizmo, statistics) leaves its own state behind; the renderers
     // expect OpenGL's defaults, multisampling on.
     void resetGlState();
@@ -237,6 +243,7 @@ private:
     bool boxColouredByAxis_ = true;
     bool showLegend_ = true;
     bool showAxes_ = true;
+    bool depthCueing_ = false;
     Slab slab_;
     bool occlusionCulling_ = true;
     render::AmbientOcclusionSettings ambientOcclusion_;

@@ -115,6 +115,29 @@ TEST_F(RenderCommand, AmbientOcclusionDarkensByItsStrength) {
     EXPECT_GT(darker, particlePixels / 4) << darker << " of " << particlePixels;
 }
 
+// Depth cueing only fades: no particle pixel gets further from the background.
+TEST_F(RenderCommand, DepthCueingFadesTowardsTheBackground) {
+    const QString plain = cache.filePath("plain.png"), cued = cache.filePath("cued.png");
+    ASSERT_EQ(run({kDemo, "--frame", "100", "--size", "320x180", "--out", plain}).exitCode, 0);
+    ASSERT_EQ(run({kDemo, "--frame", "100", "--size", "320x180", "--out", cued, "--depth-cueing"})
+                  .exitCode,
+              0);
+    const QImage a(plain), b(cued);
+    ASSERT_EQ(a.size(), b.size());
+    const QRgb background = a.pixel(1, a.height() - 2);
+    const auto distance = [&](QRgb p) {
+        return std::abs(qRed(p) - qRed(background)) + std::abs(qGreen(p) - qGreen(background)) +
+               std::abs(qBlue(p) - qBlue(background));
+    };
+    int faded = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            EXPECT_LE(distance(b.pixel(x, y)), distance(a.pixel(x, y)) + 3) << x << ", " << y;
+            faded += distance(b.pixel(x, y)) + 10 < distance(a.pixel(x, y));
+        }
+    EXPECT_GT(faded, 1000);
+}
+
 TEST_F(RenderCommand, ErrorsNameTheOptionOrTheFile) {
     const QString out = cache.filePath("x.png");
     const tests::ProcessResult column =

@@ -728,6 +728,29 @@ private Q_SLOTS:
         QCOMPARE(grab(), all);
     }
 
+    // Depth cueing fades the far sphere towards the background, hardly the near one.
+    void depthCueingFadesWithDistance() {
+        const glm::dvec3 nearSphere{0.0, 0.0, 10.0}, farSphere{3.0, 0.0, 0.0};
+        view().setParticleTypes(redAndBlueTypes(1.0));
+        view().setFrame(frameOf({{nearSphere, 0}, {farSphere, 0}}));
+        view().setShowLegend(false);
+        view().setCameraState(topDown({1.5, 0.0, 5.0}, 25.0, Projection::Perspective));
+        const QImage plain = grab();
+        view().setDepthCueing(true);
+        const QImage cued = grab(QStringLiteral("cued"));
+        const auto towardsBackground = [&](const glm::dvec3& at) {
+            const QColor before(pixelAt(plain, at)), after(pixelAt(cued, at)),
+                background(view().backgroundColour());
+            return double(before.red() - after.red()) / (before.red() - background.red());
+        };
+        QVERIFY2(towardsBackground(nearSphere) < 0.1,
+                 qPrintable(QString::number(towardsBackground(nearSphere))));
+        QVERIFY2(towardsBackground(farSphere) > 0.5,
+                 qPrintable(QString::number(towardsBackground(farSphere))));
+        view().setDepthCueing(false);
+        QCOMPARE(grab(), plain);
+    }
+
     // The overlay says what was drawn: all spheres without culling, cells with it.
     void statisticsOverlayShowsWhatTheFrameDrew() {
         view().setParticleTypes(redAndBlueTypes(0.6));

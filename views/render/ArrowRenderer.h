@@ -32,7 +32,9 @@ public:
 
     void setArrows(std::span<const Arrow> arrows) { glyphs_.setInstances(arrows); }
     std::size_t count() const { return glyphs_.count(); }
-    void draw(const Camera& camera, const glm::dvec3& offset) { glyphs_.draw(camera, offset); }
+    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {}) {
+        glyphs_.draw(camera, offset, cueing);
+    }
 
 private:
     InstancedGlyphs glyphs_;

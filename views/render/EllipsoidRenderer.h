@@ -27,7 +27,9 @@ public:
 
     void setEllipsoids(std::span<const Ellipsoid> ellipsoids);
     std::size_t count() const { return glyphs_.count(); }
-    void draw(const Camera& camera, const glm::dvec3& offset) { glyphs_.draw(camera, offset); }
+    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {}) {
+        glyphs_.draw(camera, offset, cueing);
+    }
 
 private:
     InstancedGlyphs glyphs_;

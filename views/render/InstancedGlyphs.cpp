@@ -64,7 +64,8 @@ void InstancedGlyphs::setInstances(const void* records, std::size_t count) {
     count_ = count;
 }
 
-void InstancedGlyphs::draw(const Camera& camera, const glm::dvec3& offset) {
+void InstancedGlyphs::draw(const Camera& camera, const glm::dvec3& offset,
+                           const DepthCueing& cueing) {
     if (count_ == 0)
         return;
     const glm::mat4 modelView(camera.viewMatrix() * glm::translate(glm::dmat4(1.0), offset));
@@ -78,6 +79,7 @@ void InstancedGlyphs::draw(const Camera& camera, const glm::dvec3& offset) {
     gl_.glProgramUniform2f(id, uniforms_.viewportSize, float(target.width), float(target.height));
     gl_.glProgramUniform1i(id, uniforms_.orthographic,
                            camera.projection() == Projection::Orthographic);
+    setDepthCueingUniforms(gl_, id, cueing);
     const FramebufferSamples samples = framebufferSamples(gl_);
     gl_.glProgramUniform1i(id, uniforms_.sampleCount, samples.count);
     if (samples.count > 1)

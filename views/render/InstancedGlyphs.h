@@ -6,6 +6,8 @@
 // libraries declare. Needs the current 4.5 core context in every call, including the
 // destructor; GUI thread.
 
+#include "views/render/DepthCueing.h"
+
 #include <QOpenGLFunctions_4_5_Core>
 #include <QString>
 #include <array>
@@ -50,7 +52,7 @@ public:
 
     // Draws with depth test and depth writes into the bound framebuffer; positions are
     // relative to `offset`.
-    void draw(const Camera& camera, const glm::dvec3& offset);
+    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {});
 
 private:
     QOpenGLFunctions_4_5_Core& gl_;

@@ -253,6 +253,7 @@ void SphereRenderer::setViewUniforms(GLuint program, const Uniforms& uniforms, c
     gl_.glProgramUniform1f(program, uniforms.maxPointSize, maxPointSize_);
     gl_.glProgramUniform1f(program, uniforms.radiusScale, radiusScale());
     gl_.glProgramUniform1i(program, uniforms.hzbTest, 0);
+    setDepthCueingUniforms(gl_, program, depthCueing_);
     gl_.glProgramUniform1i(program, uniforms.ambientOcclusion, occlusionTexture_ != 0);
     if (occlusionTexture_ != 0) {
         const glm::mat4 eyeToVolume(glm::dmat4(textureFromData_) * glm::inverse(modelView));

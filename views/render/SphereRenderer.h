@@ -14,6 +14,7 @@
 // the next frame's occluders. Occluders cover exactly what the spheres they stand for
 // cover, at the same depth, so the image is the same as without culling.
 
+#include "views/render/DepthCueing.h"
 #include "views/render/DepthPyramid.h"
 #include "views/render/OcclusionVolume.h"
 #include "views/render/SphereCells.h"
@@ -62,6 +63,8 @@ public:
     // keep the volume they fill. 1 draws everything as it is.
     void setDetail(double fraction);
     double detail() const { return detailFraction_; }
+
+    void setDepthCueing(const DepthCueing& cueing) { depthCueing_ = cueing; }
 
     void setCulling(bool on) { culling_ = on; }
     bool culling() const { return culling_; }
@@ -137,6 +140,7 @@ private:
     float occlusionStrength_ = 1.0f;
 
     double detailFraction_ = 1.0;
+    DepthCueing depthCueing_;
     bool culling_ = false;
     bool timeStages_ = false;
     SphereCells cells_;              // the spheres in the buffer are in cells_.order()

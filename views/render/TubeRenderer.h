@@ -34,7 +34,9 @@ public:
 
     void setTubes(std::span<const TubePolyline> tubes);
     std::size_t segmentCount() const { return glyphs_.count(); }
-    void draw(const Camera& camera, const glm::dvec3& offset) { glyphs_.draw(camera, offset); }
+    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {}) {
+        glyphs_.draw(camera, offset, cueing);
+    }
 
 private:
     InstancedGlyphs glyphs_;
