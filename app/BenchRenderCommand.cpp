@@ -193,10 +193,13 @@ int benchRender(const BenchOptions& options) {
     renderer.setCulling(options.culling);
     renderer.setSpheres(spheres);
     renderer.setColours(colours);
-    if (options.ambientOcclusion)
-        renderer.setOcclusionVolume(
+    views::render::OcclusionTexture occlusion(*gl);
+    if (options.ambientOcclusion) {
+        occlusion.upload(
             views::render::OcclusionVolume(spheres, glm::vec3(0.0f), glm::vec3(1.0f),
                                            views::render::AmbientOcclusionSettings{}.resolution));
+        renderer.setAmbientOcclusion(&occlusion);
+    }
     views::render::ReducedResolutionTarget reduced(*gl);
     views::render::DetailController controller(options.budgetMilliseconds);
     views::render::DetailController::Detail detail;

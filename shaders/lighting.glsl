@@ -52,3 +52,18 @@ vec3 depthCued(vec3 colour, float eyeDepth) {
     float t = clamp((eyeDepth - cueRange.x) / max(cueRange.y - cueRange.x, 1e-6), 0.0, 1.0);
     return mix(colour, cueColour, cueStrength * t);
 }
+
+// Object-space ambient occlusion (views/render/OcclusionTexture.h).
+uniform bool ambientOcclusion;
+layout(binding = 1) uniform sampler3D occlusion; // filled fraction of each cell
+uniform mat4 eyeToVolume;    // eye space → texture coordinates of the volume
+uniform float occlusionStep; // half a cell: how far out from the surface to look
+uniform float occlusionStrength;
+
+// For shadeSurface: 1 in the open, towards 0 deep inside dense matter; −1 without it.
+float ambientVisibility(vec3 position, vec3 normal) {
+    if (!ambientOcclusion)
+        return -1.0;
+    vec3 at = (eyeToVolume * vec4(position + occlusionStep * normal, 1.0)).xyz;
+    return clamp(1.0 - occlusionStrength * texture(occlusion, at).r, 0.0, 1.0);
+}

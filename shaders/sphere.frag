@@ -20,20 +20,9 @@ uniform vec2 viewportSize;
 uniform bool orthographic;
 uniform int sampleCount;         // of the framebuffer; ≤ 1 without multisampling
 uniform vec2 sampleOffsets[16];  // sample positions relative to the pixel centre, pixels
-// Object-space ambient occlusion (views/render/OcclusionVolume.h).
-uniform bool ambientOcclusion;
-layout(binding = 1) uniform sampler3D occlusion; // filled fraction of each cell
-uniform mat4 eyeToVolume;      // eye space → texture coordinates of the volume
-uniform float occlusionStep;   // half a cell: how far out from the surface to look
-uniform float occlusionStrength;
 
 out vec4 fragColour;
 
-// 1 in the open, towards 0 deep inside dense matter.
-float ambientVisibility(vec3 hit, vec3 n) {
-    vec3 at = (eyeToVolume * vec4(hit + occlusionStep * n, 1.0)).xyz;
-    return clamp(1.0 - occlusionStrength * texture(occlusion, at).r, 0.0, 1.0);
-}
 
 void main() {
     vec2 ndc = gl_FragCoord.xy / viewportSize * 2.0 - 1.0;
@@ -82,8 +71,7 @@ void main() {
     gl_FragDepth = 0.5 * depth + 0.5;
 #ifndef OCCLUDER_DEPTH
     vec3 n = (hit - sphereCentre) / sphereRadius;
-    float visibility = ambientOcclusion ? ambientVisibility(hit, n) : -1.0;
-    vec3 shaded = shadeSurface(sphereColour, sphereGloss, n, -direction, visibility);
+    vec3 shaded = shadeSurface(sphereColour, sphereGloss, n, -direction, ambientVisibility(hit, n));
     fragColour = vec4(depthCued(shaded, -hit.z), 1.0);
 #endif
 }

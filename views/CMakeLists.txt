@@ -20,6 +20,7 @@ add_library(coalesce_views STATIC
     render/EllipsoidRenderer.cpp
     render/GlDebug.cpp
     render/InstancedGlyphs.cpp
+    render/OcclusionTexture.cpp
     render/OcclusionVolume.cpp
     render/OffscreenTarget.cpp
     render/ReducedResolutionTarget.cpp

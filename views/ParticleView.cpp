@@ -562,12 +562,12 @@ void ParticleView::uploadGeometry() {
     }
     spheres_->setSpheres(spheres);
     if (ambientOcclusion_.enabled && hasParticleBounds_)
-        spheres_->setOcclusionVolume(render::OcclusionVolume(
-            spheres, glm::vec3(particleLow_ - dataOffset_), glm::vec3(particleHigh_ - dataOffset_),
-            ambientOcclusion_.resolution));
+        occlusion_->upload(render::OcclusionVolume(spheres, glm::vec3(particleLow_ - dataOffset_),
+                                                   glm::vec3(particleHigh_ - dataOffset_),
+                                                   ambientOcclusion_.resolution));
     else
-        spheres_->setOcclusionVolume({});
-    spheres_->setOcclusionStrength(float(ambientOcclusion_.strength));
+        occlusion_->upload({});
+    occlusion_->setStrength(float(ambientOcclusion_.strength));
 }
 
 void ParticleView::initializeGL() {
@@ -604,11 +604,14 @@ void ParticleView::initializeGL() {
         ellipsoids_ = std::make_unique<render::EllipsoidRenderer>(*gl_);
         boxOutline_ = std::make_unique<render::BoxOutlineRenderer>(*gl_);
         reduced_ = std::make_unique<render::ReducedResolutionTarget>(*gl_);
+        occlusion_ = std::make_unique<render::OcclusionTexture>(*gl_);
+        spheres_->setAmbientOcclusion(occlusion_.get());
     } catch (const model::Error& error) {
         spheres_.reset();
         ellipsoids_.reset();
         boxOutline_.reset();
         reduced_.reset();
+        occlusion_.reset();
         Q_EMIT renderError(QString::fromStdString(error.what()));
     }
     geometryDirty_ = coloursDirty_ = boxDirty_ = ellipsoidsDirty_ = true;
@@ -633,6 +636,7 @@ void ParticleView::drawSpheres() {
 void ParticleView::releaseGl() {
     reduced_.reset();
     spheres_.reset();
+    occlusion_.reset();
     ellipsoids_.reset();
     boxOutline_.reset();
     glDebug_.reset();
@@ -663,7 +667,7 @@ void ParticleView::paintGL() {
     gl_->glClearDepth(1.0);
     gl_->glDepthMask(GL_TRUE);
     gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (spheres_ && ellipsoids_ && boxOutline_ && reduced_) {
+    if (spheres_ && ellipsoids_ && boxOutline_ && reduced_ && occlusion_) {
         uploadChanges();
         spheres_->setCulling(occlusionCulling_);
         spheres_->setTimeStages(showStatistics_);
@@ -726,13 +730,13 @@ void ParticleView::drawScene(const Camera& camera, float boxLineWidthPixels) {
 }
 
 void ParticleView::drawOverSpheres(const Camera& camera, float boxLineWidthPixels) {
-    ellipsoids_->draw(camera, dataOffset_, depthCueingFor(camera));
+    ellipsoids_->draw(camera, dataOffset_, depthCueingFor(camera), occlusion_.get());
     if (showBox_)
         boxOutline_->draw(camera, dataOffset_, boxLineWidthPixels);
 }
 
 QImage ParticleView::renderImage(const ImageRequest& request) {
-    if (!gl_ || !spheres_ || !ellipsoids_ || !boxOutline_)
+    if (!gl_ || !spheres_ || !ellipsoids_ || !boxOutline_ || !occlusion_)
         throw model::Error("cannot render an image: the 3D view has no working OpenGL 4.5 "
                            "context (not shown yet, or the driver lacks it)");
     if (request.width < 1 || request.height < 1)

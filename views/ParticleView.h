@@ -280,6 +280,7 @@ private:
     std::unique_ptr<render::EllipsoidRenderer> ellipsoids_;
     std::unique_ptr<render::BoxOutlineRenderer> boxOutline_;
     std::unique_ptr<render::ReducedResolutionTarget> reduced_;
+    std::unique_ptr<render::OcclusionTexture> occlusion_; // shared by spheres and ellipsoids
     std::unique_ptr<ColourLegend> legend_;
 
     enum class Drag { None, Orbit, Pan };

@@ -32,8 +32,9 @@ public:
 
     void setArrows(std::span<const Arrow> arrows) { glyphs_.setInstances(arrows); }
     std::size_t count() const { return glyphs_.count(); }
-    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {}) {
-        glyphs_.draw(camera, offset, cueing);
+    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {},
+              const OcclusionTexture* occlusion = nullptr) {
+        glyphs_.draw(camera, offset, cueing, occlusion);
     }
 
 private:

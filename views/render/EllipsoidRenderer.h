@@ -27,8 +27,9 @@ public:
 
     void setEllipsoids(std::span<const Ellipsoid> ellipsoids);
     std::size_t count() const { return glyphs_.count(); }
-    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {}) {
-        glyphs_.draw(camera, offset, cueing);
+    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {},
+              const OcclusionTexture* occlusion = nullptr) {
+        glyphs_.draw(camera, offset, cueing, occlusion);
     }
 
 private:

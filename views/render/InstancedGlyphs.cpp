@@ -65,10 +65,11 @@ void InstancedGlyphs::setInstances(const void* records, std::size_t count) {
 }
 
 void InstancedGlyphs::draw(const Camera& camera, const glm::dvec3& offset,
-                           const DepthCueing& cueing) {
+                           const DepthCueing& cueing, const OcclusionTexture* occlusion) {
     if (count_ == 0)
         return;
-    const glm::mat4 modelView(camera.viewMatrix() * glm::translate(glm::dmat4(1.0), offset));
+    const glm::dmat4 dataToEye = camera.viewMatrix() * glm::translate(glm::dmat4(1.0), offset);
+    const glm::mat4 modelView(dataToEye);
     const glm::mat4 projection(camera.projectionMatrix());
     const GLuint id = program_->programId();
     gl_.glUseProgram(id);
@@ -80,6 +81,10 @@ void InstancedGlyphs::draw(const Camera& camera, const glm::dvec3& offset,
     gl_.glProgramUniform1i(id, uniforms_.orthographic,
                            camera.projection() == Projection::Orthographic);
     setDepthCueingUniforms(gl_, id, cueing);
+    if (occlusion)
+        occlusion->apply(id, dataToEye);
+    else
+        gl_.glProgramUniform1i(id, gl_.glGetUniformLocation(id, "ambientOcclusion"), 0);
     const FramebufferSamples samples = framebufferSamples(gl_);
     gl_.glProgramUniform1i(id, uniforms_.sampleCount, samples.count);
     if (samples.count > 1)
@@ -92,6 +97,8 @@ void InstancedGlyphs::draw(const Camera& camera, const glm::dvec3& offset,
     gl_.glDisable(GL_BLEND);
     gl_.glBindVertexArray(vertexArray_);
     gl_.glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count_));
+    if (occlusion)
+        occlusion->unbind();
     gl_.glBindVertexArray(0);
     gl_.glUseProgram(0);
 }

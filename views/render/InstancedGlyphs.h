@@ -7,6 +7,7 @@
 // destructor; GUI thread.
 
 #include "views/render/DepthCueing.h"
+#include "views/render/OcclusionTexture.h"
 
 #include <QOpenGLFunctions_4_5_Core>
 #include <QString>
@@ -52,7 +53,9 @@ public:
 
     // Draws with depth test and depth writes into the bound framebuffer; positions are
     // relative to `offset`.
-    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {});
+    // With `occlusion` active, ambient occlusion from the view's volume.
+    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {},
+              const OcclusionTexture* occlusion = nullptr);
 
 private:
     QOpenGLFunctions_4_5_Core& gl_;

@@ -19,8 +19,7 @@ namespace {
 
 constexpr GLuint kSphereBinding = 0;
 constexpr GLuint kColourBinding = 1;
-constexpr GLuint kPyramidUnit = 0;   // sphere.vert's hzb sampler binding
-constexpr GLuint kOcclusionUnit = 1; // sphere.frag's occlusion sampler binding
+constexpr GLuint kPyramidUnit = 0; // sphere.vert's hzb sampler binding
 // Culling cells: measured on 10^6 random spheres in a cube (llvmpipe), 256 spheres and at
 // most 24 cells per axis drew the fewest spheres for the least query cost (512 / 16 and
 // 128 / 32 were 1-20 % slower, finer grids far slower: a query costs about a box of work).
@@ -58,10 +57,7 @@ SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Cor
             gl.glGetUniformLocation(program, "sampleOffsets"),
             gl.glGetUniformLocation(program, "radiusScale"),
             gl.glGetUniformLocation(program, "hzbTest"),
-            gl.glGetUniformLocation(program, "ambientOcclusion"),
-            gl.glGetUniformLocation(program, "eyeToVolume"),
-            gl.glGetUniformLocation(program, "occlusionStep"),
-            gl.glGetUniformLocation(program, "occlusionStrength")};
+            gl.glGetUniformLocation(program, "ambientOcclusion")};
 }
 
 SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
@@ -106,7 +102,6 @@ SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
 }
 
 SphereRenderer::~SphereRenderer() {
-    gl_.glDeleteTextures(1, &occlusionTexture_);
     if (!boxQueries_.empty())
         gl_.glDeleteQueries(static_cast<GLsizei>(boxQueries_.size()), boxQueries_.data());
     gl_.glDeleteQueries(1, &shadedQuery_);
@@ -136,27 +131,6 @@ void SphereRenderer::setSpheres(std::span<const glm::vec4> centreRadius) {
     // The new order applies to the colours too.
     if (colours_.size() == ordered.size())
         uploadColours();
-}
-
-void SphereRenderer::setOcclusionVolume(const OcclusionVolume& volume) {
-    gl_.glDeleteTextures(1, &occlusionTexture_);
-    occlusionTexture_ = 0;
-    if (volume.isEmpty())
-        return;
-    const glm::ivec3 size = volume.dimensions();
-    gl_.glCreateTextures(GL_TEXTURE_3D, 1, &occlusionTexture_);
-    gl_.glTextureStorage3D(occlusionTexture_, 1, GL_R32F, size.x, size.y, size.z);
-    gl_.glTextureSubImage3D(occlusionTexture_, 0, 0, 0, 0, size.x, size.y, size.z, GL_RED, GL_FLOAT,
-                            volume.density().data());
-    gl_.glTextureParameteri(occlusionTexture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl_.glTextureParameteri(occlusionTexture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    // The volume has an empty cell all round; beyond it there is nothing either.
-    for (const GLenum axis : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        gl_.glTextureParameteri(occlusionTexture_, axis, GL_CLAMP_TO_EDGE);
-    const glm::vec3 extent = glm::vec3(size) * volume.cellSize();
-    textureFromData_ = glm::scale(glm::mat4(1.0f), 1.0f / extent) *
-                       glm::translate(glm::mat4(1.0f), -volume.origin());
-    occlusionStep_ = 0.5f * volume.cellSize();
 }
 
 void SphereRenderer::setDetail(double fraction) {
@@ -254,14 +228,10 @@ void SphereRenderer::setViewUniforms(GLuint program, const Uniforms& uniforms, c
     gl_.glProgramUniform1f(program, uniforms.radiusScale, radiusScale());
     gl_.glProgramUniform1i(program, uniforms.hzbTest, 0);
     setDepthCueingUniforms(gl_, program, depthCueing_);
-    gl_.glProgramUniform1i(program, uniforms.ambientOcclusion, occlusionTexture_ != 0);
-    if (occlusionTexture_ != 0) {
-        const glm::mat4 eyeToVolume(glm::dmat4(textureFromData_) * glm::inverse(modelView));
-        gl_.glProgramUniformMatrix4fv(program, uniforms.eyeToVolume, 1, GL_FALSE,
-                                      glm::value_ptr(eyeToVolume));
-        gl_.glProgramUniform1f(program, uniforms.occlusionStep, occlusionStep_);
-        gl_.glProgramUniform1f(program, uniforms.occlusionStrength, occlusionStrength_);
-    }
+    if (occlusion_)
+        occlusion_->apply(program, modelView);
+    else
+        gl_.glProgramUniform1i(program, uniforms.ambientOcclusion, 0);
 }
 
 void SphereRenderer::beginCountingShaded() {
@@ -306,7 +276,6 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
     gl_.glDepthMask(GL_TRUE);
     gl_.glDisable(GL_BLEND);
     gl_.glEnable(GL_PROGRAM_POINT_SIZE);
-    gl_.glBindTextureUnit(kOcclusionUnit, occlusionTexture_);
     std::int64_t since = 0;
     stageMilliseconds(since);
     // A sparse subsample (level of detail) is cheaper drawn whole: culling costs a draw
@@ -338,7 +307,8 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
         endCountingShaded(quads);
         statistics_.milliseconds.shading = stageMilliseconds(since);
     }
-    gl_.glBindTextureUnit(kOcclusionUnit, 0);
+    if (occlusion_)
+        occlusion_->unbind();
     gl_.glBindVertexArray(0);
     gl_.glUseProgram(0);
 }

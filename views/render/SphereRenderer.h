@@ -16,7 +16,7 @@
 
 #include "views/render/DepthCueing.h"
 #include "views/render/DepthPyramid.h"
-#include "views/render/OcclusionVolume.h"
+#include "views/render/OcclusionTexture.h"
 #include "views/render/SphereCells.h"
 
 #include <QOpenGLFunctions_4_5_Core>
@@ -51,12 +51,9 @@ public:
     void setColours(std::span<const std::uint32_t> rgba);
     std::size_t count() const { return std::min(sphereCount_, colourCount_); }
 
-    // Object-space ambient occlusion from `volume` (built from the same spheres, in the
-    // same coordinates); an empty volume turns it off. Strength scales the darkening: 1
-    // makes a cell filled to a fraction f shade with 1 − f of the ambient light.
-    void setOcclusionVolume(const OcclusionVolume& volume);
-    void setOcclusionStrength(float strength) { occlusionStrength_ = strength; }
-    bool ambientOcclusion() const { return occlusionTexture_ != 0; }
+    // Object-space ambient occlusion from the view's volume (built from the same spheres,
+    // in the same coordinates); nullptr or an inactive one turns it off. Not owned.
+    void setAmbientOcclusion(const OcclusionTexture* occlusion) { occlusion_ = occlusion; }
 
     // Level of detail: draws the first `fraction` (0, 1] of each cell's spheres, an even
     // subsample (SphereCells shuffles each cell), with radii grown by fraction^(−1/3) to
@@ -93,8 +90,7 @@ public:
 private:
     struct Uniforms {
         GLint modelView, projection, viewportSize, orthographic, quads, maxPointSize, sampleCount,
-            sampleOffsets, radiusScale, hzbTest, ambientOcclusion, eyeToVolume, occlusionStep,
-            occlusionStrength;
+            sampleOffsets, radiusScale, hzbTest, ambientOcclusion;
     };
     static Uniforms lookUpUniforms(QOpenGLFunctions_4_5_Core& gl, GLuint program);
     bool mayExceedPointSize(const Camera& camera, const glm::dvec3& offset) const;
@@ -134,10 +130,7 @@ private:
     float maxPointSize_ = 1.0f;
     int sampleCount_ = 0; // of the framebuffer drawn into, as of the last draw()
 
-    GLuint occlusionTexture_ = 0; // 3D, R32F; 0 without ambient occlusion
-    glm::mat4 textureFromData_{1.0f};
-    float occlusionStep_ = 0.0f;
-    float occlusionStrength_ = 1.0f;
+    const OcclusionTexture* occlusion_ = nullptr;
 
     double detailFraction_ = 1.0;
     DepthCueing depthCueing_;

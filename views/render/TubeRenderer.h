@@ -34,8 +34,9 @@ public:
 
     void setTubes(std::span<const TubePolyline> tubes);
     std::size_t segmentCount() const { return glyphs_.count(); }
-    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {}) {
-        glyphs_.draw(camera, offset, cueing);
+    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {},
+              const OcclusionTexture* occlusion = nullptr) {
+        glyphs_.draw(camera, offset, cueing, occlusion);
     }
 
 private:
