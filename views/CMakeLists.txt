@@ -27,6 +27,7 @@ add_library(coalesce_views STATIC
     render/ShaderProgram.cpp
     render/SphereCells.cpp
     render/SphereRenderer.cpp
+    render/StreamingBuffer.cpp
     render/TileGrid.cpp
     render/TubeRenderer.cpp
     # images of the 3D view in files

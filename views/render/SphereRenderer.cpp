@@ -32,17 +32,6 @@ constexpr double kMinSpheresPerCulledCell = 32.0;
 // too many pixels and prove too few cells hidden.
 constexpr int kCellTestTexels = 1024;
 
-// Replaces a buffer's contents, reallocating only when the size changes.
-void writeBuffer(QOpenGLFunctions_4_5_Core& gl, GLuint buffer, std::size_t& count,
-                 std::size_t newCount, std::size_t elementBytes, const void* data) {
-    const auto bytes = static_cast<GLsizeiptr>(newCount * elementBytes);
-    if (newCount == count && newCount > 0)
-        gl.glNamedBufferSubData(buffer, 0, bytes, data);
-    else
-        gl.glNamedBufferData(buffer, bytes, newCount > 0 ? data : nullptr, GL_STATIC_DRAW);
-    count = newCount;
-}
-
 } // namespace
 
 SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Core& gl,
@@ -60,7 +49,8 @@ SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Cor
             gl.glGetUniformLocation(program, "ambientOcclusion")};
 }
 
-SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
+SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl)
+    : gl_(gl), sphereStream_(gl, sizeof(glm::vec4)), colourStream_(gl, sizeof(std::uint32_t)) {
     const QString vertex = QStringLiteral(":/shaders/sphere.vert");
     const ShaderStage fragment(QStringLiteral(":/shaders/sphere.frag"),
                                {QStringLiteral(":/shaders/lighting.glsl")});
@@ -81,15 +71,11 @@ SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
     maxPointSize_ = range[1];
 
     gl_.glGenQueries(1, &shadedQuery_);
-    gl_.glCreateBuffers(1, &sphereBuffer_);
-    gl_.glCreateBuffers(1, &colourBuffer_);
     GLuint arrays[2];
     gl_.glCreateVertexArrays(2, arrays);
     pointArray_ = arrays[0];
     quadArray_ = arrays[1];
     for (const GLuint vao : arrays) {
-        gl_.glVertexArrayVertexBuffer(vao, kSphereBinding, sphereBuffer_, 0, sizeof(glm::vec4));
-        gl_.glVertexArrayVertexBuffer(vao, kColourBinding, colourBuffer_, 0, sizeof(std::uint32_t));
         gl_.glEnableVertexArrayAttrib(vao, 0);
         gl_.glVertexArrayAttribFormat(vao, 0, 4, GL_FLOAT, GL_FALSE, 0);
         gl_.glVertexArrayAttribBinding(vao, 0, kSphereBinding);
@@ -109,8 +95,6 @@ SphereRenderer::~SphereRenderer() {
         gl_.glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
     const GLuint arrays[2] = {pointArray_, quadArray_};
     gl_.glDeleteVertexArrays(2, arrays);
-    const GLuint buffers[2] = {sphereBuffer_, colourBuffer_};
-    gl_.glDeleteBuffers(2, buffers);
 }
 
 void SphereRenderer::setSpheres(std::span<const glm::vec4> centreRadius) {
@@ -123,13 +107,13 @@ void SphereRenderer::setSpheres(std::span<const glm::vec4> centreRadius) {
         resolveVisibleCells(); // the queries must end before they are reused
         visibleCells_.assign(gridCells, 0);
     }
-    std::vector<glm::vec4> ordered(centreRadius.size());
-    for (std::size_t k = 0; k < ordered.size(); ++k)
+    // Written in cell order straight into the mapped buffer.
+    auto* ordered = static_cast<glm::vec4*>(sphereStream_.beginWrite(centreRadius.size()));
+    for (std::size_t k = 0; k < centreRadius.size(); ++k)
         ordered[k] = centreRadius[cells_.order()[k]];
-    writeBuffer(gl_, sphereBuffer_, sphereCount_, ordered.size(), sizeof(glm::vec4),
-                ordered.data());
+    sphereStream_.commit(vertexArrays(), kSphereBinding);
     // The new order applies to the colours too.
-    if (colours_.size() == ordered.size())
+    if (colours_.size() == centreRadius.size())
         uploadColours();
 }
 
@@ -154,17 +138,12 @@ void SphereRenderer::setColours(std::span<const std::uint32_t> rgba) {
 
 void SphereRenderer::uploadColours() {
     const std::vector<std::uint32_t>& order = cells_.order();
-    if (order.size() != colours_.size()) {
-        // Spheres of another count come next; until then draw() uses the common prefix.
-        writeBuffer(gl_, colourBuffer_, colourCount_, colours_.size(), sizeof(std::uint32_t),
-                    colours_.data());
-        return;
-    }
-    std::vector<std::uint32_t> ordered(colours_.size());
-    for (std::size_t k = 0; k < ordered.size(); ++k)
-        ordered[k] = colours_[order[k]];
-    writeBuffer(gl_, colourBuffer_, colourCount_, ordered.size(), sizeof(std::uint32_t),
-                ordered.data());
+    auto* ordered = static_cast<std::uint32_t*>(colourStream_.beginWrite(colours_.size()));
+    // With spheres of another count (they come next), as given: draw() uses the common prefix.
+    const bool reorder = order.size() == colours_.size();
+    for (std::size_t k = 0; k < colours_.size(); ++k)
+        ordered[k] = colours_[reorder ? order[k] : k];
+    colourStream_.commit(vertexArrays(), kColourBinding);
 }
 
 bool SphereRenderer::mayExceedPointSize(const Camera& camera, const glm::dvec3& offset) const {
@@ -309,6 +288,8 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
     }
     if (occlusion_)
         occlusion_->unbind();
+    sphereStream_.fence();
+    colourStream_.fence();
     gl_.glBindVertexArray(0);
     gl_.glUseProgram(0);
 }

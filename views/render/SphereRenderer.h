@@ -1,7 +1,8 @@
 #pragma once
 // Draws spheres as ray-cast impostors with true depth: one vertex per sphere as a point
 // sprite, or as instanced quads when a sphere may exceed the largest point size (close
-// to the eye). Buffers are rewritten only through setSpheres() / setColours(). Needs the
+// to the eye). Buffers are rewritten only through setSpheres() / setColours(), streamed
+// through persistently mapped buffers (StreamingBuffer). Needs the
 // current 4.5 core context in every call, including the destructor; GUI thread.
 //
 // With occlusion culling on (DESIGN.md §4) the spheres are binned into grid cells and each
@@ -18,8 +19,10 @@
 #include "views/render/DepthPyramid.h"
 #include "views/render/OcclusionTexture.h"
 #include "views/render/SphereCells.h"
+#include "views/render/StreamingBuffer.h"
 
 #include <QOpenGLFunctions_4_5_Core>
+#include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
@@ -49,7 +52,7 @@ public:
     // RGBA8 per sphere (bytes r, g, b, a in memory order), same count as the spheres; alpha
     // is not transparency but the gloss: it scales the specular highlight.
     void setColours(std::span<const std::uint32_t> rgba);
-    std::size_t count() const { return std::min(sphereCount_, colourCount_); }
+    std::size_t count() const { return std::min(sphereStream_.count(), colourStream_.count()); }
 
     // Object-space ambient occlusion from the view's volume (built from the same spheres,
     // in the same coordinates); nullptr or an inactive one turns it off. Not owned.
@@ -112,6 +115,7 @@ private:
     // Milliseconds since `since` after the GPU finished, when timing stages; 0 otherwise.
     double stageMilliseconds(std::int64_t& since);
     void uploadColours();
+    std::array<GLuint, 2> vertexArrays() const { return {pointArray_, quadArray_}; }
     // Around the shading pass: counts the spheres that leave the clipper when timing.
     void beginCountingShaded();
     void endCountingShaded(bool quads);
@@ -121,12 +125,10 @@ private:
     std::unique_ptr<QOpenGLShaderProgram> occluderProgram_; // variant OCCLUDER_DEPTH
     std::unique_ptr<QOpenGLShaderProgram> cellBoxProgram_;
     std::unique_ptr<DepthPyramid> pyramid_; // made on the first culled draw
-    GLuint sphereBuffer_ = 0;
-    GLuint colourBuffer_ = 0;
-    GLuint pointArray_ = 0; // one vertex per sphere
-    GLuint quadArray_ = 0;  // one instance per sphere
-    std::size_t sphereCount_ = 0;
-    std::size_t colourCount_ = 0;
+    StreamingBuffer sphereStream_;          // in cells_.order()
+    StreamingBuffer colourStream_;          // the same order once the counts agree
+    GLuint pointArray_ = 0;                 // one vertex per sphere
+    GLuint quadArray_ = 0;                  // one instance per sphere
     float maxPointSize_ = 1.0f;
     int sampleCount_ = 0; // of the framebuffer drawn into, as of the last draw()
 
