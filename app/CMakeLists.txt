@@ -25,6 +25,8 @@ add_library(coalesce_gui STATIC
     JobStatusWidget.cpp
     MainWindow.cpp
     OpenController.cpp
+    ParticleDescription.cpp
+    ParticleSelectionController.cpp
     RenderCommand.cpp
     ${COALESCE_APP_RESOURCES}
 )

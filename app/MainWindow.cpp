@@ -4,6 +4,7 @@
 #include "app/AnalysisResultsController.h"
 #include "app/ClusterAnalysisController.h"
 #include "app/JobStatusWidget.h"
+#include "app/ParticleSelectionController.h"
 #include "views/ClusterRunPanel.h"
 #include "views/ClusterTablePanel.h"
 #include "views/ColourMap.h"
@@ -96,6 +97,12 @@ MainWindow::MainWindow(model::Workbench& workbench, QWidget* parent)
     createToolBar();
     statusBar()->addPermanentWidget(new JobStatusWidget(*jobs_, this));
     connectModel();
+    auto* selection = new ParticleSelectionController(workbench_, *view_, this);
+    connect(selection, &ParticleSelectionController::particleDescribed, this,
+            [this](const QStringList& description) {
+                statusBar()->showMessage(description.join(QStringLiteral(" · ")));
+                pickedParticle_->setText(description.join(QLatin1Char('\n')));
+            });
     restoreLayout();
     restoreFrameMemoryBudget();
     syncDataSet();
@@ -125,6 +132,15 @@ void MainWindow::createDocks() {
     resizeDocks({logDock_}, {140}, Qt::Vertical);
     createClusterRunDock();
     createClusterTableDock();
+    // What the last click picked, one item a line; the status bar has it on one line.
+    pickedParticle_ = new QLabel(tr("Click a particle in the 3D view to see its values."), this);
+    pickedParticle_->setObjectName("pickedParticleLabel");
+    pickedParticle_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    pickedParticle_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    pickedParticleDock_ =
+        dock(pickedParticle_, tr("Particle"), "particleDock", Qt::BottomDockWidgetArea);
+    tabifyDockWidget(logDock_, pickedParticleDock_);
+    logDock_->raise();
 }
 
 void MainWindow::createClusterTableDock() {
@@ -303,6 +319,7 @@ void MainWindow::createMenus() {
     for (QDockWidget* dock : {dataSetDock_, timelineDock_, logDock_, clusterRunDock_})
         view->addAction(dock->toggleViewAction());
     view->addAction(clusterTableDock_->toggleViewAction());
+    view->addAction(pickedParticleDock_->toggleViewAction());
     view->addSeparator();
     view->addAction(perspectiveAction_);
     view->addAction(orthographicAction_);

@@ -22,6 +22,7 @@ class QAction;
 class QActionGroup;
 class QComboBox;
 class QDockWidget;
+class QLabel;
 class QMenu;
 class QMessageBox;
 class QToolButton;
@@ -116,6 +117,8 @@ private:
     QDockWidget* clusterRunDock_ = nullptr;
     views::ClusterTablePanel* clusterTable_ = nullptr;
     QDockWidget* clusterTableDock_ = nullptr;
+    QLabel* pickedParticle_ = nullptr; // what the last click picked, one item a line
+    QDockWidget* pickedParticleDock_ = nullptr;
 
     QAction* openAction_ = nullptr;
     QAction* closeDataSetAction_ = nullptr;

@@ -4,7 +4,8 @@
 // With a multisampled target the silhouette is anti-aliased by an analytic sample mask.
 
 // With OCCLUDER_DEPTH defined it is the occluder pass of occlusion culling: the same
-// coverage and depth, no shading.
+// coverage and depth, no shading. With UNLIT_COVERAGE it writes the sphere's colour unlit
+// (coverage masks, views/render/SelectionHalo.h).
 
 // Hits are never nearer than the sphere's front depth, which the vertex shader gave as
 // the rasterised depth: early depth tests stay valid where the driver uses them.
@@ -78,7 +79,9 @@ void main() {
     if (depth < -1.0 || depth > 1.0)
         discard; // in front of the near plane or beyond the far plane
     gl_FragDepth = 0.5 * depth + 0.5;
-#ifndef OCCLUDER_DEPTH
+#if defined(UNLIT_COVERAGE)
+    fragColour = vec4(sphereColour, 1.0);
+#elif !defined(OCCLUDER_DEPTH)
     vec3 n = (hit - sphereCentre) / sphereRadius;
     float visibility = ambientOcclusion ? ambientVisibility(hit, n) : -1.0;
     fragColour = vec4(shadeSurface(sphereColour, sphereGloss, n, -direction, visibility), 1.0);

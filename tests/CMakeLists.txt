@@ -61,9 +61,11 @@ coalesce_add_unit_test(OcclusionVolumeTest views/OcclusionVolumeTest.cpp LIBS co
 coalesce_add_unit_test(DetailControllerTest views/DetailControllerTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ClusterEllipsoidsTest views/ClusterEllipsoidsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(CatmullRomTest views/CatmullRomTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(SpherePickingTest views/SpherePickingTest.cpp LIBS coalesce_views)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(GlyphGoldenTest gui/GlyphGoldenTest.cpp LIBS coalesce_views)
+coalesce_add_gui_test(ParticleViewPickingTest gui/ParticleViewPickingTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(ClusterColouringTest gui/ClusterColouringTest.cpp
     LIBS coalesce_gui coalesce_algorithms)

@@ -9,6 +9,7 @@ add_library(coalesce_views STATIC
     ColourMap.cpp
     Colouring.cpp
     ParticleView.cpp
+    SpherePicking.cpp
     render/ArrowRenderer.cpp
     render/BoxOutlineRenderer.cpp
     render/CatmullRom.cpp
@@ -20,6 +21,7 @@ add_library(coalesce_views STATIC
     render/InstancedGlyphs.cpp
     render/OcclusionVolume.cpp
     render/ReducedResolutionTarget.cpp
+    render/SelectionHalo.cpp
     render/ShaderProgram.cpp
     render/SphereCells.cpp
     render/SphereRenderer.cpp

@@ -3,9 +3,11 @@
 #include "model/data/Error.h"
 #include "views/ClusterEllipsoids.h"
 #include "views/ColourLegend.h"
+#include "views/SpherePicking.h"
 #include "views/render/BoxOutlineRenderer.h"
 #include "views/render/GlDebug.h"
 #include "views/render/ReducedResolutionTarget.h"
+#include "views/render/SelectionHalo.h"
 #include "views/render/SphereRenderer.h"
 
 #include <QElapsedTimer>
@@ -17,10 +19,13 @@
 #include <QOpenGLFunctions_4_5_Core>
 #include <QOpenGLVersionFunctionsFactory>
 #include <QPainter>
+#include <QRubberBand>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 // Q_INIT_RESOURCE must be used outside any namespace; the shaders live in a static library.
 static void initShaderResources() {
@@ -38,6 +43,10 @@ constexpr double kKeyPanFraction = 0.05; // of the viewport height per key press
 constexpr double kZoomStep = 0.85;       // distance factor per wheel notch or key press
 constexpr float kBoxLineWidth = 1.6f;    // logical pixels
 constexpr float kDimmedGloss = 0.15f;    // dimmed vapour must not catch the eye with highlights
+// A press and release closer than this (logical pixels, Manhattan) are a click, not a drag.
+constexpr int kClickSlop = 3;
+constexpr int kHoverDelayMs = 300; // the mouse rests this long before the tooltip shows
+constexpr float kHaloWidth = 2.5f; // logical pixels
 
 // `gloss` goes to the alpha byte: the sphere shader scales its specular highlight by it.
 std::uint32_t packColour(const glm::vec3& c, float gloss = 1.0f) {
@@ -57,6 +66,15 @@ ParticleView::ParticleView(QWidget* parent)
         moving_ = false;
         update();
     });
+    setMouseTracking(true); // hover
+    hoverTimer_ = new QTimer(this);
+    hoverTimer_->setSingleShot(true);
+    hoverTimer_->setInterval(kHoverDelayMs);
+    connect(hoverTimer_, &QTimer::timeout, this, &ParticleView::showHoverTooltip);
+    rubberBand_ = new QRubberBand(QRubberBand::Rectangle, this);
+    setStatusTip(tr("Click: pick a particle · Ctrl+click: add or remove one · Ctrl+drag: select "
+                    "the particles whose centres lie in the box · drag: orbit · Shift+drag or "
+                    "right drag: pan · wheel: zoom"));
 }
 
 ParticleView::~ParticleView() {
@@ -90,6 +108,8 @@ void ParticleView::setFrame(std::shared_ptr<const model::ParticleFrame> frame) {
     updateBounds();
     rebuildColours();
     geometryDirty_ = coloursDirty_ = boxDirty_ = true;
+    hovered_.reset(); // an index of the old frame
+    mapSelectedIds();
     if (!initialFitDone_ && (hasParticleBounds_ || hasBox())) {
         initialFitDone_ = true;
         fitToData();
@@ -481,11 +501,12 @@ std::vector<bool> ParticleView::colourByCategories(const std::vector<std::uint32
     return hidden;
 }
 
-void ParticleView::uploadGeometry() {
+void ParticleView::rebuildShownSpheres() {
     std::vector<float> radii;
     for (const auto& type : frameTypes())
         radii.push_back(std::isfinite(type.radius) ? static_cast<float>(type.radius) : 0.0f);
-    std::vector<glm::vec4> spheres(drawnCount());
+    std::vector<glm::vec4>& spheres = shownSpheres_;
+    spheres.resize(drawnCount());
     for (std::size_t i = 0; i < spheres.size(); ++i) {
         const glm::dvec3& p = frame_->positions[i];
         const std::uint32_t type = frame_->typeIndices[i];
@@ -496,6 +517,12 @@ void ParticleView::uploadGeometry() {
         spheres[i] = glm::vec4(glm::vec3(finite ? p - dataOffset_ : glm::dvec3(0.0)),
                                shown ? radii[type] : 0.0f);
     }
+    haloDirty_ = true;
+}
+
+void ParticleView::uploadGeometry() {
+    rebuildShownSpheres();
+    const std::vector<glm::vec4>& spheres = shownSpheres_;
     spheres_->setSpheres(spheres);
     if (ambientOcclusion_.enabled && hasParticleBounds_)
         spheres_->setOcclusionVolume(render::OcclusionVolume(
@@ -540,14 +567,16 @@ void ParticleView::initializeGL() {
         ellipsoids_ = std::make_unique<render::EllipsoidRenderer>(*gl_);
         boxOutline_ = std::make_unique<render::BoxOutlineRenderer>(*gl_);
         reduced_ = std::make_unique<render::ReducedResolutionTarget>(*gl_);
+        halo_ = std::make_unique<render::SelectionHalo>(*gl_);
     } catch (const model::Error& error) {
         spheres_.reset();
         ellipsoids_.reset();
         boxOutline_.reset();
         reduced_.reset();
+        halo_.reset();
         Q_EMIT renderError(QString::fromStdString(error.what()));
     }
-    geometryDirty_ = coloursDirty_ = boxDirty_ = ellipsoidsDirty_ = true;
+    geometryDirty_ = coloursDirty_ = boxDirty_ = ellipsoidsDirty_ = haloDirty_ = true;
 }
 
 void ParticleView::drawSpheres() {
@@ -567,6 +596,7 @@ void ParticleView::drawSpheres() {
 }
 
 void ParticleView::releaseGl() {
+    halo_.reset();
     reduced_.reset();
     spheres_.reset();
     ellipsoids_.reset();
@@ -598,7 +628,7 @@ void ParticleView::paintGL() {
     gl_->glClearDepth(1.0);
     gl_->glDepthMask(GL_TRUE);
     gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (spheres_ && ellipsoids_ && boxOutline_ && reduced_) {
+    if (spheres_ && ellipsoids_ && boxOutline_ && reduced_ && halo_) {
         if (geometryDirty_) {
             uploadGeometry();
             geometryDirty_ = false;
@@ -618,8 +648,15 @@ void ParticleView::paintGL() {
         }
         spheres_->setCulling(occlusionCulling_);
         spheres_->setTimeStages(showStatistics_);
+        if (haloDirty_) {
+            uploadHalo();
+            haloDirty_ = false;
+        }
         drawSpheres();
         ellipsoids_->draw(camera_, dataOffset_);
+        // After everything with depth that may hide a selected sphere, before the box lines.
+        halo_->setWidth(kHaloWidth * static_cast<float>(devicePixelRatioF()));
+        halo_->draw(camera_, dataOffset_, defaultFramebufferObject());
         if (showBox_)
             boxOutline_->draw(camera_, dataOffset_,
                               kBoxLineWidth * static_cast<float>(devicePixelRatioF()));
@@ -640,19 +677,36 @@ void ParticleView::paintGL() {
 }
 
 void ParticleView::mousePressEvent(QMouseEvent* event) {
-    lastMouse_ = event->position();
+    lastMouse_ = pressPosition_ = event->position();
+    clickCandidate_ = event->button() == Qt::LeftButton;
     if (event->button() == Qt::RightButton)
         drag_ = Drag::Pan;
+    else if (event->button() == Qt::LeftButton && event->modifiers() & Qt::ControlModifier)
+        drag_ = Drag::Box;
     else if (event->button() == Qt::LeftButton)
         drag_ = event->modifiers() & Qt::ShiftModifier ? Drag::Pan : Drag::Orbit;
     else
         return QOpenGLWidget::mousePressEvent(event);
+    hoverTimer_->stop();
+    QToolTip::hideText();
     event->accept();
 }
 
 void ParticleView::mouseMoveEvent(QMouseEvent* event) {
-    if (drag_ == Drag::None)
+    if (drag_ == Drag::None) {
+        // Resting, not dragging: the tooltip follows once the mouse stays still.
+        hoverPosition_ = event->position();
+        hoverTimer_->start();
         return QOpenGLWidget::mouseMoveEvent(event);
+    }
+    if ((event->position() - pressPosition_).manhattanLength() >= kClickSlop)
+        clickCandidate_ = false;
+    if (drag_ == Drag::Box) {
+        rubberBand_->setGeometry(QRectF(pressPosition_, event->position()).normalized().toRect());
+        rubberBand_->setVisible(!clickCandidate_);
+        event->accept();
+        return;
+    }
     const QPointF delta = event->position() - lastMouse_;
     lastMouse_ = event->position();
     if (drag_ == Drag::Orbit) {
@@ -670,8 +724,115 @@ void ParticleView::mouseMoveEvent(QMouseEvent* event) {
 void ParticleView::mouseReleaseEvent(QMouseEvent* event) {
     if (drag_ == Drag::None)
         return QOpenGLWidget::mouseReleaseEvent(event);
-    drag_ = Drag::None;
+    const Drag drag = std::exchange(drag_, Drag::None);
+    if ((event->position() - pressPosition_).manhattanLength() >= kClickSlop)
+        clickCandidate_ = false;
+    if (event->button() == Qt::LeftButton) {
+        if (drag == Drag::Box && !clickCandidate_)
+            Q_EMIT particlesPicked(
+                particlesCentredIn(QRectF(pressPosition_, event->position()).normalized()),
+                PickMode::Replace);
+        else if (clickCandidate_ && drag != Drag::Pan)
+            pickAt(event->position(), drag == Drag::Box);
+    }
+    rubberBand_->hide();
+    clickCandidate_ = false;
     event->accept();
+}
+
+void ParticleView::leaveEvent(QEvent* event) {
+    hoverTimer_->stop();
+    setHovered(std::nullopt);
+    QOpenGLWidget::leaveEvent(event);
+}
+
+void ParticleView::pickAt(const QPointF& position, bool toggle) {
+    const std::optional<std::size_t> picked = particleAt(position);
+    if (toggle && !picked)
+        return; // Ctrl+click beside every particle changes nothing
+    Q_EMIT particlesPicked(picked ? std::vector<std::size_t>{*picked} : std::vector<std::size_t>{},
+                           toggle ? PickMode::Toggle : PickMode::Replace);
+}
+
+std::optional<std::size_t> ParticleView::particleAt(const QPointF& position) {
+    if (geometryDirty_)
+        rebuildShownSpheres(); // what the next paint draws
+    // The device pixel under the position, at its centre, where the fragment shader casts.
+    const qreal ratio = devicePixelRatioF();
+    return firstSphereHit(shownSpheres_, dataOffset_, camera_,
+                          std::floor(position.x() * ratio) + 0.5,
+                          std::floor(position.y() * ratio) + 0.5);
+}
+
+std::vector<std::size_t> ParticleView::particlesCentredIn(const QRectF& rectangle) {
+    if (geometryDirty_)
+        rebuildShownSpheres();
+    const qreal ratio = devicePixelRatioF();
+    return spheresCentredIn(shownSpheres_, dataOffset_, camera_,
+                            {rectangle.left() * ratio, rectangle.top() * ratio},
+                            {rectangle.right() * ratio, rectangle.bottom() * ratio});
+}
+
+void ParticleView::setSelectedIds(std::vector<std::int64_t> ascendingIds) {
+    if (ascendingIds == selectedIds_)
+        return;
+    selectedIds_ = std::move(ascendingIds);
+    mapSelectedIds();
+    update();
+}
+
+void ParticleView::mapSelectedIds() {
+    selectedIndices_.clear();
+    haloDirty_ = true;
+    if (!frame_ || selectedIds_.empty())
+        return;
+    for (std::size_t i = 0; i < frame_->ids.size(); ++i)
+        if (std::binary_search(selectedIds_.begin(), selectedIds_.end(), frame_->ids[i]))
+            selectedIndices_.push_back(i);
+}
+
+void ParticleView::setHovered(std::optional<std::size_t> particle) {
+    if (particle == hovered_)
+        return;
+    hovered_ = particle;
+    haloDirty_ = true;
+    update();
+}
+
+void ParticleView::showHoverTooltip() {
+    if (drag_ != Drag::None)
+        return;
+    const std::optional<std::size_t> particle = particleAt(hoverPosition_);
+    setHovered(particle);
+    if (particle)
+        QToolTip::showText(mapToGlobal(hoverPosition_.toPoint()), particleSummary(*particle), this,
+                           QRect(hoverPosition_.toPoint(), QSize(1, 1)).adjusted(-4, -4, 4, 4));
+    else
+        QToolTip::hideText();
+}
+
+QString ParticleView::particleSummary(std::size_t index) const {
+    if (!frame_ || index >= drawnCount())
+        return {};
+    const glm::dvec3& p = frame_->positions[index];
+    return tr("ID %1 · %2 · (%3, %4, %5)")
+        .arg(frame_->ids[index])
+        .arg(QString::fromStdString(frame_->typeName(index)))
+        .arg(p.x, 0, 'g', 6)
+        .arg(p.y, 0, 'g', 6)
+        .arg(p.z, 0, 'g', 6);
+}
+
+void ParticleView::uploadHalo() {
+    const auto sphereOf = [this](std::size_t i) {
+        return i < shownSpheres_.size() ? shownSpheres_[i] : glm::vec4(0.0f);
+    };
+    std::vector<glm::vec4> selected;
+    selected.reserve(selectedIndices_.size());
+    for (const std::size_t i : selectedIndices_)
+        if (i != hovered_)
+            selected.push_back(sphereOf(i));
+    halo_->setSpheres(selected, hovered_ ? std::optional(sphereOf(*hovered_)) : std::nullopt);
 }
 
 void ParticleView::wheelEvent(QWheelEvent* event) {

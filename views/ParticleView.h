@@ -7,7 +7,10 @@
 // those inputs changes.
 //
 // Mouse: left drag orbits, right drag or Shift+left drag pans, wheel zooms toward the
-// cursor. Keys: F fit, arrows orbit (Shift+arrows pan), +/- zoom, 1..6 presets
+// cursor; a left click picks the particle under the cursor (nothing: clears), Ctrl+click
+// adds or removes one, Ctrl+drag selects the particles whose centres lie in the rubber band;
+// resting the mouse shows the particle under it in a tooltip. The selection is drawn as
+// halos, never by recolouring. Keys: F fit, arrows orbit (Shift+arrows pan), +/- zoom, 1..6 presets
 // (+x, −x, +y, −y, +z, −z view directions), O toggles orthographic / perspective.
 
 #include "model/data/ParticleFrame.h"
@@ -23,10 +26,13 @@
 #include <QString>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 class QOpenGLFunctions_4_5_Core;
+class QRubberBand;
 
 namespace coalesce::views {
 
@@ -34,6 +40,7 @@ namespace render {
 class BoxOutlineRenderer;
 class GlDebug;
 class ReducedResolutionTarget;
+class SelectionHalo;
 } // namespace render
 class ColourLegend;
 
@@ -124,6 +131,26 @@ public:
     // Camera with the current viewport (device pixels), for picking and tests.
     const Camera& camera() const { return camera_; }
 
+    // --- picking and selection (indices into the shown frame) ---
+    // The particle drawn under a widget position (logical pixels: the device pixel under
+    // it, as the sphere shader samples it); nullopt over the background or hidden particles.
+    std::optional<std::size_t> particleAt(const QPointF& position);
+    // The drawn particles whose centres project into a widget rectangle, ascending.
+    std::vector<std::size_t> particlesCentredIn(const QRectF& rectangle);
+    // The selection to show as halos, by stable particle ID (ascending): it follows the
+    // particles through frame changes. IDs the shown frame lacks show nothing.
+    void setSelectedIds(std::vector<std::int64_t> ascendingIds);
+    const std::vector<std::size_t>& selectedParticles() const { return selectedIndices_; }
+    // The particle the mouse rests on (its halo has the hover colour).
+    std::optional<std::size_t> hoveredParticle() const { return hovered_; }
+    // "ID · type · position" of a particle of the shown frame, as the tooltip shows it.
+    QString particleSummary(std::size_t index) const;
+
+    enum class PickMode {
+        Replace, // the selection becomes these particles (none: cleared)
+        Toggle,  // each of these particles is added, or removed when selected
+    };
+
     // The GL_RENDERER / GL_VERSION line once the context exists, else empty.
     QString glRendererInfo() const { return glRendererInfo_; }
 
@@ -138,6 +165,10 @@ Q_SIGNALS:
     void glInfo(const QString& message);
     // GL errors (debug output of type error / undefined behaviour, failed shader builds).
     void renderError(const QString& message);
+    // A click, Ctrl+click or Ctrl+drag asks for a new selection; the owner decides (the view
+    // shows what setSelectedIds() gives it).
+    void particlesPicked(const std::vector<std::size_t>& indices,
+                         coalesce::views::ParticleView::PickMode mode);
 
 protected:
     void initializeGL() override;
@@ -149,6 +180,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
 
 private:
     void releaseGl();
@@ -167,7 +199,15 @@ private:
     // to `hidden`.
     void rebuildClusterEllipsoids(const std::optional<std::vector<std::uint32_t>>& categories,
                                   std::vector<bool>& hidden);
+    // What uploadGeometry() sends: per particle centre − dataOffset_ and radius (0: not drawn).
+    void rebuildShownSpheres();
     void uploadGeometry();
+    void mapSelectedIds(); // selectedIds_ to selectedIndices_ for the shown frame
+    void setHovered(std::optional<std::size_t> particle);
+    void showHoverTooltip();
+    // Of a left click (no drag) at `position`; `toggle` for Ctrl.
+    void pickAt(const QPointF& position, bool toggle);
+    void uploadHalo();
     // Corners of everything drawn: the box and the particles' bounds grown by their radii.
     std::vector<glm::dvec3> dataCorners() const;
     void changeCamera(); // after any camera edit: repaint + cameraChanged()
@@ -217,6 +257,15 @@ private:
     // Of the shown frame while shown, else empty.
     std::vector<render::Ellipsoid> clusterEllipsoids_;
     std::vector<std::uint32_t> packedColours_; // RGBA8 per particle, ready to upload
+    std::vector<glm::vec4> shownSpheres_;      // as uploaded, for picking and halos
+
+    std::vector<std::int64_t> selectedIds_;    // ascending
+    std::vector<std::size_t> selectedIndices_; // of them, those in the shown frame
+    std::optional<std::size_t> hovered_;
+    bool haloDirty_ = true;
+    QTimer* hoverTimer_ = nullptr; // the mouse rested: tooltip and hover halo; child of this
+    QPointF hoverPosition_;
+    QRubberBand* rubberBand_ = nullptr; // child of this
 
     QOpenGLFunctions_4_5_Core* gl_ = nullptr; // owned by the context
     std::unique_ptr<render::GlDebug> glDebug_;
@@ -224,11 +273,14 @@ private:
     std::unique_ptr<render::EllipsoidRenderer> ellipsoids_;
     std::unique_ptr<render::BoxOutlineRenderer> boxOutline_;
     std::unique_ptr<render::ReducedResolutionTarget> reduced_;
+    std::unique_ptr<render::SelectionHalo> halo_;
     std::unique_ptr<ColourLegend> legend_;
 
-    enum class Drag { None, Orbit, Pan };
+    enum class Drag { None, Orbit, Pan, Box };
     Drag drag_ = Drag::None;
     QPointF lastMouse_;
+    QPointF pressPosition_;
+    bool clickCandidate_ = false; // the button went down and the mouse stayed near it
 };
 
 } // namespace coalesce::views

@@ -1,6 +1,7 @@
 // Drives the real main window headless (xvfb-run, Mesa llvmpipe): opens the demo
 // trajectory through the path File ▸ Open takes, clicks the timeline, reads the data-set
-// panel, checks the 3D view's pixels against the camera's projection, recolours a type
+// panel, checks the 3D view's pixels against the camera's projection, picks particles into
+// the selection with the mouse (it follows them to the next frame), recolours a type
 // through its colour dialog, drops a broken file on the window and expects the error in
 // the log and a dialog, plays and pauses, cancels an open, restores the saved layout and
 // closes while a job runs. Generous timeouts: the first frame includes shader JIT.
@@ -27,6 +28,7 @@
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QTest>
 #include <QToolButton>
 #include <algorithm>
@@ -168,6 +170,63 @@ private Q_SLOTS:
             QVERIFY2(near(image.pixel(p), view().backgroundColour()),
                      qPrintable(QStringLiteral("not background at %1, %2").arg(p.x()).arg(p.y())));
         keepScreenshot("demo");
+    }
+
+    void clickingAParticleSelectsItsIdAndTheSelectionFollowsFrames() {
+        QVERIFY(waitForCurrentFrame());
+        const double ratio = view().devicePixelRatioF();
+        const auto widgetPoint = [&](const glm::dvec2& devicePixel) {
+            return QPoint(int(std::floor(devicePixel.x / ratio)),
+                          int(std::floor(devicePixel.y / ratio)));
+        };
+        // The nearest particles: nothing lies in front of their centres.
+        std::vector<ProjectedParticle> particles = projectParticles(view().grabFramebuffer(), 20);
+        QVERIFY(particles.size() > 2);
+        std::sort(particles.begin(), particles.end(),
+                  [](const auto& a, const auto& b) { return a.depth < b.depth; });
+        const QPoint first = widgetPoint(particles[0].centre);
+        const QPoint second = widgetPoint(particles[1].centre);
+        QCOMPARE(view().particleAt(first), std::optional<std::size_t>(particles[0].index));
+        const std::int64_t firstId = view().frame()->ids[particles[0].index];
+        const std::int64_t secondId = view().frame()->ids[particles[1].index];
+
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, first);
+        QCOMPARE(workbench_->selection().dataSet, workbench_->currentDataSetId());
+        QCOMPARE(workbench_->selection().particleIds, std::vector<std::int64_t>{firstId});
+        QVERIFY2(window().statusBar()->currentMessage().startsWith(
+                     QStringLiteral("ID %1 · ").arg(firstId)),
+                 qPrintable(window().statusBar()->currentMessage()));
+        QVERIFY(child<QLabel>("pickedParticleLabel")
+                    ->text()
+                    .startsWith(QStringLiteral("ID %1\n").arg(firstId)));
+        QCOMPARE(view().selectedParticles(), std::vector<std::size_t>{particles[0].index});
+        // Ctrl+click adds a particle, and a second time removes it again.
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::ControlModifier, second);
+        QCOMPARE(workbench_->selection().particleIds.size(), 2u);
+        QVERIFY(workbench_->selection().contains(secondId));
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::ControlModifier, second);
+        QCOMPARE(workbench_->selection().particleIds, std::vector<std::int64_t>{firstId});
+        keepScreenshot("selected");
+
+        // The next frame: the same particle, by its ID.
+        QTest::mouseClick(child<QToolButton>("stepForwardButton"), Qt::LeftButton);
+        QVERIFY(waitForCurrentFrame());
+        const std::vector<std::int64_t>& ids = view().frame()->ids;
+        const auto index = std::size_t(std::find(ids.begin(), ids.end(), firstId) - ids.begin());
+        QVERIFY(index < ids.size());
+        QCOMPARE(view().selectedParticles(), std::vector<std::size_t>{index});
+
+        // A click on empty space clears the selection.
+        const QImage image = view().grabFramebuffer();
+        const std::vector<QPoint> empty = emptyPixels(image, projectParticles(image));
+        QVERIFY(!empty.empty());
+        const QPoint nothing = widgetPoint(glm::dvec2(empty.front().x(), empty.front().y()));
+        QCOMPARE(view().particleAt(nothing), std::nullopt);
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, nothing);
+        QVERIFY(workbench_->selection().isEmpty());
+        QVERIFY(view().selectedParticles().empty());
+        QTest::mouseClick(child<QToolButton>("stepBackButton"), Qt::LeftButton);
+        QVERIFY(waitForCurrentFrame());
     }
 
     void choosingATypeColourRecoloursItsParticles() {

@@ -62,11 +62,15 @@ SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Cor
             gl.glGetUniformLocation(program, "occlusionStrength")};
 }
 
-SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
+SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl, Output output)
+    : gl_(gl), output_(output) {
     const QString vertex = QStringLiteral(":/shaders/sphere.vert");
     const ShaderStage fragment(QStringLiteral(":/shaders/sphere.frag"),
                                {QStringLiteral(":/shaders/lighting.glsl")});
-    program_ = buildShaderProgram(vertex, fragment);
+    program_ = buildShaderProgram(vertex, fragment,
+                                  output == Output::CoverageOfDrawn
+                                      ? QStringList{QStringLiteral("UNLIT_COVERAGE")}
+                                      : QStringList{});
     uniforms_ = lookUpUniforms(gl_, program_->programId());
     occluderProgram_ = buildShaderProgram(vertex, fragment, {QStringLiteral("OCCLUDER_DEPTH")});
     occluderUniforms_ = lookUpUniforms(gl_, occluderProgram_->programId());
@@ -296,9 +300,10 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
     setViewUniforms(program_->programId(), uniforms_, camera, offset, quads);
     setSampleUniforms();
 
+    const bool coverage = output_ == Output::CoverageOfDrawn;
     gl_.glEnable(GL_DEPTH_TEST);
-    gl_.glDepthFunc(GL_LESS);
-    gl_.glDepthMask(GL_TRUE);
+    gl_.glDepthFunc(coverage ? GL_LEQUAL : GL_LESS);
+    gl_.glDepthMask(coverage ? GL_FALSE : GL_TRUE);
     gl_.glDisable(GL_BLEND);
     gl_.glEnable(GL_PROGRAM_POINT_SIZE);
     gl_.glBindTextureUnit(kOcclusionUnit, occlusionTexture_);

@@ -36,8 +36,14 @@ namespace coalesce::views::render {
 
 class SphereRenderer {
 public:
+    enum class Output {
+        Shaded,
+        // Each sphere's colour unlit, where it is the visible surface of the depth already in
+        // the framebuffer (depth test LEQUAL, no depth writes): coverage masks of drawn spheres.
+        CoverageOfDrawn,
+    };
     // Throws model::Error when the shaders do not build.
-    explicit SphereRenderer(QOpenGLFunctions_4_5_Core& gl);
+    explicit SphereRenderer(QOpenGLFunctions_4_5_Core& gl, Output output = Output::Shaded);
     ~SphereRenderer();
     SphereRenderer(const SphereRenderer&) = delete;
     SphereRenderer& operator=(const SphereRenderer&) = delete;
@@ -118,6 +124,7 @@ private:
     void endCountingShaded(bool quads);
 
     QOpenGLFunctions_4_5_Core& gl_;
+    Output output_;
     std::unique_ptr<QOpenGLShaderProgram> program_;
     std::unique_ptr<QOpenGLShaderProgram> occluderProgram_; // variant OCCLUDER_DEPTH
     std::unique_ptr<QOpenGLShaderProgram> cellBoxProgram_;

@@ -1,0 +1,35 @@
+#pragma once
+// Joins the 3D view's picking to the Workbench selection (the view knows no Workbench):
+// picked indices of the shown frame become particle IDs of the current data set in the
+// Workbench's selection, and the selection goes back to the view by ID, so it follows the
+// particles through frame changes. A single picked particle is described for the status bar.
+// GUI thread; the Workbench and the view must outlive the controller.
+
+#include "model/Workbench.h"
+#include "views/ParticleView.h"
+
+#include <QObject>
+#include <QStringList>
+#include <vector>
+
+namespace coalesce::app {
+
+class ParticleSelectionController : public QObject {
+    Q_OBJECT
+public:
+    ParticleSelectionController(model::Workbench& workbench, views::ParticleView& view,
+                                QObject* parent = nullptr);
+
+Q_SIGNALS:
+    // What a click picked (see describeParticle()).
+    void particleDescribed(const QStringList& description);
+
+private:
+    void select(const std::vector<std::size_t>& indices, views::ParticleView::PickMode mode);
+    void showSelection(); // the Workbench selection in the view
+
+    model::Workbench& workbench_;
+    views::ParticleView& view_;
+};
+
+} // namespace coalesce::app

@@ -1,0 +1,330 @@
+// Picking and selection in the ParticleView, headless (xvfb-run, Mesa llvmpipe): a click on
+// the pixel where a sphere projects picks exactly it, between spheres nothing; Ctrl+drag
+// selects the particles whose centres project into the box; a drag still orbits; the
+// selection follows particle IDs through frames; selected spheres get a halo around them
+// while their own pixels keep their colour, with and without occlusion culling, and hidden
+// ones get none; resting the mouse shows a tooltip and the hover halo. Any GL debug error
+// fails the test. Set COALESCE_SCREENSHOT_DIR to keep every grabbed image.
+
+#include "model/data/ParticleFrame.h"
+#include "model/data/ParticleTypes.h"
+#include "tests/support/FrameBuilder.h"
+#include "views/ParticleView.h"
+#include "views/render/SelectionHalo.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QTest>
+#include <QToolTip>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+using namespace coalesce;
+using views::ParticleView;
+using PickMode = views::ParticleView::PickMode;
+
+namespace {
+
+constexpr int kWidth = 400;
+constexpr int kHeight = 300;
+constexpr int kExposeTimeoutMs = 60000; // the first frame includes shader JIT
+const glm::vec3 kRed{0.9f, 0.1f, 0.1f};
+const glm::vec3 kBlue{0.1f, 0.2f, 0.9f};
+
+model::ParticleTypes redAndBlueTypes() {
+    model::ParticleTypes types;
+    types.set(types.ensure("R"), {"R", 1.0, kRed, 1.0});
+    types.set(types.ensure("B"), {"B", 1.0, kBlue, 1.0});
+    return types;
+}
+
+std::shared_ptr<const model::ParticleFrame> frameOf(std::vector<glm::dvec3> positions,
+                                                    std::int64_t firstId = 1) {
+    auto frame = std::make_shared<model::ParticleFrame>(
+        tests::frameOfParticles(model::Box(), std::move(positions), firstId, {}, {"R", "B"}));
+    for (std::size_t i = 0; i < frame->size(); ++i)
+        frame->typeIndices[i] = std::uint32_t(i % 2);
+    frame->validate("test frame");
+    return frame;
+}
+
+// Looking down −z at the origin: screen x = world x, screen y = −world y.
+views::CameraState topDown(double distance) {
+    views::CameraState state;
+    state.distance = distance;
+    state.yaw = std::numbers::pi / 2.0;
+    state.pitch = std::numbers::pi / 2.0;
+    return state;
+}
+
+bool near(QRgb pixel, const QColor& colour, int tolerance) {
+    return std::abs(qRed(pixel) - colour.red()) <= tolerance &&
+           std::abs(qGreen(pixel) - colour.green()) <= tolerance &&
+           std::abs(qBlue(pixel) - colour.blue()) <= tolerance;
+}
+
+using Indices = std::vector<std::size_t>;
+
+} // namespace
+
+class ParticleViewPickingTest : public QObject {
+    Q_OBJECT
+
+private:
+    std::unique_ptr<ParticleView> view_;
+    QStringList errors_;
+
+    ParticleView& view() { return *view_; }
+
+    QImage grab(const QString& tag = {}) {
+        QImage image = view_->grabFramebuffer();
+        if (const QByteArray dir = qgetenv("COALESCE_SCREENSHOT_DIR"); !dir.isEmpty()) {
+            QString name =
+                QStringLiteral("picking-") + QString::fromLatin1(QTest::currentTestFunction());
+            if (QTest::currentDataTag())
+                name += QLatin1Char('-') + QString::fromLatin1(QTest::currentDataTag());
+            if (!tag.isEmpty())
+                name += QLatin1Char('-') + tag;
+            image.save(QDir(QString::fromLocal8Bit(dir)).filePath(name + QStringLiteral(".png")));
+        }
+        return image;
+    }
+
+    // Where `world` projects, in widget (logical) pixels as mouse events give them.
+    QPoint widgetPoint(const glm::dvec3& world) {
+        const glm::dvec3 s = view_->camera().project(world);
+        const double ratio = view_->devicePixelRatioF();
+        return QPoint(int(std::floor(s.x / ratio)), int(std::floor(s.y / ratio)));
+    }
+
+    // On-screen radius in device pixels of a sphere of `radius` at `centre`.
+    double pixelRadius(const glm::dvec3& centre, double radius) {
+        const auto& camera = view_->camera();
+        return glm::length(
+            glm::dvec2(camera.project(centre + radius * camera.right()) - camera.project(centre)));
+    }
+
+    void move(const QPoint& to, Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers) {
+        QMouseEvent event(QEvent::MouseMove, QPointF(to), view_->mapToGlobal(QPointF(to)),
+                          Qt::NoButton, buttons, modifiers);
+        QApplication::sendEvent(view_.get(), &event);
+    }
+
+    // Three spheres in a row along x, 4 apart, radius 1, seen from above.
+    void showRow() {
+        view().setParticleTypes(redAndBlueTypes());
+        view().setFrame(frameOf({{-4.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}}));
+        view().setShowLegend(false);
+        view().setShowBox(false);
+        view().setCameraState(topDown(20.0));
+        grab();
+    }
+
+private Q_SLOTS:
+    void init() {
+        errors_.clear();
+        view_ = std::make_unique<ParticleView>();
+        connect(view_.get(), &ParticleView::renderError, this,
+                [this](const QString& message) { errors_ << message; });
+        view_->resize(kWidth, kHeight);
+        view_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view_.get(), kExposeTimeoutMs));
+        QVERIFY2(!view_->glRendererInfo().isEmpty(), "no OpenGL 4.5 core context");
+    }
+
+    void cleanup() {
+        view_.reset();
+        QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
+    }
+
+    void clickingASpherePicksItAndBetweenSpheresNothing() {
+        showRow();
+        QSignalSpy picked(&view(), &ParticleView::particlesPicked);
+        for (std::size_t i = 0; i < 3; ++i) {
+            const QPoint at = widgetPoint(view().frame()->positions[i]);
+            QCOMPARE(view().particleAt(at), std::optional<std::size_t>(i));
+            QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, at);
+            QCOMPARE(picked.size(), 1);
+            QCOMPARE(picked.takeFirst().at(0).value<Indices>(), Indices{i});
+        }
+        // Halfway between two spheres (2 units from each centre, radius 1): nothing.
+        const QPoint between = widgetPoint({2.0, 0.0, 0.0});
+        QCOMPARE(view().particleAt(between), std::nullopt);
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, between);
+        QCOMPARE(picked.size(), 1);
+        const QList<QVariant> cleared = picked.takeFirst();
+        QVERIFY(cleared.at(0).value<Indices>().empty());
+        QCOMPARE(cleared.at(1).value<PickMode>(), PickMode::Replace);
+    }
+
+    void pickingFollowsTheSilhouetteToItsEdge() {
+        showRow();
+        const glm::dvec3 centre = view().frame()->positions[1];
+        const double r = pixelRadius(centre, 1.0);
+        const glm::dvec3 s = view().camera().project(centre);
+        const double ratio = view().devicePixelRatioF();
+        // Just inside and just outside the silhouette on the +x side.
+        const QPointF inside((s.x + r - 1.5) / ratio, s.y / ratio);
+        const QPointF outside((s.x + r + 1.5) / ratio, s.y / ratio);
+        QCOMPARE(view().particleAt(inside), std::optional<std::size_t>(1));
+        QCOMPARE(view().particleAt(outside), std::nullopt);
+    }
+
+    void ctrlClickTogglesOneParticleAndBesideAllChangesNothing() {
+        showRow();
+        QSignalSpy picked(&view(), &ParticleView::particlesPicked);
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::ControlModifier,
+                          widgetPoint(view().frame()->positions[2]));
+        QCOMPARE(picked.size(), 1);
+        QCOMPARE(picked.at(0).at(0).value<Indices>(), Indices{2});
+        QCOMPARE(picked.at(0).at(1).value<PickMode>(), PickMode::Toggle);
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::ControlModifier,
+                          widgetPoint({2.0, 0.0, 0.0}));
+        QCOMPARE(picked.size(), 1);
+    }
+
+    void ctrlDragSelectsTheParticlesCentredInTheBox() {
+        std::vector<glm::dvec3> grid;
+        for (int y = -3; y <= 3; ++y)
+            for (int x = -5; x <= 5; ++x)
+                grid.emplace_back(1.7 * x, 1.7 * y, 0.3 * ((x + y) % 3));
+        view().setParticleTypes(redAndBlueTypes());
+        view().setFrame(frameOf(grid));
+        view().setShowLegend(false);
+        view().setCameraState(topDown(40.0));
+        grab();
+        const QPoint from(120, 90), to(270, 200);
+        const views::CameraState before = view().cameraState();
+        QSignalSpy picked(&view(), &ParticleView::particlesPicked);
+        QTest::mousePress(&view(), Qt::LeftButton, Qt::ControlModifier, from);
+        move(QPoint(200, 150), Qt::LeftButton, Qt::ControlModifier);
+        move(to, Qt::LeftButton, Qt::ControlModifier);
+        QTest::mouseRelease(&view(), Qt::LeftButton, Qt::ControlModifier, to);
+        QCOMPARE(picked.size(), 1);
+        Indices expected;
+        const double ratio = view().devicePixelRatioF();
+        for (std::size_t i = 0; i < grid.size(); ++i) {
+            const glm::dvec3 s = view().camera().project(grid[i]);
+            if (s.x >= from.x() * ratio && s.x <= to.x() * ratio && s.y >= from.y() * ratio &&
+                s.y <= to.y() * ratio)
+                expected.push_back(i);
+        }
+        QVERIFY(expected.size() > 4 && expected.size() < grid.size() / 2);
+        QCOMPARE(picked.at(0).at(0).value<Indices>(), expected);
+        QCOMPARE(picked.at(0).at(1).value<PickMode>(), PickMode::Replace);
+        QVERIFY(view().cameraState() == before); // the box does not orbit
+    }
+
+    void aDragOrbitsAndPicksNothing() {
+        showRow();
+        const views::CameraState before = view().cameraState();
+        QSignalSpy picked(&view(), &ParticleView::particlesPicked);
+        const QPoint at = widgetPoint(view().frame()->positions[1]);
+        QTest::mousePress(&view(), Qt::LeftButton, Qt::NoModifier, at);
+        move(at + QPoint(20, 0), Qt::LeftButton, Qt::NoModifier);
+        // Back next to where it started: still a drag.
+        move(at + QPoint(1, 0), Qt::LeftButton, Qt::NoModifier);
+        QTest::mouseRelease(&view(), Qt::LeftButton, Qt::NoModifier, at + QPoint(1, 0));
+        QVERIFY(!(view().cameraState() == before));
+        QCOMPARE(picked.size(), 0);
+    }
+
+    void theSelectionFollowsParticleIdsThroughFrames() {
+        showRow();
+        view().setSelectedIds({2, 3});
+        QCOMPARE(view().selectedParticles(), (Indices{1, 2}));
+        // The next frame lists the particles in another order and lacks ID 3.
+        auto next = std::make_shared<model::ParticleFrame>(*view().frame());
+        std::reverse(next->ids.begin(), next->ids.end());
+        next->ids[0] = 7; // was ID 3
+        view().setFrame(next);
+        QCOMPARE(view().selectedParticles(), (Indices{1}));
+        QCOMPARE(view().frame()->ids[1], 2);
+    }
+
+    void selectedSpheresGetAHaloAndKeepTheirColour_data() {
+        QTest::addColumn<bool>("culling");
+        QTest::newRow("culling") << true;
+        QTest::newRow("no culling") << false;
+    }
+
+    void selectedSpheresGetAHaloAndKeepTheirColour() {
+        QFETCH(bool, culling);
+        view().setOcclusionCulling(culling);
+        // A smaller-looking sphere right behind the middle one is hidden by it entirely.
+        view().setParticleTypes(redAndBlueTypes());
+        view().setFrame(
+            frameOf({{-4.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}, {0.0, 0.0, -2.0}}));
+        view().setShowLegend(false);
+        view().setShowBox(false);
+        view().setCameraState(topDown(20.0));
+        const QImage plain = grab(QStringLiteral("plain"));
+
+        view().setSelectedIds({4}); // the hidden one: nothing of it shows, nor a halo
+        QVERIFY(grab(QStringLiteral("hidden")) == plain);
+
+        view().setSelectedIds({2}); // the middle one, on the view axis: a round silhouette
+        const QImage selected = grab(QStringLiteral("selected"));
+        const QColor halo = views::render::SelectionHalo::kSelectedColour;
+        const glm::dvec3 centre = view().frame()->positions[1];
+        const glm::dvec3 s = view().camera().project(centre);
+        const double r = pixelRadius(centre, 1.0);
+        int haloPixels = 0, ring = 0;
+        for (int y = 0; y < selected.height(); ++y)
+            for (int x = 0; x < selected.width(); ++x) {
+                const double d = glm::length(glm::dvec2(x + 0.5, y + 0.5) - glm::dvec2(s));
+                const QRgb before = plain.pixel(x, y), after = selected.pixel(x, y);
+                if (d < r - 1.5 || d > r + 4.5) {
+                    // The sphere's own pixels, the other spheres and the background.
+                    QVERIFY2(before == after,
+                             qPrintable(QStringLiteral("changed at %1, %2").arg(x).arg(y)));
+                } else if (d > r + 0.75 && d < r + 2.0) {
+                    ++ring;
+                    haloPixels += near(after, halo, 40);
+                }
+            }
+        QVERIFY(ring > 20);
+        QVERIFY2(haloPixels == ring,
+                 qPrintable(QStringLiteral("%1 of %2").arg(haloPixels).arg(ring)));
+        view().setSelectedIds({});
+        QVERIFY(grab(QStringLiteral("cleared")) == plain);
+    }
+
+    void restingTheMouseShowsTheParticleInATooltip() {
+        showRow();
+        const QImage plain = grab();
+        const glm::dvec3 centre = view().frame()->positions[1];
+        const QPoint at = widgetPoint(centre);
+        move(at, Qt::NoButton, Qt::NoModifier);
+        QTRY_COMPARE_WITH_TIMEOUT(view().hoveredParticle(), std::optional<std::size_t>(1), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(QToolTip::isVisible(), 5000);
+        QVERIFY2(QToolTip::text() == QStringLiteral("ID 2 · B · (0, 0, 0)"),
+                 qPrintable(QToolTip::text()));
+        // The hover halo: beside the sphere the image changes, in another colour.
+        const QImage hovered = grab(QStringLiteral("hovered"));
+        const glm::dvec3 s = view().camera().project(centre);
+        const double r = pixelRadius(centre, 1.0);
+        const int x = int(s.x + r + 1.2), y = int(s.y);
+        QVERIFY(plain.pixel(x, y) != hovered.pixel(x, y));
+        QVERIFY(near(hovered.pixel(x, y), views::render::SelectionHalo::kHoveredColour, 40));
+        // Pressing a button ends it.
+        QTest::mousePress(&view(), Qt::LeftButton, Qt::NoModifier, at);
+        QTRY_VERIFY_WITH_TIMEOUT(!QToolTip::isVisible(), 5000);
+        QTest::mouseRelease(&view(), Qt::LeftButton, Qt::NoModifier, at);
+    }
+};
+
+int main(int argc, char** argv) {
+    // The default format must be set before the application exists (Qt requirement).
+    QSurfaceFormat::setDefaultFormat(ParticleView::defaultSurfaceFormat());
+    QApplication application(argc, argv);
+    qRegisterMetaType<Indices>();
+    ParticleViewPickingTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "ParticleViewPickingTest.moc"

@@ -1,0 +1,69 @@
+#pragma once
+// Halos around the selected spheres and the hovered one (DESIGN.md §4: the selection is an
+// outline in screen space, never a colour change). The spheres are ray cast once more, unlit,
+// into a coverage mask with the view's own depth buffer (attached, not copied), so only
+// their visible parts count; a full-screen pass then paints the halo colour on the pixels
+// within the halo width of the mask that the mask does not cover. The spheres' own pixels
+// are never touched. Works with a multisampled view (the mask has the view's samples).
+// Needs the current 4.5 core context in every call, including the destructor; GUI thread.
+
+#include "views/render/SphereRenderer.h"
+
+#include <QColor>
+#include <QOpenGLFunctions_4_5_Core>
+#include <glm/glm.hpp>
+#include <memory>
+#include <optional>
+#include <span>
+
+class QOpenGLShaderProgram;
+
+namespace coalesce::views {
+class Camera;
+}
+
+namespace coalesce::views::render {
+
+class SelectionHalo {
+public:
+    // Throws model::Error when the shaders do not build.
+    explicit SelectionHalo(QOpenGLFunctions_4_5_Core& gl);
+    // Light, so they stand out against the dark background and on every type colour.
+    static inline const QColor kSelectedColour{250, 250, 250};
+    static inline const QColor kHoveredColour{70, 190, 255};
+    ~SelectionHalo();
+    SelectionHalo(const SelectionHalo&) = delete;
+    SelectionHalo& operator=(const SelectionHalo&) = delete;
+
+    // In SphereRenderer's coordinates (centre relative to the draw offset, w = radius). The
+    // hovered sphere takes the hover colour; it need not be among the selected.
+    void setSpheres(std::span<const glm::vec4> selected, std::optional<glm::vec4> hovered);
+    bool isEmpty() const { return coverage_.count() == 0; }
+
+    void setWidth(float pixels) { widthPixels_ = pixels; } // device pixels, at most 8
+
+    // Outlines the spheres as they show in `framebuffer` (bound, the camera's viewport; a
+    // framebuffer object, not the window's): its depth buffer, drawn by the view's spheres,
+    // decides which parts are visible. Leaves
+    // `framebuffer` bound with depth test and depth writes on.
+    void draw(const Camera& camera, const glm::dvec3& offset, GLuint framebuffer);
+
+private:
+    // Mask textures of the framebuffer's size and samples, with its depth attached.
+    void prepareMask(GLuint framebuffer, int width, int height, int samples);
+    void releaseMask();
+
+    QOpenGLFunctions_4_5_Core& gl_;
+    SphereRenderer coverage_; // unlit: red marks selected spheres, green the hovered one
+    std::unique_ptr<QOpenGLShaderProgram> outline_;
+    GLint colourLocations_[3] = {};
+    GLuint maskFramebuffer_ = 0;
+    GLuint resolveFramebuffer_ = 0;
+    GLuint mask_ = 0;     // the view's samples
+    GLuint resolved_ = 0; // one sample per pixel, for the outline pass; mask_ when not multisampled
+    GLuint vertexArray_ = 0; // empty: the triangle comes from gl_VertexID
+    int width_ = 0, height_ = 0, samples_ = -1;
+    float widthPixels_ = 2.0f;
+};
+
+} // namespace coalesce::views::render
