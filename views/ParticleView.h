@@ -10,8 +10,8 @@
 // cursor; a left click picks the particle under the cursor (nothing: clears), Ctrl+click
 // adds or removes one, Ctrl+drag selects the particles whose centres lie in the rubber band;
 // resting the mouse shows the particle under it in a tooltip. The selection is drawn as
-// halos, never by recolouring. Keys: F fit, arrows orbit (Shift+arrows pan), +/- zoom, 1..6 presets
-// (+x, −x, +y, −y, +z, −z view directions), O toggles orthographic / perspective.
+// halos, never by recolouring. Keys: F fit, arrows orbit (Shift+arrows pan), +/- zoom,
+// 1..6 presets (+x, −x, +y, −y, +z, −z view directions), O toggles orthographic / perspective.
 
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"

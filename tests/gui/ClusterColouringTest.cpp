@@ -3,12 +3,14 @@
 // dimmed and checks the 3D view's pixels against the camera's projection (track colours
 // where cluster particles lie in front, background where hidden vapour was, near-background
 // where dimmed vapour is), then the Clusters table (rows, largest first, Ctrl+C as CSV) and
-// the fallback to type colours without an active run.
+// the fallback to type colours without an active run; a picked particle is described with its
+// cluster in the run.
 // Set COALESCE_SCREENSHOT_DIR to keep images of the window (clusters-*.png).
 
 #include "algorithms/ClusterAnalysis.h"
 #include "algorithms/ClusterRunRequest.h"
 #include "app/MainWindow.h"
+#include "app/ParticleDescription.h"
 #include "model/Workbench.h"
 #include "tests/support/MainWindowHarness.h"
 #include "views/ClusterTableModel.h"
@@ -305,6 +307,30 @@ private Q_SLOTS:
         workbench_->setCurrentFrameIndex(kFrame);
         QTRY_COMPARE_WITH_TIMEOUT(rows->rowCount(), static_cast<int>(properties.clusterCount()),
                                   kRenderTimeoutMs);
+    }
+
+    void aPickedParticleIsDescribedWithItsClusterInTheRun() {
+        const auto frame = view().frame();
+        const auto runFrame = run_->frameOfTimestep(frame->timestep);
+        QVERIFY(runFrame);
+        const std::vector<std::uint32_t> labels = run_->labels().labelsFor(*runFrame, frame->ids);
+        const auto clustered =
+            std::find_if(labels.begin(), labels.end(), [](std::uint32_t l) { return l != 0; });
+        const auto vapour = std::find(labels.begin(), labels.end(), 0u);
+        QVERIFY(clustered != labels.end() && vapour != labels.end());
+        const auto describe = [&](auto label) {
+            return app::describeParticle(*workbench_, workbench_->currentDataSetId(), *frame,
+                                         std::size_t(label - labels.begin()));
+        };
+        const QStringList parts = describe(clustered);
+        QCOMPARE(parts.front(),
+                 QStringLiteral("ID %1").arg(frame->ids[std::size_t(clustered - labels.begin())]));
+        QVERIFY2(parts.contains(QStringLiteral("tw: cluster %1").arg(*clustered)),
+                 qPrintable(parts.join(QStringLiteral(" · "))));
+        QVERIFY(std::any_of(parts.begin(), parts.end(), [](const QString& part) {
+            return part.startsWith(QStringLiteral("velocity ("));
+        }));
+        QVERIFY(describe(vapour).contains(QStringLiteral("tw: no cluster")));
     }
 
     void withoutAnActiveRunTheViewFallsBackToTypesAndTheTableSaysSo() {

@@ -10,12 +10,14 @@
 #include "views/ParticleView.h"
 
 #include <QApplication>
+#include <QCursor>
 #include <QDeadlineTimer>
 #include <QDir>
 #include <QFile>
 #include <QImage>
 #include <QPainter>
 #include <QPixmap>
+#include <QScreen>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -93,6 +95,9 @@ protected:
     // A new main window on workbench_ in place of the old one, shown; false when it is not
     // exposed in time.
     bool showNewWindow() {
+        // Xvfb's pointer rests at the screen centre: over the 3D view it would hover a particle
+        // (tooltip, hover halo) and change the pixels the tests check.
+        QCursor::setPos(QGuiApplication::primaryScreen()->geometry().bottomRight());
         window_ = std::make_unique<app::MainWindow>(*workbench_);
         window_->show();
         return QTest::qWaitForWindowExposed(window_.get(), kRenderTimeoutMs);

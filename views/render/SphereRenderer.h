@@ -40,6 +40,7 @@ public:
         Shaded,
         // Each sphere's colour unlit, where it is the visible surface of the depth already in
         // the framebuffer (depth test LEQUAL, no depth writes): coverage masks of drawn spheres.
+        // Without occlusion culling: the depth is there already.
         CoverageOfDrawn,
     };
     // Throws model::Error when the shaders do not build.
