@@ -28,6 +28,8 @@ add_library(coalesce_gui STATIC
     JobStatusWidget.cpp
     MainWindow.cpp
     OpenController.cpp
+    ParticleDescription.cpp
+    ParticleSelectionController.cpp
     RenderCommand.cpp
     SlabDialog.cpp
     ${COALESCE_APP_RESOURCES}

@@ -64,9 +64,11 @@ coalesce_add_unit_test(CatmullRomTest views/CatmullRomTest.cpp LIBS coalesce_vie
 coalesce_add_unit_test(TileGridTest views/TileGridTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ImageFileWriterTest views/ImageFileWriterTest.cpp
     LIBS coalesce_views OpenImageIO::OpenImageIO)
+coalesce_add_unit_test(SpherePickingTest views/SpherePickingTest.cpp LIBS coalesce_views)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(GlyphGoldenTest gui/GlyphGoldenTest.cpp LIBS coalesce_views)
+coalesce_add_gui_test(ParticleViewPickingTest gui/ParticleViewPickingTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(ClusterColouringTest gui/ClusterColouringTest.cpp
     LIBS coalesce_gui coalesce_algorithms)

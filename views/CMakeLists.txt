@@ -10,6 +10,7 @@ add_library(coalesce_views STATIC
     ColourMap.cpp
     Colouring.cpp
     ParticleView.cpp
+    SpherePicking.cpp
     render/ArrowRenderer.cpp
     render/BoxOutlineRenderer.cpp
     render/CatmullRom.cpp
@@ -24,6 +25,7 @@ add_library(coalesce_views STATIC
     render/OcclusionVolume.cpp
     render/OffscreenTarget.cpp
     render/ReducedResolutionTarget.cpp
+    render/SelectionHalo.cpp
     render/ShaderProgram.cpp
     render/SphereCells.cpp
     render/SphereRenderer.cpp
