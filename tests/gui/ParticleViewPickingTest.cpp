@@ -9,6 +9,7 @@
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"
 #include "tests/support/FrameBuilder.h"
+#include "tests/support/ParticleViewFixture.h"
 #include "views/ParticleView.h"
 #include "views/render/SelectionHalo.h"
 
@@ -29,18 +30,7 @@ using PickMode = views::ParticleView::PickMode;
 
 namespace {
 
-constexpr int kWidth = 400;
-constexpr int kHeight = 300;
-constexpr int kExposeTimeoutMs = 60000; // the first frame includes shader JIT
-const glm::vec3 kRed{0.9f, 0.1f, 0.1f};
-const glm::vec3 kBlue{0.1f, 0.2f, 0.9f};
-
-model::ParticleTypes redAndBlueTypes() {
-    model::ParticleTypes types;
-    types.set(types.ensure("R"), {"R", 1.0, kRed, 1.0});
-    types.set(types.ensure("B"), {"B", 1.0, kBlue, 1.0});
-    return types;
-}
+using tests::redAndBlueTypes;
 
 std::shared_ptr<const model::ParticleFrame> frameOf(std::vector<glm::dvec3> positions,
                                                     std::int64_t firstId = 1) {
@@ -71,29 +61,13 @@ using Indices = std::vector<std::size_t>;
 
 } // namespace
 
-class ParticleViewPickingTest : public QObject {
+class ParticleViewPickingTest : public QObject, public tests::ParticleViewFixture {
     Q_OBJECT
 
+public:
+    ParticleViewPickingTest() : ParticleViewFixture(QStringLiteral("picking-")) {}
+
 private:
-    std::unique_ptr<ParticleView> view_;
-    QStringList errors_;
-
-    ParticleView& view() { return *view_; }
-
-    QImage grab(const QString& tag = {}) {
-        QImage image = view_->grabFramebuffer();
-        if (const QByteArray dir = qgetenv("COALESCE_SCREENSHOT_DIR"); !dir.isEmpty()) {
-            QString name =
-                QStringLiteral("picking-") + QString::fromLatin1(QTest::currentTestFunction());
-            if (QTest::currentDataTag())
-                name += QLatin1Char('-') + QString::fromLatin1(QTest::currentDataTag());
-            if (!tag.isEmpty())
-                name += QLatin1Char('-') + tag;
-            image.save(QDir(QString::fromLocal8Bit(dir)).filePath(name + QStringLiteral(".png")));
-        }
-        return image;
-    }
-
     // Where `world` projects, in widget (logical) pixels as mouse events give them.
     QPoint widgetPoint(const glm::dvec3& world) {
         const glm::dvec3 s = view_->camera().project(world);
@@ -125,21 +99,8 @@ private:
     }
 
 private Q_SLOTS:
-    void init() {
-        errors_.clear();
-        view_ = std::make_unique<ParticleView>();
-        connect(view_.get(), &ParticleView::renderError, this,
-                [this](const QString& message) { errors_ << message; });
-        view_->resize(kWidth, kHeight);
-        view_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(view_.get(), kExposeTimeoutMs));
-        QVERIFY2(!view_->glRendererInfo().isEmpty(), "no OpenGL 4.5 core context");
-    }
-
-    void cleanup() {
-        view_.reset();
-        QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
-    }
+    void init() { openView(); }
+    void cleanup() { closeView(); }
 
     void clickingASpherePicksItAndBetweenSpheresNothing() {
         showRow();

@@ -8,6 +8,7 @@
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"
 #include "tests/support/HandBuiltClusterRun.h"
+#include "tests/support/ParticleViewFixture.h"
 #include "views/AxesGizmo.h"
 #include "views/ColourMap.h"
 
@@ -31,18 +32,11 @@ using views::Projection;
 
 namespace {
 
-constexpr int kWidth = 400;
-constexpr int kHeight = 300;
-constexpr int kExposeTimeoutMs = 60000; // the first frame includes shader JIT
-const glm::vec3 kRed{0.9f, 0.1f, 0.1f};
-const glm::vec3 kBlue{0.1f, 0.2f, 0.9f};
-
-model::ParticleTypes redAndBlueTypes(double radius = 1.0) {
-    model::ParticleTypes types;
-    types.set(types.ensure("R"), {"R", radius, kRed, 1.0});
-    types.set(types.ensure("B"), {"B", radius, kBlue, 1.0});
-    return types;
-}
+constexpr int kWidth = tests::kViewWidth;
+constexpr int kHeight = tests::kViewHeight;
+using tests::kBlue;
+using tests::kRed;
+using tests::redAndBlueTypes;
 
 struct Sphere {
     glm::dvec3 position;
@@ -108,29 +102,10 @@ std::array<int, 3> channelOrder(float r, float g, float b) {
 
 } // namespace
 
-class ParticleViewTest : public QObject {
+class ParticleViewTest : public QObject, public tests::ParticleViewFixture {
     Q_OBJECT
 
 private:
-    std::unique_ptr<ParticleView> view_;
-    QStringList errors_;
-
-    ParticleView& view() { return *view_; }
-
-    // Renders and returns the framebuffer; kept as a PNG when asked for.
-    QImage grab(const QString& tag = {}) {
-        QImage image = view_->grabFramebuffer();
-        if (const QByteArray dir = qgetenv("COALESCE_SCREENSHOT_DIR"); !dir.isEmpty()) {
-            QString name = QString::fromLatin1(QTest::currentTestFunction());
-            if (QTest::currentDataTag())
-                name += QLatin1Char('-') + QString::fromLatin1(QTest::currentDataTag());
-            if (!tag.isEmpty())
-                name += QLatin1Char('-') + tag;
-            image.save(QDir(QString::fromLocal8Bit(dir)).filePath(name + QStringLiteral(".png")));
-        }
-        return image;
-    }
-
     QRgb pixelAt(const QImage& image, const glm::dvec3& world, glm::dvec2 shiftPixels = {}) {
         const glm::dvec3 s = view_->camera().project(world);
         const int x = static_cast<int>(std::floor(s.x + shiftPixels.x));
@@ -167,21 +142,8 @@ private:
     }
 
 private Q_SLOTS:
-    void init() {
-        errors_.clear();
-        view_ = std::make_unique<ParticleView>();
-        connect(view_.get(), &ParticleView::renderError, this,
-                [this](const QString& message) { errors_ << message; });
-        view_->resize(kWidth, kHeight);
-        view_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(view_.get(), kExposeTimeoutMs));
-        QVERIFY2(!view_->glRendererInfo().isEmpty(), "no OpenGL 4.5 core context");
-    }
-
-    void cleanup() {
-        view_.reset();
-        QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
-    }
+    void init() { openView(); }
+    void cleanup() { closeView(); }
 
     void contextIsOpenGl45Core() {
         const QSurfaceFormat format = view().context()->format();
