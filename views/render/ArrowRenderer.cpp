@@ -17,7 +17,7 @@ static_assert(offsetof(Arrow, headRadius) == offsetof(Arrow, shaftRadius) + size
 } // namespace
 
 ArrowRenderer::ArrowRenderer(QOpenGLFunctions_4_5_Core& gl)
-    : glyphs_(gl, QStringLiteral(":/shaders/arrow.vert"), QStringLiteral(":/shaders/arrow.frag"),
-              kAttributes, sizeof(Arrow)) {}
+    : InstancedGlyphs(gl, QStringLiteral(":/shaders/arrow.vert"),
+                      QStringLiteral(":/shaders/arrow.frag"), kAttributes, sizeof(Arrow)) {}
 
 } // namespace coalesce::views::render

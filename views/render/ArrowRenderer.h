@@ -25,20 +25,15 @@ struct Arrow {
 };
 static_assert(std::is_standard_layout_v<Arrow>);
 
-class ArrowRenderer {
+// The program, instance buffer and draw are InstancedGlyphs'; this class packs the records.
+class ArrowRenderer : private InstancedGlyphs {
 public:
     // Throws model::Error when the shaders do not build.
     explicit ArrowRenderer(QOpenGLFunctions_4_5_Core& gl);
 
-    void setArrows(std::span<const Arrow> arrows) { glyphs_.setInstances(arrows); }
-    std::size_t count() const { return glyphs_.count(); }
-    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {},
-              const OcclusionTexture* occlusion = nullptr) {
-        glyphs_.draw(camera, offset, cueing, occlusion);
-    }
-
-private:
-    InstancedGlyphs glyphs_;
+    void setArrows(std::span<const Arrow> arrows) { setInstances(arrows); }
+    using InstancedGlyphs::count;
+    using InstancedGlyphs::draw;
 };
 
 } // namespace coalesce::views::render

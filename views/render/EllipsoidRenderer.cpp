@@ -25,8 +25,9 @@ constexpr InstanceAttribute kAttributes[] = {
 } // namespace
 
 EllipsoidRenderer::EllipsoidRenderer(QOpenGLFunctions_4_5_Core& gl)
-    : glyphs_(gl, QStringLiteral(":/shaders/ellipsoid.vert"),
-              QStringLiteral(":/shaders/ellipsoid.frag"), kAttributes, sizeof(EllipsoidRecord)) {}
+    : InstancedGlyphs(gl, QStringLiteral(":/shaders/ellipsoid.vert"),
+                      QStringLiteral(":/shaders/ellipsoid.frag"), kAttributes,
+                      sizeof(EllipsoidRecord)) {}
 
 void EllipsoidRenderer::setEllipsoids(std::span<const Ellipsoid> ellipsoids) {
     std::vector<EllipsoidRecord> records;
@@ -35,7 +36,7 @@ void EllipsoidRenderer::setEllipsoids(std::span<const Ellipsoid> ellipsoids) {
         const glm::quat& q = e.orientation;
         records.push_back({e.centre, glm::vec4(q.x, q.y, q.z, q.w), e.radii, e.rgba});
     }
-    glyphs_.setInstances(std::span<const EllipsoidRecord>(records));
+    setInstances(std::span<const EllipsoidRecord>(records));
 }
 
 } // namespace coalesce::views::render

@@ -20,20 +20,15 @@ struct Ellipsoid {
     std::uint32_t rgba = 0; // packRgba8(): rgb colour, gloss in alpha
 };
 
-class EllipsoidRenderer {
+// The program, instance buffer and draw are InstancedGlyphs'; this class packs the records.
+class EllipsoidRenderer : private InstancedGlyphs {
 public:
     // Throws model::Error when the shaders do not build.
     explicit EllipsoidRenderer(QOpenGLFunctions_4_5_Core& gl);
 
     void setEllipsoids(std::span<const Ellipsoid> ellipsoids);
-    std::size_t count() const { return glyphs_.count(); }
-    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {},
-              const OcclusionTexture* occlusion = nullptr) {
-        glyphs_.draw(camera, offset, cueing, occlusion);
-    }
-
-private:
-    InstancedGlyphs glyphs_;
+    using InstancedGlyphs::count;
+    using InstancedGlyphs::draw;
 };
 
 } // namespace coalesce::views::render

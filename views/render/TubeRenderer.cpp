@@ -32,8 +32,8 @@ struct Section {
 } // namespace
 
 TubeRenderer::TubeRenderer(QOpenGLFunctions_4_5_Core& gl)
-    : glyphs_(gl, QStringLiteral(":/shaders/tube.vert"), QStringLiteral(":/shaders/tube.frag"),
-              kAttributes, sizeof(SegmentRecord)) {}
+    : InstancedGlyphs(gl, QStringLiteral(":/shaders/tube.vert"),
+                      QStringLiteral(":/shaders/tube.frag"), kAttributes, sizeof(SegmentRecord)) {}
 
 void TubeRenderer::setTubes(std::span<const TubePolyline> tubes) {
     std::vector<SegmentRecord> records;
@@ -59,7 +59,7 @@ void TubeRenderer::setTubes(std::span<const TubePolyline> tubes) {
             records.push_back({sections[k].sphere, sections[k + 1].sphere, sections[k].rgba,
                                sections[k + 1].rgba});
     }
-    glyphs_.setInstances(std::span<const SegmentRecord>(records));
+    setInstances(std::span<const SegmentRecord>(records));
 }
 
 } // namespace coalesce::views::render

@@ -23,7 +23,8 @@ struct TubePoint {
 };
 using TubePolyline = std::vector<TubePoint>;
 
-class TubeRenderer {
+// The program, instance buffer and draw are InstancedGlyphs'; this class packs the records.
+class TubeRenderer : private InstancedGlyphs {
 public:
     // A segment turning by up to 180° becomes chords of at most 18°, each off its arc by
     // under 1.3 % of the curvature radius (1 − cos 9°): no facets where a bend is visible.
@@ -33,14 +34,8 @@ public:
     explicit TubeRenderer(QOpenGLFunctions_4_5_Core& gl);
 
     void setTubes(std::span<const TubePolyline> tubes);
-    std::size_t segmentCount() const { return glyphs_.count(); }
-    void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {},
-              const OcclusionTexture* occlusion = nullptr) {
-        glyphs_.draw(camera, offset, cueing, occlusion);
-    }
-
-private:
-    InstancedGlyphs glyphs_;
+    std::size_t segmentCount() const { return count(); }
+    using InstancedGlyphs::draw;
 };
 
 } // namespace coalesce::views::render
