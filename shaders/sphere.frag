@@ -3,9 +3,8 @@
 // writes the hit's true depth and shades it (shadeSurface of lighting.glsl).
 // With a multisampled target the silhouette is anti-aliased by an analytic sample mask.
 
-// With OCCLUDER_DEPTH defined it is the occluder pass of occlusion culling: the same
-// coverage and depth, no shading. With UNLIT_COVERAGE it writes the sphere's colour unlit
-// (coverage masks, views/render/SelectionHalo.h).
+// With UNLIT_COVERAGE it writes the sphere's colour unlit (coverage masks,
+// views/render/SelectionHalo.h).
 
 // Hits are never nearer than the sphere's front depth, which the vertex shader gave as
 // the rasterised depth: early depth tests stay valid where the driver uses them.
@@ -16,9 +15,7 @@ in flat float sphereRadius;
 in flat vec3 sphereColour;
 in flat float sphereGloss; // 1 full highlight; less for dimmed spheres, which must not glint
 
-uniform mat4 projection; // frustum or box, possibly off-centre (a tile of a larger image)
-uniform vec2 viewportSize;
-uniform bool orthographic;
+// projection, viewportSize, orthographic: sphere_view.glsl
 uniform int sampleCount;         // of the framebuffer; ≤ 1 without multisampling
 uniform vec2 sampleOffsets[16];  // sample positions relative to the pixel centre, pixels
 
@@ -26,53 +23,34 @@ out vec4 fragColour;
 
 
 void main() {
-    vec2 ndc = gl_FragCoord.xy / viewportSize * 2.0 - 1.0;
     vec3 origin, direction;
-    if (orthographic) {
-        origin = vec3((ndc - vec2(projection[3][0], projection[3][1])) /
-                          vec2(projection[0][0], projection[1][1]),
-                      0.0);
-        direction = vec3(0.0, 0.0, -1.0);
-    } else {
-        origin = vec3(0.0);
-        vec2 shift = vec2(projection[2][0], projection[2][1]); // 0 for a centred frustum
-        direction =
-            normalize(vec3((ndc + shift) / vec2(projection[0][0], projection[1][1]), -1.0));
-    }
-
-    // Distance of the centre from the ray via the perpendicular offset, not b² − c: the
-    // latter cancels catastrophically in float for small spheres far from the eye.
-    vec3 toCentre = sphereCentre - origin;
-    float along = dot(toCentre, direction);
-    vec3 perpendicular = toCentre - along * direction;
-    float inside = sphereRadius - length(perpendicular); // > 0 where the ray hits
-    // Derivatives before any discard, so neighbouring pixels still provide them.
-    vec2 gradient = vec2(dFdx(inside), dFdy(inside));
+    viewRay(gl_FragCoord.xy, origin, direction);
+    RayAndSphere trace = traceSphere(origin, direction, sphereCentre, sphereRadius);
 
     if (sampleCount > 1) {
-        // The silhouette is locally a straight edge: each sample is in or out.
+        // A ray per sample: an exact mask, which occlusion culling's occluders rely on
+        // (occluderdepth.comp).
         int mask = 0;
-        for (int i = 0; i < sampleCount; ++i)
-            if (inside + dot(gradient, sampleOffsets[i]) > 0.0)
+        for (int i = 0; i < sampleCount; ++i) {
+            vec3 sampleOrigin, sampleDirection;
+            viewRay(gl_FragCoord.xy + sampleOffsets[i], sampleOrigin, sampleDirection);
+            if (traceSphere(sampleOrigin, sampleDirection, sphereCentre, sphereRadius).inside > 0.0)
                 mask |= 1 << i;
+        }
         if (mask == 0)
             discard;
         gl_SampleMask[0] = mask;
-    } else if (inside < 0.0) {
+    } else if (trace.inside < 0.0) {
         discard;
     }
-    float h = max(sphereRadius * sphereRadius - dot(perpendicular, perpendicular), 0.0);
-    vec3 hit = origin + (along - sqrt(h)) * direction;
-
-    float depth = orthographic
-                      ? projection[2][2] * hit.z + projection[3][2]
-                      : (projection[2][2] * hit.z + projection[3][2]) / -hit.z;
+    vec3 hit = frontHit(trace, origin, direction, sphereRadius);
+    float depth = ndcDepthOf(hit.z);
     if (depth < -1.0 || depth > 1.0)
         discard; // in front of the near plane or beyond the far plane
     gl_FragDepth = 0.5 * depth + 0.5;
 #if defined(UNLIT_COVERAGE)
     fragColour = vec4(sphereColour, 1.0);
-#elif !defined(OCCLUDER_DEPTH)
+#else
     vec3 n = (hit - sphereCentre) / sphereRadius;
     vec3 shaded = shadeSurface(sphereColour, sphereGloss, n, -direction, ambientVisibility(hit, n));
     fragColour = vec4(depthCued(shaded, -hit.z), 1.0);

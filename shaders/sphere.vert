@@ -10,10 +10,7 @@
 layout(location = 0) in vec4 centreRadius; // xyz relative to the data offset, w radius
 layout(location = 1) in vec4 colour;       // RGBA8, normalised: rgb colour, a gloss
 
-uniform mat4 modelView;
-uniform mat4 projection;
-uniform vec2 viewportSize; // pixels
-uniform bool orthographic;
+uniform mat4 modelView; // projection, viewportSize, orthographic: sphere_view.glsl
 uniform bool quads;
 uniform float maxPointSize;
 uniform float radiusScale; // > 1 for a subsample that keeps the density (level of detail)
@@ -26,19 +23,6 @@ out flat vec3 sphereColour;
 out flat float sphereGloss; // scales the specular highlight
 
 const vec4 kCulled = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume
-
-// NDC interval [lo, hi] of one screen axis. `a` is the centre's eye-space coordinate on
-// that axis, `d` > r its distance in front of the eye, `scale` the projection factor.
-// The tangent lines through the eye make angles atan(a/d) ± asin(r/L) with the view
-// axis; an angle past 90° means the silhouette is unbounded on that side.
-vec2 perspectiveInterval(float a, float d, float r, float scale) {
-    float t = sqrt(max(a * a + d * d - r * r, 0.0));
-    float denLo = d * t + a * r;
-    float denHi = d * t - a * r;
-    float lo = denLo > 0.0 ? scale * (a * t - r * d) / denLo : -1e30;
-    float hi = denHi > 0.0 ? scale * (a * t + r * d) / denHi : 1e30;
-    return vec2(lo, hi);
-}
 
 // True when the pyramid proves the sphere hidden: its nearest window depth lies behind the
 // farthest occluder depth over its screen rectangle [lo, hi] (NDC). The level is the finest
@@ -69,46 +53,21 @@ void main() {
     sphereGloss = colour.a;
 
     vec2 lo, hi;
-    if (orthographic) {
-        vec2 scale = vec2(projection[0][0], projection[1][1]);
-        vec2 shift = vec2(projection[3][0], projection[3][1]);
-        lo = (c.xy - r) * scale + shift;
-        hi = (c.xy + r) * scale + shift;
-    } else {
-        float d = -c.z;
-        if (r <= 0.0 || d <= -r || dot(c, c) <= r * r) {
-            // behind the eye, or the eye inside the sphere: nothing to see
-            gl_Position = kCulled;
-            gl_PointSize = 1.0;
-            return;
-        }
-        if (d <= r) {
-            // reaches behind the eye plane: the silhouette is unbounded on screen
-            lo = vec2(-1.0);
-            hi = vec2(1.0);
-        } else {
-            vec2 x = perspectiveInterval(c.x, d, r, projection[0][0]);
-            vec2 y = perspectiveInterval(c.y, d, r, projection[1][1]);
-            // An off-centre frustum (one tile of a larger image) shifts NDC by −[2].xy.
-            vec2 shift = -vec2(projection[2][0], projection[2][1]);
-            lo = vec2(x.x, y.x) + shift;
-            hi = vec2(x.y, y.y) + shift;
-        }
+    if (!silhouetteRectangle(c, r, lo, hi)) {
+        gl_Position = kCulled;
+        gl_PointSize = 1.0;
+        return;
     }
     // The sphere's nearest depth, as the rasterised depth: the fragment shader only
     // writes depths behind it (conservative depth), at most up to the near plane.
-    float front = c.z + r;
-    float frontDepth = orthographic ? projection[2][2] * front + projection[3][2]
-                       : front < 0.0 ? (projection[2][2] * front + projection[3][2]) / -front
-                                     : -1.0;
-    frontDepth = clamp(frontDepth, -1.0, 1.0);
+    float frontDepth = clamp(ndcDepthOf(c.z + r), -1.0, 1.0);
 
     // Sprites cover the pixels (or samples) whose centres lie inside them, so the exact
     // bound suffices; a quarter pixel absorbs float rounding. Then only the visible part.
     vec2 pixel = 2.0 / viewportSize;
     lo = max(lo - 0.25 * pixel, vec2(-1.0));
     hi = min(hi + 0.25 * pixel, vec2(1.0));
-    if (r <= 0.0 || any(greaterThan(lo, hi)) ||
+    if (any(greaterThan(lo, hi)) ||
         (hzbTest && hiddenByPyramid(lo, hi, 0.5 * frontDepth + 0.5))) {
         gl_Position = kCulled;
         gl_PointSize = 1.0;

@@ -15,6 +15,7 @@ add_library(coalesce_views STATIC
     render/BoxOutlineRenderer.cpp
     render/CatmullRom.cpp
     render/DepthCueing.cpp
+    render/CellBoxTest.cpp
     render/DepthPyramid.cpp
     render/DepthPyramidLevel.cpp
     render/DetailController.cpp

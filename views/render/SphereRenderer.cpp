@@ -20,6 +20,10 @@ namespace {
 constexpr GLuint kSphereBinding = 0;
 constexpr GLuint kColourBinding = 1;
 constexpr GLuint kPyramidUnit = 0; // sphere.vert's hzb sampler binding
+// shaders/occluderdepth.comp's bindings and work group size
+constexpr GLuint kOccluderSpheres = 0;
+constexpr GLuint kOccluderCells = 1;
+constexpr GLuint kOccluderDepthImage = 0;
 // Culling cells: measured on 10^6 random spheres in a cube (llvmpipe), 256 spheres and at
 // most 24 cells per axis drew the fewest spheres for the least query cost (512 / 16 and
 // 128 / 32 were 1-20 % slower, finer grids far slower: a query costs about a box of work).
@@ -28,8 +32,8 @@ constexpr int kMaxCellsPerAxis = 24;
 // Below this many drawn spheres per cell on average, culling costs more than it saves.
 constexpr double kMinSpheresPerCulledCell = 32.0;
 // Cells are tested against the pyramid's finest level at most this many texels wide and
-// high (640 × 360 at 1280 × 720): coarser levels keep the farthest of a rough front over
-// too many pixels and prove too few cells hidden.
+// high (its level 0, 640 × 360, at 1280 × 720): coarser levels keep the farthest of a rough
+// front over too many pixels and prove too few cells hidden.
 constexpr int kCellTestTexels = 1024;
 
 } // namespace
@@ -52,23 +56,19 @@ SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Cor
 SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl, Output output)
     : gl_(gl), output_(output), sphereStream_(gl, sizeof(glm::vec4)),
       colourStream_(gl, sizeof(std::uint32_t)) {
-    const QString vertex = QStringLiteral(":/shaders/sphere.vert");
+    const QString view = QStringLiteral(":/shaders/sphere_view.glsl");
+    const ShaderStage vertex(QStringLiteral(":/shaders/sphere.vert"), {view});
     const ShaderStage fragment(QStringLiteral(":/shaders/sphere.frag"),
-                               {QStringLiteral(":/shaders/lighting.glsl")});
+                               {view, QStringLiteral(":/shaders/lighting.glsl")});
     program_ = buildShaderProgram(vertex, fragment,
                                   output == Output::CoverageOfDrawn
                                       ? QStringList{QStringLiteral("UNLIT_COVERAGE")}
                                       : QStringList{});
     uniforms_ = lookUpUniforms(gl_, program_->programId());
-    occluderProgram_ = buildShaderProgram(vertex, fragment, {QStringLiteral("OCCLUDER_DEPTH")});
+    occluderProgram_ =
+        buildComputeProgram({QStringLiteral(":/shaders/occluderdepth.comp"), {view}});
     occluderUniforms_ = lookUpUniforms(gl_, occluderProgram_->programId());
-
-    cellBoxProgram_ = buildShaderProgram(QStringLiteral(":/shaders/cellbox.vert"),
-                                         QStringLiteral(":/shaders/cellbox.frag"));
-    const GLuint boxId = cellBoxProgram_->programId();
-    cellBoxUniforms_ = {gl_.glGetUniformLocation(boxId, "modelViewProjection"),
-                        gl_.glGetUniformLocation(boxId, "low"),
-                        gl_.glGetUniformLocation(boxId, "high")};
+    gl_.glCreateBuffers(1, &occluderCellBuffer_);
 
     GLfloat range[2] = {1.0f, 1.0f};
     gl_.glGetFloatv(GL_POINT_SIZE_RANGE, range);
@@ -92,8 +92,7 @@ SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl, Output output)
 }
 
 SphereRenderer::~SphereRenderer() {
-    if (!boxQueries_.empty())
-        gl_.glDeleteQueries(static_cast<GLsizei>(boxQueries_.size()), boxQueries_.data());
+    gl_.glDeleteBuffers(1, &occluderCellBuffer_);
     gl_.glDeleteQueries(1, &shadedQuery_);
     if (!queries_.empty())
         gl_.glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
@@ -180,9 +179,8 @@ bool SphereRenderer::mayExceedPointSize(const Camera& camera, const glm::dvec3& 
 
 void SphereRenderer::setSampleUniforms() {
     // The bound framebuffer decides: QOpenGLWidget's is multisampled when the surface
-    // format asks for samples. Occluders cover the samples the view's spheres cover.
+    // format asks for samples.
     const FramebufferSamples samples = framebufferSamples(gl_);
-    sampleCount_ = samples.count;
     for (const auto& [program, uniforms] :
          {std::pair{program_->programId(), uniforms_},
           std::pair{occluderProgram_->programId(), occluderUniforms_}}) {
@@ -267,7 +265,6 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
     const bool cull = culling_ && cells_.cells().size() > 1 && n == cells_.order().size() &&
                       detailFraction_ * double(kSpheresPerCell) >= kMinSpheresPerCulledCell;
     if (cull) {
-        setViewUniforms(occluderProgram_->programId(), occluderUniforms_, camera, offset, quads);
         drawCulled(camera, offset, quads);
     } else {
         gl_.glUseProgram(program_->programId());
@@ -331,48 +328,30 @@ void SphereRenderer::drawCells(std::span<const std::uint32_t> cells, bool quads,
     }
 }
 
-std::vector<std::uint32_t> SphereRenderer::queryBoxes(const Camera& camera,
-                                                      const glm::dvec3& offset,
-                                                      std::span<const std::uint32_t> cells) {
+void SphereRenderer::buildOccluderPyramid(const Camera& camera, const glm::dvec3& offset,
+                                          std::span<const std::uint32_t> cells) {
     const std::vector<SphereCells::Cell>& all = cells_.cells();
-    if (boxQueries_.size() < cells.size()) {
-        const std::size_t had = boxQueries_.size();
-        boxQueries_.resize(cells.size());
-        gl_.glGenQueries(static_cast<GLsizei>(boxQueries_.size() - had), boxQueries_.data() + had);
+    std::vector<glm::uvec2> spheres; // first and count of each cell, one work group each
+    spheres.reserve(cells.size());
+    for (const std::uint32_t c : cells)
+        spheres.emplace_back(all[c].first, drawnOf(all[c].count));
+    const PixelRect rendered = camera.renderedRect();
+    if (!pyramid_)
+        pyramid_ = std::make_unique<DepthPyramid>(gl_);
+    pyramid_->beginOccluders(rendered.width, rendered.height, kOccluderDepthImage);
+    if (!spheres.empty()) {
+        gl_.glNamedBufferData(occluderCellBuffer_, GLsizeiptr(spheres.size() * sizeof(glm::uvec2)),
+                              spheres.data(), GL_STREAM_DRAW);
+        const GLuint id = occluderProgram_->programId();
+        setViewUniforms(id, occluderUniforms_, camera, offset, false);
+        sphereStream_.bindStorage(kOccluderSpheres);
+        gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kOccluderCells, occluderCellBuffer_);
+        gl_.glUseProgram(id);
+        gl_.glDispatchCompute(GLuint(spheres.size()), 1, 1);
+        gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kOccluderSpheres, 0);
+        gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kOccluderCells, 0);
     }
-    const glm::mat4 mvp(camera.projectionMatrix() * camera.viewMatrix() *
-                        glm::translate(glm::dmat4(1.0), offset));
-    const GLuint boxId = cellBoxProgram_->programId();
-    gl_.glUseProgram(boxId);
-    gl_.glProgramUniformMatrix4fv(boxId, cellBoxUniforms_.modelViewProjection, 1, GL_FALSE,
-                                  glm::value_ptr(mvp));
-    gl_.glDepthMask(GL_FALSE);
-    gl_.glDepthFunc(GL_LEQUAL); // a box face may touch an occluder: still counts as seen
-    // Only the faces towards the eye (wound counter-clockwise seen from outside): the back
-    // faces lie behind them and cannot pass where the front ones fail.
-    gl_.glEnable(GL_CULL_FACE);
-    gl_.glCullFace(GL_BACK);
-    gl_.glFrontFace(GL_CCW);
-    gl_.glBindVertexArray(pointArray_); // any VAO: the box shader reads no attributes
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-        const SphereCells::Cell& cell = all[cells[k]];
-        gl_.glProgramUniform3fv(boxId, cellBoxUniforms_.low, 1, glm::value_ptr(cell.low));
-        gl_.glProgramUniform3fv(boxId, cellBoxUniforms_.high, 1, glm::value_ptr(cell.high));
-        gl_.glBeginQuery(GL_ANY_SAMPLES_PASSED, boxQueries_[k]);
-        gl_.glDrawArrays(GL_TRIANGLES, 0, 36);
-        gl_.glEndQuery(GL_ANY_SAMPLES_PASSED);
-    }
-    gl_.glDisable(GL_CULL_FACE);
-    gl_.glDepthMask(GL_TRUE);
-    gl_.glDepthFunc(GL_LESS);
-    std::vector<std::uint32_t> seen;
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-        GLuint passed = 0;
-        gl_.glGetQueryObjectuiv(boxQueries_[k], GL_QUERY_RESULT, &passed);
-        if (passed != 0)
-            seen.push_back(cells[k]);
-    }
-    return seen;
+    pyramid_->build();
 }
 
 void SphereRenderer::resolveVisibleCells() {
@@ -416,74 +395,51 @@ void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, 
         }
         return f;
     };
-    // Cells in front of the near plane, even in part, are always drawn: their spheres may
-    // be cut open there, and occluders do not stand for what the cut reveals.
+    // Cells reaching in front of the near plane (no footprint) skip the rectangle test, and
+    // are always occluders: of their spheres, those the near plane leaves whole claim what
+    // they cover.
     std::vector<std::optional<Footprint>> footprints;
     footprints.reserve(cells.size());
     for (const SphereCells::Cell& cell : cells) {
         std::optional<Footprint> f = footprint(cell);
         footprints.push_back(f && f->nearestDepth > 0.0 ? f : std::nullopt);
     }
-    // Without cells seen before (the first frame, a new grid, everything out of view) the
-    // nearest quarter of the cells' depth range stands in: on dense data they hide most
-    // of the rest.
+    // Without cells seen before (the first frame, a new grid, everything out of view) every
+    // cell is an occluder: writing occluders costs far less than drawing what a partial
+    // guess would leave unculled.
     const bool cold = std::none_of(cells.begin(), cells.end(), [&](const SphereCells::Cell& c) {
         return visibleCells_[c.id] != 0;
     });
-    const glm::dvec3 eye = camera.eye(), forward = camera.forward();
-    const auto depthOf = [&](const SphereCells::Cell& cell) {
-        return glm::dot(0.5 * glm::dvec3(cell.low + cell.high) + offset - eye, forward);
-    };
-    double seedDepth = -std::numeric_limits<double>::infinity();
-    if (cold) {
-        double nearest = std::numeric_limits<double>::infinity();
-        double farthest = -nearest;
-        for (const SphereCells::Cell& cell : cells) {
-            nearest = std::min(nearest, depthOf(cell));
-            farthest = std::max(farthest, depthOf(cell));
-        }
-        seedDepth = nearest + 0.25 * (farthest - nearest);
-    }
     std::vector<std::uint32_t> occluders;
     std::size_t occluderSpheres = 0;
     for (std::uint32_t c = 0; c < cells.size(); ++c) {
-        if (visibleCells_[cells[c].id] || !footprints[c] || depthOf(cells[c]) <= seedDepth) {
+        if (cold || visibleCells_[cells[c].id] || !footprints[c]) {
             occluders.push_back(c);
             occluderSpheres += drawnOf(cells[c].count);
         }
     }
-    GLint target = 0;
-    gl_.glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
-    GLint viewport[4] = {};
-    gl_.glGetIntegerv(GL_VIEWPORT, viewport);
-    if (!pyramid_)
-        pyramid_ = std::make_unique<DepthPyramid>(gl_);
     std::int64_t since = 0;
     stageMilliseconds(since);
     Statistics::StageTimes& times = statistics_.milliseconds;
 
     // 1. What was seen last frame (or the seed) as occluders, their depth pyramid, and
-    // every cell's box against a coarse level of it.
-    pyramid_->beginOccluders(rendered.width, rendered.height, sampleCount_);
-    gl_.glUseProgram(occluderProgram_->programId());
-    drawCells(occluders, quads, {});
+    // every cell's box rectangle against a fine level of it.
+    buildOccluderPyramid(camera, offset, occluders);
     times.occluders = stageMilliseconds(since);
-    pyramid_->build();
-    const DepthPyramidLevel coarse = pyramid_->readLevel(kCellTestTexels);
-    times.pyramid = stageMilliseconds(since);
+    const DepthPyramidLevel fine = pyramid_->readLevel(kCellTestTexels);
     // The rectangle test is cheap but coarse (a box seen obliquely fills a fraction of its
-    // rectangle, at its nearest depth throughout): what it leaves, the box queries decide.
-    std::vector<std::uint32_t> unproven, candidates;
+    // rectangle, at its nearest depth throughout): what it leaves, the box test decides.
+    std::vector<std::uint32_t> unproven;
     for (std::uint32_t c = 0; c < cells.size(); ++c) {
         visibleCells_[cells[c].id] = 0; // until this frame's queries say otherwise
         const std::optional<Footprint>& f = footprints[c];
-        if (!f)
-            candidates.push_back(c);
-        else if (!coarse.hides(f->low, f->high, f->nearestDepth))
+        if (!f || !fine.hides(f->low, f->high, f->nearestDepth))
             unproven.push_back(c);
     }
-    const std::vector<std::uint32_t> seen = queryBoxes(camera, offset, unproven);
-    candidates.insert(candidates.end(), seen.begin(), seen.end());
+    if (!boxTest_)
+        boxTest_ = std::make_unique<CellBoxTest>(gl_);
+    const std::vector<std::uint32_t> candidates =
+        boxTest_->seen(*pyramid_, camera, offset, cells, unproven);
     std::size_t spheres = 0;
     for (const std::uint32_t c : candidates)
         spheres += drawnOf(cells[c].count);
@@ -491,8 +447,6 @@ void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, 
 
     // 2. Those cells, sphere by sphere against the pyramid, each in an occlusion query
     // that tells the next frame which cells showed anything.
-    gl_.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
-    gl_.glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     const GLuint id = program_->programId();
     gl_.glUseProgram(id);
     gl_.glProgramUniform1i(id, uniforms_.hzbTest, 1);

@@ -6,15 +6,17 @@
 // current 4.5 core context in every call, including the destructor; GUI thread.
 //
 // With occlusion culling on (DESIGN.md §4) the spheres are binned into grid cells and each
-// frame goes in two stages. (1) The cells that showed anything in the previous frame are
-// drawn as depth-only occluders into a private target with the view's samples, a
-// max-depth pyramid is built from it, and every cell's box is tested against a fine level
-// of the pyramid on the CPU, then, where that cannot prove it hidden, by an occlusion
-// query. (2) The cells not proven hidden are drawn, each sphere first tested against the
-// pyramid in the vertex shader and each cell inside an occlusion query whose result picks
-// the next frame's occluders. Occluders cover exactly what the spheres they stand for
-// cover, at the same depth, so the image is the same as without culling.
+// frame goes in two stages. (1) The spheres of the cells that showed anything in the
+// previous frame are written as occluders into a half-resolution max-depth pyramid by a
+// compute shader (shaders/occluderdepth.comp), and every cell's box is tested against a
+// fine level of the pyramid on the CPU, then, where that cannot prove it hidden, traced
+// through level 0 on the GPU (CellBoxTest). (2) The cells not proven hidden are drawn, each
+// sphere first tested against the pyramid in the vertex shader and each cell inside an
+// occlusion query whose result picks the next frame's occluders. An occluder claims only
+// what the sphere it stands for covers when drawn, no nearer than it is drawn there, so the
+// image is the same as without culling.
 
+#include "views/render/CellBoxTest.h"
 #include "views/render/DepthCueing.h"
 #include "views/render/DepthPyramid.h"
 #include "views/render/OcclusionTexture.h"
@@ -80,12 +82,13 @@ public:
         std::size_t cells = 0;           // non-empty grid cells (1 without culling)
         std::size_t cellsDrawn = 0;      // of them drawn
         std::size_t spheresDrawn = 0;    // sent to the shading pass
-        std::size_t occluderSpheres = 0; // drawn as occluders (culling only)
+        std::size_t occluderSpheres = 0; // written as occluders (culling only)
         // Of spheresDrawn, those that passed the pyramid and the view's bounds; counted only
         // when stages are timed (a pipeline statistics query).
         std::optional<std::size_t> spheresShaded;
         // Milliseconds per stage, when timed: occluders, depth pyramid (with the read
-        // back of its coarse level), cell tests, shading pass (the whole draw without culling).
+        // back of the level the cells are tested on), cell tests, shading pass (the whole
+        // draw without culling).
         struct StageTimes {
             double occluders = 0.0, pyramid = 0.0, cells = 0.0, shading = 0.0;
         } milliseconds;
@@ -114,9 +117,9 @@ private:
     void drawCells(std::span<const std::uint32_t> cells, bool quads,
                    std::span<const GLuint> queries);
     void drawCulled(const Camera& camera, const glm::dvec3& offset, bool quads);
-    // Of `cells`, those whose box shows a sample against the bound depth (occlusion queries).
-    std::vector<std::uint32_t> queryBoxes(const Camera& camera, const glm::dvec3& offset,
-                                          std::span<const std::uint32_t> cells);
+    // The spheres of `cells` into the pyramid's level 0 (stage 1), then the pyramid.
+    void buildOccluderPyramid(const Camera& camera, const glm::dvec3& offset,
+                              std::span<const std::uint32_t> cells);
     // The last culled draw's query results into visibleCells_.
     void resolveVisibleCells();
     // Milliseconds since `since` after the GPU finished, when timing stages; 0 otherwise.
@@ -130,15 +133,15 @@ private:
     QOpenGLFunctions_4_5_Core& gl_;
     Output output_;
     std::unique_ptr<QOpenGLShaderProgram> program_;
-    std::unique_ptr<QOpenGLShaderProgram> occluderProgram_; // variant OCCLUDER_DEPTH
-    std::unique_ptr<QOpenGLShaderProgram> cellBoxProgram_;
+    std::unique_ptr<QOpenGLShaderProgram> occluderProgram_; // shaders/occluderdepth.comp
+    GLuint occluderCellBuffer_ = 0;         // first sphere and count of each occluder cell
     std::unique_ptr<DepthPyramid> pyramid_; // made on the first culled draw
+    std::unique_ptr<CellBoxTest> boxTest_;  // likewise
     StreamingBuffer sphereStream_;          // in cells_.order()
     StreamingBuffer colourStream_;          // the same order once the counts agree
     GLuint pointArray_ = 0;                 // one vertex per sphere
     GLuint quadArray_ = 0;                  // one instance per sphere
     float maxPointSize_ = 1.0f;
-    int sampleCount_ = 0; // of the framebuffer drawn into, as of the last draw()
 
     const OcclusionTexture* occlusion_ = nullptr;
 
@@ -149,7 +152,6 @@ private:
     SphereCells cells_;              // the spheres in the buffer are in cells_.order()
     std::vector<char> visibleCells_; // per grid cell (Cell::id), seen in the previous frame
     std::vector<GLuint> queries_;    // occlusion queries, one per cell drawn
-    std::vector<GLuint> boxQueries_; // occlusion queries of cell boxes
     std::vector<std::uint32_t> queriedCells_; // grid cell of queries_[k], until resolved
     GLuint shadedQuery_ = 0;                  // primitives the clipper passes, when timing
     std::vector<std::uint32_t> colours_;      // as given, in the caller's sphere order
@@ -157,10 +159,7 @@ private:
     Statistics statistics_;
 
     Uniforms uniforms_{};
-    Uniforms occluderUniforms_{};
-    struct CellBoxUniforms {
-        GLint modelViewProjection, low, high;
-    } cellBoxUniforms_{};
+    Uniforms occluderUniforms_{}; // those of them the compute shader has
 };
 
 } // namespace coalesce::views::render

@@ -10,6 +10,9 @@ namespace {
 
 constexpr GLbitfield kMapping = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
 constexpr GLuint64 kWaitNanoseconds = 100'000'000; // per try; a frame never takes this long
+// Regions start at multiples of this many bytes, so that each can be bound as a shader
+// storage buffer: GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT is at most 256 by the spec.
+constexpr std::size_t kRegionAlignment = 256;
 
 } // namespace
 
@@ -41,7 +44,9 @@ void StreamingBuffer::reallocate(std::size_t capacity) {
         gl_.glUnmapNamedBuffer(buffer_);
         gl_.glDeleteBuffers(1, &buffer_);
     }
-    capacity_ = capacity;
+    const std::size_t alignedBytes =
+        (capacity * elementBytes_ + kRegionAlignment - 1) / kRegionAlignment * kRegionAlignment;
+    capacity_ = alignedBytes / elementBytes_;
     const auto bytes = GLsizeiptr(kRegions * capacity_ * elementBytes_);
     gl_.glCreateBuffers(1, &buffer_);
     gl_.glNamedBufferStorage(buffer_, bytes, nullptr, kMapping);
@@ -78,6 +83,12 @@ void StreamingBuffer::commit(std::span<const GLuint> vertexArrays, GLuint bindin
     for (const GLuint vao : vertexArrays)
         gl_.glVertexArrayVertexBuffer(vao, binding, buffer_, regionOffset(current_),
                                       GLsizei(elementBytes_));
+}
+
+void StreamingBuffer::bindStorage(GLuint binding) const {
+    if (current_ >= 0 && count_ > 0)
+        gl_.glBindBufferRange(GL_SHADER_STORAGE_BUFFER, binding, buffer_, regionOffset(current_),
+                              GLsizeiptr(count_ * elementBytes_));
 }
 
 void StreamingBuffer::fence() {

@@ -15,6 +15,7 @@ namespace coalesce::views::render {
 
 class StreamingBuffer {
 public:
+    // `elementBytes` divides 256 (see kRegionAlignment).
     StreamingBuffer(QOpenGLFunctions_4_5_Core& gl, std::size_t elementBytes);
     ~StreamingBuffer();
     StreamingBuffer(const StreamingBuffer&) = delete;
@@ -25,6 +26,8 @@ public:
     // `binding` with the element size as stride.
     void* beginWrite(std::size_t count);
     void commit(std::span<const GLuint> vertexArrays, GLuint binding);
+    // The committed region as shader storage buffer `binding`, for compute shaders.
+    void bindStorage(GLuint binding) const;
     // After the draws of a frame: the committed region is in use until the GPU passes here.
     void fence();
 

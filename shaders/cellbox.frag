@@ -1,4 +1,0 @@
-#version 450 core
-// Occlusion queries count samples passing the depth test; there is no colour to write.
-
-void main() {}
