@@ -40,10 +40,16 @@ constexpr const char* kUsage =
     "  frame; each frame ends with glFinish; --image saves the last one. --culling on draws\n"
     "  with occlusion culling, --ao with ambient occlusion (the view's default settings).\n"
     "  --budget draws every frame as the view does while it moves: at the level of detail\n"
-    "  that aims at MS milliseconds (pixel_scale and sphere_fraction report the last one).\n"
+    "  that aims at MS milliseconds (pixel_scale and sphere_fraction report the last one),\n"
+    "  timed after 10 more untimed frames in which the level of detail settles, as it has\n"
+    "  in the view after the first moments of the first drag.\n"
     "  Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
 
 enum class Scene { Random, Crystal };
+
+// With a frame budget: the level of detail starts at full quality and falls by at most a
+// factor of 4 a frame (DetailController), so it takes a few frames to settle.
+constexpr int kSettlingFrames = 10;
 
 struct BenchOptions {
     std::size_t spheres = 0;
@@ -220,6 +226,11 @@ int benchRender(const BenchOptions& options) {
     };
     drawFrame(); // upload and shader compilation land here, as ParaView's warm-up render
     const double firstMs = milliseconds(Clock::now() - start);
+    if (controller.enabled())
+        for (int f = 0; f < kSettlingFrames; ++f) {
+            camera.orbit(std::numbers::pi / 180.0, 0.0);
+            drawFrame();
+        }
     std::vector<double> frameMs;
     for (int f = 0; f < options.frames; ++f) {
         camera.orbit(std::numbers::pi / 180.0, 0.0);

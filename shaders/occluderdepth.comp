@@ -16,8 +16,10 @@ layout(std430, binding = 0) readonly buffer Spheres {
     vec4 centreRadius[]; // as the sphere vertices: relative to the data offset, w radius
 };
 layout(std430, binding = 1) readonly buffer Cells {
-    uvec2 cellSpheres[]; // per work group: first sphere, count
+    uvec4 cells[]; // first sphere, count, invocation of the first, unused; by invocation
 };
+uniform uint cellCount;
+uniform uint sphereCount; // invocations that have a sphere
 // Window depth in [0, 1] as float bits (their order as unsigned integers is the same).
 layout(r32ui, binding = 0) coherent uniform uimage2D occluderDepth;
 
@@ -81,7 +83,17 @@ void claimPixels(vec4 sphere) {
 }
 
 void main() {
-    uvec2 cell = cellSpheres[gl_WorkGroupID.x];
-    for (uint k = gl_LocalInvocationID.x; k < cell.y; k += gl_WorkGroupSize.x)
-        claimPixels(centreRadius[cell.x + k]);
+    uint invocation = gl_GlobalInvocationID.x;
+    if (invocation >= sphereCount)
+        return;
+    // The last cell whose first invocation is not past this one.
+    uint low = 0, high = cellCount - 1;
+    while (low < high) {
+        uint middle = (low + high + 1) / 2;
+        if (cells[middle].z <= invocation)
+            low = middle;
+        else
+            high = middle - 1;
+    }
+    claimPixels(centreRadius[cells[low].x + invocation - cells[low].z]);
 }

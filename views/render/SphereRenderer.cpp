@@ -24,15 +24,14 @@ constexpr GLuint kPyramidUnit = 0; // sphere.vert's hzb sampler binding
 constexpr GLuint kOccluderSpheres = 0;
 constexpr GLuint kOccluderCells = 1;
 constexpr GLuint kOccluderDepthImage = 0;
+constexpr GLuint kOccluderGroupSize = 64;
 // Culling cells: measured on 10^6 random spheres in a cube (llvmpipe), 256 spheres and at
 // most 24 cells per axis drew the fewest spheres for the least query cost (512 / 16 and
 // 128 / 32 were 1-20 % slower, finer grids far slower: a query costs about a box of work).
 constexpr std::size_t kSpheresPerCell = 256;
 constexpr int kMaxCellsPerAxis = 24;
-// Below this many drawn spheres per cell on average, culling costs more than it saves.
-constexpr double kMinSpheresPerCulledCell = 32.0;
 // Cells are tested against the pyramid's finest level at most this many texels wide and
-// high (its level 0, 640 × 360, at 1280 × 720): coarser levels keep the farthest of a rough
+// high (level 1, 640 × 360, at 1280 × 720): coarser levels keep the farthest of a rough
 // front over too many pixels and prove too few cells hidden.
 constexpr int kCellTestTexels = 1024;
 
@@ -68,6 +67,8 @@ SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl, Output output)
     occluderProgram_ =
         buildComputeProgram({QStringLiteral(":/shaders/occluderdepth.comp"), {view}});
     occluderUniforms_ = lookUpUniforms(gl_, occluderProgram_->programId());
+    occluderCellCount_ = gl_.glGetUniformLocation(occluderProgram_->programId(), "cellCount");
+    occluderSphereCount_ = gl_.glGetUniformLocation(occluderProgram_->programId(), "sphereCount");
     gl_.glCreateBuffers(1, &occluderCellBuffer_);
 
     GLfloat range[2] = {1.0f, 1.0f};
@@ -94,8 +95,6 @@ SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl, Output output)
 SphereRenderer::~SphereRenderer() {
     gl_.glDeleteBuffers(1, &occluderCellBuffer_);
     gl_.glDeleteQueries(1, &shadedQuery_);
-    if (!queries_.empty())
-        gl_.glDeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
     const GLuint arrays[2] = {pointArray_, quadArray_};
     gl_.glDeleteVertexArrays(2, arrays);
 }
@@ -106,10 +105,8 @@ void SphereRenderer::setSpheres(std::span<const glm::vec4> centreRadius) {
     // Cells keep what was seen of them while the grid stays (playback, small motions).
     const std::size_t gridCells =
         std::size_t(cells_.dimensions().x) * cells_.dimensions().y * cells_.dimensions().z;
-    if (cells_.dimensions() != dimensions || visibleCells_.size() != gridCells) {
-        resolveVisibleCells(); // the queries must end before they are reused
+    if (cells_.dimensions() != dimensions || visibleCells_.size() != gridCells)
         visibleCells_.assign(gridCells, 0);
-    }
     // Written in cell order straight into the mapped buffer.
     auto* ordered = static_cast<glm::vec4*>(sphereStream_.beginWrite(centreRadius.size()));
     for (std::size_t k = 0; k < centreRadius.size(); ++k)
@@ -260,10 +257,9 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
     gl_.glEnable(GL_PROGRAM_POINT_SIZE);
     std::int64_t since = 0;
     stageMilliseconds(since);
-    // A sparse subsample (level of detail) is cheaper drawn whole: culling costs a draw
-    // and a query per cell, whatever the cell holds.
-    const bool cull = culling_ && cells_.cells().size() > 1 && n == cells_.order().size() &&
-                      detailFraction_ * double(kSpheresPerCell) >= kMinSpheresPerCulledCell;
+    // Sparse subsamples (level of detail) too: their spheres grow to keep the density, so
+    // as many layers of them overlap, and culling still spares most of their fragments.
+    const bool cull = culling_ && cells_.cells().size() > 1 && n == cells_.order().size();
     if (cull) {
         drawCulled(camera, offset, quads);
     } else {
@@ -274,7 +270,7 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
         if (subsample) {
             std::vector<std::uint32_t> all(cells_.cells().size());
             std::iota(all.begin(), all.end(), 0u);
-            drawCells(all, quads, {});
+            drawCells(all, quads);
             statistics_.spheresDrawn = 0;
             for (const SphereCells::Cell& cell : cells_.cells())
                 statistics_.spheresDrawn += drawnOf(cell.count);
@@ -296,75 +292,64 @@ void SphereRenderer::draw(const Camera& camera, const glm::dvec3& offset) {
     gl_.glUseProgram(0);
 }
 
-void SphereRenderer::drawCells(std::span<const std::uint32_t> cells, bool quads,
-                               std::span<const GLuint> queries) {
+void SphereRenderer::drawCells(std::span<const std::uint32_t> cells, bool quads) {
     if (cells.empty())
         return;
     const std::vector<SphereCells::Cell>& all = cells_.cells();
     gl_.glBindVertexArray(quads ? quadArray_ : pointArray_);
-    if (!quads && queries.empty()) {
-        std::vector<GLint> firsts;
-        std::vector<GLsizei> counts;
-        for (const std::uint32_t c : cells) {
-            firsts.push_back(static_cast<GLint>(all[c].first));
-            counts.push_back(static_cast<GLsizei>(drawnOf(all[c].count)));
-        }
-        gl_.glMultiDrawArrays(GL_POINTS, firsts.data(), counts.data(),
-                              static_cast<GLsizei>(cells.size()));
+    if (quads) {
+        for (const std::uint32_t c : cells)
+            gl_.glDrawArraysInstancedBaseInstance(
+                GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(drawnOf(all[c].count)), all[c].first);
         return;
     }
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-        const SphereCells::Cell& cell = all[cells[k]];
-        if (!queries.empty())
-            gl_.glBeginQuery(GL_ANY_SAMPLES_PASSED, queries[k]);
-        if (quads)
-            gl_.glDrawArraysInstancedBaseInstance(
-                GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(drawnOf(cell.count)), cell.first);
-        else
-            gl_.glDrawArrays(GL_POINTS, static_cast<GLint>(cell.first),
-                             static_cast<GLsizei>(drawnOf(cell.count)));
-        if (!queries.empty())
-            gl_.glEndQuery(GL_ANY_SAMPLES_PASSED);
+    std::vector<GLint> firsts;
+    std::vector<GLsizei> counts;
+    firsts.reserve(cells.size());
+    counts.reserve(cells.size());
+    for (const std::uint32_t c : cells) {
+        firsts.push_back(static_cast<GLint>(all[c].first));
+        counts.push_back(static_cast<GLsizei>(drawnOf(all[c].count)));
     }
+    gl_.glMultiDrawArrays(GL_POINTS, firsts.data(), counts.data(),
+                          static_cast<GLsizei>(cells.size()));
 }
 
 void SphereRenderer::buildOccluderPyramid(const Camera& camera, const glm::dvec3& offset,
                                           std::span<const std::uint32_t> cells) {
     const std::vector<SphereCells::Cell>& all = cells_.cells();
-    std::vector<glm::uvec2> spheres; // first and count of each cell, one work group each
+    // Per cell its first sphere, their count and the invocation of the first: one per
+    // sphere, whatever the cells hold (a sparse subsample has one or two per cell).
+    std::vector<glm::uvec4> spheres;
     spheres.reserve(cells.size());
-    for (const std::uint32_t c : cells)
-        spheres.emplace_back(all[c].first, drawnOf(all[c].count));
+    std::uint32_t invocations = 0;
+    for (const std::uint32_t c : cells) {
+        const std::uint32_t count = drawnOf(all[c].count);
+        spheres.emplace_back(all[c].first, count, invocations, 0u);
+        invocations += count;
+    }
     const PixelRect rendered = camera.renderedRect();
     if (!pyramid_)
         pyramid_ = std::make_unique<DepthPyramid>(gl_);
     pyramid_->beginOccluders(rendered.width, rendered.height, kOccluderDepthImage);
     if (!spheres.empty()) {
-        gl_.glNamedBufferData(occluderCellBuffer_, GLsizeiptr(spheres.size() * sizeof(glm::uvec2)),
+        gl_.glNamedBufferData(occluderCellBuffer_, GLsizeiptr(spheres.size() * sizeof(glm::uvec4)),
                               spheres.data(), GL_STREAM_DRAW);
         const GLuint id = occluderProgram_->programId();
         setViewUniforms(id, occluderUniforms_, camera, offset, false);
         sphereStream_.bindStorage(kOccluderSpheres);
         gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kOccluderCells, occluderCellBuffer_);
         gl_.glUseProgram(id);
-        gl_.glDispatchCompute(GLuint(spheres.size()), 1, 1);
+        gl_.glProgramUniform1ui(id, occluderCellCount_, GLuint(spheres.size()));
+        gl_.glProgramUniform1ui(id, occluderSphereCount_, invocations);
+        gl_.glDispatchCompute((invocations + kOccluderGroupSize - 1) / kOccluderGroupSize, 1, 1);
         gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kOccluderSpheres, 0);
         gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kOccluderCells, 0);
     }
     pyramid_->build();
 }
 
-void SphereRenderer::resolveVisibleCells() {
-    for (std::size_t k = 0; k < queriedCells_.size(); ++k) {
-        GLuint passed = 0;
-        gl_.glGetQueryObjectuiv(queries_[k], GL_QUERY_RESULT, &passed);
-        visibleCells_[queriedCells_[k]] = passed != 0;
-    }
-    queriedCells_.clear();
-}
-
 void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, bool quads) {
-    resolveVisibleCells();
     const std::vector<SphereCells::Cell>& cells = cells_.cells();
     const glm::dmat4 modelViewProjection =
         camera.projectionMatrix() * camera.viewMatrix() * glm::translate(glm::dmat4(1.0), offset);
@@ -431,7 +416,7 @@ void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, 
     // rectangle, at its nearest depth throughout): what it leaves, the box test decides.
     std::vector<std::uint32_t> unproven;
     for (std::uint32_t c = 0; c < cells.size(); ++c) {
-        visibleCells_[cells[c].id] = 0; // until this frame's queries say otherwise
+        visibleCells_[cells[c].id] = 0; // until this frame's tests say otherwise
         const std::optional<Footprint>& f = footprints[c];
         if (!f || !fine.hides(f->low, f->high, f->nearestDepth))
             unproven.push_back(c);
@@ -440,27 +425,23 @@ void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, 
         boxTest_ = std::make_unique<CellBoxTest>(gl_);
     const std::vector<std::uint32_t> candidates =
         boxTest_->seen(*pyramid_, camera, offset, cells, unproven);
+    // The cells not proven hidden are the next frame's occluders: they hold everything that
+    // shows, and hidden ones among them claim only what lies behind the front anyway.
     std::size_t spheres = 0;
-    for (const std::uint32_t c : candidates)
+    for (const std::uint32_t c : candidates) {
         spheres += drawnOf(cells[c].count);
+        visibleCells_[cells[c].id] = 1;
+    }
     times.cells = stageMilliseconds(since);
 
-    // 2. Those cells, sphere by sphere against the pyramid, each in an occlusion query
-    // that tells the next frame which cells showed anything.
+    // 2. Those cells, sphere by sphere against the pyramid.
     const GLuint id = program_->programId();
     gl_.glUseProgram(id);
     gl_.glProgramUniform1i(id, uniforms_.hzbTest, 1);
     gl_.glBindTextureUnit(kPyramidUnit, pyramid_->pyramidTexture());
-    if (queries_.size() < candidates.size()) {
-        const std::size_t had = queries_.size();
-        queries_.resize(candidates.size());
-        gl_.glGenQueries(static_cast<GLsizei>(queries_.size() - had), queries_.data() + had);
-    }
     beginCountingShaded();
-    drawCells(candidates, quads, std::span(queries_).first(candidates.size()));
+    drawCells(candidates, quads);
     endCountingShaded(quads);
-    for (const std::uint32_t c : candidates)
-        queriedCells_.push_back(cells[c].id);
     gl_.glBindTextureUnit(kPyramidUnit, 0);
     gl_.glProgramUniform1i(id, uniforms_.hzbTest, 0);
     times.shading = stageMilliseconds(since);

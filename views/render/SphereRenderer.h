@@ -112,16 +112,12 @@ private:
     void setViewUniforms(GLuint program, const Uniforms& uniforms, const Camera& camera,
                          const glm::dvec3& offset, bool quads);
     void setSampleUniforms();
-    // The spheres of `cells` (indices into cells_.cells()), with a sphere program bound;
-    // each cell inside an occlusion query of `queries` (same length) unless that is empty.
-    void drawCells(std::span<const std::uint32_t> cells, bool quads,
-                   std::span<const GLuint> queries);
+    // The spheres of `cells` (indices into cells_.cells()), with a sphere program bound.
+    void drawCells(std::span<const std::uint32_t> cells, bool quads);
     void drawCulled(const Camera& camera, const glm::dvec3& offset, bool quads);
     // The spheres of `cells` into the pyramid's level 0 (stage 1), then the pyramid.
     void buildOccluderPyramid(const Camera& camera, const glm::dvec3& offset,
                               std::span<const std::uint32_t> cells);
-    // The last culled draw's query results into visibleCells_.
-    void resolveVisibleCells();
     // Milliseconds since `since` after the GPU finished, when timing stages; 0 otherwise.
     double stageMilliseconds(std::int64_t& since);
     void uploadColours();
@@ -134,7 +130,7 @@ private:
     Output output_;
     std::unique_ptr<QOpenGLShaderProgram> program_;
     std::unique_ptr<QOpenGLShaderProgram> occluderProgram_; // shaders/occluderdepth.comp
-    GLuint occluderCellBuffer_ = 0;         // first sphere and count of each occluder cell
+    GLuint occluderCellBuffer_ = 0;         // per occluder cell: first sphere, count, invocation
     std::unique_ptr<DepthPyramid> pyramid_; // made on the first culled draw
     std::unique_ptr<CellBoxTest> boxTest_;  // likewise
     StreamingBuffer sphereStream_;          // in cells_.order()
@@ -149,17 +145,17 @@ private:
     DepthCueing depthCueing_;
     bool culling_ = false;
     bool timeStages_ = false;
-    SphereCells cells_;              // the spheres in the buffer are in cells_.order()
-    std::vector<char> visibleCells_; // per grid cell (Cell::id), seen in the previous frame
-    std::vector<GLuint> queries_;    // occlusion queries, one per cell drawn
-    std::vector<std::uint32_t> queriedCells_; // grid cell of queries_[k], until resolved
-    GLuint shadedQuery_ = 0;                  // primitives the clipper passes, when timing
-    std::vector<std::uint32_t> colours_;      // as given, in the caller's sphere order
+    SphereCells cells_; // the spheres in the buffer are in cells_.order()
+    // Per grid cell (Cell::id): not proven hidden in the previous frame.
+    std::vector<char> visibleCells_;
+    GLuint shadedQuery_ = 0;             // primitives the clipper passes, when timing
+    std::vector<std::uint32_t> colours_; // as given, in the caller's sphere order
 
     Statistics statistics_;
 
     Uniforms uniforms_{};
     Uniforms occluderUniforms_{}; // those of them the compute shader has
+    GLint occluderCellCount_ = -1, occluderSphereCount_ = -1;
 };
 
 } // namespace coalesce::views::render
