@@ -6,15 +6,15 @@
 // current 4.5 core context in every call, including the destructor; GUI thread.
 //
 // With occlusion culling on (DESIGN.md §4) the spheres are binned into grid cells and each
-// frame goes in two stages. (1) The spheres of the cells that showed anything in the
-// previous frame are written as occluders into a half-resolution max-depth pyramid by a
-// compute shader (shaders/occluderdepth.comp), and every cell's box is tested against a
-// fine level of the pyramid on the CPU, then, where that cannot prove it hidden, traced
+// frame goes in two stages. (1) The spheres of the cells not proven hidden in the previous
+// frame (all cells after a cold start) are written as occluders into a max-depth pyramid
+// by a compute shader (shaders/occluderdepth.comp), and every cell's box is tested against
+// a fine level of the pyramid on the CPU, then, where that cannot prove it hidden, traced
 // through level 0 on the GPU (CellBoxTest). (2) The cells not proven hidden are drawn, each
-// sphere first tested against the pyramid in the vertex shader and each cell inside an
-// occlusion query whose result picks the next frame's occluders. An occluder claims only
-// what the sphere it stands for covers when drawn, no nearer than it is drawn there, so the
-// image is the same as without culling.
+// sphere first tested against the pyramid in the vertex shader; they are the next frame's
+// occluders. An occluder claims only the pixels whose samples the sphere it stands for
+// covers when drawn, no nearer than it is drawn there, so the image is the same as without
+// culling.
 
 #include "views/render/CellBoxTest.h"
 #include "views/render/DepthCueing.h"
