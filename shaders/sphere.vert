@@ -34,7 +34,9 @@ bool hiddenByPyramid(vec2 lo, vec2 hi, float nearestDepth) {
     vec2 extent = pixelHi - pixelLo;
     int top = textureQueryLevels(hzb) - 1;
     int level = clamp(int(ceil(log2(max(max(extent.x, extent.y), 1.0)))) - 1, 0, top);
-    ivec2 last = textureSize(hzb, level) - 1;
+    // Not textureSize(hzb, level): with levels that differ between the vertices shaded
+    // together, llvmpipe (Mesa 22.3) returns wrong sizes, and culls spheres that show.
+    ivec2 last = max(textureSize(hzb, 0) >> level, ivec2(1)) - 1;
     ivec2 a = clamp(ivec2(floor(pixelLo)) >> level, ivec2(0), last);
     ivec2 b = clamp(ivec2(floor(pixelHi)) >> level, ivec2(0), last);
     for (int y = a.y; y <= b.y; ++y)

@@ -80,6 +80,27 @@ TEST_F(BenchRenderCommand, TheLastFrameShowsTheCubeOfSpheresInTheMiddle) {
     EXPECT_LT(covered, 320 * 180 * 9 / 10);
 }
 
+// Without multisampling occluders claim pixels by their centre ray: the culled image must
+// still be the same, pixel for pixel, as the whole scene drawn, after the camera moved.
+TEST_F(BenchRenderCommand, CullingDrawsTheSameImageWithoutMultisampling) {
+    for (const char* scene : {"random", "crystal"}) {
+        QImage images[2];
+        for (const int culling : {0, 1}) {
+            const QString image = cache.filePath(QStringLiteral("culling%1.png").arg(culling));
+            const tests::ProcessResult r =
+                run({"--spheres", "60000", "--size", "320x180", "--frames", "4", "--scene", scene,
+                     "--culling", culling ? "on" : "off", "--image", image});
+            ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+            if (culling) {
+                EXPECT_LT(lastJsonLine(r.out)["spheres_drawn"].toInt(), 60000 / 2) << scene;
+            }
+            images[culling] = QImage(image);
+        }
+        ASSERT_FALSE(images[0].isNull());
+        EXPECT_EQ(images[0], images[1]) << scene;
+    }
+}
+
 TEST_F(BenchRenderCommand, AmbientOcclusionIsReportedAndDrawn) {
     const QString plain = cache.filePath("plain.png"), occluded = cache.filePath("ao.png");
     ASSERT_EQ(
