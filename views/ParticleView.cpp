@@ -7,6 +7,7 @@
 #include "views/SpherePicking.h"
 #include "views/render/BoxOutlineRenderer.h"
 #include "views/render/GlDebug.h"
+#include "views/render/InstancedGlyphs.h"
 #include "views/render/OffscreenTarget.h"
 #include "views/render/ReducedResolutionTarget.h"
 #include "views/render/SelectionHalo.h"
@@ -793,6 +794,9 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
                            std::to_string(request.height) + " image");
 
     makeCurrent();
+    // As many samples as the widget's framebuffer, bound by makeCurrent(): format() tells the
+    // context's, 0 where Qt multisamples only the widget's framebuffer object.
+    const GLint samples = render::framebufferSamples(*gl_).count;
     int tileSide = std::min(render::OffscreenTarget::maxSide(*gl_), kMaxTileSide);
     if (request.maxTileSide > 0)
         tileSide = std::min(tileSide, request.maxTileSide);
@@ -806,8 +810,8 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
         resetGlState();
         uploadChanges();
         // One target of the first (largest) tile's size serves every tile.
-        render::OffscreenTarget target(*gl_, tiles.front().width, tiles.front().height,
-                                       std::max(format().samples(), 0), request.sixteenBits);
+        render::OffscreenTarget target(*gl_, tiles.front().width, tiles.front().height, samples,
+                                       request.sixteenBits);
         for (const PixelRect& tile : tiles) {
             // A single tile is the whole image: the plain projection, no sub-frustum.
             camera.setTile(tiles.size() > 1 ? std::optional(tile) : std::nullopt);

@@ -870,21 +870,28 @@ private Q_SLOTS:
         QCOMPARE(tiled.format(), QImage::Format_RGBA8888_Premultiplied);
 
         // Sub-frusta give each pixel the same ray up to float rounding, which may change a
-        // colour's last bit (measured: at most 1 of 255 on llvmpipe); 2 is the tolerance.
-        int covered = 0, largest = 0;
+        // colour's last bit (measured: at most 1 of 255 on llvmpipe); 2 is the tolerance. At a
+        // silhouette the 4 samples' rays graze the sphere, and rounding may move an edge
+        // pixel's colour a little more (measured: 4 of 255), in a few pixels.
+        int covered = 0, largest = 0, loud = 0;
         const QRgb background = whole.pixel(0, 0);
         for (int y = 0; y < whole.height(); ++y) {
             const uchar* a = whole.constScanLine(y);
             const uchar* b = tiled.constScanLine(y);
             for (int x = 0; x < whole.width(); ++x) {
+                int difference = 0;
                 for (int c = 0; c < 4; ++c)
-                    largest = std::max(largest, std::abs(a[4 * x + c] - b[4 * x + c]));
+                    difference = std::max(difference, std::abs(a[4 * x + c] - b[4 * x + c]));
+                largest = std::max(largest, difference);
+                loud += difference > 2;
                 covered += whole.pixel(x, y) != background;
             }
         }
         QVERIFY2(covered > whole.width() * whole.height() / 10, "too few spheres to compare");
-        QVERIFY2(largest <= 2,
-                 qPrintable(QStringLiteral("pixels differ by up to %1").arg(largest)));
+        QVERIFY2(largest <= 8 && loud <= whole.width() * whole.height() / 1000,
+                 qPrintable(QStringLiteral("%1 pixels differ by more than 2, up to %2")
+                                .arg(loud)
+                                .arg(largest)));
     }
 
     void anImageOfAnotherSizeKeepsTheFraming() {
