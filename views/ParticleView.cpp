@@ -821,7 +821,7 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
             gl_->glDepthMask(GL_TRUE);
             gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
             drawScene(camera, lineWidth);
-            target.readInto(image, tile);
+            target.readInto(image, tile, tile);
         }
     } catch (...) {
         gl_->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());

@@ -5,6 +5,7 @@
 #include <vector>
 
 using coalesce::views::PixelRect;
+using coalesce::views::render::grownWithin;
 using coalesce::views::render::tileGrid;
 
 namespace {
@@ -45,6 +46,14 @@ TEST(TileGrid, AnOddTileSideIsRoundedDownSoTilesStartOnEvenPixels) {
     }
     for (const int c : coverage(tiles, 100, 50))
         ASSERT_EQ(c, 1);
+}
+
+TEST(TileGrid, AGrownTileTakesTheMarginWhereTheImageHasIt) {
+    EXPECT_EQ(grownWithin({64, 64, 64, 64}, 32, 330, 250), (PixelRect{32, 32, 128, 128}));
+    EXPECT_EQ(grownWithin({0, 0, 64, 64}, 32, 330, 250), (PixelRect{0, 0, 96, 96}));
+    EXPECT_EQ(grownWithin({320, 192, 10, 58}, 32, 330, 250), (PixelRect{288, 160, 42, 90}));
+    EXPECT_EQ(grownWithin({0, 0, 300, 200}, 32, 300, 200), (PixelRect{0, 0, 300, 200}));
+    EXPECT_EQ(grownWithin({10, 20, 30, 40}, 0, 300, 200), (PixelRect{10, 20, 30, 40}));
 }
 
 TEST(TileGrid, SizesBelowOneAreRefused) {

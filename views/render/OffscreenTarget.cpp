@@ -62,16 +62,19 @@ void OffscreenTarget::bind(int width, int height) {
     gl_.glViewport(0, 0, width, height);
 }
 
-void OffscreenTarget::readInto(QImage& image, const PixelRect& placement) {
+void OffscreenTarget::readInto(QImage& image, const PixelRect& placement, const PixelRect& drawn) {
     const int w = placement.width, h = placement.height;
-    gl_.glBlitNamedFramebuffer(drawFramebuffer_, resolveFramebuffer_, 0, 0, w, h, 0, 0, w, h,
-                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    // GL counts rows from the bottom of the bound region.
+    const int x = placement.x - drawn.x;
+    const int y = drawn.y + drawn.height - placement.y - h;
+    gl_.glBlitNamedFramebuffer(drawFramebuffer_, resolveFramebuffer_, x, y, x + w, y + h, x, y,
+                               x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     const std::size_t pixelBytes = sixteenBits_ ? 8 : 4;
     const std::size_t rowBytes = pixelBytes * std::size_t(w);
     std::vector<unsigned char> pixels(rowBytes * std::size_t(h));
     gl_.glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_);
     gl_.glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    gl_.glReadnPixels(0, 0, w, h, GL_RGBA, sixteenBits_ ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE,
+    gl_.glReadnPixels(x, y, w, h, GL_RGBA, sixteenBits_ ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE,
                       static_cast<GLsizei>(pixels.size()), pixels.data());
     gl_.glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer_);
     // GL rows go bottom-up; RGBA8888 and RGBA64 lay out their channels as GL_RGBA does.

@@ -27,9 +27,10 @@ public:
     // Binds the target for drawing, the GL viewport its lower-left width × height pixels
     // (a tile at most the target's size).
     void bind(int width, int height);
-    // Resolves the samples of the bound region and copies it into `image` (rows top-down,
-    // premultiplied alpha, the target's bit depth) at `placement`, whose size is the region's.
-    void readInto(QImage& image, const PixelRect& placement);
+    // The bound region shows `drawn` of the image: resolves the samples of its part `placement`
+    // (within `drawn`) and copies them into `image` there (rows top-down, premultiplied alpha,
+    // the target's bit depth).
+    void readInto(QImage& image, const PixelRect& placement, const PixelRect& drawn);
 
 private:
     void release();

@@ -16,4 +16,10 @@ std::vector<PixelRect> tileGrid(int width, int height, int maxSide) {
     return tiles;
 }
 
+PixelRect grownWithin(const PixelRect& tile, int margin, int width, int height) {
+    const int x = std::max(tile.x - margin, 0), y = std::max(tile.y - margin, 0);
+    return {x, y, std::min(tile.x + tile.width + margin, width) - x,
+            std::min(tile.y + tile.height + margin, height) - y};
+}
+
 } // namespace coalesce::views::render

@@ -14,4 +14,9 @@ namespace coalesce::views::render {
 // std::invalid_argument for sizes below 1 (maxSide below 2).
 std::vector<PixelRect> tileGrid(int width, int height, int maxSide);
 
+// `tile` grown by `margin` pixels on every side, cut to the width × height image: what a tile
+// is drawn with when a pass over the image (FXAA) reads that far around each pixel. An even
+// margin keeps tiles starting on even pixels.
+PixelRect grownWithin(const PixelRect& tile, int margin, int width, int height);
+
 } // namespace coalesce::views::render
