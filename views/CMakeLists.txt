@@ -19,6 +19,7 @@ add_library(coalesce_views STATIC
     render/DepthPyramidLevel.cpp
     render/DetailController.cpp
     render/EllipsoidRenderer.cpp
+    render/FxaaPass.cpp
     render/GlDebug.cpp
     render/InstancedGlyphs.cpp
     render/OcclusionTexture.cpp
@@ -27,6 +28,7 @@ add_library(coalesce_views STATIC
     render/ReducedResolutionTarget.cpp
     render/SelectionHalo.cpp
     render/ShaderProgram.cpp
+    render/SingleSampleTarget.cpp
     render/SphereCells.cpp
     render/SphereRenderer.cpp
     render/StreamingBuffer.cpp
