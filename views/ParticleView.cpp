@@ -6,11 +6,13 @@
 #include "views/ColourLegend.h"
 #include "views/SpherePicking.h"
 #include "views/render/BoxOutlineRenderer.h"
+#include "views/render/FxaaPass.h"
 #include "views/render/GlDebug.h"
 #include "views/render/InstancedGlyphs.h"
 #include "views/render/OffscreenTarget.h"
 #include "views/render/ReducedResolutionTarget.h"
 #include "views/render/SelectionHalo.h"
+#include "views/render/SingleSampleTarget.h"
 #include "views/render/SphereRenderer.h"
 #include "views/render/TileGrid.h"
 
@@ -209,6 +211,11 @@ render::DepthCueing ParticleView::depthCueingFor(const Camera& camera) const {
     cueing.nearDepth = float(std::max(nearest, 0.0));
     cueing.farDepth = float(std::max(farthest, 0.0));
     return cueing;
+}
+
+void ParticleView::setAntiAliasing(AntiAliasing mode) {
+    antiAliasing_ = mode;
+    update();
 }
 
 void ParticleView::setShowAxes(bool show) {
@@ -636,6 +643,7 @@ void ParticleView::initializeGL() {
         occlusion_ = std::make_unique<render::OcclusionTexture>(*gl_);
         spheres_->setAmbientOcclusion(occlusion_.get());
         halo_ = std::make_unique<render::SelectionHalo>(*gl_);
+        fxaa_ = std::make_unique<render::FxaaPass>(*gl_);
     } catch (const model::Error& error) {
         spheres_.reset();
         ellipsoids_.reset();
@@ -643,18 +651,23 @@ void ParticleView::initializeGL() {
         reduced_.reset();
         occlusion_.reset();
         halo_.reset();
+        fxaa_.reset();
         Q_EMIT renderError(QString::fromStdString(error.what()));
     }
     geometryDirty_ = coloursDirty_ = boxDirty_ = ellipsoidsDirty_ = haloDirty_ = true;
 }
 
-void ParticleView::drawSpheres() {
+bool ParticleView::hasRenderers() const {
+    return spheres_ && ellipsoids_ && boxOutline_ && reduced_ && occlusion_ && halo_ && fxaa_;
+}
+
+void ParticleView::drawSpheres(GLuint framebuffer) {
     const bool reduce = moving_ && detail_.enabled();
     lastDetail_ = reduce ? detail_.detail() : render::DetailController::Detail{};
     QElapsedTimer timer;
     timer.start();
     render::drawSpheresAtDetail(*spheres_, *reduced_, camera_, dataOffset_, lastDetail_,
-                                defaultFramebufferObject(), background_);
+                                framebuffer, background_);
     // Frame times need the GPU finished; without a budget to keep, only for the statistics.
     if (reduce || showStatistics_) {
         gl_->glFinish();
@@ -665,6 +678,8 @@ void ParticleView::drawSpheres() {
 }
 
 void ParticleView::releaseGl() {
+    sceneTarget_.reset();
+    fxaa_.reset();
     halo_.reset();
     reduced_.reset();
     spheres_.reset();
@@ -694,19 +709,30 @@ void ParticleView::paintGL() {
         return;
     }
     resetGlState();
-    gl_->glViewport(0, 0, camera_.viewportWidth(), camera_.viewportHeight());
+    const int viewWidth = camera_.viewportWidth(), viewHeight = camera_.viewportHeight();
+    const bool ready = hasRenderers();
+    const GLuint scene =
+        ready ? bindSceneTarget(viewWidth, viewHeight) : defaultFramebufferObject();
+    gl_->glViewport(0, 0, viewWidth, viewHeight);
     gl_->glClearColor(background_.redF(), background_.greenF(), background_.blueF(), 1.0f);
     gl_->glClearDepth(1.0);
     gl_->glDepthMask(GL_TRUE);
     gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (spheres_ && ellipsoids_ && boxOutline_ && reduced_ && occlusion_ && halo_) {
+    if (ready) {
         uploadChanges();
         spheres_->setCulling(occlusionCulling_);
         spheres_->setTimeStages(showStatistics_);
         spheres_->setDepthCueing(depthCueingFor(camera_));
-        drawSpheres();
-        drawOverSpheres(camera_, kBoxLineWidth * static_cast<float>(devicePixelRatioF()),
-                        defaultFramebufferObject());
+        drawSpheres(scene);
+        drawOverSpheres(camera_, kBoxLineWidth * static_cast<float>(devicePixelRatioF()), scene);
+        // Halos and box lines belong to the scene, so FXAA smooths them like the silhouettes;
+        // the QPainter overlays below come after it: Qt anti-aliases their lines and text
+        // itself, and FXAA would only soften the text.
+        if (sceneTarget_) {
+            gl_->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+            fxaa_->draw(sceneTarget_->colour(), viewWidth, viewHeight,
+                        antiAliasing_ == AntiAliasing::Fxaa);
+        }
     }
     if (showAxes_ && frame_ && (drawnCount() > 0 || hasBox())) { // nothing to orient without data
         QPainter painter(this);
@@ -725,6 +751,25 @@ void ParticleView::paintGL() {
         painter.setPen(Qt::white);
         painter.drawText(placed, Qt::AlignCenter, text);
     }
+}
+
+GLuint ParticleView::bindSceneTarget(int width, int height) {
+    if (antiAliasing_ != AntiAliasing::Msaa) {
+        const int w = std::max(width, 1), h = std::max(height, 1);
+        try {
+            if (!sceneTarget_ || sceneTarget_->width() != w || sceneTarget_->height() != h)
+                sceneTarget_ = std::make_unique<render::SingleSampleTarget>(*gl_, w, h, false);
+            sceneTarget_->bind(w, h);
+            return sceneTarget_->framebuffer();
+        } catch (const model::Error& error) {
+            antiAliasing_ = AntiAliasing::Msaa; // reported once, not every frame
+            Q_EMIT renderError(QString::fromStdString(error.what()) +
+                               tr("; multisampling instead"));
+        }
+    }
+    sceneTarget_.reset(); // its memory is not kept while unused
+    gl_->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+    return defaultFramebufferObject();
 }
 
 void ParticleView::resetGlState() {
@@ -780,7 +825,7 @@ void ParticleView::drawOverSpheres(const Camera& camera, float boxLineWidthPixel
 }
 
 QImage ParticleView::renderImage(const ImageRequest& request) {
-    if (!gl_ || !spheres_ || !ellipsoids_ || !boxOutline_ || !occlusion_ || !halo_)
+    if (!gl_ || !hasRenderers())
         throw model::Error("cannot render an image: the 3D view has no working OpenGL 4.5 "
                            "context (not shown yet, or the driver lacks it)");
     if (request.width < 1 || request.height < 1)
@@ -797,10 +842,21 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
     // As many samples as the widget's framebuffer, bound by makeCurrent(): format() tells the
     // context's, 0 where Qt multisamples only the widget's framebuffer object.
     const GLint samples = render::framebufferSamples(*gl_).count;
-    int tileSide = std::min(render::OffscreenTarget::maxSide(*gl_), kMaxTileSide);
+    const bool multisample = antiAliasing_ == AntiAliasing::Msaa;
+    // FXAA reads pixels up to its reach away: each tile is drawn with that much of its
+    // neighbours around it, so that the tiles join as the whole image would.
+    const int margin = antiAliasing_ == AntiAliasing::Fxaa ? render::FxaaPass::kReachPixels : 0;
+    int tileSide = std::min(render::OffscreenTarget::maxSide(*gl_), kMaxTileSide) - 2 * margin;
     if (request.maxTileSide > 0)
         tileSide = std::min(tileSide, request.maxTileSide);
     const std::vector<PixelRect> tiles = render::tileGrid(request.width, request.height, tileSide);
+    std::vector<PixelRect> drawn;
+    int targetWidth = 1, targetHeight = 1;
+    for (const PixelRect& tile : tiles) {
+        drawn.push_back(render::grownWithin(tile, margin, request.width, request.height));
+        targetWidth = std::max(targetWidth, drawn.back().width);
+        targetHeight = std::max(targetHeight, drawn.back().height);
+    }
     Camera camera = camera_;
     camera.setViewport(request.width, request.height);
     const QColor clear = request.transparent ? QColor(Qt::transparent) : background_;
@@ -809,19 +865,32 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
     try {
         resetGlState();
         uploadChanges();
-        // One target of the first (largest) tile's size serves every tile.
-        render::OffscreenTarget target(*gl_, tiles.front().width, tiles.front().height, samples,
+        // One target of the largest drawn tile's size serves every tile; without multisampling
+        // the scene goes to a single-sample one first, which the FXAA pass (or a copy) reads.
+        render::OffscreenTarget target(*gl_, targetWidth, targetHeight, multisample ? samples : 0,
                                        request.sixteenBits);
-        for (const PixelRect& tile : tiles) {
+        std::optional<render::SingleSampleTarget> scene;
+        if (!multisample)
+            scene.emplace(*gl_, targetWidth, targetHeight, request.sixteenBits);
+        for (std::size_t i = 0; i < tiles.size(); ++i) {
+            const PixelRect& region = drawn[i];
             // A single tile is the whole image: the plain projection, no sub-frustum.
-            camera.setTile(tiles.size() > 1 ? std::optional(tile) : std::nullopt);
-            target.bind(tile.width, tile.height);
+            camera.setTile(tiles.size() > 1 ? std::optional(region) : std::nullopt);
+            if (scene)
+                scene->bind(region.width, region.height);
+            else
+                target.bind(region.width, region.height);
             gl_->glClearColor(clear.redF(), clear.greenF(), clear.blueF(), clear.alphaF());
             gl_->glClearDepth(1.0);
             gl_->glDepthMask(GL_TRUE);
             gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
             drawScene(camera, lineWidth);
-            target.readInto(image, tile, tile);
+            if (scene) {
+                target.bind(region.width, region.height);
+                fxaa_->draw(scene->colour(), region.width, region.height,
+                            antiAliasing_ == AntiAliasing::Fxaa);
+            }
+            target.readInto(image, tiles[i], region);
         }
     } catch (...) {
         gl_->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());

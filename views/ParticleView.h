@@ -15,6 +15,7 @@
 
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"
+#include "views/AntiAliasing.h"
 #include "views/Camera.h"
 #include "views/Colouring.h"
 #include "views/render/DetailController.h"
@@ -39,9 +40,11 @@ namespace coalesce::views {
 
 namespace render {
 class BoxOutlineRenderer;
+class FxaaPass;
 class GlDebug;
 class ReducedResolutionTarget;
 class SelectionHalo;
+class SingleSampleTarget;
 } // namespace render
 class ColourLegend;
 
@@ -64,9 +67,10 @@ public:
     explicit ParticleView(QWidget* parent = nullptr);
     ~ParticleView() override;
 
-    // OpenGL 4.5 core with depth, stencil, 4× multisampling and a debug context (for
-    // KHR_debug error reports). Call QSurfaceFormat::setDefaultFormat(defaultSurfaceFormat())
-    // before the QApplication is constructed.
+    // OpenGL 4.5 core with depth, stencil, 4× multisampling (used by AntiAliasing::Msaa) and a
+    // debug context (for KHR_debug error reports). Call
+    // QSurfaceFormat::setDefaultFormat(defaultSurfaceFormat()) before the QApplication is
+    // constructed.
     static QSurfaceFormat defaultSurfaceFormat();
 
     // nullptr shows an empty view (background only). The first frame with particles or a
@@ -121,6 +125,9 @@ public:
     // nearest to the farthest depth of the data.
     void setDepthCueing(bool on);
     bool depthCueing() const { return depthCueing_; }
+    // Multisampling (the default), FXAA or none, on screen and in renderImage() alike.
+    void setAntiAliasing(AntiAliasing mode);
+    AntiAliasing antiAliasing() const { return antiAliasing_; }
     // The axes gizmo in the bottom-right corner (on by default).
     void setShowAxes(bool show);
     bool showAxes() const { return showAxes_; }
@@ -164,8 +171,8 @@ public:
     // Camera with the current viewport (device pixels), for picking and tests.
     const Camera& camera() const { return camera_; }
 
-    // The view as it is now — frame, colours, box, camera (direction, target, vertical
-    // field of view or orthographic height; the width follows the image's aspect) — drawn
+    // The view as it is now — frame, colours, box, anti-aliasing, camera (direction, target,
+    // vertical field of view or orthographic height; the width follows the image's aspect) — drawn
     // into an image of any size, in tiles where it exceeds a GL limit or the tile memory
     // cap. The legend is drawn when shown (scaled by overlayScale), the statistics overlay
     // never. Colours are sRGB with premultiplied alpha, the QImage format
@@ -266,8 +273,14 @@ private:
     // Corners of everything drawn: the box and the particles' bounds grown by their radii.
     std::vector<glm::dvec3> dataCorners() const;
     void changeCamera(); // after any camera edit: repaint + cameraChanged()
-    // The spheres at the level of detail the motion allows (full quality when still).
-    void drawSpheres();
+    // The spheres at the level of detail the motion allows (full quality when still), into
+    // the bound `framebuffer`.
+    void drawSpheres(GLuint framebuffer);
+    bool hasRenderers() const; // all of them built (a 4.5 core context and shaders that build)
+    // Binds the framebuffer paintGL draws the scene into and returns it: the widget's own
+    // (multisampled) for AntiAliasing::Msaa, else the single-sample target, made for this
+    // size, whose colour the FXAA pass then brings into the widget's.
+    GLuint bindSceneTarget(int width, int height);
 
     std::shared_ptr<const model::ParticleFrame> frame_;
     model::ParticleTypes types_;
@@ -286,6 +299,7 @@ private:
     bool showLegend_ = true;
     bool showAxes_ = true;
     bool depthCueing_ = false;
+    AntiAliasing antiAliasing_ = AntiAliasing::Msaa;
     Slab slab_;
     bool occlusionCulling_ = true;
     render::AmbientOcclusionSettings ambientOcclusion_;
@@ -333,6 +347,9 @@ private:
     std::unique_ptr<render::ReducedResolutionTarget> reduced_;
     std::unique_ptr<render::OcclusionTexture> occlusion_; // shared by spheres and ellipsoids
     std::unique_ptr<render::SelectionHalo> halo_;
+    std::unique_ptr<render::FxaaPass> fxaa_;
+    // Of the viewport's size while the view does not multisample; else none.
+    std::unique_ptr<render::SingleSampleTarget> sceneTarget_;
     std::unique_ptr<ColourLegend> legend_;
 
     enum class Drag { None, Orbit, Pan, Box };

@@ -1,0 +1,18 @@
+#pragma once
+// How the 3D view smooths the staircase along glyph silhouettes and lines, on screen and in
+// exported images alike.
+
+namespace coalesce::views {
+
+enum class AntiAliasing {
+    // The surface format's 4× multisampling: edges from the glyphs' analytic sample masks,
+    // each glyph pixel ray cast once per sample (the default).
+    Msaa,
+    // One sample per pixel, then FXAA over the image (views/render/FxaaPass.h): one ray cast
+    // per pixel, edges judged from the colours only.
+    Fxaa,
+    // One sample per pixel as drawn: hard edges.
+    None,
+};
+
+} // namespace coalesce::views
