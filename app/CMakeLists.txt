@@ -19,6 +19,7 @@ qt_add_resources(COALESCE_APP_RESOURCES app.qrc ${PROJECT_SOURCE_DIR}/resources/
 add_library(coalesce_gui STATIC
     AmbientOcclusionDialog.cpp
     AnalysisResultsController.cpp
+    AntiAliasingMenu.cpp
     BenchRenderCommand.cpp
     ClusterAnalysisController.cpp
     GuiMain.cpp

@@ -2,6 +2,7 @@
 
 #include "app/AmbientOcclusionDialog.h"
 #include "app/AnalysisResultsController.h"
+#include "app/AntiAliasingMenu.h"
 #include "app/ClusterAnalysisController.h"
 #include "app/ImageExportController.h"
 #include "app/JobStatusWidget.h"
@@ -364,6 +365,7 @@ void MainWindow::createMenus() {
     view->addAction(ambientOcclusionAction_);
     view->addAction(ambientOcclusionSettingsAction_);
     view->addAction(depthCueingAction_);
+    view->addMenu(new AntiAliasingMenu(*view_, view));
     view->addAction(slabAction_);
     view->addAction(statisticsAction_);
 

@@ -368,6 +368,30 @@ private Q_SLOTS:
         QVERIFY(!view().ambientOcclusion().enabled);
     }
 
+    void theViewMenuSwitchesAntiAliasing() {
+        using views::AntiAliasing;
+        auto* menu = child<QMenu>("antiAliasingMenu");
+        auto* msaa = child<QAction>("antiAliasingMsaaAction");
+        auto* fxaa = child<QAction>("antiAliasingFxaaAction");
+        auto* none = child<QAction>("antiAliasingNoneAction");
+        QVERIFY(msaa->isChecked() && !fxaa->isChecked() && !none->isChecked());
+        fxaa->trigger();
+        QCOMPARE(view().antiAliasing(), AntiAliasing::Fxaa);
+        QVERIFY(fxaa->isChecked() && !msaa->isChecked());
+        none->trigger();
+        QCOMPARE(view().antiAliasing(), AntiAliasing::None);
+        // Draws in that mode without a GL error (earlier tests may have logged other errors).
+        const QStringList errorsBefore = logged(LogPanel::Severity::Error, {});
+        QVERIFY(!view().grabFramebuffer().isNull());
+        QCOMPARE(logged(LogPanel::Severity::Error, {}), errorsBefore);
+        msaa->trigger();
+        QCOMPARE(view().antiAliasing(), AntiAliasing::Msaa);
+        // Set elsewhere: the menu shows it when it opens.
+        view().setAntiAliasing(AntiAliasing::Fxaa);
+        Q_EMIT menu->aboutToShow();
+        QVERIFY(fxaa->isChecked() && !msaa->isChecked());
+    }
+
     void theSlabDialogNarrowsTheViewAsItIsEdited() {
         window().findChild<QAction*>("slabAction")->trigger();
         QDialog* dialog = nullptr;
