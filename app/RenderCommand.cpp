@@ -17,6 +17,7 @@
 #include <iostream>
 #include <optional>
 #include <tuple>
+#include <utility>
 
 namespace coalesce::app {
 namespace {
@@ -25,6 +26,7 @@ constexpr const char* kUsage =
     "usage: coalesce render TRAJ (--frame N | --frames FIRST:LAST[:STEP]) --size WxH\n"
     "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
     "                       [--ao] [--ao-resolution CELLS] [--ao-strength S] [--depth-cueing]\n"
+    "                       [--anti-aliasing msaa|fxaa|none]\n"
     "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
     "  camera fitted to the data) and saves IMAGE as .png, .tif/.tiff, .exr (16-bit half\n"
     "  float, linear light) or .jpg, by its extension. --frames draws frames FIRST to LAST\n"
@@ -37,6 +39,8 @@ constexpr const char* kUsage =
     "  speed, c_pe). --ao adds ambient occlusion: a density volume of CELLS along the data's\n"
     "  longest axis (default 64, 4 to 256) darkening by strength S (default 1, 0 to 10).\n"
     "  --depth-cueing fades particles towards the background with their distance.\n"
+    "  --anti-aliasing smooths edges by 4x multisampling (msaa, the default), by FXAA over\n"
+    "  the image (fxaa) or not at all (none).\n"
     "  Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
 
 // Tiled rendering makes any size possible; this keeps one image within a few GiB.
@@ -60,12 +64,23 @@ struct RenderOptions {
     std::string colourBy;
     views::render::AmbientOcclusionSettings ambientOcclusion;
     bool depthCueing = false;
+    views::AntiAliasing antiAliasing = views::AntiAliasing::Msaa;
     views::image::ImageFileOptions file;
 };
 
 model::Error usageError(const std::string& message, const std::string& field = {},
                         const std::string& value = {}) {
     return model::Error(message, model::ErrorContext::inFile({}, field, value));
+}
+
+views::AntiAliasing parseAntiAliasing(const std::string& option, const std::string& value) {
+    using views::AntiAliasing;
+    for (const auto& [name, mode] :
+         {std::pair{"msaa", AntiAliasing::Msaa}, std::pair{"fxaa", AntiAliasing::Fxaa},
+          std::pair{"none", AntiAliasing::None}})
+        if (value == name)
+            return mode;
+    throw usageError(option + " expects msaa, fxaa or none", option, value);
 }
 
 FrameRange parseFrameRange(const std::string& option, const std::string& value) {
@@ -138,6 +153,8 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
                 strength > views::render::AmbientOcclusionSettings::kMaxStrength)
                 throw usageError("--ao-strength expects a number from 0 to 10", a, v);
             options.ambientOcclusion.strength = strength;
+        } else if (a == "--anti-aliasing") {
+            options.antiAliasing = parseAntiAliasing(a, v);
         } else if (a == "--bits") {
             int bits = 0;
             if (!parseNumber(v, bits) || (bits != 8 && bits != 16))
@@ -197,6 +214,7 @@ public:
             view_.setColouring(colouringNamed(options.colourBy, *first, options.trajectory));
         view_.setAmbientOcclusion(options.ambientOcclusion);
         view_.setDepthCueing(options.depthCueing);
+        view_.setAntiAliasing(options.antiAliasing);
         QObject::connect(&view_, &views::ParticleView::renderError,
                          [this](const QString& message) { glError_ = message; });
         const double shrink =

@@ -138,6 +138,36 @@ TEST_F(RenderCommand, DepthCueingFadesTowardsTheBackground) {
     EXPECT_GT(faded, 1000);
 }
 
+// FXAA and none draw the same particles; FXAA only changes pixels at edges, and not many.
+TEST_F(RenderCommand, AntiAliasingFxaaOrNoneWritesTheImage) {
+    const QString none = cache.filePath("none.png"), fxaa = cache.filePath("fxaa.png");
+    for (const auto& [file, mode] : {std::pair{none, "none"}, std::pair{fxaa, "fxaa"}}) {
+        const tests::ProcessResult r = run(
+            {kDemo, "--frame", "100", "--size", "320x180", "--out", file, "--anti-aliasing", mode});
+        ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    }
+    const QImage a(none), b(fxaa);
+    ASSERT_EQ(a.size(), QSize(320, 180));
+    ASSERT_EQ(b.size(), a.size());
+    EXPECT_GT(coveredInTheMiddle(b), 320 * 180 / 9 / 4);
+    int changed = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x)
+            changed += a.pixel(x, y) != b.pixel(x, y);
+    EXPECT_GT(changed, 100);
+    EXPECT_LT(changed, 320 * 180 / 3);
+}
+
+TEST_F(RenderCommand, ABadAntiAliasingIsAUsageError) {
+    const tests::ProcessResult r = run({kDemo, "--frame", "0", "--size", "64x64", "--out",
+                                        cache.filePath("x.png"), "--anti-aliasing", "smaa"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains("--anti-aliasing") && r.err.contains("msaa, fxaa or none") &&
+                r.err.contains("'smaa'"))
+        << r.err.toStdString();
+    EXPECT_FALSE(QFile::exists(cache.filePath("x.png")));
+}
+
 TEST_F(RenderCommand, ErrorsNameTheOptionOrTheFile) {
     const QString out = cache.filePath("x.png");
     const tests::ProcessResult column =
