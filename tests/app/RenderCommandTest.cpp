@@ -115,11 +115,16 @@ TEST_F(RenderCommand, AmbientOcclusionDarkensByItsStrength) {
     EXPECT_GT(darker, particlePixels / 4) << darker << " of " << particlePixels;
 }
 
-// Depth cueing only fades: no particle pixel gets further from the background.
+// Depth cueing only fades: no particle pixel gets further from the background. Without
+// anti-aliasing, as an edge pixel's average of spheres faded by different amounts can.
 TEST_F(RenderCommand, DepthCueingFadesTowardsTheBackground) {
     const QString plain = cache.filePath("plain.png"), cued = cache.filePath("cued.png");
-    ASSERT_EQ(run({kDemo, "--frame", "100", "--size", "320x180", "--out", plain}).exitCode, 0);
-    ASSERT_EQ(run({kDemo, "--frame", "100", "--size", "320x180", "--out", cued, "--depth-cueing"})
+    ASSERT_EQ(run({kDemo, "--frame", "100", "--size", "320x180", "--anti-aliasing", "none", "--out",
+                   plain})
+                  .exitCode,
+              0);
+    ASSERT_EQ(run({kDemo, "--frame", "100", "--size", "320x180", "--anti-aliasing", "none", "--out",
+                   cued, "--depth-cueing"})
                   .exitCode,
               0);
     const QImage a(plain), b(cued);
