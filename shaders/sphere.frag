@@ -5,7 +5,9 @@
 
 // With OCCLUDER_DEPTH defined it is the occluder pass of occlusion culling: the same
 // coverage and depth, no shading. With UNLIT_COVERAGE it writes the sphere's colour unlit
-// (coverage masks, views/render/SelectionHalo.h).
+// (coverage masks, views/render/SelectionHalo.h). With GBUFFER it writes the G-buffer of
+// deferred shading (views/render/DeferredShading.h): colour and gloss, and the glyph normal
+// with the confidence its size on screen earns it; the lighting pass shades.
 
 // Hits are never nearer than the sphere's front depth, which the vertex shader gave as
 // the rasterised depth: early depth tests stay valid where the driver uses them.
@@ -22,7 +24,20 @@ uniform bool orthographic;
 uniform int sampleCount;         // of the framebuffer; ≤ 1 without multisampling
 uniform vec2 sampleOffsets[16];  // sample positions relative to the pixel centre, pixels
 
-out vec4 fragColour;
+layout(location = 0) out vec4 fragColour;
+
+#if defined(GBUFFER)
+layout(location = 1) out vec4 glyphNormal; // xyz unit eye-space normal, w confidence
+
+// How far the glyph's own normal can be trusted: 0 for a sphere a pixel or less across,
+// whose normal jumps from one pixel to the next (noise), 1 from 8 pixels, where it is exact
+// and the image-space estimate would only blur it.
+float normalConfidence() {
+    float pixelsPerUnit = 0.5 * viewportSize.y * projection[1][1]; // at eye distance 1
+    float distance = orthographic ? 1.0 : max(-sphereCentre.z, sphereRadius);
+    return smoothstep(1.0, 8.0, 2.0 * sphereRadius * pixelsPerUnit / distance);
+}
+#endif
 
 
 void main() {
@@ -72,6 +87,9 @@ void main() {
     gl_FragDepth = 0.5 * depth + 0.5;
 #if defined(UNLIT_COVERAGE)
     fragColour = vec4(sphereColour, 1.0);
+#elif defined(GBUFFER)
+    fragColour = vec4(sphereColour, sphereGloss);
+    glyphNormal = vec4((hit - sphereCentre) / sphereRadius, normalConfidence());
 #elif !defined(OCCLUDER_DEPTH)
     vec3 n = (hit - sphereCentre) / sphereRadius;
     vec3 shaded = shadeSurface(sphereColour, sphereGloss, n, -direction, ambientVisibility(hit, n));

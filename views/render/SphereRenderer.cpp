@@ -32,6 +32,14 @@ constexpr double kMinSpheresPerCulledCell = 32.0;
 // too many pixels and prove too few cells hidden.
 constexpr int kCellTestTexels = 1024;
 
+// sphere.vert and sphere.frag as the variant `defines` name (see sphere.frag).
+std::unique_ptr<QOpenGLShaderProgram> buildSphereProgram(const QStringList& defines) {
+    return buildShaderProgram(QStringLiteral(":/shaders/sphere.vert"),
+                              ShaderStage(QStringLiteral(":/shaders/sphere.frag"),
+                                          {QStringLiteral(":/shaders/lighting.glsl")}),
+                              defines);
+}
+
 } // namespace
 
 SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Core& gl,
@@ -52,15 +60,12 @@ SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Cor
 SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl, Output output)
     : gl_(gl), output_(output), sphereStream_(gl, sizeof(glm::vec4)),
       colourStream_(gl, sizeof(std::uint32_t)) {
-    const QString vertex = QStringLiteral(":/shaders/sphere.vert");
-    const ShaderStage fragment(QStringLiteral(":/shaders/sphere.frag"),
-                               {QStringLiteral(":/shaders/lighting.glsl")});
-    program_ = buildShaderProgram(vertex, fragment,
-                                  output == Output::CoverageOfDrawn
-                                      ? QStringList{QStringLiteral("UNLIT_COVERAGE")}
-                                      : QStringList{});
+    outputProgram_ = buildSphereProgram(output == Output::CoverageOfDrawn
+                                            ? QStringList{QStringLiteral("UNLIT_COVERAGE")}
+                                            : QStringList{});
+    program_ = outputProgram_.get();
     uniforms_ = lookUpUniforms(gl_, program_->programId());
-    occluderProgram_ = buildShaderProgram(vertex, fragment, {QStringLiteral("OCCLUDER_DEPTH")});
+    occluderProgram_ = buildSphereProgram({QStringLiteral("OCCLUDER_DEPTH")});
     occluderUniforms_ = lookUpUniforms(gl_, occluderProgram_->programId());
 
     cellBoxProgram_ = buildShaderProgram(QStringLiteral(":/shaders/cellbox.vert"),
@@ -119,6 +124,16 @@ void SphereRenderer::setSpheres(std::span<const glm::vec4> centreRadius) {
     // The new order applies to the colours too.
     if (colours_.size() == centreRadius.size())
         uploadColours();
+}
+
+void SphereRenderer::setGBufferOutput(bool on) {
+    if (on && !gBufferProgram_)
+        gBufferProgram_ = buildSphereProgram({QStringLiteral("GBUFFER")});
+    QOpenGLShaderProgram* const program = on ? gBufferProgram_.get() : outputProgram_.get();
+    if (program == program_)
+        return;
+    program_ = program;
+    uniforms_ = lookUpUniforms(gl_, program_->programId());
 }
 
 void SphereRenderer::setDetail(double fraction) {

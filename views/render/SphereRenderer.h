@@ -64,6 +64,7 @@ public:
     // Object-space ambient occlusion from the view's volume (built from the same spheres,
     // in the same coordinates); nullptr or an inactive one turns it off. Not owned.
     void setAmbientOcclusion(const OcclusionTexture* occlusion) { occlusion_ = occlusion; }
+    const OcclusionTexture* ambientOcclusion() const { return occlusion_; }
 
     // Level of detail: draws the first `fraction` (0, 1] of each cell's spheres, an even
     // subsample (SphereCells shuffles each cell), with radii grown by fraction^(−1/3) to
@@ -72,6 +73,12 @@ public:
     double detail() const { return detailFraction_; }
 
     void setDepthCueing(const DepthCueing& cueing) { depthCueing_ = cueing; }
+    const DepthCueing& depthCueing() const { return depthCueing_; }
+
+    // Deferred shading (DeferredShading.h): draw() then writes each sphere's colour and gloss
+    // (draw buffer 0) and its glyph normal with its confidence (draw buffer 1) into the
+    // bound G-buffer instead of the shaded colour. For Output::Shaded only.
+    void setGBufferOutput(bool on);
 
     void setCulling(bool on) { culling_ = on; }
     bool culling() const { return culling_; }
@@ -129,7 +136,9 @@ private:
 
     QOpenGLFunctions_4_5_Core& gl_;
     Output output_;
-    std::unique_ptr<QOpenGLShaderProgram> program_;
+    std::unique_ptr<QOpenGLShaderProgram> outputProgram_;   // the Output's variant
+    std::unique_ptr<QOpenGLShaderProgram> gBufferProgram_;  // variant GBUFFER, made when asked
+    QOpenGLShaderProgram* program_ = nullptr;               // of the two, the one drawing
     std::unique_ptr<QOpenGLShaderProgram> occluderProgram_; // variant OCCLUDER_DEPTH
     std::unique_ptr<QOpenGLShaderProgram> cellBoxProgram_;
     std::unique_ptr<DepthPyramid> pyramid_; // made on the first culled draw
