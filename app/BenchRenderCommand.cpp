@@ -213,8 +213,8 @@ int benchRender(const BenchOptions& options) {
         gl->glClearColor(background.redF(), background.greenF(), background.blueF(), 1.0f);
         gl->glClearDepth(1.0);
         gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        views::render::drawSpheresAtDetail(renderer, reduced, camera, glm::dvec3(0.0), detail,
-                                           target.handle(), background);
+        views::render::drawSpheresAtDetail(renderer, reduced, nullptr, camera, glm::dvec3(0.0),
+                                           detail, target.handle(), background);
         gl->glFinish();
         controller.frameTook(milliseconds(Clock::now() - before));
     };

@@ -14,6 +14,7 @@ add_library(coalesce_views STATIC
     render/ArrowRenderer.cpp
     render/BoxOutlineRenderer.cpp
     render/CatmullRom.cpp
+    render/DeferredShading.cpp
     render/DepthCueing.cpp
     render/DepthPyramid.cpp
     render/DepthPyramidLevel.cpp

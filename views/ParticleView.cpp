@@ -6,6 +6,7 @@
 #include "views/ColourLegend.h"
 #include "views/SpherePicking.h"
 #include "views/render/BoxOutlineRenderer.h"
+#include "views/render/DeferredShading.h"
 #include "views/render/GlDebug.h"
 #include "views/render/OffscreenTarget.h"
 #include "views/render/ReducedResolutionTarget.h"
@@ -208,6 +209,26 @@ render::DepthCueing ParticleView::depthCueingFor(const Camera& camera) const {
     cueing.nearDepth = float(std::max(nearest, 0.0));
     cueing.farDepth = float(std::max(farthest, 0.0));
     return cueing;
+}
+
+void ParticleView::setImageSpaceNormals(bool on) {
+    imageSpaceNormals_ = on;
+    update();
+}
+
+render::DeferredShading* ParticleView::deferredShading() {
+    if (!imageSpaceNormals_)
+        return nullptr;
+    if (!deferred_) {
+        try {
+            deferred_ = std::make_unique<render::DeferredShading>(*gl_);
+        } catch (const model::Error& error) {
+            imageSpaceNormals_ = false; // reported once; the forward path draws meanwhile
+            Q_EMIT renderError(QString::fromStdString(error.what()));
+            return nullptr;
+        }
+    }
+    return deferred_.get();
 }
 
 void ParticleView::setShowAxes(bool show) {
@@ -652,8 +673,8 @@ void ParticleView::drawSpheres() {
     lastDetail_ = reduce ? detail_.detail() : render::DetailController::Detail{};
     QElapsedTimer timer;
     timer.start();
-    render::drawSpheresAtDetail(*spheres_, *reduced_, camera_, dataOffset_, lastDetail_,
-                                defaultFramebufferObject(), background_);
+    render::drawSpheresAtDetail(*spheres_, *reduced_, deferredShading(), camera_, dataOffset_,
+                                lastDetail_, defaultFramebufferObject(), background_);
     // Frame times need the GPU finished; without a budget to keep, only for the statistics.
     if (reduce || showStatistics_) {
         gl_->glFinish();
@@ -665,6 +686,7 @@ void ParticleView::drawSpheres() {
 
 void ParticleView::releaseGl() {
     halo_.reset();
+    deferred_.reset();
     reduced_.reset();
     spheres_.reset();
     occlusion_.reset();
@@ -761,7 +783,7 @@ void ParticleView::drawScene(const Camera& camera, float boxLineWidthPixels) {
     spheres_->setCulling(occlusionCulling_);
     spheres_->setDepthCueing(depthCueingFor(camera));
     spheres_->setDetail(1.0);
-    spheres_->draw(camera, dataOffset_);
+    render::drawShadedSpheres(*spheres_, deferredShading(), camera, dataOffset_);
     // Halos mark the selection for the eye, not for images.
     drawOverSpheres(camera, boxLineWidthPixels, std::nullopt);
 }

@@ -39,6 +39,7 @@ namespace coalesce::views {
 
 namespace render {
 class BoxOutlineRenderer;
+class DeferredShading;
 class GlDebug;
 class ReducedResolutionTarget;
 class SelectionHalo;
@@ -121,6 +122,12 @@ public:
     // nearest to the farthest depth of the data.
     void setDepthCueing(bool on);
     bool depthCueing() const { return depthCueing_; }
+    // Deferred shading with image-space normals (off by default): spheres about a pixel or
+    // less across, whose own normals are noise, are shaded with the normal of the surface
+    // their depths form, blended into the glyph normals as spheres grow on screen; spheres 8
+    // pixels across or more look as without it. Sphere silhouettes are then not multisampled.
+    void setImageSpaceNormals(bool on);
+    bool imageSpaceNormals() const { return imageSpaceNormals_; }
     // The axes gizmo in the bottom-right corner (on by default).
     void setShowAxes(bool show);
     bool showAxes() const { return showAxes_; }
@@ -268,6 +275,9 @@ private:
     void changeCamera(); // after any camera edit: repaint + cameraChanged()
     // The spheres at the level of detail the motion allows (full quality when still).
     void drawSpheres();
+    // While image-space normals are on, what shades the spheres (made on first use); else,
+    // or when its shaders do not build (reported as a render error), nullptr.
+    render::DeferredShading* deferredShading();
 
     std::shared_ptr<const model::ParticleFrame> frame_;
     model::ParticleTypes types_;
@@ -286,6 +296,7 @@ private:
     bool showLegend_ = true;
     bool showAxes_ = true;
     bool depthCueing_ = false;
+    bool imageSpaceNormals_ = false;
     Slab slab_;
     bool occlusionCulling_ = true;
     render::AmbientOcclusionSettings ambientOcclusion_;
@@ -331,6 +342,7 @@ private:
     std::unique_ptr<render::EllipsoidRenderer> ellipsoids_;
     std::unique_ptr<render::BoxOutlineRenderer> boxOutline_;
     std::unique_ptr<render::ReducedResolutionTarget> reduced_;
+    std::unique_ptr<render::DeferredShading> deferred_;
     std::unique_ptr<render::OcclusionTexture> occlusion_; // shared by spheres and ellipsoids
     std::unique_ptr<render::SelectionHalo> halo_;
     std::unique_ptr<ColourLegend> legend_;

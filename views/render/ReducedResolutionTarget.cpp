@@ -1,6 +1,7 @@
 #include "views/render/ReducedResolutionTarget.h"
 
 #include "views/Camera.h"
+#include "views/render/DeferredShading.h"
 #include "views/render/ShaderProgram.h"
 #include "views/render/SphereRenderer.h"
 
@@ -86,12 +87,12 @@ void ReducedResolutionTarget::present(GLuint framebuffer, int width, int height)
 }
 
 void drawSpheresAtDetail(SphereRenderer& spheres, ReducedResolutionTarget& reduced,
-                         const Camera& camera, const glm::dvec3& offset,
+                         DeferredShading* deferred, const Camera& camera, const glm::dvec3& offset,
                          const DetailController::Detail& detail, GLuint framebuffer,
                          const QColor& background) {
     spheres.setDetail(detail.sphereFraction);
     if (!(detail.pixelScale > 1.0)) {
-        spheres.draw(camera, offset);
+        drawShadedSpheres(spheres, deferred, camera, offset);
         return;
     }
     Camera reducedCamera = camera;
@@ -99,7 +100,7 @@ void drawSpheresAtDetail(SphereRenderer& spheres, ReducedResolutionTarget& reduc
         std::max(1, int(std::lround(camera.viewportWidth() / detail.pixelScale))),
         std::max(1, int(std::lround(camera.viewportHeight() / detail.pixelScale))));
     reduced.begin(reducedCamera.viewportWidth(), reducedCamera.viewportHeight(), background);
-    spheres.draw(reducedCamera, offset);
+    drawShadedSpheres(spheres, deferred, reducedCamera, offset);
     reduced.present(framebuffer, camera.viewportWidth(), camera.viewportHeight());
 }
 

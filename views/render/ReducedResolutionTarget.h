@@ -48,12 +48,15 @@ private:
     int height_ = 0;
 };
 
+class DeferredShading;
 class SphereRenderer;
 
 // Draws `spheres` at `detail` into `framebuffer` (the camera's viewport): the sphere
-// fraction through SphereRenderer::setDetail, a pixel scale above 1 through `reduced`.
+// fraction through SphereRenderer::setDetail, a pixel scale above 1 through `reduced`;
+// shaded through `deferred` (image-space normals, at the reduced resolution where reduced)
+// unless it is nullptr.
 void drawSpheresAtDetail(SphereRenderer& spheres, ReducedResolutionTarget& reduced,
-                         const Camera& camera, const glm::dvec3& offset,
+                         DeferredShading* deferred, const Camera& camera, const glm::dvec3& offset,
                          const DetailController::Detail& detail, GLuint framebuffer,
                          const QColor& background);
 
