@@ -68,6 +68,7 @@ coalesce_add_unit_test(SpherePickingTest views/SpherePickingTest.cpp LIBS coales
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(GlyphGoldenTest gui/GlyphGoldenTest.cpp LIBS coalesce_views)
+coalesce_add_gui_test(ImageSpaceNormalsTest gui/ImageSpaceNormalsTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(ParticleViewPickingTest gui/ParticleViewPickingTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(ClusterColouringTest gui/ClusterColouringTest.cpp
