@@ -304,6 +304,13 @@ void MainWindow::createActions() {
     depthCueingAction_->setCheckable(true);
     depthCueingAction_->setStatusTip(tr("Fade particles towards the background with distance"));
     connect(depthCueingAction_, &QAction::toggled, view_, &views::ParticleView::setDepthCueing);
+    imageSpaceNormalsAction_ = new QAction(tr("Image-space &Normals"), this);
+    imageSpaceNormalsAction_->setObjectName("imageSpaceNormalsAction");
+    imageSpaceNormalsAction_->setCheckable(true);
+    imageSpaceNormalsAction_->setStatusTip(
+        tr("Shade particles of a pixel or less by the surface they form, not their own noise"));
+    connect(imageSpaceNormalsAction_, &QAction::toggled, view_,
+            &views::ParticleView::setImageSpaceNormals);
     slabAction_ = new QAction(tr("S&lab…"), this);
     slabAction_->setObjectName("slabAction");
     slabAction_->setStatusTip(tr("Show only a slab of the data, to look inside a dense block"));
@@ -364,6 +371,7 @@ void MainWindow::createMenus() {
     view->addAction(ambientOcclusionAction_);
     view->addAction(ambientOcclusionSettingsAction_);
     view->addAction(depthCueingAction_);
+    view->addAction(imageSpaceNormalsAction_);
     view->addAction(slabAction_);
     view->addAction(statisticsAction_);
 
@@ -812,12 +820,13 @@ void MainWindow::syncViewActions() {
     const QSignalBlocker box(showBoxAction_), axes(boxAxesAction_), legend(showLegendAction_),
         gizmo(showAxesAction_), cueing(depthCueingAction_), culling(cullingAction_),
         statistics(statisticsAction_), occlusion(ambientOcclusionAction_),
-        ellipsoids(clusterEllipsoidsAction_);
+        ellipsoids(clusterEllipsoidsAction_), normals(imageSpaceNormalsAction_);
     showBoxAction_->setChecked(view_->showBox());
     boxAxesAction_->setChecked(view_->boxColouredByAxis());
     showLegendAction_->setChecked(view_->showLegend());
     showAxesAction_->setChecked(view_->showAxes());
     depthCueingAction_->setChecked(view_->depthCueing());
+    imageSpaceNormalsAction_->setChecked(view_->imageSpaceNormals());
     cullingAction_->setChecked(view_->occlusionCulling());
     statisticsAction_->setChecked(view_->showStatistics());
     ambientOcclusionAction_->setChecked(view_->ambientOcclusion().enabled);

@@ -146,6 +146,7 @@ private:
     QAction* showAxesAction_ = nullptr;
     QAction* slabAction_ = nullptr;
     QAction* depthCueingAction_ = nullptr;
+    QAction* imageSpaceNormalsAction_ = nullptr;
     SlabDialog* slabDialog_ = nullptr; // made on first use; child of this
     QAction* ambientOcclusionAction_ = nullptr;
     QAction* ambientOcclusionSettingsAction_ = nullptr;

@@ -25,6 +25,7 @@ constexpr const char* kUsage =
     "usage: coalesce render TRAJ (--frame N | --frames FIRST:LAST[:STEP]) --size WxH\n"
     "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
     "                       [--ao] [--ao-resolution CELLS] [--ao-strength S] [--depth-cueing]\n"
+    "                       [--image-space-normals]\n"
     "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
     "  camera fitted to the data) and saves IMAGE as .png, .tif/.tiff, .exr (16-bit half\n"
     "  float, linear light) or .jpg, by its extension. --frames draws frames FIRST to LAST\n"
@@ -37,6 +38,8 @@ constexpr const char* kUsage =
     "  speed, c_pe). --ao adds ambient occlusion: a density volume of CELLS along the data's\n"
     "  longest axis (default 64, 4 to 256) darkening by strength S (default 1, 0 to 10).\n"
     "  --depth-cueing fades particles towards the background with their distance.\n"
+    "  --image-space-normals shades particles of a pixel or less with the normals of the\n"
+    "  surface they form (deferred shading; larger ones keep their own).\n"
     "  Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
 
 // Tiled rendering makes any size possible; this keeps one image within a few GiB.
@@ -60,6 +63,7 @@ struct RenderOptions {
     std::string colourBy;
     views::render::AmbientOcclusionSettings ambientOcclusion;
     bool depthCueing = false;
+    bool imageSpaceNormals = false;
     views::image::ImageFileOptions file;
 };
 
@@ -97,6 +101,10 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
         }
         if (a == "--depth-cueing") {
             options.depthCueing = true;
+            continue;
+        }
+        if (a == "--image-space-normals") {
+            options.imageSpaceNormals = true;
             continue;
         }
         if (a == "--transparent") {
@@ -197,6 +205,7 @@ public:
             view_.setColouring(colouringNamed(options.colourBy, *first, options.trajectory));
         view_.setAmbientOcclusion(options.ambientOcclusion);
         view_.setDepthCueing(options.depthCueing);
+        view_.setImageSpaceNormals(options.imageSpaceNormals);
         QObject::connect(&view_, &views::ParticleView::renderError,
                          [this](const QString& message) { glError_ = message; });
         const double shrink =

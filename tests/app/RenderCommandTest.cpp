@@ -115,6 +115,30 @@ TEST_F(RenderCommand, AmbientOcclusionDarkensByItsStrength) {
     EXPECT_GT(darker, particlePixels / 4) << darker << " of " << particlePixels;
 }
 
+// The demo's particles are several pixels across at this size: the image changes where
+// their confidence is below 1, the background stays.
+TEST_F(RenderCommand, ImageSpaceNormalsChangeTheShadingNotTheCoverage) {
+    const QString plain = cache.filePath("plain.png"), normals = cache.filePath("normals.png");
+    ASSERT_EQ(run({kDemo, "--frame", "100", "--size", "320x180", "--out", plain}).exitCode, 0);
+    ASSERT_EQ(run({kDemo, "--frame", "100", "--size", "320x180", "--out", normals,
+                   "--image-space-normals"})
+                  .exitCode,
+              0);
+    const QImage a(plain), b(normals);
+    ASSERT_EQ(a.size(), b.size());
+    const QRgb background = a.pixel(1, a.height() - 2);
+    int particlePixels = 0, changed = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            if (a.pixel(x, y) == background || b.pixel(x, y) == background)
+                continue; // silhouettes: multisampled only without the option
+            ++particlePixels;
+            changed += std::abs(qGray(a.pixel(x, y)) - qGray(b.pixel(x, y))) > 4;
+        }
+    EXPECT_GT(particlePixels, 1000);
+    EXPECT_GT(changed, particlePixels / 20) << changed << " of " << particlePixels;
+}
+
 // Depth cueing only fades: no particle pixel gets further from the background.
 TEST_F(RenderCommand, DepthCueingFadesTowardsTheBackground) {
     const QString plain = cache.filePath("plain.png"), cued = cache.filePath("cued.png");

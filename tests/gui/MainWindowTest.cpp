@@ -368,6 +368,16 @@ private Q_SLOTS:
         QVERIFY(!view().ambientOcclusion().enabled);
     }
 
+    void imageSpaceNormalsAreSwitchedInTheViewMenu() {
+        auto* toggle = window().findChild<QAction*>("imageSpaceNormalsAction");
+        QVERIFY(toggle && toggle->isCheckable());
+        QVERIFY(!view().imageSpaceNormals() && !toggle->isChecked());
+        toggle->trigger();
+        QVERIFY(view().imageSpaceNormals());
+        toggle->trigger();
+        QVERIFY(!view().imageSpaceNormals());
+    }
+
     void theSlabDialogNarrowsTheViewAsItIsEdited() {
         window().findChild<QAction*>("slabAction")->trigger();
         QDialog* dialog = nullptr;
