@@ -33,9 +33,9 @@ vec3 eyePosition(ivec2 pixel, float depth) {
 // The front of the particles at the 3 × 3 pixels around this one ([y + 1][x + 1]): at each,
 // the nearest depth of the 3 × 3 pixels around it. Sub-pixel spheres leave gaps through
 // which deeper ones show; those are not the surface the particles form, and their depth
-// jumps would make the estimated normal as noisy as the glyphs' own (on a random dense slab
-// of spheres 0.7 pixels across, Lambert shading with the front's normals steps by a tenth
-// of what it steps without, from pixel to pixel).
+// jumps make the estimated normal nearly as noisy as the glyphs' own (on a random dense
+// slab of spheres 0.7 pixels across, Lambert shading stepped from pixel to pixel by 7 % of
+// what it steps with glyph normals when estimated from the front, by half from the depths).
 vec3 front[3][3];
 bool frontHit[3][3]; // false where none of the 3 × 3 pixels hit a sphere
 
@@ -66,7 +66,7 @@ void findFront(ivec2 pixel) {
 // another surface do not count. False where no line has one.
 bool tangentAlong(bool alongY, out vec3 tangent) {
     tangent = vec3(0.0);
-    bool any = false;
+    bool found = false;
     for (int line = 0; line < 3; ++line) {
         vec3 p[3];
         bool hit[3];
@@ -86,9 +86,9 @@ bool tangentAlong(bool alongY, out vec3 tangent) {
         } else {
             continue;
         }
-        any = true;
+        found = true;
     }
-    return any;
+    return found;
 }
 
 void main() {

@@ -138,7 +138,7 @@ private Q_SLOTS:
     // Face-on, the block's front is flat: its glyph normals of sub-pixel spheres change
     // entirely from pixel to pixel, the image-space normals hardly.
     void aDenseBlockOfSubPixelSpheresSeenFaceOnLooksFlat() {
-        showTinySpheres(tiltedSlab(120.0, 6.0, 0.0));
+        showTinySpheres(tiltedSlab(120.0, 10.0, 0.0));
         const Texture glyph = textureAtCentre(grab(QStringLiteral("off")), 30);
         view().setImageSpaceNormals(true);
         const Texture image = textureAtCentre(grab(QStringLiteral("on")), 30);
