@@ -27,6 +27,7 @@ constexpr const char* kUsage =
     "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
     "                       [--ao] [--ao-resolution CELLS] [--ao-strength S] [--depth-cueing]\n"
     "                       [--anti-aliasing msaa|fxaa|none]\n"
+    "                       [--image-space-normals]\n"
     "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
     "  camera fitted to the data) and saves IMAGE as .png, .tif/.tiff, .exr (16-bit half\n"
     "  float, linear light) or .jpg, by its extension. --frames draws frames FIRST to LAST\n"
@@ -41,6 +42,8 @@ constexpr const char* kUsage =
     "  --depth-cueing fades particles towards the background with their distance.\n"
     "  --anti-aliasing smooths edges by 4x multisampling (msaa, the default), by FXAA over\n"
     "  the image (fxaa) or not at all (none).\n"
+    "  --image-space-normals shades particles of a pixel or less with the normals of the\n"
+    "  surface they form (deferred shading; larger ones keep their own).\n"
     "  Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
 
 // Tiled rendering makes any size possible; this keeps one image within a few GiB.
@@ -65,6 +68,7 @@ struct RenderOptions {
     views::render::AmbientOcclusionSettings ambientOcclusion;
     bool depthCueing = false;
     views::AntiAliasing antiAliasing = views::AntiAliasing::Msaa;
+    bool imageSpaceNormals = false;
     views::image::ImageFileOptions file;
 };
 
@@ -112,6 +116,10 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
         }
         if (a == "--depth-cueing") {
             options.depthCueing = true;
+            continue;
+        }
+        if (a == "--image-space-normals") {
+            options.imageSpaceNormals = true;
             continue;
         }
         if (a == "--transparent") {
@@ -215,6 +223,7 @@ public:
         view_.setAmbientOcclusion(options.ambientOcclusion);
         view_.setDepthCueing(options.depthCueing);
         view_.setAntiAliasing(options.antiAliasing);
+        view_.setImageSpaceNormals(options.imageSpaceNormals);
         QObject::connect(&view_, &views::ParticleView::renderError,
                          [this](const QString& message) { glError_ = message; });
         const double shrink =

@@ -6,6 +6,7 @@
 #include "views/ColourLegend.h"
 #include "views/SpherePicking.h"
 #include "views/render/BoxOutlineRenderer.h"
+#include "views/render/DeferredShading.h"
 #include "views/render/FxaaPass.h"
 #include "views/render/GlDebug.h"
 #include "views/render/InstancedGlyphs.h"
@@ -216,6 +217,26 @@ render::DepthCueing ParticleView::depthCueingFor(const Camera& camera) const {
 void ParticleView::setAntiAliasing(AntiAliasing mode) {
     antiAliasing_ = mode;
     update();
+}
+
+void ParticleView::setImageSpaceNormals(bool on) {
+    imageSpaceNormals_ = on;
+    update();
+}
+
+render::DeferredShading* ParticleView::deferredShading() {
+    if (!imageSpaceNormals_)
+        return nullptr;
+    if (!deferred_) {
+        try {
+            deferred_ = std::make_unique<render::DeferredShading>(*gl_);
+        } catch (const model::Error& error) {
+            imageSpaceNormals_ = false; // reported once; the forward path draws meanwhile
+            Q_EMIT renderError(QString::fromStdString(error.what()));
+            return nullptr;
+        }
+    }
+    return deferred_.get();
 }
 
 void ParticleView::setShowAxes(bool show) {
@@ -666,8 +687,8 @@ void ParticleView::drawSpheres(GLuint framebuffer) {
     lastDetail_ = reduce ? detail_.detail() : render::DetailController::Detail{};
     QElapsedTimer timer;
     timer.start();
-    render::drawSpheresAtDetail(*spheres_, *reduced_, camera_, dataOffset_, lastDetail_,
-                                framebuffer, background_);
+    render::drawSpheresAtDetail(*spheres_, *reduced_, deferredShading(), camera_, dataOffset_,
+                                lastDetail_, framebuffer, background_);
     // Frame times need the GPU finished; without a budget to keep, only for the statistics.
     if (reduce || showStatistics_) {
         gl_->glFinish();
@@ -681,6 +702,7 @@ void ParticleView::releaseGl() {
     sceneTarget_.reset();
     fxaa_.reset();
     halo_.reset();
+    deferred_.reset();
     reduced_.reset();
     spheres_.reset();
     occlusion_.reset();
@@ -807,7 +829,7 @@ void ParticleView::drawScene(const Camera& camera, float boxLineWidthPixels) {
     spheres_->setCulling(occlusionCulling_);
     spheres_->setDepthCueing(depthCueingFor(camera));
     spheres_->setDetail(1.0);
-    spheres_->draw(camera, dataOffset_);
+    render::drawShadedSpheres(*spheres_, deferredShading(), camera, dataOffset_);
     // Halos mark the selection for the eye, not for images.
     drawOverSpheres(camera, boxLineWidthPixels, std::nullopt);
 }

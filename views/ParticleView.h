@@ -41,6 +41,7 @@ namespace coalesce::views {
 namespace render {
 class BoxOutlineRenderer;
 class FxaaPass;
+class DeferredShading;
 class GlDebug;
 class ReducedResolutionTarget;
 class SelectionHalo;
@@ -128,6 +129,12 @@ public:
     // Multisampling (the default), FXAA or none, on screen and in renderImage() alike.
     void setAntiAliasing(AntiAliasing mode);
     AntiAliasing antiAliasing() const { return antiAliasing_; }
+    // Deferred shading with image-space normals (off by default): spheres about a pixel or
+    // less across, whose own normals are noise, are shaded with the normal of the surface
+    // their depths form, blended into the glyph normals as spheres grow on screen; spheres 8
+    // pixels across or more look as without it. Sphere silhouettes are then not multisampled.
+    void setImageSpaceNormals(bool on);
+    bool imageSpaceNormals() const { return imageSpaceNormals_; }
     // The axes gizmo in the bottom-right corner (on by default).
     void setShowAxes(bool show);
     bool showAxes() const { return showAxes_; }
@@ -281,6 +288,9 @@ private:
     // (multisampled) for AntiAliasing::Msaa, else the single-sample target, made for this
     // size, whose colour the FXAA pass then brings into the widget's.
     GLuint bindSceneTarget(int width, int height);
+    // While image-space normals are on, what shades the spheres (made on first use); else,
+    // or when its shaders do not build (reported as a render error), nullptr.
+    render::DeferredShading* deferredShading();
 
     std::shared_ptr<const model::ParticleFrame> frame_;
     model::ParticleTypes types_;
@@ -300,6 +310,7 @@ private:
     bool showAxes_ = true;
     bool depthCueing_ = false;
     AntiAliasing antiAliasing_ = AntiAliasing::Msaa;
+    bool imageSpaceNormals_ = false;
     Slab slab_;
     bool occlusionCulling_ = true;
     render::AmbientOcclusionSettings ambientOcclusion_;
@@ -345,6 +356,7 @@ private:
     std::unique_ptr<render::EllipsoidRenderer> ellipsoids_;
     std::unique_ptr<render::BoxOutlineRenderer> boxOutline_;
     std::unique_ptr<render::ReducedResolutionTarget> reduced_;
+    std::unique_ptr<render::DeferredShading> deferred_;
     std::unique_ptr<render::OcclusionTexture> occlusion_; // shared by spheres and ellipsoids
     std::unique_ptr<render::SelectionHalo> halo_;
     std::unique_ptr<render::FxaaPass> fxaa_;

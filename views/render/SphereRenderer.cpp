@@ -35,6 +35,16 @@ constexpr int kMaxCellsPerAxis = 24;
 // front over too many pixels and prove too few cells hidden.
 constexpr int kCellTestTexels = 1024;
 
+// sphere.vert and sphere.frag as the variant `defines` name (see sphere.frag).
+const QString kSphereView = QStringLiteral(":/shaders/sphere_view.glsl");
+
+std::unique_ptr<QOpenGLShaderProgram> buildSphereProgram(const QStringList& defines) {
+    return buildShaderProgram(ShaderStage(QStringLiteral(":/shaders/sphere.vert"), {kSphereView}),
+                              ShaderStage(QStringLiteral(":/shaders/sphere.frag"),
+                                          {kSphereView, QStringLiteral(":/shaders/lighting.glsl")}),
+                              defines);
+}
+
 } // namespace
 
 SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Core& gl,
@@ -55,17 +65,13 @@ SphereRenderer::Uniforms SphereRenderer::lookUpUniforms(QOpenGLFunctions_4_5_Cor
 SphereRenderer::SphereRenderer(QOpenGLFunctions_4_5_Core& gl, Output output)
     : gl_(gl), output_(output), sphereStream_(gl, sizeof(glm::vec4)),
       colourStream_(gl, sizeof(std::uint32_t)) {
-    const QString view = QStringLiteral(":/shaders/sphere_view.glsl");
-    const ShaderStage vertex(QStringLiteral(":/shaders/sphere.vert"), {view});
-    const ShaderStage fragment(QStringLiteral(":/shaders/sphere.frag"),
-                               {view, QStringLiteral(":/shaders/lighting.glsl")});
-    program_ = buildShaderProgram(vertex, fragment,
-                                  output == Output::CoverageOfDrawn
-                                      ? QStringList{QStringLiteral("UNLIT_COVERAGE")}
-                                      : QStringList{});
+    outputProgram_ = buildSphereProgram(output == Output::CoverageOfDrawn
+                                            ? QStringList{QStringLiteral("UNLIT_COVERAGE")}
+                                            : QStringList{});
+    program_ = outputProgram_.get();
     uniforms_ = lookUpUniforms(gl_, program_->programId());
     occluderProgram_ =
-        buildComputeProgram({QStringLiteral(":/shaders/occluderdepth.comp"), {view}});
+        buildComputeProgram({QStringLiteral(":/shaders/occluderdepth.comp"), {kSphereView}});
     occluderUniforms_ = lookUpUniforms(gl_, occluderProgram_->programId());
     occluderCellCount_ = gl_.glGetUniformLocation(occluderProgram_->programId(), "cellCount");
     occluderSphereCount_ = gl_.glGetUniformLocation(occluderProgram_->programId(), "sphereCount");
@@ -115,6 +121,16 @@ void SphereRenderer::setSpheres(std::span<const glm::vec4> centreRadius) {
     // The new order applies to the colours too.
     if (colours_.size() == centreRadius.size())
         uploadColours();
+}
+
+void SphereRenderer::setGBufferOutput(bool on) {
+    if (on && !gBufferProgram_)
+        gBufferProgram_ = buildSphereProgram({QStringLiteral("GBUFFER")});
+    QOpenGLShaderProgram* const program = on ? gBufferProgram_.get() : outputProgram_.get();
+    if (program == program_)
+        return;
+    program_ = program;
+    uniforms_ = lookUpUniforms(gl_, program_->programId());
 }
 
 void SphereRenderer::setDetail(double fraction) {
