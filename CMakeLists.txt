@@ -21,6 +21,8 @@ add_compile_options(-Wall -Wextra)
 add_compile_definitions(QT_NO_KEYWORDS)
 
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Svg Test)
+# EGL: OpenGL with no X server (views/render/OffscreenGlContext).
+find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(glm REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)

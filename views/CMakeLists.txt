@@ -23,6 +23,7 @@ add_library(coalesce_views STATIC
     render/InstancedGlyphs.cpp
     render/OcclusionTexture.cpp
     render/OcclusionVolume.cpp
+    render/OffscreenGlContext.cpp
     render/OffscreenTarget.cpp
     render/ReducedResolutionTarget.cpp
     render/SelectionHalo.cpp
@@ -46,3 +47,4 @@ add_library(coalesce_views STATIC
 )
 target_link_libraries(coalesce_views PUBLIC coalesce_model Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 target_link_libraries(coalesce_views PRIVATE OpenImageIO::OpenImageIO) # image/ImageFileWriter
+target_link_libraries(coalesce_views PRIVATE OpenGL::EGL) # render/OffscreenGlContext

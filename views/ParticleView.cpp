@@ -89,10 +89,10 @@ ParticleView::ParticleView(QWidget* parent)
 ParticleView::~ParticleView() {
     // Before ~QOpenGLWidget destroys the context: its aboutToBeDestroyed must not reach
     // this half-destroyed object (releaseGl() disconnects).
-    if (context()) {
-        makeCurrent();
+    if (glContext()) {
+        makeGlCurrent();
         releaseGl();
-        doneCurrent();
+        doneGlCurrent();
     }
 }
 
@@ -599,14 +599,51 @@ void ParticleView::uploadGeometry() {
 }
 
 void ParticleView::initializeGL() {
-    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    initializeGl(*context());
+}
+
+void ParticleView::drawOffscreenThrough(QOpenGLContext& context, QSurface& surface) {
+    offscreenContext_ = &context;
+    offscreenSurface_ = &surface;
+    makeGlCurrent();
+    initializeGl(context);
+    // What a shown view learns from its first resize: the viewport, and a fit made before it.
+    resizeGL(width(), height());
+    doneGlCurrent();
+}
+
+QOpenGLContext* ParticleView::glContext() const {
+    return offscreenContext_ ? offscreenContext_ : context();
+}
+
+void ParticleView::makeGlCurrent() {
+    if (offscreenContext_)
+        offscreenContext_->makeCurrent(offscreenSurface_);
+    else
         makeCurrent();
-        releaseGl();
+}
+
+void ParticleView::doneGlCurrent() {
+    if (offscreenContext_)
+        offscreenContext_->doneCurrent();
+    else
         doneCurrent();
+}
+
+GLuint ParticleView::hostFramebuffer() const {
+    return offscreenContext_ ? offscreenContext_->defaultFramebufferObject()
+                             : defaultFramebufferObject();
+}
+
+void ParticleView::initializeGl(QOpenGLContext& context) {
+    connect(&context, &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+        makeGlCurrent();
+        releaseGl();
+        doneGlCurrent();
     });
 
-    const QSurfaceFormat format = context()->format();
-    gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context());
+    const QSurfaceFormat format = context.format();
+    gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(&context);
     if (!gl_ || !gl_->initializeOpenGLFunctions()) {
         gl_ = nullptr;
         Q_EMIT renderError(QStringLiteral("OpenGL 4.5 core profile unavailable (the context "
@@ -672,7 +709,7 @@ void ParticleView::releaseGl() {
     boxOutline_.reset();
     glDebug_.reset();
     gl_ = nullptr;
-    disconnect(context(), &QOpenGLContext::aboutToBeDestroyed, this, nullptr);
+    disconnect(glContext(), &QOpenGLContext::aboutToBeDestroyed, this, nullptr);
 }
 
 void ParticleView::resizeGL(int width, int height) {
@@ -792,7 +829,7 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
         throw model::Error("not enough memory for a " + std::to_string(request.width) + "x" +
                            std::to_string(request.height) + " image");
 
-    makeCurrent();
+    makeGlCurrent();
     int tileSide = std::min(render::OffscreenTarget::maxSide(*gl_), kMaxTileSide);
     if (request.maxTileSide > 0)
         tileSide = std::min(tileSide, request.maxTileSide);
@@ -805,9 +842,12 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
     try {
         resetGlState();
         uploadChanges();
-        // One target of the first (largest) tile's size serves every tile.
+        // One target of the first (largest) tile's size serves every tile. With the samples
+        // of the context drawn in: none for QOpenGLWidget's own (Qt keeps the view's samples
+        // for its framebuffer only) and for an offscreen one, so images come out alike.
         render::OffscreenTarget target(*gl_, tiles.front().width, tiles.front().height,
-                                       std::max(format().samples(), 0), request.sixteenBits);
+                                       std::max(glContext()->format().samples(), 0),
+                                       request.sixteenBits);
         for (const PixelRect& tile : tiles) {
             // A single tile is the whole image: the plain projection, no sub-frustum.
             camera.setTile(tiles.size() > 1 ? std::optional(tile) : std::nullopt);
@@ -820,12 +860,12 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
             target.readInto(image, tile);
         }
     } catch (...) {
-        gl_->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
-        doneCurrent();
+        gl_->glBindFramebuffer(GL_FRAMEBUFFER, hostFramebuffer());
+        doneGlCurrent();
         throw;
     }
-    gl_->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
-    doneCurrent();
+    gl_->glBindFramebuffer(GL_FRAMEBUFFER, hostFramebuffer());
+    doneGlCurrent();
 
     if (showLegend_ && !legend_->isEmpty()) {
         // Laid out in the view's logical pixels, scaled up to the image's.

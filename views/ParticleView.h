@@ -34,6 +34,7 @@
 
 class QOpenGLFunctions_4_5_Core;
 class QRubberBand;
+class QSurface;
 
 namespace coalesce::views {
 
@@ -170,8 +171,16 @@ public:
     // cap. The legend is drawn when shown (scaled by overlayScale), the statistics overlay
     // never. Colours are sRGB with premultiplied alpha, the QImage format
     // RGBA8888_Premultiplied or RGBA64_Premultiplied. Needs the GL context, i.e. the widget
-    // was shown once; throws model::Error when it is missing or the image cannot be made.
+    // was shown once or drawOffscreenThrough() called; throws model::Error when it is
+    // missing or the image cannot be made.
     QImage renderImage(const ImageRequest& request);
+    // For drawing without a window, even without a window system (`coalesce render`): the
+    // view is never shown and draws renderImage() through `context` (4.5 core) made current
+    // on `surface` instead of a context of its own; its size at the call sets the camera's
+    // aspect ratio as a shown view's first resize would. Call once, instead of showing the
+    // view; GL set-up problems arrive through renderError() as with a shown view. The
+    // context must outlive the view, or its destruction releases the view's GL first.
+    void drawOffscreenThrough(QOpenGLContext& context, QSurface& surface);
 
     // --- picking and selection (indices into the shown frame) ---
     // The particle drawn under a widget position (logical pixels: the device pixel under
@@ -225,6 +234,14 @@ protected:
     void leaveEvent(QEvent* event) override;
 
 private:
+    // initializeGL() for the widget's own context or the offscreen one (current).
+    void initializeGl(QOpenGLContext& context);
+    // The context drawing happens in (the offscreen one once set, else the widget's), made
+    // current or released, and the framebuffer that is bound between drawings.
+    QOpenGLContext* glContext() const;
+    void makeGlCurrent();
+    void doneGlCurrent();
+    GLuint hostFramebuffer() const;
     void releaseGl();
     void fitCamera(); // fitToData() without the signal
     std::size_t drawnCount() const;
@@ -325,6 +342,8 @@ private:
     QPointF hoverPosition_;
     QRubberBand* rubberBand_ = nullptr; // child of this
 
+    QOpenGLContext* offscreenContext_ = nullptr; // from drawOffscreenThrough(), else null
+    QSurface* offscreenSurface_ = nullptr;
     QOpenGLFunctions_4_5_Core* gl_ = nullptr; // owned by the context
     std::unique_ptr<render::GlDebug> glDebug_;
     std::unique_ptr<render::SphereRenderer> spheres_;
