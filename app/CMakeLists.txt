@@ -22,6 +22,7 @@ add_library(coalesce_gui STATIC
     BenchRenderCommand.cpp
     ClusterAnalysisController.cpp
     GuiMain.cpp
+    HeadlessPlatform.cpp
     ImageExportController.cpp
     ImageExportDialog.cpp
     JobRunner.cpp

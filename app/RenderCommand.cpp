@@ -2,12 +2,14 @@
 
 #include "app/CliSupport.h"
 #include "app/FrameFilePattern.h"
+#include "app/HeadlessPlatform.h"
 #include "model/TypeDefaults.h"
 #include "model/data/Error.h"
 #include "model/io/TrajectoryOpener.h"
 #include "views/Colouring.h"
 #include "views/ParticleView.h"
 #include "views/image/ImageFileWriter.h"
+#include "views/render/OffscreenGlContext.h"
 
 #include <QApplication>
 #include <QImage>
@@ -37,11 +39,11 @@ constexpr const char* kUsage =
     "  speed, c_pe). --ao adds ambient occlusion: a density volume of CELLS along the data's\n"
     "  longest axis (default 64, 4 to 256) darkening by strength S (default 1, 0 to 10).\n"
     "  --depth-cueing fades particles towards the background with their distance.\n"
-    "  Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
+    "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's EGL.\n";
 
 // Tiled rendering makes any size possible; this keeps one image within a few GiB.
 constexpr int kMaxImageSide = 32768;
-// The hidden widget only provides the GL context and the camera fit for the image's aspect.
+// The view is never shown: its size only gives the camera fit the image's aspect ratio.
 constexpr int kMaxWidgetSide = 1024;
 
 struct FrameRange {
@@ -184,13 +186,14 @@ void checkFrameIndex(const model::Trajectory& trajectory, std::size_t frame,
                                                        std::to_string(frame)));
 }
 
-// The hidden view that draws every image: shown once at the image's aspect ratio (scaled
-// down), so its first paint fits the camera to the first frame as opening the file does.
+// The view that draws every image, never shown: sized to the image's aspect ratio (scaled
+// down), so the camera fits the first frame as opening the file does. It draws through an
+// offscreen context, which needs no X server on the EGL route.
 class FrameRenderer {
 public:
     FrameRenderer(const RenderOptions& options, const model::ParticleTypes& types,
                   std::shared_ptr<const model::ParticleFrame> first)
-        : options_(options) {
+        : options_(options), gl_(views::ParticleView::defaultSurfaceFormat()) {
         view_.setParticleTypes(types);
         view_.setFrame(first);
         if (!options.colourBy.empty())
@@ -203,10 +206,7 @@ public:
             std::min(1.0, double(kMaxWidgetSide) / std::max(options.width, options.height));
         view_.resize(std::max(1, int(std::lround(options.width * shrink))),
                      std::max(1, int(std::lround(options.height * shrink))));
-        // A widget needs its window to get an OpenGL context; this one is never mapped.
-        view_.setAttribute(Qt::WA_DontShowOnScreen);
-        view_.show();
-        view_.grabFramebuffer(); // initialises GL, learns the viewport, fits the camera
+        view_.drawOffscreenThrough(gl_.context(), gl_.surface());
         throwOnGlError();
     }
 
@@ -234,6 +234,7 @@ private:
     }
 
     const RenderOptions& options_;
+    views::render::OffscreenGlContext gl_; // outlives the view
     views::ParticleView view_;
     QString glError_;
 };
@@ -280,6 +281,12 @@ bool isRenderInvocation(int argc, char** argv) {
 
 int runRenderCommand(int argc, char** argv) {
     QSurfaceFormat::setDefaultFormat(views::ParticleView::defaultSurfaceFormat());
+    if (const int status = guarded([] {
+            chooseHeadlessPlatform();
+            return int(kExitOk);
+        });
+        status != kExitOk)
+        return status;
     QApplication application(argc, argv);
     QApplication::setOrganizationName("Coalesce");
     QApplication::setApplicationName("coalesce");

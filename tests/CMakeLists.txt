@@ -95,6 +95,10 @@ coalesce_add_unit_test(RenderCommandTest app/RenderCommandTest.cpp
     LIBS Qt6::Gui OpenImageIO::OpenImageIO)
 target_compile_definitions(RenderCommandTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 add_dependencies(RenderCommandTest coalesce)
+coalesce_add_unit_test(HeadlessPlatformTest app/HeadlessPlatformTest.cpp LIBS Qt6::Gui)
+target_compile_definitions(HeadlessPlatformTest PRIVATE
+                           COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
+add_dependencies(HeadlessPlatformTest coalesce)
 add_dependencies(CommandLineTest coalesce)
 # algorithms
 coalesce_add_unit_test(CriteriaReferenceTest algorithms/CriteriaReferenceTest.cpp

@@ -4,6 +4,7 @@
 // Ctrl-C, and errors that name what is wrong. Needs an X server with OpenGL 4.5 (ctest
 // under xvfb-run).
 #include "tests/support/CoalesceProcess.h"
+#include "tests/support/ImageCoverage.h"
 
 #include <OpenImageIO/imageio.h>
 #include <QDir>
@@ -15,6 +16,7 @@
 #include <vector>
 
 using namespace coalesce;
+using coalesce::tests::coveredInTheMiddle;
 
 namespace {
 
@@ -27,16 +29,6 @@ protected:
         return tests::runCoalesce(QStringList{"render"} + arguments, cache.path());
     }
 };
-
-// Pixels of the middle third that differ from the corner's background.
-int coveredInTheMiddle(const QImage& image) {
-    const QRgb background = image.pixel(1, image.height() - 2);
-    int covered = 0;
-    for (int y = image.height() / 3; y < 2 * image.height() / 3; ++y)
-        for (int x = image.width() / 3; x < 2 * image.width() / 3; ++x)
-            covered += image.pixel(x, y) != background;
-    return covered;
-}
 
 struct StoredImage {
     int width = 0, height = 0, channels = 0;

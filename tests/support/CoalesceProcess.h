@@ -6,6 +6,7 @@
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QStringList>
+#include <functional>
 #include <gtest/gtest.h>
 
 namespace coalesce::tests {
@@ -16,17 +17,23 @@ struct ProcessResult {
     QByteArray err;
 };
 
-inline void startCoalesce(QProcess& process, const QStringList& arguments,
-                          const QString& cacheHome) {
+// Changes to the test's environment for one run (e.g. DISPLAY removed).
+using EnvironmentChange = std::function<void(QProcessEnvironment&)>;
+
+inline void startCoalesce(QProcess& process, const QStringList& arguments, const QString& cacheHome,
+                          const EnvironmentChange& change = {}) {
     QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
     environment.insert("XDG_CACHE_HOME", cacheHome);
+    if (change)
+        change(environment);
     process.setProcessEnvironment(environment);
     process.start(COALESCE_EXECUTABLE, arguments);
 }
 
-inline ProcessResult runCoalesce(const QStringList& arguments, const QString& cacheHome) {
+inline ProcessResult runCoalesce(const QStringList& arguments, const QString& cacheHome,
+                                 const EnvironmentChange& change = {}) {
     QProcess process;
-    startCoalesce(process, arguments, cacheHome);
+    startCoalesce(process, arguments, cacheHome, change);
     EXPECT_TRUE(process.waitForFinished(120000));
     return {process.exitCode(), process.readAllStandardOutput(), process.readAllStandardError()};
 }
