@@ -1,14 +1,15 @@
 #include "app/BenchRenderCommand.h"
 
 #include "app/CliSupport.h"
+#include "app/HeadlessPlatform.h"
 #include "model/data/Error.h"
 #include "views/Camera.h"
+#include "views/render/OffscreenGlContext.h"
 #include "views/render/ReducedResolutionTarget.h"
 #include "views/render/SphereRenderer.h"
 
 #include <QGuiApplication>
 #include <QImage>
-#include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions_4_5_Core>
@@ -41,7 +42,7 @@ constexpr const char* kUsage =
     "  with occlusion culling, --ao with ambient occlusion (the view's default settings).\n"
     "  --budget draws every frame as the view does while it moves: at the level of detail\n"
     "  that aims at MS milliseconds (pixel_scale and sphere_fraction report the last one).\n"
-    "  Needs OpenGL 4.5 (an X server; xvfb-run works).\n";
+    "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's EGL.\n";
 
 enum class Scene { Random, Crystal };
 
@@ -145,15 +146,9 @@ double centi(double milliseconds) {
 }
 
 int benchRender(const BenchOptions& options) {
-    QOpenGLContext context;
-    context.setFormat(benchFormat());
-    if (!context.create() || context.format().version() < qMakePair(4, 5))
-        throw model::Error("no OpenGL 4.5 core context: run under an X server with OpenGL "
-                           "4.5 (e.g. xvfb-run with Mesa)");
-    QOffscreenSurface surface;
-    surface.setFormat(context.format());
-    surface.create();
-    if (!context.makeCurrent(&surface))
+    views::render::OffscreenGlContext offscreen(benchFormat());
+    QOpenGLContext& context = offscreen.context();
+    if (!context.makeCurrent(&offscreen.surface()))
         throw model::Error("cannot make the OpenGL context current");
     auto* gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(&context);
     if (gl == nullptr)
@@ -289,6 +284,8 @@ bool isBenchInvocation(int argc, char** argv) {
 }
 
 int runBenchCommand(int argc, char** argv) {
+    if (const int status = chooseHeadlessPlatform(); status != kExitOk)
+        return status;
     QGuiApplication application(argc, argv);
     // arguments() without Qt's own options (-platform, ...).
     const QStringList all = QGuiApplication::arguments();

@@ -1,8 +1,9 @@
 #pragma once
 // `coalesce bench render`: renders a fixed sphere scene offscreen and prints one JSON line of
 // frame times, the scene ParaView's baseline (shared/tools/peers/pv_render.py) renders, so
-// the two can be compared on the same machine. Needs an OpenGL 4.5 core context (an X
-// server, e.g. xvfb-run); unlike the other subcommands it starts a Qt GUI application.
+// the two can be compared on the same machine. Needs an OpenGL 4.5 core context: an X server
+// (xvfb-run) or, with none, Mesa's surfaceless EGL (app/HeadlessPlatform.h); unlike the other
+// subcommands it starts a Qt GUI application.
 
 namespace coalesce::app {
 

@@ -1,5 +1,6 @@
 #include "app/HeadlessPlatform.h"
 
+#include "app/CliSupport.h"
 #include "model/data/Error.h"
 #include "views/render/OffscreenGlContext.h"
 
@@ -55,9 +56,8 @@ void dropExpectedEglfsNotes(QtMsgType type, const QMessageLogContext& context,
     gQtHandler(type, context, message);
 }
 
-} // namespace
-
-void chooseHeadlessPlatform() {
+// The EGL route where neither a window system nor the user's platform choice is there.
+void setUpEglRoute() {
     if (isSet("DISPLAY") || isSet("WAYLAND_DISPLAY") || isSet("QT_QPA_PLATFORM"))
         return;
     // Mesa's EGL takes the platform of the default display, the one eglfs opens, from here.
@@ -71,6 +71,15 @@ void chooseHeadlessPlatform() {
     for (const auto& [name, value] : kEglfsEnvironment)
         qputenv(name, value);
     gQtHandler = qInstallMessageHandler(dropExpectedEglfsNotes);
+}
+
+} // namespace
+
+int chooseHeadlessPlatform() {
+    return guarded([] {
+        setUpEglRoute();
+        return int(kExitOk);
+    });
 }
 
 } // namespace coalesce::app

@@ -281,11 +281,7 @@ bool isRenderInvocation(int argc, char** argv) {
 
 int runRenderCommand(int argc, char** argv) {
     QSurfaceFormat::setDefaultFormat(views::ParticleView::defaultSurfaceFormat());
-    if (const int status = guarded([] {
-            chooseHeadlessPlatform();
-            return int(kExitOk);
-        });
-        status != kExitOk)
+    if (const int status = chooseHeadlessPlatform(); status != kExitOk)
         return status;
     QApplication application(argc, argv);
     QApplication::setOrganizationName("Coalesce");
