@@ -93,10 +93,10 @@ ParticleView::ParticleView(QWidget* parent)
 ParticleView::~ParticleView() {
     // Before ~QOpenGLWidget destroys the context: its aboutToBeDestroyed must not reach
     // this half-destroyed object (releaseGl() disconnects).
-    if (context()) {
-        makeCurrent();
+    if (glContext()) {
+        makeGlCurrent();
         releaseGl();
-        doneCurrent();
+        doneGlCurrent();
     }
 }
 
@@ -628,14 +628,51 @@ void ParticleView::uploadGeometry() {
 }
 
 void ParticleView::initializeGL() {
-    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    initializeGl(*context());
+}
+
+void ParticleView::drawOffscreenThrough(QOpenGLContext& context, QSurface& surface) {
+    offscreenContext_ = &context;
+    offscreenSurface_ = &surface;
+    makeGlCurrent();
+    initializeGl(context);
+    // What a shown view learns from its first resize: the viewport, and a fit made before it.
+    resizeGL(width(), height());
+    doneGlCurrent();
+}
+
+QOpenGLContext* ParticleView::glContext() const {
+    return offscreenContext_ ? offscreenContext_ : context();
+}
+
+void ParticleView::makeGlCurrent() {
+    if (offscreenContext_)
+        offscreenContext_->makeCurrent(offscreenSurface_);
+    else
         makeCurrent();
-        releaseGl();
+}
+
+void ParticleView::doneGlCurrent() {
+    if (offscreenContext_)
+        offscreenContext_->doneCurrent();
+    else
         doneCurrent();
+}
+
+GLuint ParticleView::hostFramebuffer() const {
+    return offscreenContext_ ? offscreenContext_->defaultFramebufferObject()
+                             : defaultFramebufferObject();
+}
+
+void ParticleView::initializeGl(QOpenGLContext& context) {
+    connect(&context, &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+        makeGlCurrent();
+        releaseGl();
+        doneGlCurrent();
     });
 
-    const QSurfaceFormat format = context()->format();
-    gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context());
+    const QSurfaceFormat format = context.format();
+    gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(&context);
     if (!gl_ || !gl_->initializeOpenGLFunctions()) {
         gl_ = nullptr;
         Q_EMIT renderError(QStringLiteral("OpenGL 4.5 core profile unavailable (the context "
@@ -710,7 +747,7 @@ void ParticleView::releaseGl() {
     boxOutline_.reset();
     glDebug_.reset();
     gl_ = nullptr;
-    disconnect(context(), &QOpenGLContext::aboutToBeDestroyed, this, nullptr);
+    disconnect(glContext(), &QOpenGLContext::aboutToBeDestroyed, this, nullptr);
 }
 
 void ParticleView::resizeGL(int width, int height) {
@@ -860,10 +897,12 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
         throw model::Error("not enough memory for a " + std::to_string(request.width) + "x" +
                            std::to_string(request.height) + " image");
 
-    makeCurrent();
-    // As many samples as the widget's framebuffer, bound by makeCurrent(): format() tells the
-    // context's, 0 where Qt multisamples only the widget's framebuffer object.
-    const GLint samples = render::framebufferSamples(*gl_).count;
+    makeGlCurrent();
+    // As many samples as the widget's framebuffer, bound by makeGlCurrent(): the context's
+    // format says 0 where Qt multisamples only the widget's framebuffer object. An offscreen
+    // context has no such framebuffer: the samples the view asks for (defaultSurfaceFormat).
+    const GLint samples = offscreenContext_ ? std::max(format().samples(), 0)
+                                            : render::framebufferSamples(*gl_).count;
     const bool multisample = antiAliasing_ == AntiAliasing::Msaa;
     // FXAA reads pixels up to its reach away: each tile is drawn with that much of its
     // neighbours around it, so that the tiles join as the whole image would.
@@ -915,12 +954,12 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
             target.readInto(image, tiles[i], region);
         }
     } catch (...) {
-        gl_->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
-        doneCurrent();
+        gl_->glBindFramebuffer(GL_FRAMEBUFFER, hostFramebuffer());
+        doneGlCurrent();
         throw;
     }
-    gl_->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
-    doneCurrent();
+    gl_->glBindFramebuffer(GL_FRAMEBUFFER, hostFramebuffer());
+    doneGlCurrent();
 
     if (showLegend_ && !legend_->isEmpty()) {
         // Laid out in the view's logical pixels, scaled up to the image's.
