@@ -83,7 +83,8 @@ void claimPixels(vec4 sphere) {
 }
 
 void main() {
-    uint invocation = gl_GlobalInvocationID.x;
+    uint group = gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x; // rows of groups
+    uint invocation = group * gl_WorkGroupSize.x + gl_LocalInvocationID.x;
     if (invocation >= sphereCount)
         return;
     // The last cell whose first invocation is not past this one.

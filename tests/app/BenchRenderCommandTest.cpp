@@ -101,6 +101,15 @@ TEST_F(BenchRenderCommand, CullingDrawsTheSameImageWithoutMultisampling) {
     }
 }
 
+// A cold start writes every sphere as occluder: past 4,194,240 of them (65,535 work groups of
+// 64, the least GL guarantees along one axis) the groups go in rows.
+TEST_F(BenchRenderCommand, MoreOccludersThanOneRowOfWorkGroupsHolds) {
+    const tests::ProcessResult r =
+        run({"--spheres", "4300000", "--size", "64x36", "--frames", "1", "--culling", "on"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(lastJsonLine(r.out)["n"].toInt(), 4300000);
+}
+
 TEST_F(BenchRenderCommand, AmbientOcclusionIsReportedAndDrawn) {
     const QString plain = cache.filePath("plain.png"), occluded = cache.filePath("ao.png");
     ASSERT_EQ(

@@ -25,6 +25,7 @@ constexpr GLuint kOccluderSpheres = 0;
 constexpr GLuint kOccluderCells = 1;
 constexpr GLuint kOccluderDepthImage = 0;
 constexpr GLuint kOccluderGroupSize = 64;
+constexpr GLuint kMaxGroupsPerRow = 65535;
 // Culling cells: measured on 10^6 random spheres in a cube (llvmpipe), 256 spheres and at
 // most 24 cells per axis drew the fewest spheres for the least query cost (512 / 16 and
 // 128 / 32 were 1-20 % slower, finer grids far slower: a query costs about a box of work).
@@ -358,7 +359,11 @@ void SphereRenderer::buildOccluderPyramid(const Camera& camera, const glm::dvec3
         gl_.glUseProgram(id);
         gl_.glProgramUniform1ui(id, occluderCellCount_, GLuint(spheres.size()));
         gl_.glProgramUniform1ui(id, occluderSphereCount_, invocations);
-        gl_.glDispatchCompute((invocations + kOccluderGroupSize - 1) / kOccluderGroupSize, 1, 1);
+        // Groups in rows: one row holds at most 65,535 (the least GL guarantees), 4·10^6
+        // spheres at 64 a group.
+        const GLuint groups = (invocations + kOccluderGroupSize - 1) / kOccluderGroupSize;
+        const GLuint perRow = std::min<GLuint>(groups, kMaxGroupsPerRow);
+        gl_.glDispatchCompute(perRow, (groups + perRow - 1) / perRow, 1);
         gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kOccluderSpheres, 0);
         gl_.glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kOccluderCells, 0);
     }
