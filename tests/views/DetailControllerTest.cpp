@@ -30,7 +30,10 @@ TEST(DetailControllerTest, FrameTimesPullTheLoadTowardsTheBudget) {
     DetailController controller(50.0);
     for (int frame = 0; frame < 30; ++frame)
         controller.frameTook(frameMilliseconds(controller.load()));
-    EXPECT_NEAR(frameMilliseconds(controller.load()), 50.0, 5.0) << controller.load();
+    // Aimed below the budget, so that frames scattered about the aim keep it.
+    EXPECT_NEAR(frameMilliseconds(controller.load()), DetailController::kAimedShareOfBudget * 50.0,
+                2.0)
+        << controller.load();
     // Faster frames let the load rise back, to full quality at most.
     for (int frame = 0; frame < 60; ++frame)
         controller.frameTook(10.0);

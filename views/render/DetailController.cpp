@@ -26,8 +26,9 @@ void DetailController::setBudget(double milliseconds) {
 void DetailController::frameTook(double milliseconds) {
     if (!enabled() || !std::isfinite(milliseconds) || milliseconds <= 0.0)
         return;
-    // Frame time taken as proportional to the load: the step is the ratio to the budget.
-    const double step = std::clamp(std::pow(budget_ / milliseconds, kDamping), kMaxDrop, kMaxRise);
+    // Frame time taken as proportional to the load: the step is the ratio to the aim.
+    const double aim = kAimedShareOfBudget * budget_;
+    const double step = std::clamp(std::pow(aim / milliseconds, kDamping), kMaxDrop, kMaxRise);
     load_ = std::clamp(load_ * step, kMinLoad, 1.0);
 }
 

@@ -18,6 +18,9 @@ public:
     static constexpr double kDefaultBudgetMilliseconds = 50.0;
     static constexpr double kMinLoad = 1.0 / 4096.0;
     static constexpr double kMaxPixelScale = 3.0;
+    // Frames aim at this share of the budget: their times scatter by about ±10 % (llvmpipe
+    // on 2 cores), and the budget is what they should keep, not their mean.
+    static constexpr double kAimedShareOfBudget = 0.9;
 
     explicit DetailController(double budgetMilliseconds = kDefaultBudgetMilliseconds);
     // Non-positive or non-finite budgets mean no level of detail: full quality always.
