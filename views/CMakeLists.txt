@@ -10,6 +10,7 @@ add_library(coalesce_views STATIC
     ColourMap.cpp
     Colouring.cpp
     ParticleView.cpp
+    ParticleViewInput.cpp
     SpherePicking.cpp
     render/ArrowRenderer.cpp
     render/BoxOutlineRenderer.cpp

@@ -1,0 +1,247 @@
+// ParticleView's input: the mouse and keys that move the camera, picking, box selection and
+// the hover tooltip (see ParticleView.h). The rest of the class is in ParticleView.cpp.
+#include "views/ParticleView.h"
+#include "views/SpherePicking.h"
+
+#include <QKeyEvent>
+#include <QLocale>
+#include <QMouseEvent>
+#include <QRubberBand>
+#include <QToolTip>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace coalesce::views {
+namespace {
+
+constexpr double kRadiansPerPixel = 0.01;
+constexpr double kKeyOrbitStep = 10.0 * std::numbers::pi / 180.0;
+constexpr double kKeyPanFraction = 0.05; // of the viewport height per key press
+constexpr double kZoomStep = 0.85;       // distance factor per wheel notch or key press
+
+// A press and release closer than this (logical pixels, Manhattan) are a click, not a drag.
+constexpr int kClickSlop = 3;
+
+} // namespace
+
+void ParticleView::mousePressEvent(QMouseEvent* event) {
+    lastMouse_ = pressPosition_ = event->position();
+    clickCandidate_ = event->button() == Qt::LeftButton;
+    if (event->button() == Qt::RightButton)
+        drag_ = Drag::Pan;
+    else if (event->button() == Qt::LeftButton && event->modifiers() & Qt::ControlModifier)
+        drag_ = Drag::Box;
+    else if (event->button() == Qt::LeftButton)
+        drag_ = event->modifiers() & Qt::ShiftModifier ? Drag::Pan : Drag::Orbit;
+    else
+        return QOpenGLWidget::mousePressEvent(event);
+    hoverTimer_->stop();
+    QToolTip::hideText();
+    event->accept();
+}
+
+void ParticleView::mouseMoveEvent(QMouseEvent* event) {
+    if (drag_ == Drag::None) {
+        // Resting, not dragging: the tooltip follows once the mouse stays still.
+        hoverPosition_ = event->position();
+        hoverTimer_->start();
+        return QOpenGLWidget::mouseMoveEvent(event);
+    }
+    if ((event->position() - pressPosition_).manhattanLength() >= kClickSlop)
+        clickCandidate_ = false;
+    if (drag_ == Drag::Box) {
+        rubberBand_->setGeometry(QRectF(pressPosition_, event->position()).normalized().toRect());
+        rubberBand_->setVisible(!clickCandidate_);
+        event->accept();
+        return;
+    }
+    const QPointF delta = event->position() - lastMouse_;
+    lastMouse_ = event->position();
+    if (drag_ == Drag::Orbit) {
+        // Dragging right swings the eye left, so the front of the scene follows the cursor.
+        camera_.orbit(-delta.x() * kRadiansPerPixel, delta.y() * kRadiansPerPixel);
+    } else {
+        const qreal ratio = devicePixelRatioF();
+        camera_.pan(delta.x() * ratio, delta.y() * ratio);
+    }
+    noteMotion();
+    changeCamera();
+    event->accept();
+}
+
+void ParticleView::mouseReleaseEvent(QMouseEvent* event) {
+    if (drag_ == Drag::None)
+        return QOpenGLWidget::mouseReleaseEvent(event);
+    const Drag drag = std::exchange(drag_, Drag::None);
+    if ((event->position() - pressPosition_).manhattanLength() >= kClickSlop)
+        clickCandidate_ = false;
+    if (event->button() == Qt::LeftButton) {
+        if (drag == Drag::Box && !clickCandidate_)
+            Q_EMIT particlesPicked(
+                particlesCentredIn(QRectF(pressPosition_, event->position()).normalized()),
+                PickMode::Replace);
+        else if (clickCandidate_ && drag != Drag::Pan)
+            pickAt(event->position(), drag == Drag::Box);
+    }
+    rubberBand_->hide();
+    clickCandidate_ = false;
+    event->accept();
+}
+
+void ParticleView::leaveEvent(QEvent* event) {
+    hoverTimer_->stop();
+    setHovered(std::nullopt);
+    QOpenGLWidget::leaveEvent(event);
+}
+
+void ParticleView::pickAt(const QPointF& position, bool toggle) {
+    const std::optional<std::size_t> picked = particleAt(position);
+    if (toggle && !picked)
+        return; // Ctrl+click beside every particle changes nothing
+    Q_EMIT particlesPicked(picked ? std::vector<std::size_t>{*picked} : std::vector<std::size_t>{},
+                           toggle ? PickMode::Toggle : PickMode::Replace);
+}
+
+std::optional<std::size_t> ParticleView::particleAt(const QPointF& position) {
+    if (geometryDirty_)
+        rebuildShownSpheres(); // what the next paint draws
+    // The device pixel under the position, at its centre, where the fragment shader casts.
+    const qreal ratio = devicePixelRatioF();
+    return firstSphereHit(shownSpheres_, dataOffset_, camera_,
+                          std::floor(position.x() * ratio) + 0.5,
+                          std::floor(position.y() * ratio) + 0.5);
+}
+
+std::vector<std::size_t> ParticleView::particlesCentredIn(const QRectF& rectangle) {
+    if (geometryDirty_)
+        rebuildShownSpheres();
+    const qreal ratio = devicePixelRatioF();
+    return spheresCentredIn(shownSpheres_, dataOffset_, camera_,
+                            {rectangle.left() * ratio, rectangle.top() * ratio},
+                            {rectangle.right() * ratio, rectangle.bottom() * ratio});
+}
+
+void ParticleView::setSelectedIds(std::vector<std::int64_t> ascendingIds) {
+    if (ascendingIds == selectedIds_)
+        return;
+    selectedIds_ = std::move(ascendingIds);
+    mapSelectedIds();
+    update();
+}
+
+void ParticleView::mapSelectedIds() {
+    selectedIndices_.clear();
+    haloDirty_ = true;
+    if (!frame_ || selectedIds_.empty())
+        return;
+    for (std::size_t i = 0; i < frame_->ids.size(); ++i)
+        if (std::binary_search(selectedIds_.begin(), selectedIds_.end(), frame_->ids[i]))
+            selectedIndices_.push_back(i);
+}
+
+void ParticleView::setHovered(std::optional<std::size_t> particle) {
+    if (particle == hovered_)
+        return;
+    hovered_ = particle;
+    haloDirty_ = true;
+    update();
+}
+
+void ParticleView::showHoverTooltip() {
+    if (drag_ != Drag::None)
+        return;
+    const std::optional<std::size_t> particle = particleAt(hoverPosition_);
+    setHovered(particle);
+    if (particle)
+        QToolTip::showText(mapToGlobal(hoverPosition_.toPoint()), particleSummary(*particle), this,
+                           QRect(hoverPosition_.toPoint(), QSize(1, 1)).adjusted(-4, -4, 4, 4));
+    else
+        QToolTip::hideText();
+}
+
+QString ParticleView::particleSummary(std::size_t index) const {
+    if (!frame_ || index >= drawnCount())
+        return {};
+    const glm::dvec3& p = frame_->positions[index];
+    return tr("ID %1 · %2 · (%3, %4, %5)")
+        .arg(frame_->ids[index])
+        .arg(QString::fromStdString(frame_->typeName(index)))
+        .arg(p.x, 0, 'g', 6)
+        .arg(p.y, 0, 'g', 6)
+        .arg(p.z, 0, 'g', 6);
+}
+
+void ParticleView::wheelEvent(QWheelEvent* event) {
+    const double notches = event->angleDelta().y() / 120.0;
+    if (notches == 0.0)
+        return QOpenGLWidget::wheelEvent(event);
+    const qreal ratio = devicePixelRatioF();
+    camera_.zoom(std::pow(kZoomStep, notches), event->position().x() * ratio,
+                 event->position().y() * ratio);
+    noteMotion();
+    changeCamera();
+    event->accept();
+}
+
+void ParticleView::keyPressEvent(QKeyEvent* event) {
+    const bool shift = event->modifiers() & Qt::ShiftModifier;
+    const double panStep = kKeyPanFraction * camera_.viewportHeight();
+    const double centreX = 0.5 * camera_.viewportWidth(), centreY = 0.5 * camera_.viewportHeight();
+    // A held key moves the camera continuously; a single press is one step, drawn at full
+    // quality.
+    if (event->isAutoRepeat())
+        noteMotion();
+    switch (event->key()) {
+    case Qt::Key_F:
+        fitToData();
+        break;
+    case Qt::Key_Left:
+        shift ? camera_.pan(-panStep, 0.0) : camera_.orbit(kKeyOrbitStep, 0.0);
+        changeCamera();
+        break;
+    case Qt::Key_Right:
+        shift ? camera_.pan(panStep, 0.0) : camera_.orbit(-kKeyOrbitStep, 0.0);
+        changeCamera();
+        break;
+    case Qt::Key_Up:
+        shift ? camera_.pan(0.0, -panStep) : camera_.orbit(0.0, -kKeyOrbitStep);
+        changeCamera();
+        break;
+    case Qt::Key_Down:
+        shift ? camera_.pan(0.0, panStep) : camera_.orbit(0.0, kKeyOrbitStep);
+        changeCamera();
+        break;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+        camera_.zoom(kZoomStep, centreX, centreY);
+        changeCamera();
+        break;
+    case Qt::Key_Minus:
+        camera_.zoom(1.0 / kZoomStep, centreX, centreY);
+        changeCamera();
+        break;
+    case Qt::Key_1:
+    case Qt::Key_2:
+    case Qt::Key_3:
+    case Qt::Key_4:
+    case Qt::Key_5:
+    case Qt::Key_6: {
+        constexpr ViewPreset presets[] = {ViewPreset::AlongPlusX, ViewPreset::AlongMinusX,
+                                          ViewPreset::AlongPlusY, ViewPreset::AlongMinusY,
+                                          ViewPreset::AlongPlusZ, ViewPreset::AlongMinusZ};
+        setViewPreset(presets[event->key() - Qt::Key_1]);
+        break;
+    }
+    case Qt::Key_O:
+        setProjection(camera_.projection() == Projection::Perspective ? Projection::Orthographic
+                                                                      : Projection::Perspective);
+        break;
+    default:
+        return QOpenGLWidget::keyPressEvent(event);
+    }
+    event->accept();
+}
+
+} // namespace coalesce::views
