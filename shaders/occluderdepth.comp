@@ -5,7 +5,9 @@
 // it (sphere.frag then covers them all), with the depth sphere.frag writes there: that of
 // its centre ray, which hits too, as the samples surround the centre and the silhouette is
 // convex. The pixel keeps the nearest claim, which no drawn sample lies behind. Spheres
-// that cover only some samples claim nothing: another one, behind, covers them all.
+// that cover only some samples claim nothing: another one, behind, covers them all. A splat
+// (less than a pixel across, sphere_view.glsl) claims the one pixel it is drawn whole in
+// without multisampling.
 //
 // A compute shader rather than depth-only impostors: on llvmpipe rasterising fragments that
 // write gl_FragDepth was the culling's largest cost (DESIGN.md §4, bench/README.md).
@@ -34,6 +36,7 @@ const int kMaxSide = 64;
 // Float rounding may differ between this shader and sphere.frag: claims keep clear of it.
 const float kInsideMargin = 1e-4; // of the radius
 const float kDepthMargin = 1e-6;
+const float kSnapMargin = 1.0 / 64.0; // of a pixel: coarser than any rasteriser's sub-pixel grid
 
 // The window depth where the ray through window position p enters the sphere, or −1 when
 // it misses (by the margin) or meets it beyond the far plane.
@@ -59,6 +62,28 @@ float claimOf(ivec2 pixel, vec3 c, float r) {
     return depthAt(centre, c, r);
 }
 
+// A splat's pixel: the one its 1-pixel sprite covers, which is in doubt (rasterisers snap
+// positions to a sub-pixel grid) when the sprite's centre lies close to a pixel edge: then
+// it claims none. The depth is sphere.frag's there, the nearest point of its centre ray.
+void claimSplat(vec2 lo, vec2 hi, vec3 c, float r) {
+    // Multisampled, the 1-pixel sprite covers the samples of up to four pixels in part.
+    if (sampleCount > 1)
+        return;
+    spriteRectangle(lo, hi);
+    vec2 centre = (0.25 * (lo + hi) + 0.5) * viewportSize; // window pixels
+    vec2 offset = fract(centre);
+    if (any(lessThan(offset, vec2(kSnapMargin))) || any(greaterThan(offset, vec2(1.0 - kSnapMargin))))
+        return;
+    ivec2 pixel = ivec2(floor(centre));
+    if (any(greaterThanEqual(pixel, imageSize(occluderDepth))) || any(lessThan(pixel, ivec2(0))))
+        return;
+    vec3 origin, direction;
+    viewRay(vec2(pixel) + 0.5, origin, direction);
+    float depth = ndcDepthOf(frontHit(traceSphere(origin, direction, c, r), origin, direction, r).z);
+    if (depth >= -1.0 && depth <= 1.0)
+        imageAtomicMin(occluderDepth, pixel, floatBitsToUint(0.5 * depth + 0.5 + kDepthMargin));
+}
+
 void claimPixels(vec4 sphere) {
     vec3 c = (modelView * vec4(sphere.xyz, 1.0)).xyz;
     float r = sphere.w * radiusScale;
@@ -67,6 +92,10 @@ void claimPixels(vec4 sphere) {
     // drawn nearer): it claims nothing.
     if (!silhouetteRectangle(c, r, lo, hi) || !(ndcDepthOf(c.z + r) >= -1.0))
         return;
+    if (isSplat(lo, hi)) {
+        claimSplat(lo, hi, c, r);
+        return;
+    }
     vec2 pixelLo = (0.5 * lo + 0.5) * viewportSize;
     vec2 pixelHi = (0.5 * hi + 0.5) * viewportSize;
     ivec2 centre = ivec2(floor(0.5 * (pixelLo + pixelHi)));

@@ -16,6 +16,7 @@ in flat vec3 sphereCentre;
 in flat float sphereRadius;
 in flat vec3 sphereColour;
 in flat float sphereGloss; // 1 full highlight; less for dimmed spheres, which must not glint
+in flat int sphereSplat;   // 1: less than a pixel across, drawn whole (sphere_view.glsl)
 
 // projection, viewportSize, orthographic: sphere_view.glsl
 uniform int sampleCount;         // of the framebuffer; ≤ 1 without multisampling
@@ -42,7 +43,11 @@ void main() {
     viewRay(gl_FragCoord.xy, origin, direction);
     RayAndSphere trace = traceSphere(origin, direction, sphereCentre, sphereRadius);
 
-    if (sampleCount > 1) {
+    if (sphereSplat != 0) {
+        // The whole pixel, every sample: what a sub-pixel sphere's rays hit is chance. (A
+        // shader that writes gl_SampleMask anywhere leaves it undefined where it does not.)
+        gl_SampleMask[0] = -1;
+    } else if (sampleCount > 1) {
         // A ray per sample: an exact mask, which occlusion culling's occluders rely on
         // (occluderdepth.comp).
         int mask = 0;
@@ -63,13 +68,15 @@ void main() {
     if (depth < -1.0 || depth > 1.0)
         discard; // in front of the near plane or beyond the far plane
     gl_FragDepth = 0.5 * depth + 0.5;
+    // A splat whose ray misses the sphere faces the eye.
+    vec3 n = sphereSplat == 0 || trace.inside > 0.0 ? (hit - sphereCentre) / sphereRadius
+                                                   : -direction;
 #if defined(UNLIT_COVERAGE)
     fragColour = vec4(sphereColour, 1.0);
 #elif defined(GBUFFER)
     fragColour = vec4(sphereColour, sphereGloss);
-    glyphNormal = vec4((hit - sphereCentre) / sphereRadius, normalConfidence());
+    glyphNormal = vec4(n, normalConfidence());
 #else
-    vec3 n = (hit - sphereCentre) / sphereRadius;
     vec3 shaded = shadeSurface(sphereColour, sphereGloss, n, -direction, ambientVisibility(hit, n));
     fragColour = vec4(depthCued(shaded, -hit.z), 1.0);
 #endif

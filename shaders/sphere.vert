@@ -21,6 +21,7 @@ out flat vec3 sphereCentre; // eye space
 out flat float sphereRadius;
 out flat vec3 sphereColour;
 out flat float sphereGloss; // scales the specular highlight
+out flat int sphereSplat;   // 1: one whole fragment (sphere_view.glsl's isSplat)
 
 const vec4 kCulled = vec4(2.0, 2.0, 2.0, 1.0); // outside the clip volume
 
@@ -64,18 +65,23 @@ void main() {
     // writes depths behind it (conservative depth), at most up to the near plane.
     float frontDepth = clamp(ndcDepthOf(c.z + r), -1.0, 1.0);
 
-    // Sprites cover the pixels (or samples) whose centres lie inside them, so the exact
-    // bound suffices; a quarter pixel absorbs float rounding. Then only the visible part.
+    bool splat = isSplat(lo, hi);
+    sphereSplat = splat ? 1 : 0;
+    spriteRectangle(lo, hi);
     vec2 pixel = 2.0 / viewportSize;
-    lo = max(lo - 0.25 * pixel, vec2(-1.0));
-    hi = min(hi + 0.25 * pixel, vec2(1.0));
     if (any(greaterThan(lo, hi)) ||
         (hzbTest && hiddenByPyramid(lo, hi, 0.5 * frontDepth + 0.5))) {
         gl_Position = kCulled;
         gl_PointSize = 1.0;
         return;
     }
-    if (quads) {
+    if (splat) {
+        // One pixel around the sprite's centre, as a point or a pixel-sized quad.
+        vec2 centre = 0.5 * (lo + hi);
+        vec2 corner = quads ? vec2(gl_VertexID & 1, gl_VertexID >> 1) - 0.5 : vec2(0.0);
+        gl_Position = vec4(centre + corner * pixel, frontDepth, 1.0);
+        gl_PointSize = 1.0;
+    } else if (quads) {
         vec2 corner = vec2(gl_VertexID & 1, gl_VertexID >> 1);
         gl_Position = vec4(mix(lo, hi, corner), frontDepth, 1.0);
         gl_PointSize = 1.0;

@@ -55,6 +55,23 @@ bool silhouetteRectangle(vec3 c, float r, out vec2 lo, out vec2 hi) {
     return true;
 }
 
+// The rectangle a sphere's sprite covers: its silhouette's, a quarter pixel wider to absorb
+// float rounding (sprites cover the pixels or samples whose centres lie inside them), cut
+// to the viewport.
+void spriteRectangle(inout vec2 lo, inout vec2 hi) {
+    vec2 pixel = 2.0 / viewportSize;
+    lo = max(lo - 0.25 * pixel, vec2(-1.0));
+    hi = min(hi + 0.25 * pixel, vec2(1.0));
+}
+
+// Spheres whose silhouette is less than a pixel wide and high are splats: a 1-pixel sprite
+// drawn whole, whatever its rays hit, so that sub-pixel particles neither vanish between
+// pixel centres nor flicker as the camera moves. Without multisampling that is one pixel;
+// with it, the samples of up to four pixels that the sprite's square covers.
+bool isSplat(vec2 silhouetteLo, vec2 silhouetteHi) {
+    return all(lessThan((silhouetteHi - silhouetteLo) * 0.5 * viewportSize, vec2(1.0)));
+}
+
 // The eye-space view ray through a window position in pixels (gl_FragCoord.xy convention:
 // pixel centres at half-integers); `direction` has unit length.
 void viewRay(vec2 windowPosition, out vec3 origin, out vec3 direction) {
@@ -67,8 +84,7 @@ void viewRay(vec2 windowPosition, out vec3 origin, out vec3 direction) {
     } else {
         origin = vec3(0.0);
         vec2 shift = vec2(projection[2][0], projection[2][1]); // 0 for a centred frustum
-        direction =
-            normalize(vec3((ndc + shift) / vec2(projection[0][0], projection[1][1]), -1.0));
+        direction = normalize(vec3((ndc + shift) / vec2(projection[0][0], projection[1][1]), -1.0));
     }
 }
 
@@ -76,9 +92,9 @@ void viewRay(vec2 windowPosition, out vec3 origin, out vec3 direction) {
 // perpendicular offset, not b² − c: the latter cancels catastrophically in float for small
 // spheres far from the eye.
 struct RayAndSphere {
-    float along;       // the centre's coordinate along the ray
+    float along;        // the centre's coordinate along the ray
     vec3 perpendicular; // centre minus its projection onto the ray
-    float inside;      // radius minus the centre's distance from the ray: > 0 on a hit
+    float inside;       // radius minus the centre's distance from the ray: > 0 on a hit
 };
 
 RayAndSphere traceSphere(vec3 origin, vec3 direction, vec3 centre, float radius) {

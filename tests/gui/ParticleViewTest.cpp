@@ -25,6 +25,7 @@
 #include <random>
 
 using namespace coalesce;
+using views::AntiAliasing;
 using views::Colouring;
 using views::ColourMap;
 using views::ParticleView;
@@ -450,6 +451,42 @@ private Q_SLOTS:
         const QImage image = grab();
         QVERIFY(isRed(pixelAt(image, {0.0, 0.0, 2.0})));
         QVERIFY(near(image.pixel(5, 5), view().backgroundColour()));
+    }
+
+    // Spheres far below a pixel across are splats: without multisampling each shows as one
+    // whole pixel, wherever it lies between pixel centres (ray casting alone would drop most
+    // of them), with culling and without; multisampled, as a pixel's worth of samples.
+    void subPixelSpheresAreOnePixelEach() {
+        std::vector<Sphere> grid;
+        for (int y = 0; y < 12; ++y)
+            for (int x = 0; x < 16; ++x)
+                grid.push_back({{x + 0.37 * (y % 3), y + 0.29 * (x % 4), 0.0}, 0});
+        view().setParticleTypes(redAndBlueTypes(0.01)); // about 0.15 pixels across
+        view().setShowLegend(false);
+        view().setShowBox(false);
+        view().setShowAxes(false);
+        view().resize(240, 180);
+        view().setFrame(frameOf(grid));
+        view().setCameraState(topDown({7.5, 5.5, 0.0}, 30.0, Projection::Orthographic));
+        const auto count = [&](const QImage& image, auto&& counts) {
+            int n = 0;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x)
+                    n += counts(image.pixel(x, y));
+            return n;
+        };
+        view().setAntiAliasing(AntiAliasing::None);
+        for (const bool culling : {false, true}) {
+            view().setOcclusionCulling(culling);
+            const QImage image = grab(culling ? QStringLiteral("culled") : QString());
+            QCOMPARE(count(image, isRed), int(grid.size()));
+        }
+        view().setAntiAliasing(AntiAliasing::Msaa);
+        const QImage multisampled = grab(QStringLiteral("multisampled"));
+        const int touched =
+            count(multisampled, [&](QRgb p) { return !near(p, view().backgroundColour(), 1); });
+        QVERIFY2(touched >= int(grid.size()) && touched <= 4 * int(grid.size()),
+                 qPrintable(QString::number(touched)));
     }
 
     void aMillionSpheresRender() {
