@@ -17,6 +17,7 @@ add_library(coalesce_views STATIC
     render/CatmullRom.cpp
     render/DeferredShading.cpp
     render/DepthCueing.cpp
+    render/BoxFootprint.cpp
     render/CellBoxTest.cpp
     render/DepthPyramid.cpp
     render/DepthPyramidLevel.cpp

@@ -1,6 +1,7 @@
 #include "views/render/CellBoxTest.h"
 
 #include "views/Camera.h"
+#include "views/render/BoxFootprint.h"
 #include "views/render/DepthPyramid.h"
 #include "views/render/ShaderProgram.h"
 
@@ -9,7 +10,6 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <limits>
 #include <optional>
 
 namespace coalesce::views::render {
@@ -32,34 +32,22 @@ std::optional<Box> dilated(const SphereCells::Cell& cell, const glm::dmat4& mode
                            const glm::dmat4& projection, bool orthographic,
                            const glm::dvec2& viewport) {
     double farthest = 0.0;
-    for (int i = 0; i < 8; ++i) {
-        const glm::dvec4 eye = modelView * glm::dvec4(i & 1 ? cell.high.x : cell.low.x,
-                                                      i & 2 ? cell.high.y : cell.low.y,
-                                                      i & 4 ? cell.high.z : cell.low.z, 1.0);
-        farthest = std::max(farthest, -eye.z);
-    }
+    for (int i = 0; i < 8; ++i)
+        farthest =
+            std::max(farthest, -(modelView * glm::dvec4(boxCorner(cell.low, cell.high, i), 1.0)).z);
     const double distance = orthographic ? 1.0 : farthest;
     const double pixel = std::max(2.0 * distance / (projection[0][0] * viewport.x),
                                   2.0 * distance / (projection[1][1] * viewport.y));
     const auto margin = float(0.75 * pixel); // > √2 / 2
     Box box{glm::vec4(cell.low - margin, 0.0f), glm::vec4(cell.high + margin, 0.0f), {}};
 
-    const glm::dmat4 modelViewProjection = projection * modelView;
-    glm::dvec2 low(std::numeric_limits<double>::infinity()), high(-low);
-    for (int i = 0; i < 8; ++i) {
-        const glm::dvec4 clip =
-            modelViewProjection * glm::dvec4(i & 1 ? box.high.x : box.low.x,
-                                             i & 2 ? box.high.y : box.low.y,
-                                             i & 4 ? box.high.z : box.low.z, 1.0);
-        if (!(clip.w > 0.0))
-            return std::nullopt;
-        const glm::dvec2 window = (0.5 * glm::dvec2(clip) / clip.w + 0.5) * viewport;
-        low = glm::min(low, window);
-        high = glm::max(high, window);
-    }
+    const std::optional<BoxFootprint> f =
+        boxFootprint(glm::vec3(box.low), glm::vec3(box.high), projection * modelView, viewport);
+    if (!f)
+        return std::nullopt;
     // Huge values clamp before the conversion.
     const auto texel = [](double pixel) { return int(std::floor(std::clamp(pixel, -4.0, 1e9))); };
-    box.texels = glm::ivec4(texel(low.x), texel(low.y), texel(high.x), texel(high.y));
+    box.texels = glm::ivec4(texel(f->low.x), texel(f->low.y), texel(f->high.x), texel(f->high.y));
     return box;
 }
 

@@ -1,6 +1,7 @@
 #include "views/render/SphereRenderer.h"
 
 #include "views/Camera.h"
+#include "views/render/BoxFootprint.h"
 #include "views/render/InstancedGlyphs.h"
 #include "views/render/ShaderProgram.h"
 
@@ -376,38 +377,14 @@ void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, 
         camera.projectionMatrix() * camera.viewMatrix() * glm::translate(glm::dmat4(1.0), offset);
     const PixelRect rendered = camera.renderedRect();
     const glm::dvec2 viewportSize(rendered.width, rendered.height);
-    // Window rectangle and nearest window depth of a cell's box; nullopt when the box
-    // reaches the eye plane, where its projection is unbounded.
-    struct Footprint {
-        glm::dvec2 low, high;
-        double nearestDepth;
-    };
-    const auto footprint = [&](const SphereCells::Cell& cell) -> std::optional<Footprint> {
-        Footprint f{glm::dvec2(std::numeric_limits<double>::infinity()),
-                    glm::dvec2(-std::numeric_limits<double>::infinity()),
-                    std::numeric_limits<double>::infinity()};
-        for (int i = 0; i < 8; ++i) {
-            const glm::dvec4 clip =
-                modelViewProjection * glm::dvec4(i & 1 ? cell.high.x : cell.low.x,
-                                                 i & 2 ? cell.high.y : cell.low.y,
-                                                 i & 4 ? cell.high.z : cell.low.z, 1.0);
-            if (!(clip.w > 0.0))
-                return std::nullopt;
-            const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
-            const glm::dvec2 window = (0.5 * glm::dvec2(ndc) + 0.5) * viewportSize;
-            f.low = glm::min(f.low, window);
-            f.high = glm::max(f.high, window);
-            f.nearestDepth = std::min(f.nearestDepth, 0.5 * ndc.z + 0.5);
-        }
-        return f;
-    };
     // Cells reaching in front of the near plane (no footprint) skip the rectangle test, and
     // are always occluders: of their spheres, those the near plane leaves whole claim what
     // they cover.
-    std::vector<std::optional<Footprint>> footprints;
+    std::vector<std::optional<BoxFootprint>> footprints;
     footprints.reserve(cells.size());
     for (const SphereCells::Cell& cell : cells) {
-        std::optional<Footprint> f = footprint(cell);
+        std::optional<BoxFootprint> f =
+            boxFootprint(cell.low, cell.high, modelViewProjection, viewportSize);
         footprints.push_back(f && f->nearestDepth > 0.0 ? f : std::nullopt);
     }
     // Without cells seen before (the first frame, a new grid, everything out of view) every
@@ -438,7 +415,7 @@ void SphereRenderer::drawCulled(const Camera& camera, const glm::dvec3& offset, 
     std::vector<std::uint32_t> unproven;
     for (std::uint32_t c = 0; c < cells.size(); ++c) {
         visibleCells_[cells[c].id] = 0; // until this frame's tests say otherwise
-        const std::optional<Footprint>& f = footprints[c];
+        const std::optional<BoxFootprint>& f = footprints[c];
         if (!f || !fine.hides(f->low, f->high, f->nearestDepth))
             unproven.push_back(c);
     }
