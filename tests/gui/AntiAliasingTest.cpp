@@ -234,23 +234,15 @@ private Q_SLOTS:
         QCOMPARE(tiled.size(), whole.size());
         // Sub-frusta change a colour's last bit at most (ParticleViewTest); FXAA may pass
         // such a difference on, or rarely tip an edge decision.
-        int largest = 0, loud = 0, mixedCount = 0;
-        for (int y = 0; y < whole.height(); ++y) {
-            const uchar* a = whole.constScanLine(y);
-            const uchar* b = tiled.constScanLine(y);
-            for (int x = 0; x < whole.width(); ++x) {
-                int difference = 0;
-                for (int c = 0; c < 4; ++c)
-                    difference = std::max(difference, std::abs(a[4 * x + c] - b[4 * x + c]));
-                largest = std::max(largest, difference);
-                loud += difference > 2;
+        int mixedCount = 0;
+        for (int y = 0; y < whole.height(); ++y)
+            for (int x = 0; x < whole.width(); ++x)
                 mixedCount += mixed(whole.pixel(x, y), background());
-            }
-        }
+        const tests::ImageDifference d = tests::differenceOf(whole, tiled, 2);
         QVERIFY2(mixedCount > 500, "too few smoothed edges to compare");
-        QVERIFY2(loud <= 5, qPrintable(QStringLiteral("%1 pixels differ by more than 2, up to %2")
-                                           .arg(loud)
-                                           .arg(largest)));
+        QVERIFY2(d.loud <= 5, qPrintable(QStringLiteral("%1 pixels differ by more than 2, up to %2")
+                                             .arg(d.loud)
+                                             .arg(d.largest)));
     }
 };
 

@@ -910,25 +910,17 @@ private Q_SLOTS:
         // colour's last bit (measured: at most 1 of 255 on llvmpipe); 2 is the tolerance. At a
         // silhouette the 4 samples' rays graze the sphere, and rounding may move an edge
         // pixel's colour a little more (measured: 4 of 255), in a few pixels.
-        int covered = 0, largest = 0, loud = 0;
+        int covered = 0;
         const QRgb background = whole.pixel(0, 0);
-        for (int y = 0; y < whole.height(); ++y) {
-            const uchar* a = whole.constScanLine(y);
-            const uchar* b = tiled.constScanLine(y);
-            for (int x = 0; x < whole.width(); ++x) {
-                int difference = 0;
-                for (int c = 0; c < 4; ++c)
-                    difference = std::max(difference, std::abs(a[4 * x + c] - b[4 * x + c]));
-                largest = std::max(largest, difference);
-                loud += difference > 2;
+        for (int y = 0; y < whole.height(); ++y)
+            for (int x = 0; x < whole.width(); ++x)
                 covered += whole.pixel(x, y) != background;
-            }
-        }
+        const tests::ImageDifference d = tests::differenceOf(whole, tiled, 2);
         QVERIFY2(covered > whole.width() * whole.height() / 10, "too few spheres to compare");
-        QVERIFY2(largest <= 8 && loud <= whole.width() * whole.height() / 1000,
+        QVERIFY2(d.largest <= 8 && d.loud <= whole.width() * whole.height() / 1000,
                  qPrintable(QStringLiteral("%1 pixels differ by more than 2, up to %2")
-                                .arg(loud)
-                                .arg(largest)));
+                                .arg(d.loud)
+                                .arg(d.largest)));
     }
 
     void anImageOfAnotherSizeKeepsTheFraming() {

@@ -11,6 +11,8 @@
 #include <QString>
 #include <QStringList>
 #include <QTest>
+#include <algorithm>
+#include <cstdlib>
 #include <memory>
 
 namespace coalesce::tests {
@@ -22,6 +24,28 @@ inline const glm::vec3 kRed{0.9f, 0.1f, 0.1f};
 inline const glm::vec3 kBlue{0.1f, 0.2f, 0.9f};
 
 // Types "R" and "B" of one radius.
+// How two RGBA images of one size differ, channel by channel: the largest difference and
+// the pixels that differ by more than `loudAbove` in some channel.
+struct ImageDifference {
+    int largest = 0;
+    int loud = 0;
+};
+inline ImageDifference differenceOf(const QImage& a, const QImage& b, int loudAbove) {
+    ImageDifference d;
+    for (int y = 0; y < a.height(); ++y) {
+        const uchar* p = a.constScanLine(y);
+        const uchar* q = b.constScanLine(y);
+        for (int x = 0; x < a.width(); ++x) {
+            int difference = 0;
+            for (int c = 0; c < 4; ++c)
+                difference = std::max(difference, std::abs(p[4 * x + c] - q[4 * x + c]));
+            d.largest = std::max(d.largest, difference);
+            d.loud += difference > loudAbove;
+        }
+    }
+    return d;
+}
+
 inline model::ParticleTypes redAndBlueTypes(double radius = 1.0) {
     model::ParticleTypes types;
     types.set(types.ensure("R"), {"R", radius, kRed, 1.0});

@@ -25,7 +25,7 @@ constexpr int kBorder = 2;
 
 } // namespace
 
-DeferredShading::DeferredShading(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
+DeferredShading::DeferredShading(QOpenGLFunctions_4_5_Core& gl) : gl_(gl), triangle_(gl) {
     program_ = buildShaderProgram(QStringLiteral(":/shaders/upscale.vert"),
                                   ShaderStage(QStringLiteral(":/shaders/deferred.frag"),
                                               {QStringLiteral(":/shaders/lighting.glsl")}));
@@ -38,13 +38,11 @@ DeferredShading::DeferredShading(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
     gl_.glCreateFramebuffers(1, &framebuffer_);
     const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     gl_.glNamedFramebufferDrawBuffers(framebuffer_, 2, buffers);
-    gl_.glCreateVertexArrays(1, &vertexArray_);
 }
 
 DeferredShading::~DeferredShading() {
     release();
     gl_.glDeleteFramebuffers(1, &framebuffer_);
-    gl_.glDeleteVertexArrays(1, &vertexArray_);
 }
 
 void DeferredShading::release() {
@@ -132,9 +130,7 @@ void DeferredShading::draw(SphereRenderer& spheres, const Camera& camera,
     gl_.glDepthFunc(GL_LESS);
     gl_.glDepthMask(GL_TRUE);
     gl_.glDisable(GL_BLEND);
-    gl_.glBindVertexArray(vertexArray_);
-    gl_.glDrawArrays(GL_TRIANGLES, 0, 3);
-    gl_.glBindVertexArray(0);
+    triangle_.draw();
     for (const GLuint unit : {kColourUnit, kNormalUnit, kDepthUnit})
         gl_.glBindTextureUnit(unit, 0);
     if (occlusion)

@@ -8,6 +8,8 @@
 // surface they form; spheres 8 pixels or more across keep their exact normals. Needs the
 // current 4.5 core context in every call, including the destructor; GUI thread.
 
+#include "views/render/FullScreenTriangle.h"
+
 #include <QOpenGLFunctions_4_5_Core>
 #include <glm/glm.hpp>
 #include <memory>
@@ -45,10 +47,10 @@ private:
     QOpenGLFunctions_4_5_Core& gl_;
     std::unique_ptr<QOpenGLShaderProgram> program_;
     GLuint framebuffer_ = 0;
-    GLuint colour_ = 0;      // RGBA8: rgb colour, a gloss
-    GLuint normal_ = 0;      // RGBA16F: xyz glyph normal (eye space), w its confidence
-    GLuint depth_ = 0;       // DEPTH32F, window depth
-    GLuint vertexArray_ = 0; // empty: the triangle comes from gl_VertexID
+    GLuint colour_ = 0; // RGBA8: rgb colour, a gloss
+    GLuint normal_ = 0; // RGBA16F: xyz glyph normal (eye space), w its confidence
+    GLuint depth_ = 0;  // DEPTH32F, window depth
+    FullScreenTriangle triangle_;
     int width_ = 0;
     int height_ = 0;
     struct Uniforms {

@@ -11,7 +11,7 @@ constexpr GLuint kSceneUnit = 0; // fxaa.frag's binding
 
 } // namespace
 
-FxaaPass::FxaaPass(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
+FxaaPass::FxaaPass(QOpenGLFunctions_4_5_Core& gl) : gl_(gl), triangle_(gl) {
     program_ = buildShaderProgram(QStringLiteral(":/shaders/upscale.vert"),
                                   QStringLiteral(":/shaders/fxaa.frag"));
     const GLuint id = program_->programId();
@@ -22,12 +22,10 @@ FxaaPass::FxaaPass(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
     gl_.glSamplerParameteri(sampler_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl_.glSamplerParameteri(sampler_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl_.glSamplerParameteri(sampler_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl_.glCreateVertexArrays(1, &vertexArray_);
 }
 
 FxaaPass::~FxaaPass() {
     gl_.glDeleteSamplers(1, &sampler_);
-    gl_.glDeleteVertexArrays(1, &vertexArray_);
 }
 
 void FxaaPass::draw(GLuint scene, int width, int height, bool smooth) {
@@ -40,9 +38,7 @@ void FxaaPass::draw(GLuint scene, int width, int height, bool smooth) {
     gl_.glBindSampler(kSceneUnit, sampler_);
     // Every pixel is written, nothing tested: the output keeps no depth.
     gl_.glDisable(GL_DEPTH_TEST);
-    gl_.glBindVertexArray(vertexArray_);
-    gl_.glDrawArrays(GL_TRIANGLES, 0, 3);
-    gl_.glBindVertexArray(0);
+    triangle_.draw();
     gl_.glEnable(GL_DEPTH_TEST);
     gl_.glBindSampler(kSceneUnit, 0);
     gl_.glBindTextureUnit(kSceneUnit, 0);

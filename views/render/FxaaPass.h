@@ -6,6 +6,8 @@
 // Pixels without an edge keep their colour exactly. Needs the current 4.5 core context in
 // every call, including the destructor; GUI thread.
 
+#include "views/render/FullScreenTriangle.h"
+
 #include <QOpenGLFunctions_4_5_Core>
 #include <memory>
 
@@ -37,8 +39,8 @@ private:
     std::unique_ptr<QOpenGLShaderProgram> program_;
     GLint sizeLocation_ = -1;
     GLint smoothLocation_ = -1;
-    GLuint sampler_ = 0;     // bilinear, for the fetches between pixels of the edge search
-    GLuint vertexArray_ = 0; // empty: the triangle comes from gl_VertexID
+    GLuint sampler_ = 0; // bilinear, for the fetches between pixels of the edge search
+    FullScreenTriangle triangle_;
 };
 
 } // namespace coalesce::views::render

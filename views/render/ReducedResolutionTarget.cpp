@@ -17,17 +17,16 @@ constexpr GLuint kDepthUnit = 1;
 
 } // namespace
 
-ReducedResolutionTarget::ReducedResolutionTarget(QOpenGLFunctions_4_5_Core& gl) : gl_(gl) {
+ReducedResolutionTarget::ReducedResolutionTarget(QOpenGLFunctions_4_5_Core& gl)
+    : gl_(gl), triangle_(gl) {
     program_ = buildShaderProgram(QStringLiteral(":/shaders/upscale.vert"),
                                   QStringLiteral(":/shaders/upscale.frag"));
     gl_.glCreateFramebuffers(1, &framebuffer_);
-    gl_.glCreateVertexArrays(1, &vertexArray_);
 }
 
 ReducedResolutionTarget::~ReducedResolutionTarget() {
     release();
     gl_.glDeleteFramebuffers(1, &framebuffer_);
-    gl_.glDeleteVertexArrays(1, &vertexArray_);
 }
 
 void ReducedResolutionTarget::release() {
@@ -77,9 +76,7 @@ void ReducedResolutionTarget::present(GLuint framebuffer, int width, int height)
     gl_.glEnable(GL_DEPTH_TEST);
     gl_.glDepthFunc(GL_ALWAYS);
     gl_.glDepthMask(GL_TRUE);
-    gl_.glBindVertexArray(vertexArray_);
-    gl_.glDrawArrays(GL_TRIANGLES, 0, 3);
-    gl_.glBindVertexArray(0);
+    triangle_.draw();
     gl_.glDepthFunc(GL_LESS);
     gl_.glBindTextureUnit(kColourUnit, 0);
     gl_.glBindTextureUnit(kDepthUnit, 0);

@@ -6,6 +6,7 @@
 // including the destructor.
 
 #include "views/render/DetailController.h"
+#include "views/render/FullScreenTriangle.h"
 
 #include <QColor>
 #include <QOpenGLFunctions_4_5_Core>
@@ -43,7 +44,7 @@ private:
     GLuint framebuffer_ = 0;
     GLuint colour_ = 0;
     GLuint depth_ = 0;
-    GLuint vertexArray_ = 0; // empty: the triangle comes from gl_VertexID
+    FullScreenTriangle triangle_;
     int width_ = 0;
     int height_ = 0;
 };

@@ -18,7 +18,7 @@ constexpr float kMaxWidthPixels = 8.0f; // halo.frag's kMaxWidth
 } // namespace
 
 SelectionHalo::SelectionHalo(QOpenGLFunctions_4_5_Core& gl)
-    : gl_(gl), coverage_(gl, SphereRenderer::Output::CoverageOfDrawn) {
+    : gl_(gl), coverage_(gl, SphereRenderer::Output::CoverageOfDrawn), triangle_(gl) {
     outline_ = buildShaderProgram(QStringLiteral(":/shaders/upscale.vert"),
                                   QStringLiteral(":/shaders/halo.frag"));
     const GLuint id = outline_->programId();
@@ -27,14 +27,12 @@ SelectionHalo::SelectionHalo(QOpenGLFunctions_4_5_Core& gl)
     colourLocations_[2] = gl_.glGetUniformLocation(id, "widthPixels");
     gl_.glCreateFramebuffers(1, &maskFramebuffer_);
     gl_.glCreateFramebuffers(1, &resolveFramebuffer_);
-    gl_.glCreateVertexArrays(1, &vertexArray_);
 }
 
 SelectionHalo::~SelectionHalo() {
     releaseMask();
     const GLuint framebuffers[2] = {maskFramebuffer_, resolveFramebuffer_};
     gl_.glDeleteFramebuffers(2, framebuffers);
-    gl_.glDeleteVertexArrays(1, &vertexArray_);
 }
 
 void SelectionHalo::setSpheres(std::span<const glm::vec4> selected,
@@ -129,9 +127,7 @@ void SelectionHalo::draw(const Camera& camera, const glm::dvec3& offset, GLuint 
     gl_.glProgramUniform1f(id, colourLocations_[2],
                            std::clamp(widthPixels_, 0.0f, kMaxWidthPixels));
     gl_.glBindTextureUnit(kMaskUnit, resolved_);
-    gl_.glBindVertexArray(vertexArray_);
-    gl_.glDrawArrays(GL_TRIANGLES, 0, 3);
-    gl_.glBindVertexArray(0);
+    triangle_.draw();
     gl_.glBindTextureUnit(kMaskUnit, 0);
     gl_.glUseProgram(0);
     gl_.glEnable(GL_DEPTH_TEST);

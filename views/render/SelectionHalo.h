@@ -7,6 +7,7 @@
 // are never touched. Works with a multisampled view (the mask has the view's samples).
 // Needs the current 4.5 core context in every call, including the destructor; GUI thread.
 
+#include "views/render/FullScreenTriangle.h"
 #include "views/render/SphereRenderer.h"
 
 #include <QColor>
@@ -61,7 +62,7 @@ private:
     GLuint resolveFramebuffer_ = 0;
     GLuint mask_ = 0;     // the view's samples
     GLuint resolved_ = 0; // one sample per pixel, for the outline pass; mask_ when not multisampled
-    GLuint vertexArray_ = 0; // empty: the triangle comes from gl_VertexID
+    FullScreenTriangle triangle_;
     int width_ = 0, height_ = 0, samples_ = -1;
     float widthPixels_ = 2.0f;
 };
