@@ -56,4 +56,27 @@ QStringList describeParticle(const model::Workbench& workbench, model::DataSetId
     return parts;
 }
 
+QStringList describeCluster(const model::ClusterRun& run, std::size_t runFrame,
+                            std::uint32_t cluster) {
+    if (runFrame >= run.frameCount() || cluster == 0 ||
+        cluster > run.properties(runFrame).clusterCount())
+        return {};
+    const model::ClusterRecord& record = run.properties(runFrame).cluster(cluster);
+    QStringList parts{
+        tr("%1: cluster %2").arg(QString::fromStdString(run.info().name)).arg(cluster),
+        tr("%1 particles").arg(record.size),
+        tr("mass %1").arg(record.mass, 0, 'g', 6),
+        tr("centre %1").arg(vectorText(record.centre)),
+        tr("radius of gyration %1").arg(record.radiusOfGyration, 0, 'g', 6),
+        tr("semi-axes %1").arg(vectorText(record.ellipsoid.radii))};
+    const auto tracks = run.tracks().tracksOfFrame(runFrame);
+    if (cluster <= tracks.size())
+        parts << tr("track %1").arg(tracks[cluster - 1]);
+    if (const auto growth = run.growth(runFrame, cluster))
+        parts << tr("growth %1%2").arg(*growth > 0 ? QStringLiteral("+") : QString()).arg(*growth);
+    else
+        parts << tr("track born here");
+    return parts;
+}
+
 } // namespace coalesce::app

@@ -11,7 +11,9 @@ ParticleSelectionController::ParticleSelectionController(model::Workbench& workb
                                                          views::ParticleView& view, QObject* parent)
     : QObject(parent), workbench_(workbench), view_(view) {
     connect(&view_, &views::ParticleView::particlesPicked, this,
-            &ParticleSelectionController::select);
+            &ParticleSelectionController::selectParticles);
+    connect(&view_, &views::ParticleView::clusterPicked, this,
+            &ParticleSelectionController::selectCluster);
     connect(&workbench_, &model::Workbench::selectionChanged, this,
             &ParticleSelectionController::showSelection);
     connect(&workbench_, &model::Workbench::currentDataSetChanged, this,
@@ -19,12 +21,32 @@ ParticleSelectionController::ParticleSelectionController(model::Workbench& workb
     showSelection();
 }
 
-void ParticleSelectionController::select(const std::vector<std::size_t>& indices,
-                                         views::ParticleView::PickMode mode) {
+void ParticleSelectionController::selectParticles(const std::vector<std::size_t>& indices,
+                                                  views::ParticleView::PickMode mode) {
+    if (select(indices, mode, model::Selection::Origin::Particles) && indices.size() == 1)
+        Q_EMIT particleDescribed(describeParticle(workbench_, workbench_.currentDataSetId(),
+                                                  *workbench_.shownFrame(), indices.front()));
+}
+
+void ParticleSelectionController::selectCluster(std::size_t runFrame, std::uint32_t cluster,
+                                                const std::vector<std::size_t>& indices,
+                                                views::ParticleView::PickMode mode) {
+    // A toggle leaves a set of particles, not one cluster.
+    const bool whole = mode == views::ParticleView::PickMode::Replace;
+    if (!select(indices, mode,
+                whole ? model::Selection::Origin::Cluster : model::Selection::Origin::Particles))
+        return;
+    if (const auto& run = view_.clusterRun())
+        Q_EMIT particleDescribed(describeCluster(*run, runFrame, cluster));
+}
+
+bool ParticleSelectionController::select(const std::vector<std::size_t>& indices,
+                                         views::ParticleView::PickMode mode,
+                                         model::Selection::Origin origin) {
     const auto frame = workbench_.shownFrame();
     const model::DataSetId dataSet = workbench_.currentDataSetId();
     if (!frame || dataSet == model::kNoDataSet)
-        return;
+        return false;
     std::vector<std::int64_t> ids;
     for (const std::size_t i : indices)
         if (i < frame->ids.size())
@@ -38,9 +60,8 @@ void ParticleSelectionController::select(const std::vector<std::size_t>& indices
                                       ids.begin(), ids.end(), std::back_inserter(toggled));
         ids = std::move(toggled);
     }
-    workbench_.setSelection(model::Selection::ofParticles(dataSet, std::move(ids)));
-    if (indices.size() == 1)
-        Q_EMIT particleDescribed(describeParticle(workbench_, dataSet, *frame, indices.front()));
+    workbench_.setSelection(model::Selection::ofParticles(dataSet, std::move(ids), origin));
+    return true;
 }
 
 void ParticleSelectionController::showSelection() {

@@ -2,7 +2,8 @@
 // Joins the 3D view's picking to the Workbench selection (the view knows no Workbench):
 // picked indices of the shown frame become particle IDs of the current data set in the
 // Workbench's selection, and the selection goes back to the view by ID, so it follows the
-// particles through frame changes. A single picked particle is described for the status bar.
+// particles through frame changes. A picked cluster ellipsoid selects its members. A single
+// picked particle or cluster is described for the status bar.
 // GUI thread; the Workbench and the view must outlive the controller.
 
 #include "model/Workbench.h"
@@ -21,11 +22,18 @@ public:
                                 QObject* parent = nullptr);
 
 Q_SIGNALS:
-    // What a click picked (see describeParticle()).
+    // What a click picked (see describeParticle(), describeCluster()).
     void particleDescribed(const QStringList& description);
 
 private:
-    void select(const std::vector<std::size_t>& indices, views::ParticleView::PickMode mode);
+    void selectParticles(const std::vector<std::size_t>& indices,
+                         views::ParticleView::PickMode mode);
+    void selectCluster(std::size_t runFrame, std::uint32_t cluster,
+                       const std::vector<std::size_t>& indices, views::ParticleView::PickMode mode);
+    // The picked particles of the shown frame into the selection; false when there is no
+    // frame to pick from.
+    bool select(const std::vector<std::size_t>& indices, views::ParticleView::PickMode mode,
+                model::Selection::Origin origin);
     void showSelection(); // the Workbench selection in the view
 
     model::Workbench& workbench_;

@@ -4,12 +4,12 @@
 
 namespace coalesce::model {
 
-Selection Selection::ofParticles(DataSetId dataSet, std::vector<std::int64_t> ids) {
+Selection Selection::ofParticles(DataSetId dataSet, std::vector<std::int64_t> ids, Origin origin) {
     if (ids.empty())
         return {};
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    return {dataSet, Origin::Particles, std::move(ids)};
+    return {dataSet, origin, std::move(ids)};
 }
 
 bool Selection::contains(std::int64_t id) const {

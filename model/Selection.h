@@ -14,6 +14,7 @@ struct Selection {
     enum class Origin {
         None,
         Particles, // picked or boxed in the 3D view
+        Cluster,   // a cluster's members, picked as its ellipsoid in the 3D view
     };
 
     DataSetId dataSet = kNoDataSet;
@@ -21,7 +22,8 @@ struct Selection {
     std::vector<std::int64_t> particleIds; // ascending, no repeats
 
     // IDs in any order, repeats allowed; no IDs give the empty selection.
-    static Selection ofParticles(DataSetId dataSet, std::vector<std::int64_t> ids);
+    static Selection ofParticles(DataSetId dataSet, std::vector<std::int64_t> ids,
+                                 Origin origin = Origin::Particles);
 
     bool isEmpty() const { return particleIds.empty(); }
     bool contains(std::int64_t id) const;

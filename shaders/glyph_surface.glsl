@@ -76,7 +76,11 @@ void main() {
     if (depth < -1.0 || depth > 1.0)
         discard; // in front of the near plane or beyond the far plane
     gl_FragDepth = 0.5 * depth + 0.5;
+#if defined(UNLIT_COVERAGE)
+    fragColour = vec4(hit.colour.rgb, 1.0);
+#else
     vec3 shaded = shadeSurface(hit.colour.rgb, hit.colour.a, hit.normal, -direction,
                                ambientVisibility(position, hit.normal));
     fragColour = vec4(depthCued(shaded, -position.z), 1.0);
+#endif
 }

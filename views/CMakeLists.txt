@@ -6,12 +6,13 @@ add_library(coalesce_views STATIC
     AxesGizmo.cpp
     Camera.cpp
     ClusterEllipsoids.cpp
+    ShownClusterGlyphs.cpp
     ColourLegend.cpp
     ColourMap.cpp
     Colouring.cpp
     ParticleView.cpp
     ParticleViewInput.cpp
-    SpherePicking.cpp
+    GlyphPicking.cpp
     render/ArrowRenderer.cpp
     render/BoxOutlineRenderer.cpp
     render/CatmullRom.cpp

@@ -2,9 +2,10 @@
 
 namespace coalesce::views {
 
-std::optional<std::vector<render::Ellipsoid>>
-clusterEllipsoids(const model::ParticleFrame& frame, const model::ClusterRun& run,
-                  const Colouring& colouring, const glm::dvec3& offset, double minimumSemiAxis) {
+std::optional<ClusterGlyphs> clusterEllipsoids(const model::ParticleFrame& frame,
+                                               const model::ClusterRun& run,
+                                               const Colouring& colouring, const glm::dvec3& offset,
+                                               double minimumSemiAxis) {
     if (!colouring.usesClusters())
         return std::nullopt;
     const auto runFrame = run.frameOfTimestep(frame.timestep);
@@ -12,7 +13,8 @@ clusterEllipsoids(const model::ParticleFrame& frame, const model::ClusterRun& ru
         return std::nullopt;
     const auto tracks = run.tracks().tracksOfFrame(*runFrame);
     const bool byTrack = colouring.source == Colouring::Source::Track;
-    std::vector<render::Ellipsoid> out;
+    ClusterGlyphs out;
+    out.runFrame = *runFrame;
     for (const model::ClusterRecord& record : run.properties(*runFrame).clusters()) {
         // The categories of Colouring::categories(): cluster number, or track ID + 1.
         const std::uint32_t category = !byTrack ? record.cluster
@@ -21,10 +23,12 @@ clusterEllipsoids(const model::ParticleFrame& frame, const model::ClusterRun& ru
                                            : 0;
         if (category == 0)
             continue;
-        out.push_back({glm::vec3(record.centre - offset),
-                       glm::quat(glm::quat_cast(record.ellipsoid.axes)),
-                       glm::vec3(glm::max(record.ellipsoid.radii, glm::dvec3(minimumSemiAxis))),
-                       render::packRgba8(Colouring::categoryColour(category))});
+        out.ellipsoids.push_back(
+            {glm::vec3(record.centre - offset), glm::quat(glm::quat_cast(record.ellipsoid.axes)),
+             glm::vec3(glm::max(record.ellipsoid.radii, glm::dvec3(minimumSemiAxis))),
+             render::packRgba8(Colouring::categoryColour(category))});
+        out.clusters.push_back(record.cluster);
+        out.categories.push_back(category);
     }
     return out;
 }

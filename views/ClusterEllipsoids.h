@@ -8,16 +8,26 @@
 #include "views/Colouring.h"
 #include "views/render/EllipsoidRenderer.h"
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
 namespace coalesce::views {
 
+struct ClusterGlyphs {
+    std::size_t runFrame = 0; // the run's frame with the shown frame's timestep
+    std::vector<render::Ellipsoid> ellipsoids;
+    std::vector<std::uint32_t> clusters; // per ellipsoid: its cluster number in runFrame
+    // Per ellipsoid: its category of Colouring::categories(), which its members have.
+    std::vector<std::uint32_t> categories;
+};
+
 // Centres relative to `offset`. No semi-axis is shorter than `minimumSemiAxis` (the members'
 // radius): the PCA ellipsoid of two members is a line, of three a disc, and would vanish.
 // nullopt unless `colouring` is by cluster or track and the run has the frame's timestep.
-std::optional<std::vector<render::Ellipsoid>>
-clusterEllipsoids(const model::ParticleFrame& frame, const model::ClusterRun& run,
-                  const Colouring& colouring, const glm::dvec3& offset, double minimumSemiAxis);
+std::optional<ClusterGlyphs> clusterEllipsoids(const model::ParticleFrame& frame,
+                                               const model::ClusterRun& run,
+                                               const Colouring& colouring, const glm::dvec3& offset,
+                                               double minimumSemiAxis);
 
 } // namespace coalesce::views

@@ -450,18 +450,20 @@ void ParticleView::rebuildColours() {
 
 void ParticleView::rebuildClusterEllipsoids(
     const std::optional<std::vector<std::uint32_t>>& categories, std::vector<bool>& hidden) {
-    clusterEllipsoids_.clear();
-    ellipsoidsDirty_ = true;
+    clusterGlyphs_ = {};
+    ellipsoidsDirty_ = haloDirty_ = true;
+    if (hovered_ && hovered_->kind == Glyph::Kind::ClusterEllipsoid)
+        hovered_.reset(); // an index of the old glyphs
     if (!showClusterEllipsoids_ || !categories)
         return;
     auto glyphs = clusterEllipsoids(*frame_, *clusterRun_, colouring_, dataOffset_, maxRadius_);
     if (!glyphs)
         return;
-    clusterEllipsoids_ = std::move(*glyphs);
+    clusterGlyphs_ = ShownClusterGlyphs(std::move(*glyphs), *categories);
     // The ellipsoids stand for their clusters' particles.
     hidden.resize(drawnCount(), false);
-    for (std::size_t i = 0; i < hidden.size() && i < categories->size(); ++i)
-        if ((*categories)[i] != 0)
+    for (std::size_t i = 0; i < hidden.size(); ++i)
+        if (clusterGlyphs_.isMember(i))
             hidden[i] = true;
 }
 
@@ -837,7 +839,7 @@ void ParticleView::uploadChanges() {
         coloursDirty_ = false;
     }
     if (ellipsoidsDirty_) {
-        ellipsoids_->setEllipsoids(clusterEllipsoids_);
+        ellipsoids_->setEllipsoids(clusterGlyphs_.ellipsoids());
         ellipsoidsDirty_ = false;
     }
     if (haloDirty_) {
@@ -967,12 +969,23 @@ void ParticleView::uploadHalo() {
     const auto sphereOf = [this](std::size_t i) {
         return i < shownSpheres_.size() ? shownSpheres_[i] : glm::vec4(0.0f);
     };
+    const std::optional<std::size_t> hoveredParticle = this->hoveredParticle();
+    const std::optional<std::size_t> hoveredEllipsoid = hoveredClusterEllipsoid();
     std::vector<glm::vec4> selected;
     selected.reserve(selectedIndices_.size());
     for (const std::size_t i : selectedIndices_)
-        if (i != hovered_)
+        if (i != hoveredParticle)
             selected.push_back(sphereOf(i));
-    halo_->setSpheres(selected, hovered_ ? std::optional(sphereOf(*hovered_)) : std::nullopt);
+    halo_->setSpheres(selected,
+                      hoveredParticle ? std::optional(sphereOf(*hoveredParticle)) : std::nullopt);
+    const std::vector<render::Ellipsoid>& ellipsoids = clusterGlyphs_.ellipsoids();
+    std::vector<render::Ellipsoid> selectedEllipsoids;
+    for (const std::size_t e : selectedClusterEllipsoids())
+        if (e != hoveredEllipsoid)
+            selectedEllipsoids.push_back(ellipsoids[e]);
+    halo_->setEllipsoids(selectedEllipsoids, hoveredEllipsoid
+                                                 ? std::optional(ellipsoids[*hoveredEllipsoid])
+                                                 : std::nullopt);
 }
 
 } // namespace coalesce::views

@@ -7,17 +7,19 @@
 // those inputs changes.
 //
 // Mouse: left drag orbits, right drag or Shift+left drag pans, wheel zooms toward the
-// cursor; a left click picks the particle under the cursor (nothing: clears), Ctrl+click
-// adds or removes one, Ctrl+drag selects the particles whose centres lie in the rubber band;
-// resting the mouse shows the particle under it in a tooltip. The selection is drawn as
-// halos, never by recolouring. Keys: F fit, arrows orbit (Shift+arrows pan), +/- zoom,
-// 1..6 presets (+x, −x, +y, −y, +z, −z view directions), O toggles orthographic / perspective.
+// cursor; a left click picks the particle or cluster ellipsoid under the cursor (nothing:
+// clears), Ctrl+click adds or removes one, Ctrl+drag selects the particles (and the members
+// of the ellipsoids) whose centres lie in the rubber band; resting the mouse shows what is
+// under it in a tooltip. The selection is drawn as halos, never by recolouring. Keys: F fit, arrows
+// orbit (Shift+arrows pan), +/- zoom, 1..6 presets (+x, −x, +y, −y, +z, −z view directions), O
+// toggles orthographic / perspective.
 
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"
 #include "views/AntiAliasing.h"
 #include "views/Camera.h"
 #include "views/Colouring.h"
+#include "views/ShownClusterGlyphs.h"
 #include "views/render/DetailController.h"
 #include "views/render/EllipsoidRenderer.h"
 #include "views/render/SphereRenderer.h"
@@ -104,7 +106,8 @@ public:
     // still follows the colouring's vapour style.
     void setShowClusterEllipsoids(bool show);
     bool showClusterEllipsoids() const { return showClusterEllipsoids_; }
-    std::size_t clusterEllipsoidCount() const { return clusterEllipsoids_.size(); }
+    std::size_t clusterEllipsoidCount() const { return clusterGlyphs_.size(); }
+    const ShownClusterGlyphs& clusterGlyphs() const { return clusterGlyphs_; }
 
     void setShowBox(bool show);
     bool showBox() const { return showBox_; }
@@ -198,18 +201,27 @@ public:
 
     // --- picking and selection (indices into the shown frame) ---
     // The particle drawn under a widget position (logical pixels: the device pixel under
-    // it, as the sphere shader samples it); nullopt over the background or hidden particles.
+    // it, as the shaders sample it); nullopt over the background, hidden particles or a
+    // cluster ellipsoid in front.
     std::optional<std::size_t> particleAt(const QPointF& position);
-    // The drawn particles whose centres project into a widget rectangle, ascending.
+    // The same for the cluster ellipsoids: the index into clusterGlyphs().
+    std::optional<std::size_t> clusterEllipsoidAt(const QPointF& position);
+    // The drawn particles, and the members of the ellipsoids, whose centres project into a
+    // widget rectangle, ascending.
     std::vector<std::size_t> particlesCentredIn(const QRectF& rectangle);
     // The selection to show as halos, by stable particle ID (ascending): it follows the
     // particles through frame changes. IDs the shown frame lacks show nothing.
     void setSelectedIds(std::vector<std::int64_t> ascendingIds);
     const std::vector<std::size_t>& selectedParticles() const { return selectedIndices_; }
-    // The particle the mouse rests on (its halo has the hover colour).
-    std::optional<std::size_t> hoveredParticle() const { return hovered_; }
+    // The ellipsoids the selection marks (see ShownClusterGlyphs::selectedBy), ascending.
+    std::vector<std::size_t> selectedClusterEllipsoids() const;
+    // The particle or ellipsoid the mouse rests on (its halo has the hover colour).
+    std::optional<std::size_t> hoveredParticle() const;
+    std::optional<std::size_t> hoveredClusterEllipsoid() const;
     // "ID · type · position" of a particle of the shown frame, as the tooltip shows it.
     QString particleSummary(std::size_t index) const;
+    // "cluster 3 · 42 particles · Rg 1.25" (and its track) of a cluster ellipsoid.
+    QString clusterEllipsoidSummary(std::size_t ellipsoid) const;
 
     enum class PickMode {
         Replace, // the selection becomes these particles (none: cleared)
@@ -234,6 +246,12 @@ Q_SIGNALS:
     // shows what setSelectedIds() gives it).
     void particlesPicked(const std::vector<std::size_t>& indices,
                          coalesce::views::ParticleView::PickMode mode);
+    // The same for a click or Ctrl+click on a cluster ellipsoid: cluster `cluster` of the
+    // run's frame `runFrame`, and the particles to select (Replace: its members) or to toggle
+    // (ShownClusterGlyphs::toggledBy).
+    void clusterPicked(std::size_t runFrame, std::uint32_t cluster,
+                       const std::vector<std::size_t>& indices,
+                       coalesce::views::ParticleView::PickMode mode);
 
 protected:
     void initializeGL() override;
@@ -289,7 +307,15 @@ private:
     // expect OpenGL's defaults, multisampling on.
     void resetGlState();
     void mapSelectedIds(); // selectedIds_ to selectedIndices_ for the shown frame
-    void setHovered(std::optional<std::size_t> particle);
+    // What a window position shows: a particle or a cluster ellipsoid.
+    struct Glyph {
+        enum class Kind { Particle, ClusterEllipsoid };
+        Kind kind;
+        std::size_t index; // into the shown frame, or into clusterGlyphs_
+        bool operator==(const Glyph&) const = default;
+    };
+    std::optional<Glyph> glyphAt(const QPointF& position);
+    void setHovered(std::optional<Glyph> glyph);
     void showHoverTooltip();
     // Of a left click (no drag) at `position`; `toggle` for Ctrl.
     void pickAt(const QPointF& position, bool toggle);
@@ -355,13 +381,13 @@ private:
     bool boxDirty_ = true;
     bool ellipsoidsDirty_ = true;
     // Of the shown frame while shown, else empty.
-    std::vector<render::Ellipsoid> clusterEllipsoids_;
+    ShownClusterGlyphs clusterGlyphs_;
     std::vector<std::uint32_t> packedColours_; // RGBA8 per particle, ready to upload
     std::vector<glm::vec4> shownSpheres_;      // as uploaded, for picking and halos
 
     std::vector<std::int64_t> selectedIds_;    // ascending
     std::vector<std::size_t> selectedIndices_; // of them, those in the shown frame
-    std::optional<std::size_t> hovered_;
+    std::optional<Glyph> hovered_;
     bool haloDirty_ = true;
     QTimer* hoverTimer_ = nullptr; // the mouse rested: tooltip and hover halo; child of this
     QPointF hoverPosition_;

@@ -1,7 +1,8 @@
-// ParticleView's input: the mouse and keys that move the camera, picking, box selection and
-// the hover tooltip (see ParticleView.h). The rest of the class is in ParticleView.cpp.
+// ParticleView's input: the mouse and keys that move the camera, picking of particles and
+// cluster ellipsoids, box selection and the hover tooltip (see ParticleView.h). The rest of the
+// class is in ParticleView.cpp.
+#include "views/GlyphPicking.h"
 #include "views/ParticleView.h"
-#include "views/SpherePicking.h"
 
 #include <QKeyEvent>
 #include <QLocale>
@@ -97,30 +98,74 @@ void ParticleView::leaveEvent(QEvent* event) {
 }
 
 void ParticleView::pickAt(const QPointF& position, bool toggle) {
-    const std::optional<std::size_t> picked = particleAt(position);
+    const std::optional<Glyph> picked = glyphAt(position);
     if (toggle && !picked)
-        return; // Ctrl+click beside every particle changes nothing
-    Q_EMIT particlesPicked(picked ? std::vector<std::size_t>{*picked} : std::vector<std::size_t>{},
-                           toggle ? PickMode::Toggle : PickMode::Replace);
+        return; // Ctrl+click beside every glyph changes nothing
+    const PickMode mode = toggle ? PickMode::Toggle : PickMode::Replace;
+    if (picked && picked->kind == Glyph::Kind::ClusterEllipsoid) {
+        const std::size_t e = picked->index;
+        Q_EMIT clusterPicked(clusterGlyphs_.runFrame(), clusterGlyphs_.cluster(e),
+                             toggle ? clusterGlyphs_.toggledBy(e, selectedIndices_)
+                                    : clusterGlyphs_.members(e),
+                             mode);
+        return;
+    }
+    Q_EMIT particlesPicked(
+        picked ? std::vector<std::size_t>{picked->index} : std::vector<std::size_t>{}, mode);
+}
+
+std::optional<ParticleView::Glyph> ParticleView::glyphAt(const QPointF& position) {
+    if (geometryDirty_)
+        rebuildShownSpheres(); // what the next paint draws
+    // The device pixel under the position, at its centre, where the fragment shaders cast.
+    const qreal ratio = devicePixelRatioF();
+    const double x = std::floor(position.x() * ratio) + 0.5;
+    const double y = std::floor(position.y() * ratio) + 0.5;
+    const std::optional<RayHit> sphere = firstSphereHit(shownSpheres_, dataOffset_, camera_, x, y);
+    const std::optional<RayHit> ellipsoid =
+        firstEllipsoidHit(clusterGlyphs_.ellipsoids(), dataOffset_, camera_, x, y);
+    if (ellipsoid && (!sphere || ellipsoid->distance < sphere->distance))
+        return Glyph{Glyph::Kind::ClusterEllipsoid, ellipsoid->index};
+    if (sphere)
+        return Glyph{Glyph::Kind::Particle, sphere->index};
+    return std::nullopt;
 }
 
 std::optional<std::size_t> ParticleView::particleAt(const QPointF& position) {
-    if (geometryDirty_)
-        rebuildShownSpheres(); // what the next paint draws
-    // The device pixel under the position, at its centre, where the fragment shader casts.
-    const qreal ratio = devicePixelRatioF();
-    return firstSphereHit(shownSpheres_, dataOffset_, camera_,
-                          std::floor(position.x() * ratio) + 0.5,
-                          std::floor(position.y() * ratio) + 0.5);
+    const std::optional<Glyph> glyph = glyphAt(position);
+    return glyph && glyph->kind == Glyph::Kind::Particle ? std::optional(glyph->index)
+                                                         : std::nullopt;
+}
+
+std::optional<std::size_t> ParticleView::clusterEllipsoidAt(const QPointF& position) {
+    const std::optional<Glyph> glyph = glyphAt(position);
+    return glyph && glyph->kind == Glyph::Kind::ClusterEllipsoid ? std::optional(glyph->index)
+                                                                 : std::nullopt;
 }
 
 std::vector<std::size_t> ParticleView::particlesCentredIn(const QRectF& rectangle) {
     if (geometryDirty_)
         rebuildShownSpheres();
     const qreal ratio = devicePixelRatioF();
-    return spheresCentredIn(shownSpheres_, dataOffset_, camera_,
-                            {rectangle.left() * ratio, rectangle.top() * ratio},
-                            {rectangle.right() * ratio, rectangle.bottom() * ratio});
+    const glm::dvec2 low(rectangle.left() * ratio, rectangle.top() * ratio);
+    const glm::dvec2 high(rectangle.right() * ratio, rectangle.bottom() * ratio);
+    std::vector<std::size_t> inside =
+        spheresCentredIn(shownSpheres_, dataOffset_, camera_, low, high);
+    // An ellipsoid's centre stands for its members, which are not drawn.
+    const std::vector<render::Ellipsoid>& ellipsoids = clusterGlyphs_.ellipsoids();
+    std::vector<glm::vec4> centres;
+    for (const render::Ellipsoid& e : ellipsoids)
+        centres.emplace_back(e.centre, 1.0f);
+    for (const std::size_t e : spheresCentredIn(centres, dataOffset_, camera_, low, high)) {
+        const std::vector<std::size_t> members = clusterGlyphs_.members(e);
+        inside.insert(inside.end(), members.begin(), members.end());
+    }
+    std::sort(inside.begin(), inside.end());
+    return inside;
+}
+
+std::vector<std::size_t> ParticleView::selectedClusterEllipsoids() const {
+    return clusterGlyphs_.selectedBy(selectedIndices_);
 }
 
 void ParticleView::setSelectedIds(std::vector<std::int64_t> ascendingIds) {
@@ -141,22 +186,36 @@ void ParticleView::mapSelectedIds() {
             selectedIndices_.push_back(i);
 }
 
-void ParticleView::setHovered(std::optional<std::size_t> particle) {
-    if (particle == hovered_)
+void ParticleView::setHovered(std::optional<Glyph> glyph) {
+    if (glyph == hovered_)
         return;
-    hovered_ = particle;
+    hovered_ = glyph;
     haloDirty_ = true;
     update();
+}
+
+std::optional<std::size_t> ParticleView::hoveredParticle() const {
+    return hovered_ && hovered_->kind == Glyph::Kind::Particle ? std::optional(hovered_->index)
+                                                               : std::nullopt;
+}
+
+std::optional<std::size_t> ParticleView::hoveredClusterEllipsoid() const {
+    return hovered_ && hovered_->kind == Glyph::Kind::ClusterEllipsoid
+               ? std::optional(hovered_->index)
+               : std::nullopt;
 }
 
 void ParticleView::showHoverTooltip() {
     if (drag_ != Drag::None)
         return;
-    const std::optional<std::size_t> particle = particleAt(hoverPosition_);
-    setHovered(particle);
-    if (particle)
-        QToolTip::showText(mapToGlobal(hoverPosition_.toPoint()), particleSummary(*particle), this,
-                           QRect(hoverPosition_.toPoint(), QSize(1, 1)).adjusted(-4, -4, 4, 4));
+    const std::optional<Glyph> glyph = glyphAt(hoverPosition_);
+    setHovered(glyph);
+    if (glyph)
+        QToolTip::showText(
+            mapToGlobal(hoverPosition_.toPoint()),
+            glyph->kind == Glyph::Kind::Particle ? particleSummary(glyph->index)
+                                                 : clusterEllipsoidSummary(glyph->index),
+            this, QRect(hoverPosition_.toPoint(), QSize(1, 1)).adjusted(-4, -4, 4, 4));
     else
         QToolTip::hideText();
 }
@@ -171,6 +230,22 @@ QString ParticleView::particleSummary(std::size_t index) const {
         .arg(p.x, 0, 'g', 6)
         .arg(p.y, 0, 'g', 6)
         .arg(p.z, 0, 'g', 6);
+}
+
+QString ParticleView::clusterEllipsoidSummary(std::size_t ellipsoid) const {
+    if (!clusterRun_ || ellipsoid >= clusterGlyphs_.size())
+        return {};
+    const std::size_t runFrame = clusterGlyphs_.runFrame();
+    const std::uint32_t cluster = clusterGlyphs_.cluster(ellipsoid);
+    const model::ClusterRecord& record = clusterRun_->properties(runFrame).cluster(cluster);
+    QString text = tr("cluster %1 · %2 particles · Rg %3")
+                       .arg(cluster)
+                       .arg(record.size)
+                       .arg(record.radiusOfGyration, 0, 'g', 4);
+    const auto tracks = clusterRun_->tracks().tracksOfFrame(runFrame);
+    if (cluster <= tracks.size())
+        text += tr(" · track %1").arg(tracks[cluster - 1]);
+    return text;
 }
 
 void ParticleView::wheelEvent(QWheelEvent* event) {

@@ -4,7 +4,7 @@
 // where cluster particles lie in front, background where hidden vapour was, near-background
 // where dimmed vapour is), then the Clusters table (rows, largest first, Ctrl+C as CSV) and
 // the fallback to type colours without an active run; a picked particle is described with its
-// cluster in the run.
+// cluster in the run, a clicked cluster ellipsoid selects and describes its cluster.
 // Set COALESCE_SCREENSHOT_DIR to keep images of the window (clusters-*.png).
 
 #include "algorithms/ClusterAnalysis.h"
@@ -25,6 +25,7 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QMenuBar>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTest>
 #include <algorithm>
@@ -262,6 +263,29 @@ private Q_SLOTS:
                                 .arg(qGreen(pixel))
                                 .arg(qBlue(pixel))));
         keepScreenshot("track-ellipsoids");
+
+        // A click there selects the cluster's members and describes the cluster.
+        const double ratio = view().devicePixelRatioF();
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier,
+                          QPoint(int(centre.x / ratio), int(centre.y / ratio)));
+        const auto frame = view().frame();
+        const std::vector<std::uint32_t> labels = run_->labels().labelsFor(kFrame, frame->ids);
+        std::vector<std::int64_t> members;
+        for (std::size_t i = 0; i < labels.size(); ++i)
+            if (labels[i] == largest->cluster)
+                members.push_back(frame->ids[i]);
+        std::sort(members.begin(), members.end());
+        const model::Selection& selection = workbench_->selection();
+        QCOMPARE(selection.origin, model::Selection::Origin::Cluster);
+        QCOMPARE(selection.particleIds, members);
+        QCOMPARE(view().selectedClusterEllipsoids().size(), 1u);
+        QVERIFY2(window().statusBar()->currentMessage().startsWith(
+                     QStringLiteral("tw: cluster %1 · %2 particles")
+                         .arg(largest->cluster)
+                         .arg(largest->size)),
+                 qPrintable(window().statusBar()->currentMessage()));
+        keepScreenshot("cluster-picked");
+        workbench_->setSelection({});
 
         action->trigger();
         QVERIFY(!view().showClusterEllipsoids());

@@ -3,12 +3,14 @@
 // selects the particles whose centres project into the box; a drag still orbits; the
 // selection follows particle IDs through frames; selected spheres get a halo around them
 // while their own pixels keep their colour, with and without occlusion culling, and hidden
-// ones get none; resting the mouse shows a tooltip and the hover halo. Any GL debug error
+// ones get none; resting the mouse shows a tooltip and the hover halo. Cluster ellipsoids
+// are picked, toggled, boxed, hovered and haloed as their clusters. Any GL debug error
 // fails the test. Set COALESCE_SCREENSHOT_DIR to keep every grabbed image.
 
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"
 #include "tests/support/FrameBuilder.h"
+#include "tests/support/HandBuiltClusterRun.h"
 #include "tests/support/ParticleViewFixture.h"
 #include "views/ParticleView.h"
 #include "views/render/SelectionHalo.h"
@@ -42,9 +44,10 @@ std::shared_ptr<const model::ParticleFrame> frameOf(std::vector<glm::dvec3> posi
     return frame;
 }
 
-// Looking down −z at the origin: screen x = world x, screen y = −world y.
-views::CameraState topDown(double distance) {
+// Looking down −z at `target`: screen x = world x, screen y = −world y.
+views::CameraState topDown(double distance, const glm::dvec3& target = {}) {
     views::CameraState state;
+    state.target = target;
     state.distance = distance;
     state.yaw = std::numbers::pi / 2.0;
     state.pitch = std::numbers::pi / 2.0;
@@ -96,6 +99,27 @@ private:
         view().setShowBox(false);
         view().setCameraState(topDown(20.0));
         grab();
+    }
+
+    // The hand-built run's frame 0 as ellipsoids, seen from above: cluster 1 (IDs 1-3) about
+    // (1, 2, 3), cluster 2 (IDs 4-8, indices 3-7) about (9.5, 4, 5) with semi-axes 1.6, 1.2, 1
+    // along x, y, z; vapour 9 and 10 stay spheres.
+    void showClusterEllipsoids() {
+        const auto run = tests::handBuiltClusterRun();
+        view().setParticleTypes(redAndBlueTypes(0.3));
+        view().setFrame(tests::handBuiltFrameZero());
+        view().setClusterRun(run);
+        view().setColouring(
+            views::Colouring::byClusters(views::Colouring::Source::Cluster, run->info().title));
+        view().setShowClusterEllipsoids(true);
+        view().setShowLegend(false);
+        view().setShowBox(false);
+        // Orthographic: silhouettes are the semi-axes in the image, whatever the depth.
+        views::CameraState camera = topDown(30.0, {7.0, 4.0, 5.0});
+        camera.projection = views::Projection::Orthographic;
+        view().setCameraState(camera);
+        grab();
+        QCOMPARE(view().clusterEllipsoidCount(), 2u);
     }
 
 private Q_SLOTS:
@@ -255,6 +279,90 @@ private Q_SLOTS:
         QVERIFY(grab(QStringLiteral("cleared")) == plain);
     }
 
+    void clickingAnEllipsoidPicksItsCluster() {
+        showClusterEllipsoids();
+        QSignalSpy clusters(&view(), &ParticleView::clusterPicked);
+        QSignalSpy particles(&view(), &ParticleView::particlesPicked);
+        // Inside the silhouette but beside every hidden member.
+        const QPoint at = widgetPoint({10.6, 4.4, 5.0});
+        QCOMPARE(view().clusterEllipsoidAt(at), std::optional<std::size_t>(1));
+        QCOMPARE(view().particleAt(at), std::nullopt);
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, at);
+        QCOMPARE(clusters.size(), 1);
+        QCOMPARE(clusters.at(0).at(0).value<std::size_t>(), 0u); // the run's frame
+        QCOMPARE(clusters.at(0).at(1).value<std::uint32_t>(), 2u);
+        QCOMPARE(clusters.at(0).at(2).value<Indices>(), (Indices{3, 4, 5, 6, 7}));
+        QCOMPARE(clusters.at(0).at(3).value<PickMode>(), PickMode::Replace);
+        // Past the ellipsoid's end along x (1.6): the background.
+        const QPoint beside = widgetPoint({11.3, 4.0, 5.0});
+        QCOMPARE(view().clusterEllipsoidAt(beside), std::nullopt);
+        // A vapour sphere is still a particle.
+        QCOMPARE(view().particleAt(widgetPoint({5.0, 8.0, 5.0})), std::optional<std::size_t>(8));
+        QCOMPARE(particles.size(), 0);
+    }
+
+    void ctrlClickTogglesAWholeCluster() {
+        showClusterEllipsoids();
+        QSignalSpy clusters(&view(), &ParticleView::clusterPicked);
+        const QPoint at = widgetPoint({9.5, 4.6, 5.0});
+        // Two of five members selected: not the cluster's selection yet, so the rest joins.
+        view().setSelectedIds({5, 6});
+        QVERIFY(view().selectedClusterEllipsoids().empty());
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::ControlModifier, at);
+        QCOMPARE(clusters.size(), 1);
+        QCOMPARE(clusters.at(0).at(2).value<Indices>(), (Indices{3, 6, 7}));
+        QCOMPARE(clusters.at(0).at(3).value<PickMode>(), PickMode::Toggle);
+        // Four of five: the cluster counts as selected, and its selected members leave.
+        view().setSelectedIds({4, 5, 6, 7});
+        QCOMPARE(view().selectedClusterEllipsoids(), Indices{1});
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::ControlModifier, at);
+        QCOMPARE(clusters.size(), 2);
+        QCOMPARE(clusters.at(1).at(2).value<Indices>(), (Indices{3, 4, 5, 6}));
+    }
+
+    void ctrlDragSelectsTheMembersOfTheEllipsoidsCentredInTheBox() {
+        showClusterEllipsoids();
+        QSignalSpy picked(&view(), &ParticleView::particlesPicked);
+        // Around cluster 2's centre and vapour particle 9 (index 8), not cluster 1.
+        const QPoint from = widgetPoint({4.0, 9.0, 5.0}), to = widgetPoint({11.0, 3.0, 5.0});
+        QTest::mousePress(&view(), Qt::LeftButton, Qt::ControlModifier, from);
+        move(to, Qt::LeftButton, Qt::ControlModifier);
+        QTest::mouseRelease(&view(), Qt::LeftButton, Qt::ControlModifier, to);
+        QCOMPARE(picked.size(), 1);
+        QCOMPARE(picked.at(0).at(0).value<Indices>(), (Indices{3, 4, 5, 6, 7, 8}));
+    }
+
+    void aSelectedEllipsoidGetsAHaloAndTheHoveredOneATooltip() {
+        showClusterEllipsoids();
+        const QImage plain = grab(QStringLiteral("ellipsoids"));
+        const glm::dvec3 centre(9.5, 4.0, 5.0);
+        // The first pixel whose centre lies past the end of the long axis (1.6), and the
+        // halo (2.5 pixels wide) on the next one.
+        const glm::dvec3 s = view().camera().project(centre);
+        const double pixelsPerUnit =
+            view().camera().project(centre + glm::dvec3(1.0, 0.0, 0.0)).x - s.x;
+        const int edge = int(s.x + 1.6 * pixelsPerUnit + 0.5);
+        const int y = int(s.y);
+        view().setSelectedIds({4, 5, 6, 7, 8});
+        const QImage selected = grab(QStringLiteral("ellipsoid-selected"));
+        QVERIFY(
+            near(selected.pixel(edge + 1, y), views::render::SelectionHalo::kSelectedColour, 40));
+        QCOMPARE(selected.pixel(edge - 3, y), plain.pixel(edge - 3, y)); // its own colour stays
+        QCOMPARE(selected.pixel(edge + 12, y), plain.pixel(edge + 12, y));
+
+        view().setSelectedIds({});
+        const QPoint at = widgetPoint({10.6, 4.4, 5.0});
+        move(at, Qt::NoButton, Qt::NoModifier);
+        QTRY_COMPARE_WITH_TIMEOUT(view().hoveredClusterEllipsoid(), std::optional<std::size_t>(1),
+                                  5000);
+        QCOMPARE(view().hoveredParticle(), std::nullopt);
+        QTRY_VERIFY_WITH_TIMEOUT(QToolTip::isVisible(), 5000);
+        QVERIFY2(QToolTip::text() == QStringLiteral("cluster 2 · 5 particles · Rg 1.2 · track 1"),
+                 qPrintable(QToolTip::text()));
+        const QImage hovered = grab(QStringLiteral("ellipsoid-hovered"));
+        QVERIFY(near(hovered.pixel(edge + 1, y), views::render::SelectionHalo::kHoveredColour, 40));
+    }
+
     void restingTheMouseShowsTheParticleInATooltip() {
         showRow();
         const QImage plain = grab();
@@ -284,6 +392,8 @@ int main(int argc, char** argv) {
     QSurfaceFormat::setDefaultFormat(ParticleView::defaultSurfaceFormat());
     QApplication application(argc, argv);
     qRegisterMetaType<Indices>();
+    qRegisterMetaType<std::size_t>("std::size_t");
+    qRegisterMetaType<std::uint32_t>("std::uint32_t");
     ParticleViewPickingTest test;
     return QTest::qExec(&test, argc, argv);
 }

@@ -822,20 +822,9 @@ private Q_SLOTS:
     // The hand-built run's frame 0: cluster 1 = IDs 1-3 at (1, 2, 3), cluster 2 = IDs 4-8 at
     // (9.5, 4, 5) with semi-axes 1.6, 1.2, 1.0 along x, y, z; 9 and 10 are vapour.
     void clusterEllipsoidsReplaceTheirClustersParticles() {
-        auto frame = std::make_shared<model::ParticleFrame>();
-        frame->typeNames = {"R", "B"};
-        const std::vector<glm::dvec3> positions{{0.5, 2, 3}, {1.5, 2, 3}, {1, 2.5, 3}, {13, 4, 5},
-                                                {9, 4, 5},   {10, 4, 5},  {9.5, 3, 5}, {9.5, 5, 5},
-                                                {5, 8, 5},   {5, 0, 5}};
-        for (std::size_t i = 0; i < positions.size(); ++i) {
-            frame->ids.push_back(static_cast<std::int64_t>(i + 1));
-            frame->positions.push_back(positions[i]);
-            frame->typeIndices.push_back(1);
-        }
-        frame->validate("test frame");
         const auto run = tests::handBuiltClusterRun();
         view().setParticleTypes(redAndBlueTypes(0.3));
-        view().setFrame(frame);
+        view().setFrame(tests::handBuiltFrameZero());
         view().setClusterRun(run);
         view().setColouring(Colouring::byClusters(Colouring::Source::Cluster, run->info().title));
         view().setCameraState(topDown({7.0, 4.0, 5.0}, 30.0, Projection::Orthographic));

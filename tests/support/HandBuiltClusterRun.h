@@ -7,6 +7,7 @@
 // Masses are 1 per particle; centres, Rg and semi-axes are the values set below.
 
 #include "model/data/ClusterRun.h"
+#include "model/data/ParticleFrame.h"
 
 #include <memory>
 #include <vector>
@@ -62,6 +63,24 @@ inline std::shared_ptr<const model::ClusterRun> handBuiltClusterRun() {
         std::move(properties), std::move(clusterTracks),
         model::FlowGroups({}, {0, 0, 1}, {{{}, {}}, {{}, {}}, {{}}}),
         model::Observables(2, std::move(frames), {}, {}));
+}
+
+// Particles for the run's frame 0, all of type "B" (index 1) of types {"R", "B"}: cluster 1
+// about (1, 2, 3); cluster 2 inside its ellipsoid about (9.5, 4, 5), except ID 4 at (13, 4, 5)
+// outside it; vapour 9 and 10 at (5, 8, 5) and (5, 0, 5).
+inline std::shared_ptr<const model::ParticleFrame> handBuiltFrameZero() {
+    auto frame = std::make_shared<model::ParticleFrame>();
+    frame->typeNames = {"R", "B"};
+    const std::vector<glm::dvec3> positions{{0.5, 2, 3}, {1.5, 2, 3}, {1, 2.5, 3}, {13, 4, 5},
+                                            {9, 4, 5},   {10, 4, 5},  {9.5, 3, 5}, {9.5, 5, 5},
+                                            {5, 8, 5},   {5, 0, 5}};
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        frame->ids.push_back(static_cast<std::int64_t>(i + 1));
+        frame->positions.push_back(positions[i]);
+        frame->typeIndices.push_back(1);
+    }
+    frame->validate("hand-built frame 0");
+    return frame;
 }
 
 } // namespace coalesce::tests

@@ -24,10 +24,10 @@ constexpr InstanceAttribute kAttributes[] = {
 
 } // namespace
 
-EllipsoidRenderer::EllipsoidRenderer(QOpenGLFunctions_4_5_Core& gl)
+EllipsoidRenderer::EllipsoidRenderer(QOpenGLFunctions_4_5_Core& gl, SurfaceOutput output)
     : InstancedGlyphs(gl, QStringLiteral(":/shaders/ellipsoid.vert"),
                       QStringLiteral(":/shaders/ellipsoid.frag"), kAttributes,
-                      sizeof(EllipsoidRecord)) {}
+                      sizeof(EllipsoidRecord), output) {}
 
 void EllipsoidRenderer::setEllipsoids(std::span<const Ellipsoid> ellipsoids) {
     std::vector<EllipsoidRecord> records;

@@ -24,7 +24,8 @@ struct Ellipsoid {
 class EllipsoidRenderer : private InstancedGlyphs {
 public:
     // Throws model::Error when the shaders do not build.
-    explicit EllipsoidRenderer(QOpenGLFunctions_4_5_Core& gl);
+    explicit EllipsoidRenderer(QOpenGLFunctions_4_5_Core& gl,
+                               SurfaceOutput output = SurfaceOutput::Shaded);
 
     void setEllipsoids(std::span<const Ellipsoid> ellipsoids);
     using InstancedGlyphs::count;

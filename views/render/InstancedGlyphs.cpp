@@ -21,12 +21,15 @@ constexpr GLuint kInstanceBinding = 0;
 InstancedGlyphs::InstancedGlyphs(QOpenGLFunctions_4_5_Core& gl, const QString& vertexResource,
                                  const QString& fragmentResource,
                                  std::span<const InstanceAttribute> attributes,
-                                 std::size_t recordBytes)
-    : gl_(gl), recordBytes_(recordBytes) {
+                                 std::size_t recordBytes, SurfaceOutput output)
+    : gl_(gl), recordBytes_(recordBytes), output_(output) {
     program_ = buildShaderProgram({vertexResource, {QStringLiteral(":/shaders/glyph_bound.glsl")}},
                                   {fragmentResource,
                                    {QStringLiteral(":/shaders/lighting.glsl"),
-                                    QStringLiteral(":/shaders/glyph_surface.glsl")}});
+                                    QStringLiteral(":/shaders/glyph_surface.glsl")}},
+                                  output == SurfaceOutput::CoverageOfDrawn
+                                      ? QStringList{QStringLiteral("UNLIT_COVERAGE")}
+                                      : QStringList{});
     const GLuint id = program_->programId();
     uniforms_ = {gl_.glGetUniformLocation(id, "modelView"),
                  gl_.glGetUniformLocation(id, "projection"),
@@ -91,9 +94,10 @@ void InstancedGlyphs::draw(const Camera& camera, const glm::dvec3& offset,
         gl_.glProgramUniform2fv(id, uniforms_.sampleOffsets, samples.count,
                                 glm::value_ptr(samples.offsets[0]));
 
+    const bool coverage = output_ == SurfaceOutput::CoverageOfDrawn;
     gl_.glEnable(GL_DEPTH_TEST);
-    gl_.glDepthFunc(GL_LESS);
-    gl_.glDepthMask(GL_TRUE);
+    gl_.glDepthFunc(coverage ? GL_LEQUAL : GL_LESS);
+    gl_.glDepthMask(coverage ? GL_FALSE : GL_TRUE);
     gl_.glDisable(GL_BLEND);
     gl_.glBindVertexArray(vertexArray_);
     gl_.glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count_));

@@ -8,6 +8,7 @@
 
 #include "views/render/DepthCueing.h"
 #include "views/render/OcclusionTexture.h"
+#include "views/render/SurfaceOutput.h"
 
 #include <QOpenGLFunctions_4_5_Core>
 #include <QString>
@@ -39,7 +40,7 @@ public:
     // Throws model::Error when the shaders do not build.
     InstancedGlyphs(QOpenGLFunctions_4_5_Core& gl, const QString& vertexResource,
                     const QString& fragmentResource, std::span<const InstanceAttribute> attributes,
-                    std::size_t recordBytes);
+                    std::size_t recordBytes, SurfaceOutput output = SurfaceOutput::Shaded);
     ~InstancedGlyphs();
     InstancedGlyphs(const InstancedGlyphs&) = delete;
     InstancedGlyphs& operator=(const InstancedGlyphs&) = delete;
@@ -51,8 +52,8 @@ public:
     }
     std::size_t count() const { return count_; }
 
-    // Draws with depth test and depth writes into the bound framebuffer; positions are
-    // relative to `offset`.
+    // Draws into the bound framebuffer, shaded with depth test and depth writes, or as
+    // SurfaceOutput's coverage; positions are relative to `offset`.
     // With `occlusion` active, ambient occlusion from the view's volume.
     void draw(const Camera& camera, const glm::dvec3& offset, const DepthCueing& cueing = {},
               const OcclusionTexture* occlusion = nullptr);
@@ -61,6 +62,7 @@ private:
     QOpenGLFunctions_4_5_Core& gl_;
     std::unique_ptr<QOpenGLShaderProgram> program_;
     std::size_t recordBytes_;
+    SurfaceOutput output_;
     GLuint buffer_ = 0;
     GLuint vertexArray_ = 0;
     std::size_t count_ = 0;

@@ -15,10 +15,15 @@ namespace {
 constexpr GLuint kMaskUnit = 0;         // halo.frag's binding
 constexpr float kMaxWidthPixels = 8.0f; // halo.frag's kMaxWidth
 
+// The mask colours halo.frag reads.
+const std::uint32_t kSelectedMask = packRgba8({1.0f, 0.0f, 0.0f});
+const std::uint32_t kHoveredMask = packRgba8({0.0f, 1.0f, 0.0f});
+
 } // namespace
 
 SelectionHalo::SelectionHalo(QOpenGLFunctions_4_5_Core& gl)
-    : gl_(gl), coverage_(gl, SphereRenderer::Output::CoverageOfDrawn), triangle_(gl) {
+    : gl_(gl), coverage_(gl, SurfaceOutput::CoverageOfDrawn),
+      ellipsoidCoverage_(gl, SurfaceOutput::CoverageOfDrawn), triangle_(gl) {
     outline_ = buildShaderProgram(QStringLiteral(":/shaders/upscale.vert"),
                                   QStringLiteral(":/shaders/halo.frag"));
     const GLuint id = outline_->programId();
@@ -38,13 +43,25 @@ SelectionHalo::~SelectionHalo() {
 void SelectionHalo::setSpheres(std::span<const glm::vec4> selected,
                                std::optional<glm::vec4> hovered) {
     std::vector<glm::vec4> spheres(selected.begin(), selected.end());
-    std::vector<std::uint32_t> masks(spheres.size(), packRgba8({1.0f, 0.0f, 0.0f}));
+    std::vector<std::uint32_t> masks(spheres.size(), kSelectedMask);
     if (hovered) {
         spheres.push_back(*hovered);
-        masks.push_back(packRgba8({0.0f, 1.0f, 0.0f}));
+        masks.push_back(kHoveredMask);
     }
     coverage_.setSpheres(spheres);
     coverage_.setColours(masks);
+}
+
+void SelectionHalo::setEllipsoids(std::span<const Ellipsoid> selected,
+                                  std::optional<Ellipsoid> hovered) {
+    std::vector<Ellipsoid> ellipsoids(selected.begin(), selected.end());
+    for (Ellipsoid& e : ellipsoids)
+        e.rgba = kSelectedMask;
+    if (hovered) {
+        ellipsoids.push_back(*hovered);
+        ellipsoids.back().rgba = kHoveredMask;
+    }
+    ellipsoidCoverage_.setEllipsoids(ellipsoids);
 }
 
 void SelectionHalo::releaseMask() {
@@ -104,11 +121,12 @@ void SelectionHalo::draw(const Camera& camera, const glm::dvec3& offset, GLuint 
     const int width = camera.viewportWidth(), height = camera.viewportHeight();
     prepareMask(framebuffer, width, height, framebufferSamples(gl_).count);
 
-    // 1. Coverage of the spheres' visible parts, with the view's samples and depth.
+    // 1. Coverage of the glyphs' visible parts, with the view's samples and depth.
     gl_.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, maskFramebuffer_);
     const GLfloat empty[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     gl_.glClearNamedFramebufferfv(maskFramebuffer_, GL_COLOR, 0, empty);
     coverage_.draw(camera, offset);
+    ellipsoidCoverage_.draw(camera, offset);
     // A pixel counts as covered when any of its samples is: the resolve averages them.
     if (resolved_ != mask_)
         gl_.glBlitNamedFramebuffer(maskFramebuffer_, resolveFramebuffer_, 0, 0, width, height, 0, 0,

@@ -1,12 +1,14 @@
 #pragma once
-// Halos around the selected spheres and the hovered one (DESIGN.md §4: the selection is an
-// outline in screen space, never a colour change). The spheres are ray cast once more, unlit,
+// Halos around the selected spheres and ellipsoids and the hovered one (DESIGN.md §4: the
+// selection is an outline in screen space, never a colour change). The glyphs are ray cast
+// once more, unlit,
 // into a coverage mask with the view's own depth buffer (attached, not copied), so only
 // their visible parts count; a full-screen pass then paints the halo colour on the pixels
 // within the halo width of the mask that the mask does not cover. The spheres' own pixels
 // are never touched. Works with a multisampled view (the mask has the view's samples).
 // Needs the current 4.5 core context in every call, including the destructor; GUI thread.
 
+#include "views/render/EllipsoidRenderer.h"
 #include "views/render/FullScreenTriangle.h"
 #include "views/render/SphereRenderer.h"
 
@@ -39,11 +41,13 @@ public:
     // In SphereRenderer's coordinates (centre relative to the draw offset, w = radius). The
     // hovered sphere takes the hover colour; it need not be among the selected.
     void setSpheres(std::span<const glm::vec4> selected, std::optional<glm::vec4> hovered);
-    bool isEmpty() const { return coverage_.count() == 0; }
+    // In EllipsoidRenderer's coordinates; their colours are not used.
+    void setEllipsoids(std::span<const Ellipsoid> selected, std::optional<Ellipsoid> hovered);
+    bool isEmpty() const { return coverage_.count() == 0 && ellipsoidCoverage_.count() == 0; }
 
     void setWidth(float pixels) { widthPixels_ = pixels; } // device pixels, at most 8
 
-    // Outlines the spheres as they show in `framebuffer` (bound, the camera's viewport; a
+    // Outlines the glyphs as they show in `framebuffer` (bound, the camera's viewport; a
     // framebuffer object, not the window's): its depth buffer, drawn by the view's spheres,
     // decides which parts are visible. Leaves
     // `framebuffer` bound with depth test and depth writes on.
@@ -55,7 +59,9 @@ private:
     void releaseMask();
 
     QOpenGLFunctions_4_5_Core& gl_;
-    SphereRenderer coverage_; // unlit: red marks selected spheres, green the hovered one
+    // Unlit: red marks the selected glyphs, green the hovered one.
+    SphereRenderer coverage_;
+    EllipsoidRenderer ellipsoidCoverage_;
     std::unique_ptr<QOpenGLShaderProgram> outline_;
     GLint colourLocations_[3] = {};
     GLuint maskFramebuffer_ = 0;

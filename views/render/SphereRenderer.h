@@ -22,6 +22,7 @@
 #include "views/render/OcclusionTexture.h"
 #include "views/render/SphereCells.h"
 #include "views/render/StreamingBuffer.h"
+#include "views/render/SurfaceOutput.h"
 
 #include <QOpenGLFunctions_4_5_Core>
 #include <array>
@@ -42,13 +43,8 @@ namespace coalesce::views::render {
 
 class SphereRenderer {
 public:
-    enum class Output {
-        Shaded,
-        // Each sphere's colour unlit, where it is the visible surface of the depth already in
-        // the framebuffer (depth test LEQUAL, no depth writes): coverage masks of drawn spheres.
-        // Without occlusion culling: the depth is there already.
-        CoverageOfDrawn,
-    };
+    // CoverageOfDrawn draws without occlusion culling: the depth is there already.
+    using Output = SurfaceOutput;
     // Throws model::Error when the shaders do not build.
     explicit SphereRenderer(QOpenGLFunctions_4_5_Core& gl, Output output = Output::Shaded);
     ~SphereRenderer();

@@ -1,0 +1,83 @@
+#include "views/ShownClusterGlyphs.h"
+
+#include <algorithm>
+#include <iterator>
+#include <utility>
+
+namespace coalesce::views {
+
+ShownClusterGlyphs::ShownClusterGlyphs(ClusterGlyphs glyphs,
+                                       std::span<const std::uint32_t> particleCategories)
+    : glyphs_(std::move(glyphs)), sizes_(glyphs_.ellipsoids.size(), 0) {
+    const std::uint32_t maxCategory =
+        glyphs_.categories.empty()
+            ? 0
+            : *std::max_element(glyphs_.categories.begin(), glyphs_.categories.end());
+    std::vector<std::uint32_t> ellipsoidOfCategory(std::size_t(maxCategory) + 1, kNoEllipsoid);
+    for (std::size_t e = 0; e < glyphs_.categories.size(); ++e)
+        ellipsoidOfCategory[glyphs_.categories[e]] = static_cast<std::uint32_t>(e);
+    ellipsoidOfParticle_.assign(particleCategories.size(), kNoEllipsoid);
+    for (std::size_t i = 0; i < particleCategories.size(); ++i) {
+        const std::uint32_t category = particleCategories[i];
+        // Category 0 is vapour, never an ellipsoid's.
+        if (category == 0 || category > maxCategory)
+            continue;
+        const std::uint32_t e = ellipsoidOfCategory[category];
+        ellipsoidOfParticle_[i] = e;
+        if (e != kNoEllipsoid)
+            ++sizes_[e];
+    }
+}
+
+std::vector<std::size_t> ShownClusterGlyphs::members(std::size_t ellipsoid) const {
+    std::vector<std::size_t> out;
+    if (ellipsoid >= size())
+        return out;
+    out.reserve(sizes_[ellipsoid]);
+    for (std::size_t i = 0; i < ellipsoidOfParticle_.size(); ++i)
+        if (ellipsoidOfParticle_[i] == ellipsoid)
+            out.push_back(i);
+    return out;
+}
+
+bool ShownClusterGlyphs::isMember(std::size_t particle) const {
+    return particle < ellipsoidOfParticle_.size() && ellipsoidOfParticle_[particle] != kNoEllipsoid;
+}
+
+std::vector<std::size_t>
+ShownClusterGlyphs::memberCounts(std::span<const std::size_t> particles) const {
+    std::vector<std::size_t> counts(size(), 0);
+    for (const std::size_t i : particles)
+        if (isMember(i))
+            ++counts[ellipsoidOfParticle_[i]];
+    return counts;
+}
+
+std::vector<std::size_t>
+ShownClusterGlyphs::selectedBy(std::span<const std::size_t> selectedParticles) const {
+    const std::vector<std::size_t> counts = memberCounts(selectedParticles);
+    std::vector<std::size_t> selected;
+    for (std::size_t e = 0; e < size(); ++e)
+        if (2 * counts[e] > sizes_[e])
+            selected.push_back(e);
+    return selected;
+}
+
+std::vector<std::size_t>
+ShownClusterGlyphs::toggledBy(std::size_t ellipsoid,
+                              std::span<const std::size_t> selectedParticles) const {
+    if (ellipsoid >= size())
+        return {};
+    const std::vector<std::size_t> all = members(ellipsoid);
+    std::vector<std::size_t> selected;
+    std::set_intersection(all.begin(), all.end(), selectedParticles.begin(),
+                          selectedParticles.end(), std::back_inserter(selected));
+    if (2 * selected.size() > all.size())
+        return selected;
+    std::vector<std::size_t> unselected;
+    std::set_difference(all.begin(), all.end(), selected.begin(), selected.end(),
+                        std::back_inserter(unselected));
+    return unselected;
+}
+
+} // namespace coalesce::views
