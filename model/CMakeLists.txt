@@ -25,6 +25,7 @@ add_library(coalesce_model STATIC
     io/ClusterRunFile.cpp
     io/ClusterRunCsvWriter.cpp
     io/LabelsCsvWriter.cpp
+    io/SessionFile.cpp
     io/CacheFormat.cpp
     io/CacheFormatWriter.cpp
     io/ExtendedXyzFormat.cpp
@@ -48,5 +49,6 @@ add_library(coalesce_model STATIC
     Workbench.cpp
 )
 target_link_libraries(coalesce_model PUBLIC Qt6::Core glm::glm ZLIB::ZLIB Threads::Threads)
-# The results file's JSON header (io/ClusterRunFile.cpp only; header-only library).
+# The results file's JSON header and the session file (io/ClusterRunFile.cpp,
+# io/SessionFile.cpp; header-only library).
 target_link_libraries(coalesce_model PRIVATE nlohmann_json::nlohmann_json)

@@ -3,31 +3,19 @@
 // pan, fit to a set of points, ±x/±y/±z presets, perspective or orthographic. Pure math
 // in double precision (no GL, no Qt Gui): unit-testable, cheap to copy, not thread-safe.
 
+#include "model/CameraState.h"
+
 #include <glm/glm.hpp>
 #include <optional>
 #include <span>
 
 namespace coalesce::views {
 
-enum class Projection { Perspective, Orthographic };
+using model::CameraState;
+using model::Projection;
 
 // The direction the camera looks along, e.g. AlongMinusZ looks down from +z onto xy.
 enum class ViewPreset { AlongPlusX, AlongMinusX, AlongPlusY, AlongMinusY, AlongPlusZ, AlongMinusZ };
-
-// Everything a session needs to restore a view exactly. Angles in radians; distance in
-// the trajectory's length units. Orthographic views show a height of
-// 2 · distance · tan(fovY / 2) at any depth, so switching projection keeps the scale.
-struct CameraState {
-    glm::dvec3 target{0.0};
-    double distance = 10.0; // eye to target
-    // Default: an oblique view from above with +x to the right, +y into the screen.
-    double yaw = 1.9198621771937625;   // around +z; 0 looks along +x (here 110°)
-    double pitch = 0.4363323129985824; // positive looks down, |pitch| ≤ π/2 (here 25°)
-    double fovY = 0.6108652381980153;  // 35°
-    Projection projection = Projection::Perspective;
-
-    bool operator==(const CameraState&) const = default;
-};
 
 // A rectangle of viewport pixels, origin at the top left (rows counted downwards, as in
 // an image), e.g. one tile of an image too large to render at once.

@@ -1,0 +1,330 @@
+#include "model/io/SessionFile.h"
+
+#include "model/data/Error.h"
+#include "model/io/AtomicFileWriter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+
+namespace coalesce::model::io {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr const char* kFormatName = "Coalesce session";
+constexpr std::uintmax_t kMaxSessionBytes = 256u << 20; // a session is small; more is not one
+
+const std::pair<Selection::Origin, const char*> kOrigins[] = {
+    {Selection::Origin::Particles, "particles"},
+    {Selection::Origin::Cluster, "cluster"},
+};
+
+// --- writing ---
+
+// `file` relative to `folder` when it lies below it (the session and its data move together),
+// else absolute.
+std::string storedPath(const std::string& file, const fs::path& folder) {
+    if (file.empty())
+        return {};
+    const fs::path absolute = fs::absolute(file).lexically_normal();
+    const fs::path relative = absolute.lexically_relative(folder);
+    if (!relative.empty() && *relative.begin() != "..")
+        return relative.generic_string();
+    return absolute.generic_string();
+}
+
+json cameraJson(const CameraState& c) {
+    return {
+        {"target", {c.target.x, c.target.y, c.target.z}},
+        {"distance", c.distance},
+        {"yaw", c.yaw},
+        {"pitch", c.pitch},
+        {"fovY", c.fovY},
+        {"projection", c.projection == Projection::Orthographic ? "orthographic" : "perspective"}};
+}
+
+json sessionJson(const SessionDocument& session, const fs::path& folder) {
+    json dataSets = json::array();
+    for (const SessionDataSet& d : session.dataSets) {
+        json runs = json::array();
+        for (const SessionRun& r : d.runs)
+            runs.push_back({{"spec", r.spec}, {"results", storedPath(r.resultsFile, folder)}});
+        dataSets.push_back({{"path", storedPath(d.trajectory.path, folder)},
+                            {"absolutePath", d.trajectory.absolutePath},
+                            {"bytes", d.trajectory.bytes},
+                            {"modificationTimeNs", d.trajectory.modificationTimeNs},
+                            {"frames", d.trajectory.frameCount},
+                            {"frame", d.frame},
+                            {"runs", runs},
+                            {"activeRun", d.activeRun}});
+    }
+    json selection = nullptr;
+    if (const auto& s = session.selection) {
+        const char* origin = "particles";
+        for (const auto& [value, name] : kOrigins)
+            if (value == s->origin)
+                origin = name;
+        selection = {{"dataSet", s->dataSet}, {"origin", origin}, {"particleIds", s->particleIds}};
+    }
+    const SessionView& v = session.view;
+    return {
+        {"format", kFormatName},
+        {"version", kSessionFileVersion},
+        {"dataSets", dataSets},
+        {"currentDataSet", session.currentDataSet ? json(*session.currentDataSet) : json(nullptr)},
+        {"selection", selection},
+        {"view",
+         {{"camera", cameraJson(v.camera)},
+          {"colourBy", v.colourBy},
+          {"colourMap", v.colourMap},
+          {"vapour", v.vapour},
+          {"switches", v.switches}}},
+        {"windowLayout", session.windowLayout}};
+}
+
+// --- reading ---
+
+// Reads fields of one JSON object, naming each by its path in errors.
+class FieldReader {
+public:
+    FieldReader(const std::string& file, const json& object, std::string path)
+        : file_(file), object_(object), path_(std::move(path)) {
+        if (!object_.is_object())
+            fail(path_.empty() ? "the file" : path_, "is not a JSON object");
+    }
+
+    const json& member(const std::string& key) const {
+        const auto it = object_.find(key);
+        if (it == object_.end())
+            fail(field(key), "is missing");
+        return *it;
+    }
+    bool has(const std::string& key) const {
+        const auto it = object_.find(key);
+        return it != object_.end() && !it->is_null();
+    }
+    std::string string(const std::string& key) const {
+        const json& v = member(key);
+        if (!v.is_string())
+            fail(field(key), "is not a string");
+        return v.get<std::string>();
+    }
+    bool boolean(const std::string& key) const {
+        const json& v = member(key);
+        if (!v.is_boolean())
+            fail(field(key), "is not true or false");
+        return v.get<bool>();
+    }
+    double number(const std::string& key) const {
+        const json& v = member(key);
+        if (!v.is_number() || !std::isfinite(v.get<double>()))
+            fail(field(key), "is not a finite number");
+        return v.get<double>();
+    }
+    std::uint64_t count(const std::string& key) const {
+        const json& v = member(key);
+        if (!v.is_number_unsigned())
+            fail(field(key), "is not a whole number ≥ 0");
+        return v.get<std::uint64_t>();
+    }
+    std::int64_t integer(const std::string& key) const {
+        const json& v = member(key);
+        if (!v.is_number_integer())
+            fail(field(key), "is not a whole number");
+        return v.get<std::int64_t>();
+    }
+    const json& array(const std::string& key) const {
+        const json& v = member(key);
+        if (!v.is_array())
+            fail(field(key), "is not a list");
+        return v;
+    }
+    FieldReader object(const std::string& key) const {
+        return FieldReader(file_, member(key), field(key));
+    }
+    FieldReader element(const std::string& key, std::size_t index) const {
+        return FieldReader(file_, array(key)[index],
+                           field(key) + "[" + std::to_string(index) + "]");
+    }
+
+    std::string field(const std::string& key) const {
+        return path_.empty() ? key : path_ + "." + key;
+    }
+    [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+        throw Error("is not a valid session: " + field + " " + problem,
+                    ErrorContext::inFile(file_, field));
+    }
+
+private:
+    const std::string& file_;
+    const json& object_;
+    std::string path_;
+};
+
+// A stored path made absolute against the session's folder.
+std::string resolvedPath(const std::string& stored, const fs::path& folder) {
+    if (stored.empty())
+        return {};
+    const fs::path p(stored);
+    return (p.is_absolute() ? p : folder / p).lexically_normal().string();
+}
+
+CameraState readCamera(const FieldReader& r) {
+    CameraState c;
+    const json& target = r.array("target");
+    if (target.size() != 3 || !std::all_of(target.begin(), target.end(), [](const json& v) {
+            return v.is_number() && std::isfinite(v.get<double>());
+        }))
+        r.fail(r.field("target"), "is not a list of three finite numbers");
+    c.target = {target[0].get<double>(), target[1].get<double>(), target[2].get<double>()};
+    c.distance = r.number("distance");
+    c.yaw = r.number("yaw");
+    c.pitch = r.number("pitch");
+    c.fovY = r.number("fovY");
+    if (c.distance <= 0.0)
+        r.fail(r.field("distance"), "is not positive");
+    if (c.fovY <= 0.0 || c.fovY >= 3.14159)
+        r.fail(r.field("fovY"), "is not an angle between 0 and π");
+    const std::string projection = r.string("projection");
+    if (projection != "perspective" && projection != "orthographic")
+        r.fail(r.field("projection"), "is '" + projection + "', not perspective or orthographic");
+    c.projection =
+        projection == "orthographic" ? Projection::Orthographic : Projection::Perspective;
+    return c;
+}
+
+SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
+    SessionDataSet d;
+    const std::string stored = resolvedPath(r.string("path"), folder);
+    d.trajectory.absolutePath = r.string("absolutePath");
+    // The data moved with the session, or stayed where it was.
+    std::error_code error;
+    d.trajectory.path = !fs::exists(stored, error) && !d.trajectory.absolutePath.empty() &&
+                                fs::exists(d.trajectory.absolutePath, error)
+                            ? d.trajectory.absolutePath
+                            : stored;
+    d.trajectory.bytes = r.count("bytes");
+    d.trajectory.modificationTimeNs = r.integer("modificationTimeNs");
+    d.trajectory.frameCount = r.count("frames");
+    d.frame = r.count("frame");
+    if (d.trajectory.frameCount > 0 && d.frame >= d.trajectory.frameCount)
+        r.fail(r.field("frame"),
+               "is past the trajectory's " + std::to_string(d.trajectory.frameCount) + " frames");
+    for (std::size_t i = 0; i < r.array("runs").size(); ++i) {
+        const FieldReader run = r.element("runs", i);
+        d.runs.push_back({run.string("spec"), resolvedPath(run.string("results"), folder)});
+        if (d.runs.back().spec.empty())
+            run.fail(run.field("spec"), "is empty");
+    }
+    d.activeRun = r.string("activeRun");
+    return d;
+}
+
+SessionSelection readSelection(const FieldReader& r, std::size_t dataSets) {
+    SessionSelection s;
+    s.dataSet = r.count("dataSet");
+    if (s.dataSet >= dataSets)
+        r.fail(r.field("dataSet"), "names no data set of the session");
+    const std::string origin = r.string("origin");
+    bool known = false;
+    for (const auto& [value, name] : kOrigins)
+        if (origin == name) {
+            s.origin = value;
+            known = true;
+        }
+    if (!known)
+        r.fail(r.field("origin"), "is '" + origin + "', not particles or cluster");
+    for (const json& id : r.array("particleIds")) {
+        if (!id.is_number_integer())
+            r.fail(r.field("particleIds"), "holds something that is not a whole number");
+        s.particleIds.push_back(id.get<std::int64_t>());
+    }
+    if (s.particleIds.empty() || !std::is_sorted(s.particleIds.begin(), s.particleIds.end()) ||
+        std::adjacent_find(s.particleIds.begin(), s.particleIds.end()) != s.particleIds.end())
+        r.fail(r.field("particleIds"), "is not a non-empty ascending list without repeats");
+    return s;
+}
+
+SessionView readView(const FieldReader& r) {
+    SessionView v;
+    v.camera = readCamera(r.object("camera"));
+    v.colourBy = r.string("colourBy");
+    v.colourMap = r.string("colourMap");
+    v.vapour = r.string("vapour");
+    if (v.vapour != "show" && v.vapour != "dim" && v.vapour != "hide")
+        r.fail(r.field("vapour"), "is '" + v.vapour + "', not show, dim or hide");
+    const FieldReader switches = r.object("switches");
+    for (const auto& [name, value] : r.member("switches").items())
+        v.switches[name] = switches.boolean(name);
+    return v;
+}
+
+std::string readText(const std::string& path) {
+    std::error_code error;
+    const std::uintmax_t bytes = fs::file_size(path, error);
+    if (error)
+        throw Error("cannot read the session: " + error.message(), ErrorContext::inFile(path));
+    if (bytes > kMaxSessionBytes)
+        throw Error("is " + std::to_string(bytes) + " bytes, too large for a session file",
+                    ErrorContext::inFile(path));
+    std::ifstream in(path, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof())
+        throw Error("cannot read the session", ErrorContext::inFile(path));
+    return text;
+}
+
+} // namespace
+
+void writeSessionFile(const SessionDocument& session, const std::string& path) {
+    const fs::path folder = fs::absolute(path).parent_path().lexically_normal();
+    const std::string text = sessionJson(session, folder).dump(2) + "\n";
+    AtomicFileWriter writer(path);
+    writer.append(text.data(), text.size());
+    writer.commit();
+}
+
+SessionDocument readSessionFile(const std::string& path) {
+    const std::string text = readText(path);
+    json root;
+    try {
+        root = json::parse(text);
+    } catch (const json::parse_error& e) {
+        throw Error("is not a valid session: not JSON (" + std::string(e.what()) + ")",
+                    ErrorContext::atByte(path, static_cast<std::int64_t>(e.byte)));
+    }
+    const FieldReader r(path, root, {});
+    if (!root.contains("format") || !root["format"].is_string() ||
+        root["format"].get<std::string>() != kFormatName)
+        r.fail("format", "is not \"" + std::string(kFormatName) + "\"");
+    const std::int64_t version = r.integer("version");
+    if (version > kSessionFileVersion)
+        throw Error("was written by a newer Coalesce (session version " + std::to_string(version) +
+                        "; this one reads up to " + std::to_string(kSessionFileVersion) +
+                        "): update Coalesce to open it",
+                    ErrorContext::inFile(path, "version", std::to_string(version)));
+    if (version < 1)
+        r.fail("version", "is " + std::to_string(version) + ", not a session version");
+
+    const fs::path folder = fs::absolute(path).parent_path().lexically_normal();
+    SessionDocument session;
+    for (std::size_t i = 0; i < r.array("dataSets").size(); ++i)
+        session.dataSets.push_back(readDataSet(r.element("dataSets", i), folder));
+    if (r.has("currentDataSet")) {
+        session.currentDataSet = r.count("currentDataSet");
+        if (*session.currentDataSet >= session.dataSets.size())
+            r.fail("currentDataSet", "names no data set of the session");
+    }
+    if (r.has("selection"))
+        session.selection = readSelection(r.object("selection"), session.dataSets.size());
+    session.view = readView(r.object("view"));
+    session.windowLayout = r.string("windowLayout");
+    return session;
+}
+
+} // namespace coalesce::model::io

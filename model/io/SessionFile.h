@@ -1,0 +1,85 @@
+#pragma once
+// The session file (DESIGN.md §9): what a user had open and how they looked at it, as a
+// versioned JSON document, so File ▸ Open Session and `coalesce render SESSION` bring it back.
+// It names the trajectories (with their stamp: a changed file is noticed), the cluster runs by
+// the spec that repeats them and the results file that holds them, and the state of the views.
+// Computed results are never in the session itself: a results file is checked against its
+// trajectory on reopening and recomputed from the spec when missing or stale.
+//
+// Writes are atomic (the old file stays whole until the new one is complete). Reading checks
+// every field and refuses a newer, damaged or inconsistent file with an Error naming the file
+// and the field (a JSON path such as "dataSets[1].frame"). Free functions, no state.
+//
+// Format version 1, UTF-8 JSON. Paths are relative to the session file's folder when the file
+// lies below it, else absolute; "absolutePath" is the fallback when the relative one is gone.
+//   {"format": "Coalesce session", "version": 1,
+//    "dataSets": [{"path", "absolutePath", "bytes", "modificationTimeNs", "frames",
+//                  "frame": current frame index,
+//                  "runs": [{"spec": "kind:parameters,name=NAME", "results": path or ""}],
+//                  "activeRun": run name or ""}],
+//    "currentDataSet": index into dataSets, or null,
+//    "selection": null or {"dataSet": index, "origin": "particles" | "cluster",
+//                          "particleIds": [ascending integers]},
+//    "view": {"camera": {"target": [x, y, z], "distance", "yaw", "pitch", "fovY",
+//                        "projection": "perspective" | "orthographic"},
+//             "colourBy": the colour menu's label ("" for type), "colourMap": map name,
+//             "vapour": "show" | "dim" | "hide",
+//             "switches": {"name": true | false, ...}},
+//    "windowLayout": base64 of the window's dock layout, or ""}
+// Unknown fields are ignored, so later versions may add some without a version change.
+
+#include "model/CameraState.h"
+#include "model/Selection.h"
+#include "model/io/ClusterRunFile.h"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace coalesce::model::io {
+
+inline constexpr int kSessionFileVersion = 1;
+
+struct SessionRun {
+    std::string spec;        // ClusterRunInfo::spec(): what computes the run again
+    std::string resultsFile; // absolute in memory; empty when the run has no results file
+};
+
+struct SessionDataSet {
+    TrajectoryStamp trajectory; // paths absolute in memory
+    std::size_t frame = 0;
+    std::vector<SessionRun> runs;
+    std::string activeRun; // the name of the run the views show; empty: none
+};
+
+struct SessionSelection {
+    std::size_t dataSet = 0; // index into SessionDocument::dataSets
+    Selection::Origin origin = Selection::Origin::Particles;
+    std::vector<std::int64_t> particleIds; // ascending, no repeats, not empty
+};
+
+struct SessionView {
+    CameraState camera;
+    std::string colourBy; // Colouring::label(); empty: by type
+    std::string colourMap = "viridis";
+    std::string vapour = "show";
+    std::map<std::string, bool> switches; // the View menu's on/off settings by name
+};
+
+struct SessionDocument {
+    std::vector<SessionDataSet> dataSets;
+    std::optional<std::size_t> currentDataSet;
+    std::optional<SessionSelection> selection;
+    SessionView view;
+    std::string windowLayout; // base64; empty: the window's own
+};
+
+// Throws Error naming `path` when the file cannot be written; then an existing file at `path`
+// is unchanged.
+void writeSessionFile(const SessionDocument& session, const std::string& path);
+// Throws Error naming `path` and the offending field; relative paths come back absolute.
+SessionDocument readSessionFile(const std::string& path);
+
+} // namespace coalesce::model::io

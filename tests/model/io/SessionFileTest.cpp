@@ -1,0 +1,228 @@
+// The session file: exact round trips, paths relative to the session (moved together) with the
+// absolute path as fallback, refusal of newer versions, of text that is not JSON (with its
+// byte), of missing, mistyped and inconsistent fields (named by their JSON path), and failed
+// writes that leave no temporary file.
+#include "model/io/SessionFile.h"
+
+#include "model/data/Error.h"
+
+#include <QTemporaryDir>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <gtest/gtest.h>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+using namespace coalesce;
+using model::io::readSessionFile;
+using model::io::SessionDocument;
+using model::io::writeSessionFile;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+}
+
+// Two data sets, one below the session's folder and one elsewhere, with runs, a selection and
+// a view that differs from every default.
+SessionDocument exampleSession(const std::string& folder) {
+    SessionDocument s;
+    model::io::SessionDataSet inside;
+    inside.trajectory = {folder + "/data/traj.dump.gz", folder + "/data/traj.dump.gz", 123456,
+                         1'700'000'000'123'456'789, 101};
+    inside.frame = 42;
+    inside.runs = {
+        {"geometric:cutoff=1.5,min_size=4,name=tw", folder + "/s.cache/0-tw.coalesce-run"},
+        {"distance:cutoff=1.2,name=d", ""}};
+    inside.activeRun = "tw";
+    model::io::SessionDataSet outside;
+    outside.trajectory = {"/elsewhere/other.xyz", "/elsewhere/other.xyz", 7, -5, 3};
+    s.dataSets = {inside, outside};
+    s.currentDataSet = 1;
+    s.selection = model::io::SessionSelection{0, model::Selection::Origin::Cluster, {-3, 4, 90}};
+    s.view.camera.target = {1.5, -2.25, 1e-7};
+    s.view.camera.distance = 33.0;
+    s.view.camera.yaw = -0.1;
+    s.view.camera.pitch = 1.2;
+    s.view.camera.fovY = 0.4;
+    s.view.camera.projection = model::Projection::Orthographic;
+    s.view.colourBy = "track (geometric d=1.5 n≥4)";
+    s.view.colourMap = "coolwarm";
+    s.view.vapour = "dim";
+    s.view.switches = {{"clusterEllipsoids", true}, {"showBox", false}};
+    s.windowLayout = "AAAA/w==";
+    return s;
+}
+
+void expectSame(const SessionDocument& a, const SessionDocument& b) {
+    ASSERT_EQ(a.dataSets.size(), b.dataSets.size());
+    for (std::size_t i = 0; i < a.dataSets.size(); ++i) {
+        EXPECT_EQ(a.dataSets[i].trajectory, b.dataSets[i].trajectory) << i;
+        EXPECT_EQ(a.dataSets[i].frame, b.dataSets[i].frame);
+        ASSERT_EQ(a.dataSets[i].runs.size(), b.dataSets[i].runs.size());
+        for (std::size_t k = 0; k < a.dataSets[i].runs.size(); ++k) {
+            EXPECT_EQ(a.dataSets[i].runs[k].spec, b.dataSets[i].runs[k].spec);
+            EXPECT_EQ(a.dataSets[i].runs[k].resultsFile, b.dataSets[i].runs[k].resultsFile);
+        }
+        EXPECT_EQ(a.dataSets[i].activeRun, b.dataSets[i].activeRun);
+    }
+    EXPECT_EQ(a.currentDataSet, b.currentDataSet);
+    ASSERT_EQ(a.selection.has_value(), b.selection.has_value());
+    if (a.selection) {
+        EXPECT_EQ(a.selection->dataSet, b.selection->dataSet);
+        EXPECT_EQ(a.selection->origin, b.selection->origin);
+        EXPECT_EQ(a.selection->particleIds, b.selection->particleIds);
+    }
+    EXPECT_EQ(a.view.camera, b.view.camera); // doubles bit for bit
+    EXPECT_EQ(a.view.colourBy, b.view.colourBy);
+    EXPECT_EQ(a.view.colourMap, b.view.colourMap);
+    EXPECT_EQ(a.view.vapour, b.view.vapour);
+    EXPECT_EQ(a.view.switches, b.view.switches);
+    EXPECT_EQ(a.windowLayout, b.windowLayout);
+}
+
+std::optional<model::Error> refusalOf(const std::string& path) {
+    try {
+        readSessionFile(path);
+    } catch (const model::Error& e) {
+        return e;
+    }
+    return std::nullopt;
+}
+
+class SessionFileTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(dir_.isValid());
+        folder_ = fs::path(dir_.path().toStdString()).lexically_normal().string();
+        path_ = folder_ + "/analysis.coalesce-session";
+    }
+
+    // The example written, with one field of its JSON changed by `edit`.
+    std::string writtenWith(const std::function<void(nlohmann::json&)>& edit) {
+        writeSessionFile(exampleSession(folder_), path_);
+        nlohmann::json root = nlohmann::json::parse(readText(path_));
+        edit(root);
+        writeText(path_, root.dump());
+        return path_;
+    }
+
+    QTemporaryDir dir_;
+    std::string folder_;
+    std::string path_;
+};
+
+} // namespace
+
+TEST_F(SessionFileTest, ASessionComesBackExactly) {
+    const SessionDocument written = exampleSession(folder_);
+    writeSessionFile(written, path_);
+    expectSame(readSessionFile(path_), written);
+    // Nothing optional: still exact.
+    SessionDocument empty;
+    writeSessionFile(empty, path_);
+    expectSame(readSessionFile(path_), empty);
+}
+
+TEST_F(SessionFileTest, PathsBelowTheSessionAreStoredRelativeToIt) {
+    writeSessionFile(exampleSession(folder_), path_);
+    const nlohmann::json root = nlohmann::json::parse(readText(path_));
+    EXPECT_EQ(root["format"], "Coalesce session");
+    EXPECT_EQ(root["version"], 1);
+    EXPECT_EQ(root["dataSets"][0]["path"], "data/traj.dump.gz");
+    EXPECT_EQ(root["dataSets"][0]["runs"][0]["results"], "s.cache/0-tw.coalesce-run");
+    EXPECT_EQ(root["dataSets"][1]["path"], "/elsewhere/other.xyz");
+    EXPECT_EQ(root["selection"]["origin"], "cluster");
+    EXPECT_EQ(root["view"]["camera"]["projection"], "orthographic");
+}
+
+TEST_F(SessionFileTest, AMovedSessionFindsItsDataBesideItOrWhereItWas) {
+    // The folder with session and data moved: the relative path leads to the data.
+    writeSessionFile(exampleSession("/old/place"), path_);
+    nlohmann::json root = nlohmann::json::parse(readText(path_));
+    root["dataSets"][0]["path"] = "data/traj.dump.gz";
+    writeText(path_, root.dump());
+    fs::create_directories(folder_ + "/data");
+    writeText(folder_ + "/data/traj.dump.gz", "x");
+    EXPECT_EQ(readSessionFile(path_).dataSets[0].trajectory.path, folder_ + "/data/traj.dump.gz");
+    // The session moved alone: the data is still at its absolute path.
+    root["dataSets"][0]["path"] = "missing/traj.dump.gz";
+    root["dataSets"][0]["absolutePath"] = folder_ + "/data/traj.dump.gz";
+    writeText(path_, root.dump());
+    EXPECT_EQ(readSessionFile(path_).dataSets[0].trajectory.path, folder_ + "/data/traj.dump.gz");
+}
+
+TEST_F(SessionFileTest, ANewerVersionIsRefusedAndSaysSo) {
+    const auto error = refusalOf(writtenWith([](nlohmann::json& r) { r["version"] = 2; }));
+    ASSERT_TRUE(error);
+    EXPECT_NE(std::string(error->what()).find("newer Coalesce"), std::string::npos)
+        << error->what();
+    EXPECT_EQ(error->context().file, path_);
+    EXPECT_EQ(error->context().field, "version");
+}
+
+TEST_F(SessionFileTest, TextThatIsNotJsonIsRefusedAtItsByte) {
+    writeText(path_, "{\"format\": \"Coalesce session\", \"version\": 1,, }");
+    const auto error = refusalOf(path_);
+    ASSERT_TRUE(error);
+    EXPECT_EQ(error->context().file, path_);
+    EXPECT_GT(error->context().byteOffset, 40);
+    writeText(path_, "");
+    EXPECT_TRUE(refusalOf(path_));
+    EXPECT_TRUE(refusalOf(folder_ + "/no-such.coalesce-session"));
+}
+
+TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
+    const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> cases{
+        {[](nlohmann::json& r) { r["format"] = "Coalesce cluster run"; }, "format"},
+        {[](nlohmann::json& r) { r.erase("dataSets"); }, "dataSets"},
+        {[](nlohmann::json& r) { r["dataSets"][1]["frame"] = -1; }, "dataSets[1].frame"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["frame"] = 101; }, "dataSets[0].frame"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["runs"][1]["spec"] = ""; },
+         "dataSets[0].runs[1].spec"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["bytes"] = "many"; }, "dataSets[0].bytes"},
+        {[](nlohmann::json& r) { r["currentDataSet"] = 2; }, "currentDataSet"},
+        {[](nlohmann::json& r) { r["selection"]["dataSet"] = 5; }, "selection.dataSet"},
+        {[](nlohmann::json& r) { r["selection"]["origin"] = "track"; }, "selection.origin"},
+        {[](nlohmann::json& r) {
+             r["selection"]["particleIds"] = {4, 3};
+         },
+         "selection.particleIds"},
+        {[](nlohmann::json& r) { r["view"]["camera"]["distance"] = 0.0; }, "view.camera.distance"},
+        {[](nlohmann::json& r) {
+             r["view"]["camera"]["target"] = {1, 2};
+         },
+         "view.camera.target"},
+        {[](nlohmann::json& r) { r["view"]["camera"]["yaw"] = nullptr; }, "view.camera.yaw"},
+        {[](nlohmann::json& r) { r["view"]["vapour"] = "fade"; }, "view.vapour"},
+        {[](nlohmann::json& r) { r["view"]["switches"]["showBox"] = 1; }, "view.switches.showBox"},
+        {[](nlohmann::json& r) { r["windowLayout"] = 3; }, "windowLayout"},
+    };
+    for (const auto& [edit, field] : cases) {
+        const auto error = refusalOf(writtenWith(edit));
+        ASSERT_TRUE(error) << field;
+        EXPECT_EQ(error->context().field, field) << error->what();
+        EXPECT_EQ(error->context().file, path_);
+    }
+}
+
+TEST_F(SessionFileTest, AFailedWriteThrowsAndLeavesNoTemporaryFile) {
+    writeSessionFile(exampleSession(folder_), path_);
+    const std::string before = readText(path_);
+    // A folder of that name stands where the temporary file's rename would go.
+    const std::string blocked = folder_ + "/blocked.coalesce-session";
+    fs::create_directory(blocked);
+    EXPECT_THROW(writeSessionFile(SessionDocument{}, blocked), model::Error);
+    EXPECT_EQ(readText(path_), before);
+    for (const auto& entry : fs::directory_iterator(folder_))
+        EXPECT_TRUE(entry.path() == path_ || entry.path() == blocked) << entry.path();
+}
