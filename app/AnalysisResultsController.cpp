@@ -1,10 +1,10 @@
 #include "app/AnalysisResultsController.h"
 
 #include "app/ClusterAnalysisController.h"
+#include "app/NativePath.h"
 #include "app/OpenController.h"
 #include "model/data/Error.h"
 
-#include <QFile>
 #include <QFileInfo>
 #include <algorithm>
 #include <filesystem>
@@ -16,14 +16,6 @@ namespace {
 
 QString toQt(const std::string& text) {
     return QString::fromStdString(text);
-}
-
-QString fromNative(const std::string& path) {
-    return QFile::decodeName(QByteArray::fromStdString(path));
-}
-
-std::string toNative(const QString& path) {
-    return QFile::encodeName(path).toStdString();
 }
 
 // The run is immutable and its name is part of it: a new name means a copy (of memory only,
@@ -70,20 +62,23 @@ bool AnalysisResultsController::isResultsFile(const QString& path) {
 
 void AnalysisResultsController::open(const QStringList& paths) {
     for (const QString& path : paths) {
-        const std::string native = toNative(path);
+        const std::string native = toNativePath(path);
         jobs_.start<model::io::ClusterRunFileContents>(
             tr("Reading %1").arg(QFileInfo(path).fileName()), this,
             [native](model::ProgressToken&) { return model::io::readClusterRunFile(native); },
             [this, path](model::io::ClusterRunFileContents contents) {
                 place({path, std::move(contents)});
             },
-            [this](const QString& message) { Q_EMIT failed(message); });
+            [this, path](const QString& message) {
+                Q_EMIT failed(message);
+                Q_EMIT unreadable(path);
+            });
     }
 }
 
 void AnalysisResultsController::place(Loaded loaded) {
     const model::io::TrajectoryStamp& stamp = loaded.contents.stamp;
-    const QString trajectory = fromNative(stamp.absolutePath);
+    const QString trajectory = fromNativePath(stamp.absolutePath);
     if (const model::DataSetId open = opener_.openDataSet(trajectory); open != model::kNoDataSet) {
         placeOn(std::move(loaded), open);
         return;
@@ -250,7 +245,7 @@ void AnalysisResultsController::save(model::ClusterRunId runId, const QString& p
         Q_EMIT failed(toQt(error.what()));
         return;
     }
-    const std::string native = toNative(path);
+    const std::string native = toNativePath(path);
     const QString what = describe(run->info());
     jobs_.start<std::uintmax_t>(
         tr("Saving %1").arg(toQt(run->info().name)), this,

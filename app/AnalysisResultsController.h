@@ -39,6 +39,10 @@ public:
     // computed on) to `path`, atomically, as a job.
     void save(model::ClusterRunId run, const QString& path);
 
+    // The trajectory's state the data set's runs were computed on (when it was opened here,
+    // else as it is now); throws Error when the file cannot be inspected.
+    model::io::TrajectoryStamp stampOf(model::DataSetId dataSet) const;
+
     // Answers an offer made by recomputeOffered(): recompute the run (opening its trajectory
     // first when the offer says so), or forget it.
     void acceptOffer(int offer);
@@ -54,6 +58,8 @@ Q_SIGNALS:
     // Reading, writing or placing a file failed; the reader's or writer's message, unchanged,
     // names the file.
     void failed(const QString& message);
+    // Follows failed() when `file` itself could not be read (missing, damaged, newer).
+    void unreadable(const QString& file);
     // A sentence for the log that needs no answer (a recomputation started, an offer declined).
     void note(const QString& message);
 
@@ -85,9 +91,6 @@ private:
     void openThen(Loaded loaded, const QString& trajectory, bool recompute);
     void onOpened(const QString& path, model::DataSetId dataSet);
     void onOpenEnded(const QString& path, const QString& reason);
-    // The trajectory's state the data set's runs were computed on.
-    model::io::TrajectoryStamp stampOf(model::DataSetId dataSet) const;
-
     model::Workbench& workbench_;
     JobRunner& jobs_;
     OpenController& opener_;

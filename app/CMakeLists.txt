@@ -29,10 +29,13 @@ add_library(coalesce_gui STATIC
     JobRunner.cpp
     JobStatusWidget.cpp
     MainWindow.cpp
+    MainWindowSession.cpp
     OpenController.cpp
     ParticleDescription.cpp
     ParticleSelectionController.cpp
     RenderCommand.cpp
+    RenderSession.cpp
+    SessionController.cpp
     SlabDialog.cpp
     ${COALESCE_APP_RESOURCES}
 )

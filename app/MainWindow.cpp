@@ -7,6 +7,7 @@
 #include "app/ImageExportController.h"
 #include "app/JobStatusWidget.h"
 #include "app/ParticleSelectionController.h"
+#include "app/SessionController.h"
 #include "app/SlabDialog.h"
 #include "views/ClusterRunPanel.h"
 #include "views/ClusterTablePanel.h"
@@ -55,13 +56,10 @@ namespace {
 
 using Severity = views::LogPanel::Severity;
 
-// Bump when docks are renamed or added, so an old saved layout is not forced onto them.
-constexpr int kLayoutVersion = 2;
 constexpr int kMaxRecentFiles = 10;
 const char* const kGeometryKey = "mainWindow/geometry";
 const char* const kStateKey = "mainWindow/state";
 const char* const kRecentKey = "files/recent";
-const char* const kLastDirectoryKey = "files/lastDirectory";
 
 QIcon icon(const char* name) {
     return QIcon(QStringLiteral(":/coalesce/app/icons/%1.svg").arg(QLatin1String(name)));
@@ -96,6 +94,7 @@ MainWindow::MainWindow(model::Workbench& workbench, QWidget* parent)
     createDocks();
     createActions();
     createAnalysisResultsActions();
+    createSessionActions();
     createImageExportActions();
     createMenus();
     createToolBar();
@@ -251,15 +250,18 @@ void MainWindow::createActions() {
     }
 
     showBoxAction_ = new QAction(icon("box"), tr("Show &Box"), this);
+    showBoxAction_->setObjectName("showBoxAction");
     showBoxAction_->setIconText(tr("Box"));
     showBoxAction_->setCheckable(true);
     showBoxAction_->setStatusTip(tr("Draw the simulation cell's outline"));
     connect(showBoxAction_, &QAction::toggled, view_, &views::ParticleView::setShowBox);
     boxAxesAction_ = new QAction(tr("Colour Box &Axes"), this);
+    boxAxesAction_->setObjectName("boxAxesAction");
     boxAxesAction_->setCheckable(true);
     boxAxesAction_->setStatusTip(tr("Periodic cell axes in red, green, blue; others grey"));
     connect(boxAxesAction_, &QAction::toggled, view_, &views::ParticleView::setBoxColouredByAxis);
     showLegendAction_ = new QAction(icon("legend"), tr("Show Colour &Legend"), this);
+    showLegendAction_->setObjectName("showLegendAction");
     showLegendAction_->setIconText(tr("Legend"));
     showLegendAction_->setCheckable(true);
     connect(showLegendAction_, &QAction::toggled, view_, &views::ParticleView::setShowLegend);
@@ -277,6 +279,7 @@ void MainWindow::createActions() {
     connect(clusterEllipsoidsAction_, &QAction::toggled, view_,
             &views::ParticleView::setShowClusterEllipsoids);
     cullingAction_ = new QAction(tr("Occlusion &Culling"), this);
+    cullingAction_->setObjectName("cullingAction");
     cullingAction_->setCheckable(true);
     cullingAction_->setStatusTip(
         tr("Skip grid cells hidden behind others: the same image, faster on dense data"));
@@ -324,6 +327,7 @@ void MainWindow::createActions() {
         slabDialog_->raise();
     });
     statisticsAction_ = new QAction(tr("Rendering &Statistics"), this);
+    statisticsAction_->setObjectName("statisticsAction");
     statisticsAction_->setCheckable(true);
     statisticsAction_->setStatusTip(tr("Show what each frame draws and how long it takes"));
     connect(statisticsAction_, &QAction::toggled, view_, &views::ParticleView::setShowStatistics);
@@ -335,6 +339,10 @@ void MainWindow::createMenus() {
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     recentMenu_->setObjectName("recentMenu");
     file->addAction(closeDataSetAction_);
+    file->addSeparator();
+    file->addAction(openSessionAction_);
+    file->addAction(saveSessionAction_);
+    file->addAction(saveSessionAsAction_);
     file->addSeparator();
     file->addAction(openResultsAction_);
     file->addAction(saveResultsAction_);
@@ -421,7 +429,10 @@ void MainWindow::createToolBar() {
     vapour_->addItem(tr("Hide"), static_cast<int>(views::VapourStyle::Hide));
     bar->addWidget(vapour_);
     connect(vapour_, &QComboBox::activated, this, &MainWindow::applyColouring);
-    connect(colourBy_, &QComboBox::activated, this, &MainWindow::applyColouring);
+    connect(colourBy_, &QComboBox::activated, this, [this] {
+        pendingColourBy_.clear(); // the user's choice wins over a session's still to come
+        applyColouring();
+    });
     connect(colourMap_, &QComboBox::activated, this, &MainWindow::applyColouring);
     bar->addSeparator();
 
@@ -518,8 +529,12 @@ void MainWindow::connectModel() {
 
 void MainWindow::openFiles(const QStringList& paths) {
     QStringList trajectories, results;
-    for (const QString& path : paths)
-        (AnalysisResultsController::isResultsFile(path) ? results : trajectories) << path;
+    for (const QString& path : paths) {
+        if (SessionController::isSessionFile(path))
+            sessions_->open(path);
+        else
+            (AnalysisResultsController::isResultsFile(path) ? results : trajectories) << path;
+    }
     if (!trajectories.isEmpty())
         opener_->open(trajectories);
     if (!results.isEmpty())
@@ -756,11 +771,20 @@ void MainWindow::rebuildRecentMenu() {
     clear->setEnabled(!recent.isEmpty());
 }
 
+void MainWindow::syncWindowTitle() {
+    // "traj.dump.gz — analysis.coalesce-session — Coalesce", leaving out what is not there.
+    QStringList parts;
+    if (const model::DataSet* current = workbench_.currentDataSet())
+        parts << QString::fromStdString(current->displayName());
+    if (!sessions_->path().isEmpty())
+        parts << QFileInfo(sessions_->path()).fileName();
+    parts << QApplication::applicationDisplayName();
+    setWindowTitle(parts.join(QStringLiteral(" — ")));
+}
+
 void MainWindow::syncDataSet() {
     const model::DataSet* current = workbench_.currentDataSet();
-    setWindowTitle(current ? tr("%1 — %2").arg(QString::fromStdString(current->displayName()),
-                                               QApplication::applicationDisplayName())
-                           : QApplication::applicationDisplayName());
+    syncWindowTitle();
     setWindowFilePath(current ? QString::fromStdString(current->trajectory().path) : QString());
     closeDataSetAction_->setEnabled(current != nullptr);
     view_->setParticleTypes(current ? current->types() : model::ParticleTypes());
@@ -796,7 +820,8 @@ void MainWindow::syncColouringChoices() {
     }
     colourBy_->setCurrentIndex(keep);
     colourBy_->setEnabled(colourings_.size() > 1);
-    applyColouring();
+    if (!choosePendingColouring())
+        applyColouring();
 }
 
 void MainWindow::applyColouring() {

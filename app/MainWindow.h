@@ -9,6 +9,7 @@
 #include "app/JobRunner.h"
 #include "app/OpenController.h"
 #include "model/Workbench.h"
+#include "model/io/SessionFile.h"
 #include "views/Colouring.h"
 #include "views/LogPanel.h"
 
@@ -16,6 +17,8 @@
 #include <QPointer>
 #include <QStringList>
 #include <QTimer>
+#include <string>
+#include <utility>
 #include <vector>
 
 class QAction;
@@ -38,6 +41,7 @@ class TimelinePanel;
 namespace coalesce::app {
 
 class AnalysisResultsController;
+class SessionController;
 class SlabDialog;
 class ClusterAnalysisController;
 class ImageExportController;
@@ -49,14 +53,20 @@ public:
     explicit MainWindow(model::Workbench& workbench, QWidget* parent = nullptr);
 
     // Opens files as background jobs: File ▸ Open, recent files, drag & drop and the
-    // command line all end here. Results files (*.coalesce-run) open their runs.
+    // command line all end here. Results files (*.coalesce-run) open their runs, session
+    // files (*.coalesce-session) their sessions.
     void openFiles(const QStringList& paths);
+
+    // Bump when docks are renamed or added, so an old saved layout is not forced onto them.
+    static constexpr int kLayoutVersion = 2;
+    static constexpr const char* kLastDirectoryKey = "files/lastDirectory";
 
     model::Workbench& workbench() { return workbench_; }
     JobRunner& jobs() { return *jobs_; }
     views::ParticleView& particleView() { return *view_; }
     views::LogPanel& logPanel() { return *log_; }
     ImageExportController& imageExport() { return *imageExport_; }
+    SessionController& sessions() { return *sessions_; }
 
     // Writes a message to the log; errors also open (or extend) the error dialog.
     void report(views::LogPanel::Severity severity, const QString& message);
@@ -78,6 +88,18 @@ private:
     void createAnalysisResultsActions();
     void showOpenResultsDialog();
     void showSaveResultsDialog();
+    // File ▸ Open / Save / Save As Session and the controller behind them (MainWindowSession.cpp).
+    void createSessionActions();
+    void showOpenSessionDialog();
+    void showSaveSessionDialog();
+    // What the views show, as a session keeps it, and back.
+    model::io::SessionView captureSessionView() const;
+    void applySessionView(const model::io::SessionView& view);
+    // The View menu's on/off settings a session keeps, by their names in the file.
+    std::vector<std::pair<const char*, QAction*>> viewSwitches() const;
+    // Chooses the colouring a session asked for once the colour menu offers it; true when it
+    // did (and applied it).
+    bool choosePendingColouring();
     // File ▸ Export Image / Image Sequence and the controller behind them.
     void createImageExportActions();
     // Asks whether to recompute results that belong to no open trajectory as it is now.
@@ -99,6 +121,7 @@ private:
     void rebuildRecentMenu();
 
     void syncDataSet();
+    void syncWindowTitle();
     void syncColouringChoices();
     void applyColouring();
     void syncViewActions();
@@ -118,6 +141,11 @@ private:
     AnalysisResultsController* analysisResults_ = nullptr;
     QAction* openResultsAction_ = nullptr;
     QAction* saveResultsAction_ = nullptr;
+    SessionController* sessions_ = nullptr;
+    QAction* openSessionAction_ = nullptr;
+    QAction* saveSessionAction_ = nullptr;
+    QAction* saveSessionAsAction_ = nullptr;
+    std::string pendingColourBy_; // a session's colouring, until the colour menu offers it
     ImageExportController* imageExport_ = nullptr;
     QAction* exportImageAction_ = nullptr;
     QAction* exportSequenceAction_ = nullptr;

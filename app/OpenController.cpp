@@ -1,9 +1,9 @@
 #include "app/OpenController.h"
 
+#include "app/NativePath.h"
 #include "model/io/FrameCache.h"
 #include "model/io/TrajectoryOpener.h"
 
-#include <QFile>
 #include <QFileInfo>
 #include <memory>
 #include <utility>
@@ -35,8 +35,7 @@ QString OpenController::canonicalPath(const QString& path) {
 model::DataSetId OpenController::openDataSet(const QString& path) const {
     const QString key = canonicalPath(path);
     for (const model::DataSet* dataSet : workbench_.dataSets())
-        if (canonicalPath(
-                QFile::decodeName(QByteArray::fromStdString(dataSet->trajectory().path))) == key)
+        if (canonicalPath(fromNativePath(dataSet->trajectory().path)) == key)
             return dataSet->id();
     return model::kNoDataSet;
 }
@@ -61,7 +60,7 @@ void OpenController::openOne(const QString& path) {
     if (inFlight_.contains(key))
         return;
 
-    const std::string nativePath = QFile::encodeName(path).toStdString();
+    const std::string nativePath = toNativePath(path);
     // The share this data set will get once added (the Workbench re-divides then), so the
     // cache does not prefetch beyond it meanwhile.
     model::io::FrameCache::Options cacheOptions;

@@ -3,9 +3,11 @@
 #include "app/CliSupport.h"
 #include "app/FrameFilePattern.h"
 #include "app/HeadlessPlatform.h"
+#include "app/RenderSession.h"
 #include "model/TypeDefaults.h"
 #include "model/data/Error.h"
 #include "model/io/TrajectoryOpener.h"
+#include "views/ColourMap.h"
 #include "views/Colouring.h"
 #include "views/ParticleView.h"
 #include "views/image/ImageFileWriter.h"
@@ -25,7 +27,7 @@ namespace coalesce::app {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: coalesce render TRAJ (--frame N | --frames FIRST:LAST[:STEP]) --size WxH\n"
+    "usage: coalesce render TRAJ_OR_SESSION (--frame N | --frames FIRST:LAST[:STEP]) --size WxH\n"
     "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
     "                       [--ao] [--ao-resolution CELLS] [--ao-strength S] [--depth-cueing]\n"
     "                       [--anti-aliasing msaa|fxaa|none]\n"
@@ -46,6 +48,12 @@ constexpr const char* kUsage =
     "  the image (fxaa) or not at all (none).\n"
     "  --image-space-normals shades particles of a pixel or less with the normals of the\n"
     "  surface they form (deferred shading; larger ones keep their own).\n"
+    "  A session (*.coalesce-session) gives the trajectory (its current data set), the frame\n"
+    "  (when neither --frame nor --frames is given), the camera, the colouring (unless\n"
+    "  --colour-by; a cluster or track colouring takes the active run from its results file,\n"
+    "  or computes it again when that is missing or stale) and the view switches (box,\n"
+    "  legend, cluster ellipsoids, culling; --ao, --depth-cueing and --image-space-normals\n"
+    "  add to the session's).\n"
     "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's EGL.\n";
 
 // Tiled rendering makes any size possible; this keeps one image within a few GiB.
@@ -61,6 +69,7 @@ struct FrameRange {
 
 struct RenderOptions {
     std::string trajectory;
+    std::optional<RenderedSession> session; // when the input is a session file
     std::optional<std::size_t> frame;
     std::optional<FrameRange> frames;
     int width = 0;
@@ -174,10 +183,16 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
             throw usageError("unknown option " + a + "\n\n" + kUsage);
         }
     }
+    if (options.trajectory.ends_with(".coalesce-session")) {
+        options.session = readRenderedSession(options.trajectory);
+        options.trajectory = options.session->dataSet.trajectory.path;
+        if (!options.frame && !options.frames)
+            options.frame = options.session->dataSet.frame;
+    }
     if (options.trajectory.empty() || (!options.frame && !options.frames) || options.width == 0 ||
         options.out.empty())
-        throw usageError(std::string("TRAJ, --frame (or --frames), --size and --out are "
-                                     "required\n\n") +
+        throw usageError(std::string("TRAJ_OR_SESSION, --frame (or --frames), --size and --out "
+                                     "are required\n\n") +
                          kUsage);
     if (options.frame && options.frames)
         throw usageError("--frame and --frames exclude each other: one image or a sequence");
@@ -187,17 +202,53 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
     return options;
 }
 
-// The colouring whose menu label is `name`; throws listing the valid ones.
+// The colouring whose menu label is `name` (with `run`'s entries when given); throws naming
+// `path` and `field` and listing the valid ones.
 views::Colouring colouringNamed(const std::string& name, const model::ParticleFrame& frame,
-                                const std::string& path) {
+                                const model::ClusterRun* run, const std::string& path,
+                                const std::string& field) {
     std::string valid;
-    for (const views::Colouring& colouring : views::Colouring::available(frame)) {
+    for (const views::Colouring& colouring : views::Colouring::available(frame, run)) {
         if (colouring.label() == name)
             return colouring;
         valid += (valid.empty() ? "" : ", ") + colouring.label();
     }
     throw model::Error("cannot colour by '" + name + "'; this frame has: " + valid,
-                       model::ErrorContext::inFile(path, "--colour-by", name));
+                       model::ErrorContext::inFile(path, field, name));
+}
+
+// The session's colouring of `frame`, with its colour map and vapour style.
+views::Colouring sessionColouring(const RenderedSession& session, const model::ParticleFrame& frame,
+                                  const model::ClusterRun* run) {
+    views::Colouring colouring =
+        colouringNamed(session.view.colourBy, frame, run, session.path, "view.colourBy");
+    if (const auto kind = views::ColourMap::fromName(session.view.colourMap))
+        colouring.map = views::ColourMap(*kind);
+    for (const auto& [style, name] :
+         {std::pair{views::VapourStyle::Show, "show"}, std::pair{views::VapourStyle::Dim, "dim"},
+          std::pair{views::VapourStyle::Hide, "hide"}})
+        if (session.view.vapour == name)
+            colouring.vapour = style;
+    return colouring;
+}
+
+// The session's camera and view switches; the command line's switches add to them.
+void applySessionView(views::ParticleView& view, const model::io::SessionView& session,
+                      const RenderOptions& options) {
+    namespace name = model::io::session_switch;
+    view.setCameraState(session.camera);
+    view.setShowBox(session.switchOr(name::kShowBox, view.showBox()));
+    view.setBoxColouredByAxis(session.switchOr(name::kColourBoxAxes, view.boxColouredByAxis()));
+    view.setShowLegend(session.switchOr(name::kShowLegend, view.showLegend()));
+    view.setShowClusterEllipsoids(
+        session.switchOr(name::kClusterEllipsoids, view.showClusterEllipsoids()));
+    view.setOcclusionCulling(session.switchOr(name::kOcclusionCulling, view.occlusionCulling()));
+    views::render::AmbientOcclusionSettings occlusion = options.ambientOcclusion;
+    occlusion.enabled = occlusion.enabled || session.switchOr(name::kAmbientOcclusion, false);
+    view.setAmbientOcclusion(occlusion);
+    view.setDepthCueing(options.depthCueing || session.switchOr(name::kDepthCueing, false));
+    view.setImageSpaceNormals(options.imageSpaceNormals ||
+                              session.switchOr(name::kImageSpaceNormals, false));
 }
 
 void checkFrameIndex(const model::Trajectory& trajectory, std::size_t frame,
@@ -216,17 +267,25 @@ void checkFrameIndex(const model::Trajectory& trajectory, std::size_t frame,
 // offscreen context, which needs no X server on the EGL route.
 class FrameRenderer {
 public:
+    // `run`: the session's active run, when its colouring needs one.
     FrameRenderer(const RenderOptions& options, const model::ParticleTypes& types,
-                  std::shared_ptr<const model::ParticleFrame> first)
+                  std::shared_ptr<const model::ParticleFrame> first,
+                  std::shared_ptr<const model::ClusterRun> run)
         : options_(options), gl_(views::ParticleView::defaultSurfaceFormat()) {
         view_.setParticleTypes(types);
-        view_.setFrame(first);
-        if (!options.colourBy.empty())
-            view_.setColouring(colouringNamed(options.colourBy, *first, options.trajectory));
         view_.setAmbientOcclusion(options.ambientOcclusion);
         view_.setDepthCueing(options.depthCueing);
-        view_.setAntiAliasing(options.antiAliasing);
         view_.setImageSpaceNormals(options.imageSpaceNormals);
+        if (options.session)
+            applySessionView(view_, options.session->view, options); // before a fit
+        view_.setClusterRun(run);
+        view_.setFrame(first);
+        if (!options.colourBy.empty())
+            view_.setColouring(colouringNamed(options.colourBy, *first, run.get(),
+                                              options.trajectory, "--colour-by"));
+        else if (options.session && !options.session->view.colourBy.empty())
+            view_.setColouring(sessionColouring(*options.session, *first, run.get()));
+        view_.setAntiAliasing(options.antiAliasing);
         QObject::connect(&view_, &views::ParticleView::renderError,
                          [this](const QString& message) { glError_ = message; });
         const double shrink =
@@ -272,10 +331,15 @@ int render(const RenderOptions& options) {
         trajectory = model::io::openTrajectory(options.trajectory, token);
     });
     model::TypeDefaults().applyTo(trajectory.types);
+    const std::shared_ptr<const model::ClusterRun> run =
+        options.session && options.colourBy.empty() && options.session->coloursByClusters()
+            ? activeRunOf(*options.session, trajectory)
+            : nullptr;
     if (options.frame) {
         checkFrameIndex(trajectory, *options.frame, options);
         const auto frame = trajectory.frames->readFrame(*options.frame);
-        FrameRenderer(options, trajectory.types, frame).write(*options.frame, frame, options.out);
+        FrameRenderer(options, trajectory.types, frame, run)
+            .write(*options.frame, frame, options.out);
         return kExitOk;
     }
 
@@ -283,7 +347,7 @@ int render(const RenderOptions& options) {
     checkFrameIndex(trajectory, range.last, options);
     const FrameFilePattern pattern(options.out);
     std::shared_ptr<const model::ParticleFrame> frame = trajectory.frames->readFrame(range.first);
-    FrameRenderer renderer(options, trajectory.types, frame);
+    FrameRenderer renderer(options, trajectory.types, frame, run);
     const std::size_t count = (range.last - range.first) / range.step + 1;
     runWithProgress("rendering " + std::to_string(count) + " frames",
                     [&](model::ProgressToken& token) {

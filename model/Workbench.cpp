@@ -256,6 +256,11 @@ void Workbench::onFrameLoaded(DataSetId id) {
         reportLoaderErrors(*entry);
 }
 
+std::size_t Workbench::frameIndexOf(DataSetId id) const {
+    const Entry* entry = find(id);
+    return entry ? entry->frame : 0;
+}
+
 void Workbench::changeCurrent(DataSetId id, std::size_t frame) {
     Entry* previous = find(currentId_);
     Entry* next = find(id);

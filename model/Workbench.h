@@ -53,6 +53,9 @@ public:
     // set keeps its own: making one current again returns to where the user was in it.
     std::size_t currentFrameIndex() const { return currentFrame_; }
     void setCurrentFrameIndex(std::size_t index);
+    // Where the user is in the current data set, or was in another one (what making it
+    // current returns to); 0 for an id that is not open.
+    std::size_t frameIndexOf(DataSetId id) const;
     // Moves by `delta` frames, stopping at the first and last frame.
     void stepFrames(std::ptrdiff_t delta);
     // What to draw: the current frame once loaded, until then the loaded frame closest to

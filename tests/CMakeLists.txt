@@ -77,6 +77,7 @@ coalesce_add_gui_test(ParticleViewPickingTest gui/ParticleViewPickingTest.cpp LI
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(ClusterColouringTest gui/ClusterColouringTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(SessionTest gui/SessionTest.cpp LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(ClusterRunPanelTest gui/ClusterRunPanelTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(OpenResultsTest gui/OpenResultsTest.cpp
@@ -100,6 +101,9 @@ coalesce_add_unit_test(RenderCommandTest app/RenderCommandTest.cpp
     LIBS Qt6::Gui OpenImageIO::OpenImageIO)
 target_compile_definitions(RenderCommandTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 add_dependencies(RenderCommandTest coalesce)
+coalesce_add_unit_test(RenderSessionTest app/RenderSessionTest.cpp LIBS Qt6::Gui)
+target_compile_definitions(RenderSessionTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
+add_dependencies(RenderSessionTest coalesce)
 coalesce_add_unit_test(HeadlessPlatformTest app/HeadlessPlatformTest.cpp LIBS Qt6::Gui)
 target_compile_definitions(HeadlessPlatformTest PRIVATE
                            COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")

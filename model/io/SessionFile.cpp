@@ -53,7 +53,9 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
     for (const SessionDataSet& d : session.dataSets) {
         json runs = json::array();
         for (const SessionRun& r : d.runs)
-            runs.push_back({{"spec", r.spec}, {"results", storedPath(r.resultsFile, folder)}});
+            runs.push_back({{"spec", r.spec},
+                            {"observables", r.observables},
+                            {"results", storedPath(r.resultsFile, folder)}});
         dataSets.push_back({{"path", storedPath(d.trajectory.path, folder)},
                             {"absolutePath", d.trajectory.absolutePath},
                             {"bytes", d.trajectory.bytes},
@@ -217,7 +219,8 @@ SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
                "is past the trajectory's " + std::to_string(d.trajectory.frameCount) + " frames");
     for (std::size_t i = 0; i < r.array("runs").size(); ++i) {
         const FieldReader run = r.element("runs", i);
-        d.runs.push_back({run.string("spec"), resolvedPath(run.string("results"), folder)});
+        d.runs.push_back({run.string("spec"), run.string("observables"),
+                          resolvedPath(run.string("results"), folder)});
         if (d.runs.back().spec.empty())
             run.fail(run.field("spec"), "is empty");
     }

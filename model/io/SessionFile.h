@@ -15,14 +15,16 @@
 //   {"format": "Coalesce session", "version": 1,
 //    "dataSets": [{"path", "absolutePath", "bytes", "modificationTimeNs", "frames",
 //                  "frame": current frame index,
-//                  "runs": [{"spec": "kind:parameters,name=NAME", "results": path or ""}],
+//                  "runs": [{"spec": "kind:parameters,name=NAME", "observables":
+//                            "key=value,..." (empty: defaults), "results": path or ""}],
 //                  "activeRun": run name or ""}],
 //    "currentDataSet": index into dataSets, or null,
 //    "selection": null or {"dataSet": index, "origin": "particles" | "cluster",
 //                          "particleIds": [ascending integers]},
 //    "view": {"camera": {"target": [x, y, z], "distance", "yaw", "pitch", "fovY",
 //                        "projection": "perspective" | "orthographic"},
-//             "colourBy": the colour menu's label ("" for type), "colourMap": map name,
+//             "colourBy": the colour menu's label ("type", "vx", "track (RUN TITLE)", ...),
+//             "colourMap": map name,
 //             "vapour": "show" | "dim" | "hide",
 //             "switches": {"name": true | false, ...}},
 //    "windowLayout": base64 of the window's dock layout, or ""}
@@ -44,6 +46,7 @@ inline constexpr int kSessionFileVersion = 1;
 
 struct SessionRun {
     std::string spec;        // ClusterRunInfo::spec(): what computes the run again
+    std::string observables; // ClusterRunInfo::observableParameters
     std::string resultsFile; // absolute in memory; empty when the run has no results file
 };
 
@@ -60,12 +63,33 @@ struct SessionSelection {
     std::vector<std::int64_t> particleIds; // ascending, no repeats, not empty
 };
 
+// The names of the view switches (SessionView::switches) the application writes; readers
+// ignore names they do not know.
+namespace session_switch {
+inline constexpr const char* kShowBox = "showBox";
+inline constexpr const char* kColourBoxAxes = "colourBoxAxes";
+inline constexpr const char* kShowLegend = "showLegend";
+inline constexpr const char* kShowAxes = "showAxes";
+inline constexpr const char* kClusterEllipsoids = "clusterEllipsoids";
+inline constexpr const char* kOcclusionCulling = "occlusionCulling";
+inline constexpr const char* kAmbientOcclusion = "ambientOcclusion";
+inline constexpr const char* kDepthCueing = "depthCueing";
+inline constexpr const char* kImageSpaceNormals = "imageSpaceNormals";
+inline constexpr const char* kStatistics = "statistics";
+} // namespace session_switch
+
 struct SessionView {
     CameraState camera;
-    std::string colourBy; // Colouring::label(); empty: by type
+    std::string colourBy; // Colouring::label(); empty: the window's own
     std::string colourMap = "viridis";
     std::string vapour = "show";
     std::map<std::string, bool> switches; // the View menu's on/off settings by name
+
+    // The switch's value, `otherwise` when the session does not have it.
+    bool switchOr(const std::string& name, bool otherwise) const {
+        const auto it = switches.find(name);
+        return it == switches.end() ? otherwise : it->second;
+    }
 };
 
 struct SessionDocument {

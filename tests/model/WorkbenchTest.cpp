@@ -218,6 +218,9 @@ TEST(Workbench, EachDataSetKeepsItsOwnCurrentFrame) {
     EXPECT_EQ(counts.currentDataSet, 1);
     EXPECT_EQ(counts.currentFrame, 1);
     EXPECT_EQ(workbench.currentFrameIndex(), 2u);
+    EXPECT_EQ(workbench.frameIndexOf(small), 2u);
+    EXPECT_EQ(workbench.frameIndexOf(large), 8u);
+    EXPECT_EQ(workbench.frameIndexOf(12345), 0u);
     workbench.setCurrentDataSet(small);
     workbench.setCurrentDataSet(12345); // not open: ignored
     EXPECT_EQ(counts.currentDataSet, 1);

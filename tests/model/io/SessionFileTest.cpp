@@ -40,9 +40,9 @@ SessionDocument exampleSession(const std::string& folder) {
     inside.trajectory = {folder + "/data/traj.dump.gz", folder + "/data/traj.dump.gz", 123456,
                          1'700'000'000'123'456'789, 101};
     inside.frame = 42;
-    inside.runs = {
-        {"geometric:cutoff=1.5,min_size=4,name=tw", folder + "/s.cache/0-tw.coalesce-run"},
-        {"distance:cutoff=1.2,name=d", ""}};
+    inside.runs = {{"geometric:cutoff=1.5,min_size=4,name=tw", "threshold=10",
+                    folder + "/s.cache/0-tw.coalesce-run"},
+                   {"distance:cutoff=1.2,name=d", "", ""}};
     inside.activeRun = "tw";
     model::io::SessionDataSet outside;
     outside.trajectory = {"/elsewhere/other.xyz", "/elsewhere/other.xyz", 7, -5, 3};
@@ -71,6 +71,7 @@ void expectSame(const SessionDocument& a, const SessionDocument& b) {
         ASSERT_EQ(a.dataSets[i].runs.size(), b.dataSets[i].runs.size());
         for (std::size_t k = 0; k < a.dataSets[i].runs.size(); ++k) {
             EXPECT_EQ(a.dataSets[i].runs[k].spec, b.dataSets[i].runs[k].spec);
+            EXPECT_EQ(a.dataSets[i].runs[k].observables, b.dataSets[i].runs[k].observables);
             EXPECT_EQ(a.dataSets[i].runs[k].resultsFile, b.dataSets[i].runs[k].resultsFile);
         }
         EXPECT_EQ(a.dataSets[i].activeRun, b.dataSets[i].activeRun);

@@ -1,0 +1,168 @@
+// MainWindow's session part: the File ▸ Session actions and dialogs, and the views' state a
+// session keeps (camera, colouring, View switches, dock layout). The rest of the class is in
+// MainWindow.cpp.
+#include "app/AnalysisResultsController.h"
+#include "app/ClusterAnalysisController.h"
+#include "app/MainWindow.h"
+#include "app/SessionController.h"
+#include "views/ColourMap.h"
+#include "views/ParticleView.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QSettings>
+#include <QStatusBar>
+
+namespace coalesce::app {
+namespace {
+
+using Severity = views::LogPanel::Severity;
+
+const std::pair<views::VapourStyle, const char*> kVapourNames[] = {
+    {views::VapourStyle::Show, "show"},
+    {views::VapourStyle::Dim, "dim"},
+    {views::VapourStyle::Hide, "hide"},
+};
+
+} // namespace
+
+void MainWindow::createSessionActions() {
+    SessionController::WindowState window{
+        [this] { return captureSessionView(); },
+        [this](const model::io::SessionView& view) { applySessionView(view); },
+        [this] { return saveState(kLayoutVersion); },
+        [this](const QByteArray& layout) {
+            if (!layout.isEmpty())
+                restoreState(layout, kLayoutVersion);
+        }};
+    sessions_ = new SessionController(workbench_, *opener_, *analysisResults_, *clusterAnalysis_,
+                                      std::move(window), this);
+    openSessionAction_ = new QAction(tr("Open &Session…"), this);
+    openSessionAction_->setObjectName("openSessionAction");
+    openSessionAction_->setStatusTip(
+        tr("Bring back the trajectories, cluster runs and views of a saved session"));
+    connect(openSessionAction_, &QAction::triggered, this, &MainWindow::showOpenSessionDialog);
+    saveSessionAction_ = new QAction(tr("Save Sess&ion"), this);
+    saveSessionAction_->setObjectName("saveSessionAction");
+    saveSessionAction_->setShortcut(QKeySequence::Save);
+    saveSessionAction_->setStatusTip(
+        tr("Keep the open trajectories, cluster runs and views to open again later"));
+    connect(saveSessionAction_, &QAction::triggered, this, [this] {
+        if (sessions_->path().isEmpty())
+            showSaveSessionDialog();
+        else
+            sessions_->save(sessions_->path());
+    });
+    saveSessionAsAction_ = new QAction(tr("Save Session &As…"), this);
+    saveSessionAsAction_->setObjectName("saveSessionAsAction");
+    saveSessionAsAction_->setShortcut(QKeySequence::SaveAs);
+    connect(saveSessionAsAction_, &QAction::triggered, this, &MainWindow::showSaveSessionDialog);
+
+    connect(sessions_, &SessionController::pathChanged, this, &MainWindow::syncWindowTitle);
+    for (const auto signal : {&SessionController::saved, &SessionController::opened})
+        connect(sessions_, signal, this, [this](const QString&, const QString& message) {
+            report(Severity::Info, message);
+            statusBar()->showMessage(message, 5000);
+        });
+    connect(sessions_, &SessionController::failed, this,
+            [this](const QString& message) { report(Severity::Error, message); });
+    connect(sessions_, &SessionController::note, this,
+            [this](const QString& message) { report(Severity::Info, message); });
+}
+
+void MainWindow::showOpenSessionDialog() {
+    auto* dialog = new QFileDialog(
+        this, tr("Open Session"), QSettings().value(kLastDirectoryKey).toString(),
+        tr("Coalesce sessions (*.%1);;All files (*)").arg(SessionController::fileSuffix()));
+    dialog->setObjectName("openSessionDialog");
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setFileMode(QFileDialog::ExistingFile);
+    connect(dialog, &QFileDialog::fileSelected, this, [this](const QString& path) {
+        QSettings().setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
+        sessions_->open(path);
+    });
+    dialog->open(); // no nested event loop: jobs and playback go on behind it
+}
+
+void MainWindow::showSaveSessionDialog() {
+    const QString suffix = SessionController::fileSuffix();
+    const QString suggested =
+        sessions_->path().isEmpty()
+            ? QDir(QSettings().value(kLastDirectoryKey).toString()).filePath("analysis." + suffix)
+            : sessions_->path();
+    auto* dialog = new QFileDialog(this, tr("Save Session"), suggested,
+                                   tr("Coalesce sessions (*.%1)").arg(suffix));
+    dialog->setObjectName("saveSessionDialog");
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setAcceptMode(QFileDialog::AcceptSave);
+    dialog->setDefaultSuffix(suffix);
+    connect(dialog, &QFileDialog::fileSelected, this, [this](const QString& path) {
+        QSettings().setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
+        sessions_->save(path);
+    });
+    dialog->open();
+}
+
+std::vector<std::pair<const char*, QAction*>> MainWindow::viewSwitches() const {
+    namespace name = model::io::session_switch;
+    return {{name::kShowBox, showBoxAction_},
+            {name::kColourBoxAxes, boxAxesAction_},
+            {name::kShowLegend, showLegendAction_},
+            {name::kShowAxes, showAxesAction_},
+            {name::kClusterEllipsoids, clusterEllipsoidsAction_},
+            {name::kOcclusionCulling, cullingAction_},
+            {name::kAmbientOcclusion, ambientOcclusionAction_},
+            {name::kDepthCueing, depthCueingAction_},
+            {name::kImageSpaceNormals, imageSpaceNormalsAction_},
+            {name::kStatistics, statisticsAction_}};
+}
+
+model::io::SessionView MainWindow::captureSessionView() const {
+    model::io::SessionView view;
+    view.camera = view_->cameraState();
+    const views::Colouring& colouring = view_->colouring();
+    view.colourBy = colouring.label();
+    view.colourMap = std::string(views::ColourMap::name(colouring.map.kind()));
+    for (const auto& [style, name] : kVapourNames)
+        if (style == colouring.vapour)
+            view.vapour = name;
+    for (const auto& [name, action] : viewSwitches())
+        view.switches[name] = action->isChecked();
+    return view;
+}
+
+void MainWindow::applySessionView(const model::io::SessionView& view) {
+    view_->setCameraState(view.camera);
+    for (const auto& [name, action] : viewSwitches())
+        if (const auto it = view.switches.find(name); it != view.switches.end())
+            action->setChecked(it->second); // toggled() tells the view
+    if (const auto kind = views::ColourMap::fromName(view.colourMap)) {
+        const int index = colourMap_->findData(static_cast<int>(*kind));
+        if (index >= 0)
+            colourMap_->setCurrentIndex(index);
+    }
+    for (const auto& [style, name] : kVapourNames)
+        if (view.vapour == name)
+            vapour_->setCurrentIndex(vapour_->findData(static_cast<int>(style)));
+    // A cluster colouring is offered once its run is back: chosen then.
+    pendingColourBy_ = view.colourBy;
+    choosePendingColouring();
+}
+
+bool MainWindow::choosePendingColouring() {
+    if (pendingColourBy_.empty())
+        return false;
+    for (std::size_t i = 0; i < colourings_.size(); ++i)
+        if (colourings_[i].label() == pendingColourBy_) {
+            pendingColourBy_.clear();
+            colourBy_->setCurrentIndex(static_cast<int>(i));
+            applyColouring();
+            return true;
+        }
+    return false;
+}
+
+} // namespace coalesce::app

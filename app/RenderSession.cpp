@@ -1,0 +1,65 @@
+#include "app/RenderSession.h"
+
+#include "algorithms/ClusterAnalysis.h"
+#include "algorithms/ClusterRunRequest.h"
+#include "app/CliSupport.h"
+#include "model/data/Error.h"
+#include "model/io/ClusterRunFile.h"
+
+#include <filesystem>
+#include <iostream>
+
+namespace coalesce::app {
+
+bool RenderedSession::coloursByClusters() const {
+    return view.colourBy.starts_with("cluster (") || view.colourBy.starts_with("track (");
+}
+
+RenderedSession readRenderedSession(const std::string& path) {
+    model::io::SessionDocument document = model::io::readSessionFile(path);
+    if (document.dataSets.empty())
+        throw model::Error("names no trajectory: there is nothing to render",
+                           model::ErrorContext::inFile(path, "dataSets"));
+    const std::size_t index = document.currentDataSet.value_or(0);
+    return {path, std::move(document.dataSets[index]), std::move(document.view)};
+}
+
+std::shared_ptr<const model::ClusterRun> activeRunOf(const RenderedSession& session,
+                                                     const model::Trajectory& trajectory) {
+    const model::io::SessionDataSet& dataSet = session.dataSet;
+    for (const model::io::SessionRun& run : dataSet.runs) {
+        const algorithms::ClusterRunRequest request =
+            algorithms::ClusterRunRequest::parse(run.spec);
+        if (request.name != dataSet.activeRun)
+            continue;
+        std::string stale;
+        if (!run.resultsFile.empty() && std::filesystem::exists(run.resultsFile)) {
+            try {
+                model::io::ClusterRunFileContents contents =
+                    model::io::readClusterRunFile(run.resultsFile);
+                stale = contents.stamp.describeMismatch(
+                    model::io::stampOf(trajectory.path, trajectory.frameCount()));
+                if (stale.empty())
+                    return std::move(contents.run);
+            } catch (const model::Error& error) {
+                stale = error.what();
+            }
+        } else {
+            stale = "no results file";
+        }
+        std::cerr << "computing the run " << request.name << " again (" << stale << ")"
+                  << std::endl;
+        std::shared_ptr<const model::ClusterRun> computed;
+        runWithProgress("computing " + request.name, [&](model::ProgressToken& token) {
+            computed = algorithms::ClusterAnalysis::run(trajectory, trajectory.types, {request},
+                                                        {run.observables, 0}, token)
+                           .front();
+        });
+        return computed;
+    }
+    throw model::Error("colours by '" + session.view.colourBy + "' but has no run named '" +
+                           dataSet.activeRun + "' to colour by",
+                       model::ErrorContext::inFile(session.path, "view.colourBy"));
+}
+
+} // namespace coalesce::app

@@ -1,0 +1,37 @@
+#pragma once
+// What `coalesce render SESSION` takes from a session file (model/io/SessionFile.h): the
+// session's current data set (else its first) with its frame, the camera, the colouring and
+// the view switches, and the active cluster run when the colouring needs it — from the run's
+// results file when that matches the trajectory as it is now, else computed again from the
+// run's spec, as opening the session in the application would.
+
+#include "model/data/ClusterRun.h"
+#include "model/data/Trajectory.h"
+#include "model/io/SessionFile.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace coalesce::app {
+
+struct RenderedSession {
+    std::string path; // the session file
+    model::io::SessionDataSet dataSet;
+    model::io::SessionView view;
+
+    // Whether the session colours by a cluster run (cluster or track colours).
+    bool coloursByClusters() const;
+};
+
+// Throws model::Error naming the file and field when the session cannot be read or names no
+// data set.
+RenderedSession readRenderedSession(const std::string& path);
+
+// The data set's active run, once `trajectory` (the data set's file) is open; reports on
+// stderr when it is computed again. Throws model::Error when the session names no active run
+// or it cannot be computed.
+std::shared_ptr<const model::ClusterRun> activeRunOf(const RenderedSession& session,
+                                                     const model::Trajectory& trajectory);
+
+} // namespace coalesce::app

@@ -1,0 +1,256 @@
+#include "app/SessionController.h"
+
+#include "app/NativePath.h"
+#include "model/data/Error.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <utility>
+
+namespace coalesce::app {
+namespace {
+
+QString toQt(const std::string& text) {
+    return QString::fromStdString(text);
+}
+
+// "1 data set", "3 data sets".
+QString counted(std::size_t n, const char* one, const char* many) {
+    return QStringLiteral("%1 %2").arg(n).arg(QLatin1String(n == 1 ? one : many));
+}
+
+} // namespace
+
+SessionController::SessionController(model::Workbench& workbench, OpenController& opener,
+                                     AnalysisResultsController& results,
+                                     ClusterAnalysisController& analysis, WindowState window,
+                                     QObject* parent)
+    : QObject(parent), workbench_(workbench), opener_(opener), results_(results),
+      analysis_(analysis), window_(std::move(window)) {
+    connect(&opener_, &OpenController::opened, this, &SessionController::onDataSetOpened);
+    connect(&opener_, &OpenController::alreadyOpen, this, &SessionController::onDataSetOpened);
+    connect(&opener_, &OpenController::failed, this,
+            [this](const QString& path, const QString&) { onDataSetNotOpened(path); });
+    connect(&opener_, &OpenController::cancelled, this, &SessionController::onDataSetNotOpened);
+    connect(&results_, &AnalysisResultsController::unreadable, this,
+            &SessionController::onResultsUnreadable);
+    connect(&workbench_, &model::Workbench::clusterRunAdded, this, &SessionController::onRunAdded);
+}
+
+bool SessionController::isSessionFile(const QString& path) {
+    return path.endsWith(QLatin1Char('.') + fileSuffix(), Qt::CaseInsensitive);
+}
+
+QString SessionController::fileSuffix() {
+    return QStringLiteral("coalesce-session");
+}
+
+QString SessionController::resultsFileFor(const QString& path, std::size_t index,
+                                          std::size_t position, const std::string& runName) {
+    const QFileInfo session(path);
+    // Run names are the user's: only characters every file system takes.
+    QString name = toQt(runName);
+    name.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]")), QStringLiteral("_"));
+    return session.absoluteDir().filePath(QStringLiteral("%1.coalesce-cache/%2-%3-%4.%5")
+                                              .arg(session.completeBaseName())
+                                              .arg(index)
+                                              .arg(position)
+                                              .arg(name, AnalysisResultsController::fileSuffix()));
+}
+
+model::io::SessionDocument SessionController::capture(const QString& path) {
+    model::io::SessionDocument session;
+    const std::vector<const model::DataSet*> dataSets = workbench_.dataSets();
+    for (std::size_t index = 0; index < dataSets.size(); ++index) {
+        const model::DataSetId id = dataSets[index]->id();
+        model::io::SessionDataSet d;
+        d.trajectory = results_.stampOf(id);
+        d.frame = workbench_.frameIndexOf(id);
+        const std::vector<model::ClusterRunId> runs = workbench_.clusterRuns(id);
+        for (std::size_t position = 0; position < runs.size(); ++position) {
+            const auto run = workbench_.clusterRun(runs[position]);
+            const QString file = resultsFileFor(path, index, position, run->info().name);
+            d.runs.push_back(
+                {run->info().spec(), run->info().observableParameters, toNativePath(file)});
+            if (runs[position] == workbench_.activeClusterRun())
+                d.activeRun = run->info().name;
+        }
+        session.dataSets.push_back(std::move(d));
+        if (id == workbench_.currentDataSetId())
+            session.currentDataSet = index;
+        const model::Selection& selection = workbench_.selection();
+        if (!selection.isEmpty() && selection.dataSet == id)
+            session.selection =
+                model::io::SessionSelection{index, selection.origin, selection.particleIds};
+    }
+    session.view = window_.captureView();
+    session.windowLayout = window_.captureLayout().toBase64().toStdString();
+    return session;
+}
+
+void SessionController::save(const QString& path) {
+    model::io::SessionDocument session;
+    try {
+        session = capture(path);
+        writeSessionFile(session, toNativePath(path));
+    } catch (const model::Error& error) {
+        Q_EMIT failed(toQt(error.what()));
+        return;
+    }
+    // Runs are immutable: results written once for this session file stay valid.
+    std::size_t runs = 0;
+    const std::vector<const model::DataSet*> dataSets = workbench_.dataSets();
+    for (std::size_t index = 0; index < dataSets.size(); ++index) {
+        const std::vector<model::ClusterRunId> ids = workbench_.clusterRuns(dataSets[index]->id());
+        for (std::size_t position = 0; position < ids.size(); ++position, ++runs) {
+            const QString file = fromNativePath(session.dataSets[index].runs[position].resultsFile);
+            if (writtenResults_.value(ids[position]) == file && QFileInfo::exists(file))
+                continue;
+            QDir().mkpath(QFileInfo(file).absolutePath());
+            results_.save(ids[position], file);
+            writtenResults_.insert(ids[position], file);
+        }
+    }
+    if (path_ != path) {
+        path_ = path;
+        Q_EMIT pathChanged(path_);
+    }
+    Q_EMIT saved(path, tr("Saved the session to %1 (%2, %3)")
+                           .arg(path, counted(dataSets.size(), "data set", "data sets"),
+                                counted(runs, "cluster run", "cluster runs")));
+}
+
+void SessionController::open(const QString& path) {
+    model::io::SessionDocument session;
+    try {
+        session = model::io::readSessionFile(toNativePath(path));
+    } catch (const model::Error& error) {
+        Q_EMIT failed(toQt(error.what()));
+        return;
+    }
+    // A session opened before this one stops restoring.
+    arriving_.clear();
+    openedDataSets_.clear();
+    resultsBeingRead_.clear();
+    wantedActive_.reset();
+    pendingSelection_ = session.selection;
+    pendingCurrent_ = session.currentDataSet;
+    if (session.currentDataSet) {
+        const model::io::SessionDataSet& current = session.dataSets[*session.currentDataSet];
+        if (!current.activeRun.empty())
+            wantedActive_ = WantedActiveRun{*session.currentDataSet, current.activeRun,
+                                            model::kNoDataSet, current.runs.size()};
+    }
+    window_.applyLayout(QByteArray::fromBase64(QByteArray::fromStdString(session.windowLayout)));
+    window_.applyView(session.view);
+
+    QStringList paths;
+    for (std::size_t index = 0; index < session.dataSets.size(); ++index) {
+        const model::io::SessionDataSet& d = session.dataSets[index];
+        const QString file = fromNativePath(d.trajectory.path);
+        if (!QFileInfo::exists(file)) {
+            Q_EMIT failed(tr("The session %1 names the trajectory %2, which is missing: its "
+                             "data set and %3 are left out.")
+                              .arg(path, file, counted(d.runs.size(), "run", "runs")));
+            continue;
+        }
+        arriving_.insert(OpenController::canonicalPath(file), {index, d});
+        paths << file;
+    }
+    if (path_ != path) {
+        path_ = path;
+        Q_EMIT pathChanged(path_);
+    }
+    Q_EMIT opened(path, tr("Opened the session %1: %2")
+                            .arg(path, counted(session.dataSets.size(), "data set", "data sets")));
+    opener_.open(paths);
+}
+
+void SessionController::onDataSetOpened(const QString& path, model::DataSetId id) {
+    const auto it = arriving_.find(OpenController::canonicalPath(path));
+    if (it == arriving_.end())
+        return;
+    const Arriving arriving = it.value();
+    arriving_.erase(it);
+    openedDataSets_[arriving.index] = id;
+    workbench_.setCurrentDataSet(id);
+    workbench_.setCurrentFrameIndex(arriving.dataSet.frame);
+    if (pendingSelection_ && pendingSelection_->dataSet == arriving.index) {
+        workbench_.setSelection(model::Selection::ofParticles(id, pendingSelection_->particleIds,
+                                                              pendingSelection_->origin));
+        pendingSelection_.reset();
+    }
+    if (wantedActive_ && wantedActive_->dataSetIndex == arriving.index)
+        wantedActive_->dataSet = id;
+    restoreRuns(arriving, id);
+    restoreCurrentDataSet();
+}
+
+void SessionController::onDataSetNotOpened(const QString& path) {
+    arriving_.remove(OpenController::canonicalPath(path));
+    restoreCurrentDataSet();
+}
+
+void SessionController::restoreRuns(const Arriving& arriving, model::DataSetId id) {
+    const model::io::TrajectoryStamp* now = opener_.stampAtOpen(id);
+    const std::string changed = now ? arriving.dataSet.trajectory.describeMismatch(*now) : "";
+    if (!changed.empty() && !arriving.dataSet.runs.empty())
+        Q_EMIT note(tr("%1 changed since the session was saved (%2): its cluster runs are "
+                       "computed again.")
+                        .arg(fromNativePath(arriving.dataSet.trajectory.path), toQt(changed)));
+    QStringList files;
+    for (const model::io::SessionRun& run : arriving.dataSet.runs) {
+        const QString file = fromNativePath(run.resultsFile);
+        if (changed.empty() && !file.isEmpty() && QFileInfo::exists(file)) {
+            files << file;
+            resultsBeingRead_.insert(file, {id, run});
+        } else {
+            compute(id, run);
+        }
+    }
+    if (!files.isEmpty())
+        results_.open(files);
+}
+
+void SessionController::compute(model::DataSetId id, const model::io::SessionRun& run) {
+    analysis_.runs(id, {toQt(run.spec)}, toQt(run.observables));
+}
+
+void SessionController::onResultsUnreadable(const QString& file) {
+    const auto it = resultsBeingRead_.find(file);
+    if (it == resultsBeingRead_.end())
+        return;
+    const RunToRestore run = it.value();
+    resultsBeingRead_.erase(it);
+    if (workbench_.dataSet(run.dataSet) == nullptr)
+        return; // closed meanwhile
+    Q_EMIT note(tr("The results in %1 are computed again from the session's spec %2.")
+                    .arg(file, toQt(run.run.spec)));
+    compute(run.dataSet, run.run);
+}
+
+void SessionController::onRunAdded(model::DataSetId dataSet, model::ClusterRunId run) {
+    if (!wantedActive_ || wantedActive_->dataSet != dataSet)
+        return;
+    WantedActiveRun& wanted = *wantedActive_;
+    if (const auto added = workbench_.clusterRun(run); added && added->info().name == wanted.name)
+        wanted.run = run;
+    if (wanted.run != model::kNoClusterRun && workbench_.clusterRun(wanted.run) != nullptr)
+        workbench_.setActiveClusterRun(wanted.run);
+    if (wanted.runsToCome > 0)
+        --wanted.runsToCome;
+    if (wanted.runsToCome == 0)
+        wantedActive_.reset();
+}
+
+void SessionController::restoreCurrentDataSet() {
+    if (!pendingCurrent_)
+        return;
+    if (const auto it = openedDataSets_.find(*pendingCurrent_); it != openedDataSets_.end())
+        workbench_.setCurrentDataSet(it->second);
+    if (arriving_.isEmpty())
+        pendingCurrent_.reset();
+}
+
+} // namespace coalesce::app

@@ -1,0 +1,120 @@
+#pragma once
+// Saves what the user has open as a session file (model/io/SessionFile.h) and brings one back
+// (DESIGN.md §9), for File ▸ Open / Save Session and the command line.
+//
+// Saving writes the session atomically at once; each run's results go beside it into
+// NAME.coalesce-cache/ as background jobs, each run written once per session file. A run whose
+// results file is missing or damaged is not lost: the session names its spec.
+//
+// Opening adds to what is open: the session's trajectories open as background jobs (one open
+// already is reused), each returns to its frame, its runs come back from their results files
+// or, where a file is missing or the trajectory changed since, are computed again from their
+// specs; then the session's active run, selection and current data set are restored as their
+// data sets arrive. The window's part (camera, colouring, view switches, dock layout) goes
+// through WindowState at once. GUI thread only; everything passed in must outlive it.
+
+#include "app/AnalysisResultsController.h"
+#include "app/ClusterAnalysisController.h"
+#include "app/OpenController.h"
+#include "model/Workbench.h"
+#include "model/io/SessionFile.h"
+
+#include <QByteArray>
+#include <QHash>
+#include <QObject>
+#include <QString>
+#include <functional>
+#include <map>
+#include <optional>
+
+namespace coalesce::app {
+
+class SessionController : public QObject {
+    Q_OBJECT
+
+public:
+    // What the window contributes: the views' state and its dock layout.
+    struct WindowState {
+        std::function<model::io::SessionView()> captureView;
+        std::function<void(const model::io::SessionView&)> applyView;
+        std::function<QByteArray()> captureLayout;
+        std::function<void(const QByteArray&)> applyLayout;
+    };
+
+    SessionController(model::Workbench& workbench, OpenController& opener,
+                      AnalysisResultsController& results, ClusterAnalysisController& analysis,
+                      WindowState window, QObject* parent = nullptr);
+
+    // Sessions are told from trajectories by their suffix, as the file dialog filters.
+    static bool isSessionFile(const QString& path);
+    static QString fileSuffix(); // "coalesce-session", without the dot
+
+    // The session file last saved or opened; empty until then.
+    const QString& path() const { return path_; }
+
+    void save(const QString& path);
+    void open(const QString& path);
+
+Q_SIGNALS:
+    void pathChanged(const QString& path);
+    void saved(const QString& path, const QString& message);
+    // The file was read; its data sets are still opening.
+    void opened(const QString& path, const QString& message);
+    // Reading or writing failed, or a trajectory the session names is gone; the message
+    // names the file.
+    void failed(const QString& message);
+    void note(const QString& message);
+
+private:
+    // A data set of the session being opened, until its trajectory is in the Workbench.
+    struct Arriving {
+        std::size_t index; // in the session
+        model::io::SessionDataSet dataSet;
+    };
+    // The session's active run (of its current data set), made active again as the runs of
+    // its data set come back: each arrival makes itself active, so the wanted one is restored
+    // after every arrival until all have come.
+    struct WantedActiveRun {
+        std::size_t dataSetIndex = 0;
+        std::string name;
+        model::DataSetId dataSet = model::kNoDataSet; // once open
+        std::size_t runsToCome = 0;
+        model::ClusterRunId run = model::kNoClusterRun; // once back
+    };
+
+    model::io::SessionDocument capture(const QString& path);
+    // Where run `position` of data set `index` keeps its results beside the session at `path`.
+    static QString resultsFileFor(const QString& path, std::size_t index, std::size_t position,
+                                  const std::string& runName);
+    void onDataSetOpened(const QString& path, model::DataSetId id);
+    void onDataSetNotOpened(const QString& path);
+    void restoreRuns(const Arriving& arriving, model::DataSetId id);
+    void compute(model::DataSetId id, const model::io::SessionRun& run);
+    // A results file the session named could not be read: its run is computed again.
+    void onResultsUnreadable(const QString& file);
+    void onRunAdded(model::DataSetId dataSet, model::ClusterRunId run);
+    // The session's current data set becomes current again when it is open.
+    void restoreCurrentDataSet();
+
+    model::Workbench& workbench_;
+    OpenController& opener_;
+    AnalysisResultsController& results_;
+    ClusterAnalysisController& analysis_;
+    WindowState window_;
+    QString path_;
+    // Results written for the session file they belong to: run → file.
+    QHash<model::ClusterRunId, QString> writtenResults_;
+    // Of the session being opened.
+    QHash<QString, Arriving> arriving_;                      // by canonical trajectory path
+    std::map<std::size_t, model::DataSetId> openedDataSets_; // session index → data set
+    std::optional<WantedActiveRun> wantedActive_;
+    struct RunToRestore {
+        model::DataSetId dataSet;
+        model::io::SessionRun run;
+    };
+    QHash<QString, RunToRestore> resultsBeingRead_; // by results file
+    std::optional<model::io::SessionSelection> pendingSelection_;
+    std::optional<std::size_t> pendingCurrent_;
+};
+
+} // namespace coalesce::app

@@ -1,0 +1,182 @@
+// Sessions in the real main window, headless (xvfb-run, Mesa llvmpipe): the demo trajectory
+// with a cluster run, a frame, a selection, a colouring, ellipsoids and a camera, saved and
+// opened in a fresh Workbench and window, comes back exactly, the run from its results file;
+// a deleted results file is computed again from the spec; a damaged session is refused with
+// its file and field, and changes nothing.
+// Set COALESCE_SCREENSHOT_DIR to keep images of the window (session-*.png).
+
+#include "algorithms/ClusterAnalysis.h"
+#include "algorithms/ClusterRunRequest.h"
+#include "app/MainWindow.h"
+#include "app/SessionController.h"
+#include "model/Workbench.h"
+#include "tests/support/MainWindowHarness.h"
+#include "views/ParticleView.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDir>
+#include <QFile>
+#include <QMenu>
+#include <QMenuBar>
+#include <QTest>
+#include <memory>
+
+using namespace coalesce;
+using Severity = views::LogPanel::Severity;
+
+namespace {
+
+constexpr int kJobTimeoutMs = 180000; // indexing, the first frame and a recomputed run
+constexpr std::size_t kFrame = 60;
+const std::vector<std::int64_t> kSelected{5, 17, 33};
+
+} // namespace
+
+class SessionTest : public QObject, public tests::MainWindowHarness {
+    Q_OBJECT
+
+private:
+    QString sessionPath_;
+    QString resultsFile_;
+    std::shared_ptr<const model::ClusterRun> run_;
+    views::CameraState camera_;
+    std::string colouring_;
+
+    // A fresh Workbench and window, as after starting Coalesce again, with the session opened
+    // and given time to come back whole.
+    bool reopenSession() {
+        window_.reset();
+        workbench_ = std::make_unique<model::Workbench>();
+        if (!showNewWindow())
+            return false;
+        window().openFiles({sessionPath_});
+        return tests::eventually(
+            [&] {
+                const auto active = workbench_->clusterRun(workbench_->activeClusterRun());
+                return window().jobs().isIdle() && active && active->info().name == "tw" &&
+                       view().frame() && view().colouring().label() == colouring_;
+            },
+            kJobTimeoutMs);
+    }
+
+    void expectRestored() {
+        const model::DataSet* dataSet = workbench_->currentDataSet();
+        QVERIFY(dataSet != nullptr);
+        QCOMPARE(workbench_->dataSets().size(), 1u);
+        QCOMPARE(QDir::cleanPath(QString::fromStdString(dataSet->trajectory().path)),
+                 QDir::cleanPath(kDemo));
+        QCOMPARE(workbench_->currentFrameIndex(), kFrame);
+        QCOMPARE(workbench_->clusterRuns(dataSet->id()).size(), 1u);
+        const auto run = workbench_->clusterRun(workbench_->activeClusterRun());
+        QCOMPARE(run->info().spec(), run_->info().spec());
+        QCOMPARE(run->labels().clusterCount(kFrame), run_->labels().clusterCount(kFrame));
+        QCOMPARE(workbench_->selection().dataSet, dataSet->id());
+        QCOMPARE(workbench_->selection().origin, model::Selection::Origin::Cluster);
+        QCOMPARE(workbench_->selection().particleIds, kSelected);
+        QVERIFY(view().cameraState() == camera_);
+        QVERIFY(view().showClusterEllipsoids());
+        QVERIFY(!view().showBox());
+        QVERIFY(window().windowTitle().contains(QStringLiteral("analysis.coalesce-session")));
+    }
+
+private Q_SLOTS:
+    void initTestCase() {
+        QVERIFY(startWorkbench("coalesce-session-test"));
+        QVERIFY(showNewWindow());
+        window().openFiles({kDemo});
+        QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+        const model::DataSet* dataSet = workbench_->currentDataSet();
+        QVERIFY(dataSet != nullptr);
+        model::ProgressToken progress;
+        run_ = algorithms::ClusterAnalysis::run(
+                   dataSet->trajectory(), dataSet->types(),
+                   {algorithms::ClusterRunRequest::parse("geometric:cutoff=1.5,name=tw")}, {},
+                   progress)
+                   .front();
+        workbench_->setActiveClusterRun(workbench_->addClusterRun(dataSet->id(), run_));
+        workbench_->setCurrentFrameIndex(kFrame);
+        QVERIFY(waitForCurrentFrame());
+        sessionPath_ = QDir(temp_.path()).filePath("analysis.coalesce-session");
+        resultsFile_ = QDir(temp_.path()).filePath("analysis.coalesce-cache/0-0-tw.coalesce-run");
+    }
+
+    void cleanupTestCase() {
+        window_.reset();
+        workbench_.reset();
+    }
+
+    void aSavedSessionComesBackInAFreshWindow() {
+        auto* colourBy = child<QComboBox>("colourByCombo");
+        const int track = colourBy->findText(QStringLiteral("track ("), Qt::MatchStartsWith);
+        QVERIFY(track >= 0);
+        colourBy->setCurrentIndex(track);
+        Q_EMIT colourBy->activated(track);
+        colouring_ = view().colouring().label();
+        QVERIFY(colouring_.starts_with("track ("));
+        window().findChild<QAction*>("clusterEllipsoidsAction")->trigger();
+        window().findChild<QAction*>("showBoxAction")->trigger();
+        workbench_->setSelection(model::Selection::ofParticles(
+            workbench_->currentDataSetId(), kSelected, model::Selection::Origin::Cluster));
+        camera_ = view().cameraState();
+        camera_.yaw += 0.3;
+        camera_.distance *= 0.7;
+        camera_.projection = views::Projection::Orthographic;
+        view().setCameraState(camera_);
+
+        for (const char* name : {"openSessionAction", "saveSessionAction", "saveSessionAsAction"})
+            QVERIFY(window().menuBar()->actions()[0]->menu()->actions().contains(
+                window().findChild<QAction*>(name)));
+        window().sessions().save(sessionPath_);
+        QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+        QVERIFY(QFile::exists(sessionPath_));
+        QVERIFY2(QFile::exists(resultsFile_), qPrintable(resultsFile_));
+        QVERIFY(!logged(Severity::Info, QStringLiteral("Saved the session to")).isEmpty());
+        QVERIFY(window().windowTitle().contains(QStringLiteral("analysis.coalesce-session")));
+
+        QVERIFY(reopenSession());
+        expectRestored();
+        // The run came from its results file, not from a new computation.
+        QVERIFY(logged(Severity::Info, QStringLiteral("computed again")).isEmpty());
+        QVERIFY(!logged(Severity::Info, resultsFile_).isEmpty());
+        keepWindowScreenshot(QStringLiteral("session-restored.png"));
+    }
+
+    void aDeletedResultsFileIsComputedAgainFromTheSpec() {
+        QVERIFY(QFile::remove(resultsFile_));
+        QVERIFY(reopenSession());
+        expectRestored();
+        // The same run: every frame's labels agree.
+        const auto run = workbench_->clusterRun(workbench_->activeClusterRun());
+        for (std::size_t f = 0; f < run_->frameCount(); f += 20)
+            QCOMPARE(run->labels().clusterCount(f), run_->labels().clusterCount(f));
+    }
+
+    void aDamagedSessionIsRefusedAndChangesNothing() {
+        QFile file(sessionPath_);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QByteArray text = file.readAll();
+        file.close();
+        text.replace("\"frame\": 60", "\"frame\": \"sixty\"");
+        QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        file.write(text);
+        file.close();
+
+        window_.reset();
+        workbench_ = std::make_unique<model::Workbench>();
+        QVERIFY(showNewWindow());
+        window().openFiles({sessionPath_});
+        const QStringList errors = logged(Severity::Error, sessionPath_);
+        QCOMPARE(errors.size(), 1);
+        QVERIFY2(errors.front().contains(QStringLiteral("dataSets[0].frame")),
+                 qPrintable(errors.front()));
+        QVERIFY(window().jobs().isIdle());
+        QVERIFY(workbench_->dataSets().empty());
+    }
+};
+
+int main(int argc, char** argv) {
+    return tests::runMainWindowTest<SessionTest>(argc, argv);
+}
+
+#include "SessionTest.moc"
