@@ -4,8 +4,10 @@
 #include "model/data/Error.h"
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
+#include <QSet>
 #include <utility>
 
 namespace coalesce::app {
@@ -112,6 +114,7 @@ void SessionController::save(const QString& path) {
             writtenResults_.insert(ids[position], file);
         }
     }
+    removeUnusedResults(path, session);
     if (path_ != path) {
         path_ = path;
         Q_EMIT pathChanged(path_);
@@ -119,6 +122,21 @@ void SessionController::save(const QString& path) {
     Q_EMIT saved(path, tr("Saved the session to %1 (%2, %3)")
                            .arg(path, counted(dataSets.size(), "data set", "data sets"),
                                 counted(runs, "cluster run", "cluster runs")));
+}
+
+void SessionController::removeUnusedResults(const QString& path,
+                                            const model::io::SessionDocument& session) {
+    QSet<QString> used;
+    for (const model::io::SessionDataSet& d : session.dataSets)
+        for (const model::io::SessionRun& run : d.runs)
+            used.insert(QFileInfo(fromNativePath(run.resultsFile)).absoluteFilePath());
+    const QFileInfo cache(resultsFileFor(path, 0, 0, {}));
+    const QDir folder = cache.absoluteDir();
+    const QStringList names = folder.entryList(
+        {QStringLiteral("*.") + AnalysisResultsController::fileSuffix()}, QDir::Files);
+    for (const QString& name : names)
+        if (!used.contains(folder.absoluteFilePath(name)))
+            QFile::remove(folder.absoluteFilePath(name));
 }
 
 void SessionController::open(const QString& path) {

@@ -3,8 +3,9 @@
 // (DESIGN.md §9), for File ▸ Open / Save Session and the command line.
 //
 // Saving writes the session atomically at once; each run's results go beside it into
-// NAME.coalesce-cache/ as background jobs, each run written once per session file. A run whose
-// results file is missing or damaged is not lost: the session names its spec.
+// NAME.coalesce-cache/ as background jobs, each run written once per session file, and the
+// results of runs removed since are deleted there. A run whose results file is missing or
+// damaged is not lost: the session names its spec.
 //
 // Opening adds to what is open: the session's trajectories open as background jobs (one open
 // already is reused), each returns to its frame, its runs come back from their results files
@@ -83,6 +84,9 @@ private:
     };
 
     model::io::SessionDocument capture(const QString& path);
+    // Results files in the session's cache folder that `session` no longer names (runs
+    // removed since the last save) are deleted.
+    static void removeUnusedResults(const QString& path, const model::io::SessionDocument& session);
     // Where run `position` of data set `index` keeps its results beside the session at `path`.
     static QString resultsFileFor(const QString& path, std::size_t index, std::size_t position,
                                   const std::string& runName);

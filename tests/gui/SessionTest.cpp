@@ -1,6 +1,7 @@
 // Sessions in the real main window, headless (xvfb-run, Mesa llvmpipe): the demo trajectory
 // with a cluster run, a frame, a selection, a colouring, ellipsoids and a camera, saved and
-// opened in a fresh Workbench and window, comes back exactly, the run from its results file;
+// opened in a fresh Workbench and window, comes back exactly, the run from its results file
+// (and results of runs removed since an earlier save are deleted);
 // a deleted results file is computed again from the spec; a damaged session is refused with
 // its file and field, and changes nothing.
 // Set COALESCE_SCREENSHOT_DIR to keep images of the window (session-*.png).
@@ -17,6 +18,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QMenu>
 #include <QMenuBar>
 #include <QTest>
@@ -127,8 +129,14 @@ private Q_SLOTS:
         for (const char* name : {"openSessionAction", "saveSessionAction", "saveSessionAsAction"})
             QVERIFY(window().menuBar()->actions()[0]->menu()->actions().contains(
                 window().findChild<QAction*>(name)));
+        // The results of a run removed since an earlier save.
+        const QString stale =
+            QDir(temp_.path()).filePath("analysis.coalesce-cache/0-1-old.coalesce-run");
+        QVERIFY(QDir().mkpath(QFileInfo(stale).absolutePath()));
+        QFile(stale).open(QIODevice::WriteOnly);
         window().sessions().save(sessionPath_);
         QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+        QVERIFY(!QFile::exists(stale));
         QVERIFY(QFile::exists(sessionPath_));
         QVERIFY2(QFile::exists(resultsFile_), qPrintable(resultsFile_));
         QVERIFY(!logged(Severity::Info, QStringLiteral("Saved the session to")).isEmpty());
