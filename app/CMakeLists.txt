@@ -35,6 +35,7 @@ add_library(coalesce_gui STATIC
     ParticleSelectionController.cpp
     RenderCommand.cpp
     RenderSession.cpp
+    SessionAutosave.cpp
     SessionController.cpp
     SlabDialog.cpp
     ${COALESCE_APP_RESOURCES}

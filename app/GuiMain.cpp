@@ -25,6 +25,7 @@ int runGui(int argc, char** argv) {
     workbench.setTypeDefaults(std::make_shared<model::TypeDefaults>());
     MainWindow window(workbench);
     window.show();
+    window.offerRecovery();
     // arguments() has Qt's own options (-platform, ...) removed and names decoded.
     const QStringList files = QApplication::arguments().mid(1);
     if (!files.isEmpty())

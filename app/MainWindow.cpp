@@ -7,6 +7,7 @@
 #include "app/ImageExportController.h"
 #include "app/JobStatusWidget.h"
 #include "app/ParticleSelectionController.h"
+#include "app/SessionAutosave.h"
 #include "app/SessionController.h"
 #include "app/SlabDialog.h"
 #include "views/ClusterRunPanel.h"
@@ -98,6 +99,7 @@ MainWindow::MainWindow(model::Workbench& workbench, QWidget* parent)
     createImageExportActions();
     createMenus();
     createToolBar();
+    connectAutosave();
     statusBar()->addPermanentWidget(new JobStatusWidget(*jobs_, this));
     connectModel();
     auto* selection = new ParticleSelectionController(workbench_, *view_, this);
@@ -893,6 +895,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         jobs_->cancelAll();
         jobs_->waitForAll();
     }
+    autosave_->discard(); // a normal close: nothing to recover
     saveLayout();
     event->accept();
 }

@@ -41,6 +41,7 @@ class TimelinePanel;
 namespace coalesce::app {
 
 class AnalysisResultsController;
+class SessionAutosave;
 class SessionController;
 class SlabDialog;
 class ClusterAnalysisController;
@@ -67,6 +68,10 @@ public:
     views::LogPanel& logPanel() { return *log_; }
     ImageExportController& imageExport() { return *imageExport_; }
     SessionController& sessions() { return *sessions_; }
+    SessionAutosave& autosave() { return *autosave_; }
+    // Offers to restore the newest session a crashed Coalesce left autosaved, if any (a
+    // dialog; the application calls this once the window is shown).
+    void offerRecovery();
 
     // Writes a message to the log; errors also open (or extend) the error dialog.
     void report(views::LogPanel::Severity severity, const QString& message);
@@ -92,6 +97,9 @@ private:
     void createSessionActions();
     void showOpenSessionDialog();
     void showSaveSessionDialog();
+    // Every change of what the views show that the Workbench does not signal marks the
+    // autosave changed.
+    void connectAutosave();
     // What the views show, as a session keeps it, and back.
     model::io::SessionView captureSessionView() const;
     void applySessionView(const model::io::SessionView& view);
@@ -142,6 +150,7 @@ private:
     QAction* openResultsAction_ = nullptr;
     QAction* saveResultsAction_ = nullptr;
     SessionController* sessions_ = nullptr;
+    SessionAutosave* autosave_ = nullptr;
     QAction* openSessionAction_ = nullptr;
     QAction* saveSessionAction_ = nullptr;
     QAction* saveSessionAsAction_ = nullptr;

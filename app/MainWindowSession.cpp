@@ -4,6 +4,7 @@
 #include "app/AnalysisResultsController.h"
 #include "app/ClusterAnalysisController.h"
 #include "app/MainWindow.h"
+#include "app/SessionAutosave.h"
 #include "app/SessionController.h"
 #include "views/ColourMap.h"
 #include "views/ParticleView.h"
@@ -13,6 +14,9 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLocale>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 
@@ -40,6 +44,7 @@ void MainWindow::createSessionActions() {
         }};
     sessions_ = new SessionController(workbench_, *opener_, *analysisResults_, *clusterAnalysis_,
                                       std::move(window), this);
+    autosave_ = new SessionAutosave(workbench_, *sessions_, this);
     openSessionAction_ = new QAction(tr("Open &Session…"), this);
     openSessionAction_->setObjectName("openSessionAction");
     openSessionAction_->setStatusTip(
@@ -71,6 +76,43 @@ void MainWindow::createSessionActions() {
             [this](const QString& message) { report(Severity::Error, message); });
     connect(sessions_, &SessionController::note, this,
             [this](const QString& message) { report(Severity::Info, message); });
+}
+
+void MainWindow::connectAutosave() {
+    const auto changed = [this] { autosave_->markChanged(); };
+    connect(view_, &views::ParticleView::cameraChanged, this, changed);
+    for (const auto& [name, action] : viewSwitches())
+        connect(action, &QAction::toggled, this, changed);
+    for (QComboBox* combo : {colourBy_, colourMap_, vapour_})
+        connect(combo, &QComboBox::currentIndexChanged, this, changed);
+}
+
+void MainWindow::offerRecovery() {
+    const QStringList orphans = SessionAutosave::orphans();
+    if (orphans.isEmpty())
+        return;
+    const QString orphan = orphans.front();
+    auto* box = new QMessageBox(
+        QMessageBox::Question, tr("Coalesce — restore session"),
+        tr("Coalesce did not close normally. The session it autosaved at %1 can be restored.")
+            .arg(QLocale().toString(QFileInfo(orphan).lastModified(), QLocale::ShortFormat)),
+        QMessageBox::NoButton, this);
+    box->setObjectName("recoveryDialog");
+    QPushButton* restore = box->addButton(tr("Restore"), QMessageBox::AcceptRole);
+    QPushButton* discard = box->addButton(tr("Discard"), QMessageBox::DestructiveRole);
+    box->addButton(tr("Later"), QMessageBox::RejectRole);
+    box->setDefaultButton(restore);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setWindowModality(Qt::WindowModal);
+    connect(box, &QDialog::finished, this, [this, box, restore, discard, orphan] {
+        if (box->clickedButton() == restore) {
+            autosave_->adopt(orphan);
+            sessions_->open(orphan, SessionController::OpenMode::Recovered);
+        } else if (box->clickedButton() == discard) {
+            SessionAutosave::remove(orphan);
+        }
+    });
+    box->open(); // no nested event loop
 }
 
 void MainWindow::showOpenSessionDialog() {

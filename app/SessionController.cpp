@@ -91,7 +91,7 @@ model::io::SessionDocument SessionController::capture(const QString& path) {
     return session;
 }
 
-void SessionController::save(const QString& path) {
+void SessionController::save(const QString& path, SaveMode mode) {
     model::io::SessionDocument session;
     try {
         session = capture(path);
@@ -107,7 +107,7 @@ void SessionController::save(const QString& path) {
         const std::vector<model::ClusterRunId> ids = workbench_.clusterRuns(dataSets[index]->id());
         for (std::size_t position = 0; position < ids.size(); ++position, ++runs) {
             const QString file = fromNativePath(session.dataSets[index].runs[position].resultsFile);
-            if (writtenResults_.value(ids[position]) == file && QFileInfo::exists(file))
+            if (writtenResults_.contains(ids[position], file) && QFileInfo::exists(file))
                 continue;
             QDir().mkpath(QFileInfo(file).absolutePath());
             results_.save(ids[position], file);
@@ -115,6 +115,8 @@ void SessionController::save(const QString& path) {
         }
     }
     removeUnusedResults(path, session);
+    if (mode == SaveMode::Copy)
+        return;
     if (path_ != path) {
         path_ = path;
         Q_EMIT pathChanged(path_);
@@ -139,7 +141,7 @@ void SessionController::removeUnusedResults(const QString& path,
             QFile::remove(folder.absoluteFilePath(name));
 }
 
-void SessionController::open(const QString& path) {
+void SessionController::open(const QString& path, OpenMode mode) {
     model::io::SessionDocument session;
     try {
         session = model::io::readSessionFile(toNativePath(path));
@@ -176,11 +178,12 @@ void SessionController::open(const QString& path) {
         arriving_.insert(OpenController::canonicalPath(file), {index, d});
         paths << file;
     }
-    if (path_ != path) {
+    if (mode == OpenMode::Current && path_ != path) {
         path_ = path;
         Q_EMIT pathChanged(path_);
     }
-    Q_EMIT opened(path, tr("Opened the session %1: %2")
+    Q_EMIT opened(path, tr(mode == OpenMode::Current ? "Opened the session %1: %2"
+                                                     : "Restored the autosaved session %1: %2")
                             .arg(path, counted(session.dataSets.size(), "data set", "data sets")));
     opener_.open(paths);
 }

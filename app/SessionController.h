@@ -53,8 +53,16 @@ public:
     // The session file last saved or opened; empty until then.
     const QString& path() const { return path_; }
 
-    void save(const QString& path);
-    void open(const QString& path);
+    enum class SaveMode {
+        Current, // the file becomes the session's (path(), the title); saved() reports it
+        Copy,    // a copy only (the autosave): path() stays, nothing is reported
+    };
+    void save(const QString& path, SaveMode mode = SaveMode::Current);
+    enum class OpenMode {
+        Current,   // the file becomes the session's
+        Recovered, // an autosave left by a crash: path() stays, so Save asks for a name
+    };
+    void open(const QString& path, OpenMode mode = OpenMode::Current);
 
 Q_SIGNALS:
     void pathChanged(const QString& path);
@@ -106,8 +114,8 @@ private:
     ClusterAnalysisController& analysis_;
     WindowState window_;
     QString path_;
-    // Results written for the session file they belong to: run → file.
-    QHash<model::ClusterRunId, QString> writtenResults_;
+    // Results written for the session files they belong to: run → files.
+    QMultiHash<model::ClusterRunId, QString> writtenResults_;
     // Of the session being opened.
     QHash<QString, Arriving> arriving_;                      // by canonical trajectory path
     std::map<std::size_t, model::DataSetId> openedDataSets_; // session index → data set

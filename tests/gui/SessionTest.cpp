@@ -2,13 +2,15 @@
 // with a cluster run, a frame, a selection, a colouring, ellipsoids and a camera, saved and
 // opened in a fresh Workbench and window, comes back exactly, the run from its results file
 // (and results of runs removed since an earlier save are deleted);
-// a deleted results file is computed again from the spec; a damaged session is refused with
-// its file and field, and changes nothing.
+// a deleted results file is computed again from the spec; the autosave keeps a copy that a
+// normal close removes, and a crashed process's autosave is offered and restored; a damaged
+// session is refused with its file and field, and changes nothing.
 // Set COALESCE_SCREENSHOT_DIR to keep images of the window (session-*.png).
 
 #include "algorithms/ClusterAnalysis.h"
 #include "algorithms/ClusterRunRequest.h"
 #include "app/MainWindow.h"
+#include "app/SessionAutosave.h"
 #include "app/SessionController.h"
 #include "model/Workbench.h"
 #include "tests/support/MainWindowHarness.h"
@@ -21,6 +23,8 @@
 #include <QFileInfo>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QTest>
 #include <memory>
 
@@ -158,6 +162,74 @@ private Q_SLOTS:
         const auto run = workbench_->clusterRun(workbench_->activeClusterRun());
         for (std::size_t f = 0; f < run_->frameCount(); f += 20)
             QCOMPARE(run->labels().clusterCount(f), run_->labels().clusterCount(f));
+    }
+
+    void theAutosaveKeepsACopyAndANormalCloseRemovesIt() {
+        QVERIFY(reopenSession());
+        app::SessionAutosave& autosave = window().autosave();
+        QVERIFY(autosave.path().startsWith(app::SessionAutosave::folder()));
+        autosave.saveIfChanged(); // the restore changed everything
+        QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+        QVERIFY(QFile::exists(autosave.path()));
+        const model::io::SessionDocument copy =
+            model::io::readSessionFile(autosave.path().toStdString());
+        QCOMPARE(copy.dataSets.size(), 1u);
+        QCOMPARE(copy.dataSets[0].frame, kFrame);
+        QVERIFY(copy.view.camera == camera_);
+        // A copy: the session file stays the one File ▸ Save writes, and nothing is logged.
+        QCOMPARE(window().sessions().path(), sessionPath_);
+        QVERIFY(logged(Severity::Info, autosave.path()).isEmpty());
+        // Nothing changed since: no new copy.
+        QFile::remove(autosave.path());
+        autosave.saveIfChanged();
+        QVERIFY(!QFile::exists(autosave.path()));
+        autosave.markChanged();
+        autosave.saveIfChanged();
+        QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+        QVERIFY(QFile::exists(autosave.path()));
+        // This process runs: its autosave is no orphan.
+        QVERIFY(!app::SessionAutosave::orphans().contains(autosave.path()));
+        window().close();
+        QVERIFY(!QFile::exists(autosave.path()));
+    }
+
+    void theAutosaveOfACrashedProcessIsOfferedAndRestored() {
+        // What a crashed process (an id no process has) left behind.
+        QVERIFY(QDir().mkpath(app::SessionAutosave::folder()));
+        const QString orphan =
+            QDir(app::SessionAutosave::folder()).filePath("autosave-999999999.coalesce-session");
+        QFile::remove(orphan);
+        QVERIFY(QFile::copy(sessionPath_, orphan));
+        QCOMPARE(app::SessionAutosave::orphans().value(0), orphan);
+
+        window_.reset();
+        workbench_ = std::make_unique<model::Workbench>();
+        QVERIFY(showNewWindow());
+        window().offerRecovery();
+        QMessageBox* box = nullptr;
+        QVERIFY(tests::eventually(
+            [&] { return (box = window().findChild<QMessageBox*>("recoveryDialog")) != nullptr; },
+            5000));
+        QAbstractButton* restore = nullptr;
+        for (QAbstractButton* button : box->buttons())
+            if (button->text() == QStringLiteral("Restore"))
+                restore = button;
+        QVERIFY(restore != nullptr);
+        restore->click();
+        QVERIFY(tests::eventually(
+            [&] {
+                const auto active = workbench_->clusterRun(workbench_->activeClusterRun());
+                return window().jobs().isIdle() && active && active->info().name == "tw";
+            },
+            kJobTimeoutMs));
+        QCOMPARE(workbench_->currentFrameIndex(), kFrame);
+        QVERIFY(view().cameraState() == camera_);
+        // Not the session's file: Save asks for a name.
+        QVERIFY(window().sessions().path().isEmpty());
+        QVERIFY(
+            !logged(Severity::Info, QStringLiteral("Restored the autosaved session")).isEmpty());
+        window().close();
+        QVERIFY(!QFile::exists(orphan));
     }
 
     void aDamagedSessionIsRefusedAndChangesNothing() {
