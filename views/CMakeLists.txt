@@ -7,6 +7,7 @@ add_library(coalesce_views STATIC
     Camera.cpp
     ClusterEllipsoids.cpp
     ShownClusterGlyphs.cpp
+    VelocityArrows.cpp
     ColourLegend.cpp
     ColourMap.cpp
     Colouring.cpp

@@ -8,11 +8,6 @@
 namespace coalesce::views {
 namespace {
 
-bool drawn(const glm::vec4& sphere) {
-    return sphere.w > 0.0f && std::isfinite(sphere.w) && std::isfinite(sphere.x) &&
-           std::isfinite(sphere.y) && std::isfinite(sphere.z);
-}
-
 bool drawn(const render::Ellipsoid& e) {
     const glm::quat& q = e.orientation;
     for (const float v : {e.centre.x, e.centre.y, e.centre.z, q.x, q.y, q.z, q.w})
@@ -107,13 +102,18 @@ std::optional<double> arrowEntry(const glm::dvec3& o, const glm::dvec3& d, doubl
 
 } // namespace
 
+bool isDrawnSphere(const glm::vec4& sphere) {
+    return sphere.w > 0.0f && std::isfinite(sphere.w) && std::isfinite(sphere.x) &&
+           std::isfinite(sphere.y) && std::isfinite(sphere.z);
+}
+
 std::optional<RayHit> firstSphereHit(std::span<const glm::vec4> spheres, const glm::dvec3& offset,
                                      const Camera& camera, double xPixel, double yPixel) {
     const PickRay ray(camera, offset, xPixel, yPixel);
     std::optional<RayHit> best;
     for (std::size_t i = 0; i < spheres.size(); ++i) {
         const glm::vec4& s = spheres[i];
-        if (!drawn(s))
+        if (!isDrawnSphere(s))
             continue;
         // As the shader: the centre's perpendicular offset from the ray, not b² − c.
         const glm::dvec3 toCentre = glm::dvec3(s) - ray.origin;
@@ -200,7 +200,7 @@ std::vector<std::size_t> spheresCentredIn(std::span<const glm::vec4> spheres,
     const double nearPlane = camera.nearPlane(), farPlane = camera.farPlane();
     for (std::size_t i = 0; i < spheres.size(); ++i) {
         const glm::vec4& s = spheres[i];
-        if (!drawn(s))
+        if (!isDrawnSphere(s))
             continue;
         const glm::dvec3 centre = glm::dvec3(s) + offset;
         // Between the planes; behind the eye project() would mirror a centre into the view.

@@ -23,6 +23,10 @@ struct RayHit {
     double distance;
 };
 
+// Whether a sphere (centre and w = radius) is drawn and can be hit: a positive radius and
+// finite numbers.
+bool isDrawnSphere(const glm::vec4& sphere);
+
 // The sphere whose surface the view ray through window pixel (xPixel, yPixel) enters first
 // between the near and the far plane, as the sphere shader shows it: a sphere entered in
 // front of the near plane shows nothing there and is not hit. Radius 0 (hidden) or
