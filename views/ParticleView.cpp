@@ -4,6 +4,7 @@
 #include "views/AxesGizmo.h"
 #include "views/ClusterEllipsoids.h"
 #include "views/ColourLegend.h"
+#include "views/render/ArrowRenderer.h"
 #include "views/render/BoxOutlineRenderer.h"
 #include "views/render/DeferredShading.h"
 #include "views/render/FxaaPass.h"
@@ -152,6 +153,14 @@ void ParticleView::setShowClusterEllipsoids(bool show) {
     showClusterEllipsoids_ = show;
     rebuildColours();
     coloursDirty_ = true;
+    update();
+}
+
+void ParticleView::setShowVelocityArrows(bool show) {
+    if (show == showVelocityArrows_)
+        return;
+    showVelocityArrows_ = show;
+    arrowsDirty_ = true;
     update();
 }
 
@@ -438,6 +447,7 @@ void ParticleView::rebuildColours() {
     else
         range = colourByMap();
     rebuildClusterEllipsoids(categories, hidden);
+    arrowsDirty_ = true; // arrows have their particles' colours
     if (hidden != hidden_) {
         hidden_ = std::move(hidden);
         geometryDirty_ = true;
@@ -601,7 +611,13 @@ void ParticleView::rebuildShownSpheres() {
         spheres[i] = glm::vec4(glm::vec3(finite ? p - dataOffset_ : glm::dvec3(0.0)),
                                shown ? radii[type] : 0.0f);
     }
-    haloDirty_ = true;
+    haloDirty_ = arrowsDirty_ = true;
+}
+
+void ParticleView::rebuildVelocityArrows() {
+    velocityArrows_ = showVelocityArrows_ && frame_
+                          ? velocityArrows(shownSpheres_, frame_->velocities, packedColours_)
+                          : VelocityArrows{};
 }
 
 void ParticleView::uploadGeometry() {
@@ -686,6 +702,7 @@ void ParticleView::initializeGl(QOpenGLContext& context) {
     try {
         spheres_ = std::make_unique<render::SphereRenderer>(*gl_);
         ellipsoids_ = std::make_unique<render::EllipsoidRenderer>(*gl_);
+        arrows_ = std::make_unique<render::ArrowRenderer>(*gl_);
         boxOutline_ = std::make_unique<render::BoxOutlineRenderer>(*gl_);
         reduced_ = std::make_unique<render::ReducedResolutionTarget>(*gl_);
         occlusion_ = std::make_unique<render::OcclusionTexture>(*gl_);
@@ -695,6 +712,7 @@ void ParticleView::initializeGl(QOpenGLContext& context) {
     } catch (const model::Error& error) {
         spheres_.reset();
         ellipsoids_.reset();
+        arrows_.reset();
         boxOutline_.reset();
         reduced_.reset();
         occlusion_.reset();
@@ -702,11 +720,13 @@ void ParticleView::initializeGl(QOpenGLContext& context) {
         fxaa_.reset();
         Q_EMIT renderError(QString::fromStdString(error.what()));
     }
-    geometryDirty_ = coloursDirty_ = boxDirty_ = ellipsoidsDirty_ = haloDirty_ = true;
+    geometryDirty_ = coloursDirty_ = boxDirty_ = ellipsoidsDirty_ = arrowsDirty_ = haloDirty_ =
+        true;
 }
 
 bool ParticleView::hasRenderers() const {
-    return spheres_ && ellipsoids_ && boxOutline_ && reduced_ && occlusion_ && halo_ && fxaa_;
+    return spheres_ && ellipsoids_ && arrows_ && boxOutline_ && reduced_ && occlusion_ && halo_ &&
+           fxaa_;
 }
 
 void ParticleView::drawSpheres(GLuint framebuffer) {
@@ -734,6 +754,7 @@ void ParticleView::releaseGl() {
     spheres_.reset();
     occlusion_.reset();
     ellipsoids_.reset();
+    arrows_.reset();
     boxOutline_.reset();
     glDebug_.reset();
     gl_ = nullptr;
@@ -842,6 +863,11 @@ void ParticleView::uploadChanges() {
         ellipsoids_->setEllipsoids(clusterGlyphs_.ellipsoids());
         ellipsoidsDirty_ = false;
     }
+    if (arrowsDirty_) { // after the geometry: built from the shown spheres
+        rebuildVelocityArrows();
+        arrows_->setArrows(velocityArrows_.arrows);
+        arrowsDirty_ = false;
+    }
     if (haloDirty_) {
         uploadHalo();
         haloDirty_ = false;
@@ -863,7 +889,9 @@ void ParticleView::drawScene(const Camera& camera, float boxLineWidthPixels) {
 
 void ParticleView::drawOverSpheres(const Camera& camera, float boxLineWidthPixels,
                                    std::optional<GLuint> haloFramebuffer) {
-    ellipsoids_->draw(camera, dataOffset_, depthCueingFor(camera), occlusion_.get());
+    const render::DepthCueing cueing = depthCueingFor(camera);
+    ellipsoids_->draw(camera, dataOffset_, cueing, occlusion_.get());
+    arrows_->draw(camera, dataOffset_, cueing, occlusion_.get());
     // After everything with depth that may hide a selected sphere, before the box lines.
     if (haloFramebuffer) {
         halo_->setWidth(kHaloWidth * static_cast<float>(devicePixelRatioF()));

@@ -1,18 +1,19 @@
 #pragma once
 // The 3D particle view: ray-cast sphere impostors (one vertex per sphere, true depth),
-// optionally cluster ellipsoids, the periodic box outline and a colour legend, with an
-// orbit camera. Knows nothing of the Workbench: the owner feeds it frames, types, colouring
-// and the cluster run through setters and listens to its signals. GUI thread only. Frames
-// and runs are shared, never copied or changed; GPU buffers are rebuilt only when one of
-// those inputs changes.
+// optionally cluster ellipsoids and velocity arrows, the periodic box outline and a colour
+// legend, with an orbit camera. Knows nothing of the Workbench: the owner feeds it frames,
+// types, colouring and the cluster run through setters and listens to its signals. GUI
+// thread only. Frames and runs are shared, never copied or changed; GPU buffers are rebuilt
+// only when one of those inputs changes.
 //
 // Mouse: left drag orbits, right drag or Shift+left drag pans, wheel zooms toward the
-// cursor; a left click picks the particle or cluster ellipsoid under the cursor (nothing:
-// clears), Ctrl+click adds or removes one, Ctrl+drag selects the particles (and the members
-// of the ellipsoids) whose centres lie in the rubber band; resting the mouse shows what is
-// under it in a tooltip. The selection is drawn as halos, never by recolouring. Keys: F fit, arrows
-// orbit (Shift+arrows pan), +/- zoom, 1..6 presets (+x, −x, +y, −y, +z, −z view directions), O
-// toggles orthographic / perspective.
+// cursor; a left click picks the particle or cluster ellipsoid under the cursor (a velocity
+// arrow stands for its particle; nothing: clears), Ctrl+click adds or removes one,
+// Ctrl+drag selects the particles (and the members of the ellipsoids) whose centres lie in
+// the rubber band; resting the mouse shows what is under it in a tooltip. The selection is
+// drawn as halos, never by recolouring. Keys: F fit, arrows orbit (Shift+arrows pan), +/-
+// zoom, 1..6 presets (+x, −x, +y, −y, +z, −z view directions), O toggles orthographic /
+// perspective.
 
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"
@@ -20,6 +21,7 @@
 #include "views/Camera.h"
 #include "views/Colouring.h"
 #include "views/ShownClusterGlyphs.h"
+#include "views/VelocityArrows.h"
 #include "views/render/DetailController.h"
 #include "views/render/EllipsoidRenderer.h"
 #include "views/render/SphereRenderer.h"
@@ -108,6 +110,13 @@ public:
     bool showClusterEllipsoids() const { return showClusterEllipsoids_; }
     std::size_t clusterEllipsoidCount() const { return clusterGlyphs_.size(); }
     const ShownClusterGlyphs& clusterGlyphs() const { return clusterGlyphs_; }
+
+    // One arrow per drawn particle along its velocity, in its colour (off by default; none
+    // for a frame without velocities). VelocityArrows says how they are sized. The count is
+    // of the arrows last drawn or picked.
+    void setShowVelocityArrows(bool show);
+    bool showVelocityArrows() const { return showVelocityArrows_; }
+    std::size_t velocityArrowCount() const { return velocityArrows_.arrows.size(); }
 
     void setShowBox(bool show);
     bool showBox() const { return showBox_; }
@@ -201,8 +210,8 @@ public:
 
     // --- picking and selection (indices into the shown frame) ---
     // The particle drawn under a widget position (logical pixels: the device pixel under
-    // it, as the shaders sample it); nullopt over the background, hidden particles or a
-    // cluster ellipsoid in front.
+    // it, as the shaders sample it), or whose velocity arrow is; nullopt over the background,
+    // hidden particles or a cluster ellipsoid in front.
     std::optional<std::size_t> particleAt(const QPointF& position);
     // The same for the cluster ellipsoids: the index into clusterGlyphs().
     std::optional<std::size_t> clusterEllipsoidAt(const QPointF& position);
@@ -292,13 +301,15 @@ private:
                                   std::vector<bool>& hidden);
     // What uploadGeometry() sends: per particle centre − dataOffset_ and radius (0: not drawn).
     void rebuildShownSpheres();
+    // velocityArrows_ from the shown spheres and colours (none while not shown).
+    void rebuildVelocityArrows();
     void uploadGeometry();
     // Brings the GPU copies of geometry, colours and box up to date (context current).
     void uploadChanges();
     // Spheres and box into the bound framebuffer, already cleared.
     void drawScene(const Camera& camera, float boxLineWidthPixels);
-    // What is drawn after the spheres: cluster ellipsoids, the selection halos (into
-    // `haloFramebuffer`, whose depth they test; none without one), the box outline.
+    // What is drawn after the spheres: cluster ellipsoids, velocity arrows, the selection
+    // halos (into `haloFramebuffer`, whose depth they test; none without one), the box outline.
     void drawOverSpheres(const Camera& camera, float boxLineWidthPixels,
                          std::optional<GLuint> haloFramebuffer);
     // The depth-cueing setting for `camera`: its range spans the data's depths.
@@ -307,7 +318,8 @@ private:
     // expect OpenGL's defaults, multisampling on.
     void resetGlState();
     void mapSelectedIds(); // selectedIds_ to selectedIndices_ for the shown frame
-    // What a window position shows: a particle or a cluster ellipsoid.
+    // What a window position shows: a particle (its sphere or velocity arrow) or a cluster
+    // ellipsoid.
     struct Glyph {
         enum class Kind { Particle, ClusterEllipsoid };
         Kind kind;
@@ -363,6 +375,7 @@ private:
     QTimer* refineTimer_ = nullptr; // ends the motion; child of this
     bool showStatistics_ = false;
     bool showClusterEllipsoids_ = false;
+    bool showVelocityArrows_ = false;
     double sphereMilliseconds_ = 0.0; // of the last paint, when timed
     QColor background_{QColor::fromRgbF(0.11f, 0.12f, 0.14f)};
     QString glRendererInfo_;
@@ -380,10 +393,12 @@ private:
     bool coloursDirty_ = true;
     bool boxDirty_ = true;
     bool ellipsoidsDirty_ = true;
+    bool arrowsDirty_ = true; // velocityArrows_ too, when picking needs them before a paint
     // Of the shown frame while shown, else empty.
     ShownClusterGlyphs clusterGlyphs_;
     std::vector<std::uint32_t> packedColours_; // RGBA8 per particle, ready to upload
     std::vector<glm::vec4> shownSpheres_;      // as uploaded, for picking and halos
+    VelocityArrows velocityArrows_;            // as uploaded, for picking
 
     std::vector<std::int64_t> selectedIds_;    // ascending
     std::vector<std::size_t> selectedIndices_; // of them, those in the shown frame
@@ -399,6 +414,7 @@ private:
     std::unique_ptr<render::GlDebug> glDebug_;
     std::unique_ptr<render::SphereRenderer> spheres_;
     std::unique_ptr<render::EllipsoidRenderer> ellipsoids_;
+    std::unique_ptr<render::ArrowRenderer> arrows_;
     std::unique_ptr<render::BoxOutlineRenderer> boxOutline_;
     std::unique_ptr<render::ReducedResolutionTarget> reduced_;
     std::unique_ptr<render::DeferredShading> deferred_;

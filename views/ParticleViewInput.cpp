@@ -1,6 +1,6 @@
-// ParticleView's input: the mouse and keys that move the camera, picking of particles and
-// cluster ellipsoids, box selection and the hover tooltip (see ParticleView.h). The rest of the
-// class is in ParticleView.cpp.
+// ParticleView's input: the mouse and keys that move the camera, picking of particles (by
+// their spheres or velocity arrows) and cluster ellipsoids, box selection and the hover tooltip
+// (see ParticleView.h). The rest of the class is in ParticleView.cpp.
 #include "views/GlyphPicking.h"
 #include "views/ParticleView.h"
 
@@ -12,7 +12,9 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <span>
 
 namespace coalesce::views {
 namespace {
@@ -115,20 +117,32 @@ void ParticleView::pickAt(const QPointF& position, bool toggle) {
 }
 
 std::optional<ParticleView::Glyph> ParticleView::glyphAt(const QPointF& position) {
+    // What the next paint draws; the flags stay for its upload.
     if (geometryDirty_)
-        rebuildShownSpheres(); // what the next paint draws
+        rebuildShownSpheres();
+    if (arrowsDirty_)
+        rebuildVelocityArrows();
     // The device pixel under the position, at its centre, where the fragment shaders cast.
     const qreal ratio = devicePixelRatioF();
     const double x = std::floor(position.x() * ratio) + 0.5;
     const double y = std::floor(position.y() * ratio) + 0.5;
-    const std::optional<RayHit> sphere = firstSphereHit(shownSpheres_, dataOffset_, camera_, x, y);
-    const std::optional<RayHit> ellipsoid =
-        firstEllipsoidHit(clusterGlyphs_.ellipsoids(), dataOffset_, camera_, x, y);
-    if (ellipsoid && (!sphere || ellipsoid->distance < sphere->distance))
-        return Glyph{Glyph::Kind::ClusterEllipsoid, ellipsoid->index};
-    if (sphere)
-        return Glyph{Glyph::Kind::Particle, sphere->index};
-    return std::nullopt;
+    std::optional<Glyph> nearest;
+    double nearestDistance = std::numeric_limits<double>::infinity();
+    // `indexOf` maps the hit's index to the glyph's; empty for the same index.
+    const auto consider = [&](const std::optional<RayHit>& hit, Glyph::Kind kind,
+                              std::span<const std::size_t> indexOf) {
+        if (hit && hit->distance < nearestDistance) {
+            nearestDistance = hit->distance;
+            nearest = Glyph{kind, indexOf.empty() ? hit->index : indexOf[hit->index]};
+        }
+    };
+    consider(firstSphereHit(shownSpheres_, dataOffset_, camera_, x, y), Glyph::Kind::Particle, {});
+    consider(firstEllipsoidHit(clusterGlyphs_.ellipsoids(), dataOffset_, camera_, x, y),
+             Glyph::Kind::ClusterEllipsoid, {});
+    // An arrow stands for its particle: a click, hover or halo acts on the particle.
+    consider(firstArrowHit(velocityArrows_.arrows, dataOffset_, camera_, x, y),
+             Glyph::Kind::Particle, velocityArrows_.particles);
+    return nearest;
 }
 
 std::optional<std::size_t> ParticleView::particleAt(const QPointF& position) {

@@ -4,8 +4,9 @@
 // selection follows particle IDs through frames; selected spheres get a halo around them
 // while their own pixels keep their colour, with and without occlusion culling, and hidden
 // ones get none; resting the mouse shows a tooltip and the hover halo. Cluster ellipsoids
-// are picked, toggled, boxed, hovered and haloed as their clusters. Any GL debug error
-// fails the test. Set COALESCE_SCREENSHOT_DIR to keep every grabbed image.
+// are picked, toggled, boxed, hovered and haloed as their clusters, velocity arrows as their
+// particles. Any GL debug error fails the test. Set COALESCE_SCREENSHOT_DIR to keep every
+// grabbed image.
 
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"
@@ -99,6 +100,30 @@ private:
         view().setShowBox(false);
         view().setCameraState(topDown(20.0));
         grab();
+    }
+
+    // showRow's spheres moving at speed 2 along +y, −y and +x, orthographic, with velocity
+    // arrows: each 3 long, its shaft (radius 0.25) beyond the sphere from 1 to 1.95.
+    void showMovingRowWithArrows() {
+        auto frame = std::make_shared<model::ParticleFrame>(
+            *frameOf({{-4.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}}));
+        frame->velocities = {{0.0, 2.0, 0.0}, {0.0, -2.0, 0.0}, {2.0, 0.0, 0.0}};
+        view().setParticleTypes(redAndBlueTypes());
+        view().setFrame(frame);
+        view().setShowLegend(false);
+        view().setShowBox(false);
+        views::CameraState camera = topDown(25.0);
+        camera.projection = views::Projection::Orthographic;
+        view().setCameraState(camera);
+        view().setShowVelocityArrows(true);
+        grab(QStringLiteral("arrows"));
+        QCOMPARE(view().velocityArrowCount(), 3u);
+    }
+
+    // Where particle `i`'s arrow is `distance` from its centre along its velocity.
+    QPoint onArrow(std::size_t i, double distance) {
+        const model::ParticleFrame& frame = *view().frame();
+        return widgetPoint(frame.positions[i] + distance * glm::normalize(frame.velocities[i]));
     }
 
     // The hand-built run's frame 0 as ellipsoids, seen from above: cluster 1 (IDs 1-3) about
@@ -361,6 +386,47 @@ private Q_SLOTS:
                  qPrintable(QToolTip::text()));
         const QImage hovered = grab(QStringLiteral("ellipsoid-hovered"));
         QVERIFY(near(hovered.pixel(edge + 1, y), views::render::SelectionHalo::kHoveredColour, 40));
+    }
+
+    void clickingAVelocityArrowPicksItsParticle() {
+        showMovingRowWithArrows();
+        QSignalSpy picked(&view(), &ParticleView::particlesPicked);
+        for (std::size_t i = 0; i < 3; ++i) {
+            const QPoint shaft = onArrow(i, 1.5);
+            QCOMPARE(view().particleAt(shaft), std::optional<std::size_t>(i));
+            QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, shaft);
+            QCOMPARE(picked.size(), 1);
+            QList<QVariant> signal = picked.takeFirst();
+            QCOMPARE(signal.at(0).value<Indices>(), Indices{i});
+            QCOMPARE(signal.at(1).value<PickMode>(), PickMode::Replace);
+            QTest::mouseClick(&view(), Qt::LeftButton, Qt::ControlModifier, onArrow(i, 2.3));
+            QCOMPARE(picked.size(), 1);
+            signal = picked.takeFirst();
+            QCOMPARE(signal.at(0).value<Indices>(), Indices{i});
+            QCOMPARE(signal.at(1).value<PickMode>(), PickMode::Toggle);
+            // Past the tip: nothing.
+            QCOMPARE(view().particleAt(onArrow(i, 3.3)), std::nullopt);
+        }
+        // Without arrows the shaft's pixel is background.
+        view().setShowVelocityArrows(false);
+        QCOMPARE(view().particleAt(onArrow(1, 1.5)), std::nullopt);
+    }
+
+    void restingTheMouseOnAVelocityArrowHoversItsParticle() {
+        showMovingRowWithArrows();
+        move(onArrow(1, 1.5), Qt::NoButton, Qt::NoModifier);
+        QTRY_COMPARE_WITH_TIMEOUT(view().hoveredParticle(), std::optional<std::size_t>(1), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(QToolTip::isVisible(), 5000);
+        QVERIFY2(QToolTip::text() == QStringLiteral("ID 2 · B · (0, 0, 0)"),
+                 qPrintable(QToolTip::text()));
+        // The hover halo is the sphere's: beside it, on the side away from the arrow.
+        const QImage hovered = grab(QStringLiteral("arrow-hovered"));
+        const glm::dvec3 centre = view().frame()->positions[1];
+        const glm::dvec2 c(view().camera().project(centre));
+        const glm::dvec2 edge(view().camera().project(centre + glm::dvec3(0.0, 1.0, 0.0)));
+        const glm::dvec2 halo = edge + 1.2 * glm::normalize(edge - c);
+        QVERIFY(near(hovered.pixel(int(halo.x), int(halo.y)),
+                     views::render::SelectionHalo::kHoveredColour, 40));
     }
 
     void restingTheMouseShowsTheParticleInATooltip() {

@@ -1,7 +1,8 @@
 // Renders the ParticleView headless (xvfb-run, Mesa llvmpipe: OpenGL 4.5 core) and checks
 // the pixels against the Camera's projection: spheres where they project, background
-// elsewhere, true depth in overlaps, colour-map colours, the box outline. Any GL debug
-// error fails the test. Set COALESCE_SCREENSHOT_DIR to keep every grabbed image.
+// elsewhere, true depth in overlaps, colour-map colours, the box outline, cluster ellipsoids
+// and velocity arrows. Any GL debug error fails the test. Set COALESCE_SCREENSHOT_DIR to keep
+// every grabbed image.
 
 #include "views/ParticleView.h"
 
@@ -140,6 +141,22 @@ private:
         const glm::dvec3 a = camera.project(centre),
                          b = camera.project(centre + radius * camera.right());
         return glm::length(glm::dvec2(b - a));
+    }
+
+    // Spheres of radius 1, 4 apart along x, moving at speed 2 along +y, −y and +x (none
+    // without `velocities`): each arrow is 3 long (3 radii at the root-mean-square speed), its
+    // shaft (radius 0.25) leaves the sphere at 1 and ends at 1.95, where the head (radius
+    // 0.55) begins. Orthographic from above, about 19 pixels per unit.
+    std::shared_ptr<const model::ParticleFrame> showMovingRow(bool velocities) {
+        auto frame = std::make_shared<model::ParticleFrame>(
+            *frameOf({{{-4.0, 0.0, 0.0}, 0}, {{0.0, 0.0, 0.0}, 1}, {{4.0, 0.0, 0.0}, 0}}));
+        if (velocities)
+            frame->velocities = {{0.0, 2.0, 0.0}, {0.0, -2.0, 0.0}, {2.0, 0.0, 0.0}};
+        view().setParticleTypes(redAndBlueTypes());
+        view().setFrame(frame);
+        view().setShowLegend(false);
+        view().setCameraState(topDown({0.0, 0.0, 0.0}, 25.0, Projection::Orthographic));
+        return frame;
     }
 
 private Q_SLOTS:
@@ -855,6 +872,50 @@ private Q_SLOTS:
         image = grab(QStringLiteral("type"));
         QCOMPARE(view().clusterEllipsoidCount(), 0u);
         QVERIFY(!near(pixelAt(image, outsider), view().backgroundColour()));
+    }
+
+    void velocityArrowsShowTheirParticlesColourBeyondTheSphere() {
+        const auto frame = showMovingRow(true);
+        const QImage plain = grab(QStringLiteral("plain"));
+        QCOMPARE(view().velocityArrowCount(), 0u); // off by default
+        view().setShowVelocityArrows(true);
+        const QImage arrows = grab(QStringLiteral("arrows"));
+        QCOMPARE(view().velocityArrowCount(), 3u);
+        const QColor background = view().backgroundColour();
+        for (std::size_t i = 0; i < frame->size(); ++i) {
+            const glm::dvec3 centre = frame->positions[i];
+            const glm::dvec3 along = glm::normalize(frame->velocities[i]);
+            const glm::dvec3 across(-along.y, along.x, 0.0);
+            const bool red = frame->typeIndices[i] == 0;
+            for (const double d : {1.3, 1.7, 2.1, 2.6}) { // the shaft, then the head
+                const glm::dvec3 at = centre + d * along;
+                QVERIFY(near(pixelAt(plain, at), background));
+                const QRgb p = pixelAt(arrows, at);
+                QVERIFY2(red ? isRed(p) : isBlue(p),
+                         qPrintable(QStringLiteral("%1 at %2: %3").arg(i).arg(d).arg(describe(p))));
+            }
+            // 0.4 beside the axis: past the shaft, within the head.
+            QVERIFY(near(pixelAt(arrows, centre + 1.5 * along + 0.4 * across), background));
+            QVERIFY(!near(pixelAt(arrows, centre + 2.05 * along + 0.4 * across), background));
+            // Past the tip, and behind the sphere: nothing.
+            QVERIFY(near(pixelAt(arrows, centre + 3.3 * along), background));
+            QVERIFY(near(pixelAt(arrows, centre - 1.3 * along), background));
+        }
+        view().setShowVelocityArrows(false);
+        QCOMPARE(grab(), plain);
+        QCOMPARE(view().velocityArrowCount(), 0u);
+    }
+
+    void aFrameWithoutVelocitiesDrawsNoArrows() {
+        showMovingRow(false);
+        const QImage plain = grab();
+        view().setShowVelocityArrows(true);
+        QCOMPARE(grab(QStringLiteral("arrows-on")), plain);
+        QCOMPARE(view().velocityArrowCount(), 0u);
+        // The next frame with velocities has them.
+        showMovingRow(true);
+        QVERIFY(grab() != plain);
+        QCOMPARE(view().velocityArrowCount(), 3u);
     }
 
     // Forty spheres in a periodic box, some cut by the image border and by tile borders.
