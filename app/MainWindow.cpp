@@ -276,6 +276,13 @@ void MainWindow::createActions() {
            "or track)"));
     connect(clusterEllipsoidsAction_, &QAction::toggled, view_,
             &views::ParticleView::setShowClusterEllipsoids);
+    velocityArrowsAction_ = new QAction(tr("Velocity &Arrows"), this);
+    velocityArrowsAction_->setObjectName("velocityArrowsAction");
+    velocityArrowsAction_->setCheckable(true);
+    velocityArrowsAction_->setStatusTip(
+        tr("Draw an arrow along each particle's velocity (frames with velocities)"));
+    connect(velocityArrowsAction_, &QAction::toggled, view_,
+            &views::ParticleView::setShowVelocityArrows);
     cullingAction_ = new QAction(tr("Occlusion &Culling"), this);
     cullingAction_->setCheckable(true);
     cullingAction_->setStatusTip(
@@ -368,6 +375,7 @@ void MainWindow::createMenus() {
     view->addAction(showLegendAction_);
     view->addAction(showAxesAction_);
     view->addAction(clusterEllipsoidsAction_);
+    view->addAction(velocityArrowsAction_);
     view->addAction(cullingAction_);
     view->addAction(ambientOcclusionAction_);
     view->addAction(ambientOcclusionSettingsAction_);
@@ -460,7 +468,7 @@ void MainWindow::connectModel() {
         // Playback is motion: its frames keep to the view's frame budget.
         if (workbench_.isPlaying())
             view_->noteMotion();
-        view_->setFrame(workbench_.shownFrame());
+        showFrame();
     });
     connect(&workbench_, &model::Workbench::shownFrameChanged, this,
             &MainWindow::syncColouringChoices);
@@ -764,8 +772,14 @@ void MainWindow::syncDataSet() {
     setWindowFilePath(current ? QString::fromStdString(current->trajectory().path) : QString());
     closeDataSetAction_->setEnabled(current != nullptr);
     view_->setParticleTypes(current ? current->types() : model::ParticleTypes());
-    view_->setFrame(workbench_.shownFrame());
+    showFrame();
     syncColouringChoices();
+}
+
+void MainWindow::showFrame() {
+    const auto frame = workbench_.shownFrame();
+    view_->setFrame(frame);
+    velocityArrowsAction_->setEnabled(frame && frame->hasVelocities());
 }
 
 void MainWindow::syncColouringChoices() {
@@ -822,7 +836,8 @@ void MainWindow::syncViewActions() {
     const QSignalBlocker box(showBoxAction_), axes(boxAxesAction_), legend(showLegendAction_),
         gizmo(showAxesAction_), cueing(depthCueingAction_), culling(cullingAction_),
         statistics(statisticsAction_), occlusion(ambientOcclusionAction_),
-        ellipsoids(clusterEllipsoidsAction_), normals(imageSpaceNormalsAction_);
+        ellipsoids(clusterEllipsoidsAction_), arrows(velocityArrowsAction_),
+        normals(imageSpaceNormalsAction_);
     showBoxAction_->setChecked(view_->showBox());
     boxAxesAction_->setChecked(view_->boxColouredByAxis());
     showLegendAction_->setChecked(view_->showLegend());
@@ -833,6 +848,7 @@ void MainWindow::syncViewActions() {
     statisticsAction_->setChecked(view_->showStatistics());
     ambientOcclusionAction_->setChecked(view_->ambientOcclusion().enabled);
     clusterEllipsoidsAction_->setChecked(view_->showClusterEllipsoids());
+    velocityArrowsAction_->setChecked(view_->showVelocityArrows());
 }
 
 void MainWindow::syncPlaybackClock() {

@@ -99,6 +99,8 @@ private:
     void rebuildRecentMenu();
 
     void syncDataSet();
+    // The workbench's shown frame into the view, and the actions that depend on the frame.
+    void showFrame();
     void syncColouringChoices();
     void applyColouring();
     void syncViewActions();
@@ -141,6 +143,7 @@ private:
     QAction* boxAxesAction_ = nullptr;
     QAction* showLegendAction_ = nullptr;
     QAction* clusterEllipsoidsAction_ = nullptr;
+    QAction* velocityArrowsAction_ = nullptr; // enabled while the frame has velocities
     QAction* cullingAction_ = nullptr;
     QAction* statisticsAction_ = nullptr;
     QAction* showAxesAction_ = nullptr;

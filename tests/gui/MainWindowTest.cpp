@@ -24,6 +24,7 @@
 #include <QInputDialog>
 #include <QLabel>
 #include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
@@ -314,6 +315,34 @@ private Q_SLOTS:
         QCOMPARE(workbench_->dataSets().size(), 1u);
         QVERIFY(window().windowTitle().contains(QStringLiteral("traj.dump.gz")));
         QCOMPARE(child<QLabel>("framesValue")->text(), QStringLiteral("101"));
+    }
+
+    // The demo has velocities, the partial file only positions: the action is offered for
+    // the one, not the other, and stays checked meanwhile.
+    void velocityArrowsAreSwitchedInTheViewMenuForFramesWithVelocities() {
+        auto* action = child<QAction>("velocityArrowsAction");
+        const QList<QAction*> viewMenu = window().menuBar()->actions()[1]->menu()->actions();
+        QVERIFY(viewMenu.contains(action));
+        QVERIFY(action->isCheckable() && !action->isChecked() && action->isEnabled());
+        action->trigger();
+        QVERIFY(view().showVelocityArrows());
+        QVERIFY(waitForCurrentFrame());
+        view().grabFramebuffer();
+        QVERIFY2(view().velocityArrowCount() > 1000,
+                 qPrintable(QString::number(view().velocityArrowCount())));
+        keepScreenshot("velocity-arrows");
+
+        window().openFiles({QStringLiteral(COALESCE_TEST_DATA_DIR
+                                           "/peer-samples/lammps/animation1_partial.dump")});
+        QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+        QVERIFY(waitForCurrentFrame());
+        QVERIFY(!action->isEnabled() && action->isChecked());
+        view().grabFramebuffer();
+        QCOMPARE(view().velocityArrowCount(), 0u);
+        window().findChild<QAction*>("closeDataSetAction")->trigger();
+        QVERIFY(action->isEnabled());
+        action->trigger();
+        QVERIFY(!view().showVelocityArrows());
     }
 
     void rememberedTypeDefaultsReachTheNextFileOpened() {
