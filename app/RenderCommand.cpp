@@ -29,7 +29,7 @@ constexpr const char* kUsage =
     "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
     "                       [--ao] [--ao-resolution CELLS] [--ao-strength S] [--depth-cueing]\n"
     "                       [--anti-aliasing msaa|fxaa|none]\n"
-    "                       [--image-space-normals]\n"
+    "                       [--image-space-normals] [--velocity-arrows]\n"
     "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
     "  camera fitted to the data) and saves IMAGE as .png, .tif/.tiff, .exr (16-bit half\n"
     "  float, linear light) or .jpg, by its extension. --frames draws frames FIRST to LAST\n"
@@ -46,6 +46,8 @@ constexpr const char* kUsage =
     "  the image (fxaa) or not at all (none).\n"
     "  --image-space-normals shades particles of a pixel or less with the normals of the\n"
     "  surface they form (deferred shading; larger ones keep their own).\n"
+    "  --velocity-arrows draws an arrow from each particle along its velocity, at the scale\n"
+    "  that makes the root-mean-square speed 3 radii of the largest particle long.\n"
     "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's EGL.\n";
 
 // Tiled rendering makes any size possible; this keeps one image within a few GiB.
@@ -71,6 +73,7 @@ struct RenderOptions {
     bool depthCueing = false;
     views::AntiAliasing antiAliasing = views::AntiAliasing::Msaa;
     bool imageSpaceNormals = false;
+    bool velocityArrows = false;
     views::image::ImageFileOptions file;
 };
 
@@ -122,6 +125,10 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
         }
         if (a == "--image-space-normals") {
             options.imageSpaceNormals = true;
+            continue;
+        }
+        if (a == "--velocity-arrows") {
+            options.velocityArrows = true;
             continue;
         }
         if (a == "--transparent") {
@@ -227,6 +234,7 @@ public:
         view_.setDepthCueing(options.depthCueing);
         view_.setAntiAliasing(options.antiAliasing);
         view_.setImageSpaceNormals(options.imageSpaceNormals);
+        view_.setShowVelocityArrows(options.velocityArrows);
         QObject::connect(&view_, &views::ParticleView::renderError,
                          [this](const QString& message) { glError_ = message; });
         const double shrink =

@@ -1,8 +1,8 @@
 // `coalesce render` as a script would run it: an image of the requested size showing the
-// frame's particles, colouring by a named quantity, PNG / TIFF / OpenEXR read back with
-// OpenImageIO, transparency, tiles beyond the tile limit, image sequences with progress and
-// Ctrl-C, and errors that name what is wrong. Needs an X server with OpenGL 4.5 (ctest
-// under xvfb-run).
+// frame's particles, colouring by a named quantity, velocity arrows, PNG / TIFF / OpenEXR
+// read back with OpenImageIO, transparency, tiles beyond the tile limit, image sequences with
+// progress and Ctrl-C, and errors that name what is wrong. Needs an X server with OpenGL 4.5
+// (ctest under xvfb-run).
 #include "tests/support/CoalesceProcess.h"
 #include "tests/support/ImageCoverage.h"
 
@@ -157,6 +157,34 @@ TEST_F(RenderCommand, DepthCueingFadesTowardsTheBackground) {
             faded += distance(b.pixel(x, y)) + 10 < distance(a.pixel(x, y));
         }
     EXPECT_GT(faded, 1000);
+}
+
+// The demo has velocities: the arrows reach beyond the particles into the background (most
+// lie over other particles: the frame is dense), and nothing covered without them is
+// uncovered. Without anti-aliasing, so that the background is one exact colour.
+TEST_F(RenderCommand, VelocityArrowsReachBeyondTheParticles) {
+    const QString plain = cache.filePath("plain.png"), arrows = cache.filePath("arrows.png");
+    for (const auto& [file, extra] :
+         {std::pair{plain, QStringList{}}, std::pair{arrows, QStringList{"--velocity-arrows"}}}) {
+        const tests::ProcessResult r = run(QStringList{kDemo, "--frame", "100", "--size", "640x360",
+                                                       "--anti-aliasing", "none", "--out", file} +
+                                           extra);
+        ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    }
+    const QImage a(plain), b(arrows);
+    ASSERT_EQ(a.size(), b.size());
+    const QRgb background = a.pixel(1, a.height() - 2);
+    int covered = 0, added = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            if (a.pixel(x, y) == background) {
+                added += b.pixel(x, y) != background;
+                continue;
+            }
+            ++covered;
+            EXPECT_NE(b.pixel(x, y), background) << x << ", " << y;
+        }
+    EXPECT_GT(added, covered / 20) << added << " added to " << covered;
 }
 
 // FXAA and none draw the same particles; FXAA only changes pixels at edges, and not many.
