@@ -130,6 +130,8 @@ private:
 
     void syncDataSet();
     void syncWindowTitle();
+    // The workbench's shown frame into the view, and the actions that depend on the frame.
+    void showFrame();
     void syncColouringChoices();
     void applyColouring();
     void syncViewActions();
@@ -178,6 +180,7 @@ private:
     QAction* boxAxesAction_ = nullptr;
     QAction* showLegendAction_ = nullptr;
     QAction* clusterEllipsoidsAction_ = nullptr;
+    QAction* velocityArrowsAction_ = nullptr; // enabled while the frame has velocities
     QAction* cullingAction_ = nullptr;
     QAction* statisticsAction_ = nullptr;
     QAction* showAxesAction_ = nullptr;

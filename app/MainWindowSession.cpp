@@ -159,6 +159,7 @@ std::vector<std::pair<const char*, QAction*>> MainWindow::viewSwitches() const {
             {name::kAmbientOcclusion, ambientOcclusionAction_},
             {name::kDepthCueing, depthCueingAction_},
             {name::kImageSpaceNormals, imageSpaceNormalsAction_},
+            {name::kVelocityArrows, velocityArrowsAction_},
             {name::kStatistics, statisticsAction_}};
 }
 

@@ -31,7 +31,7 @@ constexpr const char* kUsage =
     "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
     "                       [--ao] [--ao-resolution CELLS] [--ao-strength S] [--depth-cueing]\n"
     "                       [--anti-aliasing msaa|fxaa|none]\n"
-    "                       [--image-space-normals]\n"
+    "                       [--image-space-normals] [--velocity-arrows]\n"
     "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
     "  camera fitted to the data) and saves IMAGE as .png, .tif/.tiff, .exr (16-bit half\n"
     "  float, linear light) or .jpg, by its extension. --frames draws frames FIRST to LAST\n"
@@ -48,12 +48,14 @@ constexpr const char* kUsage =
     "  the image (fxaa) or not at all (none).\n"
     "  --image-space-normals shades particles of a pixel or less with the normals of the\n"
     "  surface they form (deferred shading; larger ones keep their own).\n"
+    "  --velocity-arrows draws an arrow from each particle along its velocity, at the scale\n"
+    "  that makes the root-mean-square speed 3 radii of the largest particle long.\n"
     "  A session (*.coalesce-session) gives the trajectory (its current data set), the frame\n"
     "  (when neither --frame nor --frames is given), the camera, the colouring (unless\n"
     "  --colour-by; a cluster or track colouring takes the active run from its results file,\n"
     "  or computes it again when that is missing or stale) and the view switches (box,\n"
-    "  legend, cluster ellipsoids, culling; --ao, --depth-cueing and --image-space-normals\n"
-    "  add to the session's).\n"
+    "  legend, cluster ellipsoids, culling; --ao, --depth-cueing, --image-space-normals and\n"
+    "  --velocity-arrows add to the session's).\n"
     "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's EGL.\n";
 
 // Tiled rendering makes any size possible; this keeps one image within a few GiB.
@@ -80,6 +82,7 @@ struct RenderOptions {
     bool depthCueing = false;
     views::AntiAliasing antiAliasing = views::AntiAliasing::Msaa;
     bool imageSpaceNormals = false;
+    bool velocityArrows = false;
     views::image::ImageFileOptions file;
 };
 
@@ -131,6 +134,10 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
         }
         if (a == "--image-space-normals") {
             options.imageSpaceNormals = true;
+            continue;
+        }
+        if (a == "--velocity-arrows") {
+            options.velocityArrows = true;
             continue;
         }
         if (a == "--transparent") {
@@ -249,6 +256,8 @@ void applySessionView(views::ParticleView& view, const model::io::SessionView& s
     view.setDepthCueing(options.depthCueing || session.switchOr(name::kDepthCueing, false));
     view.setImageSpaceNormals(options.imageSpaceNormals ||
                               session.switchOr(name::kImageSpaceNormals, false));
+    view.setShowVelocityArrows(options.velocityArrows ||
+                               session.switchOr(name::kVelocityArrows, false));
 }
 
 void checkFrameIndex(const model::Trajectory& trajectory, std::size_t frame,
@@ -276,6 +285,7 @@ public:
         view_.setAmbientOcclusion(options.ambientOcclusion);
         view_.setDepthCueing(options.depthCueing);
         view_.setImageSpaceNormals(options.imageSpaceNormals);
+        view_.setShowVelocityArrows(options.velocityArrows);
         if (options.session)
             applySessionView(view_, options.session->view, options); // before a fit
         view_.setClusterRun(run);

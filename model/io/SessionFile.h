@@ -75,6 +75,7 @@ inline constexpr const char* kOcclusionCulling = "occlusionCulling";
 inline constexpr const char* kAmbientOcclusion = "ambientOcclusion";
 inline constexpr const char* kDepthCueing = "depthCueing";
 inline constexpr const char* kImageSpaceNormals = "imageSpaceNormals";
+inline constexpr const char* kVelocityArrows = "velocityArrows";
 inline constexpr const char* kStatistics = "statistics";
 } // namespace session_switch
 
