@@ -551,6 +551,11 @@ void MainWindow::openFiles(const QStringList& paths) {
         analysisResults_->open(results);
 }
 
+void MainWindow::announce(const QString& message) {
+    report(Severity::Info, message);
+    statusBar()->showMessage(message, 5000);
+}
+
 void MainWindow::report(Severity severity, const QString& message) {
     log_->append(severity, message);
     if (severity == Severity::Error)
@@ -605,16 +610,11 @@ void MainWindow::createAnalysisResultsActions() {
                 saveResultsAction_->setEnabled(run != model::kNoClusterRun);
             });
 
-    connect(analysisResults_, &AnalysisResultsController::added, this,
-            [this](const QString&, model::ClusterRunId, const QString& message) {
-                report(Severity::Info, message);
-                statusBar()->showMessage(message, 5000);
-            });
+    connect(
+        analysisResults_, &AnalysisResultsController::added, this,
+        [this](const QString&, model::ClusterRunId, const QString& message) { announce(message); });
     connect(analysisResults_, &AnalysisResultsController::saved, this,
-            [this](const QString&, const QString& message) {
-                report(Severity::Info, message);
-                statusBar()->showMessage(message, 5000);
-            });
+            [this](const QString&, const QString& message) { announce(message); });
     connect(analysisResults_, &AnalysisResultsController::failed, this,
             [this](const QString& message) { report(Severity::Error, message); });
     connect(analysisResults_, &AnalysisResultsController::note, this,
@@ -636,10 +636,7 @@ void MainWindow::createImageExportActions() {
     exportSequenceAction_->setStatusTip(tr("Save a range of frames as numbered image files"));
     connect(exportSequenceAction_, &QAction::triggered, imageExport_,
             &ImageExportController::showSequenceDialog);
-    connect(imageExport_, &ImageExportController::finished, this, [this](const QString& message) {
-        report(Severity::Info, message);
-        statusBar()->showMessage(message, 5000);
-    });
+    connect(imageExport_, &ImageExportController::finished, this, &MainWindow::announce);
     connect(imageExport_, &ImageExportController::failed, this,
             [this](const QString& message) { report(Severity::Error, message); });
     connect(imageExport_, &ImageExportController::cancelled, this,

@@ -75,6 +75,8 @@ public:
 
     // Writes a message to the log; errors also open (or extend) the error dialog.
     void report(views::LogPanel::Severity severity, const QString& message);
+    // A success worth seeing: into the log and, for a while, the status bar.
+    void announce(const QString& message);
 
 protected:
     void closeEvent(QCloseEvent* event) override;

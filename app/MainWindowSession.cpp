@@ -18,7 +18,6 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
-#include <QStatusBar>
 
 namespace coalesce::app {
 namespace {
@@ -68,10 +67,8 @@ void MainWindow::createSessionActions() {
 
     connect(sessions_, &SessionController::pathChanged, this, &MainWindow::syncWindowTitle);
     for (const auto signal : {&SessionController::saved, &SessionController::opened})
-        connect(sessions_, signal, this, [this](const QString&, const QString& message) {
-            report(Severity::Info, message);
-            statusBar()->showMessage(message, 5000);
-        });
+        connect(sessions_, signal, this,
+                [this](const QString&, const QString& message) { announce(message); });
     connect(sessions_, &SessionController::failed, this,
             [this](const QString& message) { report(Severity::Error, message); });
     connect(sessions_, &SessionController::note, this,

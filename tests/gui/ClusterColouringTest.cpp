@@ -7,11 +7,10 @@
 // cluster in the run, a clicked cluster ellipsoid selects and describes its cluster.
 // Set COALESCE_SCREENSHOT_DIR to keep images of the window (clusters-*.png).
 
-#include "algorithms/ClusterAnalysis.h"
-#include "algorithms/ClusterRunRequest.h"
 #include "app/MainWindow.h"
 #include "app/ParticleDescription.h"
 #include "model/Workbench.h"
+#include "tests/support/ComputedClusterRun.h"
 #include "tests/support/MainWindowHarness.h"
 #include "views/ClusterTableModel.h"
 #include "views/Colouring.h"
@@ -129,18 +128,10 @@ private Q_SLOTS:
         QVERIFY(showNewWindow());
         window().openFiles({kDemo});
         QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
-        const model::DataSet* dataSet = workbench_->currentDataSet();
-        QVERIFY(dataSet != nullptr);
-
-        model::ProgressToken progress;
-        const auto runs = algorithms::ClusterAnalysis::run(
-            dataSet->trajectory(), dataSet->types(),
-            {algorithms::ClusterRunRequest::parse("geometric:cutoff=1.5,name=tw")}, {}, progress);
-        QCOMPARE(runs.size(), 1u);
-        run_ = runs.front();
+        run_ = tests::addComputedRun(*workbench_, "geometric:cutoff=1.5,name=tw");
+        QVERIFY(run_ != nullptr);
         QVERIFY(run_->labels().clusterCount(kFrame) > 3);
-        runId_ = workbench_->addClusterRun(dataSet->id(), run_);
-        workbench_->setActiveClusterRun(runId_);
+        runId_ = workbench_->activeClusterRun();
         workbench_->setCurrentFrameIndex(kFrame);
         QVERIFY(waitForCurrentFrame());
         view().setShowBox(false); // its edges would cross the background samples

@@ -7,12 +7,11 @@
 // session is refused with its file and field, and changes nothing.
 // Set COALESCE_SCREENSHOT_DIR to keep images of the window (session-*.png).
 
-#include "algorithms/ClusterAnalysis.h"
-#include "algorithms/ClusterRunRequest.h"
 #include "app/MainWindow.h"
 #include "app/SessionAutosave.h"
 #include "app/SessionController.h"
 #include "model/Workbench.h"
+#include "tests/support/ComputedClusterRun.h"
 #include "tests/support/MainWindowHarness.h"
 #include "views/ParticleView.h"
 
@@ -92,15 +91,8 @@ private Q_SLOTS:
         QVERIFY(showNewWindow());
         window().openFiles({kDemo});
         QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
-        const model::DataSet* dataSet = workbench_->currentDataSet();
-        QVERIFY(dataSet != nullptr);
-        model::ProgressToken progress;
-        run_ = algorithms::ClusterAnalysis::run(
-                   dataSet->trajectory(), dataSet->types(),
-                   {algorithms::ClusterRunRequest::parse("geometric:cutoff=1.5,name=tw")}, {},
-                   progress)
-                   .front();
-        workbench_->setActiveClusterRun(workbench_->addClusterRun(dataSet->id(), run_));
+        run_ = tests::addComputedRun(*workbench_, "geometric:cutoff=1.5,name=tw");
+        QVERIFY(run_ != nullptr);
         workbench_->setCurrentFrameIndex(kFrame);
         QVERIFY(waitForCurrentFrame());
         sessionPath_ = QDir(temp_.path()).filePath("analysis.coalesce-session");
