@@ -8,6 +8,7 @@
 #include "algorithms/ClusterRunRequest.h"
 #include "model/data/Error.h"
 #include "tests/support/DevTrajectory.h"
+#include "tests/support/FileBytes.h"
 
 #include <QTemporaryDir>
 #include <bit>
@@ -29,14 +30,8 @@ using model::io::writeClusterRunFile;
 
 namespace {
 
-std::string readBytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void writeBytes(const std::string& path, const std::string& bytes) {
-    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
-}
+using tests::readFileBytes;
+using tests::writeFileBytes;
 
 // Changes one byte in place (rewriting whole files per case is slow: ext4 flushes a file that
 // was truncated and rewritten when it is closed).
@@ -262,9 +257,9 @@ TEST_F(ClusterRunFileTest, SmallRunRoundTripsBitForBitAndSharesIdsWhereTheSetRep
 }
 
 TEST_F(ClusterRunFileTest, EverySingleByteChangeOfASmallFileIsRefused) {
-    const std::string original = readBytes(writeSmall());
+    const std::string original = readFileBytes(writeSmall());
     const std::string damaged = pathOf("damaged");
-    writeBytes(damaged, original);
+    writeFileBytes(damaged, original);
     // One change per byte, off by one bit or by all bits: every byte lies under a CRC-32,
     // which catches any change of up to 32 consecutive bits, so these stand for all.
     for (std::size_t at = 0; at < original.size(); ++at) {
@@ -282,7 +277,7 @@ TEST_F(ClusterRunFileTest, EverySingleByteChangeOfASmallFileIsRefused) {
 TEST_F(ClusterRunFileTest, ByteChangesSpreadOverARealRunAreRefused) {
     const std::string path = pathOf("tw.coalesce-run");
     writeClusterRunFile(devRun(), model::io::stampOf(devPath(), devRun().frameCount()), path);
-    const std::string original = readBytes(path);
+    const std::string original = readFileBytes(path);
     ASSERT_GT(original.size(), 10'000u);
     std::vector<std::size_t> offsets;
     for (std::size_t at = 0; at < 64; ++at) // the fixed header and the JSON's start
@@ -310,11 +305,11 @@ TEST_F(ClusterRunFileTest, TruncationAtEveryLengthIsRefused) {
 }
 
 TEST_F(ClusterRunFileTest, NewerFormatVersionIsRefusedNamingBothVersions) {
-    std::string bytes = readBytes(writeSmall());
+    std::string bytes = readFileBytes(writeSmall());
     const std::uint32_t newer = model::io::kClusterRunFileVersion + 1;
     std::memcpy(bytes.data() + 8, &newer, sizeof newer);
     const std::string path = pathOf("newer");
-    writeBytes(path, bytes);
+    writeFileBytes(path, bytes);
     const std::optional<model::Error> error = refusalOf(path);
     ASSERT_TRUE(error);
     EXPECT_EQ(error->message(), "written by a newer Coalesce (format " + std::to_string(newer) +
@@ -324,11 +319,11 @@ TEST_F(ClusterRunFileTest, NewerFormatVersionIsRefusedNamingBothVersions) {
 }
 
 TEST_F(ClusterRunFileTest, OlderFormatVersionIsRefusedAskingForANewAnalysis) {
-    std::string bytes = readBytes(writeSmall());
+    std::string bytes = readFileBytes(writeSmall());
     const std::uint32_t older = model::io::kClusterRunFileVersion - 1;
     std::memcpy(bytes.data() + 8, &older, sizeof older);
     const std::string path = pathOf("older");
-    writeBytes(path, bytes);
+    writeFileBytes(path, bytes);
     const std::optional<model::Error> error = refusalOf(path);
     ASSERT_TRUE(error);
     EXPECT_EQ(error->message(), "was written by an earlier Coalesce (format " +
@@ -371,7 +366,7 @@ TEST(TrajectoryStamp, MismatchSaysWhatTheResultsWereComputedForAndWhatTheFileIsN
 
 TEST_F(ClusterRunFileTest, StampOfFollowsTheFileOnDisk) {
     const std::string path = pathOf("traj.dump");
-    writeBytes(path, "ITEM: TIMESTEP\n0\n");
+    writeFileBytes(path, "ITEM: TIMESTEP\n0\n");
     const TrajectoryStamp before = model::io::stampOf(path, 1);
     EXPECT_EQ(before.path, path);
     EXPECT_TRUE(std::filesystem::path(before.absolutePath).is_absolute());
@@ -399,7 +394,7 @@ TEST_F(ClusterRunFileTest, WritingIntoAMissingDirectoryFailsAndLeavesNoFile) {
 
 TEST_F(ClusterRunFileTest, AFailedWriteLeavesTheOldFileIntactAndNoTemporaryFile) {
     const std::string path = writeSmall();
-    const std::string old = readBytes(path);
+    const std::string old = readFileBytes(path);
     // Computed first: opening the trajectory writes cache files, which the limit would stop.
     const auto& bigRun = devRun();
     // The process may not grow any file past a few kilobytes: writing the real run over the
@@ -421,7 +416,7 @@ TEST_F(ClusterRunFileTest, AFailedWriteLeavesTheOldFileIntactAndNoTemporaryFile)
 
     ASSERT_TRUE(error) << "the write did not fail";
     EXPECT_EQ(error->context().file, path);
-    EXPECT_EQ(readBytes(path), old);
+    EXPECT_EQ(readFileBytes(path), old);
     expectSameRun(smallRun(), *readClusterRunFile(path).run);
     const auto entries =
         std::distance(std::filesystem::directory_iterator(dir_.path().toStdString()),

@@ -6,6 +6,7 @@
 #include "model/data/ProgressToken.h"
 #include "model/io/IndexedFrameSource.h"
 #include "model/io/TrajectoryFormat.h"
+#include "tests/support/FileBytes.h"
 
 #include <filesystem>
 #include <fstream>
@@ -50,13 +51,11 @@ private:
 };
 
 inline void writeFile(const std::string& path, const std::string& bytes) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    tests::writeFileBytes(path, bytes);
 }
 
 inline std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return tests::readFileBytes(path);
 }
 
 // A file indexed with one format, as the opener would do it (without caches).

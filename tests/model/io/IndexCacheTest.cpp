@@ -1,6 +1,7 @@
 #include "model/io/IndexCache.h"
 
 #include "model/data/Error.h"
+#include "tests/support/FileBytes.h"
 
 #include <QTemporaryDir>
 #include <chrono>
@@ -17,12 +18,11 @@ namespace fs = std::filesystem;
 constexpr std::string_view kFormat = "test-format";
 
 std::string readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    return coalesce::tests::readFileBytes(path);
 }
 
 void writeFile(const fs::path& path, const std::string& bytes) {
-    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+    coalesce::tests::writeFileBytes(path, bytes);
 }
 
 void appendFile(const fs::path& path, const std::string& bytes) {

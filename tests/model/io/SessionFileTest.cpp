@@ -5,13 +5,12 @@
 #include "model/io/SessionFile.h"
 
 #include "model/data/Error.h"
+#include "tests/support/FileBytes.h"
 
 #include <QTemporaryDir>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <gtest/gtest.h>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -23,14 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
-}
+using tests::readFileBytes;
+using tests::writeFileBytes;
 
 // Two data sets, one below the session's folder and one elsewhere, with runs, a selection and
 // a view that differs from every default.
@@ -111,9 +104,9 @@ protected:
     // The example written, with one field of its JSON changed by `edit`.
     std::string writtenWith(const std::function<void(nlohmann::json&)>& edit) {
         writeSessionFile(exampleSession(folder_), path_);
-        nlohmann::json root = nlohmann::json::parse(readText(path_));
+        nlohmann::json root = nlohmann::json::parse(readFileBytes(path_));
         edit(root);
-        writeText(path_, root.dump());
+        writeFileBytes(path_, root.dump());
         return path_;
     }
 
@@ -136,7 +129,7 @@ TEST_F(SessionFileTest, ASessionComesBackExactly) {
 
 TEST_F(SessionFileTest, PathsBelowTheSessionAreStoredRelativeToIt) {
     writeSessionFile(exampleSession(folder_), path_);
-    const nlohmann::json root = nlohmann::json::parse(readText(path_));
+    const nlohmann::json root = nlohmann::json::parse(readFileBytes(path_));
     EXPECT_EQ(root["format"], "Coalesce session");
     EXPECT_EQ(root["version"], 1);
     EXPECT_EQ(root["dataSets"][0]["path"], "data/traj.dump.gz");
@@ -149,16 +142,16 @@ TEST_F(SessionFileTest, PathsBelowTheSessionAreStoredRelativeToIt) {
 TEST_F(SessionFileTest, AMovedSessionFindsItsDataBesideItOrWhereItWas) {
     // The folder with session and data moved: the relative path leads to the data.
     writeSessionFile(exampleSession("/old/place"), path_);
-    nlohmann::json root = nlohmann::json::parse(readText(path_));
+    nlohmann::json root = nlohmann::json::parse(readFileBytes(path_));
     root["dataSets"][0]["path"] = "data/traj.dump.gz";
-    writeText(path_, root.dump());
+    writeFileBytes(path_, root.dump());
     fs::create_directories(folder_ + "/data");
-    writeText(folder_ + "/data/traj.dump.gz", "x");
+    writeFileBytes(folder_ + "/data/traj.dump.gz", "x");
     EXPECT_EQ(readSessionFile(path_).dataSets[0].trajectory.path, folder_ + "/data/traj.dump.gz");
     // The session moved alone: the data is still at its absolute path.
     root["dataSets"][0]["path"] = "missing/traj.dump.gz";
     root["dataSets"][0]["absolutePath"] = folder_ + "/data/traj.dump.gz";
-    writeText(path_, root.dump());
+    writeFileBytes(path_, root.dump());
     EXPECT_EQ(readSessionFile(path_).dataSets[0].trajectory.path, folder_ + "/data/traj.dump.gz");
 }
 
@@ -172,12 +165,12 @@ TEST_F(SessionFileTest, ANewerVersionIsRefusedAndSaysSo) {
 }
 
 TEST_F(SessionFileTest, TextThatIsNotJsonIsRefusedAtItsByte) {
-    writeText(path_, "{\"format\": \"Coalesce session\", \"version\": 1,, }");
+    writeFileBytes(path_, "{\"format\": \"Coalesce session\", \"version\": 1,, }");
     const auto error = refusalOf(path_);
     ASSERT_TRUE(error);
     EXPECT_EQ(error->context().file, path_);
     EXPECT_GT(error->context().byteOffset, 40);
-    writeText(path_, "");
+    writeFileBytes(path_, "");
     EXPECT_TRUE(refusalOf(path_));
     EXPECT_TRUE(refusalOf(folder_ + "/no-such.coalesce-session"));
 }
@@ -218,12 +211,12 @@ TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
 
 TEST_F(SessionFileTest, AFailedWriteThrowsAndLeavesNoTemporaryFile) {
     writeSessionFile(exampleSession(folder_), path_);
-    const std::string before = readText(path_);
+    const std::string before = readFileBytes(path_);
     // A folder of that name stands where the temporary file's rename would go.
     const std::string blocked = folder_ + "/blocked.coalesce-session";
     fs::create_directory(blocked);
     EXPECT_THROW(writeSessionFile(SessionDocument{}, blocked), model::Error);
-    EXPECT_EQ(readText(path_), before);
+    EXPECT_EQ(readFileBytes(path_), before);
     for (const auto& entry : fs::directory_iterator(folder_))
         EXPECT_TRUE(entry.path() == path_ || entry.path() == blocked) << entry.path();
 }
