@@ -232,7 +232,8 @@ void AnalysisResultsController::onOpenEnded(const QString& path, const QString& 
             ++it;
 }
 
-void AnalysisResultsController::save(model::ClusterRunId runId, const QString& path) {
+void AnalysisResultsController::save(model::ClusterRunId runId, const QString& path,
+                                     Report report) {
     const std::shared_ptr<const model::ClusterRun> run = workbench_.clusterRun(runId);
     if (run == nullptr) {
         Q_EMIT failed(tr("No cluster run is active: there is nothing to save."));
@@ -253,8 +254,9 @@ void AnalysisResultsController::save(model::ClusterRunId runId, const QString& p
             model::io::writeClusterRunFile(*run, stamp, native);
             return std::filesystem::file_size(native);
         },
-        [this, path, what](std::uintmax_t bytes) {
-            Q_EMIT saved(path, tr("Saved %1 to %2 (%3 bytes)").arg(what, path).arg(bytes));
+        [this, path, what, report](std::uintmax_t bytes) {
+            if (report == Report::All)
+                Q_EMIT saved(path, tr("Saved %1 to %2 (%3 bytes)").arg(what, path).arg(bytes));
         },
         [this](const QString& message) { Q_EMIT failed(message); });
 }

@@ -36,8 +36,10 @@ public:
     // Starts one reading job per file; each run then goes where the class comment says.
     void open(const QStringList& paths);
     // Writes `run` with the stamp its trajectory had when opened (the state the run was
-    // computed on) to `path`, atomically, as a job.
-    void save(model::ClusterRunId run, const QString& path);
+    // computed on) to `path`, atomically, as a job; saved() follows unless only failures are
+    // to be reported (the autosave's copies).
+    enum class Report { All, Failures };
+    void save(model::ClusterRunId run, const QString& path, Report report = Report::All);
 
     // The trajectory's state the data set's runs were computed on (when it was opened here,
     // else as it is now); throws Error when the file cannot be inspected.

@@ -97,7 +97,11 @@ void SessionController::save(const QString& path, SaveMode mode) {
         session = capture(path);
         writeSessionFile(session, toNativePath(path));
     } catch (const model::Error& error) {
-        Q_EMIT failed(toQt(error.what()));
+        // The autosave tries again after the next change; a dialog each time would nag.
+        if (mode == SaveMode::Copy)
+            Q_EMIT note(tr("The session could not be autosaved: %1").arg(toQt(error.what())));
+        else
+            Q_EMIT failed(toQt(error.what()));
         return;
     }
     // Runs are immutable: results written once for this session file stay valid.
@@ -110,7 +114,9 @@ void SessionController::save(const QString& path, SaveMode mode) {
             if (writtenResults_.contains(ids[position], file) && QFileInfo::exists(file))
                 continue;
             QDir().mkpath(QFileInfo(file).absolutePath());
-            results_.save(ids[position], file);
+            results_.save(ids[position], file,
+                          mode == SaveMode::Copy ? AnalysisResultsController::Report::Failures
+                                                 : AnalysisResultsController::Report::All);
             writtenResults_.insert(ids[position], file);
         }
     }

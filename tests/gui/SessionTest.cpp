@@ -170,7 +170,7 @@ private Q_SLOTS:
         QVERIFY(copy.view.camera == camera_);
         // A copy: the session file stays the one File ▸ Save writes, and nothing is logged.
         QCOMPARE(window().sessions().path(), sessionPath_);
-        QVERIFY(logged(Severity::Info, autosave.path()).isEmpty());
+        QVERIFY(logged(Severity::Info, QFileInfo(autosave.path()).completeBaseName()).isEmpty());
         // Nothing changed since: no new copy.
         QFile::remove(autosave.path());
         autosave.saveIfChanged();
