@@ -100,6 +100,20 @@ std::optional<double> arrowEntry(const glm::dvec3& o, const glm::dvec3& d, doubl
     return nearest;
 }
 
+// The glyph nearest along the ray that shows there: `entryOf(glyph)` gives the distance at
+// which the ray enters it, if it does.
+template <class Glyph, class EntryOf>
+std::optional<RayHit> nearestShown(std::span<const Glyph> glyphs, const PickRay& ray,
+                                   EntryOf entryOf) {
+    std::optional<RayHit> best;
+    for (std::size_t i = 0; i < glyphs.size(); ++i) {
+        const std::optional<double> entry = entryOf(glyphs[i]);
+        if (entry && (!best || *entry < best->distance) && ray.shows(*entry))
+            best = RayHit{i, *entry};
+    }
+    return best;
+}
+
 } // namespace
 
 bool isDrawnSphere(const glm::vec4& sphere) {
@@ -110,11 +124,9 @@ bool isDrawnSphere(const glm::vec4& sphere) {
 std::optional<RayHit> firstSphereHit(std::span<const glm::vec4> spheres, const glm::dvec3& offset,
                                      const Camera& camera, double xPixel, double yPixel) {
     const PickRay ray(camera, offset, xPixel, yPixel);
-    std::optional<RayHit> best;
-    for (std::size_t i = 0; i < spheres.size(); ++i) {
-        const glm::vec4& s = spheres[i];
+    return nearestShown(spheres, ray, [&ray](const glm::vec4& s) -> std::optional<double> {
         if (!isDrawnSphere(s))
-            continue;
+            return std::nullopt;
         // As the shader: the centre's perpendicular offset from the ray, not b² − c.
         const glm::dvec3 toCentre = glm::dvec3(s) - ray.origin;
         const double along = glm::dot(toCentre, ray.direction);
@@ -122,50 +134,40 @@ std::optional<RayHit> firstSphereHit(std::span<const glm::vec4> spheres, const g
         const double radius = s.w;
         const double h = radius * radius - glm::dot(perpendicular, perpendicular);
         if (h < 0.0)
-            continue;
-        const double entry = along - std::sqrt(h);
-        if ((best && entry >= best->distance) || !ray.shows(entry))
-            continue;
-        best = RayHit{i, entry};
-    }
-    return best;
+            return std::nullopt;
+        return along - std::sqrt(h);
+    });
 }
 
 std::optional<RayHit> firstEllipsoidHit(std::span<const render::Ellipsoid> ellipsoids,
                                         const glm::dvec3& offset, const Camera& camera,
                                         double xPixel, double yPixel) {
     const PickRay ray(camera, offset, xPixel, yPixel);
-    std::optional<RayHit> best;
-    for (std::size_t i = 0; i < ellipsoids.size(); ++i) {
-        const render::Ellipsoid& e = ellipsoids[i];
-        if (!drawn(e))
-            continue;
-        const glm::dvec3 radii(e.radii), centre(e.centre);
-        // Into the body frame scaled to the unit sphere, where the ray meets |o + t d| = 1.
-        const glm::dquat toBody = glm::conjugate(glm::normalize(glm::dquat(e.orientation)));
-        const glm::dvec3 o = (toBody * (ray.origin - centre)) / radii;
-        const glm::dvec3 d = (toBody * ray.direction) / radii;
-        const double dd = glm::dot(d, d);
-        const double closest = -glm::dot(o, d) / dd;
-        const glm::dvec3 perpendicular = o + closest * d;
-        const double h = 1.0 - glm::dot(perpendicular, perpendicular);
-        if (h < 0.0)
-            continue;
-        // With the eye inside, the entry lies behind it and, as in the shader, nothing shows.
-        const double entry = closest - std::sqrt(h / dd);
-        if ((best && entry >= best->distance) || !ray.shows(entry))
-            continue;
-        best = RayHit{i, entry};
-    }
-    return best;
+    return nearestShown(
+        ellipsoids, ray, [&ray](const render::Ellipsoid& e) -> std::optional<double> {
+            if (!drawn(e))
+                return std::nullopt;
+            const glm::dvec3 radii(e.radii), centre(e.centre);
+            // Into the body frame scaled to the unit sphere, where the ray meets |o + t d| = 1.
+            const glm::dquat toBody = glm::conjugate(glm::normalize(glm::dquat(e.orientation)));
+            const glm::dvec3 o = (toBody * (ray.origin - centre)) / radii;
+            const glm::dvec3 d = (toBody * ray.direction) / radii;
+            const double dd = glm::dot(d, d);
+            const double closest = -glm::dot(o, d) / dd;
+            const glm::dvec3 perpendicular = o + closest * d;
+            const double h = 1.0 - glm::dot(perpendicular, perpendicular);
+            if (h < 0.0)
+                return std::nullopt;
+            // With the eye inside, the entry lies behind it and, as in the shader, nothing
+            // shows.
+            return closest - std::sqrt(h / dd);
+        });
 }
 
 std::optional<RayHit> firstArrowHit(std::span<const render::Arrow> arrows, const glm::dvec3& offset,
                                     const Camera& camera, double xPixel, double yPixel) {
     const PickRay ray(camera, offset, xPixel, yPixel);
-    std::optional<RayHit> best;
-    for (std::size_t i = 0; i < arrows.size(); ++i) {
-        const render::Arrow& a = arrows[i];
+    return nearestShown(arrows, ray, [&ray](const render::Arrow& a) -> std::optional<double> {
         const glm::dvec3 base(a.base), axis = glm::dvec3(a.tip) - base;
         const double length = glm::length(axis);
         // As arrow.vert: negative radii count as 0, the head is at most the whole arrow.
@@ -174,7 +176,7 @@ std::optional<RayHit> firstArrowHit(std::span<const render::Arrow> arrows, const
         const double headLength = std::clamp(double(a.headLength), 0.0, length);
         if (!(length > 0.0 && std::isfinite(length) && std::max(shaftRadius, headRadius) > 0.0 &&
               std::isfinite(shaftRadius + headRadius + headLength)))
-            continue;
+            return std::nullopt;
         // The arrow's frame: z along the axis, x and y across it.
         const glm::dvec3 z = axis / length;
         const glm::dvec3 helper = std::abs(z.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
@@ -183,13 +185,8 @@ std::optional<RayHit> firstArrowHit(std::span<const render::Arrow> arrows, const
         const glm::dvec3 o(glm::dot(relative, x), glm::dot(relative, y), glm::dot(relative, z));
         const glm::dvec3 d(glm::dot(ray.direction, x), glm::dot(ray.direction, y),
                            glm::dot(ray.direction, z));
-        const std::optional<double> entry =
-            arrowEntry(o, d, length, shaftRadius, headRadius, headLength);
-        if (!entry || (best && *entry >= best->distance) || !ray.shows(*entry))
-            continue;
-        best = RayHit{i, *entry};
-    }
-    return best;
+        return arrowEntry(o, d, length, shaftRadius, headRadius, headLength);
+    });
 }
 
 std::vector<std::size_t> spheresCentredIn(std::span<const glm::vec4> spheres,

@@ -170,10 +170,10 @@ std::vector<std::size_t> ParticleView::particlesCentredIn(const QRectF& rectangl
     std::vector<glm::vec4> centres;
     for (const render::Ellipsoid& e : ellipsoids)
         centres.emplace_back(e.centre, 1.0f);
-    for (const std::size_t e : spheresCentredIn(centres, dataOffset_, camera_, low, high)) {
-        const std::vector<std::size_t> members = clusterGlyphs_.members(e);
-        inside.insert(inside.end(), members.begin(), members.end());
-    }
+    const std::vector<std::size_t> members =
+        clusterGlyphs_.members(spheresCentredIn(centres, dataOffset_, camera_, low, high));
+    // Members are not drawn, so no index is in both.
+    inside.insert(inside.end(), members.begin(), members.end());
     std::sort(inside.begin(), inside.end());
     return inside;
 }

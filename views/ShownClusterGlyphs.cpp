@@ -30,12 +30,22 @@ ShownClusterGlyphs::ShownClusterGlyphs(ClusterGlyphs glyphs,
 }
 
 std::vector<std::size_t> ShownClusterGlyphs::members(std::size_t ellipsoid) const {
+    return members(std::span(&ellipsoid, 1));
+}
+
+std::vector<std::size_t>
+ShownClusterGlyphs::members(std::span<const std::size_t> ellipsoids) const {
+    std::vector<bool> wanted(size(), false);
+    std::size_t count = 0;
+    for (const std::size_t e : ellipsoids)
+        if (e < size() && !wanted[e]) {
+            wanted[e] = true;
+            count += sizes_[e];
+        }
     std::vector<std::size_t> out;
-    if (ellipsoid >= size())
-        return out;
-    out.reserve(sizes_[ellipsoid]);
-    for (std::size_t i = 0; i < ellipsoidOfParticle_.size(); ++i)
-        if (ellipsoidOfParticle_[i] == ellipsoid)
+    out.reserve(count);
+    for (std::size_t i = 0; i < ellipsoidOfParticle_.size() && out.size() < count; ++i)
+        if (isMember(i) && wanted[ellipsoidOfParticle_[i]])
             out.push_back(i);
     return out;
 }

@@ -26,6 +26,9 @@ public:
     std::uint32_t cluster(std::size_t ellipsoid) const { return glyphs_.clusters.at(ellipsoid); }
     // Ascending; empty for an index out of range.
     std::vector<std::size_t> members(std::size_t ellipsoid) const;
+    // The members of all these ellipsoids, ascending, in one pass over the particles;
+    // indices out of range count for nothing.
+    std::vector<std::size_t> members(std::span<const std::size_t> ellipsoids) const;
     // Whether the particle is one an ellipsoid stands for (and so not drawn itself).
     bool isMember(std::size_t particle) const;
 

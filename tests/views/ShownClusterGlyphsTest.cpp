@@ -30,6 +30,8 @@ TEST(ShownClusterGlyphsTest, AnEllipsoidsMembersAreTheParticlesOfItsCategory) {
     EXPECT_EQ(glyphs.members(0), (Indices{0, 2, 5}));
     EXPECT_EQ(glyphs.members(1), (Indices{1, 3, 4, 6}));
     EXPECT_TRUE(glyphs.members(2).empty());
+    EXPECT_EQ(glyphs.members(Indices{1, 0, 1, 7}), (Indices{0, 1, 2, 3, 4, 5, 6}));
+    EXPECT_EQ(glyphs.members(Indices{1}), glyphs.members(1));
     EXPECT_TRUE(glyphs.isMember(6));
     EXPECT_FALSE(glyphs.isMember(7));
     EXPECT_FALSE(glyphs.isMember(8));
