@@ -6,6 +6,7 @@
 #include "app/MainWindow.h"
 #include "app/SessionAutosave.h"
 #include "app/SessionController.h"
+#include "app/SlabDialog.h"
 #include "views/ColourMap.h"
 #include "views/ParticleView.h"
 
@@ -171,11 +172,29 @@ model::io::SessionView MainWindow::captureSessionView() const {
             view.vapour = name;
     for (const auto& [name, action] : viewSwitches())
         view.switches[name] = action->isChecked();
+    view.occlusionResolution = view_->ambientOcclusion().resolution;
+    view.occlusionStrength = view_->ambientOcclusion().strength;
+    view.antiAliasing = std::string(views::nameOf(view_->antiAliasing()));
+    const views::ParticleView::Slab& slab = view_->slab();
+    view.slab = {slab.enabled, slab.axis, slab.from, slab.to};
     return view;
 }
 
 void MainWindow::applySessionView(const model::io::SessionView& view) {
     view_->setCameraState(view.camera);
+    // The settings before the switches: the ambient occlusion switch keeps them.
+    views::render::AmbientOcclusionSettings occlusion = view_->ambientOcclusion();
+    occlusion.resolution = view.occlusionResolution;
+    occlusion.strength = view.occlusionStrength;
+    view_->setAmbientOcclusion(occlusion);
+    if (const auto mode = views::antiAliasingNamed(view.antiAliasing))
+        view_->setAntiAliasing(*mode);
+    view_->setSlab({view.slab.enabled, view.slab.axis, view.slab.from, view.slab.to});
+    if (slabDialog_) {
+        // It holds the slab it was opened with: made anew from the view's next time.
+        slabDialog_->deleteLater();
+        slabDialog_ = nullptr;
+    }
     for (const auto& [name, action] : viewSwitches())
         if (const auto it = view.switches.find(name); it != view.switches.end())
             action->setChecked(it->second); // toggled() tells the view

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <tuple>
 #include <utility>
 
@@ -55,7 +56,8 @@ constexpr const char* kUsage =
     "  --colour-by; a cluster or track colouring takes the active run from its results file,\n"
     "  or computes it again when that is missing or stale) and the view switches (box,\n"
     "  legend, cluster ellipsoids, culling; --ao, --depth-cueing, --image-space-normals and\n"
-    "  --velocity-arrows add to the session's).\n"
+    "  --velocity-arrows add to the session's; its slab, anti-aliasing and ambient occlusion\n"
+    "  settings apply unless given here).\n"
     "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's EGL.\n";
 
 // Tiled rendering makes any size possible; this keeps one image within a few GiB.
@@ -92,12 +94,8 @@ model::Error usageError(const std::string& message, const std::string& field = {
 }
 
 views::AntiAliasing parseAntiAliasing(const std::string& option, const std::string& value) {
-    using views::AntiAliasing;
-    for (const auto& [name, mode] :
-         {std::pair{"msaa", AntiAliasing::Msaa}, std::pair{"fxaa", AntiAliasing::Fxaa},
-          std::pair{"none", AntiAliasing::None}})
-        if (value == name)
-            return mode;
+    if (const auto mode = views::antiAliasingNamed(value))
+        return *mode;
     throw usageError(option + " expects msaa, fxaa or none", option, value);
 }
 
@@ -120,8 +118,30 @@ FrameRange parseFrameRange(const std::string& option, const std::string& value) 
     return range;
 }
 
+// The session's settings where the command line gave none; its switches add to the command
+// line's.
+void takeSessionSettings(RenderOptions& options, const std::set<std::string>& given) {
+    namespace name = model::io::session_switch;
+    const model::io::SessionView& view = options.session->view;
+    options.trajectory = options.session->dataSet.trajectory.path;
+    if (!options.frame && !options.frames)
+        options.frame = options.session->dataSet.frame;
+    if (!given.contains("--ao-resolution"))
+        options.ambientOcclusion.resolution = view.occlusionResolution;
+    if (!given.contains("--ao-strength"))
+        options.ambientOcclusion.strength = view.occlusionStrength;
+    if (!given.contains("--anti-aliasing"))
+        options.antiAliasing =
+            views::antiAliasingNamed(view.antiAliasing).value_or(options.antiAliasing);
+    options.ambientOcclusion.enabled |= view.switchOr(name::kAmbientOcclusion, false);
+    options.depthCueing |= view.switchOr(name::kDepthCueing, false);
+    options.imageSpaceNormals |= view.switchOr(name::kImageSpaceNormals, false);
+    options.velocityArrows |= view.switchOr(name::kVelocityArrows, false);
+}
+
 RenderOptions parseOptions(const std::vector<std::string>& arguments) {
     RenderOptions options;
+    std::set<std::string> given; // the options with a value
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& a = arguments[i];
         if (a == "--ao") {
@@ -153,6 +173,7 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
         if (i + 1 >= arguments.size())
             throw usageError("option " + a + " needs a value\n\n" + kUsage);
         const std::string& v = arguments[++i];
+        given.insert(a);
         if (a == "--frame") {
             std::size_t frame = 0;
             if (!parseNumber(v, frame))
@@ -192,9 +213,7 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
     }
     if (options.trajectory.ends_with(".coalesce-session")) {
         options.session = readRenderedSession(options.trajectory);
-        options.trajectory = options.session->dataSet.trajectory.path;
-        if (!options.frame && !options.frames)
-            options.frame = options.session->dataSet.frame;
+        takeSessionSettings(options, given);
     }
     if (options.trajectory.empty() || (!options.frame && !options.frames) || options.width == 0 ||
         options.out.empty())
@@ -239,9 +258,8 @@ views::Colouring sessionColouring(const RenderedSession& session, const model::P
     return colouring;
 }
 
-// The session's camera and view switches; the command line's switches add to them.
-void applySessionView(views::ParticleView& view, const model::io::SessionView& session,
-                      const RenderOptions& options) {
+// The session's camera, slab and the view switches the command line has none for.
+void applySessionView(views::ParticleView& view, const model::io::SessionView& session) {
     namespace name = model::io::session_switch;
     view.setCameraState(session.camera);
     view.setShowBox(session.switchOr(name::kShowBox, view.showBox()));
@@ -250,14 +268,8 @@ void applySessionView(views::ParticleView& view, const model::io::SessionView& s
     view.setShowClusterEllipsoids(
         session.switchOr(name::kClusterEllipsoids, view.showClusterEllipsoids()));
     view.setOcclusionCulling(session.switchOr(name::kOcclusionCulling, view.occlusionCulling()));
-    views::render::AmbientOcclusionSettings occlusion = options.ambientOcclusion;
-    occlusion.enabled = occlusion.enabled || session.switchOr(name::kAmbientOcclusion, false);
-    view.setAmbientOcclusion(occlusion);
-    view.setDepthCueing(options.depthCueing || session.switchOr(name::kDepthCueing, false));
-    view.setImageSpaceNormals(options.imageSpaceNormals ||
-                              session.switchOr(name::kImageSpaceNormals, false));
-    view.setShowVelocityArrows(options.velocityArrows ||
-                               session.switchOr(name::kVelocityArrows, false));
+    const model::io::SessionSlab& slab = session.slab;
+    view.setSlab({slab.enabled, slab.axis, slab.from, slab.to});
 }
 
 void checkFrameIndex(const model::Trajectory& trajectory, std::size_t frame,
@@ -287,7 +299,7 @@ public:
         view_.setImageSpaceNormals(options.imageSpaceNormals);
         view_.setShowVelocityArrows(options.velocityArrows);
         if (options.session)
-            applySessionView(view_, options.session->view, options); // before a fit
+            applySessionView(view_, options.session->view); // before a fit
         view_.setClusterRun(run);
         view_.setFrame(first);
         if (!options.colourBy.empty())

@@ -69,6 +69,7 @@ model::io::SessionDocument SessionController::capture(const QString& path) {
         model::io::SessionDataSet d;
         d.trajectory = results_.stampOf(id);
         d.frame = workbench_.frameIndexOf(id);
+        d.types = dataSets[index]->types().all();
         const std::vector<model::ClusterRunId> runs = workbench_.clusterRuns(id);
         for (std::size_t position = 0; position < runs.size(); ++position) {
             const auto run = workbench_.clusterRun(runs[position]);
@@ -203,6 +204,10 @@ void SessionController::onDataSetOpened(const QString& path, model::DataSetId id
     openedDataSets_[arriving.index] = id;
     workbench_.setCurrentDataSet(id);
     workbench_.setCurrentFrameIndex(arriving.dataSet.frame);
+    // Types first seen in a later frame are not in the table yet and keep their defaults.
+    for (const model::ParticleType& type : arriving.dataSet.types)
+        if (const auto index = workbench_.dataSet(id)->types().find(type.name))
+            workbench_.setParticleType(id, *index, type);
     if (pendingSelection_ && pendingSelection_->dataSet == arriving.index) {
         workbench_.setSelection(model::Selection::ofParticles(id, pendingSelection_->particleIds,
                                                               pendingSelection_->origin));

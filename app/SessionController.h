@@ -8,10 +8,10 @@
 // damaged is not lost: the session names its spec.
 //
 // Opening adds to what is open: the session's trajectories open as background jobs (one open
-// already is reused), each returns to its frame, its runs come back from their results files
-// or, where a file is missing or the trajectory changed since, are computed again from their
-// specs; then the session's active run, selection and current data set are restored as their
-// data sets arrive. The window's part (camera, colouring, view switches, dock layout) goes
+// already is reused), each returns to its frame and type table, its runs come back from their
+// results files or, where a file is missing or the trajectory changed since, are computed again
+// from their specs; then the session's active run, selection and current data set are restored as
+// their data sets arrive. The window's part (camera, colouring, view switches, dock layout) goes
 // through WindowState at once. GUI thread only; everything passed in must outlive it.
 
 #include "app/AnalysisResultsController.h"

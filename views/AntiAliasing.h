@@ -2,6 +2,9 @@
 // How the 3D view smooths the staircase along glyph silhouettes and lines, on screen and in
 // exported images alike.
 
+#include <optional>
+#include <string_view>
+
 namespace coalesce::views {
 
 enum class AntiAliasing {
@@ -14,5 +17,16 @@ enum class AntiAliasing {
     // One sample per pixel as drawn: hard edges.
     None,
 };
+
+// "msaa", "fxaa", "none": the command line's and the session file's names.
+constexpr std::string_view nameOf(AntiAliasing mode) {
+    return mode == AntiAliasing::Msaa ? "msaa" : mode == AntiAliasing::Fxaa ? "fxaa" : "none";
+}
+constexpr std::optional<AntiAliasing> antiAliasingNamed(std::string_view name) {
+    for (const AntiAliasing mode : {AntiAliasing::Msaa, AntiAliasing::Fxaa, AntiAliasing::None})
+        if (nameOf(mode) == name)
+            return mode;
+    return std::nullopt;
+}
 
 } // namespace coalesce::views

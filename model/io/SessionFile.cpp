@@ -56,12 +56,19 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
             runs.push_back({{"spec", r.spec},
                             {"observables", r.observables},
                             {"results", storedPath(r.resultsFile, folder)}});
+        json types = json::array();
+        for (const ParticleType& t : d.types)
+            types.push_back({{"name", t.name},
+                             {"radius", t.radius},
+                             {"colour", {t.colour.r, t.colour.g, t.colour.b}},
+                             {"mass", t.mass}});
         dataSets.push_back({{"path", storedPath(d.trajectory.path, folder)},
                             {"absolutePath", d.trajectory.absolutePath},
                             {"bytes", d.trajectory.bytes},
                             {"modificationTimeNs", d.trajectory.modificationTimeNs},
                             {"frames", d.trajectory.frameCount},
                             {"frame", d.frame},
+                            {"types", types},
                             {"runs", runs},
                             {"activeRun", d.activeRun}});
     }
@@ -85,7 +92,15 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
           {"colourBy", v.colourBy},
           {"colourMap", v.colourMap},
           {"vapour", v.vapour},
-          {"switches", v.switches}}},
+          {"switches", v.switches},
+          {"ambientOcclusion",
+           {{"resolution", v.occlusionResolution}, {"strength", v.occlusionStrength}}},
+          {"antiAliasing", v.antiAliasing},
+          {"slab",
+           {{"enabled", v.slab.enabled},
+            {"axis", v.slab.axis},
+            {"from", v.slab.from},
+            {"to", v.slab.to}}}}},
         {"windowLayout", session.windowLayout}};
 }
 
@@ -200,6 +215,26 @@ CameraState readCamera(const FieldReader& r) {
     return c;
 }
 
+ParticleType readType(const FieldReader& r) {
+    ParticleType t;
+    t.name = r.string("name");
+    t.radius = r.number("radius");
+    t.mass = r.number("mass");
+    if (t.name.empty())
+        r.fail(r.field("name"), "is empty");
+    if (t.radius <= 0.0)
+        r.fail(r.field("radius"), "is not positive");
+    if (t.mass <= 0.0)
+        r.fail(r.field("mass"), "is not positive");
+    const json& colour = r.array("colour");
+    if (colour.size() != 3 || !std::all_of(colour.begin(), colour.end(), [](const json& c) {
+            return c.is_number() && c.get<double>() >= 0.0 && c.get<double>() <= 1.0;
+        }))
+        r.fail(r.field("colour"), "is not three numbers from 0 to 1");
+    t.colour = {colour[0].get<float>(), colour[1].get<float>(), colour[2].get<float>()};
+    return t;
+}
+
 SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
     SessionDataSet d;
     const std::string stored = resolvedPath(r.string("path"), folder);
@@ -225,6 +260,9 @@ SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
             run.fail(run.field("spec"), "is empty");
     }
     d.activeRun = r.string("activeRun");
+    if (r.has("types"))
+        for (std::size_t i = 0; i < r.array("types").size(); ++i)
+            d.types.push_back(readType(r.element("types", i)));
     return d;
 }
 
@@ -264,6 +302,32 @@ SessionView readView(const FieldReader& r) {
     const FieldReader switches = r.object("switches");
     for (const auto& [name, value] : r.member("switches").items())
         v.switches[name] = switches.boolean(name);
+    if (r.has("ambientOcclusion")) {
+        const FieldReader occlusion = r.object("ambientOcclusion");
+        v.occlusionResolution = static_cast<int>(occlusion.integer("resolution"));
+        v.occlusionStrength = occlusion.number("strength");
+        if (v.occlusionResolution < 4 || v.occlusionResolution > 256)
+            occlusion.fail(occlusion.field("resolution"), "is not 4 to 256 cells");
+        if (v.occlusionStrength < 0.0 || v.occlusionStrength > 10.0)
+            occlusion.fail(occlusion.field("strength"), "is not from 0 to 10");
+    }
+    if (r.has("antiAliasing")) {
+        v.antiAliasing = r.string("antiAliasing");
+        if (v.antiAliasing != "msaa" && v.antiAliasing != "fxaa" && v.antiAliasing != "none")
+            r.fail(r.field("antiAliasing"), "is '" + v.antiAliasing + "', not msaa, fxaa or none");
+    }
+    if (r.has("slab")) {
+        const FieldReader slab = r.object("slab");
+        v.slab.enabled = slab.boolean("enabled");
+        const std::int64_t axis = slab.integer("axis");
+        if (axis < 0 || axis > 2)
+            slab.fail(slab.field("axis"), "is not 0, 1 or 2 (x, y, z)");
+        v.slab.axis = static_cast<int>(axis);
+        v.slab.from = slab.number("from");
+        v.slab.to = slab.number("to");
+        if (!(v.slab.from >= 0.0 && v.slab.from <= v.slab.to && v.slab.to <= 1.0))
+            slab.fail(slab.field("to"), "and from are not fractions with from ≤ to");
+    }
     return v;
 }
 

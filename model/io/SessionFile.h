@@ -15,6 +15,7 @@
 //   {"format": "Coalesce session", "version": 1,
 //    "dataSets": [{"path", "absolutePath", "bytes", "modificationTimeNs", "frames",
 //                  "frame": current frame index,
+//                  "types": [{"name", "radius", "colour": [r, g, b] in 0..1, "mass"}],
 //                  "runs": [{"spec": "kind:parameters,name=NAME", "observables":
 //                            "key=value,..." (empty: defaults), "results": path or ""}],
 //                  "activeRun": run name or ""}],
@@ -26,12 +27,17 @@
 //             "colourBy": the colour menu's label ("type", "vx", "track (RUN TITLE)", ...),
 //             "colourMap": map name,
 //             "vapour": "show" | "dim" | "hide",
-//             "switches": {"name": true | false, ...}},
+//             "switches": {"name": true | false, ...},
+//             "ambientOcclusion": {"resolution": 4..256, "strength": 0..10},
+//             "antiAliasing": "msaa" | "fxaa" | "none",
+//             "slab": {"enabled", "axis": 0 | 1 | 2, "from", "to": fractions, from ≤ to}},
 //    "windowLayout": base64 of the window's dock layout, or ""}
-// Unknown fields are ignored, so later versions may add some without a version change.
+// Unknown fields are ignored, so later versions may add some without a version change;
+// "types", "ambientOcclusion", "antiAliasing" and "slab" may be missing (defaults then).
 
 #include "model/CameraState.h"
 #include "model/Selection.h"
+#include "model/data/ParticleTypes.h"
 #include "model/io/ClusterRunFile.h"
 
 #include <cstdint>
@@ -53,6 +59,7 @@ struct SessionRun {
 struct SessionDataSet {
     TrajectoryStamp trajectory; // paths absolute in memory
     std::size_t frame = 0;
+    std::vector<ParticleType> types; // the data set's type table, as the user edited it
     std::vector<SessionRun> runs;
     std::string activeRun; // the name of the run the views show; empty: none
 };
@@ -79,12 +86,22 @@ inline constexpr const char* kVelocityArrows = "velocityArrows";
 inline constexpr const char* kStatistics = "statistics";
 } // namespace session_switch
 
+struct SessionSlab {
+    bool enabled = false;
+    int axis = 2; // 0 x, 1 y, 2 z
+    double from = 0.0, to = 1.0;
+};
+
 struct SessionView {
     CameraState camera;
     std::string colourBy; // Colouring::label(); empty: the window's own
     std::string colourMap = "viridis";
     std::string vapour = "show";
     std::map<std::string, bool> switches; // the View menu's on/off settings by name
+    int occlusionResolution = 64;         // cells along the data's longest axis
+    double occlusionStrength = 1.0;
+    std::string antiAliasing = "msaa";
+    SessionSlab slab;
 
     // The switch's value, `otherwise` when the session does not have it.
     bool switchOr(const std::string& name, bool otherwise) const {

@@ -1,5 +1,6 @@
 // Sessions in the real main window, headless (xvfb-run, Mesa llvmpipe): the demo trajectory
-// with a cluster run, a frame, a selection, a colouring, ellipsoids and a camera, saved and
+// with a cluster run, a frame, a selection, a colouring, ellipsoids, an edited type, a slab,
+// anti-aliasing and ambient occlusion settings and a camera, saved and
 // opened in a fresh Workbench and window, comes back exactly, the run from its results file
 // (and results of runs removed since an earlier save are deleted);
 // a deleted results file is computed again from the spec; the autosave keeps a copy that a
@@ -46,6 +47,8 @@ private:
     QString resultsFile_;
     std::shared_ptr<const model::ClusterRun> run_;
     views::CameraState camera_;
+    model::ParticleType type_;
+    views::ParticleView::Slab slab_{true, 0, 0.2, 0.7};
     std::string colouring_;
 
     // A fresh Workbench and window, as after starting Coalesce again, with the session opened
@@ -82,6 +85,11 @@ private:
         QVERIFY(view().cameraState() == camera_);
         QVERIFY(view().showClusterEllipsoids());
         QVERIFY(!view().showBox());
+        QCOMPARE(dataSet->types()[0], type_);
+        QCOMPARE(view().antiAliasing(), views::AntiAliasing::Fxaa);
+        QVERIFY(view().slab() == slab_);
+        QCOMPARE(view().ambientOcclusion().resolution, 48);
+        QCOMPARE(view().ambientOcclusion().strength, 2.5);
         QVERIFY(window().windowTitle().contains(QStringLiteral("analysis.coalesce-session")));
     }
 
@@ -116,6 +124,13 @@ private Q_SLOTS:
         window().findChild<QAction*>("showBoxAction")->trigger();
         workbench_->setSelection(model::Selection::ofParticles(
             workbench_->currentDataSetId(), kSelected, model::Selection::Origin::Cluster));
+        type_ = workbench_->currentDataSet()->types()[0];
+        type_.radius = 0.35;
+        type_.colour = {0.2f, 0.6f, 0.4f};
+        workbench_->setParticleType(workbench_->currentDataSetId(), 0, type_);
+        view().setAntiAliasing(views::AntiAliasing::Fxaa);
+        view().setSlab(slab_);
+        view().setAmbientOcclusion({false, 48, 2.5});
         camera_ = view().cameraState();
         camera_.yaw += 0.3;
         camera_.distance *= 0.7;

@@ -33,6 +33,7 @@ SessionDocument exampleSession(const std::string& folder) {
     inside.trajectory = {folder + "/data/traj.dump.gz", folder + "/data/traj.dump.gz", 123456,
                          1'700'000'000'123'456'789, 101};
     inside.frame = 42;
+    inside.types = {{"1", 0.75, {0.25f, 0.5f, 1.0f}, 39.9}, {"Ar", 1.88, {0.5f, 0.8f, 0.9f}, 39.948}};
     inside.runs = {{"geometric:cutoff=1.5,min_size=4,name=tw", "threshold=10",
                     folder + "/s.cache/0-tw.coalesce-run"},
                    {"distance:cutoff=1.2,name=d", "", ""}};
@@ -52,6 +53,10 @@ SessionDocument exampleSession(const std::string& folder) {
     s.view.colourMap = "coolwarm";
     s.view.vapour = "dim";
     s.view.switches = {{"clusterEllipsoids", true}, {"showBox", false}};
+    s.view.occlusionResolution = 96;
+    s.view.occlusionStrength = 2.5;
+    s.view.antiAliasing = "fxaa";
+    s.view.slab = {true, 0, 0.25, 0.5};
     s.windowLayout = "AAAA/w==";
     return s;
 }
@@ -61,6 +66,7 @@ void expectSame(const SessionDocument& a, const SessionDocument& b) {
     for (std::size_t i = 0; i < a.dataSets.size(); ++i) {
         EXPECT_EQ(a.dataSets[i].trajectory, b.dataSets[i].trajectory) << i;
         EXPECT_EQ(a.dataSets[i].frame, b.dataSets[i].frame);
+        EXPECT_EQ(a.dataSets[i].types, b.dataSets[i].types);
         ASSERT_EQ(a.dataSets[i].runs.size(), b.dataSets[i].runs.size());
         for (std::size_t k = 0; k < a.dataSets[i].runs.size(); ++k) {
             EXPECT_EQ(a.dataSets[i].runs[k].spec, b.dataSets[i].runs[k].spec);
@@ -81,6 +87,13 @@ void expectSame(const SessionDocument& a, const SessionDocument& b) {
     EXPECT_EQ(a.view.colourMap, b.view.colourMap);
     EXPECT_EQ(a.view.vapour, b.view.vapour);
     EXPECT_EQ(a.view.switches, b.view.switches);
+    EXPECT_EQ(a.view.occlusionResolution, b.view.occlusionResolution);
+    EXPECT_EQ(a.view.occlusionStrength, b.view.occlusionStrength);
+    EXPECT_EQ(a.view.antiAliasing, b.view.antiAliasing);
+    EXPECT_EQ(a.view.slab.enabled, b.view.slab.enabled);
+    EXPECT_EQ(a.view.slab.axis, b.view.slab.axis);
+    EXPECT_EQ(a.view.slab.from, b.view.slab.from);
+    EXPECT_EQ(a.view.slab.to, b.view.slab.to);
     EXPECT_EQ(a.windowLayout, b.windowLayout);
 }
 
@@ -155,6 +168,20 @@ TEST_F(SessionFileTest, AMovedSessionFindsItsDataBesideItOrWhereItWas) {
     EXPECT_EQ(readSessionFile(path_).dataSets[0].trajectory.path, folder_ + "/data/traj.dump.gz");
 }
 
+TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
+    writtenWith([](nlohmann::json& r) {
+        r["dataSets"][0].erase("types");
+        r["view"].erase("ambientOcclusion");
+        r["view"].erase("antiAliasing");
+        r["view"].erase("slab");
+    });
+    const SessionDocument read = readSessionFile(path_);
+    EXPECT_TRUE(read.dataSets[0].types.empty());
+    EXPECT_EQ(read.view.occlusionResolution, 64);
+    EXPECT_EQ(read.view.antiAliasing, "msaa");
+    EXPECT_FALSE(read.view.slab.enabled);
+}
+
 TEST_F(SessionFileTest, ANewerVersionIsRefusedAndSaysSo) {
     const auto error = refusalOf(writtenWith([](nlohmann::json& r) { r["version"] = 2; }));
     ASSERT_TRUE(error);
@@ -200,6 +227,15 @@ TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
         {[](nlohmann::json& r) { r["view"]["vapour"] = "fade"; }, "view.vapour"},
         {[](nlohmann::json& r) { r["view"]["switches"]["showBox"] = 1; }, "view.switches.showBox"},
         {[](nlohmann::json& r) { r["windowLayout"] = 3; }, "windowLayout"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["types"][1]["radius"] = -1.0; },
+         "dataSets[0].types[1].radius"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["types"][0]["colour"] = {1, 2, 0}; },
+         "dataSets[0].types[0].colour"},
+        {[](nlohmann::json& r) { r["view"]["ambientOcclusion"]["resolution"] = 1000; },
+         "view.ambientOcclusion.resolution"},
+        {[](nlohmann::json& r) { r["view"]["antiAliasing"] = "ssaa"; }, "view.antiAliasing"},
+        {[](nlohmann::json& r) { r["view"]["slab"]["axis"] = 3; }, "view.slab.axis"},
+        {[](nlohmann::json& r) { r["view"]["slab"]["from"] = 0.9; }, "view.slab.to"},
     };
     for (const auto& [edit, field] : cases) {
         const auto error = refusalOf(writtenWith(edit));
