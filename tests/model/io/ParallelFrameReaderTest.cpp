@@ -180,7 +180,11 @@ TEST(ParallelFrameReaderTest, CancellingWhileAFrameIsReadIsNoticedWithoutThatFra
     source.cancelAt = 1;
     source.cancel = &progress;
     std::vector<std::size_t> order;
-    EXPECT_THROW(ParallelFrameReader(source, withThreads(1))
+    // One frame in flight: frame 1 is read only once frame 0 was consumed, so the cancel comes
+    // after it however the threads are scheduled (with more in flight it may come first).
+    ParallelFrameReader::Options options = withThreads(1);
+    options.maxInFlight = 1;
+    EXPECT_THROW(ParallelFrameReader(source, options)
                      .run(progress, [&](std::size_t index, auto) { order.push_back(index); }),
                  Cancelled);
     EXPECT_EQ(order, (std::vector<std::size_t>{0}));
