@@ -902,6 +902,11 @@ void MainWindow::saveLayout() const {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!closeConfirmed_ && hasWorkToLose()) {
+        event->ignore(); // asked first; the answer closes again
+        askToSaveBeforeClosing();
+        return;
+    }
     workbench_.setPlaying(false);
     if (!jobs_->isIdle()) {
         statusBar()->showMessage(tr("Cancelling running jobs…"));

@@ -98,7 +98,15 @@ private:
     // File ▸ Open / Save / Save As Session and the controller behind them (MainWindowSession.cpp).
     void createSessionActions();
     void showOpenSessionDialog();
-    void showSaveSessionDialog();
+    // With `thenClose`, the window closes once the session and its results are written.
+    void showSaveSessionDialog(bool thenClose = false);
+    // Whether closing would lose work: cluster runs or an open session with changes not in
+    // a session file.
+    bool hasWorkToLose();
+    // Save / Discard / Cancel before closing; Save writes the session (asking for a name when
+    // it has none) and closes once its results are written.
+    void askToSaveBeforeClosing();
+    void saveThenClose(const QString& path);
     // Every change of what the views show that the Workbench does not signal marks the
     // autosave changed.
     void connectAutosave();
@@ -159,6 +167,7 @@ private:
     QAction* saveSessionAction_ = nullptr;
     QAction* saveSessionAsAction_ = nullptr;
     std::string pendingColourBy_; // a session's colouring, until the colour menu offers it
+    bool closeConfirmed_ = false; // nothing to save, or the user answered: closing goes ahead
     ImageExportController* imageExport_ = nullptr;
     QAction* exportImageAction_ = nullptr;
     QAction* exportSequenceAction_ = nullptr;

@@ -19,6 +19,8 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
+#include <QStatusBar>
+#include <memory>
 
 namespace coalesce::app {
 namespace {
@@ -64,7 +66,7 @@ void MainWindow::createSessionActions() {
     saveSessionAsAction_ = new QAction(tr("Save Session &As…"), this);
     saveSessionAsAction_->setObjectName("saveSessionAsAction");
     saveSessionAsAction_->setShortcut(QKeySequence::SaveAs);
-    connect(saveSessionAsAction_, &QAction::triggered, this, &MainWindow::showSaveSessionDialog);
+    connect(saveSessionAsAction_, &QAction::triggered, this, [this] { showSaveSessionDialog(); });
 
     connect(sessions_, &SessionController::pathChanged, this, &MainWindow::syncWindowTitle);
     for (const auto signal : {&SessionController::saved, &SessionController::opened})
@@ -127,7 +129,60 @@ void MainWindow::showOpenSessionDialog() {
     dialog->open(); // no nested event loop: jobs and playback go on behind it
 }
 
-void MainWindow::showSaveSessionDialog() {
+bool MainWindow::hasWorkToLose() {
+    bool runs = false;
+    for (const model::DataSet* dataSet : workbench_.dataSets())
+        runs = runs || !workbench_.clusterRuns(dataSet->id()).empty();
+    // Trajectories alone are files on disk: nothing is lost without a session or a run.
+    return (runs || !sessions_->path().isEmpty()) && sessions_->hasUnsavedChanges();
+}
+
+void MainWindow::askToSaveBeforeClosing() {
+    auto* box =
+        new QMessageBox(QMessageBox::Warning, tr("Coalesce — unsaved session"),
+                        tr("The session has changes that are not saved."),
+                        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box->setObjectName("unsavedSessionDialog");
+    box->setInformativeText(tr("Save it to open it again as it is now, with its cluster runs; "
+                               "discarded runs must be computed again."));
+    box->setDefaultButton(QMessageBox::Save);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setWindowModality(Qt::WindowModal);
+    connect(box, &QMessageBox::finished, this, [this, box] {
+        const QMessageBox::StandardButton answer = box->standardButton(box->clickedButton());
+        if (answer == QMessageBox::Discard) {
+            closeConfirmed_ = true;
+            close();
+        } else if (answer == QMessageBox::Save) {
+            if (sessions_->path().isEmpty())
+                showSaveSessionDialog(true);
+            else
+                saveThenClose(sessions_->path());
+        }
+    });
+    box->open(); // no nested event loop: jobs and playback go on behind it
+}
+
+void MainWindow::saveThenClose(const QString& path) {
+    if (!sessions_->save(path))
+        return; // the error dialog says why; the window stays
+    closeConfirmed_ = true;
+    statusBar()->showMessage(tr("Writing the session's cluster runs before closing…"));
+    // Closing cancels running jobs: the results being written must finish first.
+    if (jobs_->isIdle()) {
+        close();
+        return;
+    }
+    auto waiting = std::make_shared<QMetaObject::Connection>();
+    *waiting = connect(jobs_, &JobRunner::jobsChanged, this, [this, waiting] {
+        if (!jobs_->isIdle())
+            return;
+        disconnect(*waiting);
+        close();
+    });
+}
+
+void MainWindow::showSaveSessionDialog(bool thenClose) {
     const QString suffix = SessionController::fileSuffix();
     const QString suggested =
         sessions_->path().isEmpty()
@@ -139,9 +194,12 @@ void MainWindow::showSaveSessionDialog() {
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->setAcceptMode(QFileDialog::AcceptSave);
     dialog->setDefaultSuffix(suffix);
-    connect(dialog, &QFileDialog::fileSelected, this, [this](const QString& path) {
+    connect(dialog, &QFileDialog::fileSelected, this, [this, thenClose](const QString& path) {
         QSettings().setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
-        sessions_->save(path);
+        if (thenClose)
+            saveThenClose(path);
+        else
+            sessions_->save(path);
     });
     dialog->open();
 }

@@ -92,7 +92,24 @@ model::io::SessionDocument SessionController::capture(const QString& path) {
     return session;
 }
 
-void SessionController::save(const QString& path, SaveMode mode) {
+std::string SessionController::comparable(model::io::SessionDocument session, const QString& path) {
+    session.windowLayout.clear();
+    return model::io::sessionFileText(session, toNativePath(path));
+}
+
+bool SessionController::hasUnsavedChanges() {
+    if (workbench_.dataSets().empty())
+        return false;
+    if (savedText_.empty())
+        return true;
+    try {
+        return comparable(capture(path_), path_) != savedText_;
+    } catch (const model::Error&) {
+        return true; // a trajectory cannot be inspected: saving it again would say so
+    }
+}
+
+bool SessionController::save(const QString& path, SaveMode mode) {
     model::io::SessionDocument session;
     try {
         session = capture(path);
@@ -103,7 +120,7 @@ void SessionController::save(const QString& path, SaveMode mode) {
             Q_EMIT note(tr("The session could not be autosaved: %1").arg(toQt(error.what())));
         else
             Q_EMIT failed(toQt(error.what()));
-        return;
+        return false;
     }
     // Runs are immutable: results written once for this session file stay valid.
     std::size_t runs = 0;
@@ -123,7 +140,8 @@ void SessionController::save(const QString& path, SaveMode mode) {
     }
     removeUnusedResults(path, session);
     if (mode == SaveMode::Copy)
-        return;
+        return true;
+    savedText_ = comparable(session, path);
     if (path_ != path) {
         path_ = path;
         Q_EMIT pathChanged(path_);
@@ -131,6 +149,7 @@ void SessionController::save(const QString& path, SaveMode mode) {
     Q_EMIT saved(path, tr("Saved the session to %1 (%2, %3)")
                            .arg(path, counted(dataSets.size(), "data set", "data sets"),
                                 counted(runs, "cluster run", "cluster runs")));
+    return true;
 }
 
 void SessionController::removeUnusedResults(const QString& path,
@@ -185,9 +204,12 @@ void SessionController::open(const QString& path, OpenMode mode) {
         arriving_.insert(OpenController::canonicalPath(file), {index, d});
         paths << file;
     }
-    if (mode == OpenMode::Current && path_ != path) {
-        path_ = path;
-        Q_EMIT pathChanged(path_);
+    if (mode == OpenMode::Current) {
+        savedText_ = comparable(session, path);
+        if (path_ != path) {
+            path_ = path;
+            Q_EMIT pathChanged(path_);
+        }
     }
     Q_EMIT opened(path, tr(mode == OpenMode::Current ? "Opened the session %1: %2"
                                                      : "Restored the autosaved session %1: %2")

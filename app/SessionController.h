@@ -57,12 +57,19 @@ public:
         Current, // the file becomes the session's (path(), the title); saved() reports it
         Copy,    // a copy only (the autosave): path() stays, nothing is reported
     };
-    void save(const QString& path, SaveMode mode = SaveMode::Current);
+    // False when the session file could not be written (failed() or, for a copy, note() says
+    // why).
+    bool save(const QString& path, SaveMode mode = SaveMode::Current);
     enum class OpenMode {
         Current,   // the file becomes the session's
         Recovered, // an autosave left by a crash: path() stays, so Save asks for a name
     };
     void open(const QString& path, OpenMode mode = OpenMode::Current);
+
+    // Whether closing now would lose something: a data set is open and what the views show
+    // differs from the session file last saved or opened (the dock layout aside), or there is
+    // no such file. While a session is still coming back it differs too.
+    bool hasUnsavedChanges();
 
 Q_SIGNALS:
     void pathChanged(const QString& path);
@@ -92,6 +99,8 @@ private:
     };
 
     model::io::SessionDocument capture(const QString& path);
+    // The session's text without the dock layout, for telling whether anything changed.
+    static std::string comparable(model::io::SessionDocument session, const QString& path);
     // Results files in the session's cache folder that `session` no longer names (runs
     // removed since the last save) are deleted.
     static void removeUnusedResults(const QString& path, const model::io::SessionDocument& session);
@@ -114,6 +123,7 @@ private:
     ClusterAnalysisController& analysis_;
     WindowState window_;
     QString path_;
+    std::string savedText_; // comparable() of path_'s session; empty without one
     // Results written for the session files they belong to: run → files.
     QMultiHash<model::ClusterRunId, QString> writtenResults_;
     // Of the session being opened.

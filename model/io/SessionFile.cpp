@@ -348,9 +348,13 @@ std::string readText(const std::string& path) {
 
 } // namespace
 
-void writeSessionFile(const SessionDocument& session, const std::string& path) {
+std::string sessionFileText(const SessionDocument& session, const std::string& path) {
     const fs::path folder = fs::absolute(path).parent_path().lexically_normal();
-    const std::string text = sessionJson(session, folder).dump(2) + "\n";
+    return sessionJson(session, folder).dump(2) + "\n";
+}
+
+void writeSessionFile(const SessionDocument& session, const std::string& path) {
+    const std::string text = sessionFileText(session, path);
     AtomicFileWriter writer(path);
     writer.append(text.data(), text.size());
     writer.commit();

@@ -118,6 +118,8 @@ struct SessionDocument {
     std::string windowLayout; // base64; empty: the window's own
 };
 
+// What writeSessionFile() writes for a session file at `path` (paths relative to its folder).
+std::string sessionFileText(const SessionDocument& session, const std::string& path);
 // Throws Error naming `path` when the file cannot be written; then an existing file at `path`
 // is unchanged.
 void writeSessionFile(const SessionDocument& session, const std::string& path);

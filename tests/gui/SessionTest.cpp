@@ -4,7 +4,8 @@
 // opened in a fresh Workbench and window, comes back exactly, the run from its results file
 // (and results of runs removed since an earlier save are deleted);
 // a deleted results file is computed again from the spec; the autosave keeps a copy that a
-// normal close removes, and a crashed process's autosave is offered and restored; a damaged
+// normal close removes, and a crashed process's autosave is offered and restored; closing
+// with unsaved changes asks (Cancel keeps the window, Save writes them first); a damaged
 // session is refused with its file and field, and changes nothing.
 // Set COALESCE_SCREENSHOT_DIR to keep images of the window (session-*.png).
 
@@ -66,6 +67,20 @@ private:
                        view().frame() && view().colouring().label() == colouring_;
             },
             kJobTimeoutMs);
+    }
+
+    // Answers the question a close with unsaved changes asks; false when it is not asked.
+    bool answerUnsavedDialog(QMessageBox::StandardButton answer) {
+        QMessageBox* box = nullptr;
+        if (!tests::eventually(
+                [&] {
+                    return (box = window().findChild<QMessageBox*>("unsavedSessionDialog")) !=
+                           nullptr;
+                },
+                5000))
+            return false;
+        box->button(answer)->click();
+        return true;
     }
 
     void expectRestored() {
@@ -155,6 +170,7 @@ private Q_SLOTS:
 
         QVERIFY(reopenSession());
         expectRestored();
+        QVERIFY(!window().sessions().hasUnsavedChanges());
         // The run came from its results file, not from a new computation.
         QVERIFY(logged(Severity::Info, QStringLiteral("computed again")).isEmpty());
         QVERIFY(!logged(Severity::Info, resultsFile_).isEmpty());
@@ -235,8 +251,35 @@ private Q_SLOTS:
         QVERIFY(window().sessions().path().isEmpty());
         QVERIFY(
             !logged(Severity::Info, QStringLiteral("Restored the autosaved session")).isEmpty());
-        window().close();
+        // Not in a session file yet: closing asks first.
+        QVERIFY(!window().close());
+        QVERIFY(answerUnsavedDialog(QMessageBox::Discard));
+        QTRY_VERIFY(window().isHidden());
         QVERIFY(!QFile::exists(orphan));
+    }
+
+    void closingWithUnsavedChangesAsksAndSaveWritesThemFirst() {
+        QVERIFY(reopenSession());
+        QVERIFY(!window().sessions().hasUnsavedChanges());
+        QVERIFY(window().close()); // nothing to lose: no question
+        QVERIFY(reopenSession());
+        views::CameraState moved = view().cameraState();
+        moved.distance *= 1.5;
+        view().setCameraState(moved);
+        QVERIFY(window().sessions().hasUnsavedChanges());
+        // Cancel keeps the window and the changes.
+        QVERIFY(!window().close());
+        QVERIFY(answerUnsavedDialog(QMessageBox::Cancel));
+        QTest::qWait(100);
+        QVERIFY(window().isVisible());
+        // Save writes the session, then closes.
+        QVERIFY(!window().close());
+        QVERIFY(answerUnsavedDialog(QMessageBox::Save));
+        QTRY_VERIFY_WITH_TIMEOUT(window().isHidden(), kJobTimeoutMs);
+        const model::io::SessionDocument saved =
+            model::io::readSessionFile(sessionPath_.toStdString());
+        QVERIFY(saved.view.camera == moved);
+        camera_ = moved; // what the next reopening restores
     }
 
     void aDamagedSessionIsRefusedAndChangesNothing() {
