@@ -12,6 +12,7 @@ add_library(coalesce_views STATIC
     ColourMap.cpp
     Colouring.cpp
     ParticleView.cpp
+    ParticleViewColours.cpp
     ParticleViewInput.cpp
     GlyphPicking.cpp
     render/ArrowRenderer.cpp

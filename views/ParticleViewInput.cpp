@@ -1,6 +1,7 @@
 // ParticleView's input: the mouse and keys that move the camera, picking of particles (by
 // their spheres or velocity arrows) and cluster ellipsoids, box selection and the hover tooltip
-// (see ParticleView.h). The rest of the class is in ParticleView.cpp.
+// (see ParticleView.h). The rest of the class is in ParticleView.cpp and
+// ParticleViewColours.cpp.
 #include "views/GlyphPicking.h"
 #include "views/ParticleView.h"
 
