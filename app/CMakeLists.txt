@@ -29,6 +29,7 @@ add_library(coalesce_gui STATIC
     JobRunner.cpp
     JobStatusWidget.cpp
     MainWindow.cpp
+    MainWindowActions.cpp
     MainWindowSession.cpp
     OpenController.cpp
     ParticleDescription.cpp

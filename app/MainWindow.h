@@ -84,12 +84,13 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
+    static QIcon icon(const char* name); // one of app/icons/
     void createDocks();
     // The criteria panel's dock and the controller that runs what it asks for.
     void createClusterRunDock();
     // The "Clusters" dock: the table of the active run's clusters at the shown frame.
     void createClusterTableDock();
-    void createActions();
+    void createActions(); // MainWindowActions.cpp, with syncViewActions()
     // File ▸ Open / Save Analysis Results and the controller behind them, which needs the
     // open and cluster-analysis controllers.
     void createAnalysisResultsActions();
