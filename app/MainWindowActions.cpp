@@ -78,53 +78,47 @@ void MainWindow::createActions() {
         presetActions_.push_back(action);
     }
 
-    showBoxAction_ = new QAction(icon("box"), tr("Show &Box"), this);
-    showBoxAction_->setObjectName("showBoxAction");
+    // A checkable entry named `name` (tests and sessions find it by that).
+    const auto switchAction = [this](const QString& text, const char* name, const QString& tip) {
+        auto* action = new QAction(text, this);
+        action->setObjectName(name);
+        action->setCheckable(true);
+        action->setStatusTip(tip);
+        return action;
+    };
+    showBoxAction_ =
+        switchAction(tr("Show &Box"), "showBoxAction", tr("Draw the simulation cell's outline"));
+    showBoxAction_->setIcon(icon("box"));
     showBoxAction_->setIconText(tr("Box"));
-    showBoxAction_->setCheckable(true);
-    showBoxAction_->setStatusTip(tr("Draw the simulation cell's outline"));
     connect(showBoxAction_, &QAction::toggled, view_, &views::ParticleView::setShowBox);
-    boxAxesAction_ = new QAction(tr("Colour Box &Axes"), this);
-    boxAxesAction_->setObjectName("boxAxesAction");
-    boxAxesAction_->setCheckable(true);
-    boxAxesAction_->setStatusTip(tr("Periodic cell axes in red, green, blue; others grey"));
+    boxAxesAction_ = switchAction(tr("Colour Box &Axes"), "boxAxesAction",
+                                  tr("Periodic cell axes in red, green, blue; others grey"));
     connect(boxAxesAction_, &QAction::toggled, view_, &views::ParticleView::setBoxColouredByAxis);
-    showLegendAction_ = new QAction(icon("legend"), tr("Show Colour &Legend"), this);
-    showLegendAction_->setObjectName("showLegendAction");
+    showLegendAction_ = switchAction(tr("Show Colour &Legend"), "showLegendAction", {});
+    showLegendAction_->setIcon(icon("legend"));
     showLegendAction_->setIconText(tr("Legend"));
-    showLegendAction_->setCheckable(true);
     connect(showLegendAction_, &QAction::toggled, view_, &views::ParticleView::setShowLegend);
-    showAxesAction_ = new QAction(tr("Show A&xes"), this);
-    showAxesAction_->setObjectName("showAxesAction");
-    showAxesAction_->setCheckable(true);
-    showAxesAction_->setStatusTip(tr("The x, y, z directions in the bottom-right corner"));
+    showAxesAction_ = switchAction(tr("Show A&xes"), "showAxesAction",
+                                   tr("The x, y, z directions in the bottom-right corner"));
     connect(showAxesAction_, &QAction::toggled, view_, &views::ParticleView::setShowAxes);
-    clusterEllipsoidsAction_ = new QAction(tr("Cluster &Ellipsoids"), this);
-    clusterEllipsoidsAction_->setObjectName("clusterEllipsoidsAction");
-    clusterEllipsoidsAction_->setCheckable(true);
-    clusterEllipsoidsAction_->setStatusTip(
+    clusterEllipsoidsAction_ = switchAction(
+        tr("Cluster &Ellipsoids"), "clusterEllipsoidsAction",
         tr("Draw each cluster as its ellipsoid instead of its particles (colouring by cluster "
            "or track)"));
     connect(clusterEllipsoidsAction_, &QAction::toggled, view_,
             &views::ParticleView::setShowClusterEllipsoids);
-    velocityArrowsAction_ = new QAction(tr("Velocity &Arrows"), this);
-    velocityArrowsAction_->setObjectName("velocityArrowsAction");
-    velocityArrowsAction_->setCheckable(true);
-    velocityArrowsAction_->setStatusTip(
-        tr("Draw an arrow along each particle's velocity (frames with velocities)"));
+    velocityArrowsAction_ =
+        switchAction(tr("Velocity &Arrows"), "velocityArrowsAction",
+                     tr("Draw an arrow along each particle's velocity (frames with velocities)"));
     connect(velocityArrowsAction_, &QAction::toggled, view_,
             &views::ParticleView::setShowVelocityArrows);
-    cullingAction_ = new QAction(tr("Occlusion &Culling"), this);
-    cullingAction_->setObjectName("cullingAction");
-    cullingAction_->setCheckable(true);
-    cullingAction_->setStatusTip(
+    cullingAction_ = switchAction(
+        tr("Occlusion &Culling"), "cullingAction",
         tr("Skip grid cells hidden behind others: the same image, faster on dense data"));
     connect(cullingAction_, &QAction::toggled, view_, &views::ParticleView::setOcclusionCulling);
-    ambientOcclusionAction_ = new QAction(tr("&Ambient Occlusion"), this);
-    ambientOcclusionAction_->setObjectName("ambientOcclusionAction");
-    ambientOcclusionAction_->setCheckable(true);
-    ambientOcclusionAction_->setStatusTip(
-        tr("Darken what dense surroundings shut in: shows cavities and depth"));
+    ambientOcclusionAction_ =
+        switchAction(tr("&Ambient Occlusion"), "ambientOcclusionAction",
+                     tr("Darken what dense surroundings shut in: shows cavities and depth"));
     connect(ambientOcclusionAction_, &QAction::toggled, this, [this](bool on) {
         views::render::AmbientOcclusionSettings settings = view_->ambientOcclusion();
         settings.enabled = on;
@@ -139,15 +133,11 @@ void MainWindow::createActions() {
                 [this, dialog] { view_->setAmbientOcclusion(dialog->settings()); });
         dialog->open();
     });
-    depthCueingAction_ = new QAction(tr("&Depth Cueing"), this);
-    depthCueingAction_->setObjectName("depthCueingAction");
-    depthCueingAction_->setCheckable(true);
-    depthCueingAction_->setStatusTip(tr("Fade particles towards the background with distance"));
+    depthCueingAction_ = switchAction(tr("&Depth Cueing"), "depthCueingAction",
+                                      tr("Fade particles towards the background with distance"));
     connect(depthCueingAction_, &QAction::toggled, view_, &views::ParticleView::setDepthCueing);
-    imageSpaceNormalsAction_ = new QAction(tr("Image-space &Normals"), this);
-    imageSpaceNormalsAction_->setObjectName("imageSpaceNormalsAction");
-    imageSpaceNormalsAction_->setCheckable(true);
-    imageSpaceNormalsAction_->setStatusTip(
+    imageSpaceNormalsAction_ = switchAction(
+        tr("Image-space &Normals"), "imageSpaceNormalsAction",
         tr("Shade particles of a pixel or less by the surface they form, not their own noise"));
     connect(imageSpaceNormalsAction_, &QAction::toggled, view_,
             &views::ParticleView::setImageSpaceNormals);
@@ -162,10 +152,8 @@ void MainWindow::createActions() {
         slabDialog_->show();
         slabDialog_->raise();
     });
-    statisticsAction_ = new QAction(tr("Rendering &Statistics"), this);
-    statisticsAction_->setObjectName("statisticsAction");
-    statisticsAction_->setCheckable(true);
-    statisticsAction_->setStatusTip(tr("Show what each frame draws and how long it takes"));
+    statisticsAction_ = switchAction(tr("Rendering &Statistics"), "statisticsAction",
+                                     tr("Show what each frame draws and how long it takes"));
     connect(statisticsAction_, &QAction::toggled, view_, &views::ParticleView::setShowStatistics);
 }
 
