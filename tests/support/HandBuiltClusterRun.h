@@ -8,6 +8,7 @@
 
 #include "model/data/ClusterRun.h"
 #include "model/data/ParticleFrame.h"
+#include "tests/support/FrameBuilder.h"
 
 #include <memory>
 #include <vector>
@@ -69,16 +70,19 @@ inline std::shared_ptr<const model::ClusterRun> handBuiltClusterRun() {
 // about (1, 2, 3); cluster 2 inside its ellipsoid about (9.5, 4, 5), except ID 4 at (13, 4, 5)
 // outside it; vapour 9 and 10 at (5, 8, 5) and (5, 0, 5).
 inline std::shared_ptr<const model::ParticleFrame> handBuiltFrameZero() {
-    auto frame = std::make_shared<model::ParticleFrame>();
-    frame->typeNames = {"R", "B"};
-    const std::vector<glm::dvec3> positions{{0.5, 2, 3}, {1.5, 2, 3}, {1, 2.5, 3}, {13, 4, 5},
-                                            {9, 4, 5},   {10, 4, 5},  {9.5, 3, 5}, {9.5, 5, 5},
-                                            {5, 8, 5},   {5, 0, 5}};
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-        frame->ids.push_back(static_cast<std::int64_t>(i + 1));
-        frame->positions.push_back(positions[i]);
-        frame->typeIndices.push_back(1);
-    }
+    auto frame = std::make_shared<model::ParticleFrame>(
+        frameOfParticles(model::Box(),
+                         {{0.5, 2, 3},
+                          {1.5, 2, 3},
+                          {1, 2.5, 3},
+                          {13, 4, 5},
+                          {9, 4, 5},
+                          {10, 4, 5},
+                          {9.5, 3, 5},
+                          {9.5, 5, 5},
+                          {5, 8, 5},
+                          {5, 0, 5}},
+                         1, std::vector<std::uint32_t>(10, 1), {"R", "B"}));
     frame->validate("hand-built frame 0");
     return frame;
 }
