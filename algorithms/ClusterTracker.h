@@ -1,5 +1,5 @@
 #pragma once
-// Follows clusters through a trajectory (DESIGN.md §6): fed the frames' (IDs, labels) in
+// Follows clusters through a trajectory (ARCHITECTURE.md §6): fed the frames' (IDs, labels) in
 // order, it keeps only the previous frame's labels, so it streams over any number of frames.
 // Not thread-safe (one tracker per run); the ClusterTracks it produces is immutable.
 //

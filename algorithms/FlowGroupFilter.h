@@ -1,5 +1,5 @@
 #pragma once
-// The coupled flow-group filter of DESIGN.md §6: drops small groups (clutter) and slow groups
+// The coupled flow-group filter of ARCHITECTURE.md §6: drops small groups (clutter) and slow groups
 // (likely chance rejoining), but keeps fast groups however small and large groups however slow.
 // Immutable after construction, thread-safe.
 

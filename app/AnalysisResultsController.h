@@ -1,5 +1,5 @@
 #pragma once
-// Opens and saves cluster-run results files (*.coalesce-run, DESIGN.md §9) for the GUI, reading
+// Opens and saves cluster-run results files (*.coalesce-run, ARCHITECTURE.md §9) for the GUI, reading
 // and writing as background jobs. A run is shown only on the trajectory it was computed from, in
 // the same state (size, mtime, frames), opening that file first when it is not open; results of
 // a missing or changed file are never shown: the user is offered a recomputation of the same run

@@ -1,6 +1,6 @@
 #pragma once
 // `coalesce help criteria`: every criterion's parameters and those every run, the observables
-// and the flow-group filter take, printed from their declarations (DESIGN.md §2).
+// and the flow-group filter take, printed from their declarations (ARCHITECTURE.md §2).
 
 #include <string>
 

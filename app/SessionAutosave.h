@@ -1,5 +1,5 @@
 #pragma once
-// Autosave and crash recovery of the session (DESIGN.md §9): every minute in which something
+// Autosave and crash recovery of the session (ARCHITECTURE.md §9): every minute in which something
 // the session keeps has changed, a copy of it goes to this process's autosave file in the
 // application's data folder (autosave/autosave-PID.coalesce-session, results beside it). A
 // normal close removes it; one left behind by a process that no longer runs is what a crash

@@ -1,6 +1,6 @@
 #pragma once
 // Saves what the user has open as a session file (model/io/SessionFile.h) and brings one back
-// (DESIGN.md §9), for File ▸ Open / Save Session and the command line.
+// (ARCHITECTURE.md §9), for File ▸ Open / Save Session and the command line.
 //
 // Saving writes the session atomically at once; each run's results go beside it into
 // NAME.coalesce-cache/ as background jobs, each run written once per session file, and the

@@ -1,6 +1,6 @@
 #pragma once
 // Where a 3D view looks from, as plain data: what the views' orbit camera works with and
-// what a session saves and restores (DESIGN.md §9). Lives in the model so sessions need no
+// what a session saves and restores (ARCHITECTURE.md §9). Lives in the model so sessions need no
 // view code.
 
 #include <glm/glm.hpp>

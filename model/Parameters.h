@@ -1,7 +1,7 @@
 #pragma once
 // Declared parameters of an algorithm (key, type, default, range, unit, help) and the
 // parser that turns "key=value,key=value" text into validated values. One declaration
-// drives the CLI, the session file and the generated editor (DESIGN.md §2). Immutable values.
+// drives the CLI, the session file and the generated editor (ARCHITECTURE.md §2). Immutable values.
 
 #include <cstdint>
 #include <map>

@@ -1,5 +1,5 @@
 #pragma once
-// What the user selected, stated once for every view (DESIGN.md §2): particles of one data
+// What the user selected, stated once for every view (ARCHITECTURE.md §2): particles of one data
 // set by their stable IDs (frames may order particles differently, so never by index), and
 // where the selection came from. Each view derives what it means for its own data.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The shared model every view observes (DESIGN.md §2): the open data sets, the current
+// The shared model every view observes (ARCHITECTURE.md §2): the open data sets, the current
 // data set and frame, playback state, the selection. GUI-thread object; every change emits one
 // signal. Frames are never loaded here: the shown frame is the cache's nearest loaded one, and it
 // is replaced (on the GUI thread) when a closer frame arrives, so the caller never blocks.

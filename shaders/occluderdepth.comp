@@ -10,7 +10,7 @@
 // without multisampling.
 //
 // A compute shader rather than depth-only impostors: on llvmpipe rasterising fragments that
-// write gl_FragDepth was the culling's largest cost (DESIGN.md §4, bench/README.md).
+// write gl_FragDepth was the culling's largest cost (ARCHITECTURE.md §4, bench/README.md).
 
 layout(local_size_x = 64) in;
 

@@ -1,5 +1,5 @@
 #pragma once
-// The cluster glyphs of the 3D view (DESIGN.md §7): every cluster of the run's frame that
+// The cluster glyphs of the 3D view (ARCHITECTURE.md §7): every cluster of the run's frame that
 // has the shown frame's timestep, as its PCA ellipsoid in the colour its particles get from
 // the Cluster or Track colouring. Pure function of its inputs: no GL.
 

@@ -1,5 +1,5 @@
 #pragma once
-// A form generated from parameter declarations (DESIGN.md §2: one declaration drives the
+// A form generated from parameter declarations (ARCHITECTURE.md §2: one declaration drives the
 // editor, the CLI and sessions): one field per descriptor, validated by the same parser the
 // CLI uses, reading and writing the canonical "key=value,..." text. GUI thread only.
 

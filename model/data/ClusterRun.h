@@ -1,5 +1,5 @@
 #pragma once
-// The complete result of one criterion run over a trajectory (DESIGN.md §2, §5, §6): what was
+// The complete result of one criterion run over a trajectory (ARCHITECTURE.md §2, §5, §6): what was
 // run (criterion kind, canonical parameters, name), per frame the labels and cluster
 // geometry, the tracks with their events, the flow groups and the nucleation observables.
 // Built once by algorithms::ClusterAnalysis; immutable afterwards and shared as

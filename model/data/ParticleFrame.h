@@ -1,7 +1,7 @@
 #pragma once
 // One time frame of a trajectory, structure-of-arrays. Positions and velocities are
 // double precision, as the MD engines write them (float32 flips neighbour decisions at
-// a cut-off; DESIGN.md §3). Readers fill a ParticleFrame and publish it as
+// a cut-off; ARCHITECTURE.md §3). Readers fill a ParticleFrame and publish it as
 // std::shared_ptr<const ParticleFrame>; once published it never changes.
 //
 // Invariants (checked by validate()): every per-particle array is either empty (the

@@ -1,5 +1,5 @@
 #pragma once
-// Frame streaming (thesis §2.2.2, DESIGN.md §3): keeps as many frames as fit in a memory
+// Frame streaming (thesis §2.2.2, ARCHITECTURE.md §3): keeps as many frames as fit in a memory
 // budget, prefetches on a loader thread in the play direction, evicts the frame farthest
 // from the play head. Frames handed out stay alive as long as the caller holds them.
 // All member functions are thread-safe. Destruction stops the loader promptly.

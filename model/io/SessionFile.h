@@ -1,5 +1,5 @@
 #pragma once
-// The session file (DESIGN.md §9): what a user had open and how they looked at it, as a
+// The session file (ARCHITECTURE.md §9): what a user had open and how they looked at it, as a
 // versioned JSON document, so File ▸ Open Session and `coalesce render SESSION` bring it back.
 // It names the trajectories (with their stamp: a changed file is noticed), the cluster runs by
 // the spec that repeats them and the results file that holds them, and the state of the views.

@@ -271,7 +271,7 @@ TEST(FlowGroupExtractorTest, EveryTrackSizeBalancesWithItsFlowsOnTheDevData) {
 
 namespace {
 
-// DESIGN.md §6's flow-group rules written out plainly with maps, to check the extractor's
+// ARCHITECTURE.md §6's flow-group rules written out plainly with maps, to check the extractor's
 // look-ups by position and by ID against.
 struct ReferenceFlows {
     std::vector<tests::FlowGroupValue> groups;

@@ -1,5 +1,5 @@
 #pragma once
-// The box test of occlusion culling (DESIGN.md §4), for the cells the CPU rectangle test
+// The box test of occlusion culling (ARCHITECTURE.md §4), for the cells the CPU rectangle test
 // (DepthPyramidLevel) cannot prove hidden: a compute shader (shaders/cellboxes.comp) traces
 // each box through the centres of the level-0 texels it covers and compares the depth where
 // the ray enters it with the texel's. Finer than the rectangle test, which takes a box's

@@ -1,5 +1,5 @@
 #pragma once
-// Deferred shading of the spheres with image-space normals (DESIGN.md §4, thesis 2.4.1): the
+// Deferred shading of the spheres with image-space normals (ARCHITECTURE.md §4, thesis 2.4.1): the
 // spheres go into a G-buffer (colour and gloss, glyph normal and its confidence, depth), then
 // one full-screen pass estimates each pixel's normal from the depths around it, blends it
 // with the glyph normal by that confidence, shades with lighting.glsl (ambient occlusion and

@@ -1,5 +1,5 @@
 #pragma once
-// The occluder depth of two-stage occlusion culling (DESIGN.md §4) as a max-depth mip
+// The occluder depth of two-stage occlusion culling (ARCHITECTURE.md §4) as a max-depth mip
 // pyramid (HZB). Level 0 has a texel per pixel, written by the occluders
 // (shaders/occluderdepth.comp); a compute shader builds the coarser levels from it. Texel
 // (i, j) of level l holds the farthest depth over pixels [i·2^l, (i+1)·2^l) ×

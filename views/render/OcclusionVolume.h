@@ -1,5 +1,5 @@
 #pragma once
-// The density volume of object-space ambient occlusion (DESIGN.md §4, thesis 2.4.2): each
+// The density volume of object-space ambient occlusion (ARCHITECTURE.md §4, thesis 2.4.2): each
 // sphere's volume is added to the grid cell holding its centre, and every cell keeps the
 // fraction of its volume so filled. Shaders look it up, trilinearly filtered, half a cell
 // out from a surface point along its normal: dense surroundings darken, an isolated sphere

@@ -1,5 +1,5 @@
 #pragma once
-// Halos around the selected spheres and ellipsoids and the hovered one (DESIGN.md §4: the
+// Halos around the selected spheres and ellipsoids and the hovered one (ARCHITECTURE.md §4: the
 // selection is an outline in screen space, never a colour change). The glyphs are ray cast
 // once more, unlit,
 // into a coverage mask with the view's own depth buffer (attached, not copied), so only

@@ -1,6 +1,6 @@
 #pragma once
 // The spheres of a frame binned into a regular grid of cells, the unit of occlusion culling
-// (DESIGN.md §4): the spheres are reordered so that each cell's are contiguous, and each
+// (ARCHITECTURE.md §4): the spheres are reordered so that each cell's are contiguous, and each
 // non-empty cell keeps its range and the box that holds its spheres whole. Pure CPU work,
 // no GL; built once per frame change.
 

@@ -5,7 +5,7 @@
 // through persistently mapped buffers (StreamingBuffer). Needs the
 // current 4.5 core context in every call, including the destructor; GUI thread.
 //
-// With occlusion culling on (DESIGN.md §4) the spheres are binned into grid cells and each
+// With occlusion culling on (ARCHITECTURE.md §4) the spheres are binned into grid cells and each
 // frame goes in two stages. (1) The spheres of the cells not proven hidden in the previous
 // frame (all cells after a cold start) are written as occluders into a max-depth pyramid
 // by a compute shader (shaders/occluderdepth.comp), and every cell's box is tested against

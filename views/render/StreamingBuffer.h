@@ -1,6 +1,6 @@
 #pragma once
 // Per-frame vertex data streamed to the GPU through one persistently mapped buffer of three
-// regions (DESIGN.md §4): each write goes to the next region once the GPU is done with it (a
+// regions (ARCHITECTURE.md §4): each write goes to the next region once the GPU is done with it (a
 // fence placed after the draws that read it), so playback neither stalls on a buffer in use
 // nor reallocates per frame; the storage grows only when the data outgrows it, and data that
 // does not change stays where it is. Needs the current 4.5 core context in every call,
