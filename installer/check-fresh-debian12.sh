@@ -106,7 +106,8 @@ step "command 2 passed in \$((SECONDS - start)) s"
 
 step "README command 1, headless: bash installer/run-demo.sh --headless /tmp/demo.png"
 bash installer/run-demo.sh --headless /tmp/demo.png
-[ -s /tmp/demo.png ] || { echo "the demo image was not written" >&2; exit 1; }
+oiiotool --info --stats /tmp/demo.png | grep -q 'Constant: No' \
+    || { echo "the demo image is missing or one flat colour" >&2; exit 1; }
 
 step "README command 1's application on the demo under Xvfb for 30 s"
 set +e
