@@ -11,6 +11,7 @@ add_library(coalesce_model STATIC
     data/Observables.cpp
     data/Error.cpp
     data/ParticleFrame.cpp
+    data/ParticleShapes.cpp
     data/ParticleIdOrder.cpp
     data/HugePages.cpp
     data/Slices.cpp

@@ -21,6 +21,8 @@ std::size_t ParticleFrame::memoryBytes() const {
     bytes += imageFlags.capacity() * sizeof(glm::ivec3);
     for (const auto& name : typeNames)
         bytes += sizeof(std::string) + name.capacity();
+    for (const auto& notice : notices)
+        bytes += sizeof(std::string) + notice.capacity();
     for (const auto& c : columns)
         bytes += sizeof(FloatColumn) + c.name.capacity() + c.values.capacity() * sizeof(float);
     return bytes;

@@ -34,6 +34,9 @@ struct ParticleFrame {
     std::vector<std::int64_t> moleculeIds;
     std::vector<glm::ivec3> imageFlags;
     std::vector<FloatColumn> columns; // every other per-particle quantity
+    // What the reader assumed for data the file lacks (IDs from row order, a single type),
+    // each naming file and line; the opener passes the first frame's on to the user.
+    std::vector<std::string> notices;
 
     std::size_t size() const { return ids.size(); }
     bool hasVelocities() const { return !velocities.empty(); }

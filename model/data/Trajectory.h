@@ -19,7 +19,8 @@ struct Trajectory {
     std::vector<std::string> columnNames; // per-particle quantities of the first frame
     bool hasVelocities = false;
     // Problems that did not stop the open, e.g. a truncated last frame that was left
-    // out. Each names file and line; the GUI logs them, the CLI prints them.
+    // out, and the first frame's notices (IDs taken from row order). Each names file and
+    // line; the GUI logs them, the CLI prints them.
     std::vector<std::string> warnings;
 
     std::size_t frameCount() const { return frames ? frames->frameCount() : 0; }

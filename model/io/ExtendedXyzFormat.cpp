@@ -1,10 +1,12 @@
 #include "model/io/ExtendedXyzFormat.h"
 
+#include "model/data/ParticleShapes.h"
 #include "model/io/TextFrameScanner.h"
 #include "model/io/TextParsing.h"
 #include "model/io/TypeNameTable.h"
 
 #include <algorithm>
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -153,6 +155,64 @@ Box boxOf(const std::vector<KeyValue>& pairs, const ErrorContext& where) {
         context.value = lattice->value;
         throw Error("spans no volume, so it cannot be periodic", context);
     }
+    return box;
+}
+
+// OpenBabel's periodic box extension (its "exyz" format, written for ORCA): "%PBC" in the
+// comment line announces, after the rows and usually a blank line, the lines
+// "Vector1 ax ay az", "Vector2 ...", "Vector3 ..." (the cell vectors) and "Offset ox oy oz"
+// (the cell's origin).
+constexpr std::string_view kPbcMarker = "%PBC";
+constexpr std::array<std::string_view, 4> kPbcKeys{"Vector1", "Vector2", "Vector3", "Offset"};
+
+bool announcesPbcBox(std::string_view comment) {
+    return comment.find(kPbcMarker) != std::string_view::npos;
+}
+
+bool isPbcKey(std::string_view word) {
+    return std::find(kPbcKeys.begin(), kPbcKeys.end(), word) != kPbcKeys.end();
+}
+
+// For index(): moves past the blank and box lines after a %PBC frame's rows, so that they
+// belong to the frame (parse() checks them); stops before anything else.
+void skipPbcBox(TextFrameScanner& scanner) {
+    std::uint64_t offset = scanner.offset(), lineNumber = scanner.lineNumber();
+    std::string_view line;
+    while (scanner.nextLine(line)) {
+        std::string_view rest = line;
+        const std::string_view key = nextToken(rest);
+        if (key.empty())
+            continue;
+        if (!isPbcKey(key))
+            break;
+        offset = scanner.offset();
+        lineNumber = scanner.lineNumber();
+    }
+    scanner.seek(offset, lineNumber);
+}
+
+// The box of the lines after a %PBC frame's rows: all four, in order, blank lines between.
+Box pbcBoxOf(LineReader& lines) {
+    std::array<glm::dvec3, 4> vectors{};
+    for (std::size_t k = 0; k < kPbcKeys.size(); ++k) {
+        const std::string key(kPbcKeys[k]);
+        const std::string what = "the '" + key + " x y z' line that %PBC in the comment announces";
+        std::string_view line;
+        do
+            line = lines.require(what);
+        while (trimmed(line).empty());
+        std::string_view rest = line;
+        if (nextToken(rest) != key)
+            throw Error("is not " + what, lines.here(key, std::string(trimmed(line))));
+        for (int axis = 0; axis < 3; ++axis)
+            vectors[k][axis] = requireFinite(nextToken(rest), lines.here(key));
+        if (!nextToken(rest).empty())
+            throw Error("has more than three numbers", lines.here(key, std::string(line)));
+    }
+    const Box box(vectors[3], glm::dmat3(vectors[0], vectors[1], vectors[2]), {true, true, true});
+    if (box.isEmpty())
+        throw Error("the cell vectors span no volume, so the box cannot be periodic",
+                    lines.here("Vector3"));
     return box;
 }
 
@@ -430,11 +490,14 @@ void ExtendedXyzFormat::index(const RandomAccessFile& file, const std::string& d
             break;
         }
         const std::optional<std::int64_t> timestep = timestepOf(parseKeyValues(line));
+        const bool pbcBox = announcesPbcBox(line);
         const std::uint64_t rows = scanner.skipLines(count);
         if (rows < count) {
             stop(truncatedRowsProblem(count, rows), firstLine);
             break;
         }
+        if (pbcBox)
+            skipPbcBox(scanner);
         appendFrame(index, scanner, start, firstLine, timestep, count);
     }
     finishIndexing(index, displayName, progress, fileSize);
@@ -453,12 +516,15 @@ ParticleFrame ExtendedXyzFormat::parse(std::string_view bytes, const FrameIndexE
     if (count > bytes.size() / 2)
         throw Error("is more atoms than the frame has rows",
                     lines.here("atom count", std::to_string(count)));
-    const std::vector<KeyValue> pairs = parseKeyValues(lines.require("the comment line"));
+    const std::string_view comment = lines.require("the comment line");
+    const std::vector<KeyValue> pairs = parseKeyValues(comment);
     const ErrorContext commentLine = lines.here();
+    const bool pbcBox = announcesPbcBox(comment);
 
     ParticleFrame frame;
     frame.timestep = timestepOf(pairs).value_or(entry.timestep);
-    frame.box = boxOf(pairs, commentLine);
+    if (!pbcBox)
+        frame.box = boxOf(pairs, commentLine);
     frame.ids.reserve(count);
     frame.positions.reserve(count);
     frame.typeIndices.reserve(count);
@@ -489,6 +555,8 @@ ParticleFrame ExtendedXyzFormat::parse(std::string_view bytes, const FrameIndexE
         if (!plan.types)
             frame.typeIndices.push_back(types.indexOf("1"));
     }
+    if (pbcBox)
+        frame.box = pbcBoxOf(lines);
     std::string_view extra;
     while (lines.next(extra))
         if (!trimmed(extra).empty())
@@ -497,6 +565,7 @@ ParticleFrame ExtendedXyzFormat::parse(std::string_view bytes, const FrameIndexE
                         lines.here("", std::string(extra)));
     if (plan.ids)
         requireUniqueIds(frame, firstRowLine, displayName);
+    ParticleShapes(frame).requireDrawable(displayName, firstRowLine);
     return frame;
 }
 

@@ -18,8 +18,9 @@ namespace coalesce::model::io {
 
 class IndexCache {
 public:
-    // Bumped whenever the file layout or the meaning of a field changes.
-    static constexpr std::uint32_t kVersion = 1;
+    // Bumped whenever the file layout or the meaning of a field changes, or when index()
+    // refuses what it accepted before (2: LAMMPS dumps without IDs whose atom count changes).
+    static constexpr std::uint32_t kVersion = 2;
 
     enum class Outcome {
         Missing, // nothing usable: scan the whole file

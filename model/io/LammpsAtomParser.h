@@ -291,6 +291,10 @@ public:
                                                      std::string(p, tokenEnd(p, end))));
                 ++p;
             }
+            if (layout_.rowIds)
+                out_.ids[i] = static_cast<std::int64_t>(i) + 1;
+            if (layout_.singleType)
+                out_.types[i] = types.numeric(1);
         }
         if (run.last)
             checkRestIsBlank(p, end, run.firstLine + run.count);

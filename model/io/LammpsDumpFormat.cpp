@@ -1,6 +1,7 @@
 #include "model/io/LammpsDumpFormat.h"
 
 #include "model/data/HugePages.h"
+#include "model/data/ParticleShapes.h"
 #include "model/io/LammpsAtomParser.h"
 #include "model/io/LammpsDumpHeader.h"
 #include "model/io/LammpsDumpScanner.h"
@@ -129,6 +130,17 @@ void LammpsDumpFormat::index(const RandomAccessFile& file, const std::string& di
         }
 
         const std::uint64_t atoms = header.header().atomCount;
+        // Row numbers stand for IDs only while every frame has the same rows.
+        if (!index.frames.empty() && atoms != index.frames.back().particleCount &&
+            !namesIdColumn(header.header().columns))
+            throw Error("changes from " + std::to_string(index.frames.back().particleCount) +
+                            " atoms (frame from " +
+                            lineRef(displayName, index.frames.back().firstLine) + ") to " +
+                            std::to_string(atoms) +
+                            " in a file without an 'id' column: particles numbered by row "
+                            "cannot be followed across frames",
+                        ErrorContext::atLine(displayName, header.header().atomCountLine,
+                                             "NUMBER OF ATOMS", std::to_string(atoms)));
         const std::uint64_t atomsOffset = in.offset();
         const std::uint64_t atomsLine = in.line();
         const std::uint64_t skipped = in.skipAtomLines(atoms);
@@ -287,7 +299,10 @@ ParticleFrame LammpsDumpFormat::parse(std::string_view bytes, const FrameIndexEn
             frame.typeIndices[i] = global[frame.typeIndices[i]];
     }
 
-    checkUniqueIds(frame.ids, firstLine, displayName);
+    if (!layout.rowIds)
+        checkUniqueIds(frame.ids, firstLine, displayName);
+    ParticleShapes(frame).requireDrawable(displayName, firstLine);
+    frame.notices = noticesOf(layout, header, displayName);
     return frame;
 }
 

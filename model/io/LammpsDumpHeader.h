@@ -262,8 +262,39 @@ struct Layout {
     bool velocities = false;
     bool images = false;
     bool molecules = false;
+    // Without an id column particles are numbered by row (1..N); without type or element
+    // they all get type "1". Both are what OVITO does with such files.
+    bool rowIds = false;
+    bool singleType = false;
     std::vector<std::string> floatNames;
 };
+
+// True when the text after "ITEM: ATOMS" names an id column: index() needs this before any
+// atom line is read, to refuse a changing atom count that row numbering cannot follow.
+inline bool namesIdColumn(std::string_view columns) {
+    for (std::string_view w = nextToken(columns); !w.empty(); w = nextToken(columns))
+        if (w == "id")
+            return true;
+    return false;
+}
+
+// The notices of a layout that numbers rows or gives one type: assumptions a user should know.
+inline std::vector<std::string> noticesOf(const Layout& layout, const FrameHeader& header,
+                                          const std::string& file) {
+    const ErrorContext where = ErrorContext::atLine(file, header.columnsLine, "ITEM: ATOMS",
+                                                    std::string(trimmed(header.columns)));
+    std::vector<std::string> notices;
+    if (layout.rowIds)
+        notices.push_back(
+            Error("has no 'id' column: particles are numbered 1..N in row order, so following "
+                  "them across frames assumes the file keeps the atoms in the same order",
+                  where)
+                .what());
+    if (layout.singleType)
+        notices.push_back(
+            Error("has no 'type' or 'element' column: every particle gets type 1", where).what());
+    return notices;
+}
 
 inline Layout layoutOf(const FrameHeader& header, const std::string& file) {
     std::vector<std::string_view> names;
@@ -297,22 +328,20 @@ inline Layout layoutOf(const FrameHeader& header, const std::string& file) {
         layout.columns[at].axis = axis;
     };
 
-    const std::ptrdiff_t id = find("id");
-    if (id < 0)
-        throw headerError("has no 'id' column (Coalesce needs id, type or element, and one of "
-                          "x y z, xs ys zs, xu yu zu, xsu ysu zsu)");
-    assign(id, Role::Id);
+    if (const std::ptrdiff_t id = find("id"); id >= 0)
+        assign(id, Role::Id);
+    else
+        layout.rowIds = true;
     const std::ptrdiff_t type = find("type"), element = find("element");
-    if (type < 0 && element < 0)
-        throw headerError("has no 'type' or 'element' column (Coalesce needs id, type or element, "
-                          "and one of x y z, xs ys zs, xu yu zu, xsu ysu zsu)");
     // Element names carry the types when both are written; the numbers add nothing then.
     if (element >= 0) {
         assign(element, Role::Element);
         if (type >= 0)
             assign(type, Role::Skip);
-    } else {
+    } else if (type >= 0) {
         assign(type, Role::Type);
+    } else {
+        layout.singleType = true;
     }
 
     // Wrapped first (what analysis wants), then scaled, then unwrapped; the others stay

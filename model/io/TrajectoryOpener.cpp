@@ -254,6 +254,7 @@ Trajectory openTrajectory(const std::string& path, ProgressToken& progress,
     for (const FloatColumn& column : first->columns)
         trajectory.columnNames.push_back(column.name);
     trajectory.hasVelocities = first->hasVelocities();
+    warnings.insert(warnings.end(), first->notices.begin(), first->notices.end());
     trajectory.warnings = std::move(warnings);
 
     progress.setDone(progress.total());

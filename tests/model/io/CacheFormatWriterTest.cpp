@@ -1,7 +1,9 @@
 #include "model/io/CacheFormatWriter.h"
 
 #include "FormatTestSupport.h"
+#include "model/data/ParticleShapes.h"
 #include "model/io/CacheFormat.h"
+#include "model/io/LammpsDumpFormat.h"
 
 #include <cmath>
 #include <cstring>
@@ -129,4 +131,31 @@ TEST(CacheFormatWriter, CancelledWriteLeavesNoFile) {
     progress.cancel();
     EXPECT_THROW(writeCacheFile(VectorFrameSource({plainFrame()}), path, progress), Cancelled);
     EXPECT_TRUE(dir.entries().empty());
+}
+
+// Radii and ellipsoids stay float columns in a .coalesce file, so `convert` keeps them.
+TEST(CacheFormatWriter, ParticleShapesOfALammpsDumpSurviveConversion) {
+    TemporaryDirectory dir;
+    for (const std::string sample : {"granular.dump", "ellipsoids.lammpstrj"}) {
+        SCOPED_TRACE(sample);
+        const Indexed dump = indexWith(lammpsDumpFormat(), testData("samples/" + sample));
+        const std::string path = dir.file(sample + ".coalesce");
+        ProgressToken progress;
+        writeCacheFile(*dump.source, path, progress);
+        const auto original = dump.source->readFrame(0);
+        const auto converted = indexWith(cacheFormat(), path).source->readFrame(0);
+        expectIdentical(*converted, *original);
+        const ParticleShapes before(*original), after(*converted);
+        EXPECT_EQ(after.hasRadii(), before.hasRadii());
+        ASSERT_EQ(after.hasEllipsoids(), before.hasEllipsoids());
+        for (std::size_t i = 0; i < original->size(); ++i) {
+            if (before.hasRadii()) {
+                EXPECT_EQ(after.radius(i), before.radius(i));
+            }
+            if (before.hasEllipsoids()) {
+                EXPECT_EQ(after.semiAxes(i), before.semiAxes(i));
+                EXPECT_EQ(after.orientation(i), before.orientation(i));
+            }
+        }
+    }
 }

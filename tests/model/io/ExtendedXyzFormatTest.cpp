@@ -256,6 +256,64 @@ TEST(ExtendedXyzFormat, MalformedLatticeAndPropertiesAreRefused) {
                 HasSubstr("spans no volume"));
 }
 
+// OpenBabel's "%PBC" extension: the cell vectors and the origin follow each frame's rows.
+TEST(ExtendedXyzFormat, OpenBabelPbcBlockGivesEachFrameItsPeriodicBox) {
+    const Indexed file = indexWith(xyz(), testData("samples/openbabel_pbc.xyz"));
+    ASSERT_EQ(file.source->frameCount(), 2u);
+    EXPECT_FALSE(file.index().trailingProblem);
+    EXPECT_EQ(file.index().frames[1].firstLine, 12u);
+    const auto first = file.source->readFrame(0);
+    ASSERT_EQ(first->size(), 4u);
+    EXPECT_EQ(first->typeName(1), "H");
+    EXPECT_EQ(first->positions[3], glm::dvec3(-2.15666, 1.24515, 0));
+    EXPECT_EQ(first->box, Box(glm::dvec3(-1, -0.5, 0.25),
+                              glm::dmat3(2.4452, 0, 0, 0, 6, 0, 0.5, 0, 4), {true, true, true}));
+    const auto second = file.source->readFrame(1);
+    EXPECT_EQ(second->positions[0], glm::dvec3(0.01, 1.40272, 0));
+    EXPECT_EQ(second->box,
+              Box(glm::dvec3(0), glm::dmat3(2.5, 0, 0, 0, 6, 0, 0.5, 0, 4), {true, true, true}));
+}
+
+TEST(ExtendedXyzFormat, PbcBlockWithoutBlankLineOrFollowedByBlankLinesReads) {
+    TemporaryDirectory dir;
+    const std::string path = dir.file("tight.xyz");
+    const std::string frame = "1\n%PBC\nAr 0 0 0\nVector1 1 0 0\nVector2 0 2 0\nVector3 0 0 3\n"
+                              "Offset 0 0 0\n\n";
+    writeFile(path, frame + frame);
+    const Indexed file = indexWith(xyz(), path);
+    ASSERT_EQ(file.source->frameCount(), 2u);
+    EXPECT_EQ(file.source->readFrame(1)->box.cell(), glm::dmat3(1, 0, 0, 0, 2, 0, 0, 0, 3));
+}
+
+TEST(ExtendedXyzFormat, MalformedPbcBlockIsRefusedNamingLineAndField) {
+    TemporaryDirectory dir;
+    const auto errorFor = [&](const std::string& block) {
+        const std::string path = dir.file("pbc.xyz");
+        writeFile(path, "1\n%PBC\nAr 0 0 0\n\n" + block);
+        return errorOf([&] { indexWith(xyz(), path).source->readFrame(0); });
+    };
+    EXPECT_THAT(errorFor("Vector1 1 0 0\nVector3 0 0 1\nOffset 0 0 0\n"),
+                HasSubstr("pbc.xyz:6: field 'Vector2': is not the 'Vector2 x y z' line that %PBC "
+                          "in the comment announces (value 'Vector3 0 0 1')"));
+    EXPECT_THAT(errorFor("Vector1 1 0 0\nVector2 0 1 0\nVector3 0 0 1\n"),
+                HasSubstr("pbc.xyz:8: file ends where the 'Offset x y z' line"));
+    EXPECT_THAT(errorFor("Vector1 1 0 0\nVector2 0 1 nan\nVector3 0 0 1\nOffset 0 0 0\n"),
+                HasSubstr("pbc.xyz:6: field 'Vector2': is not finite"));
+    EXPECT_THAT(errorFor("Vector1 1 0 0\nVector2 0 1\nVector3 0 0 1\nOffset 0 0 0\n"),
+                HasSubstr("pbc.xyz:6: field 'Vector2': is missing"));
+    EXPECT_THAT(errorFor("Vector1 1 0 0\nVector2 2 0 0\nVector3 0 0 1\nOffset 0 0 0\n"),
+                HasSubstr("pbc.xyz:8: field 'Vector3': the cell vectors span no volume"));
+}
+
+TEST(ExtendedXyzFormat, NegativeRadiusIsRefusedNamingLineAndField) {
+    TemporaryDirectory dir;
+    const std::string path = dir.file("radius.xyz");
+    writeFile(path, "2\nProperties=species:S:1:pos:R:3:radius:R:1\nAr 0 0 0 1\nAr 1 1 1 -2\n");
+    EXPECT_THAT(errorOf([&] { indexWith(xyz(), path).source->readFrame(0); }),
+                HasSubstr("radius.xyz:4: field 'radius': is not a size (a finite number >= 0) "
+                          "(value '-2')"));
+}
+
 TEST(ExtendedXyzFormat, EmptyFileIsAnError) {
     TemporaryDirectory dir;
     const std::string path = dir.file("empty.xyz");

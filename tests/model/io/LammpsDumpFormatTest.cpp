@@ -1,6 +1,7 @@
 #include "model/io/LammpsDumpFormat.h"
 
 #include "model/data/Error.h"
+#include "model/data/ParticleShapes.h"
 #include "model/io/FormatRegistry.h"
 #include "model/io/IndexedFrameSource.h"
 
@@ -263,8 +264,7 @@ TEST_F(LammpsDumpFormatTest, CorruptedFileLeavesOutItsDamagedLastFrame) {
     EXPECT_EQ(opened.frame(8)->size(), 32u);
 }
 
-TEST_F(LammpsDumpFormatTest, VerySmallNumberFileIsRefusedForItsMissingTypeColumn) {
-    // The file has no type column (Coalesce needs types); the contract refuses it by name.
+TEST_F(LammpsDumpFormatTest, VerySmallNumberFileWithoutTypeColumnLoadsWithTypeOneAndANotice) {
     // Its last line has no line end: the frame is kept, with a warning.
     const Opened opened =
         openDump(kPeers + "very_small_fp_number.dump", "very_small_fp_number.dump");
@@ -273,15 +273,16 @@ TEST_F(LammpsDumpFormatTest, VerySmallNumberFileIsRefusedForItsMissingTypeColumn
     EXPECT_EQ(opened.index.trailingProblem->rfind(
                   "very_small_fp_number.dump:14: the file's last line has no line end", 0),
               0u);
-    try {
-        opened.frame(0);
-        FAIL() << "no error";
-    } catch (const Error& error) {
-        EXPECT_EQ(error.context().file, "very_small_fp_number.dump");
-        EXPECT_EQ(error.context().line, 9);
-        EXPECT_EQ(error.context().field, "ITEM: ATOMS");
-        EXPECT_NE(error.message().find("has no 'type' or 'element' column"), std::string::npos);
-    }
+    const auto f = opened.frame(0);
+    ASSERT_EQ(f->size(), 5u);
+    EXPECT_EQ(f->typeNames, (std::vector<std::string>{"1"}));
+    EXPECT_EQ(f->typeName(4), "1");
+    EXPECT_EQ(f->ids[4], 1605);
+    ASSERT_EQ(f->notices.size(), 1u);
+    EXPECT_EQ(f->notices[0].rfind("very_small_fp_number.dump:9: field 'ITEM: ATOMS'", 0), 0u)
+        << f->notices[0];
+    EXPECT_NE(f->notices[0].find("has no 'type' or 'element' column: every particle gets type 1"),
+              std::string::npos);
 }
 
 TEST_F(LammpsDumpFormatTest, VerySmallNumbersLoadOnceTheFileHasTypes) {
@@ -341,22 +342,70 @@ TEST_F(LammpsDumpFormatTest, MultiSequenceFilesMapColumnsInTheirOrder) {
     EXPECT_EQ(last->positions[0], glm::dvec3(5.183239937, 1.684999943, 3.850500107));
 }
 
-TEST_F(LammpsDumpFormatTest, FrankReadIsRefusedForItsMissingIdColumn) {
-    // An old-style dump ("BOX BOUNDS xy xz yz", no flags) with only x y z: Coalesce selects by
-    // stable ID, so a file without IDs is refused by name. The triclinic header itself reads.
+TEST_F(LammpsDumpFormatTest, FrankReadWithoutIdOrTypeNumbersAtomsByRow) {
+    // An old-style dump ("BOX BOUNDS xy xz yz", no flags) with only x y z.
     const Opened opened = openDump(inflate(kPeers + "frank_read.dump.gz"), "frank_read.dump.gz");
     ASSERT_EQ(opened.source->frameCount(), 1u);
     EXPECT_EQ(opened.source->particleCount(0), 14120u);
+    const auto f = opened.frame(0);
+    ASSERT_EQ(f->size(), 14120u);
+    EXPECT_EQ(f->ids.front(), 1);
+    EXPECT_EQ(f->ids[2], 3);
+    EXPECT_EQ(f->ids.back(), 14120);
+    EXPECT_EQ(f->positions[2], glm::dvec3(-1.36548, -0.708219, -25.5454));
+    EXPECT_EQ(f->typeNames, (std::vector<std::string>{"1"}));
+    ASSERT_EQ(f->notices.size(), 2u);
+    EXPECT_EQ(f->notices[0].rfind("frank_read.dump.gz:9: field 'ITEM: ATOMS'", 0), 0u)
+        << f->notices[0];
+    EXPECT_NE(f->notices[0].find("numbered 1..N in row order"), std::string::npos);
+    EXPECT_NE(f->notices[0].find("keeps the atoms in the same order"), std::string::npos);
+}
+
+TEST_F(LammpsDumpFormatTest, DumpWithoutIdColumnNumbersAtomsByRowInEveryLayout) {
+    for (const std::string columns : {"x y z type", "type x y z", "x y z"}) {
+        SCOPED_TRACE(columns);
+        const bool typed = columns != "x y z";
+        const auto row = [&](const std::string& xyz, const std::string& type) {
+            if (!typed)
+                return xyz;
+            return columns.starts_with("type") ? type + " " + xyz : xyz + " " + type;
+        };
+        const std::string text = frame({row("1 2 3", "2"), row("4 5 6", "1")}, columns, 0) +
+                                 frame({row("1.5 2 3", "2"), row("4.5 5 6", "1")}, columns, 10);
+        // Two threads, split between the rows: the numbering continues across the split.
+        const LammpsDumpFormat twoThreads(LammpsDumpFormat::Options{2, 1});
+        const Opened opened = openDump(write("rows.dump", text), "rows.dump", twoThreads);
+        ASSERT_EQ(opened.source->frameCount(), 2u);
+        for (std::size_t i = 0; i < 2; ++i) {
+            const auto f = opened.frame(i);
+            EXPECT_EQ(f->ids, (std::vector<std::int64_t>{1, 2}));
+            EXPECT_EQ(f->notices.size(), typed ? 1u : 2u);
+        }
+        const auto last = opened.frame(1);
+        EXPECT_EQ(last->positions[1], glm::dvec3(4.5, 5, 6));
+        EXPECT_EQ(last->typeName(0), typed ? "2" : "1");
+    }
+}
+
+TEST_F(LammpsDumpFormatTest, DumpWithoutIdColumnWhoseAtomCountChangesIsRefusedAtThatCount) {
+    const std::string text = frame({"1 1 0 0 0", "2 1 1 1 1"}, "id type x y z", 0) +
+                             frame({"1 0 0 0", "1 1 1 1"}, "type x y z", 10) +
+                             frame({"1 0 0 0"}, "type x y z", 20);
     try {
-        opened.frame(0);
+        openDump(write("shrinks.dump", text), "shrinks.dump");
         FAIL() << "no error";
     } catch (const Error& error) {
-        EXPECT_EQ(error.context().line, 9);
-        EXPECT_EQ(error.context().field, "ITEM: ATOMS");
-        EXPECT_EQ(error.context().value, "x y z");
-        EXPECT_NE(error.message().find("has no 'id' column"), std::string::npos);
-        EXPECT_EQ(std::string(error.what()).rfind("frank_read.dump.gz:9: ", 0), 0u);
+        EXPECT_EQ(error.context().line, 26);
+        EXPECT_EQ(error.context().field, "NUMBER OF ATOMS");
+        EXPECT_EQ(error.context().value, "1");
+        EXPECT_NE(error.message().find("changes from 2 atoms (frame from shrinks.dump:12) to 1"),
+                  std::string::npos)
+            << error.message();
     }
+    // With IDs the count may change.
+    const std::string withIds = frame({"1 1 0 0 0", "2 1 1 1 1"}) + frame({"2 1 1 1 1"});
+    EXPECT_EQ(openDump(write("ids.dump", withIds), "ids.dump").frame(1)->ids,
+              (std::vector<std::int64_t>{2}));
 }
 
 TEST_F(LammpsDumpFormatTest, EllipsoidQuaternionsAndShapesBecomeFloatColumns) {
@@ -382,6 +431,49 @@ TEST_F(LammpsDumpFormatTest, EllipsoidQuaternionsAndShapesBecomeFloatColumns) {
     // 216 0.257723 ... ColorB 0.0
     EXPECT_EQ(f->ids[215], 216);
     EXPECT_EQ(f->column("ColorB")->values[215], 0.0f);
+}
+
+TEST_F(LammpsDumpFormatTest, OvitoEllipsoidExportGivesEachParticleItsSemiAxesAndOrientation) {
+    // OVITO's own export names (AsphericalShapeX/Y/Z: semi-axes, OrientationX/Y/Z/W).
+    const Opened opened = openDump(inflate(kPeers + "dump.ellipsoid.gz"), "dump.ellipsoid.gz");
+    const auto f = opened.frame(0);
+    const ParticleShapes shapes(*f);
+    ASSERT_TRUE(shapes.hasEllipsoids());
+    EXPECT_FALSE(shapes.hasRadii());
+    EXPECT_TRUE(shapes.isEllipsoid(0));
+    EXPECT_EQ(shapes.semiAxes(0), glm::vec3(1.5f, 0.5f, 0.5f));
+    // 1 12.18 1.17269 8.96162 1 -0.605935 -0.208516 -0.258792 -0.722766 ...: (x, y, z, w).
+    const glm::quat q = shapes.orientation(0);
+    const glm::quat written(-0.722766f, -0.605935f, -0.208516f, -0.258792f);
+    EXPECT_NEAR(std::abs(glm::dot(q, glm::normalize(written))), 1.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(q), 1.0f, 1e-6f);
+}
+
+TEST_F(LammpsDumpFormatTest, LammpsShapeColumnsAreDiametersAndZeroShapeStaysASphere) {
+    const Opened opened = openDump(kData + "/samples/ellipsoids.lammpstrj", "ellipsoids");
+    const auto f = opened.frame(0);
+    const ParticleShapes shapes(*f);
+    ASSERT_TRUE(shapes.hasEllipsoids());
+    EXPECT_EQ(shapes.semiAxes(1), glm::vec3(1.5f, 0.5f, 0.5f));
+    // quatw 0.7071068, quatk 0.7071068: a quarter turn about z takes the long body x axis to y.
+    const glm::vec3 longAxis = shapes.orientation(1) * glm::vec3(1, 0, 0);
+    EXPECT_NEAR(longAxis.x, 0.0f, 1e-6f);
+    EXPECT_NEAR(longAxis.y, 1.0f, 1e-6f);
+    EXPECT_TRUE(shapes.isEllipsoid(0));
+    EXPECT_FALSE(shapes.isEllipsoid(2));
+}
+
+TEST_F(LammpsDumpFormatTest, RadiusOrDiameterColumnGivesEachParticleItsRadius) {
+    const auto granular = openDump(kData + "/samples/granular.dump", "granular").frame(0);
+    const ParticleShapes diameters(*granular);
+    ASSERT_TRUE(diameters.hasRadii());
+    EXPECT_EQ(diameters.radius(0), 0.5f);
+    EXPECT_EQ(diameters.radius(1), 1.0f);
+    EXPECT_EQ(diameters.radius(2), 0.25f);
+    EXPECT_FALSE(diameters.hasEllipsoids());
+    const auto radii = openText("r.dump", frame({"1 1 0 0 0 0.75"}, "id type x y z radius"));
+    EXPECT_EQ(ParticleShapes(*radii.frame(0)).radius(0), 0.75f);
+    EXPECT_FALSE(ParticleShapes(*openText("plain.dump", frame(kThreeRows)).frame(0)).hasRadii());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -797,10 +889,18 @@ std::vector<BadInput> badInputs() {
          11, "y", "is not a number", "5.0.1"},
         {"malformed id", frame({"1 1 1 2 3", "x2 1 4 5 6", "3 1 7 8 9"}), false, 0, 11, "id",
          "is not an integer", "x2"},
-        {"missing id column", frame({"1 0 0 0"}, "type x y z"), false, 0, 9, "ITEM: ATOMS",
-         "has no 'id' column", "type x y z"},
-        {"missing type column", frame({"1 0 0 0"}, "id x y z"), false, 0, 9, "ITEM: ATOMS",
-         "has no 'type' or 'element' column"},
+        {"negative radius", frame({"1 1 0 0 0 0.5", "2 1 0 0 0 -0.5"}, "id type x y z radius"),
+         false, 0, 11, "radius", "is not a size (a finite number >= 0)", "-0.5"},
+        {"NaN diameter", frame({"1 1 0 0 0 nan"}, "id type x y z diameter"), false, 0, 10,
+         "diameter", "is not a size"},
+        {"negative ellipsoid shape",
+         frame({"1 1 0 0 0 1 -1 1 1 0 0 0"},
+               "id type x y z shapex shapey shapez quatw quati quatj quatk"),
+         false, 0, 10, "shapey", "is not a size"},
+        {"zero quaternion of an ellipsoid",
+         frame({"1 1 0 0 0 0 0 0 0 0 0 0", "2 1 0 0 0 3 1 1 0 0 0 0"},
+               "id type x y z shapex shapey shapez quatw quati quatj quatk"),
+         false, 0, 11, "quatw", "the orientation quaternion of this ellipsoid has zero length"},
         {"incomplete coordinates", frame({"1 1 0 0 0 0"}, "id type x y xs ys"), false, 0, 9,
          "ITEM: ATOMS", "has no complete coordinate triple"},
         {"non-numeric extra column", frame({"1 1 0 0 0 0.5", "2 1 0 0 0 abc"}, "id type x y z q"),

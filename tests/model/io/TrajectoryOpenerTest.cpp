@@ -523,5 +523,15 @@ TEST_F(TrajectoryOpenerLammpsTest, PeerSamplesOpenOrWarn) {
     EXPECT_FALSE(partial.warnings.empty());
 }
 
+TEST_F(TrajectoryOpenerLammpsTest, DumpWithoutIdsOpensWithItsNoticesAmongTheWarnings) {
+    const Trajectory t = openData("peer-samples/lammps/frank_read.dump.gz");
+    ASSERT_EQ(t.frameCount(), 1u);
+    ASSERT_EQ(t.types.size(), 1u);
+    EXPECT_EQ(t.types[0].name, "1");
+    ASSERT_EQ(t.warnings.size(), 2u);
+    EXPECT_NE(t.warnings[0].find("numbered 1..N in row order"), std::string::npos) << t.warnings[0];
+    EXPECT_NE(t.warnings[1].find("every particle gets type 1"), std::string::npos) << t.warnings[1];
+}
+
 } // namespace
 } // namespace coalesce::model::io
