@@ -8,6 +8,7 @@ add_library(coalesce_views STATIC
     ClusterEllipsoids.cpp
     ShownClusterGlyphs.cpp
     VelocityArrows.cpp
+    ParticleEllipsoids.cpp
     ColourLegend.cpp
     ColourMap.cpp
     Colouring.cpp

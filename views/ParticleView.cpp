@@ -1,6 +1,7 @@
 #include "views/ParticleView.h"
 
 #include "model/data/Error.h"
+#include "model/data/ParticleShapes.h"
 #include "views/AxesGizmo.h"
 #include "views/ColourLegend.h"
 #include "views/render/ArrowRenderer.h"
@@ -377,6 +378,18 @@ void ParticleView::updateBounds() {
     for (const auto& type : frameTypes())
         if (std::isfinite(type.radius))
             maxRadius_ = std::max(maxRadius_, type.radius);
+    if (frame_) {
+        // Radii and shapes from the file: the readers checked they are finite and >= 0.
+        const model::ParticleShapes shapes(*frame_);
+        for (std::size_t i = 0; i < drawnCount(); ++i) {
+            if (shapes.hasRadii())
+                maxRadius_ = std::max(maxRadius_, double(shapes.radius(i)));
+            if (shapes.hasEllipsoids()) {
+                const glm::vec3 axes = shapes.semiAxes(i);
+                maxRadius_ = std::max(maxRadius_, double(std::max({axes.x, axes.y, axes.z})));
+            }
+        }
+    }
     // Bounds of the finite positions only: one "nan" must not take the camera with it.
     hasParticleBounds_ = false;
     particleLow_ = particleHigh_ = glm::dvec3(0.0);
@@ -443,6 +456,9 @@ void ParticleView::rebuildShownSpheres() {
     }
     std::vector<glm::vec4>& spheres = shownSpheres_;
     spheres.resize(drawnCount());
+    // A radius or diameter column sizes each particle; the type's radius is the default.
+    const model::ParticleShapes shapes =
+        frame_ ? model::ParticleShapes(*frame_) : model::ParticleShapes();
     for (std::size_t i = 0; i < spheres.size(); ++i) {
         const glm::dvec3& p = frame_->positions[i];
         const std::uint32_t type = frame_->typeIndices[i];
@@ -451,9 +467,11 @@ void ParticleView::rebuildShownSpheres() {
         const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
         const bool shown = finite && type < radii.size() && (i >= hidden_.size() || !hidden_[i]) &&
                            p[slab_.axis] >= slabLow && p[slab_.axis] <= slabHigh;
-        spheres[i] = glm::vec4(glm::vec3(finite ? p - dataOffset_ : glm::dvec3(0.0)),
-                               shown ? radii[type] : 0.0f);
+        const float radius = shapes.hasRadii() ? shapes.radius(i) : radii[type];
+        spheres[i] =
+            glm::vec4(glm::vec3(finite ? p - dataOffset_ : glm::dvec3(0.0)), shown ? radius : 0.0f);
     }
+    particleEllipsoids_ = frame_ ? takeParticleEllipsoids(*frame_, spheres) : ParticleEllipsoids{};
     haloDirty_ = arrowsDirty_ = true;
 }
 
@@ -545,6 +563,7 @@ void ParticleView::initializeGl(QOpenGLContext& context) {
     try {
         spheres_ = std::make_unique<render::SphereRenderer>(*gl_);
         ellipsoids_ = std::make_unique<render::EllipsoidRenderer>(*gl_);
+        particleEllipsoidRenderer_ = std::make_unique<render::EllipsoidRenderer>(*gl_);
         arrows_ = std::make_unique<render::ArrowRenderer>(*gl_);
         boxOutline_ = std::make_unique<render::BoxOutlineRenderer>(*gl_);
         reduced_ = std::make_unique<render::ReducedResolutionTarget>(*gl_);
@@ -555,6 +574,7 @@ void ParticleView::initializeGl(QOpenGLContext& context) {
     } catch (const model::Error& error) {
         spheres_.reset();
         ellipsoids_.reset();
+        particleEllipsoidRenderer_.reset();
         arrows_.reset();
         boxOutline_.reset();
         reduced_.reset();
@@ -568,8 +588,8 @@ void ParticleView::initializeGl(QOpenGLContext& context) {
 }
 
 bool ParticleView::hasRenderers() const {
-    return spheres_ && ellipsoids_ && arrows_ && boxOutline_ && reduced_ && occlusion_ && halo_ &&
-           fxaa_;
+    return spheres_ && ellipsoids_ && particleEllipsoidRenderer_ && arrows_ && boxOutline_ &&
+           reduced_ && occlusion_ && halo_ && fxaa_;
 }
 
 void ParticleView::drawSpheres(GLuint framebuffer) {
@@ -597,6 +617,7 @@ void ParticleView::releaseGl() {
     spheres_.reset();
     occlusion_.reset();
     ellipsoids_.reset();
+    particleEllipsoidRenderer_.reset();
     arrows_.reset();
     boxOutline_.reset();
     glDebug_.reset();
@@ -694,8 +715,11 @@ void ParticleView::resetGlState() {
 }
 
 void ParticleView::uploadChanges() {
-    if (geometryDirty_) {
-        uploadGeometry();
+    if (geometryDirty_ || coloursDirty_) { // the particle ellipsoids carry their colours
+        if (geometryDirty_)
+            uploadGeometry();
+        particleEllipsoids_.colour(packedColours_);
+        particleEllipsoidRenderer_->setEllipsoids(particleEllipsoids_.ellipsoids);
         geometryDirty_ = false;
     }
     if (coloursDirty_) {
@@ -734,6 +758,7 @@ void ParticleView::drawOverSpheres(const Camera& camera, float boxLineWidthPixel
                                    std::optional<GLuint> haloFramebuffer) {
     const render::DepthCueing cueing = depthCueingFor(camera);
     ellipsoids_->draw(camera, dataOffset_, cueing, occlusion_.get());
+    particleEllipsoidRenderer_->draw(camera, dataOffset_, cueing, occlusion_.get());
     arrows_->draw(camera, dataOffset_, cueing, occlusion_.get());
     // After everything with depth that may hide a selected sphere, before the box lines.
     if (haloFramebuffer) {
@@ -854,9 +879,23 @@ void ParticleView::uploadHalo() {
     for (const std::size_t e : selectedClusterEllipsoids())
         if (e != hoveredEllipsoid)
             selectedEllipsoids.push_back(ellipsoids[e]);
-    halo_->setEllipsoids(selectedEllipsoids, hoveredEllipsoid
-                                                 ? std::optional(ellipsoids[*hoveredEllipsoid])
-                                                 : std::nullopt);
+    std::optional<render::Ellipsoid> hovered =
+        hoveredEllipsoid ? std::optional(ellipsoids[*hoveredEllipsoid]) : std::nullopt;
+    // Particles drawn as ellipsoids get their halo around the ellipsoid.
+    const ParticleEllipsoids& shaped = particleEllipsoids_;
+    const auto shapedAs = [&](std::size_t particle) -> const render::Ellipsoid* {
+        const auto at =
+            std::lower_bound(shaped.particles.begin(), shaped.particles.end(), particle);
+        return at != shaped.particles.end() && *at == particle
+                   ? &shaped.ellipsoids[std::size_t(at - shaped.particles.begin())]
+                   : nullptr;
+    };
+    for (const std::size_t i : selectedIndices_)
+        if (const render::Ellipsoid* e = shapedAs(i); e && i != hoveredParticle)
+            selectedEllipsoids.push_back(*e);
+    if (const render::Ellipsoid* e = hoveredParticle ? shapedAs(*hoveredParticle) : nullptr)
+        hovered = *e;
+    halo_->setEllipsoids(selectedEllipsoids, hovered);
 }
 
 } // namespace coalesce::views

@@ -20,6 +20,7 @@
 #include "views/AntiAliasing.h"
 #include "views/Camera.h"
 #include "views/Colouring.h"
+#include "views/ParticleEllipsoids.h"
 #include "views/ShownClusterGlyphs.h"
 #include "views/VelocityArrows.h"
 #include "views/render/DetailController.h"
@@ -398,7 +399,10 @@ private:
     ShownClusterGlyphs clusterGlyphs_;
     std::vector<std::uint32_t> packedColours_; // RGBA8 per particle, ready to upload
     std::vector<glm::vec4> shownSpheres_;      // as uploaded, for picking and halos
-    VelocityArrows velocityArrows_;            // as uploaded, for picking
+    // The particles the frame shapes as ellipsoids (their spheres in shownSpheres_ are 0),
+    // as uploaded, for picking and halos.
+    ParticleEllipsoids particleEllipsoids_;
+    VelocityArrows velocityArrows_; // as uploaded, for picking
 
     std::vector<std::int64_t> selectedIds_;    // ascending
     std::vector<std::size_t> selectedIndices_; // of them, those in the shown frame
@@ -413,7 +417,8 @@ private:
     QOpenGLFunctions_4_5_Core* gl_ = nullptr; // owned by the context
     std::unique_ptr<render::GlDebug> glDebug_;
     std::unique_ptr<render::SphereRenderer> spheres_;
-    std::unique_ptr<render::EllipsoidRenderer> ellipsoids_;
+    std::unique_ptr<render::EllipsoidRenderer> ellipsoids_; // cluster glyphs
+    std::unique_ptr<render::EllipsoidRenderer> particleEllipsoidRenderer_;
     std::unique_ptr<render::ArrowRenderer> arrows_;
     std::unique_ptr<render::BoxOutlineRenderer> boxOutline_;
     std::unique_ptr<render::ReducedResolutionTarget> reduced_;

@@ -140,6 +140,8 @@ std::optional<ParticleView::Glyph> ParticleView::glyphAt(const QPointF& position
     consider(firstSphereHit(shownSpheres_, dataOffset_, camera_, x, y), Glyph::Kind::Particle, {});
     consider(firstEllipsoidHit(clusterGlyphs_.ellipsoids(), dataOffset_, camera_, x, y),
              Glyph::Kind::ClusterEllipsoid, {});
+    consider(firstEllipsoidHit(particleEllipsoids_.ellipsoids, dataOffset_, camera_, x, y),
+             Glyph::Kind::Particle, particleEllipsoids_.particles);
     // An arrow stands for its particle: a click, hover or halo acts on the particle.
     consider(firstArrowHit(velocityArrows_.arrows, dataOffset_, camera_, x, y),
              Glyph::Kind::Particle, velocityArrows_.particles);

@@ -5,7 +5,8 @@
 // while their own pixels keep their colour, with and without occlusion culling, and hidden
 // ones get none; resting the mouse shows a tooltip and the hover halo. Cluster ellipsoids
 // are picked, toggled, boxed, hovered and haloed as their clusters, velocity arrows as their
-// particles. Any GL debug error fails the test. Set COALESCE_SCREENSHOT_DIR to keep every
+// particles; particles the file shapes as ellipsoids or sizes by a radius column are drawn
+// and picked so. Any GL debug error fails the test. Set COALESCE_SCREENSHOT_DIR to keep every
 // grabbed image.
 
 #include "model/data/ParticleFrame.h"
@@ -386,6 +387,69 @@ private Q_SLOTS:
                  qPrintable(QToolTip::text()));
         const QImage hovered = grab(QStringLiteral("ellipsoid-hovered"));
         QVERIFY(near(hovered.pixel(edge + 1, y), views::render::SelectionHalo::kHoveredColour, 40));
+    }
+
+    // LAMMPS's shape columns (diameters 3, 1, 1): particle 0 long along x, particle 1 turned
+    // a quarter about z, so long along y; seen from above, orthographic.
+    void particleEllipsoidsAreDrawnAndPickedElongatedAlongTheirOrientation() {
+        auto frame = std::make_shared<model::ParticleFrame>(*frameOf({{-4, 0, 0}, {4, 0, 0}}));
+        frame->columns = {{"shapex", {3, 3}},         {"shapey", {1, 1}}, {"shapez", {1, 1}},
+                          {"quatw", {1, 0.7071068f}}, {"quati", {0, 0}},  {"quatj", {0, 0}},
+                          {"quatk", {0, 0.7071068f}}};
+        view().setParticleTypes(redAndBlueTypes());
+        view().setFrame(frame);
+        view().setShowLegend(false);
+        view().setShowBox(false);
+        views::CameraState camera = topDown(20.0);
+        camera.projection = views::Projection::Orthographic;
+        view().setCameraState(camera);
+        const QImage image = grab(QStringLiteral("particle-ellipsoids"));
+        const QRgb background = image.pixel(2, 2);
+        const auto pixelAt = [&](const glm::dvec3& world) {
+            const glm::dvec3 s = view().camera().project(world);
+            return image.pixel(int(s.x), int(s.y));
+        };
+        const auto isRed = [](QRgb p) { return qRed(p) > qBlue(p) + 40; };
+        const auto isBlue = [](QRgb p) { return qBlue(p) > qRed(p) + 40; };
+        // Beyond the sphere a type radius of 1 would draw, within the long semi-axis 1.5.
+        QVERIFY(isRed(pixelAt({-4 + 1.3, 0, 0})));
+        QVERIFY(isRed(pixelAt({-4 - 1.3, 0, 0})));
+        QCOMPARE(pixelAt({-4, 0.8, 0}), background); // the short semi-axis is 0.5
+        QVERIFY(isBlue(pixelAt({4, 1.3, 0})));
+        QVERIFY(isBlue(pixelAt({4, -1.3, 0})));
+        QCOMPARE(pixelAt({4 + 0.8, 0, 0}), background);
+
+        // Picking casts the same ellipsoids.
+        QCOMPARE(view().particleAt(widgetPoint({-4 + 1.3, 0, 0})), std::optional<std::size_t>(0));
+        QCOMPARE(view().particleAt(widgetPoint({4, 1.3, 0})), std::optional<std::size_t>(1));
+        QCOMPARE(view().particleAt(widgetPoint({4 + 0.8, 0, 0})), std::nullopt);
+        QSignalSpy picked(&view(), &ParticleView::particlesPicked);
+        QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, widgetPoint({4, 1.3, 0}));
+        QCOMPARE(picked.size(), 1);
+        QCOMPARE(picked.at(0).at(0).value<Indices>(), Indices{1});
+    }
+
+    // A radius column sizes each sphere, picking included, instead of the type radius (1).
+    void radiusColumnSizesEachParticle() {
+        auto frame = std::make_shared<model::ParticleFrame>(*frameOf({{-4, 0, 0}, {4, 0, 0}}));
+        frame->columns = {{"radius", {2.0f, 0.5f}}};
+        view().setParticleTypes(redAndBlueTypes());
+        view().setFrame(frame);
+        view().setShowLegend(false);
+        view().setShowBox(false);
+        views::CameraState camera = topDown(20.0);
+        camera.projection = views::Projection::Orthographic;
+        view().setCameraState(camera);
+        const QImage image = grab(QStringLiteral("radius-column"));
+        const QRgb background = image.pixel(2, 2);
+        const glm::dvec3 s = view().camera().project({-4 + 1.7, 0, 0});
+        QVERIFY(qRed(image.pixel(int(s.x), int(s.y))) >
+                qBlue(image.pixel(int(s.x), int(s.y))) + 40);
+        const glm::dvec3 t = view().camera().project({4 + 0.8, 0, 0});
+        QCOMPARE(image.pixel(int(t.x), int(t.y)), background);
+        QCOMPARE(view().particleAt(widgetPoint({-4 + 1.7, 0, 0})), std::optional<std::size_t>(0));
+        QCOMPARE(view().particleAt(widgetPoint({4 + 0.8, 0, 0})), std::nullopt);
+        QCOMPARE(view().particleAt(widgetPoint({4 + 0.3, 0, 0})), std::optional<std::size_t>(1));
     }
 
     void clickingAVelocityArrowPicksItsParticle() {
