@@ -16,6 +16,10 @@
 //   ...; L (logical) → a 0/1 float column; other S (string) columns are skipped.
 // - Timestep= or step= (whole numbers) give the timestep, else Time= when it is a
 //   whole number, else the frame number (0-based).
+// - OpenBabel's periodic extension: "%PBC" anywhere in the comment line means that the
+//   rows are followed (after blank lines) by "Vector1 ax ay az", "Vector2 ...",
+//   "Vector3 ..." and "Offset ox oy oz": a box periodic on all axes with that origin. All
+//   four lines are required, in that order; Lattice= is then ignored.
 // Without a species column every atom has the type "1".
 // IDs come from an `id` column when there is one, else they are the running index
 // 1..N within the frame (so they only match between frames when the rows keep their

@@ -1,6 +1,7 @@
 #pragma once
 // LAMMPS text dumps (dump atom / custom): columns by the ITEM: ATOMS header, wrapped / scaled /
-// unwrapped coordinates, orthogonal and triclinic boxes, CRLF. Stateless and thread-safe; a
+// unwrapped coordinates, orthogonal and triclinic boxes, CRLF; IDs by row and type 1, each with
+// a notice in the frame, where id or type columns are missing. Stateless and thread-safe; a
 // frame parsed with any number of threads gives the same ParticleFrame and the same errors.
 
 #include "model/io/TrajectoryFormat.h"

@@ -69,6 +69,19 @@ TEST_F(CommandLine, InfoJsonIsMachineReadable) {
     EXPECT_EQ(o["types"].toArray()[0].toObject()["count"].toInt(), 4096);
 }
 
+TEST_F(CommandLine, InfoOfADumpWithoutIdsPrintsTheRowOrderNotice) {
+    const QString file =
+        QStringLiteral(COALESCE_TEST_DATA_DIR "/peer-samples/lammps/frank_read.dump.gz");
+    const Result r = run({"info", file});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains("particles:  14120 per frame")) << r.out.toStdString();
+    EXPECT_TRUE(r.err.contains("frank_read.dump.gz:9: field 'ITEM: ATOMS': has no 'id' column"))
+        << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("every particle gets type 1")) << r.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(run({"info", file, "--json"}).out).object();
+    EXPECT_EQ(o["warnings"].toArray().size(), 2);
+}
+
 TEST_F(CommandLine, MissingFileIsAnErrorNamingIt) {
     const Result r = run({"info", "/nonexistent/nothing.dump"});
     EXPECT_EQ(r.exitCode, 1);

@@ -1,13 +1,14 @@
 // `coalesce render` as a script would run it: an image of the requested size showing the
-// frame's particles, colouring by a named quantity, velocity arrows, PNG / TIFF / OpenEXR
-// read back with OpenImageIO, transparency, tiles beyond the tile limit, image sequences with
-// progress and Ctrl-C, and errors that name what is wrong. Needs an X server with OpenGL 4.5
-// (ctest under xvfb-run).
+// frame's particles, colouring by a named quantity, velocity arrows, radii and ellipsoids from
+// the file, PNG / TIFF / OpenEXR read back with OpenImageIO, transparency, tiles beyond the
+// tile limit, image sequences with progress and Ctrl-C, and errors that name what is wrong.
+// Needs an X server with OpenGL 4.5 (ctest under xvfb-run).
 #include "tests/support/CoalesceProcess.h"
 #include "tests/support/ImageCoverage.h"
 
 #include <OpenImageIO/imageio.h>
 #include <QDir>
+#include <QFile>
 #include <QImage>
 #include <QTemporaryDir>
 #include <cmath>
@@ -185,6 +186,39 @@ TEST_F(RenderCommand, VelocityArrowsReachBeyondTheParticles) {
             EXPECT_NE(b.pixel(x, y), background) << x << ", " << y;
         }
     EXPECT_GT(added, covered / 20) << added << " added to " << covered;
+}
+
+// A dump's radius column and ellipsoid shapes reach `coalesce render`, which draws through the
+// view's renderers: renaming the columns (so that the file has none, and the particles are
+// spheres of their type's radius) changes the particles' pixels; box and legend stay.
+TEST_F(RenderCommand, ParticleRadiiAndEllipsoidsFromTheFileAreDrawn) {
+    const auto changedPixels = [&](const QString& sample, const QByteArray& column) {
+        QFile in(QStringLiteral(COALESCE_TEST_DATA_DIR "/samples/") + sample);
+        EXPECT_TRUE(in.open(QIODevice::ReadOnly));
+        const QByteArray text = in.readAll();
+        std::vector<QImage> images;
+        for (const bool rename : {false, true}) {
+            const QString dump = cache.filePath(QString("%1-%2.dump").arg(sample).arg(rename));
+            QFile out(dump);
+            EXPECT_TRUE(out.open(QIODevice::WriteOnly));
+            out.write(rename ? QByteArray(text).replace(column, "c_" + column) : text);
+            out.close();
+            const QString png = dump + ".png";
+            const tests::ProcessResult r = run({dump, "--frame", "0", "--size", "640x360",
+                                                "--anti-aliasing", "none", "--out", png});
+            EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+            images.emplace_back(png);
+            EXPECT_EQ(images.back().size(), QSize(640, 360));
+        }
+        int changed = 0;
+        for (int y = 0; y < images[0].height(); ++y)
+            for (int x = 0; x < images[0].width(); ++x)
+                changed += images[0].pixel(x, y) != images[1].pixel(x, y);
+        return changed;
+    };
+    // Diameters 1, 2 and 0.5 against the type radius; two ellipsoids 3 long against spheres.
+    EXPECT_GT(changedPixels("granular.dump", "diameter"), 100);
+    EXPECT_GT(changedPixels("ellipsoids.lammpstrj", "shapex"), 100);
 }
 
 // FXAA and none draw the same particles; FXAA only changes pixels at edges, and not many.
