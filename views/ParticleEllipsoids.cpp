@@ -2,11 +2,24 @@
 
 #include "model/data/ParticleShapes.h"
 
+#include <algorithm>
+
 namespace coalesce::views {
 
 void ParticleEllipsoids::colour(std::span<const std::uint32_t> colours) {
     for (std::size_t k = 0; k < ellipsoids.size(); ++k)
         ellipsoids[k].rgba = particles[k] < colours.size() ? colours[particles[k]] : 0u;
+}
+
+std::vector<glm::vec4>
+ParticleEllipsoids::withBoundingSpheres(std::span<const glm::vec4> spheres) const {
+    std::vector<glm::vec4> out(spheres.begin(), spheres.end());
+    for (std::size_t k = 0; k < ellipsoids.size(); ++k)
+        if (particles[k] < out.size()) {
+            const glm::vec3& r = ellipsoids[k].radii;
+            out[particles[k]].w = std::max({r.x, r.y, r.z});
+        }
+    return out;
 }
 
 ParticleEllipsoids takeParticleEllipsoids(const model::ParticleFrame& frame,

@@ -20,6 +20,10 @@ struct ParticleEllipsoids {
 
     // Gives every ellipsoid its particle's colour (packRgba8()); beyond `colours`, 0.
     void colour(std::span<const std::uint32_t> colours);
+    // `spheres` (as takeParticleEllipsoids() left them) with each ellipsoid's particle given
+    // its bounding sphere again, for what needs only a particle's centre and size: selection
+    // by centre, velocity arrows.
+    std::vector<glm::vec4> withBoundingSpheres(std::span<const glm::vec4> spheres) const;
 };
 
 // `spheres` as ParticleView uploads them (centre relative to the data offset, w = radius; 0:

@@ -477,7 +477,8 @@ void ParticleView::rebuildShownSpheres() {
 
 void ParticleView::rebuildVelocityArrows() {
     velocityArrows_ = showVelocityArrows_ && frame_
-                          ? velocityArrows(shownSpheres_, frame_->velocities, packedColours_)
+                          ? velocityArrows(particleEllipsoids_.withBoundingSpheres(shownSpheres_),
+                                           frame_->velocities, packedColours_)
                           : VelocityArrows{};
 }
 

@@ -166,8 +166,8 @@ std::vector<std::size_t> ParticleView::particlesCentredIn(const QRectF& rectangl
     const qreal ratio = devicePixelRatioF();
     const glm::dvec2 low(rectangle.left() * ratio, rectangle.top() * ratio);
     const glm::dvec2 high(rectangle.right() * ratio, rectangle.bottom() * ratio);
-    std::vector<std::size_t> inside =
-        spheresCentredIn(shownSpheres_, dataOffset_, camera_, low, high);
+    std::vector<std::size_t> inside = spheresCentredIn(
+        particleEllipsoids_.withBoundingSpheres(shownSpheres_), dataOffset_, camera_, low, high);
     // An ellipsoid's centre stands for its members, which are not drawn.
     const std::vector<render::Ellipsoid>& ellipsoids = clusterGlyphs_.ellipsoids();
     std::vector<glm::vec4> centres;

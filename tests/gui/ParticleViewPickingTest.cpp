@@ -426,7 +426,24 @@ private Q_SLOTS:
         QSignalSpy picked(&view(), &ParticleView::particlesPicked);
         QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, widgetPoint({4, 1.3, 0}));
         QCOMPARE(picked.size(), 1);
+        QCOMPARE(picked.takeFirst().at(0).value<Indices>(), Indices{1});
+
+        // Ctrl+drag around an ellipsoid's centre selects its particle.
+        const QPoint from = widgetPoint({2, 2, 0}), to = widgetPoint({6, -2, 0});
+        QTest::mousePress(&view(), Qt::LeftButton, Qt::ControlModifier, from);
+        move(widgetPoint({4, 0, 0}), Qt::LeftButton, Qt::ControlModifier);
+        move(to, Qt::LeftButton, Qt::ControlModifier);
+        QTest::mouseRelease(&view(), Qt::LeftButton, Qt::ControlModifier, to);
+        QCOMPARE(picked.size(), 1);
         QCOMPARE(picked.at(0).at(0).value<Indices>(), Indices{1});
+
+        // Moving ellipsoids get their velocity arrows.
+        auto moving = std::make_shared<model::ParticleFrame>(*frame);
+        moving->velocities = {{1, 0, 0}, {0, 1, 0}};
+        view().setFrame(moving);
+        view().setShowVelocityArrows(true);
+        grab(QStringLiteral("particle-ellipsoids-moving"));
+        QCOMPARE(view().velocityArrowCount(), 2u);
     }
 
     // A radius column sizes each sphere, picking included, instead of the type radius (1).

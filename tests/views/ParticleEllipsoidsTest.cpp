@@ -42,6 +42,13 @@ TEST(ParticleEllipsoidsTest, ShapedParticlesBecomeEllipsoidsAndTheirSpheresAreHi
     EXPECT_EQ(spheres[1].w, 0.5f);
     EXPECT_EQ(spheres[2].w, 0.0f);
 
+    // For selection and arrows each ellipsoid is its bounding sphere again.
+    const std::vector<glm::vec4> bounded = shaped.withBoundingSpheres(spheres);
+    EXPECT_EQ(bounded[0].w, 1.5f);
+    EXPECT_EQ(bounded[1].w, 0.5f);
+    EXPECT_EQ(bounded[2].w, 1.5f);
+    EXPECT_EQ(bounded[3].w, 0.0f);
+
     shaped.colour(std::vector<std::uint32_t>{11, 22, 33});
     EXPECT_EQ(shaped.ellipsoids[0].rgba, 11u);
     EXPECT_EQ(shaped.ellipsoids[1].rgba, 33u);
