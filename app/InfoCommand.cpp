@@ -66,6 +66,7 @@ void printJson(const TrajectorySummary& s) {
     o["particles_max"] = static_cast<qint64>(s.maxParticles);
     o["timestep_first"] = static_cast<qint64>(t.frames->timestep(0));
     o["timestep_last"] = static_cast<qint64>(t.frames->timestep(t.frameCount() - 1));
+    o["length_unit"] = QString::fromUtf8(model::keyOf(t.lengthUnit()).data());
     o["box"] = boxJson(s.first->box);
     o["velocities"] = t.hasVelocities;
     o["molecule_ids"] = s.first->hasMoleculeIds();
@@ -75,10 +76,12 @@ void printJson(const TrajectorySummary& s) {
         columns.append(QString::fromStdString(name));
     o["columns"] = columns;
     QJsonArray types;
-    for (const auto& type : t.types.all()) {
+    for (std::size_t i = 0; i < t.types.size(); ++i) {
+        const model::ParticleType& type = t.types[i];
         const auto count = s.typeCounts.find(type.name);
         types.append(QJsonObject{
             {"name", QString::fromStdString(type.name)},
+            {"element", QString::fromStdString(t.types.element(i))},
             {"count", static_cast<qint64>(count == s.typeCounts.end() ? 0 : count->second)},
             {"radius", type.radius},
             {"mass", type.mass}});
@@ -103,6 +106,7 @@ void printText(const TrajectorySummary& s) {
         std::printf("particles:  %zu per frame\n", s.minParticles);
     else
         std::printf("particles:  %zu ... %zu per frame\n", s.minParticles, s.maxParticles);
+    std::printf("units:      %s (lengths and radii)\n", model::symbolOf(t.lengthUnit()).data());
     std::printf("box:        origin (%g, %g, %g)%s, volume %g\n", box.origin().x, box.origin().y,
                 box.origin().z, box.isTriclinic() ? ", triclinic" : "", box.volume());
     const char* axisNames[] = {"a", "b", "c"};
@@ -122,11 +126,13 @@ void printText(const TrajectorySummary& s) {
         quantities += ", " + name;
     std::printf("columns:    %s\n", quantities.c_str());
     std::printf("types:      %zu\n", t.types.size());
-    for (const auto& type : t.types.all()) {
+    for (std::size_t i = 0; i < t.types.size(); ++i) {
+        const model::ParticleType& type = t.types[i];
         const auto count = s.typeCounts.find(type.name);
-        std::printf("            %-8s %10zu particles in frame 0, radius %g, mass %g\n",
+        const std::string& element = t.types.element(i);
+        std::printf("            %-8s %10zu particles in frame 0, radius %g, mass %g%s\n",
                     type.name.c_str(), count == s.typeCounts.end() ? 0 : count->second, type.radius,
-                    type.mass);
+                    type.mass, element.empty() ? "" : (", element " + element).c_str());
     }
     for (const auto& warning : t.warnings)
         std::fprintf(stderr, "warning: %s\n", warning.c_str());

@@ -14,6 +14,8 @@ add_library(coalesce_model STATIC
     data/ParticleIdOrder.cpp
     data/HugePages.cpp
     data/Slices.cpp
+    data/Elements.cpp
+    data/LengthUnit.cpp
     data/ParticleTypes.cpp
     # io/ framework
     io/FormatRegistry.cpp
@@ -29,6 +31,7 @@ add_library(coalesce_model STATIC
     io/CacheFormat.cpp
     io/CacheFormatWriter.cpp
     io/ExtendedXyzFormat.cpp
+    io/ElementGuess.cpp
     io/GroFormat.cpp
     io/MmpldFormat.cpp
     io/MmpldWriter.cpp

@@ -22,19 +22,33 @@ TypeDefaults::TypeDefaults(const QString& settingsFile)
 
 TypeDefaults::~TypeDefaults() = default;
 
-std::optional<ParticleType> TypeDefaults::find(std::string_view name) const {
-    settings_->beginGroup(groupOf(name));
+std::optional<ParticleType> TypeDefaults::find(const ParticleType& builtIn,
+                                               LengthUnit unit) const {
+    settings_->beginGroup(groupOf(builtIn.name));
     const QVariant radius = settings_->value("radius");
+    const QVariant rememberedUnit = settings_->value("lengthUnit");
     const QVariantList colour = settings_->value("colour").toList();
     const QVariant mass = settings_->value("mass");
     settings_->endGroup();
     bool radiusOk = false, massOk = false;
-    const double r = radius.toDouble(&radiusOk);
+    double r = radius.toDouble(&radiusOk);
     const double m = mass.toDouble(&massOk);
     // A hand-edited or damaged entry is ignored rather than giving absurd spheres.
     if (!radiusOk || !massOk || r <= 0.0 || m <= 0.0 || colour.size() != 3)
         return std::nullopt;
-    ParticleType type{std::string(name), r, glm::vec3(0.0f), m};
+    if (rememberedUnit.isValid()) {
+        const std::optional<LengthUnit> from =
+            lengthUnitOfKey(rememberedUnit.toString().toStdString());
+        if (!from)
+            return std::nullopt;
+        const std::optional<double> fromAngstroms = angstromsPer(*from);
+        const std::optional<double> toAngstroms = angstromsPer(unit);
+        if (fromAngstroms && toAngstroms)
+            r *= *fromAngstroms / *toAngstroms;
+        else if (*from != unit)
+            r = builtIn.radius;
+    }
+    ParticleType type{builtIn.name, r, glm::vec3(0.0f), m};
     for (int c = 0; c < 3; ++c) {
         bool ok = false;
         type.colour[c] = static_cast<float>(colour[c].toDouble(&ok));
@@ -44,9 +58,11 @@ std::optional<ParticleType> TypeDefaults::find(std::string_view name) const {
     return type;
 }
 
-void TypeDefaults::remember(const ParticleType& type) {
+void TypeDefaults::remember(const ParticleType& type, LengthUnit unit) {
     settings_->beginGroup(groupOf(type.name));
     settings_->setValue("radius", type.radius);
+    settings_->setValue("lengthUnit", QString::fromUtf8(keyOf(unit).data(),
+                                                        static_cast<qsizetype>(keyOf(unit).size())));
     settings_->setValue("colour", QVariantList{type.colour.r, type.colour.g, type.colour.b});
     settings_->setValue("mass", type.mass);
     settings_->endGroup();
@@ -60,7 +76,7 @@ void TypeDefaults::forget(std::string_view name) {
 
 void TypeDefaults::applyTo(ParticleTypes& types) const {
     for (std::size_t i = 0; i < types.size(); ++i)
-        if (auto remembered = find(types[i].name))
+        if (auto remembered = find(types[i], types.lengthUnit()))
             types.set(i, std::move(*remembered));
 }
 

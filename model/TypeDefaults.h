@@ -3,6 +3,11 @@
 // replace the built-in element table whenever a trajectory with that type name is
 // opened. Kept in the user's Coalesce settings (QSettings), so they last between
 // sessions. GUI-thread object (QSettings is not shared between threads here).
+//
+// A radius is remembered with its length unit and converted between Å and nm, so an
+// oxygen sized in a .gro (nm) fits an XYZ file (Å). It is not applied across σ and a
+// physical unit, which have no fixed ratio: there only colour and mass apply. Entries
+// from before units were remembered apply as written, as they always did.
 
 #include "model/data/ParticleTypes.h"
 
@@ -23,12 +28,14 @@ public:
     TypeDefaults(const TypeDefaults&) = delete;
     TypeDefaults& operator=(const TypeDefaults&) = delete;
 
-    // The user's default for `name`, if one was remembered.
-    std::optional<ParticleType> find(std::string_view name) const;
-    void remember(const ParticleType& type);
+    // The user's default for `builtIn.name` in `unit`, if one was remembered; it keeps
+    // builtIn's radius where the remembered one does not convert into `unit`.
+    std::optional<ParticleType> find(const ParticleType& builtIn, LengthUnit unit) const;
+    // Remembers `type`, whose radius is in `unit`.
+    void remember(const ParticleType& type, LengthUnit unit);
     void forget(std::string_view name);
 
-    // Every type of `types` that has a remembered default gets it.
+    // Every type of `types` that has a remembered default gets it, in types' unit.
     void applyTo(ParticleTypes& types) const;
 
 private:

@@ -180,7 +180,8 @@ void Workbench::rememberTypeAsDefault(DataSetId id, std::size_t typeIndex) {
     const Entry* entry = find(id);
     if (!typeDefaults_ || entry == nullptr || typeIndex >= entry->dataSet->types().size())
         return;
-    typeDefaults_->remember(entry->dataSet->types()[typeIndex]);
+    const ParticleTypes& types = entry->dataSet->types();
+    typeDefaults_->remember(types[typeIndex], types.lengthUnit());
 }
 
 void Workbench::restoreBuiltInTypeDefault(DataSetId id, std::size_t typeIndex) {
@@ -190,7 +191,7 @@ void Workbench::restoreBuiltInTypeDefault(DataSetId id, std::size_t typeIndex) {
     const std::string name = entry->dataSet->types()[typeIndex].name;
     if (typeDefaults_)
         typeDefaults_->forget(name);
-    setParticleType(id, typeIndex, ParticleTypes::defaultsFor(name, typeIndex));
+    setParticleType(id, typeIndex, entry->dataSet->types().builtInDefault(typeIndex));
 }
 
 void Workbench::setPlaying(bool playing) {
@@ -322,8 +323,8 @@ void Workbench::reportLoaderErrors(Entry& entry) {
 void Workbench::adoptTypesOf(Entry& entry, const ParticleFrame& frame) {
     ParticleTypes& types = entry.dataSet->types();
     const std::size_t before = types.size();
-    for (const std::string& name : frame.typeNames)
-        types.ensure(name);
+    for (std::size_t type = 0; type < frame.typeNames.size(); ++type)
+        types.ensure(frame.typeNames[type], frame.typeElement(type));
     if (types.size() != before)
         Q_EMIT particleTypesChanged(entry.dataSet->id());
 }

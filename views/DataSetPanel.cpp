@@ -110,6 +110,7 @@ DataSetPanel::DataSetPanel(model::Workbench& workbench, QWidget* parent)
     form->setLabelAlignment(Qt::AlignRight);
     file_ = addField(form, tr("File"), "fileValue");
     format_ = addField(form, tr("Format"), "formatValue");
+    lengthUnit_ = addField(form, tr("Length unit"), "lengthUnitValue");
     frames_ = addField(form, tr("Frames"), "framesValue");
     particles_ = addField(form, tr("Particles"), "particlesValue");
     step_ = addField(form, tr("Step"), "stepValue");
@@ -229,6 +230,9 @@ void DataSetPanel::syncSummary() {
     file_->setText(QString::fromStdString(current->displayName()));
     file_->setToolTip(path);
     format_->setText(QString::fromStdString(trajectory.format));
+    const std::string_view unit = model::symbolOf(trajectory.lengthUnit());
+    lengthUnit_->setText(QString::fromUtf8(unit.data(), static_cast<qsizetype>(unit.size())));
+    lengthUnit_->setToolTip(tr("Positions, box and radii are in this unit"));
     frames_->setText(grouped(trajectory.frameCount()));
     syncFrameFields();
 }

@@ -48,6 +48,7 @@ private:
     QLabel* emptyHint_;
     QLabel* file_;
     QLabel* format_;
+    QLabel* lengthUnit_;
     QLabel* frames_;
     QLabel* particles_;
     QLabel* step_;

@@ -367,7 +367,9 @@ std::vector<model::ParticleType> ParticleView::frameTypes() const {
     for (std::size_t i = 0; i < frame_->typeNames.size(); ++i) {
         const std::string& name = frame_->typeNames[i];
         const auto index = types_.find(name);
-        out.push_back(index ? types_[*index] : model::ParticleTypes::defaultsFor(name, i));
+        out.push_back(index ? types_[*index]
+                            : model::ParticleTypes::defaultsFor(name, i, types_.lengthUnit(),
+                                                                frame_->typeElement(i)));
     }
     return out;
 }

@@ -21,6 +21,8 @@ std::size_t ParticleFrame::memoryBytes() const {
     bytes += imageFlags.capacity() * sizeof(glm::ivec3);
     for (const auto& name : typeNames)
         bytes += sizeof(std::string) + name.capacity();
+    for (const auto& element : typeElements)
+        bytes += sizeof(std::string) + element.capacity();
     for (const auto& c : columns)
         bytes += sizeof(FloatColumn) + c.name.capacity() + c.values.capacity() * sizeof(float);
     return bytes;
@@ -42,6 +44,10 @@ void ParticleFrame::validate(const std::string& source) const {
     check(imageFlags.size(), "image flags", true);
     for (const auto& c : columns)
         check(c.values.size(), c.name.c_str(), false);
+    if (!typeElements.empty() && typeElements.size() != typeNames.size())
+        throw Error("has " + std::to_string(typeElements.size()) + " elements for " +
+                        std::to_string(typeNames.size()) + " types",
+                    ErrorContext::inFile(source, "element"));
     for (std::size_t i = 0; i < n; ++i)
         if (typeIndices[i] >= typeNames.size())
             throw Error("type index out of range",

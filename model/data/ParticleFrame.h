@@ -5,7 +5,8 @@
 // std::shared_ptr<const ParticleFrame>; once published it never changes.
 //
 // Invariants (checked by validate()): every per-particle array is either empty (the
-// quantity is absent) or has size() entries; typeIndices index into typeNames.
+// quantity is absent) or has size() entries; typeIndices index into typeNames;
+// typeElements is empty or has one entry per type name.
 
 #include "model/data/Box.h"
 
@@ -31,6 +32,9 @@ struct ParticleFrame {
     std::vector<glm::dvec3> velocities;
     std::vector<std::uint32_t> typeIndices; // into typeNames, always present
     std::vector<std::string> typeNames;     // names of the types used in this frame
+    // Per type name: the element the reader inferred ("O"; "" none). Empty when the
+    // format infers none and a name is an element only if it is its symbol.
+    std::vector<std::string> typeElements;
     std::vector<std::int64_t> moleculeIds;
     std::vector<glm::ivec3> imageFlags;
     std::vector<FloatColumn> columns; // every other per-particle quantity
@@ -42,6 +46,9 @@ struct ParticleFrame {
     const FloatColumn* column(std::string_view name) const;
     const std::string& typeName(std::size_t particle) const {
         return typeNames[typeIndices[particle]];
+    }
+    std::string_view typeElement(std::size_t type) const {
+        return typeElements.empty() ? std::string_view() : std::string_view(typeElements[type]);
     }
 
     // Bytes held, for the frame cache's memory budget.

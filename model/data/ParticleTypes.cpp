@@ -1,37 +1,20 @@
 #include "model/data/ParticleTypes.h"
 
+#include "model/data/Elements.h"
 #include "model/data/Error.h"
 #include "model/data/ParticleFrame.h"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 
 namespace coalesce::model {
 namespace {
 
-struct ElementDefaults {
-    std::string_view symbol;
-    double radius; // van der Waals radius, Å
-    glm::vec3 colour;
-    double mass; // g/mol
-};
-
-// Radii: Bondi van der Waals radii; colours: Jmol CPK scheme; masses: IUPAC.
-constexpr std::array<ElementDefaults, 24> kElements{{
-    {"H", 1.20, {1.00f, 1.00f, 1.00f}, 1.008},   {"He", 1.40, {0.85f, 1.00f, 1.00f}, 4.0026},
-    {"Li", 1.82, {0.80f, 0.50f, 1.00f}, 6.94},   {"C", 1.70, {0.56f, 0.56f, 0.56f}, 12.011},
-    {"N", 1.55, {0.19f, 0.31f, 0.97f}, 14.007},  {"O", 1.52, {1.00f, 0.05f, 0.05f}, 15.999},
-    {"F", 1.47, {0.56f, 0.88f, 0.31f}, 18.998},  {"Ne", 1.54, {0.70f, 0.89f, 0.96f}, 20.180},
-    {"Na", 2.27, {0.67f, 0.36f, 0.95f}, 22.990}, {"Mg", 1.73, {0.54f, 1.00f, 0.00f}, 24.305},
-    {"Al", 1.84, {0.75f, 0.65f, 0.65f}, 26.982}, {"Si", 2.10, {0.94f, 0.78f, 0.63f}, 28.085},
-    {"P", 1.80, {1.00f, 0.50f, 0.00f}, 30.974},  {"S", 1.80, {1.00f, 1.00f, 0.19f}, 32.06},
-    {"Cl", 1.75, {0.12f, 0.94f, 0.12f}, 35.45},  {"Ar", 1.88, {0.50f, 0.82f, 0.89f}, 39.948},
-    {"K", 2.75, {0.56f, 0.25f, 0.83f}, 39.098},  {"Ca", 2.31, {0.24f, 1.00f, 0.00f}, 40.078},
-    {"Fe", 2.04, {0.88f, 0.40f, 0.20f}, 55.845}, {"Cu", 1.40, {0.78f, 0.50f, 0.20f}, 63.546},
-    {"Zn", 1.39, {0.49f, 0.50f, 0.69f}, 65.38},  {"Kr", 2.02, {0.36f, 0.72f, 0.82f}, 83.798},
-    {"Xe", 2.16, {0.26f, 0.62f, 0.69f}, 131.29}, {"Au", 1.66, {1.00f, 0.82f, 0.14f}, 196.97},
-}};
+// A default radius for a type whose element is unknown, in a physical unit: an atom's
+// size, so a nm-sized system does not turn into overlapping blobs.
+constexpr double kUnknownElementRadiusAngstrom = 1.5;
+// In σ (and as written) the size of an LJ particle.
+constexpr double kUnknownElementRadius = 0.5;
 
 // Distinct, colour-blind-friendly palette (Okabe–Ito) for numbered types.
 constexpr std::array<glm::vec3, 8> kPalette{{
@@ -47,12 +30,19 @@ constexpr std::array<glm::vec3, 8> kPalette{{
 
 } // namespace
 
-ParticleType ParticleTypes::defaultsFor(std::string_view name, std::size_t ordinal) {
-    const auto element = std::find_if(kElements.begin(), kElements.end(),
-                                      [&](const ElementDefaults& e) { return e.symbol == name; });
-    if (element != kElements.end())
-        return {std::string(name), element->radius, element->colour, element->mass};
-    return {std::string(name), 0.5, kPalette[ordinal % kPalette.size()], 1.0};
+ParticleType ParticleTypes::defaultsFor(std::string_view name, std::size_t ordinal,
+                                        LengthUnit unit, std::string_view element) {
+    const std::optional<double> angstroms = angstromsPer(unit);
+    if (const Element* e = elementOf(element.empty() ? name : element))
+        return {std::string(name), e->radiusAngstrom / angstroms.value_or(1.0), e->colour,
+                e->mass};
+    const double radius =
+        angstroms ? kUnknownElementRadiusAngstrom / *angstroms : kUnknownElementRadius;
+    return {std::string(name), radius, kPalette[ordinal % kPalette.size()], 1.0};
+}
+
+ParticleType ParticleTypes::builtInDefault(std::size_t index) const {
+    return defaultsFor(types_.at(index).name, index, unit_, elements_.at(index));
 }
 
 std::optional<std::size_t> ParticleTypes::find(std::string_view name) const {
@@ -62,10 +52,11 @@ std::optional<std::size_t> ParticleTypes::find(std::string_view name) const {
     return std::nullopt;
 }
 
-std::size_t ParticleTypes::ensure(std::string_view name) {
+std::size_t ParticleTypes::ensure(std::string_view name, std::string_view element) {
     if (const auto index = find(name))
         return *index;
-    types_.push_back(defaultsFor(name, types_.size()));
+    types_.push_back(defaultsFor(name, types_.size(), unit_, element));
+    elements_.emplace_back(element);
     return types_.size() - 1;
 }
 

@@ -15,7 +15,7 @@ struct Trajectory {
     std::string path;   // as the user gave it
     std::string format; // human-readable format name, e.g. "LAMMPS dump"
     std::shared_ptr<const FrameSource> frames;
-    ParticleTypes types;                  // every type of the first frame, in name order
+    ParticleTypes types; // every type of the first frame, in name order; its length unit
     std::vector<std::string> columnNames; // per-particle quantities of the first frame
     bool hasVelocities = false;
     // Problems that did not stop the open, e.g. a truncated last frame that was left
@@ -23,6 +23,8 @@ struct Trajectory {
     std::vector<std::string> warnings;
 
     std::size_t frameCount() const { return frames ? frames->frameCount() : 0; }
+    // The unit of positions, box and radii, as the format tells it.
+    LengthUnit lengthUnit() const { return types.lengthUnit(); }
 };
 
 } // namespace coalesce::model

@@ -36,6 +36,8 @@ public:
                ProgressToken& progress) const override;
     ParticleFrame parse(std::string_view bytes, const FrameIndexEntry& entry,
                         const std::string& displayName) const override;
+    // XYZ is written in Å by every program that writes it (ASE, VMD, OVITO).
+    LengthUnit lengthUnit(const ParticleFrame&) const override { return LengthUnit::Angstrom; }
 };
 
 const TrajectoryFormat& extendedXyzFormat();

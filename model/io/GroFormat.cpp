@@ -1,5 +1,6 @@
 #include "model/io/GroFormat.h"
 
+#include "model/io/ElementGuess.h"
 #include "model/io/TextFrameScanner.h"
 #include "model/io/TextParsing.h"
 #include "model/io/TypeNameTable.h"
@@ -175,6 +176,9 @@ ParticleFrame GroFormat::parse(std::string_view bytes, const FrameIndexEntry& en
     std::size_t width = 0;
     bool velocities = false;
     std::int64_t previousResidue = 0, residueOffset = 0;
+    std::string_view lastAtomName, lastResidueName;
+    std::string lastElement;
+    std::uint32_t lastType = 0;
     for (std::uint64_t row = 0; row < count; ++row) {
         const std::string_view line =
             lines.require("row " + std::to_string(row + 1) + " of the " + std::to_string(count) +
@@ -210,7 +214,17 @@ ParticleFrame GroFormat::parse(std::string_view bytes, const FrameIndexEntry& en
         const std::string_view atomName = field(line, 10, 5);
         if (atomName.empty())
             throw Error("is empty", lines.here("atom name", std::string(line)));
-        frame.typeIndices.push_back(types.indexOf(atomName));
+        const std::string_view residueName = field(line, 5, 5);
+        // Atoms come in runs of one residue type; guess once per (atom, residue) change.
+        if (atomName != lastAtomName || residueName != lastResidueName) {
+            lastAtomName = atomName;
+            lastResidueName = residueName;
+            lastElement = guessElement(atomName, residueName);
+            lastType = types.indexOf(typeNameOf(atomName, lastElement));
+            if (lastType == frame.typeElements.size())
+                frame.typeElements.push_back(lastElement);
+        }
+        frame.typeIndices.push_back(lastType);
         frame.ids.push_back(static_cast<std::int64_t>(row) + 1);
 
         static constexpr std::array<const char*, 6> kNames{"x", "y", "z", "vx", "vy", "vz"};

@@ -11,8 +11,10 @@
 // by v1(y) v1(z) v2(x) v2(z) v3(x) v3(y) (triclinic); the box is periodic, origin 0,
 // unless all nine values are zero (no box).
 //
-// What a frame becomes: type name = atom name ("OW", "HW1"); the residue name is not
-// kept (a frame has no per-particle strings). Molecule IDs = residue numbers, which
+// What a frame becomes: type name = atom name ("OW", "HW1"), with each type's element
+// guessed from atom and residue name (ElementGuess.h); an atom name that the residue
+// makes another element gets it appended ("CA (Ca)" beside C-alpha "CA"). The residue
+// name is not kept otherwise (a frame has no per-particle strings). Molecule IDs = residue numbers, which
 // .gro wraps from 99999 to 0: each wrap is undone, so residue 100000 stays distinct
 // from residue 0. Atom numbers wrap too and are ignored: IDs are the running index
 // 1..N within the frame. Units are GROMACS's, kept as written: nm and nm/ps.
@@ -32,6 +34,7 @@ public:
                ProgressToken& progress) const override;
     ParticleFrame parse(std::string_view bytes, const FrameIndexEntry& entry,
                         const std::string& displayName) const override;
+    LengthUnit lengthUnit(const ParticleFrame&) const override { return LengthUnit::Nanometre; }
 };
 
 const TrajectoryFormat& groFormat();

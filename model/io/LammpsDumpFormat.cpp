@@ -1,11 +1,13 @@
 #include "model/io/LammpsDumpFormat.h"
 
+#include "model/data/Elements.h"
 #include "model/data/HugePages.h"
 #include "model/io/LammpsAtomParser.h"
 #include "model/io/LammpsDumpHeader.h"
 #include "model/io/LammpsDumpScanner.h"
 #include "model/io/TextParsing.h"
 
+#include <algorithm>
 #include <thread>
 
 namespace coalesce::model::io {
@@ -289,6 +291,14 @@ ParticleFrame LammpsDumpFormat::parse(std::string_view bytes, const FrameIndexEn
 
     checkUniqueIds(frame.ids, firstLine, displayName);
     return frame;
+}
+
+LengthUnit LammpsDumpFormat::lengthUnit(const ParticleFrame& first) const {
+    const bool elements =
+        !first.typeNames.empty() &&
+        std::all_of(first.typeNames.begin(), first.typeNames.end(),
+                    [](const std::string& name) { return elementOf(name) != nullptr; });
+    return elements ? LengthUnit::Angstrom : LengthUnit::Sigma;
 }
 
 const LammpsDumpFormat& lammpsDumpFormat() {

@@ -29,6 +29,9 @@ public:
                ProgressToken& progress) const override;
     ParticleFrame parse(std::string_view bytes, const FrameIndexEntry& entry,
                         const std::string& displayName) const override;
+    // A dump does not say its units: element-named types ("Ar", "C") mean units real or
+    // metal (Å); numbered types mean LJ reduced units (σ).
+    LengthUnit lengthUnit(const ParticleFrame& first) const override;
 
     const Options& options() const { return options_; }
 

@@ -3,6 +3,7 @@
 // bytes into a ParticleFrame (parse). Stateless and thread-safe; the formats are
 // registered in FormatRegistry. Adding a format is one class plus its registration.
 
+#include "model/data/LengthUnit.h"
 #include "model/data/ParticleFrame.h"
 #include "model/data/ProgressToken.h"
 #include "model/io/FrameIndex.h"
@@ -36,6 +37,10 @@ public:
     // displayName, line (entry.firstLine + lines into the frame) or byte offset, field.
     virtual ParticleFrame parse(std::string_view bytes, const FrameIndexEntry& entry,
                                 const std::string& displayName) const = 0;
+
+    // The unit of the file's lengths, told by the format or by its first frame. The
+    // default: Unknown (lengths as written).
+    virtual LengthUnit lengthUnit(const ParticleFrame& first) const;
 
     // Reads and parses the frame of `entry` from `file`. The default reads the frame's
     // bytes into a per-thread buffer and calls parse(); binary formats override it to read

@@ -13,6 +13,7 @@
 #include <QStandardPaths>
 #include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <system_error>
 #include <vector>
 
@@ -247,10 +248,14 @@ Trajectory openTrajectory(const std::string& path, ProgressToken& progress,
     trajectory.path = path;
     trajectory.format = std::string(format.name());
     trajectory.frames = source;
-    std::vector<std::string> typeNames = first->typeNames;
-    std::sort(typeNames.begin(), typeNames.end(), typeNameLess);
-    for (const std::string& name : typeNames)
-        trajectory.types.ensure(name);
+    std::vector<std::size_t> typeOrder(first->typeNames.size());
+    std::iota(typeOrder.begin(), typeOrder.end(), std::size_t(0));
+    std::sort(typeOrder.begin(), typeOrder.end(), [&](std::size_t a, std::size_t b) {
+        return typeNameLess(first->typeNames[a], first->typeNames[b]);
+    });
+    trajectory.types = ParticleTypes(format.lengthUnit(*first));
+    for (const std::size_t type : typeOrder)
+        trajectory.types.ensure(first->typeNames[type], first->typeElement(type));
     for (const FloatColumn& column : first->columns)
         trajectory.columnNames.push_back(column.name);
     trajectory.hasVelocities = first->hasVelocities();

@@ -203,3 +203,45 @@ TEST(GroFormat, IsRecognisedByExtensionOrContent) {
     EXPECT_FALSE(gro().recognises("run.xyz", "2\ncomment\nAr 0 0 0\nAr 1 1 1\n"));
     EXPECT_EQ(&detectFormat("x", "conf.gro", kTwoFrames), &gro());
 }
+
+TEST(GroFormat, PeptideInWaterGetsElementsFromAtomAndResidueNames) {
+    const Indexed file = indexWith(gro(), testData("peptide_in_water.gro"));
+    const auto frame = file.source->readFrame(0);
+    ASSERT_EQ(frame->typeElements.size(), frame->typeNames.size());
+    const auto elementOfType = [&](const std::string& name) {
+        for (std::size_t t = 0; t < frame->typeNames.size(); ++t)
+            if (frame->typeNames[t] == name)
+                return frame->typeElements[t];
+        return std::string("missing");
+    };
+    EXPECT_EQ(elementOfType("N"), "N");
+    EXPECT_EQ(elementOfType("H"), "H");
+    EXPECT_EQ(elementOfType("HA"), "H");
+    EXPECT_EQ(elementOfType("CB"), "C");
+    EXPECT_EQ(elementOfType("OG"), "O");
+    EXPECT_EQ(elementOfType("OC1"), "O");
+    EXPECT_EQ(elementOfType("OW"), "O");
+    EXPECT_EQ(elementOfType("HW1"), "H");
+    EXPECT_EQ(elementOfType("HW2"), "H");
+    EXPECT_EQ(elementOfType("NA (Na)"), "Na");
+    EXPECT_EQ(elementOfType("CL"), "Cl");
+    // C-alpha and the calcium ion share the atom name CA but are two types.
+    EXPECT_EQ(elementOfType("CA"), "C");
+    EXPECT_EQ(elementOfType("CA (Ca)"), "Ca");
+    EXPECT_EQ(frame->typeName(4), "CA");
+    EXPECT_EQ(frame->typeName(34), "CA (Ca)");
+}
+
+TEST(GroFormat, EachWaterIsOneMoleculeNumberedByItsResidue) {
+    const Indexed file = indexWith(gro(), testData("peptide_in_water.gro"));
+    const auto frame = file.source->readFrame(0);
+    ASSERT_TRUE(frame->hasMoleculeIds());
+    // Atoms 36-38 (OW, HW1, HW2) are residue 8, the first water; the next water is 9.
+    EXPECT_EQ(frame->typeName(35), "OW");
+    EXPECT_EQ(frame->moleculeIds[35], 8);
+    EXPECT_EQ(frame->moleculeIds[36], 8);
+    EXPECT_EQ(frame->moleculeIds[37], 8);
+    EXPECT_EQ(frame->moleculeIds[38], 9);
+    EXPECT_EQ(frame->moleculeIds.back(), 492);
+    EXPECT_EQ(gro().lengthUnit(*frame), LengthUnit::Nanometre);
+}
