@@ -22,8 +22,7 @@ TypeDefaults::TypeDefaults(const QString& settingsFile)
 
 TypeDefaults::~TypeDefaults() = default;
 
-std::optional<ParticleType> TypeDefaults::find(const ParticleType& builtIn,
-                                               LengthUnit unit) const {
+std::optional<ParticleType> TypeDefaults::find(const ParticleType& builtIn, LengthUnit unit) const {
     settings_->beginGroup(groupOf(builtIn.name));
     const QVariant radius = settings_->value("radius");
     const QVariant rememberedUnit = settings_->value("lengthUnit");
@@ -61,8 +60,9 @@ std::optional<ParticleType> TypeDefaults::find(const ParticleType& builtIn,
 void TypeDefaults::remember(const ParticleType& type, LengthUnit unit) {
     settings_->beginGroup(groupOf(type.name));
     settings_->setValue("radius", type.radius);
-    settings_->setValue("lengthUnit", QString::fromUtf8(keyOf(unit).data(),
-                                                        static_cast<qsizetype>(keyOf(unit).size())));
+    settings_->setValue(
+        "lengthUnit",
+        QString::fromUtf8(keyOf(unit).data(), static_cast<qsizetype>(keyOf(unit).size())));
     settings_->setValue("colour", QVariantList{type.colour.r, type.colour.g, type.colour.b});
     settings_->setValue("mass", type.mass);
     settings_->endGroup();

@@ -27,9 +27,13 @@ const UnitNames& namesOf(LengthUnit unit) {
 
 } // namespace
 
-std::string_view symbolOf(LengthUnit unit) { return namesOf(unit).symbol; }
+std::string_view symbolOf(LengthUnit unit) {
+    return namesOf(unit).symbol;
+}
 
-std::string_view keyOf(LengthUnit unit) { return namesOf(unit).key; }
+std::string_view keyOf(LengthUnit unit) {
+    return namesOf(unit).key;
+}
 
 std::optional<LengthUnit> lengthUnitOfKey(std::string_view key) {
     for (const UnitNames& names : kUnits)

@@ -30,12 +30,11 @@ constexpr std::array<glm::vec3, 8> kPalette{{
 
 } // namespace
 
-ParticleType ParticleTypes::defaultsFor(std::string_view name, std::size_t ordinal,
-                                        LengthUnit unit, std::string_view element) {
+ParticleType ParticleTypes::defaultsFor(std::string_view name, std::size_t ordinal, LengthUnit unit,
+                                        std::string_view element) {
     const std::optional<double> angstroms = angstromsPer(unit);
     if (const Element* e = elementOf(element.empty() ? name : element))
-        return {std::string(name), e->radiusAngstrom / angstroms.value_or(1.0), e->colour,
-                e->mass};
+        return {std::string(name), e->radiusAngstrom / angstroms.value_or(1.0), e->colour, e->mass};
     const double radius =
         angstroms ? kUnknownElementRadiusAngstrom / *angstroms : kUnknownElementRadius;
     return {std::string(name), radius, kPalette[ordinal % kPalette.size()], 1.0};

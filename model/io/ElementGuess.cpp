@@ -16,17 +16,17 @@ struct IonResidue {
 
 // Residue names of single-atom ions and noble gases in GROMACS, CHARMM and AMBER files.
 constexpr std::array<IonResidue, 33> kIonResidues{{
-    {"NA", "Na"}, {"SOD", "Na"}, {"NIO", "Na"}, {"CL", "Cl"}, {"CLA", "Cl"}, {"CIO", "Cl"},
-    {"K", "K"},   {"POT", "K"},  {"KIO", "K"},  {"MG", "Mg"}, {"MG2", "Mg"}, {"CA", "Ca"},
-    {"CAL", "Ca"}, {"CA2", "Ca"}, {"ZN", "Zn"}, {"ZN2", "Zn"}, {"FE", "Fe"}, {"FE2", "Fe"},
-    {"LI", "Li"}, {"LIT", "Li"}, {"CS", "Cs"},  {"CES", "Cs"}, {"RB", "Rb"}, {"BR", "Br"},
-    {"IOD", "I"}, {"F", "F"},    {"CU", "Cu"},  {"MN", "Mn"}, {"HE", "He"}, {"NE", "Ne"},
-    {"AR", "Ar"}, {"KR", "Kr"},  {"XE", "Xe"},
+    {"NA", "Na"},  {"SOD", "Na"}, {"NIO", "Na"}, {"CL", "Cl"},  {"CLA", "Cl"}, {"CIO", "Cl"},
+    {"K", "K"},    {"POT", "K"},  {"KIO", "K"},  {"MG", "Mg"},  {"MG2", "Mg"}, {"CA", "Ca"},
+    {"CAL", "Ca"}, {"CA2", "Ca"}, {"ZN", "Zn"},  {"ZN2", "Zn"}, {"FE", "Fe"},  {"FE2", "Fe"},
+    {"LI", "Li"},  {"LIT", "Li"}, {"CS", "Cs"},  {"CES", "Cs"}, {"RB", "Rb"},  {"BR", "Br"},
+    {"IOD", "I"},  {"F", "F"},    {"CU", "Cu"},  {"MN", "Mn"},  {"HE", "He"},  {"NE", "Ne"},
+    {"AR", "Ar"},  {"KR", "Kr"},  {"XE", "Xe"},
 }};
 
-constexpr std::array<std::string_view, 14> kWaterResidues{
-    "SOL", "WAT", "HOH", "H2O", "TIP3", "TIP4", "TIP5", "TIP3P", "TIP4P", "SPC", "SPCE",
-    "T3P", "T4P", "SWM4"};
+constexpr std::array<std::string_view, 14> kWaterResidues{"SOL",  "WAT",  "HOH",   "H2O",   "TIP3",
+                                                          "TIP4", "TIP5", "TIP3P", "TIP4P", "SPC",
+                                                          "SPCE", "T3P",  "T4P",   "SWM4"};
 
 std::string upperCase(std::string_view text) {
     std::string out(text);
@@ -77,8 +77,8 @@ std::string elementOfLetters(std::string_view letters) {
     constexpr std::string_view kBranch = "ABGDEZH";
     if (letters.size() >= 2 && !(kOrganic.find(letters[0]) != std::string_view::npos &&
                                  kBranch.find(letters[1]) != std::string_view::npos)) {
-        const std::string twoLetters{letters[0], static_cast<char>(std::tolower(
-                                                     static_cast<unsigned char>(letters[1])))};
+        const std::string twoLetters{
+            letters[0], static_cast<char>(std::tolower(static_cast<unsigned char>(letters[1])))};
         if (elementOf(twoLetters))
             return twoLetters;
     }
@@ -86,15 +86,31 @@ std::string elementOfLetters(std::string_view letters) {
     return elementOf(oneLetter) ? oneLetter : std::string();
 }
 
+// The element of an ion residue's atom: the residue names it when the atom name agrees
+// (an ion name of the same element, or the symbol itself). CHARMM's chloride and the
+// PDB's chlorophyll are both CLA: its atoms MG and NA are no chloride.
+std::string ionElement(std::string_view residue, std::string_view atom, std::string_view letters) {
+    const auto elementOfIon = [](std::string_view name) {
+        const auto ion = std::find_if(kIonResidues.begin(), kIonResidues.end(),
+                                      [&](const IonResidue& i) { return i.residue == name; });
+        return ion == kIonResidues.end() ? std::string_view() : ion->element;
+    };
+    const std::string_view element = elementOfIon(residue);
+    if (element.empty())
+        return {};
+    if (elementOfIon(atom) == element || upperCase(element) == letters)
+        return std::string(element);
+    return {};
+}
+
 } // namespace
 
 std::string guessElement(std::string_view atomName, std::string_view residueName) {
     const std::string residue = withoutCharge(upperCase(residueName));
-    const std::string atom = upperCase(atomName);
-    for (const IonResidue& ion : kIonResidues)
-        if (ion.residue == residue)
-            return std::string(ion.element);
+    const std::string atom = withoutCharge(upperCase(atomName));
     const std::string letters = leadingLetters(atom);
+    if (std::string ion = ionElement(residue, atom, letters); !ion.empty())
+        return ion;
     if (isWaterAtomName(atom) ||
         std::find(kWaterResidues.begin(), kWaterResidues.end(), residue) != kWaterResidues.end())
         return waterElement(letters);
@@ -104,8 +120,7 @@ std::string guessElement(std::string_view atomName, std::string_view residueName
 std::string typeNameOf(std::string_view atomName, std::string_view element) {
     if (guessElement(atomName, {}) == element)
         return std::string(atomName);
-    return std::string(atomName) + " (" + std::string(element.empty() ? "virtual" : element) +
-           ")";
+    return std::string(atomName) + " (" + std::string(element.empty() ? "virtual" : element) + ")";
 }
 
 } // namespace coalesce::model::io

@@ -2,12 +2,13 @@
 // Guesses an atom's element from its atom and residue names, as biomolecular force
 // fields name them (GROMACS, CHARMM, AMBER). Pure functions, thread-safe.
 //
-// In order: a single-atom ion or noble-gas residue names its element (NA, SOD, CL, CLA,
-// K, POT, MG, CA, CAL, ZN ...); water atoms (OW, HW1, HW2, MW, or any atom of a water
-// residue) are O, H or a virtual site (no element); otherwise the atom name's leading
-// letters, digits stripped, give a two-letter element only where the second letter is
-// not a PDB branch letter after H, C, N, O, S or P (CA, NE, HG, OD: C, N, H, O; but CL1,
-// BR, FE, ZN, MG: Cl, Br, Fe, Zn, Mg), else the first letter's element.
+// In order: a single-atom ion or noble-gas residue names its element (NA, SOD, CL,
+// CLA, K, POT, MG, CA, CAL, ZN ...) where the atom name agrees; water atoms (OW, HW1,
+// HW2, MW, or any atom of a water residue) are O, H or a virtual site (no element);
+// otherwise the atom name's leading letters, digits stripped, give a two-letter element
+// only where the second letter is not a PDB branch letter after H, C, N, O, S or P
+// (CA, NE, HG, OD: C, N, H, O; but CL1, BR, FE, ZN, MG: Cl, Br, Fe, Zn, Mg), else the
+// first letter's element.
 
 #include <string>
 #include <string_view>

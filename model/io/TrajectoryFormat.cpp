@@ -39,6 +39,8 @@ ParticleFrame TrajectoryFormat::read(const RandomAccessFile& file, const FrameIn
     return parse(std::string_view(bytes, entry.length), entry, displayName);
 }
 
-LengthUnit TrajectoryFormat::lengthUnit(const ParticleFrame&) const { return LengthUnit::Unknown; }
+LengthUnit TrajectoryFormat::lengthUnit(const ParticleFrame&) const {
+    return LengthUnit::Unknown;
+}
 
 } // namespace coalesce::model::io

@@ -17,6 +17,7 @@ using Result = coalesce::tests::ProcessResult;
 using coalesce::tests::runCoalesce;
 
 const QString kDemo = QStringLiteral(COALESCE_TEST_DATA_DIR "/dev-small/traj.dump.gz");
+const QString kPeptide = QStringLiteral(COALESCE_TEST_DATA_DIR "/peptide_in_water.gro");
 
 class CommandLine : public ::testing::Test {
 protected:
@@ -67,6 +68,28 @@ TEST_F(CommandLine, InfoJsonIsMachineReadable) {
     EXPECT_NEAR(a[0].toDouble(), 46.784283811405857, 1e-12);
     EXPECT_EQ(o["types"].toArray().size(), 1);
     EXPECT_EQ(o["types"].toArray()[0].toObject()["count"].toInt(), 4096);
+}
+
+TEST_F(CommandLine, InfoSaysTheLengthUnitAndTheGuessedElements) {
+    const Result text = run({"info", kPeptide});
+    ASSERT_EQ(text.exitCode, 0) << text.err.toStdString();
+    EXPECT_TRUE(text.out.contains("units:      nm")) << text.out.toStdString();
+    EXPECT_TRUE(text.out.contains("radius 0.152, mass 15.999, element O"))
+        << text.out.toStdString();
+    EXPECT_TRUE(run({"info", kDemo}).out.contains("units:      σ"));
+
+    const Result json = run({"info", kPeptide, "--json"});
+    ASSERT_EQ(json.exitCode, 0) << json.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(json.out).object();
+    EXPECT_EQ(o["length_unit"].toString(), "nm");
+    bool calcium = false;
+    for (const auto& type : o["types"].toArray())
+        if (type.toObject()["name"].toString() == "CA (Ca)") {
+            calcium = true;
+            EXPECT_EQ(type.toObject()["element"].toString(), "Ca");
+            EXPECT_EQ(type.toObject()["count"].toInt(), 1);
+        }
+    EXPECT_TRUE(calcium) << json.out.toStdString();
 }
 
 TEST_F(CommandLine, MissingFileIsAnErrorNamingIt) {

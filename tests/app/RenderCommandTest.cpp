@@ -21,6 +21,7 @@ using coalesce::tests::coveredInTheMiddle;
 namespace {
 
 const QString kDemo = QStringLiteral(COALESCE_TEST_DATA_DIR "/dev-small/traj.dump.gz");
+const QString kPeptide = QStringLiteral(COALESCE_TEST_DATA_DIR "/peptide_in_water.gro");
 
 class RenderCommand : public ::testing::Test {
 protected:
@@ -79,6 +80,35 @@ TEST_F(RenderCommand, WritesTheFrameAtTheRequestedSize) {
     ASSERT_EQ(byVx.size(), image.size());
     EXPECT_NE(byVx, image);
     EXPECT_GT(coveredInTheMiddle(byVx), 320 * 180 / 9 / 4);
+}
+
+// A GROMACS file (nm) is drawn with its atoms at atom size in CPK colours: red oxygens,
+// white hydrogens, and background between the spheres (Å radii in a nm file once made
+// one block of overlapping palette-coloured spheres).
+TEST_F(RenderCommand, GromacsWaterShowsRedOxygensAndWhiteHydrogensAtAtomSize) {
+    const QString out = cache.filePath("peptide.png");
+    const tests::ProcessResult r = run({kPeptide, "--size", "400x400", "--out", out});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QImage image = QImage(out).convertToFormat(QImage::Format_RGB32);
+    ASSERT_EQ(image.size(), QSize(400, 400));
+    const QRgb background = image.pixel(1, image.height() - 2);
+    int red = 0, white = 0, empty = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QRgb p = image.pixel(x, y);
+            if (p == background)
+                ++empty;
+            else if (qRed(p) > 140 && qGreen(p) < 0.4 * qRed(p) && qBlue(p) < 0.4 * qRed(p))
+                ++red;
+            else if (qRed(p) > 180 && qGreen(p) > 180 && qBlue(p) > 180)
+                ++white;
+        }
+    const int pixels = image.width() * image.height();
+    EXPECT_GT(red, pixels / 20) << "red " << red << ", white " << white << ", empty " << empty;
+    EXPECT_GT(white, pixels / 50) << "red " << red << ", white " << white << ", empty " << empty;
+    EXPECT_GT(empty, pixels / 10) << "red " << red << ", white " << white << ", empty " << empty;
+    EXPECT_LT(coveredInTheMiddle(image), image.width() * image.height() / 9)
+        << "the middle of the image is covered entirely";
 }
 
 // Ambient occlusion darkens by density: at strength 3 no pixel is brighter than at

@@ -64,14 +64,15 @@ TEST(ParticleTypes, BuiltInDefaultKeepsTheElementAndUnitAfterAnEdit) {
     edited.radius = 0.5;
     edited.colour = glm::vec3(0.0f, 1.0f, 0.0f);
     types.set(ow, edited);
-    EXPECT_EQ(types.builtInDefault(ow), ParticleTypes::defaultsFor("OW", 0, LengthUnit::Nanometre, "O"));
+    EXPECT_EQ(types.builtInDefault(ow),
+              ParticleTypes::defaultsFor("OW", 0, LengthUnit::Nanometre, "O"));
     EXPECT_EQ(types.element(ow), "O");
     EXPECT_EQ(types.lengthUnit(), LengthUnit::Nanometre);
 }
 
 TEST(ParticleTypes, TheElementTableCoversBiomolecularIonsAndNobleGases) {
-    for (const char* symbol : {"H", "C", "N", "O", "F", "Na", "Mg", "P", "S", "Cl", "K", "Ca", "Fe",
-                               "Zn", "Br", "I", "He", "Ne", "Ar", "Kr", "Xe", "Rn"}) {
+    for (const char* symbol : {"H",  "C",  "N",  "O",  "F", "Na", "Mg", "P",  "S",  "Cl", "K",
+                               "Ca", "Fe", "Zn", "Br", "I", "He", "Ne", "Ar", "Kr", "Xe", "Rn"}) {
         const auto type = ParticleTypes::defaultsFor(symbol, 0);
         EXPECT_GT(type.mass, 1.0 - 0.01) << symbol;
         EXPECT_GT(type.radius, 1.0) << symbol;

@@ -36,6 +36,14 @@ TEST(ElementGuess, IonsAreKnownByTheirResidueName) {
     EXPECT_EQ(guessElement("AR", "AR"), "Ar");
 }
 
+TEST(ElementGuess, AnIonResidueNamesOnlyTheAtomsThatAreThatIon) {
+    // CLA is CHARMM's chloride and also the PDB's chlorophyll a, whose Mg and ring
+    // nitrogen NA are neither chloride nor sodium.
+    EXPECT_EQ(guessElement("CLA", "CLA"), "Cl");
+    EXPECT_EQ(guessElement("MG", "CLA"), "Mg");
+    EXPECT_EQ(guessElement("NA", "CLA"), "N");
+}
+
 TEST(ElementGuess, PdbBranchLettersAfterOrganicElementsAreNotPartOfTheSymbol) {
     EXPECT_EQ(guessElement("CB", "ALA"), "C");
     EXPECT_EQ(guessElement("NE2", "GLN"), "N");
@@ -52,7 +60,6 @@ TEST(ElementGuess, UnambiguousTwoLetterElementsAreKeptInLigands) {
     EXPECT_EQ(guessElement("CL1", "LIG"), "Cl");
     EXPECT_EQ(guessElement("BR", "LIG"), "Br");
     EXPECT_EQ(guessElement("FE", "HEM"), "Fe");
-    EXPECT_EQ(guessElement("MG", "CLA"), "Cl"); // residue CLA is chloride
     EXPECT_EQ(guessElement("MG", "BCL"), "Mg");
     EXPECT_EQ(guessElement("CN1", "LIG"), "C"); // "Cn" is no element Coalesce knows
 }

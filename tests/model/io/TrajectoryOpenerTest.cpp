@@ -523,5 +523,34 @@ TEST_F(TrajectoryOpenerLammpsTest, PeerSamplesOpenOrWarn) {
     EXPECT_FALSE(partial.warnings.empty());
 }
 
+TEST_F(TrajectoryOpenerLammpsTest, EachFormatTellsItsLengthUnit) {
+    EXPECT_EQ(openData("peer-samples/lammps/animation1.dump").lengthUnit(), LengthUnit::Sigma);
+    EXPECT_EQ(openData("peer-samples/xyz/LiH.xyz").lengthUnit(), LengthUnit::Angstrom);
+    EXPECT_EQ(openData("peptide_in_water.gro").lengthUnit(), LengthUnit::Nanometre);
+}
+
+TEST_F(TrajectoryOpenerLammpsTest, ALammpsDumpWithElementTypesIsInAngstrom) {
+    writeFile(file("argon.dump"), "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\n"
+                                  "ITEM: BOX BOUNDS pp pp pp\n0 10\n0 10\n0 10\n"
+                                  "ITEM: ATOMS id element x y z\n1 Ar 1 1 1\n2 Ar 4 4 4\n");
+    ProgressToken progress;
+    OpenOptions o;
+    o.cacheDirectory = cache();
+    const Trajectory t = openTrajectory(file("argon.dump").string(), progress, o);
+    EXPECT_EQ(t.lengthUnit(), LengthUnit::Angstrom);
+    EXPECT_DOUBLE_EQ(t.types[0].radius, 1.88);
+}
+
+TEST_F(TrajectoryOpenerLammpsTest, AGromacsFileGetsElementRadiiInNanometres) {
+    const Trajectory t = openData("peptide_in_water.gro");
+    const auto radiusOf = [&](const char* name) { return t.types[*t.types.find(name)].radius; };
+    EXPECT_DOUBLE_EQ(radiusOf("OW"), 0.152);
+    EXPECT_DOUBLE_EQ(radiusOf("HW1"), 0.12);
+    EXPECT_DOUBLE_EQ(radiusOf("CA"), 0.17);
+    EXPECT_DOUBLE_EQ(radiusOf("CA (Ca)"), 0.231);
+    EXPECT_DOUBLE_EQ(t.types[*t.types.find("NA (Na)")].mass, 22.990);
+    EXPECT_EQ(t.types.element(*t.types.find("CL")), "Cl");
+}
+
 } // namespace
 } // namespace coalesce::model::io
