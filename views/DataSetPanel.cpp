@@ -233,6 +233,9 @@ void DataSetPanel::syncSummary() {
     const std::string_view unit = model::symbolOf(trajectory.lengthUnit());
     lengthUnit_->setText(QString::fromUtf8(unit.data(), static_cast<qsizetype>(unit.size())));
     lengthUnit_->setToolTip(tr("Positions, box and radii are in this unit"));
+    const bool unitKnown = trajectory.lengthUnit() != model::LengthUnit::Unknown;
+    types_->horizontalHeaderItem(RadiusColumn)
+        ->setText(unitKnown ? tr("Radius (%1)").arg(lengthUnit_->text()) : tr("Radius"));
     frames_->setText(grouped(trajectory.frameCount()));
     syncFrameFields();
 }

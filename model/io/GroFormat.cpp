@@ -5,6 +5,7 @@
 #include "model/io/TextParsing.h"
 #include "model/io/TypeNameTable.h"
 
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -176,9 +177,7 @@ ParticleFrame GroFormat::parse(std::string_view bytes, const FrameIndexEntry& en
     std::size_t width = 0;
     bool velocities = false;
     std::int64_t previousResidue = 0, residueOffset = 0;
-    std::string_view lastAtomName, lastResidueName;
-    std::string lastElement;
-    std::uint32_t lastType = 0;
+    std::map<std::string, std::uint32_t, std::less<>> typeOfNames;
     for (std::uint64_t row = 0; row < count; ++row) {
         const std::string_view line =
             lines.require("row " + std::to_string(row + 1) + " of the " + std::to_string(count) +
@@ -214,17 +213,18 @@ ParticleFrame GroFormat::parse(std::string_view bytes, const FrameIndexEntry& en
         const std::string_view atomName = field(line, 10, 5);
         if (atomName.empty())
             throw Error("is empty", lines.here("atom name", std::string(line)));
-        const std::string_view residueName = field(line, 5, 5);
-        // Atoms come in runs of one residue type; guess once per (atom, residue) change.
-        if (atomName != lastAtomName || residueName != lastResidueName) {
-            lastAtomName = atomName;
-            lastResidueName = residueName;
-            lastElement = guessElement(atomName, residueName);
-            lastType = types.indexOf(typeNameOf(atomName, lastElement));
-            if (lastType == frame.typeElements.size())
-                frame.typeElements.push_back(lastElement);
+        // The element is guessed once per distinct residue and atom name (columns 6-15),
+        // which a frame holds few of.
+        const std::string_view names = line.substr(5, 10);
+        auto known = typeOfNames.find(names);
+        if (known == typeOfNames.end()) {
+            const std::string element = guessElement(atomName, field(line, 5, 5));
+            const std::uint32_t type = types.indexOf(typeNameOf(atomName, element));
+            if (type == frame.typeElements.size())
+                frame.typeElements.push_back(element);
+            known = typeOfNames.emplace(std::string(names), type).first;
         }
-        frame.typeIndices.push_back(lastType);
+        frame.typeIndices.push_back(known->second);
         frame.ids.push_back(static_cast<std::int64_t>(row) + 1);
 
         static constexpr std::array<const char*, 6> kNames{"x", "y", "z", "vx", "vy", "vz"};

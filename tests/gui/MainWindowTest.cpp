@@ -130,6 +130,7 @@ private Q_SLOTS:
         QCOMPARE(child<QLabel>("framesValue")->text(), QStringLiteral("101"));
         QCOMPARE(withoutSpaces(child<QLabel>("particlesValue")->text()), QStringLiteral("4096"));
         QCOMPARE(child<QLabel>("periodicValue")->text(), QStringLiteral("x, y, z"));
+        QCOMPARE(child<QLabel>("lengthUnitValue")->text(), QStringLiteral("σ")); // numbered types
         QVERIFY(window().windowTitle().contains(QStringLiteral("traj.dump.gz")));
         QCOMPARE(logged(LogPanel::Severity::Info, QStringLiteral("Opened")).size(), 1);
         QVERIFY(child<QLabel>("dataSetEmptyHint")->isHidden());
