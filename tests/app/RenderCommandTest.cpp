@@ -83,32 +83,41 @@ TEST_F(RenderCommand, WritesTheFrameAtTheRequestedSize) {
 }
 
 // A GROMACS file (nm) is drawn with its atoms at atom size in CPK colours: red oxygens,
-// white hydrogens, and background between the spheres (Å radii in a nm file once made
-// one block of overlapping palette-coloured spheres).
+// white hydrogens, background around the box, and many spheres across each row of the
+// middle (Å radii in a nm file once made a few overlapping palette-coloured blobs).
 TEST_F(RenderCommand, GromacsWaterShowsRedOxygensAndWhiteHydrogensAtAtomSize) {
     const QString out = cache.filePath("peptide.png");
-    const tests::ProcessResult r = run({kPeptide, "--size", "400x400", "--out", out});
+    const tests::ProcessResult r =
+        run({kPeptide, "--frame", "0", "--size", "400x400", "--out", out});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     const QImage image = QImage(out).convertToFormat(QImage::Format_RGB32);
     ASSERT_EQ(image.size(), QSize(400, 400));
+    const auto isRed = [](QRgb p) {
+        return qRed(p) > 140 && qGreen(p) < 0.4 * qRed(p) && qBlue(p) < 0.4 * qRed(p);
+    };
+    const auto isWhite = [](QRgb p) { return qRed(p) > 180 && qGreen(p) > 180 && qBlue(p) > 180; };
     const QRgb background = image.pixel(1, image.height() - 2);
-    int red = 0, white = 0, empty = 0;
+    int red = 0, white = 0, empty = 0, redSpheresCrossed = 0;
     for (int y = 0; y < image.height(); ++y)
         for (int x = 0; x < image.width(); ++x) {
             const QRgb p = image.pixel(x, y);
-            if (p == background)
-                ++empty;
-            else if (qRed(p) > 140 && qGreen(p) < 0.4 * qRed(p) && qBlue(p) < 0.4 * qRed(p))
-                ++red;
-            else if (qRed(p) > 180 && qGreen(p) > 180 && qBlue(p) > 180)
-                ++white;
+            empty += p == background;
+            red += isRed(p);
+            white += isWhite(p);
+            const bool middle = y >= image.height() / 3 && y < 2 * image.height() / 3 &&
+                                x >= image.width() / 3 && x < 2 * image.width() / 3;
+            redSpheresCrossed += middle && isRed(p) && !isRed(image.pixel(x - 1, y));
         }
     const int pixels = image.width() * image.height();
-    EXPECT_GT(red, pixels / 20) << "red " << red << ", white " << white << ", empty " << empty;
-    EXPECT_GT(white, pixels / 50) << "red " << red << ", white " << white << ", empty " << empty;
-    EXPECT_GT(empty, pixels / 10) << "red " << red << ", white " << white << ", empty " << empty;
-    EXPECT_LT(coveredInTheMiddle(image), image.width() * image.height() / 9)
-        << "the middle of the image is covered entirely";
+    const double perRow = redSpheresCrossed / (image.height() / 3.0);
+    const std::string counts = "red " + std::to_string(red) + ", white " + std::to_string(white) +
+                               ", background " + std::to_string(empty) + ", red spheres per row " +
+                               std::to_string(perRow);
+    EXPECT_GT(red, pixels / 12) << counts;   // 15 % when written
+    EXPECT_GT(white, pixels / 25) << counts; // 10 %
+    EXPECT_GT(empty, pixels / 4) << counts;  // 51 %
+    // A middle row 133 pixels wide crosses an oxygen every ~25 pixels at 0.152 nm.
+    EXPECT_GT(perRow, 2.0) << counts; // 4.8
 }
 
 // Ambient occlusion darkens by density: at strength 3 no pixel is brighter than at
