@@ -120,9 +120,11 @@ SCRIPT
 
 # The chroot in its own mount and PID namespaces (see the header). Only /proc (this
 # namespace's own), /sys and /dev come from the host; the environment is a clean one.
+# --kill-child: if this script is stopped, killing unshare kills the namespace's first
+# process, and with it every process in the namespace. unshare ignores INT and TERM while
+# it waits for its child, hence KILL.
 say "entering the pristine root"
-status=0
-unshare --mount --pid --fork --propagation private bash -c '
+unshare --mount --pid --fork --kill-child --propagation private bash -c '
     set -e
     root="$1"
     mount -t proc proc "$root/proc"
@@ -131,7 +133,11 @@ unshare --mount --pid --fork --propagation private bash -c '
     exec chroot "$root" /usr/bin/env -i HOME=/root LANG=C.UTF-8 TERM=dumb CI="${CI:-}" \
         PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
         /bin/bash /fresh-root-check.sh
-' fresh-root "$root" || status=$?
+' fresh-root "$root" &
+chroot_pid=$!
+trap 'kill -KILL "$chroot_pid" 2>/dev/null; wait "$chroot_pid"; exit 130' INT TERM
+status=0
+wait "$chroot_pid" || status=$?
 
 mkdir -p "$report_dir"
 [ -f "$root/tmp/demo.png" ] && cp "$root/tmp/demo.png" "$report_dir/demo.png"

@@ -1,9 +1,11 @@
 #include "model/io/GroFormat.h"
 
+#include "model/io/ElementGuess.h"
 #include "model/io/TextFrameScanner.h"
 #include "model/io/TextParsing.h"
 #include "model/io/TypeNameTable.h"
 
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -175,6 +177,7 @@ ParticleFrame GroFormat::parse(std::string_view bytes, const FrameIndexEntry& en
     std::size_t width = 0;
     bool velocities = false;
     std::int64_t previousResidue = 0, residueOffset = 0;
+    std::map<std::string, std::uint32_t, std::less<>> typeOfNames;
     for (std::uint64_t row = 0; row < count; ++row) {
         const std::string_view line =
             lines.require("row " + std::to_string(row + 1) + " of the " + std::to_string(count) +
@@ -210,7 +213,18 @@ ParticleFrame GroFormat::parse(std::string_view bytes, const FrameIndexEntry& en
         const std::string_view atomName = field(line, 10, 5);
         if (atomName.empty())
             throw Error("is empty", lines.here("atom name", std::string(line)));
-        frame.typeIndices.push_back(types.indexOf(atomName));
+        // The element is guessed once per distinct residue and atom name (columns 6-15),
+        // which a frame holds few of.
+        const std::string_view names = line.substr(5, 10);
+        auto known = typeOfNames.find(names);
+        if (known == typeOfNames.end()) {
+            const std::string element = guessElement(atomName, field(line, 5, 5));
+            const std::uint32_t type = types.indexOf(typeNameOf(atomName, element));
+            if (type == frame.typeElements.size())
+                frame.typeElements.push_back(element);
+            known = typeOfNames.emplace(std::string(names), type).first;
+        }
+        frame.typeIndices.push_back(known->second);
         frame.ids.push_back(static_cast<std::int64_t>(row) + 1);
 
         static constexpr std::array<const char*, 6> kNames{"x", "y", "z", "vx", "vy", "vz"};

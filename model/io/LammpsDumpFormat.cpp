@@ -1,5 +1,6 @@
 #include "model/io/LammpsDumpFormat.h"
 
+#include "model/data/Elements.h"
 #include "model/data/HugePages.h"
 #include "model/data/ParticleShapes.h"
 #include "model/io/LammpsAtomParser.h"
@@ -7,6 +8,7 @@
 #include "model/io/LammpsDumpScanner.h"
 #include "model/io/TextParsing.h"
 
+#include <algorithm>
 #include <thread>
 
 namespace coalesce::model::io {
@@ -304,6 +306,14 @@ ParticleFrame LammpsDumpFormat::parse(std::string_view bytes, const FrameIndexEn
     ParticleShapes(frame).requireDrawable(displayName, firstLine);
     frame.notices = noticesOf(layout, header, displayName);
     return frame;
+}
+
+LengthUnit LammpsDumpFormat::lengthUnit(const ParticleFrame& first) const {
+    const bool elements =
+        !first.typeNames.empty() &&
+        std::all_of(first.typeNames.begin(), first.typeNames.end(),
+                    [](const std::string& name) { return elementOf(name) != nullptr; });
+    return elements ? LengthUnit::Angstrom : LengthUnit::Sigma;
 }
 
 const LammpsDumpFormat& lammpsDumpFormat() {

@@ -17,6 +17,7 @@ using Result = coalesce::tests::ProcessResult;
 using coalesce::tests::runCoalesce;
 
 const QString kDemo = QStringLiteral(COALESCE_TEST_DATA_DIR "/dev-small/traj.dump.gz");
+const QString kPeptide = QStringLiteral(COALESCE_TEST_DATA_DIR "/peptide_in_water.gro");
 
 class CommandLine : public ::testing::Test {
 protected:
@@ -80,6 +81,28 @@ TEST_F(CommandLine, InfoOfADumpWithoutIdsPrintsTheRowOrderNotice) {
     EXPECT_TRUE(r.err.contains("every particle gets type 1")) << r.err.toStdString();
     const QJsonObject o = QJsonDocument::fromJson(run({"info", file, "--json"}).out).object();
     EXPECT_EQ(o["warnings"].toArray().size(), 2);
+}
+
+TEST_F(CommandLine, InfoSaysTheLengthUnitAndTheGuessedElements) {
+    const Result text = run({"info", kPeptide});
+    ASSERT_EQ(text.exitCode, 0) << text.err.toStdString();
+    EXPECT_TRUE(text.out.contains("units:      nm")) << text.out.toStdString();
+    EXPECT_TRUE(text.out.contains("radius 0.152, mass 15.999, element O"))
+        << text.out.toStdString();
+    EXPECT_TRUE(run({"info", kDemo}).out.contains("units:      σ"));
+
+    const Result json = run({"info", kPeptide, "--json"});
+    ASSERT_EQ(json.exitCode, 0) << json.err.toStdString();
+    const QJsonObject o = QJsonDocument::fromJson(json.out).object();
+    EXPECT_EQ(o["length_unit"].toString(), "nm");
+    bool calcium = false;
+    for (const auto& type : o["types"].toArray())
+        if (type.toObject()["name"].toString() == "CA (Ca)") {
+            calcium = true;
+            EXPECT_EQ(type.toObject()["element"].toString(), "Ca");
+            EXPECT_EQ(type.toObject()["count"].toInt(), 1);
+        }
+    EXPECT_TRUE(calcium) << json.out.toStdString();
 }
 
 TEST_F(CommandLine, MissingFileIsAnErrorNamingIt) {
