@@ -19,12 +19,9 @@ std::size_t ParticleFrame::memoryBytes() const {
     bytes += typeIndices.capacity() * sizeof(std::uint32_t);
     bytes += moleculeIds.capacity() * sizeof(std::int64_t);
     bytes += imageFlags.capacity() * sizeof(glm::ivec3);
-    for (const auto& name : typeNames)
-        bytes += sizeof(std::string) + name.capacity();
-    for (const auto& notice : notices)
-        bytes += sizeof(std::string) + notice.capacity();
-    for (const auto& element : typeElements)
-        bytes += sizeof(std::string) + element.capacity();
+    for (const auto* strings : {&typeNames, &notices, &typeElements})
+        for (const auto& s : *strings)
+            bytes += sizeof(std::string) + s.capacity();
     for (const auto& c : columns)
         bytes += sizeof(FloatColumn) + c.name.capacity() + c.values.capacity() * sizeof(float);
     return bytes;
