@@ -19,9 +19,8 @@
 #include <sstream>
 
 namespace coalesce::app {
-namespace {
 
-constexpr const char* kUsage =
+const char kAnalyzeUsage[] =
     "usage: coalesce analyze TRAJ --criterion KIND:KEY=VALUE,... [--criterion ...] --out DIR\n"
     "                        [--observables KEY=VALUE,...] [--flow-filter KEY=VALUE,...]\n"
     "                        [--threads N] [--tables GROUP,...]\n"
@@ -33,6 +32,8 @@ constexpr const char* kUsage =
     "  (observables.csv, size_distribution.csv, growth.csv), results (results.coalesce-run);\n"
     "  --tables labels alone computes only the criteria and streams labels.csv.\n"
     "  `coalesce help criteria` lists every criterion and parameter.\n";
+
+namespace {
 
 constexpr const char* kResultsFileName = "results.coalesce-run";
 
@@ -95,13 +96,13 @@ std::optional<AnalyzeArguments> parseArguments(const std::vector<std::string>& a
                                    model::ErrorContext::inFile({}, "--threads", v));
         } else if (a.starts_with("-")) {
             std::cerr << "coalesce analyze: unknown option or missing value: " << a << "\n\n"
-                      << kUsage;
+                      << kAnalyzeUsage;
             return std::nullopt;
         } else
             files.push_back(a);
     }
     if (files.size() != 1 || parsed.criteria.empty() || parsed.out.empty()) {
-        std::cerr << kUsage;
+        std::cerr << kAnalyzeUsage;
         return std::nullopt;
     }
     parsed.trajectory = files.front();

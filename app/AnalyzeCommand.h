@@ -8,6 +8,9 @@
 
 namespace coalesce::app {
 
+// What `coalesce analyze --help` prints.
+extern const char kAnalyzeUsage[];
+
 int runAnalyzeCommand(const std::vector<std::string>& arguments);
 
 } // namespace coalesce::app

@@ -4,6 +4,7 @@
 #include "app/HeadlessPlatform.h"
 #include "model/data/Error.h"
 #include "views/Camera.h"
+#include "views/ParticleView.h"
 #include "views/render/OffscreenGlContext.h"
 #include "views/render/ReducedResolutionTarget.h"
 #include "views/render/SphereRenderer.h"
@@ -18,33 +19,38 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <string>
 #include <tuple>
 #include <vector>
 
 namespace coalesce::app {
-namespace {
 
-constexpr const char* kUsage =
+const char kBenchUsage[] =
     "usage: coalesce bench render --spheres N [--size WxH] [--frames F] [--scene random|crystal]\n"
-    "                             [--culling on|off] [--ao] [--budget MS] [--image FILE.png]\n"
+    "                             [--culling on|off] [--anti-aliasing msaa|none] [--ao]\n"
+    "                             [--budget MS] [--image FILE.png]\n"
     "  renders N spheres offscreen (default 1280x720, 20 frames after one warm-up frame) and\n"
     "  prints one JSON line: ms_median, ms_min, ms_max per frame, t_first_ms, n, gl_renderer.\n"
     "  random: N uniform random centres in the unit cube (seed 1), radius 0.5 N^(-1/3), as\n"
     "  ParaView's pv_render.py; crystal: a simple cubic block of N sites filling the unit cube,\n"
     "  spheres touching. The camera looks face-on, fitted to the cube, and orbits 1 degree per\n"
-    "  frame; each frame ends with glFinish; --image saves the last one. --culling on draws\n"
-    "  with occlusion culling, --ao with ambient occlusion (the view's default settings).\n"
+    "  frame; each frame ends with glFinish; --image saves the last one. It draws as the 3D\n"
+    "  view does by default: with occlusion culling (--culling off draws without) and 4x\n"
+    "  multisampling, resolved every frame as the view's is (--anti-aliasing none: one\n"
+    "  sample per pixel); the JSON line names both. --ao adds ambient occlusion (the view's\n"
+    "  default settings for it).\n"
     "  --budget draws every frame as the view does while it moves: at the level of detail\n"
     "  that aims at MS milliseconds (pixel_scale and sphere_fraction report the last one),\n"
     "  timed after 10 more untimed frames in which the level of detail settles, as it has\n"
     "  in the view after the first moments of the first drag.\n"
     "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's EGL.\n";
+
+namespace {
 
 enum class Scene { Random, Crystal };
 
@@ -58,7 +64,9 @@ struct BenchOptions {
     int height = 720;
     int frames = 20;
     Scene scene = Scene::Random;
-    bool culling = false;
+    // The 3D view's defaults, so that the times are those a user sees.
+    bool culling = true;
+    bool multisampling = true;
     bool ambientOcclusion = false;   // with the application's default settings
     double budgetMilliseconds = 0.0; // > 0: every frame drawn as while the view moves
     std::string image;               // the last frame as an image file, when not empty
@@ -77,7 +85,7 @@ BenchOptions parseOptions(const std::vector<std::string>& arguments) {
             continue;
         }
         if (i + 1 >= arguments.size())
-            throw model::Error("option " + a + " needs a value\n\n" + kUsage);
+            throw model::Error("option " + a + " needs a value\n\n" + kBenchUsage);
         const std::string& v = arguments[++i];
         if (a == "--budget") {
             if (!parseNumber(v, options.budgetMilliseconds) ||
@@ -101,16 +109,20 @@ BenchOptions parseOptions(const std::vector<std::string>& arguments) {
                 throw badValue(a, v, "expects random or crystal");
         } else if (a == "--image") {
             options.image = v;
+        } else if (a == "--anti-aliasing") {
+            if (v != "msaa" && v != "none")
+                throw badValue(a, v, "expects msaa or none");
+            options.multisampling = v == "msaa";
         } else if (a == "--culling") {
             if (v != "on" && v != "off")
                 throw badValue(a, v, "expects on or off");
             options.culling = v == "on";
         } else {
-            throw model::Error("unknown option " + a + "\n\n" + kUsage);
+            throw model::Error("unknown option " + a + "\n\n" + kBenchUsage);
         }
     }
     if (options.spheres == 0)
-        throw model::Error(std::string("--spheres is required\n\n") + kUsage);
+        throw model::Error(std::string("--spheres is required\n\n") + kBenchUsage);
     return options;
 }
 
@@ -170,8 +182,14 @@ int benchRender(const BenchOptions& options) {
 
     QOpenGLFramebufferObjectFormat targetFormat;
     targetFormat.setAttachment(QOpenGLFramebufferObject::Depth);
+    targetFormat.setSamples(
+        options.multisampling ? views::ParticleView::defaultSurfaceFormat().samples() : 0);
     QOpenGLFramebufferObject target(options.width, options.height, targetFormat);
-    if (!target.isValid() || !target.bind())
+    // The single-sample image the view's widget resolves its samples into before showing it.
+    std::optional<QOpenGLFramebufferObject> resolved;
+    if (options.multisampling)
+        resolved.emplace(options.width, options.height);
+    if (!target.isValid() || !target.bind() || (resolved && !resolved->isValid()))
         throw model::Error("cannot create a " + std::to_string(options.width) + "x" +
                            std::to_string(options.height) + " offscreen framebuffer");
 
@@ -216,6 +234,8 @@ int benchRender(const BenchOptions& options) {
         gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         views::render::drawSpheresAtDetail(renderer, reduced, nullptr, camera, glm::dvec3(0.0),
                                            detail, target.handle(), background);
+        if (resolved)
+            QOpenGLFramebufferObject::blitFramebuffer(&*resolved, &target);
         gl->glFinish();
         controller.frameTook(milliseconds(Clock::now() - before));
     };
@@ -263,6 +283,8 @@ int benchRender(const BenchOptions& options) {
         {"ms_max", centi(sorted.back())},
         {"t_first_ms", centi(firstMs)},
         {"culling", options.culling ? "on" : "off"},
+        {"anti_aliasing", options.multisampling ? "msaa" : "none"},
+        {"samples", target.format().samples()},
         {"cells", statistics.cells},
         {"cells_drawn", statistics.cellsDrawn},
         {"spheres_drawn", statistics.spheresDrawn},
@@ -281,7 +303,8 @@ int benchRender(const BenchOptions& options) {
         {"gl_version", glString(GL_VERSION)}};
     // Driver strings need not be UTF-8: replaced rather than refused.
     std::cout << line.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
-    if (!options.image.empty() && !target.toImage().save(QString::fromStdString(options.image)))
+    if (!options.image.empty() &&
+        !(resolved ? *resolved : target).toImage().save(QString::fromStdString(options.image)))
         throw model::Error("cannot write the image", model::ErrorContext::inFile(options.image));
     target.release();
     context.doneCurrent();
@@ -289,10 +312,6 @@ int benchRender(const BenchOptions& options) {
 }
 
 } // namespace
-
-bool isBenchInvocation(int argc, char** argv) {
-    return argc >= 2 && std::strcmp(argv[1], "bench") == 0;
-}
 
 int runBenchCommand(int argc, char** argv) {
     if (const int status = chooseHeadlessPlatform(); status != kExitOk)
@@ -304,7 +323,7 @@ int runBenchCommand(int argc, char** argv) {
     for (qsizetype i = 2; i < all.size(); ++i)
         arguments.push_back(all[i].toStdString());
     if (arguments.empty() || arguments.front() != "render") {
-        std::cerr << kUsage;
+        std::cerr << kBenchUsage;
         return kExitUsage;
     }
     arguments.erase(arguments.begin());

@@ -7,8 +7,10 @@
 
 namespace coalesce::app {
 
-// Whether argv asks for `coalesce bench ...`.
-bool isBenchInvocation(int argc, char** argv);
+// What `coalesce bench --help` prints.
+extern const char kBenchUsage[];
+
+// argv[1] is "bench".
 int runBenchCommand(int argc, char** argv);
 
 } // namespace coalesce::app

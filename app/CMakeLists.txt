@@ -4,6 +4,7 @@
 add_library(coalesce_cli STATIC
     AnalyzeCommand.cpp
     CliSupport.cpp
+    ClosestName.cpp
     CommandLine.cpp
     ConvertCommand.cpp
     CriteriaHelp.cpp
@@ -22,6 +23,7 @@ add_library(coalesce_gui STATIC
     AntiAliasingMenu.cpp
     BenchRenderCommand.cpp
     ClusterAnalysisController.cpp
+    DisplayProbe.cpp
     GuiMain.cpp
     HeadlessPlatform.cpp
     ImageExportController.cpp
@@ -45,6 +47,10 @@ target_link_libraries(coalesce_gui PUBLIC coalesce_views coalesce_model Qt6::Wid
 target_link_libraries(coalesce_gui PRIVATE coalesce_algorithms) # ClusterAnalysisController
 target_link_libraries(coalesce_gui PRIVATE coalesce_cli) # bench / render commands: exit codes
 target_link_libraries(coalesce_gui PRIVATE nlohmann_json::nlohmann_json) # bench render's line
+# DisplayProbe: the X connection Qt's xcb platform would make (libxcb comes with libgl-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XCB REQUIRED IMPORTED_TARGET xcb)
+target_link_libraries(coalesce_gui PRIVATE PkgConfig::XCB)
 target_compile_definitions(coalesce_gui PRIVATE COALESCE_VERSION="${PROJECT_VERSION}")
 
 add_executable(coalesce main.cpp)

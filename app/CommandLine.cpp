@@ -2,14 +2,17 @@
 
 #include "app/AnalyzeCommand.h"
 #include "app/CliSupport.h"
+#include "app/ClosestName.h"
 #include "app/ConvertCommand.h"
 #include "app/CriteriaHelp.h"
 #include "app/InfoCommand.h"
 
 #include <QCoreApplication>
-#include <cstring>
+#include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace coalesce::app {
@@ -19,7 +22,8 @@ constexpr const char* kHelp =
     "Coalesce " COALESCE_VERSION " - explore molecular-dynamics trajectories and clusters\n"
     "\n"
     "usage:\n"
-    "  coalesce [FILE...]                 open the desktop application (with these files)\n"
+    "  coalesce [FILE...]                 open the desktop application (with these files;\n"
+    "                                     needs a display: xvfb-run -a coalesce without one)\n"
     "  coalesce info FILE [--json]        frames, particles, box, columns and types of FILE\n"
     "  coalesce convert IN OUT [--colour-by COLUMN]\n"
     "                                     write IN as MMPLD (OUT.mmpld) or as Coalesce's\n"
@@ -27,7 +31,7 @@ constexpr const char* kHelp =
     "  coalesce analyze TRAJ --criterion KIND:KEY=VALUE,... [--criterion ...] --out DIR\n"
     "                                     cluster criteria, tracks, flow groups and\n"
     "                                     nucleation observables of every frame, as CSV\n"
-    "                                     tables in DIR/NAME/ (see `coalesce analyze`)\n"
+    "                                     tables in DIR/NAME/ (`coalesce analyze -h`)\n"
     "  coalesce render TRAJ (--frame N | --frames FIRST:LAST[:STEP]) --size WxH --out IMAGE\n"
     "                  [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
     "                                     one frame or an image sequence as the 3D view\n"
@@ -36,6 +40,7 @@ constexpr const char* kHelp =
     "  coalesce bench render --spheres N [--size WxH] [--frames F] [--scene random|crystal]\n"
     "                                     frame times of the sphere renderer offscreen\n"
     "                                     (needs OpenGL 4.5, e.g. under xvfb-run)\n"
+    "  coalesce SUBCOMMAND --help         that subcommand's options (also -h, help SUBCOMMAND)\n"
     "  coalesce help criteria             every criterion and its parameters\n"
     "  coalesce --help | help             this text\n"
     "  coalesce --version                 the version\n"
@@ -44,61 +49,95 @@ constexpr const char* kHelp =
     "MMPLD, Coalesce cache. Exit status: 0 on success, 1 on an error (the message on\n"
     "stderr names file, line and field), 2 on a usage error, 130 when interrupted.\n";
 
-struct Subcommand {
-    const char* name;
-    int (*run)(const std::vector<std::string>&);
+// The commands' own entry points take the arguments after their name; this gives them the
+// Qt Core application they read settings and the cache directory through.
+template <int (*Command)(const std::vector<std::string>&)>
+int runCoreCommand(int argc, char** argv) {
+    QCoreApplication application(argc, argv);
+    QCoreApplication::setOrganizationName("Coalesce");
+    QCoreApplication::setApplicationName("coalesce");
+    const std::vector<std::string> arguments(argv + 2, argv + argc);
+    return guarded([&] { return Command(arguments); });
+}
+
+constexpr Subcommand kCoreSubcommands[] = {
+    {"info", kInfoUsage, runCoreCommand<runInfoCommand>},
+    {"convert", kConvertUsage, runCoreCommand<runConvertCommand>},
+    {"analyze", kAnalyzeUsage, runCoreCommand<runAnalyzeCommand>},
 };
 
-constexpr Subcommand kSubcommands[] = {
-    {"info", runInfoCommand},
-    {"convert", runConvertCommand},
-    {"analyze", runAnalyzeCommand},
-};
+bool isHelpOption(std::string_view argument) {
+    return argument == "--help" || argument == "-h";
+}
 
-bool isHelp(const char* argument) {
-    return std::strcmp(argument, "--help") == 0 || std::strcmp(argument, "-h") == 0 ||
-           std::strcmp(argument, "help") == 0;
+const Subcommand* find(std::span<const Subcommand> subcommands, std::string_view name) {
+    for (const Subcommand& command : subcommands)
+        if (command.name == name)
+            return &command;
+    return nullptr;
+}
+
+// `coalesce help [TOPIC]`, `coalesce --help`.
+int printHelp(std::span<const Subcommand> subcommands, int argc, char** argv) {
+    const std::string_view topic = argc > 2 ? argv[2] : "";
+    if (topic == "criteria")
+        std::cout << criteriaHelpText();
+    else if (const Subcommand* command = find(subcommands, topic))
+        std::cout << command->usage;
+    else
+        std::cout << kHelp;
+    return kExitOk;
+}
+
+// Neither a subcommand nor a file: most often a mistyped subcommand, which must not start
+// the GUI (on a machine without a display that would end in Qt's abort).
+int reportUnknown(std::span<const Subcommand> subcommands, std::string_view first) {
+    std::vector<std::string_view> names{"help"};
+    for (const Subcommand& command : subcommands)
+        names.push_back(command.name);
+    if (const auto closest = closestName(first, names))
+        std::cerr << "coalesce: unknown command '" << first << "'; did you mean '" << *closest
+                  << "'?";
+    else
+        std::cerr << "coalesce: '" << first << "' is neither a command nor an existing file";
+    std::cerr << "\nRun `coalesce --help` for the commands.\n";
+    return kExitUsage;
 }
 
 } // namespace
 
-bool isHeadlessInvocation(int argc, char** argv) {
-    if (argc < 2)
-        return false;
-    const char* first = argv[1];
-    if (isHelp(first) || std::strcmp(first, "--version") == 0)
-        return true;
-    for (const Subcommand& command : kSubcommands)
-        if (std::strcmp(first, command.name) == 0)
-            return true;
-    // Any other option is a mistake better reported on the terminal than in a window.
-    return first[0] == '-';
+std::span<const Subcommand> coreSubcommands() {
+    return kCoreSubcommands;
 }
 
-int runCommandLine(int argc, char** argv) {
-    // Qt Core only (no display needed): QStandardPaths for the cache directory.
-    QCoreApplication application(argc, argv);
-    QCoreApplication::setOrganizationName("Coalesce");
-    QCoreApplication::setApplicationName("coalesce");
-
-    const std::string first = argv[1];
-    if (isHelp(first.c_str())) {
-        if (argc > 2 && std::strcmp(argv[2], "criteria") == 0)
-            std::cout << criteriaHelpText();
-        else
-            std::cout << kHelp;
-        return kExitOk;
-    }
+int runCommandLine(int argc, char** argv, std::span<const Subcommand> subcommands,
+                   int (*gui)(int argc, char** argv)) {
+    if (argc < 2)
+        return gui(argc, argv);
+    const std::string_view first = argv[1];
+    if (first == "help" || isHelpOption(first))
+        return printHelp(subcommands, argc, argv);
     if (first == "--version") {
         std::cout << "coalesce " COALESCE_VERSION "\n";
         return kExitOk;
     }
-    const std::vector<std::string> arguments(argv + 2, argv + argc);
-    for (const Subcommand& command : kSubcommands)
-        if (first == command.name)
-            return guarded([&] { return command.run(arguments); });
-    std::cerr << "coalesce: unknown option or subcommand '" << first << "'\n\n" << kHelp;
-    return kExitUsage;
+    if (const Subcommand* command = find(subcommands, first)) {
+        // Before the command parses anything: --help is never a file name or an option's value.
+        if (std::any_of(argv + 2, argv + argc, isHelpOption)) {
+            std::cout << command->usage;
+            return kExitOk;
+        }
+        return command->run(argc, argv);
+    }
+    if (first.starts_with('-')) {
+        std::cerr << "coalesce: unknown option '" << first
+                  << "'\nRun `coalesce --help` for the commands.\n";
+        return kExitUsage;
+    }
+    std::error_code error;
+    if (std::filesystem::exists(std::filesystem::path(argv[1]), error))
+        return gui(argc, argv);
+    return reportUnknown(subcommands, first);
 }
 
 } // namespace coalesce::app

@@ -11,16 +11,16 @@
 namespace coalesce::app {
 namespace {
 
-constexpr const char* kUsage = "usage: coalesce convert IN OUT [--colour-by COLUMN]\n"
-                               "  OUT ending in .mmpld: MegaMol particle list data\n"
-                               "  OUT ending in .coalesce: Coalesce indexed cache format\n";
-
 bool endsWith(const std::string& text, const std::string& suffix) {
     return text.size() >= suffix.size() &&
            text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 } // namespace
+
+const char kConvertUsage[] = "usage: coalesce convert IN OUT [--colour-by COLUMN]\n"
+                             "  OUT ending in .mmpld: MegaMol particle list data\n"
+                             "  OUT ending in .coalesce: Coalesce indexed cache format\n";
 
 int runConvertCommand(const std::vector<std::string>& arguments) {
     std::vector<std::string> files;
@@ -35,7 +35,7 @@ int runConvertCommand(const std::vector<std::string>& arguments) {
             files.push_back(arguments[i]);
     }
     if (files.size() != 2) {
-        std::cerr << kUsage;
+        std::cerr << kConvertUsage;
         return kExitUsage;
     }
     const std::string& in = files[0];

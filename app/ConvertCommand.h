@@ -7,6 +7,9 @@
 
 namespace coalesce::app {
 
+// What `coalesce convert --help` prints.
+extern const char kConvertUsage[];
+
 int runConvertCommand(const std::vector<std::string>& arguments);
 
 } // namespace coalesce::app

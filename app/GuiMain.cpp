@@ -1,5 +1,7 @@
 #include "app/GuiMain.h"
 
+#include "app/CliSupport.h"
+#include "app/DisplayProbe.h"
 #include "app/MainWindow.h"
 #include "model/Workbench.h"
 #include "views/ParticleView.h"
@@ -7,10 +9,17 @@
 #include <QApplication>
 #include <QStringList>
 #include <QSurfaceFormat>
+#include <iostream>
 
 namespace coalesce::app {
 
 int runGui(int argc, char** argv) {
+    if (const auto why = whyNoDisplay()) {
+        std::cerr << "coalesce: cannot open the application's window: " << *why
+                  << "; without a display use `coalesce render` and `coalesce analyze`, or "
+                     "run the application in a virtual display: xvfb-run -a coalesce\n";
+        return kExitError;
+    }
     // The GL context format has to be the default before the application object exists.
     QSurfaceFormat::setDefaultFormat(views::ParticleView::defaultSurfaceFormat());
     QApplication application(argc, argv);

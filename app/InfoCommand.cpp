@@ -134,6 +134,10 @@ void printText(const TrajectorySummary& s) {
 
 } // namespace
 
+const char kInfoUsage[] = "usage: coalesce info FILE [--json]\n"
+                          "  frames, particles per frame, box, columns and types of FILE;\n"
+                          "  --json prints them as one JSON object\n";
+
 int runInfoCommand(const std::vector<std::string>& arguments) {
     bool json = false;
     std::vector<std::string> files;
@@ -147,7 +151,7 @@ int runInfoCommand(const std::vector<std::string>& arguments) {
             files.push_back(argument);
     }
     if (files.size() != 1) {
-        std::cerr << "usage: coalesce info FILE [--json]\n";
+        std::cerr << kInfoUsage;
         return kExitUsage;
     }
     const TrajectorySummary summary = summarise(files.front());

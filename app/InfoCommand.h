@@ -7,6 +7,9 @@
 
 namespace coalesce::app {
 
+// What `coalesce info --help` prints.
+extern const char kInfoUsage[];
+
 int runInfoCommand(const std::vector<std::string>& arguments);
 
 } // namespace coalesce::app

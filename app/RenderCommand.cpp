@@ -25,9 +25,8 @@
 #include <utility>
 
 namespace coalesce::app {
-namespace {
 
-constexpr const char* kUsage =
+const char kRenderUsage[] =
     "usage: coalesce render TRAJ_OR_SESSION (--frame N | --frames FIRST:LAST[:STEP]) --size WxH\n"
     "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
     "                       [--ao] [--ao-resolution CELLS] [--ao-strength S] [--depth-cueing]\n"
@@ -59,6 +58,8 @@ constexpr const char* kUsage =
     "  --velocity-arrows add to the session's; its slab, anti-aliasing and ambient occlusion\n"
     "  settings apply unless given here).\n"
     "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's EGL.\n";
+
+namespace {
 
 // Tiled rendering makes any size possible; this keeps one image within a few GiB.
 constexpr int kMaxImageSide = 32768;
@@ -166,12 +167,12 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
         }
         if (!a.starts_with("--")) {
             if (!options.trajectory.empty())
-                throw usageError("one trajectory only\n\n" + std::string(kUsage), "TRAJ", a);
+                throw usageError("one trajectory only\n\n" + std::string(kRenderUsage), "TRAJ", a);
             options.trajectory = a;
             continue;
         }
         if (i + 1 >= arguments.size())
-            throw usageError("option " + a + " needs a value\n\n" + kUsage);
+            throw usageError("option " + a + " needs a value\n\n" + kRenderUsage);
         const std::string& v = arguments[++i];
         given.insert(a);
         if (a == "--frame") {
@@ -208,7 +209,7 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
                 throw usageError("--bits expects 8 or 16", a, v);
             options.file.bitsPerChannel = bits;
         } else {
-            throw usageError("unknown option " + a + "\n\n" + kUsage);
+            throw usageError("unknown option " + a + "\n\n" + kRenderUsage);
         }
     }
     if (options.trajectory.ends_with(".coalesce-session")) {
@@ -219,7 +220,7 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
         options.out.empty())
         throw usageError(std::string("TRAJ_OR_SESSION, --frame (or --frames), --size and --out "
                                      "are required\n\n") +
-                         kUsage);
+                         kRenderUsage);
     if (options.frame && options.frames)
         throw usageError("--frame and --frames exclude each other: one image or a sequence");
     if (options.frames)
@@ -387,10 +388,6 @@ int render(const RenderOptions& options) {
 }
 
 } // namespace
-
-bool isRenderInvocation(int argc, char** argv) {
-    return argc >= 2 && std::string(argv[1]) == "render";
-}
 
 int runRenderCommand(int argc, char** argv) {
     QSurfaceFormat::setDefaultFormat(views::ParticleView::defaultSurfaceFormat());

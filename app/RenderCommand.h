@@ -6,8 +6,10 @@
 
 namespace coalesce::app {
 
-// Whether argv asks for `coalesce render ...`.
-bool isRenderInvocation(int argc, char** argv);
+// What `coalesce render --help` prints.
+extern const char kRenderUsage[];
+
+// argv[1] is "render".
 int runRenderCommand(int argc, char** argv);
 
 } // namespace coalesce::app

@@ -1,19 +1,19 @@
 // The one executable: `coalesce SUBCOMMAND ...` works headless (bench and render draw
-// offscreen with OpenGL), anything else opens the GUI (with the files named on the command
-// line).
+// offscreen with OpenGL); no arguments, or files that exist, open the GUI with them.
 #include "app/BenchRenderCommand.h"
 #include "app/CommandLine.h"
 #include "app/GuiMain.h"
 #include "app/RenderCommand.h"
 #include "model/io/FrameMemoryPolicy.h"
 
+#include <vector>
+
 int main(int argc, char** argv) {
+    using namespace coalesce::app;
     coalesce::model::io::reuseFreedFrameMemory();
-    if (coalesce::app::isBenchInvocation(argc, argv))
-        return coalesce::app::runBenchCommand(argc, argv);
-    if (coalesce::app::isRenderInvocation(argc, argv))
-        return coalesce::app::runRenderCommand(argc, argv);
-    if (coalesce::app::isHeadlessInvocation(argc, argv))
-        return coalesce::app::runCommandLine(argc, argv);
-    return coalesce::app::runGui(argc, argv);
+    // render and bench need Qt GUI and OpenGL, which the core subcommands' library lacks.
+    std::vector<Subcommand> subcommands(coreSubcommands().begin(), coreSubcommands().end());
+    subcommands.push_back({"render", kRenderUsage, runRenderCommand});
+    subcommands.push_back({"bench", kBenchUsage, runBenchCommand});
+    return runCommandLine(argc, argv, subcommands, runGui);
 }

@@ -18,6 +18,8 @@ the 4*10^6 crystal block. Also, per N: ambient occlusion's extra frame time (cul
 target <= 40 % at 10^6) and the frame times while the view moves (--budget 50, the view's
 default frame budget: the level of detail the renderer settles at). --big N renders N random
 spheres once more with culling on and reports the peak RSS (target: 10^7 within 24 GiB).
+Coalesce draws with --anti-aliasing none throughout (its default is the view's 4x
+multisampling): ParaView renders one sample per pixel, and so the ratios compare the same work.
 """
 import argparse
 import json
@@ -50,7 +52,7 @@ def coalesce(a, n, scene, culling, *extra):
     load = loadavg()
     result = json_line([a.coalesce, "bench", "render", "--spheres", str(n), "--frames",
                         str(a.frames), "--size", a.size, "--scene", scene, "--culling", culling,
-                        *extra])
+                        "--anti-aliasing", "none", *extra])
     print(f"# Coalesce n={n} {scene} culling {culling} {' '.join(extra)}: "
           f"{result['ms_median']:.1f} ms (load1 {load:.2f})", file=sys.stderr)
     return result, load
@@ -61,7 +63,8 @@ def peak_rss_gib(a, n):
     p = subprocess.run(["xvfb-run", "-a", "-n", str(random.randint(200, 900)), "-s",
                         "-screen 0 1920x1080x24", "/usr/bin/time", "-f", "RSS_KB %M", a.coalesce,
                         "bench", "render", "--spheres", str(n), "--frames", "3", "--size", a.size,
-                        "--culling", "on"], capture_output=True, text=True)
+                        "--culling", "on", "--anti-aliasing", "none"], capture_output=True,
+                       text=True)
     line = next(l for l in reversed(p.stdout.splitlines()) if l.startswith("{"))
     rss = next(l for l in p.stderr.splitlines() if l.startswith("RSS_KB"))
     return json.loads(line), int(rss.split()[1]) / 2**20

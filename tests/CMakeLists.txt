@@ -110,6 +110,9 @@ target_compile_definitions(HeadlessPlatformTest PRIVATE
                            COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 add_dependencies(HeadlessPlatformTest coalesce)
 add_dependencies(CommandLineTest coalesce)
+coalesce_add_unit_test(DisplayProbeTest app/DisplayProbeTest.cpp LIBS Qt6::Core)
+target_compile_definitions(DisplayProbeTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
+add_dependencies(DisplayProbeTest coalesce)
 # algorithms
 coalesce_add_unit_test(CriteriaReferenceTest algorithms/CriteriaReferenceTest.cpp
     algorithms/ReferencePartitions.cpp LIBS coalesce_algorithms)

@@ -31,6 +31,27 @@ QJsonObject lastJsonLine(const QByteArray& out) {
 
 } // namespace
 
+// Without options it times what the 3D view draws by default, and says so.
+TEST_F(BenchRenderCommand, DrawsWithTheViewsDefaultsUnlessToldOtherwise) {
+    const tests::ProcessResult byDefault =
+        run({"--spheres", "8000", "--size", "160x90", "--frames", "1", "--scene", "crystal"});
+    ASSERT_EQ(byDefault.exitCode, 0) << byDefault.err.toStdString();
+    const QJsonObject json = lastJsonLine(byDefault.out);
+    EXPECT_EQ(json["culling"].toString(), "on");
+    EXPECT_LT(json["spheres_drawn"].toInt(), 8000);
+    EXPECT_EQ(json["anti_aliasing"].toString(), "msaa");
+    EXPECT_EQ(json["samples"].toInt(), 4);
+    EXPECT_FALSE(json["ao"].toBool());
+
+    const tests::ProcessResult plain = run({"--spheres", "8000", "--size", "160x90", "--frames",
+                                            "1", "--anti-aliasing", "none", "--culling", "off"});
+    ASSERT_EQ(plain.exitCode, 0) << plain.err.toStdString();
+    const QJsonObject told = lastJsonLine(plain.out);
+    EXPECT_EQ(told["culling"].toString(), "off");
+    EXPECT_EQ(told["anti_aliasing"].toString(), "none");
+    EXPECT_EQ(told["samples"].toInt(), 0);
+}
+
 TEST_F(BenchRenderCommand, PrintsFrameTimesAndTheRendererForBothScenesWithAndWithoutCulling) {
     for (const char* scene : {"random", "crystal"})
         for (const char* culling : {"off", "on"}) {
@@ -87,9 +108,9 @@ TEST_F(BenchRenderCommand, CullingDrawsTheSameImageWithoutMultisampling) {
         QImage images[2];
         for (const int culling : {0, 1}) {
             const QString image = cache.filePath(QStringLiteral("culling%1.png").arg(culling));
-            const tests::ProcessResult r =
-                run({"--spheres", "60000", "--size", "320x180", "--frames", "4", "--scene", scene,
-                     "--culling", culling ? "on" : "off", "--image", image});
+            const tests::ProcessResult r = run(
+                {"--spheres", "60000", "--size", "320x180", "--frames", "4", "--scene", scene,
+                 "--culling", culling ? "on" : "off", "--anti-aliasing", "none", "--image", image});
             ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
             if (culling) {
                 EXPECT_LT(lastJsonLine(r.out)["spheres_drawn"].toInt(), 60000 / 2) << scene;

@@ -81,6 +81,47 @@ TEST_F(CommandLine, UnknownSubcommandOrOptionIsAUsageError) {
     EXPECT_EQ(run({"convert", kDemo}).exitCode, 2);
 }
 
+// A mistyped subcommand used to be taken for a file to open, which started the GUI (and
+// aborted in Qt's start-up where there is no display): now it is a usage error naming
+// what was probably meant.
+TEST_F(CommandLine, MistypedSubcommandNamesTheClosestOne) {
+    const Result r =
+        runCoalesce({"analyse", "x.dump"}, cache.path(), [](QProcessEnvironment& environment) {
+            environment.remove("DISPLAY");
+            environment.remove("WAYLAND_DISPLAY");
+        });
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains("unknown command 'analyse'; did you mean 'analyze'?"))
+        << r.err.toStdString();
+    EXPECT_TRUE(run({"ifno", kDemo}).err.contains("did you mean 'info'?"));
+}
+
+TEST_F(CommandLine, AWordThatIsNeitherSubcommandNorFileIsAUsageError) {
+    const Result r = run({"/nonexistent/frobnicate.dump"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains("'/nonexistent/frobnicate.dump' is neither a command nor an "
+                               "existing file"))
+        << r.err.toStdString();
+}
+
+TEST_F(CommandLine, EverySubcommandPrintsItsOwnHelpWithHelpOrH) {
+    const QList<QStringList> invocations = {{"info"},       {"convert"}, {"analyze"},
+                                            {"render"},     {"bench"},   {"bench", "render"},
+                                            {"info", kDemo}};
+    for (const QStringList& invocation : invocations)
+        for (const char* option : {"--help", "-h"}) {
+            const QStringList arguments = invocation + QStringList{option};
+            const Result r = run(arguments);
+            const std::string shown = arguments.join(' ').toStdString();
+            EXPECT_EQ(r.exitCode, 0) << shown << "\n" << r.err.toStdString();
+            EXPECT_TRUE(r.out.startsWith("usage: coalesce " + invocation.front().toUtf8()))
+                << shown << "\n"
+                << r.out.toStdString();
+            EXPECT_TRUE(r.err.isEmpty()) << shown << "\n" << r.err.toStdString();
+        }
+    EXPECT_TRUE(run({"help", "render"}).out.startsWith("usage: coalesce render"));
+}
+
 TEST_F(CommandLine, ConvertRefusesAnUnknownOutputFormat) {
     QTemporaryDir out;
     const Result r = run({"convert", kDemo, out.filePath("x.pdb")});
