@@ -14,6 +14,10 @@ constexpr double kHueOffset = 0.07;                 // id 1 starts at a warm red
 constexpr double kLightness[3] = {0.74, 0.60, 0.86};
 constexpr double kChroma = 0.15; // reduced where the sRGB gamut is narrower
 constexpr double kDimGrey = 0.7; // share of grey in a dimmed colour
+// Vapour's OKLab lightness: well below the palette's darkest level (0.60), which with the
+// palette's chroma keeps every category colour far from it, shown or dimmed, and still
+// well above a dark background.
+constexpr double kVapourLightness = 0.48;
 constexpr double kDimBackground = 0.75;
 
 // OKLab to linear sRGB (Ottosson's published matrices).
@@ -180,6 +184,11 @@ glm::vec3 Colouring::categoryColour(std::uint32_t id) {
         }
         linear = atChroma(low);
     }
+    return {encodeSrgb(linear.r), encodeSrgb(linear.g), encodeSrgb(linear.b)};
+}
+
+glm::vec3 Colouring::vapourColour() {
+    const glm::dvec3 linear = oklabToLinearSrgb(kVapourLightness, 0.0, 0.0);
     return {encodeSrgb(linear.r), encodeSrgb(linear.g), encodeSrgb(linear.b)};
 }
 

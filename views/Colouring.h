@@ -73,6 +73,10 @@ struct Colouring {
     // ids differ clearly; chroma stays high enough to tell every colour from grey, and
     // lightness keeps them off dark backgrounds.
     static glm::vec3 categoryColour(std::uint32_t id);
+    // Every vapour particle's colour (before dimming): a neutral grey darker than every
+    // category colour. Never a type colour, which a category colour may resemble: vapour must
+    // not pass for a cluster.
+    static glm::vec3 vapourColour();
     // A vapour particle's colour under VapourStyle::Dim: desaturated and blended most of
     // the way towards the background, so clusters stand out.
     static glm::vec3 dimmed(const glm::vec3& colour, const glm::vec3& background);

@@ -111,16 +111,11 @@ std::optional<ValueRange> ParticleView::colourByMap() {
 std::vector<bool> ParticleView::colourByCategories(const std::vector<std::uint32_t>& categories) {
     const VapourStyle style = colouring_.vapour;
     const glm::vec3 background(background_.redF(), background_.greenF(), background_.blueF());
-    const auto vapourColour = [&](const glm::vec3& c) {
-        return style == VapourStyle::Dim ? Colouring::dimmed(c, background) : c;
-    };
-    const float vapourGloss = style == VapourStyle::Dim ? kDimmedGloss : 1.0f;
-    const auto types = frameTypes();
-    std::vector<std::uint32_t> vapourOfType(types.size());
-    for (std::size_t i = 0; i < types.size(); ++i)
-        vapourOfType[i] = packColour(vapourColour(types[i].colour), vapourGloss);
-    const std::uint32_t vapourFallback =
-        packColour(vapourColour(ColourMap::noDataColour()), vapourGloss);
+    const glm::vec3 vapourColour = style == VapourStyle::Dim
+                                       ? Colouring::dimmed(Colouring::vapourColour(), background)
+                                       : Colouring::vapourColour();
+    const std::uint32_t vapourPacked =
+        packColour(vapourColour, style == VapourStyle::Dim ? kDimmedGloss : 1.0f);
 
     // Categories are dense (cluster numbers 1..K, track IDs + 1): one slot per category.
     const std::size_t n = drawnCount();
@@ -134,8 +129,7 @@ std::vector<bool> ParticleView::colourByCategories(const std::vector<std::uint32
         const std::uint32_t category = i < categories.size() ? categories[i] : 0;
         ++sizes[category];
         if (category == 0) {
-            const std::uint32_t type = frame_->typeIndices[i];
-            packedColours_[i] = type < vapourOfType.size() ? vapourOfType[type] : vapourFallback;
+            packedColours_[i] = vapourPacked;
             if (!hidden.empty())
                 hidden[i] = true;
             continue;
@@ -155,11 +149,8 @@ std::vector<bool> ParticleView::colourByCategories(const std::vector<std::uint32
     shownClusterCount_ = shown.size();
     const auto toQColor = [](const glm::vec3& c) { return QColor::fromRgbF(c.r, c.g, c.b); };
     std::vector<ColourLegend::Swatch> swatches;
-    if (style != VapourStyle::Hide && sizes[0] > 0) {
-        // One type: its colour; several: vapour has several colours, grey stands for them.
-        const glm::vec3 c = types.size() == 1 ? types[0].colour : ColourMap::noDataColour();
-        swatches.push_back({tr("vapour · %1").arg(sizes[0]), toQColor(vapourColour(c))});
-    }
+    if (style != VapourStyle::Hide && sizes[0] > 0)
+        swatches.push_back({tr("vapour · %1").arg(sizes[0]), toQColor(vapourColour)});
     const bool byTrack = colouring_.source == Colouring::Source::Track;
     for (const std::uint32_t c : shown)
         swatches.push_back({(byTrack ? tr("track %1 · %2") : tr("cluster %1 · %2"))

@@ -203,6 +203,7 @@ private Q_SLOTS:
         // The same vapour particles, in front of everything, shown and then dimmed.
         QVERIFY(chooseEntry(child<QComboBox>("vapourCombo"), QStringLiteral("Show")));
         const QImage shown = grabView();
+        keepScreenshot("track-show"); // vapour in its grey beside the track colours
         QVERIFY(chooseEntry(child<QComboBox>("vapourCombo"), QStringLiteral("Dim")));
         QCOMPARE(view().colouring().vapour, VapourStyle::Dim);
         const QImage dimmed = grabView();

@@ -187,3 +187,18 @@ TEST(ColouringTest, DimmedColoursLieCloseToTheBackgroundAndLoseSaturation) {
     const glm::vec3 light(0.95f);
     EXPECT_LT(difference(Colouring::dimmed(glm::vec3(0.1f, 0.2f, 0.9f), light), light), 0.2);
 }
+
+// Vapour used to keep its type colour, which some cluster colours resemble (an orange type
+// beside an orange cluster): now it is a grey that no category colour comes near.
+TEST(ColouringTest, VapourShownOrDimmedIsFarFromEveryCategoryColour) {
+    const glm::vec3 vapour = Colouring::vapourColour();
+    const glm::vec3 dimmed = Colouring::dimmed(vapour, kDarkBackground);
+    EXPECT_LT(chroma(vapour), 1e-3);
+    // Dimmed, still told from the background (about 0.02 is just noticeable).
+    EXPECT_GT(difference(dimmed, kDarkBackground), 0.05);
+    for (std::uint32_t id = 1; id < 2000; ++id) {
+        const glm::vec3 c = Colouring::categoryColour(id);
+        ASSERT_GT(difference(c, vapour), 0.15) << "id " << id;
+        ASSERT_GT(difference(c, dimmed), 0.25) << "id " << id;
+    }
+}
