@@ -375,6 +375,17 @@ void MainWindow::connectModel() {
     connect(view_, &views::ParticleView::renderError, log_,
             [this](const QString& message) { log_->append(Severity::Error, message); });
     connect(view_, &views::ParticleView::cameraChanged, this, &MainWindow::syncViewActions);
+    // The current data set's camera in the Workbench follows the view's, recorded as it
+    // changes (the Workbench says that another data set is current only after the fact), and
+    // the view takes one set there (a session restoring it).
+    connect(view_, &views::ParticleView::cameraChanged, this, [this] {
+        workbench_.setCameraOf(workbench_.currentDataSetId(), view_->cameraState());
+    });
+    connect(&workbench_, &model::Workbench::cameraOfChanged, this, [this](model::DataSetId id) {
+        const auto camera = workbench_.cameraOf(id);
+        if (id == workbench_.currentDataSetId() && camera && *camera != view_->cameraState())
+            view_->setCameraState(*camera);
+    });
 }
 
 void MainWindow::openFiles(const QStringList& paths) {
@@ -635,6 +646,13 @@ void MainWindow::syncDataSet() {
     setWindowFilePath(current ? QString::fromStdString(current->trajectory().path) : QString());
     closeDataSetAction_->setEnabled(current != nullptr);
     view_->setParticleTypes(current ? current->types() : model::ParticleTypes());
+    // Each data set is seen through its own camera: a 10^6-atom box and a small demo need
+    // different ones. The view still holds the previous data set's frame here, so a first
+    // visit fits on the new data set's first frame, not on that one.
+    if (const auto camera = current ? workbench_.cameraOf(current->id()) : std::nullopt)
+        view_->setCameraState(*camera);
+    else
+        view_->fitToNextData();
     showFrame();
     syncColouringChoices();
 }

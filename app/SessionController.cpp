@@ -70,6 +70,7 @@ model::io::SessionDocument SessionController::capture(const QString& path) {
         d.trajectory = results_.stampOf(id);
         d.frame = workbench_.frameIndexOf(id);
         d.types = dataSets[index]->types().all();
+        d.camera = workbench_.cameraOf(id);
         const std::vector<model::ClusterRunId> runs = workbench_.clusterRuns(id);
         for (std::size_t position = 0; position < runs.size(); ++position) {
             const auto run = workbench_.clusterRun(runs[position]);
@@ -175,6 +176,10 @@ void SessionController::open(const QString& path, OpenMode mode) {
         Q_EMIT failed(toQt(error.what()));
         return;
     }
+    // A session from before each data set kept its own camera has only the view's, which is
+    // the current data set's.
+    if (session.currentDataSet && !session.dataSets[*session.currentDataSet].camera)
+        session.dataSets[*session.currentDataSet].camera = session.view.camera;
     // A session opened before this one stops restoring.
     arriving_.clear();
     openedDataSets_.clear();
@@ -224,6 +229,9 @@ void SessionController::onDataSetOpened(const QString& path, model::DataSetId id
     const Arriving arriving = it.value();
     arriving_.erase(it);
     openedDataSets_[arriving.index] = id;
+    // Before it is current: the view then looks at it through this camera instead of fitting.
+    if (arriving.dataSet.camera)
+        workbench_.setCameraOf(id, *arriving.dataSet.camera);
     workbench_.setCurrentDataSet(id);
     workbench_.setCurrentFrameIndex(arriving.dataSet.frame);
     // Types first seen in a later frame are not in the table yet and keep their defaults.

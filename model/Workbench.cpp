@@ -47,6 +47,7 @@ struct Workbench::Entry {
     std::shared_ptr<LoadRelay> relay;
     std::optional<std::string> lastLoaderError; // reported once, not on every refresh
     std::size_t frame = 0; // where the user was in this data set, restored when it is current
+    std::optional<CameraState> camera; // how the view last looked at it
 
     void detach() {
         relay->detach();
@@ -259,6 +260,19 @@ void Workbench::onFrameLoaded(DataSetId id) {
 std::size_t Workbench::frameIndexOf(DataSetId id) const {
     const Entry* entry = find(id);
     return entry ? entry->frame : 0;
+}
+
+std::optional<CameraState> Workbench::cameraOf(DataSetId id) const {
+    const Entry* entry = find(id);
+    return entry ? entry->camera : std::nullopt;
+}
+
+void Workbench::setCameraOf(DataSetId id, const CameraState& camera) {
+    Entry* entry = find(id);
+    if (entry == nullptr || entry->camera == camera)
+        return;
+    entry->camera = camera;
+    Q_EMIT cameraOfChanged(id);
 }
 
 void Workbench::changeCurrent(DataSetId id, std::size_t frame) {

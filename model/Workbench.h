@@ -4,6 +4,7 @@
 // signal. Frames are never loaded here: the shown frame is the cache's nearest loaded one, and it
 // is replaced (on the GUI thread) when a closer frame arrives, so the caller never blocks.
 
+#include "model/CameraState.h"
 #include "model/DataSet.h"
 #include "model/Selection.h"
 #include "model/TypeDefaults.h"
@@ -17,6 +18,7 @@
 #include <QString>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +63,13 @@ public:
     // What to draw: the current frame once loaded, until then the loaded frame closest to
     // it (nullptr when nothing is loaded or no data set is open).
     std::shared_ptr<const ParticleFrame> shownFrame() const { return shownFrame_; }
+
+    // --- each data set's camera ---
+    // How the 3D view last looked at data set `id`, so that making it current again shows it
+    // as the user left it; nullopt before one was set (the view fits the data then) or for an
+    // id that is not open. setCameraOf() ignores an id that is not open.
+    std::optional<CameraState> cameraOf(DataSetId id) const;
+    void setCameraOf(DataSetId id, const CameraState& camera);
 
     // --- particle types of a data set (display radius, colour, mass) ---
     void setParticleType(DataSetId id, std::size_t typeIndex, ParticleType type);
@@ -123,6 +132,7 @@ Q_SIGNALS:
     void dataSetRemoved(coalesce::model::DataSetId id);
     void currentDataSetChanged(coalesce::model::DataSetId id); // kNoDataSet when none
     void currentFrameChanged(std::size_t index);
+    void cameraOfChanged(coalesce::model::DataSetId id);
     void shownFrameChanged();
     void particleTypesChanged(coalesce::model::DataSetId id);
     void playbackChanged();

@@ -319,6 +319,10 @@ void ParticleView::fitToData() {
     changeCamera();
 }
 
+void ParticleView::fitToNextData() {
+    initialFitDone_ = false;
+}
+
 void ParticleView::setViewPreset(ViewPreset preset) {
     camera_.setPreset(preset);
     fitCamera();

@@ -184,6 +184,9 @@ public:
     Projection projection() const { return camera_.projection(); }
     // Fits the camera to the box and the particles (grown by their radii).
     void fitToData();
+    // The next frame given with particles or a box fits the camera, as the first one does: for
+    // an owner about to show other data (another data set) that has no camera for it yet.
+    void fitToNextData();
     // Looks along a preset direction, then fits.
     void setViewPreset(ViewPreset preset);
     CameraState cameraState() const { return camera_.state(); }

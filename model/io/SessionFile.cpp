@@ -62,15 +62,18 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
                              {"radius", t.radius},
                              {"colour", {t.colour.r, t.colour.g, t.colour.b}},
                              {"mass", t.mass}});
-        dataSets.push_back({{"path", storedPath(d.trajectory.path, folder)},
-                            {"absolutePath", d.trajectory.absolutePath},
-                            {"bytes", d.trajectory.bytes},
-                            {"modificationTimeNs", d.trajectory.modificationTimeNs},
-                            {"frames", d.trajectory.frameCount},
-                            {"frame", d.frame},
-                            {"types", types},
-                            {"runs", runs},
-                            {"activeRun", d.activeRun}});
+        json dataSet = {{"path", storedPath(d.trajectory.path, folder)},
+                        {"absolutePath", d.trajectory.absolutePath},
+                        {"bytes", d.trajectory.bytes},
+                        {"modificationTimeNs", d.trajectory.modificationTimeNs},
+                        {"frames", d.trajectory.frameCount},
+                        {"frame", d.frame},
+                        {"types", types},
+                        {"runs", runs},
+                        {"activeRun", d.activeRun}};
+        if (d.camera)
+            dataSet["camera"] = cameraJson(*d.camera);
+        dataSets.push_back(std::move(dataSet));
     }
     json selection = nullptr;
     if (const auto& s = session.selection) {
@@ -263,6 +266,8 @@ SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
     if (r.has("types"))
         for (std::size_t i = 0; i < r.array("types").size(); ++i)
             d.types.push_back(readType(r.element("types", i)));
+    if (r.has("camera"))
+        d.camera = readCamera(r.object("camera"));
     return d;
 }
 

@@ -18,7 +18,8 @@
 //                  "types": [{"name", "radius", "colour": [r, g, b] in 0..1, "mass"}],
 //                  "runs": [{"spec": "kind:parameters,name=NAME", "observables":
 //                            "key=value,..." (empty: defaults), "results": path or ""}],
-//                  "activeRun": run name or ""}],
+//                  "activeRun": run name or "",
+//                  "camera": as the view's below: how this data set was last looked at}],
 //    "currentDataSet": index into dataSets, or null,
 //    "selection": null or {"dataSet": index, "origin": "particles" | "cluster",
 //                          "particleIds": [ascending integers]},
@@ -33,7 +34,8 @@
 //             "slab": {"enabled", "axis": 0 | 1 | 2, "from", "to": fractions, from ≤ to}},
 //    "windowLayout": base64 of the window's dock layout, or ""}
 // Unknown fields are ignored, so later versions may add some without a version change;
-// "types", "ambientOcclusion", "antiAliasing" and "slab" may be missing (defaults then).
+// "types", "ambientOcclusion", "antiAliasing", "slab" and a data set's "camera" may be missing
+// (defaults then; a data set without a camera is fitted, or the current one takes the view's).
 
 #include "model/CameraState.h"
 #include "model/Selection.h"
@@ -62,6 +64,8 @@ struct SessionDataSet {
     std::vector<ParticleType> types; // the data set's type table, as the user edited it
     std::vector<SessionRun> runs;
     std::string activeRun; // the name of the run the views show; empty: none
+    // How the data set was last looked at; the current one's is also SessionView::camera.
+    std::optional<CameraState> camera;
 };
 
 struct SessionSelection {

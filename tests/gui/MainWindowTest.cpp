@@ -147,6 +147,39 @@ private Q_SLOTS:
         QCOMPARE(logged(LogPanel::Severity::Info, QStringLiteral("already open")).size(), 1);
     }
 
+    void eachDataSetIsSeenThroughItsOwnCamera() {
+        const model::DataSetId demo = workbench_->currentDataSetId();
+        const model::CameraState demoFitted = view().cameraState();
+        model::CameraState moved = demoFitted;
+        moved.distance *= 0.4; // the user zoomed in on the demo
+        moved.yaw += 0.5;
+        view().setCameraState(moved);
+
+        // A data set shown for the first time is fitted, not seen through the demo's camera.
+        const auto demoFrame = view().frame();
+        window().openFiles(
+            {QStringLiteral(COALESCE_TEST_DATA_DIR "/peer-samples/lammps/animation1.dump")});
+        QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+        const model::DataSetId other = workbench_->currentDataSetId();
+        QVERIFY(other != demo);
+        QVERIFY(tests::eventually([&] { return view().frame() && view().frame() != demoFrame; },
+                                  kRenderTimeoutMs));
+        const model::CameraState otherFitted = view().cameraState();
+        QVERIFY(otherFitted != moved);
+        view().fitToData();
+        QCOMPARE(view().cameraState(), otherFitted); // it was fitted to this data set
+
+        workbench_->setCurrentDataSet(demo);
+        QCOMPARE(view().cameraState(), moved);
+        workbench_->setCurrentDataSet(other);
+        QCOMPARE(view().cameraState(), otherFitted);
+
+        window().findChild<QAction*>("closeDataSetAction")->trigger();
+        QCOMPARE(workbench_->currentDataSetId(), demo);
+        QCOMPARE(view().cameraState(), moved);
+        view().setCameraState(demoFitted); // as the later tests expect it
+    }
+
     void stepForwardShowsTheNextFrameAndItsLabel() {
         auto* label = child<QLabel>("frameLabel");
         QCOMPARE(label->text(), QStringLiteral("frame 0 / 100 · step 0"));

@@ -231,6 +231,28 @@ TEST(Workbench, EachDataSetKeepsItsOwnCurrentFrame) {
     EXPECT_EQ(workbench.currentFrameIndex(), 8u);
 }
 
+TEST(Workbench, EachDataSetKeepsItsOwnCamera) {
+    Workbench workbench;
+    const DataSetId small = addSynthetic(workbench, 3, "/data/small.dump");
+    const DataSetId large = addSynthetic(workbench, 10, "/data/large.dump");
+    EXPECT_FALSE(workbench.cameraOf(small).has_value()); // none recorded: the view fits
+    coalesce::model::CameraState near, far;
+    near.distance = 2.0;
+    far.distance = 500.0;
+    int changes = 0;
+    QObject::connect(&workbench, &Workbench::cameraOfChanged, [&](DataSetId) { ++changes; });
+    workbench.setCameraOf(small, near);
+    workbench.setCameraOf(large, far);
+    workbench.setCameraOf(large, far);  // no change: no signal
+    workbench.setCameraOf(12345, near); // not open: ignored
+    EXPECT_EQ(changes, 2);
+    EXPECT_EQ(workbench.cameraOf(small), near);
+    EXPECT_EQ(workbench.cameraOf(large), far);
+    EXPECT_FALSE(workbench.cameraOf(12345).has_value());
+    workbench.removeDataSet(small);
+    EXPECT_FALSE(workbench.cameraOf(small).has_value());
+}
+
 TEST(Workbench, ClosingTheCurrentDataSetMakesTheLastRemainingOneCurrent) {
     Workbench workbench;
     const DataSetId first = addSynthetic(workbench, 3, "/data/a.dump");

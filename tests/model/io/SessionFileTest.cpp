@@ -33,11 +33,14 @@ SessionDocument exampleSession(const std::string& folder) {
     inside.trajectory = {folder + "/data/traj.dump.gz", folder + "/data/traj.dump.gz", 123456,
                          1'700'000'000'123'456'789, 101};
     inside.frame = 42;
-    inside.types = {{"1", 0.75, {0.25f, 0.5f, 1.0f}, 39.9}, {"Ar", 1.88, {0.5f, 0.8f, 0.9f}, 39.948}};
+    inside.types = {{"1", 0.75, {0.25f, 0.5f, 1.0f}, 39.9},
+                    {"Ar", 1.88, {0.5f, 0.8f, 0.9f}, 39.948}};
     inside.runs = {{"geometric:cutoff=1.5,min_size=4,name=tw", "threshold=10",
                     folder + "/s.cache/0-tw.coalesce-run"},
                    {"distance:cutoff=1.2,name=d", "", ""}};
     inside.activeRun = "tw";
+    inside.camera =
+        model::CameraState{{4.0, 5.0, -6.5}, 12.5, 0.3, -0.2, 0.7, model::Projection::Perspective};
     model::io::SessionDataSet outside;
     outside.trajectory = {"/elsewhere/other.xyz", "/elsewhere/other.xyz", 7, -5, 3};
     s.dataSets = {inside, outside};
@@ -74,6 +77,7 @@ void expectSame(const SessionDocument& a, const SessionDocument& b) {
             EXPECT_EQ(a.dataSets[i].runs[k].resultsFile, b.dataSets[i].runs[k].resultsFile);
         }
         EXPECT_EQ(a.dataSets[i].activeRun, b.dataSets[i].activeRun);
+        EXPECT_EQ(a.dataSets[i].camera, b.dataSets[i].camera) << i; // doubles bit for bit
     }
     EXPECT_EQ(a.currentDataSet, b.currentDataSet);
     ASSERT_EQ(a.selection.has_value(), b.selection.has_value());
@@ -171,12 +175,14 @@ TEST_F(SessionFileTest, AMovedSessionFindsItsDataBesideItOrWhereItWas) {
 TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
     writtenWith([](nlohmann::json& r) {
         r["dataSets"][0].erase("types");
+        r["dataSets"][0].erase("camera"); // sessions from before each data set kept its own
         r["view"].erase("ambientOcclusion");
         r["view"].erase("antiAliasing");
         r["view"].erase("slab");
     });
     const SessionDocument read = readSessionFile(path_);
     EXPECT_TRUE(read.dataSets[0].types.empty());
+    EXPECT_FALSE(read.dataSets[0].camera.has_value());
     EXPECT_EQ(read.view.occlusionResolution, 64);
     EXPECT_EQ(read.view.antiAliasing, "msaa");
     EXPECT_FALSE(read.view.slab.enabled);
@@ -224,12 +230,16 @@ TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
          },
          "view.camera.target"},
         {[](nlohmann::json& r) { r["view"]["camera"]["yaw"] = nullptr; }, "view.camera.yaw"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["camera"]["fovY"] = 4.0; },
+         "dataSets[0].camera.fovY"},
         {[](nlohmann::json& r) { r["view"]["vapour"] = "fade"; }, "view.vapour"},
         {[](nlohmann::json& r) { r["view"]["switches"]["showBox"] = 1; }, "view.switches.showBox"},
         {[](nlohmann::json& r) { r["windowLayout"] = 3; }, "windowLayout"},
         {[](nlohmann::json& r) { r["dataSets"][0]["types"][1]["radius"] = -1.0; },
          "dataSets[0].types[1].radius"},
-        {[](nlohmann::json& r) { r["dataSets"][0]["types"][0]["colour"] = {1, 2, 0}; },
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["types"][0]["colour"] = {1, 2, 0};
+         },
          "dataSets[0].types[0].colour"},
         {[](nlohmann::json& r) { r["view"]["ambientOcclusion"]["resolution"] = 1000; },
          "view.ambientOcclusion.resolution"},
