@@ -47,7 +47,7 @@ views::ClusterRunPanel::SpecCheck ClusterAnalysisController::check(const QString
 }
 
 void ClusterAnalysisController::runs(model::DataSetId dataSet, const QStringList& specs,
-                                     const QString& observables) {
+                                     const QString& observables, Origin origin) {
     const model::DataSet* target = workbench_.dataSet(dataSet);
     if (target == nullptr || specs.isEmpty()) {
         Q_EMIT failed(tr("No data set is open to run cluster criteria on."));
@@ -97,7 +97,7 @@ void ClusterAnalysisController::runs(model::DataSetId dataSet, const QStringList
             forget(*job);
             Q_EMIT failed(tr("Clustering %1: %2").arg(specs.join(QStringLiteral(" ")), message));
         });
-    pending_.push_back({*job, dataSet, names, false});
+    pending_.push_back({*job, dataSet, names, origin, false});
     publishPendingNames(dataSet);
 }
 
@@ -115,6 +115,7 @@ void ClusterAnalysisController::deliver(JobRunner::JobId job, RunResults results
     if (it == pending_.end())
         return;
     const model::DataSetId dataSet = it->dataSet;
+    const Origin origin = it->origin;
     forget(job);
     if (workbench_.dataSet(dataSet) == nullptr)
         return; // closed while the job ran: nothing to show the runs with
@@ -136,7 +137,7 @@ void ClusterAnalysisController::deliver(JobRunner::JobId job, RunResults results
     if (first != model::kNoClusterRun && dataSet == workbench_.currentDataSetId())
         workbench_.setActiveClusterRun(first);
     if (!titles.isEmpty())
-        Q_EMIT finished(dataSet, titles);
+        Q_EMIT finished(dataSet, titles, origin);
 }
 
 void ClusterAnalysisController::forget(JobRunner::JobId job) {

@@ -28,15 +28,21 @@ public:
     // The title a spec's run will get, or the parser's reason it cannot run.
     static views::ClusterRunPanel::SpecCheck check(const QString& spec);
 
+    // Who asked for runs: the user (new runs, which the window may show at once), or a
+    // session or results file bringing back runs it had (the window shows what that says).
+    enum class Origin { User, Restore };
+
     // Starts one job computing every run of `specs` on `dataSet`, with the observables'
     // parameters `observables` ("key=value,...", empty: defaults). Starts nothing and
     // reports failed() when a spec does not parse or a name is taken by a run of the data
     // set, by a run still being computed for it or by another spec.
-    void runs(model::DataSetId dataSet, const QStringList& specs, const QString& observables = {});
+    void runs(model::DataSetId dataSet, const QStringList& specs, const QString& observables = {},
+              Origin origin = Origin::Restore);
 
 Q_SIGNALS:
     // The runs are in the Workbench; `titles` as "title (name)", in the order asked for.
-    void finished(coalesce::model::DataSetId dataSet, const QStringList& titles);
+    void finished(coalesce::model::DataSetId dataSet, const QStringList& titles,
+                  coalesce::app::ClusterAnalysisController::Origin origin);
     // `message` is Error::what() of the failure, unchanged, after the spec it concerns.
     void failed(const QString& message);
     // A sentence for the log: the job was cancelled, by the user or by closing its data set.
@@ -49,6 +55,7 @@ private:
         JobRunner::JobId job = 0;
         model::DataSetId dataSet = model::kNoDataSet;
         QStringList names;
+        Origin origin = Origin::Restore;
         bool dataSetClosed = false;
     };
 

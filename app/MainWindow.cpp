@@ -168,13 +168,17 @@ void MainWindow::createClusterRunDock() {
 
     connect(clusterRunPanel_, &views::ClusterRunPanel::runsRequested, clusterAnalysis_,
             [this](model::DataSetId dataSet, const QStringList& specs) {
-                clusterAnalysis_->runs(dataSet, specs);
+                clusterAnalysis_->runs(dataSet, specs, {}, ClusterAnalysisController::Origin::User);
             });
     connect(clusterAnalysis_, &ClusterAnalysisController::pendingNamesChanged, clusterRunPanel_,
             &views::ClusterRunPanel::setPendingNames);
     connect(clusterAnalysis_, &ClusterAnalysisController::finished, this,
-            [this](model::DataSetId, const QStringList& titles) {
+            [this](model::DataSetId dataSet, const QStringList& titles,
+                   ClusterAnalysisController::Origin origin) {
                 report(Severity::Info, tr("Clustering finished: %1").arg(titles.join(", ")));
+                // A session's colouring is the session's to restore, not the finished run's.
+                if (origin == ClusterAnalysisController::Origin::User)
+                    colourByFinishedRun(dataSet);
             });
     connect(clusterAnalysis_, &ClusterAnalysisController::failed, this,
             [this](const QString& message) { report(Severity::Error, message); });
@@ -225,6 +229,7 @@ void MainWindow::createMenus() {
     view->addAction(showLegendAction_);
     view->addAction(showAxesAction_);
     view->addAction(clusterEllipsoidsAction_);
+    view->addAction(colourByFinishedRunAction_);
     view->addAction(velocityArrowsAction_);
     view->addAction(cullingAction_);
     view->addAction(ambientOcclusionAction_);
@@ -706,6 +711,19 @@ void MainWindow::applyColouring() {
     colouring.vapour = static_cast<views::VapourStyle>(vapour_->currentData().toInt());
     vapour_->setEnabled(colouring.usesClusters());
     view_->setColouring(colouring);
+}
+
+void MainWindow::colourByFinishedRun(model::DataSetId dataSet) {
+    // The controller activates the first finished run only for the current data set; another
+    // one's run must not change what this view shows.
+    if (!colourByFinishedRunAction_->isChecked() || dataSet != workbench_.currentDataSetId())
+        return;
+    for (std::size_t i = 0; i < colourings_.size(); ++i)
+        if (colourings_[i].source == views::Colouring::Source::Cluster) {
+            colourBy_->setCurrentIndex(static_cast<int>(i));
+            applyColouring();
+            return;
+        }
 }
 
 void MainWindow::syncPlaybackClock() {

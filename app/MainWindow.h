@@ -145,6 +145,10 @@ private:
     void showFrame();
     void syncColouringChoices();
     void applyColouring();
+    // After a run the user started on the current data set finished (with "Colour by Finished
+    // Run" on): the view colours by the active run's clusters, so a new run shows without a
+    // trip to the colour menu.
+    void colourByFinishedRun(model::DataSetId dataSet);
     void syncViewActions();
     void syncPlaybackClock();
 
@@ -192,6 +196,7 @@ private:
     QAction* boxAxesAction_ = nullptr;
     QAction* showLegendAction_ = nullptr;
     QAction* clusterEllipsoidsAction_ = nullptr;
+    QAction* colourByFinishedRunAction_ = nullptr;
     QAction* velocityArrowsAction_ = nullptr; // enabled while the frame has velocities
     QAction* cullingAction_ = nullptr;
     QAction* statisticsAction_ = nullptr;

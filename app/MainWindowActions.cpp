@@ -107,6 +107,11 @@ void MainWindow::createActions() {
            "or track)"));
     connect(clusterEllipsoidsAction_, &QAction::toggled, view_,
             &views::ParticleView::setShowClusterEllipsoids);
+    // On from the start: a new user's first run should show its clusters at once.
+    colourByFinishedRunAction_ =
+        switchAction(tr("Colour by &Finished Run"), "colourByFinishedRunAction",
+                     tr("When a cluster run finishes, colour the particles by its clusters"));
+    colourByFinishedRunAction_->setChecked(true);
     velocityArrowsAction_ =
         switchAction(tr("Velocity &Arrows"), "velocityArrowsAction",
                      tr("Draw an arrow along each particle's velocity (frames with velocities)"));

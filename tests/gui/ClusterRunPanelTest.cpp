@@ -12,7 +12,9 @@
 #include "app/MainWindow.h"
 #include "model/Workbench.h"
 #include "tests/support/MainWindowHarness.h"
+#include "views/Colouring.h"
 #include "views/ParameterEditor.h"
+#include "views/ParticleView.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -162,6 +164,14 @@ private Q_SLOTS:
         QVERIFY(runList()->topLevelItem(0)->isSelected());
         QCOMPARE(logged(LogPanel::Severity::Info, "Clustering finished").size(), 1);
         keepScreenshot("run");
+
+        // "Colour by Finished Run" is on by default: the view shows the new run's clusters.
+        QVERIFY(child<QAction>("colourByFinishedRunAction")->isChecked());
+        QCOMPARE(view().colouring().source, views::Colouring::Source::Cluster);
+        QCOMPARE(view().colouring().runTitle, run->info().title);
+        QCOMPARE(child<QComboBox>("colourByCombo")->currentText(),
+                 QString::fromStdString(view().colouring().label()));
+        keepWindowScreenshot(QStringLiteral("cluster-run-panel-coloured-by-run.png"));
     }
 
     void theNextRunIsNamedAfterTheKindMadeUnique() {
@@ -252,6 +262,19 @@ private Q_SLOTS:
         molecules->click();
         QVERIFY(runButton()->isEnabled()); // the name is free again
         QVERIFY(child<QLineEdit>("specPreview")->text().endsWith(",name=geometric"));
+    }
+
+    void withColourByFinishedRunOffAFinishedRunLeavesTheColouringAlone() {
+        auto* combo = child<QComboBox>("colourByCombo");
+        combo->setCurrentIndex(0);
+        Q_EMIT combo->activated(0);
+        QCOMPARE(view().colouring().source, views::Colouring::Source::Type);
+        child<QAction>("colourByFinishedRunAction")->setChecked(false);
+        QTest::mouseClick(runButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(window_->jobs().isIdle(), kJobTimeoutMs);
+        QCOMPARE(runCount(), 1u);
+        QCOMPARE(view().colouring().source, views::Colouring::Source::Type);
+        child<QAction>("colourByFinishedRunAction")->setChecked(true);
     }
 
     void closingTheDataSetDuringAJobDropsItsResult() {
