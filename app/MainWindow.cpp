@@ -168,13 +168,17 @@ void MainWindow::createClusterRunDock() {
 
     connect(clusterRunPanel_, &views::ClusterRunPanel::runsRequested, clusterAnalysis_,
             [this](model::DataSetId dataSet, const QStringList& specs) {
-                clusterAnalysis_->runs(dataSet, specs);
+                clusterAnalysis_->runs(dataSet, specs, {}, ClusterAnalysisController::Origin::User);
             });
     connect(clusterAnalysis_, &ClusterAnalysisController::pendingNamesChanged, clusterRunPanel_,
             &views::ClusterRunPanel::setPendingNames);
     connect(clusterAnalysis_, &ClusterAnalysisController::finished, this,
-            [this](model::DataSetId, const QStringList& titles) {
+            [this](model::DataSetId dataSet, const QStringList& titles,
+                   ClusterAnalysisController::Origin origin) {
                 report(Severity::Info, tr("Clustering finished: %1").arg(titles.join(", ")));
+                // A session's colouring is the session's to restore, not the finished run's.
+                if (origin == ClusterAnalysisController::Origin::User)
+                    colourByFinishedRun(dataSet);
             });
     connect(clusterAnalysis_, &ClusterAnalysisController::failed, this,
             [this](const QString& message) { report(Severity::Error, message); });
@@ -225,6 +229,7 @@ void MainWindow::createMenus() {
     view->addAction(showLegendAction_);
     view->addAction(showAxesAction_);
     view->addAction(clusterEllipsoidsAction_);
+    view->addAction(colourByFinishedRunAction_);
     view->addAction(velocityArrowsAction_);
     view->addAction(cullingAction_);
     view->addAction(ambientOcclusionAction_);
@@ -375,6 +380,17 @@ void MainWindow::connectModel() {
     connect(view_, &views::ParticleView::renderError, log_,
             [this](const QString& message) { log_->append(Severity::Error, message); });
     connect(view_, &views::ParticleView::cameraChanged, this, &MainWindow::syncViewActions);
+    // The current data set's camera in the Workbench follows the view's, recorded as it
+    // changes (the Workbench says that another data set is current only after the fact), and
+    // the view takes one set there (a session restoring it).
+    connect(view_, &views::ParticleView::cameraChanged, this, [this] {
+        workbench_.setCameraOf(workbench_.currentDataSetId(), view_->cameraState());
+    });
+    connect(&workbench_, &model::Workbench::cameraOfChanged, this, [this](model::DataSetId id) {
+        const auto camera = workbench_.cameraOf(id);
+        if (id == workbench_.currentDataSetId() && camera && *camera != view_->cameraState())
+            view_->setCameraState(*camera);
+    });
 }
 
 void MainWindow::openFiles(const QStringList& paths) {
@@ -635,6 +651,13 @@ void MainWindow::syncDataSet() {
     setWindowFilePath(current ? QString::fromStdString(current->trajectory().path) : QString());
     closeDataSetAction_->setEnabled(current != nullptr);
     view_->setParticleTypes(current ? current->types() : model::ParticleTypes());
+    // Each data set is seen through its own camera: a 10^6-atom box and a small demo need
+    // different ones. The view still holds the previous data set's frame here, so a first
+    // visit fits on the new data set's first frame, not on that one.
+    if (const auto camera = current ? workbench_.cameraOf(current->id()) : std::nullopt)
+        view_->setCameraState(*camera);
+    else
+        view_->fitToNextData();
     showFrame();
     syncColouringChoices();
 }
@@ -688,6 +711,19 @@ void MainWindow::applyColouring() {
     colouring.vapour = static_cast<views::VapourStyle>(vapour_->currentData().toInt());
     vapour_->setEnabled(colouring.usesClusters());
     view_->setColouring(colouring);
+}
+
+void MainWindow::colourByFinishedRun(model::DataSetId dataSet) {
+    // The controller activates the first finished run only for the current data set; another
+    // one's run must not change what this view shows.
+    if (!colourByFinishedRunAction_->isChecked() || dataSet != workbench_.currentDataSetId())
+        return;
+    for (std::size_t i = 0; i < colourings_.size(); ++i)
+        if (colourings_[i].source == views::Colouring::Source::Cluster) {
+            colourBy_->setCurrentIndex(static_cast<int>(i));
+            applyColouring();
+            return;
+        }
 }
 
 void MainWindow::syncPlaybackClock() {
