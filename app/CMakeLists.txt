@@ -47,7 +47,7 @@ target_link_libraries(coalesce_gui PUBLIC coalesce_views coalesce_model Qt6::Wid
 target_link_libraries(coalesce_gui PRIVATE coalesce_algorithms) # ClusterAnalysisController
 target_link_libraries(coalesce_gui PRIVATE coalesce_cli) # bench / render commands: exit codes
 target_link_libraries(coalesce_gui PRIVATE nlohmann_json::nlohmann_json) # bench render's line
-# DisplayProbe: the X connection Qt's xcb platform would make (libxcb comes with libgl-dev).
+# DisplayProbe: the X connection Qt's xcb platform would make (libxcb1-dev).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XCB REQUIRED IMPORTED_TARGET xcb)
 target_link_libraries(coalesce_gui PRIVATE PkgConfig::XCB)
