@@ -89,6 +89,11 @@ bool near(QRgb pixel, const QColor& colour, int tolerance = 3) {
            std::abs(qGreen(pixel) - colour.green()) <= tolerance &&
            std::abs(qBlue(pixel) - colour.blue()) <= tolerance;
 }
+// Vapour in a cluster colouring: a shaded neutral grey (Colouring::vapourColour()).
+bool isGrey(QRgb pixel) {
+    const int c[3] = {qRed(pixel), qGreen(pixel), qBlue(pixel)};
+    return *std::max_element(c, c + 3) - *std::min_element(c, c + 3) <= 12 && c[0] > 40;
+}
 
 QString describe(QRgb pixel) {
     return QStringLiteral("rgb(%1, %2, %3)").arg(qRed(pixel)).arg(qGreen(pixel)).arg(qBlue(pixel));
@@ -854,9 +859,9 @@ private Q_SLOTS:
         view().setShowClusterEllipsoids(true);
         image = grab(QStringLiteral("ellipsoids"));
         QCOMPARE(view().clusterEllipsoidCount(), 2u);
-        // The member outside its ellipsoid is gone; the vapour stays.
+        // The member outside its ellipsoid is gone; the vapour stays, in the vapour grey.
         QVERIFY(near(pixelAt(image, outsider), view().backgroundColour()));
-        QVERIFY(isBlue(pixelAt(image, vapour)));
+        QVERIFY2(isGrey(pixelAt(image, vapour)), qPrintable(describe(pixelAt(image, vapour))));
         // The ellipsoid reaches 1.6 along x and shows cluster 2's colour.
         const glm::vec3 colour = Colouring::categoryColour(2);
         const QRgb middle = pixelAt(image, centre);
