@@ -20,6 +20,7 @@
 #include <QOpenGLFunctions>
 #include <QSignalSpy>
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
