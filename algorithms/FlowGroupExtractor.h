@@ -1,6 +1,6 @@
 #pragma once
-// Extracts the flow groups of a run (ARCHITECTURE.md §6) in a second streaming pass over the frames:
-// fed each frame's (IDs, labels) in order, it keeps one small state per molecule, never the
+// Extracts the flow groups of a run (ARCHITECTURE.md §6) in a second streaming pass over the
+// frames: fed each frame's (IDs, labels) in order, it keeps one small state per molecule, never the
 // labels of earlier frames. Not thread-safe (one extractor per run); the result is immutable.
 //
 // Per molecule it remembers the track it was in at the previous frame and the last track and

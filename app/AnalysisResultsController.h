@@ -1,10 +1,10 @@
 #pragma once
-// Opens and saves cluster-run results files (*.coalesce-run, ARCHITECTURE.md §9) for the GUI, reading
-// and writing as background jobs. A run is shown only on the trajectory it was computed from, in
-// the same state (size, mtime, frames), opening that file first when it is not open; results of
-// a missing or changed file are never shown: the user is offered a recomputation of the same run
-// instead. A run whose name is taken in its data set is added as a renamed copy (NAME-2, ...).
-// GUI thread only; the Workbench, JobRunner and both controllers must outlive it.
+// Opens and saves cluster-run results files (*.coalesce-run, ARCHITECTURE.md §9) for the GUI,
+// reading and writing as background jobs. A run is shown only on the trajectory it was computed
+// from, in the same state (size, mtime, frames), opening that file first when it is not open;
+// results of a missing or changed file are never shown: the user is offered a recomputation of the
+// same run instead. A run whose name is taken in its data set is added as a renamed copy (NAME-2,
+// ...). GUI thread only; the Workbench, JobRunner and both controllers must outlive it.
 
 #include "app/JobRunner.h"
 #include "model/DataSet.h"

@@ -1,8 +1,8 @@
 #pragma once
-// Flow groups of one run (ARCHITECTURE.md §6): the molecules that left track e at frame t_e and joined
-// track v at frame t_v, plus per track and frame the molecules exchanged with other tracks and
-// with the vapour. Built by algorithms::FlowGroupExtractor; immutable value, thread-safe to share.
-// A run may have ~10^6 groups of one or two molecules, so groups and counts are kept flat
+// Flow groups of one run (ARCHITECTURE.md §6): the molecules that left track e at frame t_e and
+// joined track v at frame t_v, plus per track and frame the molecules exchanged with other tracks
+// and with the vapour. Built by algorithms::FlowGroupExtractor; immutable value, thread-safe to
+// share. A run may have ~10^6 groups of one or two molecules, so groups and counts are kept flat
 // (JaggedArray) and handed out as views.
 
 #include "model/data/JaggedArray.h"

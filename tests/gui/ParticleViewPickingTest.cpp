@@ -103,21 +103,28 @@ private:
         grab();
     }
 
+    // `frame` in red and blue types, without legend or box, seen orthographically from
+    // above at `distance`; the grabbed image (saved under `tag`).
+    QImage showFromAbove(std::shared_ptr<const model::ParticleFrame> frame, double distance,
+                         const QString& tag) {
+        view().setParticleTypes(redAndBlueTypes());
+        view().setFrame(std::move(frame));
+        view().setShowLegend(false);
+        view().setShowBox(false);
+        views::CameraState camera = topDown(distance);
+        camera.projection = views::Projection::Orthographic;
+        view().setCameraState(camera);
+        return grab(tag);
+    }
+
     // showRow's spheres moving at speed 2 along +y, −y and +x, orthographic, with velocity
     // arrows: each 3 long, its shaft (radius 0.25) beyond the sphere from 1 to 1.95.
     void showMovingRowWithArrows() {
         auto frame = std::make_shared<model::ParticleFrame>(
             *frameOf({{-4.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}}));
         frame->velocities = {{0.0, 2.0, 0.0}, {0.0, -2.0, 0.0}, {2.0, 0.0, 0.0}};
-        view().setParticleTypes(redAndBlueTypes());
-        view().setFrame(frame);
-        view().setShowLegend(false);
-        view().setShowBox(false);
-        views::CameraState camera = topDown(25.0);
-        camera.projection = views::Projection::Orthographic;
-        view().setCameraState(camera);
         view().setShowVelocityArrows(true);
-        grab(QStringLiteral("arrows"));
+        showFromAbove(frame, 25.0, QStringLiteral("arrows"));
         QCOMPARE(view().velocityArrowCount(), 3u);
     }
 
@@ -396,14 +403,7 @@ private Q_SLOTS:
         frame->columns = {{"shapex", {3, 3}},         {"shapey", {1, 1}}, {"shapez", {1, 1}},
                           {"quatw", {1, 0.7071068f}}, {"quati", {0, 0}},  {"quatj", {0, 0}},
                           {"quatk", {0, 0.7071068f}}};
-        view().setParticleTypes(redAndBlueTypes());
-        view().setFrame(frame);
-        view().setShowLegend(false);
-        view().setShowBox(false);
-        views::CameraState camera = topDown(20.0);
-        camera.projection = views::Projection::Orthographic;
-        view().setCameraState(camera);
-        const QImage image = grab(QStringLiteral("particle-ellipsoids"));
+        const QImage image = showFromAbove(frame, 20.0, QStringLiteral("particle-ellipsoids"));
         const QRgb background = image.pixel(2, 2);
         const auto pixelAt = [&](const glm::dvec3& world) {
             const glm::dvec3 s = view().camera().project(world);
@@ -450,14 +450,7 @@ private Q_SLOTS:
     void radiusColumnSizesEachParticle() {
         auto frame = std::make_shared<model::ParticleFrame>(*frameOf({{-4, 0, 0}, {4, 0, 0}}));
         frame->columns = {{"radius", {2.0f, 0.5f}}};
-        view().setParticleTypes(redAndBlueTypes());
-        view().setFrame(frame);
-        view().setShowLegend(false);
-        view().setShowBox(false);
-        views::CameraState camera = topDown(20.0);
-        camera.projection = views::Projection::Orthographic;
-        view().setCameraState(camera);
-        const QImage image = grab(QStringLiteral("radius-column"));
+        const QImage image = showFromAbove(frame, 20.0, QStringLiteral("radius-column"));
         const QRgb background = image.pixel(2, 2);
         const glm::dvec3 s = view().camera().project({-4 + 1.7, 0, 0});
         QVERIFY(qRed(image.pixel(int(s.x), int(s.y))) >
