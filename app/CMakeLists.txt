@@ -41,6 +41,7 @@ add_library(coalesce_gui STATIC
     SessionAutosave.cpp
     SessionController.cpp
     SlabDialog.cpp
+    ViewSettingsActions.cpp
     ${COALESCE_APP_RESOURCES}
 )
 target_link_libraries(coalesce_gui PUBLIC coalesce_views coalesce_model Qt6::Widgets Qt6::Concurrent)

@@ -8,6 +8,7 @@
 #include "app/ParticleSelectionController.h"
 #include "app/SessionAutosave.h"
 #include "app/SessionController.h"
+#include "app/ViewSettingsActions.h"
 #include "views/ClusterRunPanel.h"
 #include "views/ClusterTablePanel.h"
 #include "views/ColourMap.h"
@@ -224,21 +225,11 @@ void MainWindow::createMenus() {
     for (QAction* action : presetActions_)
         presets->addAction(action);
     view->addSeparator();
-    view->addAction(showBoxAction_);
-    view->addAction(boxAxesAction_);
-    view->addAction(showLegendAction_);
-    view->addAction(showAxesAction_);
-    view->addAction(clusterEllipsoidsAction_);
-    view->addAction(colourByFinishedRunAction_);
-    view->addAction(velocityArrowsAction_);
-    view->addAction(cullingAction_);
-    view->addAction(ambientOcclusionAction_);
+    for (QAction* action : viewSettings_->actions())
+        view->addAction(action);
     view->addAction(ambientOcclusionSettingsAction_);
-    view->addAction(depthCueingAction_);
     view->addMenu(new AntiAliasingMenu(*view_, view));
-    view->addAction(imageSpaceNormalsAction_);
     view->addAction(slabAction_);
-    view->addAction(statisticsAction_);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     QAction* about = help->addAction(tr("&About Coalesce"), this, &MainWindow::showAbout);
@@ -317,8 +308,8 @@ void MainWindow::createToolBar() {
     presets->setMenu(presetMenu);
     bar->addWidget(presets);
     bar->addSeparator();
-    bar->addAction(showBoxAction_);
-    bar->addAction(showLegendAction_);
+    bar->addAction(viewSettings_->action("showBox"));
+    bar->addAction(viewSettings_->action("showLegend"));
 }
 
 void MainWindow::connectModel() {
@@ -665,7 +656,7 @@ void MainWindow::syncDataSet() {
 void MainWindow::showFrame() {
     const auto frame = workbench_.shownFrame();
     view_->setFrame(frame);
-    velocityArrowsAction_->setEnabled(frame && frame->hasVelocities());
+    viewSettings_->action("velocityArrows")->setEnabled(frame && frame->hasVelocities());
 }
 
 void MainWindow::syncColouringChoices() {
@@ -716,7 +707,7 @@ void MainWindow::applyColouring() {
 void MainWindow::colourByFinishedRun(model::DataSetId dataSet) {
     // The controller activates the first finished run only for the current data set; another
     // one's run must not change what this view shows.
-    if (!colourByFinishedRunAction_->isChecked() || dataSet != workbench_.currentDataSetId())
+    if (!view_->viewSettings().colourByFinishedRun || dataSet != workbench_.currentDataSetId())
         return;
     for (std::size_t i = 0; i < colourings_.size(); ++i)
         if (colourings_[i].source == views::Colouring::Source::Cluster) {

@@ -44,6 +44,7 @@ class AnalysisResultsController;
 class SessionAutosave;
 class SessionController;
 class SlabDialog;
+class ViewSettingsActions;
 class ClusterAnalysisController;
 class ImageExportController;
 
@@ -114,8 +115,6 @@ private:
     // What the views show, as a session keeps it, and back.
     model::io::SessionView captureSessionView() const;
     void applySessionView(const model::io::SessionView& view);
-    // The View menu's on/off settings a session keeps, by their names in the file.
-    std::vector<std::pair<const char*, QAction*>> viewSwitches() const;
     // Chooses the colouring a session asked for once the colour menu offers it; true when it
     // did (and applied it).
     bool choosePendingColouring();
@@ -192,20 +191,10 @@ private:
     QAction* orthographicAction_ = nullptr;
     QAction* fitAction_ = nullptr;
     std::vector<QAction*> presetActions_;
-    QAction* showBoxAction_ = nullptr;
-    QAction* boxAxesAction_ = nullptr;
-    QAction* showLegendAction_ = nullptr;
-    QAction* clusterEllipsoidsAction_ = nullptr;
-    QAction* colourByFinishedRunAction_ = nullptr;
-    QAction* velocityArrowsAction_ = nullptr; // enabled while the frame has velocities
-    QAction* cullingAction_ = nullptr;
-    QAction* statisticsAction_ = nullptr;
-    QAction* showAxesAction_ = nullptr;
+    // The on/off settings; velocity arrows enabled while the frame has velocities.
+    ViewSettingsActions* viewSettings_ = nullptr;
     QAction* slabAction_ = nullptr;
-    QAction* depthCueingAction_ = nullptr;
-    QAction* imageSpaceNormalsAction_ = nullptr;
     SlabDialog* slabDialog_ = nullptr; // made on first use; child of this
-    QAction* ambientOcclusionAction_ = nullptr;
     QAction* ambientOcclusionSettingsAction_ = nullptr;
 
     QToolButton* projectionButton_ = nullptr;

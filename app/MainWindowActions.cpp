@@ -1,15 +1,16 @@
-// MainWindow's actions: File ▸ Open, Close and Quit and the View menu's camera, display and
-// rendering entries with what they switch in the 3D view, and syncing them with the view.
+// MainWindow's actions: File ▸ Open, Close and Quit and the View menu's camera entries, its
+// on/off settings (ViewSettingsActions) and the dialogs for the others.
 // The rest of the class is in MainWindow.cpp and MainWindowSession.cpp.
 #include "app/AmbientOcclusionDialog.h"
 #include "app/MainWindow.h"
 #include "app/SlabDialog.h"
+#include "app/ViewSettingsActions.h"
 #include "views/ParticleView.h"
 
 #include <QAction>
 #include <QActionGroup>
-#include <QSignalBlocker>
 #include <QToolButton>
+#include <tuple>
 
 namespace coalesce::app {
 
@@ -78,57 +79,12 @@ void MainWindow::createActions() {
         presetActions_.push_back(action);
     }
 
-    // A checkable entry named `name` (tests and sessions find it by that).
-    const auto switchAction = [this](const QString& text, const char* name, const QString& tip) {
-        auto* action = new QAction(text, this);
-        action->setObjectName(name);
-        action->setCheckable(true);
-        action->setStatusTip(tip);
-        return action;
-    };
-    showBoxAction_ =
-        switchAction(tr("Show &Box"), "showBoxAction", tr("Draw the simulation cell's outline"));
-    showBoxAction_->setIcon(icon("box"));
-    showBoxAction_->setIconText(tr("Box"));
-    connect(showBoxAction_, &QAction::toggled, view_, &views::ParticleView::setShowBox);
-    boxAxesAction_ = switchAction(tr("Colour Box &Axes"), "boxAxesAction",
-                                  tr("Periodic cell axes in red, green, blue; others grey"));
-    connect(boxAxesAction_, &QAction::toggled, view_, &views::ParticleView::setBoxColouredByAxis);
-    showLegendAction_ = switchAction(tr("Show Colour &Legend"), "showLegendAction", {});
-    showLegendAction_->setIcon(icon("legend"));
-    showLegendAction_->setIconText(tr("Legend"));
-    connect(showLegendAction_, &QAction::toggled, view_, &views::ParticleView::setShowLegend);
-    showAxesAction_ = switchAction(tr("Show A&xes"), "showAxesAction",
-                                   tr("The x, y, z directions in the bottom-right corner"));
-    connect(showAxesAction_, &QAction::toggled, view_, &views::ParticleView::setShowAxes);
-    clusterEllipsoidsAction_ = switchAction(
-        tr("Cluster &Ellipsoids"), "clusterEllipsoidsAction",
-        tr("Draw each cluster as its ellipsoid instead of its particles (colouring by cluster "
-           "or track)"));
-    connect(clusterEllipsoidsAction_, &QAction::toggled, view_,
-            &views::ParticleView::setShowClusterEllipsoids);
-    // On from the start: a new user's first run should show its clusters at once.
-    colourByFinishedRunAction_ =
-        switchAction(tr("Colour by &Finished Run"), "colourByFinishedRunAction",
-                     tr("When a cluster run finishes, colour the particles by its clusters"));
-    colourByFinishedRunAction_->setChecked(true);
-    velocityArrowsAction_ =
-        switchAction(tr("Velocity &Arrows"), "velocityArrowsAction",
-                     tr("Draw an arrow along each particle's velocity (frames with velocities)"));
-    connect(velocityArrowsAction_, &QAction::toggled, view_,
-            &views::ParticleView::setShowVelocityArrows);
-    cullingAction_ = switchAction(
-        tr("Occlusion &Culling"), "cullingAction",
-        tr("Skip grid cells hidden behind others: the same image, faster on dense data"));
-    connect(cullingAction_, &QAction::toggled, view_, &views::ParticleView::setOcclusionCulling);
-    ambientOcclusionAction_ =
-        switchAction(tr("&Ambient Occlusion"), "ambientOcclusionAction",
-                     tr("Darken what dense surroundings shut in: shows cavities and depth"));
-    connect(ambientOcclusionAction_, &QAction::toggled, this, [this](bool on) {
-        views::render::AmbientOcclusionSettings settings = view_->ambientOcclusion();
-        settings.enabled = on;
-        view_->setAmbientOcclusion(settings);
-    });
+    viewSettings_ = new ViewSettingsActions(*view_, this);
+    for (const auto& [key, name, text] : {std::tuple{"showBox", "box", tr("Box")},
+                                          std::tuple{"showLegend", "legend", tr("Legend")}}) {
+        viewSettings_->action(key)->setIcon(icon(name)); // on the toolbar
+        viewSettings_->action(key)->setIconText(text);
+    }
     ambientOcclusionSettingsAction_ = new QAction(tr("Ambient Occlusion &Settings…"), this);
     ambientOcclusionSettingsAction_->setObjectName("ambientOcclusionSettingsAction");
     connect(ambientOcclusionSettingsAction_, &QAction::triggered, this, [this] {
@@ -138,14 +94,6 @@ void MainWindow::createActions() {
                 [this, dialog] { view_->setAmbientOcclusion(dialog->settings()); });
         dialog->open();
     });
-    depthCueingAction_ = switchAction(tr("&Depth Cueing"), "depthCueingAction",
-                                      tr("Fade particles towards the background with distance"));
-    connect(depthCueingAction_, &QAction::toggled, view_, &views::ParticleView::setDepthCueing);
-    imageSpaceNormalsAction_ = switchAction(
-        tr("Image-space &Normals"), "imageSpaceNormalsAction",
-        tr("Shade particles of a pixel or less by the surface they form, not their own noise"));
-    connect(imageSpaceNormalsAction_, &QAction::toggled, view_,
-            &views::ParticleView::setImageSpaceNormals);
     slabAction_ = new QAction(tr("S&lab…"), this);
     slabAction_->setObjectName("slabAction");
     slabAction_->setStatusTip(tr("Show only a slab of the data, to look inside a dense block"));
@@ -157,9 +105,6 @@ void MainWindow::createActions() {
         slabDialog_->show();
         slabDialog_->raise();
     });
-    statisticsAction_ = switchAction(tr("Rendering &Statistics"), "statisticsAction",
-                                     tr("Show what each frame draws and how long it takes"));
-    connect(statisticsAction_, &QAction::toggled, view_, &views::ParticleView::setShowStatistics);
 }
 
 void MainWindow::syncViewActions() {
@@ -169,22 +114,6 @@ void MainWindow::syncViewActions() {
     projection->setChecked(true);
     projectionButton_->setIcon(projection->icon());
     projectionButton_->setText(projection->text().remove('&'));
-    const QSignalBlocker box(showBoxAction_), axes(boxAxesAction_), legend(showLegendAction_),
-        gizmo(showAxesAction_), cueing(depthCueingAction_), culling(cullingAction_),
-        statistics(statisticsAction_), occlusion(ambientOcclusionAction_),
-        ellipsoids(clusterEllipsoidsAction_), arrows(velocityArrowsAction_),
-        normals(imageSpaceNormalsAction_);
-    showBoxAction_->setChecked(view_->showBox());
-    boxAxesAction_->setChecked(view_->boxColouredByAxis());
-    showLegendAction_->setChecked(view_->showLegend());
-    showAxesAction_->setChecked(view_->showAxes());
-    depthCueingAction_->setChecked(view_->depthCueing());
-    imageSpaceNormalsAction_->setChecked(view_->imageSpaceNormals());
-    cullingAction_->setChecked(view_->occlusionCulling());
-    statisticsAction_->setChecked(view_->showStatistics());
-    ambientOcclusionAction_->setChecked(view_->ambientOcclusion().enabled);
-    clusterEllipsoidsAction_->setChecked(view_->showClusterEllipsoids());
-    velocityArrowsAction_->setChecked(view_->showVelocityArrows());
 }
 
 } // namespace coalesce::app

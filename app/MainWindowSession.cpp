@@ -81,8 +81,7 @@ void MainWindow::createSessionActions() {
 void MainWindow::connectAutosave() {
     const auto changed = [this] { autosave_->markChanged(); };
     connect(view_, &views::ParticleView::cameraChanged, this, changed);
-    for (const auto& [name, action] : viewSwitches())
-        connect(action, &QAction::toggled, this, changed);
+    connect(view_, &views::ParticleView::viewSettingsChanged, this, changed);
     for (QComboBox* combo : {colourBy_, colourMap_, vapour_})
         connect(combo, &QComboBox::currentIndexChanged, this, changed);
 }
@@ -204,21 +203,6 @@ void MainWindow::showSaveSessionDialog(bool thenClose) {
     dialog->open();
 }
 
-std::vector<std::pair<const char*, QAction*>> MainWindow::viewSwitches() const {
-    namespace name = model::io::session_switch;
-    return {{name::kShowBox, showBoxAction_},
-            {name::kColourBoxAxes, boxAxesAction_},
-            {name::kShowLegend, showLegendAction_},
-            {name::kShowAxes, showAxesAction_},
-            {name::kClusterEllipsoids, clusterEllipsoidsAction_},
-            {name::kOcclusionCulling, cullingAction_},
-            {name::kAmbientOcclusion, ambientOcclusionAction_},
-            {name::kDepthCueing, depthCueingAction_},
-            {name::kImageSpaceNormals, imageSpaceNormalsAction_},
-            {name::kVelocityArrows, velocityArrowsAction_},
-            {name::kStatistics, statisticsAction_}};
-}
-
 model::io::SessionView MainWindow::captureSessionView() const {
     model::io::SessionView view;
     view.camera = view_->cameraState();
@@ -228,11 +212,7 @@ model::io::SessionView MainWindow::captureSessionView() const {
     for (const auto& [style, name] : kVapourNames)
         if (style == colouring.vapour)
             view.vapour = name;
-    for (const auto& [name, action] : viewSwitches())
-        view.switches[name] = action->isChecked();
-    view.occlusionResolution = view_->ambientOcclusion().resolution;
-    view.occlusionStrength = view_->ambientOcclusion().strength;
-    view.antiAliasing = std::string(views::nameOf(view_->antiAliasing()));
+    view.settings = view_->viewSettings();
     const views::ParticleView::Slab& slab = view_->slab();
     view.slab = {slab.enabled, slab.axis, slab.from, slab.to};
     return view;
@@ -240,22 +220,13 @@ model::io::SessionView MainWindow::captureSessionView() const {
 
 void MainWindow::applySessionView(const model::io::SessionView& view) {
     view_->setCameraState(view.camera);
-    // The settings before the switches: the ambient occlusion switch keeps them.
-    views::render::AmbientOcclusionSettings occlusion = view_->ambientOcclusion();
-    occlusion.resolution = view.occlusionResolution;
-    occlusion.strength = view.occlusionStrength;
-    view_->setAmbientOcclusion(occlusion);
-    if (const auto mode = views::antiAliasingNamed(view.antiAliasing))
-        view_->setAntiAliasing(*mode);
+    view_->setViewSettings(model::withSessionSettings(view_->viewSettings(), view.settings));
     view_->setSlab({view.slab.enabled, view.slab.axis, view.slab.from, view.slab.to});
     if (slabDialog_) {
         // It holds the slab it was opened with: made anew from the view's next time.
         slabDialog_->deleteLater();
         slabDialog_ = nullptr;
     }
-    for (const auto& [name, action] : viewSwitches())
-        if (const auto it = view.switches.find(name); it != view.switches.end())
-            action->setChecked(it->second); // toggled() tells the view
     if (const auto kind = views::ColourMap::fromName(view.colourMap)) {
         const int index = colourMap_->findData(static_cast<int>(*kind));
         if (index >= 0)

@@ -4,7 +4,9 @@
 #include "app/FrameFilePattern.h"
 #include "app/HeadlessPlatform.h"
 #include "app/RenderSession.h"
+#include "model/Overloaded.h"
 #include "model/TypeDefaults.h"
+#include "model/ViewSettings.h"
 #include "model/data/Error.h"
 #include "model/io/TrajectoryOpener.h"
 #include "views/ColourMap.h"
@@ -21,43 +23,13 @@
 #include <iostream>
 #include <optional>
 #include <set>
+#include <string_view>
 #include <tuple>
 #include <utility>
+#include <variant>
+#include <vector>
 
 namespace coalesce::app {
-
-const char kRenderUsage[] =
-    "usage: coalesce render TRAJ_OR_SESSION (--frame N | --frames FIRST:LAST[:STEP]) --size WxH\n"
-    "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
-    "                       [--ao] [--ao-resolution CELLS] [--ao-strength S] [--depth-cueing]\n"
-    "                       [--anti-aliasing msaa|fxaa|none]\n"
-    "                       [--image-space-normals] [--velocity-arrows]\n"
-    "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
-    "  camera fitted to the data) and saves IMAGE as .png, .tif/.tiff, .exr (16-bit half\n"
-    "  float, linear light) or .jpg, by its extension. --frames draws frames FIRST to LAST\n"
-    "  (inclusive, every STEP-th) with one camera, into files named by IMAGE with its run of\n"
-    "  '#' replaced by the zero-padded frame number (out/frame_####.png: out/frame_0007.png);\n"
-    "  progress goes to stderr, Ctrl-C stops after the image being written. --transparent\n"
-    "  leaves alpha 0 where nothing is drawn (not for .jpg); --bits 16 keeps 16 bits per\n"
-    "  channel in .png and .tif. Sizes up to 32768 per side (drawn in tiles beyond the OpenGL\n"
-    "  limits). --colour-by names a column or quantity as the colour menu does (e.g. vx,\n"
-    "  speed, c_pe). --ao adds ambient occlusion: a density volume of CELLS along the data's\n"
-    "  longest axis (default 64, 4 to 256) darkening by strength S (default 1, 0 to 10).\n"
-    "  --depth-cueing fades particles towards the background with their distance.\n"
-    "  --anti-aliasing smooths edges by 4x multisampling (msaa, the default), by FXAA over\n"
-    "  the image (fxaa) or not at all (none).\n"
-    "  --image-space-normals shades particles of a pixel or less with the normals of the\n"
-    "  surface they form (deferred shading; larger ones keep their own).\n"
-    "  --velocity-arrows draws an arrow from each particle along its velocity, at the scale\n"
-    "  that makes the root-mean-square speed 3 radii of the largest particle long.\n"
-    "  A session (*.coalesce-session) gives the trajectory (its current data set), the frame\n"
-    "  (when neither --frame nor --frames is given), the camera, the colouring (unless\n"
-    "  --colour-by; a cluster or track colouring takes the active run from its results file,\n"
-    "  or computes it again when that is missing or stale) and the view switches (box,\n"
-    "  legend, cluster ellipsoids, culling; --ao, --depth-cueing, --image-space-normals and\n"
-    "  --velocity-arrows add to the session's; its slab, anti-aliasing and ambient occlusion\n"
-    "  settings apply unless given here).\n"
-    "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's EGL.\n";
 
 namespace {
 
@@ -72,6 +44,101 @@ struct FrameRange {
     std::size_t step = 1;
 };
 
+// The view settings `render` has options for, in the table's order.
+std::vector<const model::ViewSettingDescriptor*> renderSettings() {
+    std::vector<const model::ViewSettingDescriptor*> settings;
+    for (const model::ViewSettingDescriptor& d : model::viewSettingDescriptors())
+        if (*d.renderOption)
+            settings.push_back(&d);
+    return settings;
+}
+
+bool isFlag(const model::ViewSettingDescriptor& d) {
+    return std::holds_alternative<bool model::ViewSettings::*>(d.field);
+}
+
+// `text` broken into lines of at most `width` columns, the first after `indent`, the others
+// after `indent` and two spaces more.
+std::string wrapped(const std::string& text, std::string indent, std::size_t width) {
+    std::string lines, line;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find(' ', start);
+        if (end == std::string::npos)
+            end = text.size();
+        const std::string word = text.substr(start, end - start);
+        if (!line.empty() && indent.size() + line.size() + 1 + word.size() > width) {
+            lines += indent + line + "\n";
+            line.clear();
+            indent = std::string(indent.size() + 2, ' ');
+        }
+        if (!line.empty())
+            line += ' ';
+        line += word;
+        start = end + 1;
+    }
+    return line.empty() ? lines : lines + indent + line + "\n";
+}
+
+// "--ao-resolution CELLS", "--anti-aliasing msaa|fxaa|none", "--ao".
+std::string optionSyntax(const model::ViewSettingDescriptor& d) {
+    std::string syntax = d.renderOption;
+    if (std::holds_alternative<model::AntiAliasing model::ViewSettings::*>(d.field)) {
+        for (const model::AntiAliasing mode : model::kAntiAliasingModes)
+            syntax.append(mode == model::kAntiAliasingModes[0] ? " " : "|")
+                .append(model::nameOf(mode));
+    } else if (*d.renderValue) {
+        syntax.append(" ").append(d.renderValue);
+    }
+    return syntax;
+}
+
+// The view settings' part of the usage comes from their table.
+std::string makeRenderUsage() {
+    std::string synopsis;
+    std::string help;
+    const model::ViewSettings defaults;
+    for (const model::ViewSettingDescriptor* d : renderSettings()) {
+        synopsis += (synopsis.empty() ? "[" : " [") + optionSyntax(*d) + "]";
+        std::string text = optionSyntax(*d) + ": " + d->tip;
+        if (std::holds_alternative<int model::ViewSettings::*>(d->field) ||
+            std::holds_alternative<double model::ViewSettings::*>(d->field))
+            text += ", " + model::viewSettingRange(*d);
+        if (!isFlag(*d))
+            text += " (default " + model::viewSettingText(*d, defaults) + ")";
+        help += wrapped(text + ".", "  ", 92);
+    }
+    return "usage: coalesce render TRAJ_OR_SESSION (--frame N | --frames FIRST:LAST[:STEP]) "
+           "--size WxH\n"
+           "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits "
+           "8|16]\n" +
+           wrapped(synopsis, std::string(21, ' '), 92) +
+           "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
+           "  camera fitted to the data) and saves IMAGE as .png, .tif/.tiff, .exr (16-bit half\n"
+           "  float, linear light) or .jpg, by its extension. --frames draws frames FIRST to LAST\n"
+           "  (inclusive, every STEP-th) with one camera, into files named by IMAGE with its run "
+           "of\n"
+           "  '#' replaced by the zero-padded frame number (out/frame_####.png: "
+           "out/frame_0007.png);\n"
+           "  progress goes to stderr, Ctrl-C stops after the image being written. --transparent\n"
+           "  leaves alpha 0 where nothing is drawn (not for .jpg); --bits 16 keeps 16 bits per\n"
+           "  channel in .png and .tif. Sizes up to 32768 per side (drawn in tiles beyond the "
+           "OpenGL\n"
+           "  limits). --colour-by names a column or quantity as the colour menu does (e.g. vx,\n"
+           "  speed, c_pe).\n" +
+           help +
+           "  A session (*.coalesce-session) gives the trajectory (its current data set), the "
+           "frame\n"
+           "  (when neither --frame nor --frames is given), the camera, the colouring (unless\n"
+           "  --colour-by; a cluster or track colouring takes the active run from its results "
+           "file,\n"
+           "  or computes it again when that is missing or stale), its slab and its view "
+           "settings:\n"
+           "  the switches above add to the session's, the options with a value replace its.\n"
+           "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's "
+           "EGL.\n";
+}
+
 struct RenderOptions {
     std::string trajectory;
     std::optional<RenderedSession> session; // when the input is a session file
@@ -81,11 +148,7 @@ struct RenderOptions {
     int height = 0;
     std::string out;
     std::string colourBy;
-    views::render::AmbientOcclusionSettings ambientOcclusion;
-    bool depthCueing = false;
-    views::AntiAliasing antiAliasing = views::AntiAliasing::Msaa;
-    bool imageSpaceNormals = false;
-    bool velocityArrows = false;
+    model::ViewSettings settings;
     views::image::ImageFileOptions file;
 };
 
@@ -94,10 +157,28 @@ model::Error usageError(const std::string& message, const std::string& field = {
     return model::Error(message, model::ErrorContext::inFile({}, field, value));
 }
 
-views::AntiAliasing parseAntiAliasing(const std::string& option, const std::string& value) {
-    if (const auto mode = views::antiAliasingNamed(value))
-        return *mode;
-    throw usageError(option + " expects msaa, fxaa or none", option, value);
+// The value of `d`'s option into `settings`; throws naming the option when it is not one.
+void parseSetting(const model::ViewSettingDescriptor& d, const std::string& value,
+                  model::ViewSettings& settings) {
+    const auto numberIn = [&](auto& number, const char* what) {
+        if (!parseNumber(value, number) || !(number >= d.minimum && number <= d.maximum))
+            throw usageError(std::string(d.renderOption) + " expects " + what + " from " +
+                                 model::viewSettingRange(d),
+                             d.renderOption, value);
+    };
+    std::visit(model::Overloaded{
+                   [&](bool model::ViewSettings::*m) { settings.*m = true; },
+                   [&](int model::ViewSettings::*m) { numberIn(settings.*m, "a whole number"); },
+                   [&](double model::ViewSettings::*m) { numberIn(settings.*m, "a number"); },
+                   [&](model::AntiAliasing model::ViewSettings::*m) {
+                       const auto mode = model::antiAliasingNamed(value);
+                       if (!mode)
+                           throw usageError(std::string(d.renderOption) + " expects " +
+                                                model::antiAliasingChoices(),
+                                            d.renderOption, value);
+                       settings.*m = *mode;
+                   }},
+               d.field);
 }
 
 FrameRange parseFrameRange(const std::string& option, const std::string& value) {
@@ -119,46 +200,38 @@ FrameRange parseFrameRange(const std::string& option, const std::string& value) 
     return range;
 }
 
-// The session's settings where the command line gave none; its switches add to the command
-// line's.
+// The session's frame and view settings: switches given here add to the session's, options with
+// a value given here replace its.
 void takeSessionSettings(RenderOptions& options, const std::set<std::string>& given) {
-    namespace name = model::io::session_switch;
-    const model::io::SessionView& view = options.session->view;
     options.trajectory = options.session->dataSet.trajectory.path;
     if (!options.frame && !options.frames)
         options.frame = options.session->dataSet.frame;
-    if (!given.contains("--ao-resolution"))
-        options.ambientOcclusion.resolution = view.occlusionResolution;
-    if (!given.contains("--ao-strength"))
-        options.ambientOcclusion.strength = view.occlusionStrength;
-    if (!given.contains("--anti-aliasing"))
-        options.antiAliasing =
-            views::antiAliasingNamed(view.antiAliasing).value_or(options.antiAliasing);
-    options.ambientOcclusion.enabled |= view.switchOr(name::kAmbientOcclusion, false);
-    options.depthCueing |= view.switchOr(name::kDepthCueing, false);
-    options.imageSpaceNormals |= view.switchOr(name::kImageSpaceNormals, false);
-    options.velocityArrows |= view.switchOr(name::kVelocityArrows, false);
+    const model::ViewSettings& commandLine = options.settings;
+    model::ViewSettings merged =
+        model::withSessionSettings(commandLine, options.session->view.settings);
+    for (const model::ViewSettingDescriptor* d : renderSettings()) {
+        std::visit(model::Overloaded{[&](bool model::ViewSettings::*m) {
+                                         merged.*m = merged.*m || commandLine.*m;
+                                     },
+                                     [&](auto m) {
+                                         if (given.contains(d->renderOption))
+                                             merged.*m = commandLine.*m;
+                                     }},
+                   d->field);
+    }
+    options.settings = merged;
 }
 
 RenderOptions parseOptions(const std::vector<std::string>& arguments) {
+    const std::vector<const model::ViewSettingDescriptor*> settings = renderSettings();
     RenderOptions options;
     std::set<std::string> given; // the options with a value
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& a = arguments[i];
-        if (a == "--ao") {
-            options.ambientOcclusion.enabled = true;
-            continue;
-        }
-        if (a == "--depth-cueing") {
-            options.depthCueing = true;
-            continue;
-        }
-        if (a == "--image-space-normals") {
-            options.imageSpaceNormals = true;
-            continue;
-        }
-        if (a == "--velocity-arrows") {
-            options.velocityArrows = true;
+        const auto setting = std::ranges::find(
+            settings, a, [](const auto* d) { return std::string_view(d->renderOption); });
+        if (setting != settings.end() && isFlag(**setting)) {
+            parseSetting(**setting, {}, options.settings);
             continue;
         }
         if (a == "--transparent") {
@@ -167,12 +240,12 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
         }
         if (!a.starts_with("--")) {
             if (!options.trajectory.empty())
-                throw usageError("one trajectory only\n\n" + std::string(kRenderUsage), "TRAJ", a);
+                throw usageError("one trajectory only\n\n" + std::string(renderUsage()), "TRAJ", a);
             options.trajectory = a;
             continue;
         }
         if (i + 1 >= arguments.size())
-            throw usageError("option " + a + " needs a value\n\n" + kRenderUsage);
+            throw usageError("option " + a + " needs a value\n\n" + renderUsage());
         const std::string& v = arguments[++i];
         given.insert(a);
         if (a == "--frame") {
@@ -188,28 +261,15 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
             options.out = v;
         } else if (a == "--colour-by") {
             options.colourBy = v;
-        } else if (a == "--ao-resolution") {
-            using views::render::OcclusionVolume;
-            int cells = 0;
-            if (!parseNumber(v, cells) || cells < OcclusionVolume::kMinResolution ||
-                cells > OcclusionVolume::kMaxResolution)
-                throw usageError("--ao-resolution expects 4 to 256 cells", a, v);
-            options.ambientOcclusion.resolution = cells;
-        } else if (a == "--ao-strength") {
-            double strength = 0.0;
-            if (!parseNumber(v, strength) || !(strength >= 0.0) ||
-                strength > views::render::AmbientOcclusionSettings::kMaxStrength)
-                throw usageError("--ao-strength expects a number from 0 to 10", a, v);
-            options.ambientOcclusion.strength = strength;
-        } else if (a == "--anti-aliasing") {
-            options.antiAliasing = parseAntiAliasing(a, v);
+        } else if (setting != settings.end()) {
+            parseSetting(**setting, v, options.settings);
         } else if (a == "--bits") {
             int bits = 0;
             if (!parseNumber(v, bits) || (bits != 8 && bits != 16))
                 throw usageError("--bits expects 8 or 16", a, v);
             options.file.bitsPerChannel = bits;
         } else {
-            throw usageError("unknown option " + a + "\n\n" + kRenderUsage);
+            throw usageError("unknown option " + a + "\n\n" + renderUsage());
         }
     }
     if (options.trajectory.ends_with(".coalesce-session")) {
@@ -220,7 +280,7 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
         options.out.empty())
         throw usageError(std::string("TRAJ_OR_SESSION, --frame (or --frames), --size and --out "
                                      "are required\n\n") +
-                         kRenderUsage);
+                         renderUsage());
     if (options.frame && options.frames)
         throw usageError("--frame and --frames exclude each other: one image or a sequence");
     if (options.frames)
@@ -259,20 +319,6 @@ views::Colouring sessionColouring(const RenderedSession& session, const model::P
     return colouring;
 }
 
-// The session's camera, slab and the view switches the command line has none for.
-void applySessionView(views::ParticleView& view, const model::io::SessionView& session) {
-    namespace name = model::io::session_switch;
-    view.setCameraState(session.camera);
-    view.setShowBox(session.switchOr(name::kShowBox, view.showBox()));
-    view.setBoxColouredByAxis(session.switchOr(name::kColourBoxAxes, view.boxColouredByAxis()));
-    view.setShowLegend(session.switchOr(name::kShowLegend, view.showLegend()));
-    view.setShowClusterEllipsoids(
-        session.switchOr(name::kClusterEllipsoids, view.showClusterEllipsoids()));
-    view.setOcclusionCulling(session.switchOr(name::kOcclusionCulling, view.occlusionCulling()));
-    const model::io::SessionSlab& slab = session.slab;
-    view.setSlab({slab.enabled, slab.axis, slab.from, slab.to});
-}
-
 void checkFrameIndex(const model::Trajectory& trajectory, std::size_t frame,
                      const RenderOptions& options) {
     if (frame >= trajectory.frameCount())
@@ -295,12 +341,12 @@ public:
                   std::shared_ptr<const model::ClusterRun> run)
         : options_(options), gl_(views::ParticleView::defaultSurfaceFormat()) {
         view_.setParticleTypes(types);
-        view_.setAmbientOcclusion(options.ambientOcclusion);
-        view_.setDepthCueing(options.depthCueing);
-        view_.setImageSpaceNormals(options.imageSpaceNormals);
-        view_.setShowVelocityArrows(options.velocityArrows);
-        if (options.session)
-            applySessionView(view_, options.session->view); // before a fit
+        view_.setViewSettings(options.settings);
+        if (options.session) { // before a fit
+            view_.setCameraState(options.session->view.camera);
+            const model::io::SessionSlab& slab = options.session->view.slab;
+            view_.setSlab({slab.enabled, slab.axis, slab.from, slab.to});
+        }
         view_.setClusterRun(run);
         view_.setFrame(first);
         if (!options.colourBy.empty())
@@ -308,7 +354,6 @@ public:
                                               options.trajectory, "--colour-by"));
         else if (options.session && !options.session->view.colourBy.empty())
             view_.setColouring(sessionColouring(*options.session, *first, run.get()));
-        view_.setAntiAliasing(options.antiAliasing);
         QObject::connect(&view_, &views::ParticleView::renderError,
                          [this](const QString& message) { glError_ = message; });
         const double shrink =
@@ -388,6 +433,11 @@ int render(const RenderOptions& options) {
 }
 
 } // namespace
+
+const char* renderUsage() {
+    static const std::string usage = makeRenderUsage();
+    return usage.c_str();
+}
 
 int runRenderCommand(int argc, char** argv) {
     QSurfaceFormat::setDefaultFormat(views::ParticleView::defaultSurfaceFormat());

@@ -6,8 +6,8 @@
 
 namespace coalesce::app {
 
-// What `coalesce render --help` prints.
-extern const char kRenderUsage[];
+// What `coalesce render --help` prints; its view settings part made from their table.
+const char* renderUsage();
 
 // argv[1] is "render".
 int runRenderCommand(int argc, char** argv);

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     coalesce::model::io::reuseFreedFrameMemory();
     // render and bench need Qt GUI and OpenGL, which the core subcommands' library lacks.
     std::vector<Subcommand> subcommands(coreSubcommands().begin(), coreSubcommands().end());
-    subcommands.push_back({"render", kRenderUsage, runRenderCommand});
+    subcommands.push_back({"render", renderUsage(), runRenderCommand});
     subcommands.push_back({"bench", kBenchUsage, runBenchCommand});
     return runCommandLine(argc, argv, subcommands, runGui);
 }

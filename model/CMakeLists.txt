@@ -49,6 +49,7 @@ add_library(coalesce_model STATIC
     DataSet.cpp
     Parameters.cpp
     TypeDefaults.cpp
+    ViewSettings.cpp
     Selection.cpp
     Workbench.cpp
 )

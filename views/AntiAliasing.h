@@ -1,32 +1,13 @@
 #pragma once
-// How the 3D view smooths the staircase along glyph silhouettes and lines, on screen and in
-// exported images alike.
+// The 3D view's anti-aliasing modes are the model's (model/AntiAliasing.h, where sessions and
+// the command line name them); the views and their renderers use them under their own names.
 
-#include <optional>
-#include <string_view>
+#include "model/AntiAliasing.h"
 
 namespace coalesce::views {
 
-enum class AntiAliasing {
-    // The surface format's 4× multisampling: edges from the glyphs' analytic sample masks,
-    // each glyph pixel ray cast once per sample (the default).
-    Msaa,
-    // One sample per pixel, then FXAA over the image (views/render/FxaaPass.h): one ray cast
-    // per pixel, edges judged from the colours only.
-    Fxaa,
-    // One sample per pixel as drawn: hard edges.
-    None,
-};
-
-// "msaa", "fxaa", "none": the command line's and the session file's names.
-constexpr std::string_view nameOf(AntiAliasing mode) {
-    return mode == AntiAliasing::Msaa ? "msaa" : mode == AntiAliasing::Fxaa ? "fxaa" : "none";
-}
-constexpr std::optional<AntiAliasing> antiAliasingNamed(std::string_view name) {
-    for (const AntiAliasing mode : {AntiAliasing::Msaa, AntiAliasing::Fxaa, AntiAliasing::None})
-        if (nameOf(mode) == name)
-            return mode;
-    return std::nullopt;
-}
+using model::AntiAliasing;
+using model::antiAliasingNamed;
+using model::nameOf;
 
 } // namespace coalesce::views

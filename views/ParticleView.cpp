@@ -141,32 +141,25 @@ void ParticleView::setClusterRun(std::shared_ptr<const model::ClusterRun> run) {
     update();
 }
 
-void ParticleView::setShowClusterEllipsoids(bool show) {
-    if (show == showClusterEllipsoids_)
+void ParticleView::setViewSettings(const model::ViewSettings& settings) {
+    const model::ViewSettings old = std::exchange(settings_, settings);
+    if (old == settings)
         return;
-    showClusterEllipsoids_ = show;
-    rebuildColours();
-    coloursDirty_ = true;
+    // What a repaint alone does not bring up to date.
+    if (old.clusterEllipsoids != settings.clusterEllipsoids) {
+        rebuildColours();
+        coloursDirty_ = true;
+    }
+    if (old.velocityArrows != settings.velocityArrows)
+        arrowsDirty_ = true;
+    if (old.colourBoxAxes != settings.colourBoxAxes)
+        boxDirty_ = true;
+    if (ambientOcclusion() != render::AmbientOcclusionSettings{old.ambientOcclusion,
+                                                               old.occlusionResolution,
+                                                               old.occlusionStrength})
+        geometryDirty_ = true; // the volume is built from the uploaded spheres
     update();
-}
-
-void ParticleView::setShowVelocityArrows(bool show) {
-    if (show == showVelocityArrows_)
-        return;
-    showVelocityArrows_ = show;
-    arrowsDirty_ = true;
-    update();
-}
-
-void ParticleView::setShowBox(bool show) {
-    showBox_ = show;
-    update();
-}
-
-void ParticleView::setBoxColouredByAxis(bool byAxis) {
-    boxColouredByAxis_ = byAxis;
-    boxDirty_ = true;
-    update();
+    Q_EMIT viewSettingsChanged();
 }
 
 void ParticleView::setSlab(const Slab& slab) {
@@ -181,15 +174,10 @@ void ParticleView::setSlab(const Slab& slab) {
     update();
 }
 
-void ParticleView::setDepthCueing(bool on) {
-    depthCueing_ = on;
-    update();
-}
-
 render::DepthCueing ParticleView::depthCueingFor(const Camera& camera) const {
     render::DepthCueing cueing;
     const std::vector<glm::dvec3> corners = dataCorners();
-    if (!depthCueing_ || corners.empty())
+    if (!settings_.depthCueing || corners.empty())
         return cueing;
     double nearest = std::numeric_limits<double>::infinity(), farthest = -nearest;
     for (const glm::dvec3& corner : corners) {
@@ -205,53 +193,24 @@ render::DepthCueing ParticleView::depthCueingFor(const Camera& camera) const {
     return cueing;
 }
 
-void ParticleView::setAntiAliasing(AntiAliasing mode) {
-    antiAliasing_ = mode;
-    update();
-}
-
-void ParticleView::setImageSpaceNormals(bool on) {
-    imageSpaceNormals_ = on;
-    update();
-}
-
 render::DeferredShading* ParticleView::deferredShading() {
-    if (!imageSpaceNormals_)
+    if (!settings_.imageSpaceNormals)
         return nullptr;
     if (!deferred_) {
         try {
             deferred_ = std::make_unique<render::DeferredShading>(*gl_);
         } catch (const model::Error& error) {
-            imageSpaceNormals_ = false; // reported once; the forward path draws meanwhile
+            settings_.imageSpaceNormals = false; // reported once; the forward path draws meanwhile
             Q_EMIT renderError(QString::fromStdString(error.what()));
+            Q_EMIT viewSettingsChanged();
             return nullptr;
         }
     }
     return deferred_.get();
 }
 
-void ParticleView::setShowAxes(bool show) {
-    showAxes_ = show;
-    update();
-}
-
-void ParticleView::setShowLegend(bool show) {
-    showLegend_ = show;
-    update();
-}
-
-void ParticleView::setOcclusionCulling(bool on) {
-    occlusionCulling_ = on;
-    update();
-}
-
 render::SphereRenderer::Statistics ParticleView::renderStatistics() const {
     return spheres_ ? spheres_->statistics() : render::SphereRenderer::Statistics{};
-}
-
-void ParticleView::setShowStatistics(bool show) {
-    showStatistics_ = show;
-    update();
 }
 
 QString ParticleView::statisticsText() const {
@@ -263,7 +222,7 @@ QString ParticleView::statisticsText() const {
     QString text = tr("spheres %1 of %2").arg(number(s.spheresDrawn), number(spheres));
     if (s.spheresShaded)
         text += tr(", %1 shaded").arg(number(*s.spheresShaded));
-    if (occlusionCulling_ && s.cells > 1) {
+    if (settings_.occlusionCulling && s.cells > 1) {
         text += tr(" · cells %1 of %2 (%3 %) · occluders %4")
                     .arg(number(s.cellsDrawn), number(s.cells))
                     .arg(100.0 * double(s.cellsDrawn) / double(s.cells), 0, 'f', 0)
@@ -272,7 +231,7 @@ QString ParticleView::statisticsText() const {
         text += tr(" · ms: occluders %1, pyramid %2, cells %3, shading %4")
                     .arg(ms(t.occluders), ms(t.pyramid), ms(t.cells), ms(t.shading));
     } else {
-        text += occlusionCulling_ ? tr(" · culling: one cell") : tr(" · culling off");
+        text += settings_.occlusionCulling ? tr(" · culling: one cell") : tr(" · culling off");
     }
     if (lastDetail_.pixelScale > 1.0 || lastDetail_.sphereFraction < 1.0)
         text += tr(" · moving: 1/%1 resolution, %2 % of spheres")
@@ -282,11 +241,15 @@ QString ParticleView::statisticsText() const {
 }
 
 void ParticleView::setAmbientOcclusion(const render::AmbientOcclusionSettings& settings) {
-    if (settings == ambientOcclusion_)
-        return;
-    ambientOcclusion_ = settings;
-    geometryDirty_ = true; // the volume is built from the uploaded spheres
-    update();
+    model::ViewSettings changed = settings_;
+    changed.ambientOcclusion = settings.enabled;
+    changed.occlusionResolution = settings.resolution;
+    changed.occlusionStrength = settings.strength;
+    setViewSettings(changed);
+}
+
+render::AmbientOcclusionSettings ParticleView::ambientOcclusion() const {
+    return {settings_.ambientOcclusion, settings_.occlusionResolution, settings_.occlusionStrength};
 }
 
 void ParticleView::setFrameBudget(double milliseconds) {
@@ -482,7 +445,7 @@ void ParticleView::rebuildShownSpheres() {
 }
 
 void ParticleView::rebuildVelocityArrows() {
-    velocityArrows_ = showVelocityArrows_ && frame_
+    velocityArrows_ = settings_.velocityArrows && frame_
                           ? velocityArrows(particleEllipsoids_.withBoundingSpheres(shownSpheres_),
                                            frame_->velocities, packedColours_)
                           : VelocityArrows{};
@@ -492,13 +455,13 @@ void ParticleView::uploadGeometry() {
     rebuildShownSpheres();
     const std::vector<glm::vec4>& spheres = shownSpheres_;
     spheres_->setSpheres(spheres);
-    if (ambientOcclusion_.enabled && hasParticleBounds_)
+    if (settings_.ambientOcclusion && hasParticleBounds_)
         occlusion_->upload(render::OcclusionVolume(spheres, glm::vec3(particleLow_ - dataOffset_),
                                                    glm::vec3(particleHigh_ - dataOffset_),
-                                                   ambientOcclusion_.resolution));
+                                                   settings_.occlusionResolution));
     else
         occlusion_->upload({});
-    occlusion_->setStrength(float(ambientOcclusion_.strength));
+    occlusion_->setStrength(float(settings_.occlusionStrength));
 }
 
 void ParticleView::initializeGL() {
@@ -607,7 +570,7 @@ void ParticleView::drawSpheres(GLuint framebuffer) {
     render::drawSpheresAtDetail(*spheres_, *reduced_, deferredShading(), camera_, dataOffset_,
                                 lastDetail_, framebuffer, background_);
     // Frame times need the GPU finished; without a budget to keep, only for the statistics.
-    if (reduce || showStatistics_) {
+    if (reduce || settings_.statistics) {
         gl_->glFinish();
         sphereMilliseconds_ = double(timer.nsecsElapsed()) * 1e-6;
     }
@@ -661,8 +624,8 @@ void ParticleView::paintGL() {
     gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (ready) {
         uploadChanges();
-        spheres_->setCulling(occlusionCulling_);
-        spheres_->setTimeStages(showStatistics_);
+        spheres_->setCulling(settings_.occlusionCulling);
+        spheres_->setTimeStages(settings_.statistics);
         spheres_->setDepthCueing(depthCueingFor(camera_));
         drawSpheres(scene);
         drawOverSpheres(camera_, kBoxLineWidth * static_cast<float>(devicePixelRatioF()), scene);
@@ -672,18 +635,19 @@ void ParticleView::paintGL() {
         if (sceneTarget_) {
             gl_->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
             fxaa_->draw(sceneTarget_->colour(), viewWidth, viewHeight,
-                        antiAliasing_ == AntiAliasing::Fxaa);
+                        settings_.antiAliasing == AntiAliasing::Fxaa);
         }
     }
-    if (showAxes_ && frame_ && (drawnCount() > 0 || hasBox())) { // nothing to orient without data
+    if (settings_.showAxes && frame_ &&
+        (drawnCount() > 0 || hasBox())) { // nothing to orient without data
         QPainter painter(this);
         AxesGizmo::paint(painter, rect(), camera_);
     }
-    if (showLegend_ && !legend_->isEmpty()) {
+    if (settings_.showLegend && !legend_->isEmpty()) {
         QPainter painter(this);
         legend_->paint(painter, rect());
     }
-    if (showStatistics_) {
+    if (settings_.statistics) {
         QPainter painter(this);
         const QString text = statisticsText();
         const QRect box = painter.fontMetrics().boundingRect(text).adjusted(-6, -4, 6, 4);
@@ -695,7 +659,7 @@ void ParticleView::paintGL() {
 }
 
 GLuint ParticleView::bindSceneTarget(int width, int height) {
-    if (antiAliasing_ != AntiAliasing::Msaa) {
+    if (settings_.antiAliasing != AntiAliasing::Msaa) {
         const int w = std::max(width, 1), h = std::max(height, 1);
         try {
             if (!sceneTarget_ || sceneTarget_->width() != w || sceneTarget_->height() != h)
@@ -703,9 +667,10 @@ GLuint ParticleView::bindSceneTarget(int width, int height) {
             sceneTarget_->bind(w, h);
             return sceneTarget_->framebuffer();
         } catch (const model::Error& error) {
-            antiAliasing_ = AntiAliasing::Msaa; // reported once, not every frame
+            settings_.antiAliasing = AntiAliasing::Msaa; // reported once, not every frame
             Q_EMIT renderError(QString::fromStdString(error.what()) +
                                tr("; multisampling instead"));
+            Q_EMIT viewSettingsChanged();
         }
     }
     sceneTarget_.reset(); // its memory is not kept while unused
@@ -747,13 +712,14 @@ void ParticleView::uploadChanges() {
         haloDirty_ = false;
     }
     if (boxDirty_) {
-        boxOutline_->setBox(hasBox() ? frame_->box : model::Box(), dataOffset_, boxColouredByAxis_);
+        boxOutline_->setBox(hasBox() ? frame_->box : model::Box(), dataOffset_,
+                            settings_.colourBoxAxes);
         boxDirty_ = false;
     }
 }
 
 void ParticleView::drawScene(const Camera& camera, float boxLineWidthPixels) {
-    spheres_->setCulling(occlusionCulling_);
+    spheres_->setCulling(settings_.occlusionCulling);
     spheres_->setDepthCueing(depthCueingFor(camera));
     spheres_->setDetail(1.0);
     render::drawShadedSpheres(*spheres_, deferredShading(), camera, dataOffset_);
@@ -772,7 +738,7 @@ void ParticleView::drawOverSpheres(const Camera& camera, float boxLineWidthPixel
         halo_->setWidth(kHaloWidth * static_cast<float>(devicePixelRatioF()));
         halo_->draw(camera, dataOffset_, *haloFramebuffer);
     }
-    if (showBox_)
+    if (settings_.showBox)
         boxOutline_->draw(camera, dataOffset_, boxLineWidthPixels);
 }
 
@@ -796,10 +762,11 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
     // context has no such framebuffer: the samples the view asks for (defaultSurfaceFormat).
     const GLint samples = offscreenContext_ ? std::max(format().samples(), 0)
                                             : render::framebufferSamples(*gl_).count;
-    const bool multisample = antiAliasing_ == AntiAliasing::Msaa;
+    const bool multisample = settings_.antiAliasing == AntiAliasing::Msaa;
     // FXAA reads pixels up to its reach away: each tile is drawn with that much of its
     // neighbours around it, so that the tiles join as the whole image would.
-    const int margin = antiAliasing_ == AntiAliasing::Fxaa ? render::FxaaPass::kReachPixels : 0;
+    const int margin =
+        settings_.antiAliasing == AntiAliasing::Fxaa ? render::FxaaPass::kReachPixels : 0;
     int tileSide = std::min(render::OffscreenTarget::maxSide(*gl_), kMaxTileSide) - 2 * margin;
     if (request.maxTileSide > 0)
         tileSide = std::min(tileSide, request.maxTileSide);
@@ -842,7 +809,7 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
             if (scene) {
                 target.bind(region.width, region.height);
                 fxaa_->draw(scene->colour(), region.width, region.height,
-                            antiAliasing_ == AntiAliasing::Fxaa);
+                            settings_.antiAliasing == AntiAliasing::Fxaa);
             }
             target.readInto(image, tiles[i], region);
         }
@@ -854,7 +821,7 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
     gl_->glBindFramebuffer(GL_FRAMEBUFFER, hostFramebuffer());
     doneGlCurrent();
 
-    if (showLegend_ && !legend_->isEmpty()) {
+    if (settings_.showLegend && !legend_->isEmpty()) {
         // Laid out in the view's logical pixels, scaled up to the image's.
         const double scale = devicePixelRatioF() * request.overlayScale;
         image.setDotsPerMeterX(qRound(logicalDpiX() / 0.0254));

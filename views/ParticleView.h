@@ -15,6 +15,7 @@
 // zoom, 1..6 presets (+x, −x, +y, −y, +z, −z view directions), O toggles orthographic /
 // perspective.
 
+#include "model/ViewSettings.h"
 #include "model/data/ParticleFrame.h"
 #include "model/data/ParticleTypes.h"
 #include "views/AntiAliasing.h"
@@ -107,23 +108,31 @@ public:
     // Each cluster of the shown frame as its ellipsoid in its cluster / track colour instead
     // of its particles (off by default). Only while colouring by cluster or track; vapour
     // still follows the colouring's vapour style.
-    void setShowClusterEllipsoids(bool show);
-    bool showClusterEllipsoids() const { return showClusterEllipsoids_; }
+    void setShowClusterEllipsoids(bool show) {
+        change(&model::ViewSettings::clusterEllipsoids, show);
+    }
+    bool showClusterEllipsoids() const { return settings_.clusterEllipsoids; }
     std::size_t clusterEllipsoidCount() const { return clusterGlyphs_.size(); }
     const ShownClusterGlyphs& clusterGlyphs() const { return clusterGlyphs_; }
 
     // One arrow per drawn particle along its velocity, in its colour (off by default; none
     // for a frame without velocities). VelocityArrows says how they are sized. The count is
     // of the arrows last drawn or picked.
-    void setShowVelocityArrows(bool show);
-    bool showVelocityArrows() const { return showVelocityArrows_; }
+    void setShowVelocityArrows(bool show) { change(&model::ViewSettings::velocityArrows, show); }
+    bool showVelocityArrows() const { return settings_.velocityArrows; }
     std::size_t velocityArrowCount() const { return velocityArrows_.arrows.size(); }
 
-    void setShowBox(bool show);
-    bool showBox() const { return showBox_; }
+    // Every View setting at once (model/ViewSettings.h); only what changed is rebuilt.
+    // viewSettingsChanged() follows any change, also one the view makes itself (a fallback
+    // when the GL cannot do what was asked).
+    void setViewSettings(const model::ViewSettings& settings);
+    const model::ViewSettings& viewSettings() const { return settings_; }
+
+    // The single settings, for the tests and renderers that set one.
+    void setShowBox(bool show) { change(&model::ViewSettings::showBox, show); }
+    bool showBox() const { return settings_.showBox; }
     // Periodic cell axes in red / green / blue, non-periodic ones grey; else all one colour.
-    void setBoxColouredByAxis(bool byAxis);
-    bool boxColouredByAxis() const { return boxColouredByAxis_; }
+    bool boxColouredByAxis() const { return settings_.colourBoxAxes; }
     // A slab view to look inside a dense block: only particles whose centres lie between
     // `from` and `to` (fractions of the data's extent: the box, else the particles' bounds)
     // along an axis are shown. Off by default.
@@ -138,36 +147,36 @@ public:
     const Slab& slab() const { return slab_; }
     // Depth cueing (off by default): particles fade towards the background colour from the
     // nearest to the farthest depth of the data.
-    void setDepthCueing(bool on);
-    bool depthCueing() const { return depthCueing_; }
+    void setDepthCueing(bool on) { change(&model::ViewSettings::depthCueing, on); }
+    bool depthCueing() const { return settings_.depthCueing; }
     // Multisampling (the default), FXAA or none, on screen and in renderImage() alike.
-    void setAntiAliasing(AntiAliasing mode);
-    AntiAliasing antiAliasing() const { return antiAliasing_; }
+    void setAntiAliasing(AntiAliasing mode) { change(&model::ViewSettings::antiAliasing, mode); }
+    AntiAliasing antiAliasing() const { return settings_.antiAliasing; }
     // Deferred shading with image-space normals (off by default): spheres about a pixel or
     // less across, whose own normals are noise, are shaded with the normal of the surface
     // their depths form, blended into the glyph normals as spheres grow on screen; spheres 8
     // pixels across or more look as without it. Sphere silhouettes are then not multisampled.
-    void setImageSpaceNormals(bool on);
-    bool imageSpaceNormals() const { return imageSpaceNormals_; }
+    void setImageSpaceNormals(bool on) { change(&model::ViewSettings::imageSpaceNormals, on); }
+    bool imageSpaceNormals() const { return settings_.imageSpaceNormals; }
     // The axes gizmo in the bottom-right corner (on by default).
-    void setShowAxes(bool show);
-    bool showAxes() const { return showAxes_; }
-    void setShowLegend(bool show);
-    bool showLegend() const { return showLegend_; }
+    void setShowAxes(bool show) { change(&model::ViewSettings::showAxes, show); }
+    bool showAxes() const { return settings_.showAxes; }
+    void setShowLegend(bool show) { change(&model::ViewSettings::showLegend, show); }
+    bool showLegend() const { return settings_.showLegend; }
     // Occlusion culling of hidden grid cells (on by default): the same image, faster on
     // dense data. What the last paint drew, for the statistics and tests.
-    void setOcclusionCulling(bool on);
-    bool occlusionCulling() const { return occlusionCulling_; }
+    void setOcclusionCulling(bool on) { change(&model::ViewSettings::occlusionCulling, on); }
+    bool occlusionCulling() const { return settings_.occlusionCulling; }
     render::SphereRenderer::Statistics renderStatistics() const;
     // An overlay at the bottom left with what the last paint drew and how long the spheres
     // took (each paint then waits for the GPU to finish, to time it).
-    void setShowStatistics(bool show);
-    bool showStatistics() const { return showStatistics_; }
+    void setShowStatistics(bool show) { change(&model::ViewSettings::statistics, show); }
+    bool showStatistics() const { return settings_.statistics; }
     QString statisticsText() const;
     // Object-space ambient occlusion (off by default): the density volume is rebuilt with
     // the spheres, so each frame change costs a pass over them while it is on.
     void setAmbientOcclusion(const render::AmbientOcclusionSettings& settings);
-    const render::AmbientOcclusionSettings& ambientOcclusion() const { return ambientOcclusion_; }
+    render::AmbientOcclusionSettings ambientOcclusion() const;
     // Level of detail while the view moves (camera drags, wheel, keys, noteMotion()): such
     // frames aim at this many milliseconds (default 50; 0 turns it off) by fewer pixels and
     // fewer, larger spheres, and a full-quality frame follows once the motion stops.
@@ -249,6 +258,7 @@ public:
 
 Q_SIGNALS:
     void cameraChanged();
+    void viewSettingsChanged();
     void colourRangeChanged(); // colourRange() has a new value
     // Informational lines for the log: renderer string, missing debug output. Both
     // signals can fire while the widget is first shown: connect before show().
@@ -279,6 +289,11 @@ protected:
     void leaveEvent(QEvent* event) override;
 
 private:
+    template <typename T> void change(T model::ViewSettings::*setting, T value) {
+        model::ViewSettings settings = settings_;
+        settings.*setting = value;
+        setViewSettings(settings);
+    }
     // initializeGL() for the widget's own context or the offscreen one (current).
     void initializeGl(QOpenGLContext& context);
     // The context drawing happens in (the offscreen one once set, else the widget's), made
@@ -363,23 +378,12 @@ private:
     bool initialFitDone_ = false; // the first frame with data fits, unless the owner set a camera
     bool viewportKnown_ = false;  // false until the first resizeGL()
     bool refitOnResize_ = false;  // a fit made before the real aspect ratio was known
-    bool showBox_ = true;
-    bool boxColouredByAxis_ = true;
-    bool showLegend_ = true;
-    bool showAxes_ = true;
-    bool depthCueing_ = false;
-    AntiAliasing antiAliasing_ = AntiAliasing::Msaa;
-    bool imageSpaceNormals_ = false;
+    model::ViewSettings settings_;
     Slab slab_;
-    bool occlusionCulling_ = true;
-    render::AmbientOcclusionSettings ambientOcclusion_;
     render::DetailController detail_;
     render::DetailController::Detail lastDetail_;
     bool moving_ = false;
-    QTimer* refineTimer_ = nullptr; // ends the motion; child of this
-    bool showStatistics_ = false;
-    bool showClusterEllipsoids_ = false;
-    bool showVelocityArrows_ = false;
+    QTimer* refineTimer_ = nullptr;   // ends the motion; child of this
     double sphereMilliseconds_ = 0.0; // of the last paint, when timed
     QColor background_{QColor::fromRgbF(0.11f, 0.12f, 0.14f)};
     QString glRendererInfo_;

@@ -57,7 +57,7 @@ void ParticleView::rebuildClusterEllipsoids(
     ellipsoidsDirty_ = haloDirty_ = true;
     if (hovered_ && hovered_->kind == Glyph::Kind::ClusterEllipsoid)
         hovered_.reset(); // an index of the old glyphs
-    if (!showClusterEllipsoids_ || !categories)
+    if (!settings_.clusterEllipsoids || !categories)
         return;
     auto glyphs = clusterEllipsoids(*frame_, *clusterRun_, colouring_, dataOffset_, maxRadius_);
     if (!glyphs)

@@ -1,5 +1,6 @@
 #include "model/io/SessionFile.h"
 
+#include "model/Overloaded.h"
 #include "model/data/Error.h"
 #include "model/io/AtomicFileWriter.h"
 
@@ -9,6 +10,9 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <string_view>
+#include <utility>
+#include <variant>
 
 namespace coalesce::model::io {
 namespace {
@@ -48,6 +52,30 @@ json cameraJson(const CameraState& c) {
         {"projection", c.projection == Projection::Orthographic ? "orthographic" : "perspective"}};
 }
 
+// "switches.showBox" as {"switches", "showBox"}; "antiAliasing" as {"", "antiAliasing"}.
+std::pair<std::string, std::string> splitSessionField(std::string_view field) {
+    const std::size_t dot = field.find('.');
+    if (dot == std::string_view::npos)
+        return {{}, std::string(field)};
+    return {std::string(field.substr(0, dot)), std::string(field.substr(dot + 1))};
+}
+
+// Each setting the table gives a session field, into `view` (the "view" object).
+void writeViewSettings(const ViewSettings& settings, json& view) {
+    view["switches"] = json::object(); // always there, as readers expect
+    for (const ViewSettingDescriptor& d : viewSettingDescriptors()) {
+        if (!*d.sessionField)
+            continue;
+        const auto [object, key] = splitSessionField(d.sessionField);
+        json& parent = object.empty() ? view : view[object];
+        parent[key] = std::visit(Overloaded{[&](AntiAliasing ViewSettings::*m) {
+                                                return json(std::string(nameOf(settings.*m)));
+                                            },
+                                            [&](auto m) { return json(settings.*m); }},
+                                 d.field);
+    }
+}
+
 json sessionJson(const SessionDocument& session, const fs::path& folder) {
     json dataSets = json::array();
     for (const SessionDataSet& d : session.dataSets) {
@@ -84,7 +112,7 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
         selection = {{"dataSet", s->dataSet}, {"origin", origin}, {"particleIds", s->particleIds}};
     }
     const SessionView& v = session.view;
-    return {
+    json root = {
         {"format", kFormatName},
         {"version", kSessionFileVersion},
         {"dataSets", dataSets},
@@ -95,16 +123,14 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
           {"colourBy", v.colourBy},
           {"colourMap", v.colourMap},
           {"vapour", v.vapour},
-          {"switches", v.switches},
-          {"ambientOcclusion",
-           {{"resolution", v.occlusionResolution}, {"strength", v.occlusionStrength}}},
-          {"antiAliasing", v.antiAliasing},
           {"slab",
            {{"enabled", v.slab.enabled},
             {"axis", v.slab.axis},
             {"from", v.slab.from},
             {"to", v.slab.to}}}}},
         {"windowLayout", session.windowLayout}};
+    writeViewSettings(v.settings, root["view"]);
+    return root;
 }
 
 // --- reading ---
@@ -296,6 +322,53 @@ SessionSelection readSelection(const FieldReader& r, std::size_t dataSets) {
     return s;
 }
 
+// One setting from `r`, which holds it under `key`; checked against the table's range or names.
+void readViewSetting(const FieldReader& r, const std::string& key, const ViewSettingDescriptor& d,
+                     ViewSettings& settings) {
+    const auto inRange = [&](double value) {
+        if (!(value >= d.minimum && value <= d.maximum))
+            r.fail(r.field(key), "is not from " + viewSettingRange(d));
+    };
+    std::visit(Overloaded{[&](bool ViewSettings::*m) { settings.*m = r.boolean(key); },
+                          [&](int ViewSettings::*m) {
+                              const std::int64_t value = r.integer(key);
+                              inRange(static_cast<double>(value));
+                              settings.*m = static_cast<int>(value);
+                          },
+                          [&](double ViewSettings::*m) {
+                              const double value = r.number(key);
+                              inRange(value);
+                              settings.*m = value;
+                          },
+                          [&](AntiAliasing ViewSettings::*m) {
+                              const std::string name = r.string(key);
+                              const auto mode = antiAliasingNamed(name);
+                              if (!mode)
+                                  r.fail(r.field(key),
+                                         "is '" + name + "', not " + antiAliasingChoices());
+                              settings.*m = *mode;
+                          }},
+               d.field);
+}
+
+// The settings the table gives a session field, from the "view" object; missing ones keep
+// their defaults.
+void readViewSettings(const FieldReader& view, ViewSettings& settings) {
+    for (const ViewSettingDescriptor& d : viewSettingDescriptors()) {
+        if (!*d.sessionField)
+            continue;
+        const auto [object, key] = splitSessionField(d.sessionField);
+        if (object.empty()) {
+            if (view.has(key))
+                readViewSetting(view, key, d, settings);
+        } else if (view.has(object)) {
+            const FieldReader parent = view.object(object);
+            if (parent.has(key))
+                readViewSetting(parent, key, d, settings);
+        }
+    }
+}
+
 SessionView readView(const FieldReader& r) {
     SessionView v;
     v.camera = readCamera(r.object("camera"));
@@ -304,23 +377,8 @@ SessionView readView(const FieldReader& r) {
     v.vapour = r.string("vapour");
     if (v.vapour != "show" && v.vapour != "dim" && v.vapour != "hide")
         r.fail(r.field("vapour"), "is '" + v.vapour + "', not show, dim or hide");
-    const FieldReader switches = r.object("switches");
-    for (const auto& [name, value] : r.member("switches").items())
-        v.switches[name] = switches.boolean(name);
-    if (r.has("ambientOcclusion")) {
-        const FieldReader occlusion = r.object("ambientOcclusion");
-        v.occlusionResolution = static_cast<int>(occlusion.integer("resolution"));
-        v.occlusionStrength = occlusion.number("strength");
-        if (v.occlusionResolution < 4 || v.occlusionResolution > 256)
-            occlusion.fail(occlusion.field("resolution"), "is not 4 to 256 cells");
-        if (v.occlusionStrength < 0.0 || v.occlusionStrength > 10.0)
-            occlusion.fail(occlusion.field("strength"), "is not from 0 to 10");
-    }
-    if (r.has("antiAliasing")) {
-        v.antiAliasing = r.string("antiAliasing");
-        if (v.antiAliasing != "msaa" && v.antiAliasing != "fxaa" && v.antiAliasing != "none")
-            r.fail(r.field("antiAliasing"), "is '" + v.antiAliasing + "', not msaa, fxaa or none");
-    }
+    r.object("switches"); // required, though each switch may be missing
+    readViewSettings(r, v.settings);
     if (r.has("slab")) {
         const FieldReader slab = r.object("slab");
         v.slab.enabled = slab.boolean("enabled");

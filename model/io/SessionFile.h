@@ -31,19 +31,21 @@
 //             "switches": {"name": true | false, ...},
 //             "ambientOcclusion": {"resolution": 4..256, "strength": 0..10},
 //             "antiAliasing": "msaa" | "fxaa" | "none",
+//             (these three as model/ViewSettings.h's table names and bounds them)
 //             "slab": {"enabled", "axis": 0 | 1 | 2, "from", "to": fractions, from ≤ to}},
 //    "windowLayout": base64 of the window's dock layout, or ""}
 // Unknown fields are ignored, so later versions may add some without a version change;
-// "types", "ambientOcclusion", "antiAliasing", "slab" and a data set's "camera" may be missing
-// (defaults then; a data set without a camera is fitted, or the current one takes the view's).
+// "types", "ambientOcclusion", "antiAliasing", "slab", any view setting and a data set's
+// "camera" may be missing (defaults then; a data set without a camera is fitted, or the
+// current one takes the view's).
 
 #include "model/CameraState.h"
 #include "model/Selection.h"
+#include "model/ViewSettings.h"
 #include "model/data/ParticleTypes.h"
 #include "model/io/ClusterRunFile.h"
 
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -74,22 +76,6 @@ struct SessionSelection {
     std::vector<std::int64_t> particleIds; // ascending, no repeats, not empty
 };
 
-// The names of the view switches (SessionView::switches) the application writes; readers
-// ignore names they do not know.
-namespace session_switch {
-inline constexpr const char* kShowBox = "showBox";
-inline constexpr const char* kColourBoxAxes = "colourBoxAxes";
-inline constexpr const char* kShowLegend = "showLegend";
-inline constexpr const char* kShowAxes = "showAxes";
-inline constexpr const char* kClusterEllipsoids = "clusterEllipsoids";
-inline constexpr const char* kOcclusionCulling = "occlusionCulling";
-inline constexpr const char* kAmbientOcclusion = "ambientOcclusion";
-inline constexpr const char* kDepthCueing = "depthCueing";
-inline constexpr const char* kImageSpaceNormals = "imageSpaceNormals";
-inline constexpr const char* kVelocityArrows = "velocityArrows";
-inline constexpr const char* kStatistics = "statistics";
-} // namespace session_switch
-
 struct SessionSlab {
     bool enabled = false;
     int axis = 2; // 0 x, 1 y, 2 z
@@ -101,17 +87,10 @@ struct SessionView {
     std::string colourBy; // Colouring::label(); empty: the window's own
     std::string colourMap = "viridis";
     std::string vapour = "show";
-    std::map<std::string, bool> switches; // the View menu's on/off settings by name
-    int occlusionResolution = 64;         // cells along the data's longest axis
-    double occlusionStrength = 1.0;
-    std::string antiAliasing = "msaa";
+    // Those the file keeps (ViewSettingDescriptor::sessionField); the defaults for the others
+    // and for those the file lacks.
+    ViewSettings settings;
     SessionSlab slab;
-
-    // The switch's value, `otherwise` when the session does not have it.
-    bool switchOr(const std::string& name, bool otherwise) const {
-        const auto it = switches.find(name);
-        return it == switches.end() ? otherwise : it->second;
-    }
 };
 
 struct SessionDocument {

@@ -47,8 +47,8 @@ protected:
         session.view.camera.yaw = std::numbers::pi / 2.0;
         session.view.camera.pitch = std::numbers::pi / 2.0;
         session.view.colourBy = "type";
-        session.view.switches = {{model::io::session_switch::kShowBox, false},
-                                 {model::io::session_switch::kShowLegend, false}};
+        session.view.settings.showBox = false;
+        session.view.settings.showLegend = false;
         return session;
     }
 

@@ -55,10 +55,11 @@ SessionDocument exampleSession(const std::string& folder) {
     s.view.colourBy = "track (geometric d=1.5 n≥4)";
     s.view.colourMap = "coolwarm";
     s.view.vapour = "dim";
-    s.view.switches = {{"clusterEllipsoids", true}, {"showBox", false}};
-    s.view.occlusionResolution = 96;
-    s.view.occlusionStrength = 2.5;
-    s.view.antiAliasing = "fxaa";
+    s.view.settings.clusterEllipsoids = true;
+    s.view.settings.showBox = false;
+    s.view.settings.occlusionResolution = 96;
+    s.view.settings.occlusionStrength = 2.5;
+    s.view.settings.antiAliasing = model::AntiAliasing::Fxaa;
     s.view.slab = {true, 0, 0.25, 0.5};
     s.windowLayout = "AAAA/w==";
     return s;
@@ -90,10 +91,7 @@ void expectSame(const SessionDocument& a, const SessionDocument& b) {
     EXPECT_EQ(a.view.colourBy, b.view.colourBy);
     EXPECT_EQ(a.view.colourMap, b.view.colourMap);
     EXPECT_EQ(a.view.vapour, b.view.vapour);
-    EXPECT_EQ(a.view.switches, b.view.switches);
-    EXPECT_EQ(a.view.occlusionResolution, b.view.occlusionResolution);
-    EXPECT_EQ(a.view.occlusionStrength, b.view.occlusionStrength);
-    EXPECT_EQ(a.view.antiAliasing, b.view.antiAliasing);
+    EXPECT_EQ(a.view.settings, b.view.settings);
     EXPECT_EQ(a.view.slab.enabled, b.view.slab.enabled);
     EXPECT_EQ(a.view.slab.axis, b.view.slab.axis);
     EXPECT_EQ(a.view.slab.from, b.view.slab.from);
@@ -183,8 +181,8 @@ TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
     const SessionDocument read = readSessionFile(path_);
     EXPECT_TRUE(read.dataSets[0].types.empty());
     EXPECT_FALSE(read.dataSets[0].camera.has_value());
-    EXPECT_EQ(read.view.occlusionResolution, 64);
-    EXPECT_EQ(read.view.antiAliasing, "msaa");
+    EXPECT_EQ(read.view.settings.occlusionResolution, 64);
+    EXPECT_EQ(read.view.settings.antiAliasing, model::AntiAliasing::Msaa);
     EXPECT_FALSE(read.view.slab.enabled);
 }
 
