@@ -58,8 +58,9 @@ bool isFlag(const model::ViewSettingDescriptor& d) {
 }
 
 // `text` broken into lines of at most `width` columns, the first after `indent`, the others
-// after `indent` and two spaces more.
-std::string wrapped(const std::string& text, std::string indent, std::size_t width) {
+// after `rest`.
+std::string wrapped(const std::string& text, std::string indent, const std::string& rest,
+                    std::size_t width) {
     std::string lines, line;
     std::size_t start = 0;
     while (start < text.size()) {
@@ -70,7 +71,7 @@ std::string wrapped(const std::string& text, std::string indent, std::size_t wid
         if (!line.empty() && indent.size() + line.size() + 1 + word.size() > width) {
             lines += indent + line + "\n";
             line.clear();
-            indent = std::string(indent.size() + 2, ' ');
+            indent = rest;
         }
         if (!line.empty())
             line += ' ';
@@ -106,13 +107,13 @@ std::string makeRenderUsage() {
             text += ", " + model::viewSettingRange(*d);
         if (!isFlag(*d))
             text += " (default " + model::viewSettingText(*d, defaults) + ")";
-        help += wrapped(text + ".", "  ", 92);
+        help += wrapped(text + ".", "  ", "    ", 92);
     }
     return "usage: coalesce render TRAJ_OR_SESSION (--frame N | --frames FIRST:LAST[:STEP]) "
            "--size WxH\n"
            "                       --out IMAGE [--colour-by COLUMN] [--transparent] [--bits "
            "8|16]\n" +
-           wrapped(synopsis, std::string(21, ' '), 92) +
+           wrapped(synopsis, std::string(23, ' '), std::string(23, ' '), 92) +
            "  draws frame N (0-based) as the application shows it (type radii and colours, the\n"
            "  camera fitted to the data) and saves IMAGE as .png, .tif/.tiff, .exr (16-bit half\n"
            "  float, linear light) or .jpg, by its extension. --frames draws frames FIRST to LAST\n"

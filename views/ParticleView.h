@@ -105,6 +105,12 @@ public:
     // colouring (or the type fallback) is in use.
     std::optional<std::size_t> shownClusterCount() const { return shownClusterCount_; }
 
+    // Every View setting at once (model/ViewSettings.h); only what changed is rebuilt.
+    // viewSettingsChanged() follows any change, also one the view makes itself (a fallback
+    // when the GL cannot do what was asked). The setters below change one setting each.
+    void setViewSettings(const model::ViewSettings& settings);
+    const model::ViewSettings& viewSettings() const { return settings_; }
+
     // Each cluster of the shown frame as its ellipsoid in its cluster / track colour instead
     // of its particles (off by default). Only while colouring by cluster or track; vapour
     // still follows the colouring's vapour style.
@@ -122,13 +128,6 @@ public:
     bool showVelocityArrows() const { return settings_.velocityArrows; }
     std::size_t velocityArrowCount() const { return velocityArrows_.arrows.size(); }
 
-    // Every View setting at once (model/ViewSettings.h); only what changed is rebuilt.
-    // viewSettingsChanged() follows any change, also one the view makes itself (a fallback
-    // when the GL cannot do what was asked).
-    void setViewSettings(const model::ViewSettings& settings);
-    const model::ViewSettings& viewSettings() const { return settings_; }
-
-    // The single settings, for the tests and renderers that set one.
     void setShowBox(bool show) { change(&model::ViewSettings::showBox, show); }
     bool showBox() const { return settings_.showBox; }
     // Periodic cell axes in red / green / blue, non-periodic ones grey; else all one colour.

@@ -4,12 +4,16 @@
 // the selection with the mouse (it follows them to the next frame), recolours a type
 // through its colour dialog, drops a broken file on the window and expects the error in
 // the log and a dialog, plays and pauses, cancels an open, restores the saved layout and
-// closes while a job runs. Generous timeouts: the first frame includes shader JIT.
+// closes while a job runs; walks the View menu's entries for the view settings table.
+// Generous timeouts: the first frame includes shader JIT.
 // Set COALESCE_SCREENSHOT_DIR to keep an image of the whole window (mainwindow-*.png).
 
 #include "app/MainWindow.h"
 
+#include "app/SessionController.h"
+#include "model/ViewSettings.h"
 #include "model/Workbench.h"
+#include "model/io/SessionFile.h"
 #include "tests/support/MainWindowHarness.h"
 #include "views/ParticleView.h"
 
@@ -31,11 +35,13 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <variant>
 #include <vector>
 
 using namespace coalesce;
@@ -463,6 +469,41 @@ private Q_SLOTS:
         QVERIFY(view().imageSpaceNormals());
         toggle->trigger();
         QVERIFY(!view().imageSpaceNormals());
+    }
+
+    void eachOnOffViewSettingIsAViewMenuEntryThatTheViewAndTheSessionFollow() {
+        QMenu* viewMenu = nullptr;
+        for (QAction* entry : window().menuBar()->actions())
+            if (entry->text() == QStringLiteral("&View"))
+                viewMenu = entry->menu();
+        QVERIFY(viewMenu);
+        QTemporaryDir folder;
+        const QString path = folder.filePath("switches.coalesce-session");
+        for (const model::ViewSettingDescriptor& d : model::viewSettingDescriptors()) {
+            const auto* field = std::get_if<bool model::ViewSettings::*>(&d.field);
+            if (!field)
+                continue;
+            bool model::ViewSettings::*const member = *field;
+            auto* action = window().findChild<QAction*>(QString::fromUtf8(d.key) + "Action");
+            QVERIFY2(action && viewMenu->actions().contains(action), d.key);
+            QCOMPARE(action->text(), QString::fromUtf8(d.label));
+            QCOMPARE(action->statusTip(), QString::fromUtf8(d.tip));
+            const bool before = view().viewSettings().*member;
+            QCOMPARE(action->isChecked(), before);
+            action->toggle(); // velocity arrows' entry is disabled: the demo has no velocities
+            QCOMPARE(view().viewSettings().*member, !before);
+            if (*d.sessionField) {
+                QVERIFY(window().sessions().save(path, app::SessionController::SaveMode::Copy));
+                QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+                QCOMPARE(model::io::readSessionFile(path.toStdString()).view.settings.*member,
+                         !before);
+            }
+            // Set elsewhere (a session, the command line): the check mark follows.
+            model::ViewSettings settings = view().viewSettings();
+            settings.*member = before;
+            view().setViewSettings(settings);
+            QCOMPARE(action->isChecked(), before);
+        }
     }
 
     void theSlabDialogNarrowsTheViewAsItIsEdited() {

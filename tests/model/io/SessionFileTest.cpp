@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
+#include <vector>
 
 using namespace coalesce;
 using model::io::readSessionFile;
@@ -184,6 +186,37 @@ TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
     EXPECT_EQ(read.view.settings.occlusionResolution, 64);
     EXPECT_EQ(read.view.settings.antiAliasing, model::AntiAliasing::Msaa);
     EXPECT_FALSE(read.view.slab.enabled);
+}
+
+TEST_F(SessionFileTest, TheViewSettingsAreWrittenWhereFilesHaveAlwaysKeptThem) {
+    const nlohmann::json view =
+        nlohmann::json::parse(readFileBytes(writtenWith([](nlohmann::json&) {})))["view"];
+    std::vector<std::string> switches;
+    for (const auto& [name, value] : view["switches"].items()) {
+        EXPECT_TRUE(value.is_boolean()) << name;
+        switches.push_back(name);
+    }
+    EXPECT_EQ(switches, (std::vector<std::string>{
+                            "ambientOcclusion", "clusterEllipsoids", "colourBoxAxes", "depthCueing",
+                            "imageSpaceNormals", "occlusionCulling", "showAxes", "showBox",
+                            "showLegend", "statistics", "velocityArrows"}));
+    EXPECT_EQ(view["ambientOcclusion"], (nlohmann::json{{"resolution", 96}, {"strength", 2.5}}));
+    EXPECT_EQ(view["antiAliasing"], "fxaa");
+}
+
+TEST_F(SessionFileTest, ViewSettingsOfAnOlderFileLoadAndTheMissingOnesTakeTheirDefaults) {
+    writtenWith([](nlohmann::json& r) {
+        r["view"]["switches"] = {{"showBox", false}, {"depthCueing", true}, {"retired", true}};
+        r["view"]["ambientOcclusion"] = {{"resolution", 8}, {"strength", 0.5}};
+        r["view"]["antiAliasing"] = "none";
+    });
+    model::ViewSettings expected;
+    expected.showBox = false;
+    expected.depthCueing = true;
+    expected.occlusionResolution = 8;
+    expected.occlusionStrength = 0.5;
+    expected.antiAliasing = model::AntiAliasing::None;
+    EXPECT_EQ(readSessionFile(path_).view.settings, expected);
 }
 
 TEST_F(SessionFileTest, ANewerVersionIsRefusedAndSaysSo) {
