@@ -1,8 +1,10 @@
 // `coalesce render` as a script would run it: an image of the requested size showing the
 // frame's particles, colouring by a named quantity, velocity arrows, radii and ellipsoids from
 // the file, PNG / TIFF / OpenEXR read back with OpenImageIO, transparency, tiles beyond the
-// tile limit, image sequences with progress and Ctrl-C, and errors that name what is wrong.
+// tile limit, image sequences with progress and Ctrl-C, errors that name what is wrong, and
+// help for every view setting with an option.
 // Needs an X server with OpenGL 4.5 (ctest under xvfb-run).
+#include "model/ViewSettings.h"
 #include "tests/support/CoalesceProcess.h"
 #include "tests/support/ImageCoverage.h"
 
@@ -278,6 +280,25 @@ TEST_F(RenderCommand, AntiAliasingFxaaOrNoneWritesTheImage) {
             changed += a.pixel(x, y) != b.pixel(x, y);
     EXPECT_GT(changed, 100);
     EXPECT_LT(changed, 320 * 180 / 3);
+}
+
+TEST_F(RenderCommand, TheHelpDescribesEveryViewSettingWithAnOption) {
+    const tests::ProcessResult r = run({"--help"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QString help = QString::fromUtf8(r.out).simplified();
+    for (const model::ViewSettingDescriptor& d : model::viewSettingDescriptors())
+        if (*d.renderOption) {
+            EXPECT_TRUE(help.contains(QStringLiteral("[%1").arg(d.renderOption))) << d.key;
+            EXPECT_TRUE(help.contains(QString::fromUtf8(d.tip))) << d.key;
+        }
+}
+
+TEST_F(RenderCommand, AnOutOfRangeViewSettingIsAUsageErrorNamingItsRange) {
+    const tests::ProcessResult r = run({kDemo, "--frame", "0", "--size", "64x64", "--out",
+                                        cache.filePath("x.png"), "--ao-resolution", "300"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains("--ao-resolution expects a whole number from 4 to 256"))
+        << r.err.toStdString();
 }
 
 TEST_F(RenderCommand, ABadAntiAliasingIsAUsageError) {
