@@ -32,7 +32,8 @@ const ClusterCriterion& CriterionRegistry::get(std::string_view kind) const {
     for (const auto& criterion : criteria_)
         known += (known.empty() ? "" : ", ") + std::string(criterion->kind());
     throw model::Error("unknown criterion '" + std::string(kind) + "'; known criteria: " + known,
-                       model::ErrorContext::inFile({}, "criterion", std::string(kind)));
+                       model::ErrorContext::inFile({}, "criterion", std::string(kind)),
+                       model::ErrorKind::UnknownKey);
 }
 
 } // namespace coalesce::algorithms

@@ -32,8 +32,8 @@ std::string describe(const std::string& message, const ErrorContext& c) {
 
 } // namespace
 
-Error::Error(const std::string& message, ErrorContext context)
+Error::Error(const std::string& message, ErrorContext context, ErrorKind kind)
     : std::runtime_error(describe(message, context)), message_(message),
-      context_(std::move(context)) {}
+      context_(std::move(context)), kind_(kind) {}
 
 } // namespace coalesce::model

@@ -72,7 +72,8 @@ void CacheFormat::index(const RandomAccessFile& file, const std::string& display
                               std::to_string(version) + "); this build reads version " +
                               std::to_string(kVersion)
                         : "has an unknown format version " + std::to_string(version),
-                    ErrorContext::atByte(displayName, 12, "version", std::to_string(version)));
+                    ErrorContext::atByte(displayName, 12, "version", std::to_string(version)),
+                    version > kVersion ? ErrorKind::NewerVersion : ErrorKind::Malformed);
     const auto frameCount = cursor.read<std::uint64_t>("frame count");
     const auto recordedSize = cursor.read<std::uint64_t>("file size");
 

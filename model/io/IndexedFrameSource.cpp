@@ -29,7 +29,7 @@ std::shared_ptr<const ParticleFrame> IndexedFrameSource::readFrame(std::size_t i
         // A read error names the file read (for .gz, the inflated copy): name the user's.
         ErrorContext context = error.context();
         context.file = displayName_;
-        throw Error(error.message(), context);
+        throw Error(error.message(), context, error.kind());
     }
     frame->validate(displayName_);
     return frame;

@@ -46,7 +46,7 @@ auto namingUserFile(const std::string& readPath, const std::string& displayName,
             throw;
         ErrorContext context = error.context();
         context.file = displayName;
-        throw Error(error.message(), context);
+        throw Error(error.message(), context, error.kind());
     }
 }
 
