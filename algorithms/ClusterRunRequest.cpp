@@ -1,38 +1,17 @@
 #include "algorithms/ClusterRunRequest.h"
 
 #include "algorithms/CriterionRegistry.h"
+#include "model/RunSpec.h"
 #include "model/data/Error.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace coalesce::algorithms {
 
 namespace {
 
 constexpr std::size_t kMaxNameLength = 64;
-
-// Takes the item "key=value" out of the comma-separated `text` (into `value`, `found`)
-// and returns the other items.
-std::string extract(std::string_view text, std::string_view key, std::string& value, bool& found) {
-    std::string rest;
-    found = false;
-    for (const model::ParameterItem& item : model::splitParameterItems(text)) {
-        if (item.hasValue && item.key == key) {
-            if (found)
-                throw model::Error("parameter '" + std::string(key) + "' is given twice",
-                                   model::ErrorContext::inFile({}, std::string(key)));
-            found = true;
-            value = std::string(item.value);
-            while (!value.empty() && value.back() == ' ')
-                value.pop_back();
-            continue;
-        }
-        if (!rest.empty())
-            rest += ',';
-        rest += item.item;
-    }
-    return rest;
-}
 
 } // namespace
 
@@ -54,34 +33,23 @@ void ClusterRunRequest::checkName(std::string_view name) {
         throw model::Error("run name '" + std::string(name) +
                                "' must be 1 to 64 letters, digits, '_', '-' or '.' and not start "
                                "with '.'; it names the run's output folder",
-                           model::ErrorContext::inFile({}, "name", std::string(name)));
+                           model::ErrorContext::inFile({}, "name", std::string(name)),
+                           model::ErrorKind::Malformed);
 }
 
-ClusterRunRequest ClusterRunRequest::parse(std::string_view spec) {
-    const std::size_t colon = spec.find(':');
-    const std::string kind(spec.substr(0, colon));
+ClusterRunRequest ClusterRunRequest::parse(std::string_view text) {
+    model::RunSpec spec = model::RunSpec::parse(text);
     ClusterRunRequest request;
-    request.criterion = &CriterionRegistry::instance().get(kind);
-    const std::string_view text =
-        colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1);
-
-    bool named = false, grouped = false;
-    std::string name, molecules;
-    std::string rest = extract(text, "name", name, named);
-    rest = extract(rest, "molecules", molecules, grouped);
-    request.name = named ? name : kind;
+    request.criterion = &CriterionRegistry::instance().get(spec.kind());
+    request.name = spec.take("name").value_or(spec.kind());
     checkName(request.name);
-    if (grouped)
-        request.molecules = model::parseParameters(runParameters(), "molecules=" + molecules, kind)
-                                .flag("molecules");
-    try {
-        request.values = request.criterion->parse(rest);
-    } catch (const model::Error& error) {
-        // The criterion lists its own keys; the run-level ones are valid too.
-        if (error.message().find("valid keys:") == std::string::npos)
-            throw;
-        throw model::Error(error.message() + ", name, molecules", error.context());
-    }
+    if (const std::optional<std::string> molecules = spec.take("molecules"))
+        request.molecules =
+            model::parseParameters(runParameters(), "molecules=" + *molecules, spec.kind())
+                .flag("molecules");
+    // The run-level keys are valid too: an unknown key's message lists them.
+    request.values = model::parseParameters(request.criterion->parameters(), spec.itemText(),
+                                            spec.kind(), {"name", "molecules"});
     return request;
 }
 

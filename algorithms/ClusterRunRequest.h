@@ -1,6 +1,6 @@
 #pragma once
-// One criterion run as a user asks for it, in the one syntax the CLI, the criteria editor and
-// sessions share: "kind:key=value,...", e.g. "geometric:cutoff=1.5,neighbours=4,name=tw".
+// One criterion run as a user asks for it, read from a model::RunSpec, the one syntax the CLI,
+// the criteria editor and sessions share, e.g. "geometric:cutoff=1.5,neighbours=4,name=tw".
 // Besides the criterion's own parameters every run takes `name=` (default: the kind; the
 // run's output folder, so letters, digits, '_', '-', '.') and `molecules=` (group atoms by
 // their mol ID and cluster the molecules' centres). Plain value; thread-safe to share.
@@ -20,7 +20,8 @@ struct ClusterRunRequest {
     std::string name;
     bool molecules = false;
 
-    // Throws model::Error listing the known kinds or the valid keys and ranges.
+    // Throws model::Error listing the known kinds or the valid keys and ranges (its kind says
+    // which: UnknownKey, OutOfRange, Malformed, Duplicate).
     static ClusterRunRequest parse(std::string_view spec);
     // The keys every run takes besides its criterion's (shown by `coalesce help criteria`
     // and the editor); `name` is free text and documented there.

@@ -28,9 +28,9 @@ std::string formatNumber(double v) {
 }
 
 [[noreturn]] void fail(const std::string& owner, const ParameterDescriptor& d,
-                       std::string_view value, const std::string& why) {
+                       std::string_view value, const std::string& why, ErrorKind kind) {
     throw Error(owner + ": parameter '" + d.key + "' " + why,
-                ErrorContext::inFile({}, d.key, std::string(value)));
+                ErrorContext::inFile({}, d.key, std::string(value)), kind);
 }
 
 double parseReal(const std::string& owner, const ParameterDescriptor& d, std::string_view text) {
@@ -38,11 +38,13 @@ double parseReal(const std::string& owner, const ParameterDescriptor& d, std::st
     double v = 0.0;
     const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v))
-        fail(owner, d, text, "expects a number, got '" + std::string(text) + "'");
+        fail(owner, d, text, "expects a number, got '" + std::string(text) + "'",
+             ErrorKind::Malformed);
     const bool belowMinimum = d.minimumInclusive ? v < d.minimum : v <= d.minimum;
     if (belowMinimum || v > d.maximum)
         fail(owner, d, text,
-             "value " + std::string(t) + " is outside its range " + describeRange(d));
+             "value " + std::string(t) + " is outside its range " + describeRange(d),
+             ErrorKind::OutOfRange);
     return v;
 }
 
@@ -56,10 +58,12 @@ ParameterValue parseValue(const std::string& owner, const ParameterDescriptor& d
         std::int64_t v = 0;
         const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
         if (t.empty() || ec != std::errc() || end != t.data() + t.size())
-            fail(owner, d, text, "expects an integer, got '" + std::string(text) + "'");
+            fail(owner, d, text, "expects an integer, got '" + std::string(text) + "'",
+                 ErrorKind::Malformed);
         if (double(v) < d.minimum || double(v) > d.maximum)
             fail(owner, d, text,
-                 "value " + std::string(t) + " is outside its range " + describeRange(d));
+                 "value " + std::string(t) + " is outside its range " + describeRange(d),
+                 ErrorKind::OutOfRange);
         return v;
     }
     case ParameterType::Bool: {
@@ -68,7 +72,8 @@ ParameterValue parseValue(const std::string& owner, const ParameterDescriptor& d
             return true;
         if (t == "false" || t == "no" || t == "0" || t == "off")
             return false;
-        fail(owner, d, text, "expects true or false, got '" + std::string(text) + "'");
+        fail(owner, d, text, "expects true or false, got '" + std::string(text) + "'",
+             ErrorKind::Malformed);
     }
     case ParameterType::PerTypeDoubles: {
         std::vector<double> values;
@@ -85,13 +90,16 @@ ParameterValue parseValue(const std::string& owner, const ParameterDescriptor& d
         return values;
     }
     }
-    fail(owner, d, text, "has an unknown type");
+    fail(owner, d, text, "has an unknown type", ErrorKind::General);
 }
 
-std::string validKeys(const std::vector<ParameterDescriptor>& declarations) {
+std::string validKeys(const std::vector<ParameterDescriptor>& declarations,
+                      const std::vector<std::string>& otherKeys) {
     std::string keys;
     for (const auto& d : declarations)
         keys += (keys.empty() ? "" : ", ") + d.key;
+    for (const std::string& key : otherKeys)
+        keys += (keys.empty() ? "" : ", ") + key;
     return keys;
 }
 
@@ -112,7 +120,7 @@ const ParameterValue& ParameterValues::at(std::string_view key) const {
     const auto it = values_.find(key);
     if (it == values_.end())
         throw Error("no parameter '" + std::string(key) + "' was declared",
-                    ErrorContext::inFile({}, std::string(key)));
+                    ErrorContext::inFile({}, std::string(key)), ErrorKind::UnknownKey);
     return it->second;
 }
 
@@ -163,7 +171,8 @@ std::vector<ParameterItem> splitParameterItems(std::string_view text) {
 }
 
 ParameterValues parseParameters(const std::vector<ParameterDescriptor>& declarations,
-                                std::string_view text, const std::string& owner) {
+                                std::string_view text, const std::string& owner,
+                                const std::vector<std::string>& otherKeys) {
     std::map<std::string, ParameterValue, std::less<>> values;
     for (const auto& d : declarations)
         values[d.key] = parseValue(owner, d, d.defaultValue);
@@ -173,19 +182,19 @@ ParameterValues parseParameters(const std::vector<ParameterDescriptor>& declarat
         const std::string item(p.item);
         if (!p.hasValue)
             throw Error(owner + ": expected key=value, got '" + item +
-                            "'; valid keys: " + validKeys(declarations),
-                        ErrorContext::inFile({}, {}, item));
+                            "'; valid keys: " + validKeys(declarations, otherKeys),
+                        ErrorContext::inFile({}, {}, item), ErrorKind::Malformed);
         const ParameterDescriptor* declaration = nullptr;
         for (const auto& d : declarations)
             if (d.key == p.key)
                 declaration = &d;
         if (!declaration)
             throw Error(owner + ": unknown parameter '" + std::string(p.key) +
-                            "'; valid keys: " + validKeys(declarations),
-                        ErrorContext::inFile({}, std::string(p.key), item));
+                            "'; valid keys: " + validKeys(declarations, otherKeys),
+                        ErrorContext::inFile({}, std::string(p.key), item), ErrorKind::UnknownKey);
         if (given[std::string(p.key)])
             throw Error(owner + ": parameter '" + std::string(p.key) + "' is given twice",
-                        ErrorContext::inFile({}, std::string(p.key), item));
+                        ErrorContext::inFile({}, std::string(p.key), item), ErrorKind::Duplicate);
         given[std::string(p.key)] = true;
         values[declaration->key] = parseValue(owner, *declaration, p.value);
     }

@@ -66,9 +66,12 @@ std::vector<ParameterItem> splitParameterItems(std::string_view text);
 
 // Parses `text` ("key=value,key=value", empty = all defaults) against `declarations`;
 // `owner` names the algorithm in error messages. Unknown keys, malformed or out-of-range
-// values throw Error listing the valid keys or the range.
+// values throw Error (of kind UnknownKey, Malformed, OutOfRange or Duplicate) listing the
+// valid keys or the range. `otherKeys` are keys the caller takes out of the text itself
+// before: listed as valid too, so a message names everything the user may write.
 ParameterValues parseParameters(const std::vector<ParameterDescriptor>& declarations,
-                                std::string_view text, const std::string& owner);
+                                std::string_view text, const std::string& owner,
+                                const std::vector<std::string>& otherKeys = {});
 
 // The value of `declaration` in `values` as the parser reads it back exactly (shortest
 // round-trip numbers, lists joined by '/', "true"/"false").

@@ -1,5 +1,7 @@
 #include "views/ClusterRunPanel.h"
 
+#include "model/RunSpec.h"
+#include "model/data/Error.h"
 #include "views/ParameterEditor.h"
 
 #include <QAction>
@@ -15,6 +17,7 @@
 #include <QSignalBlocker>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <optional>
 
 namespace coalesce::views {
 namespace {
@@ -23,19 +26,6 @@ constexpr int kRunIdRole = Qt::UserRole;
 
 QString toQt(const std::string& text) {
     return QString::fromStdString(text);
-}
-
-// Splits "key=value,key=value" into its items, dropping empty ones.
-QStringList items(const QString& text) {
-    QStringList out;
-    for (const QString& item : text.split(','))
-        if (!item.trimmed().isEmpty())
-            out << item.trimmed();
-    return out;
-}
-
-QString keyOf(const QString& item) {
-    return item.section('=', 0, 0).trimmed();
 }
 
 } // namespace
@@ -236,31 +226,34 @@ QString ClusterRunPanel::name() const {
 QString ClusterRunPanel::spec() const {
     if (shownCriterion_ < 0)
         return {};
-    QStringList parts = items(parameters_->text()) + items(runParameters_->text());
-    parts << QStringLiteral("name=") + name();
-    return criteria_[shownCriterion_].kind + ':' + parts.join(',');
+    // The editors write each of their own keys once, and no criterion declares a run-level
+    // key: the items cannot clash.
+    model::RunSpec spec(criteria_[shownCriterion_].kind.toStdString(),
+                        parameters_->text().toStdString());
+    spec.append(runParameters_->text().toStdString());
+    spec.set("name", name().toStdString());
+    return toQt(spec.text());
 }
 
-QString ClusterRunPanel::loadSpec(const QString& spec) {
-    const QString kind = spec.section(':', 0, 0).trimmed();
-    const int index = criterion_->findData(kind);
-    if (index < 0)
-        return tr("no criterion '%1' is offered here").arg(kind);
-    QStringList own, run;
-    QString name;
-    for (const QString& item : items(spec.section(':', 1))) {
-        const QString key = keyOf(item);
-        if (key == QStringLiteral("name"))
-            name = item.section('=', 1).trimmed();
-        else if (runParameters_->field(key) != nullptr)
-            run << item;
-        else
-            own << item;
+QString ClusterRunPanel::loadSpec(const QString& text) {
+    std::optional<model::RunSpec> spec;
+    try {
+        spec = model::RunSpec::parse(text.toStdString());
+    } catch (const model::Error& error) {
+        return toQt(error.message());
     }
+    const int index = criterion_->findData(toQt(spec->kind()));
+    if (index < 0)
+        return tr("no criterion '%1' is offered here").arg(toQt(spec->kind()));
+    const QString name = toQt(spec->take("name").value_or(std::string()));
+    model::RunSpec run(spec->kind());
+    for (const model::ParameterDescriptor& d : runParameters_->declarations())
+        if (std::optional<std::string> value = spec->take(d.key))
+            run.set(d.key, std::move(*value));
     criterion_->setCurrentIndex(index);
-    if (QString error = parameters_->setText(own.join(',')); !error.isEmpty())
+    if (QString error = parameters_->setText(toQt(spec->itemText())); !error.isEmpty())
         return error;
-    if (QString error = runParameters_->setText(run.join(',')); !error.isEmpty())
+    if (QString error = runParameters_->setText(toQt(run.itemText())); !error.isEmpty())
         return error;
     name_->setText(name.isEmpty() ? QString() : uniqueName(name));
     return {};

@@ -2,7 +2,8 @@
 // The criteria panel: pick a criterion, edit its generated parameter form, name the run,
 // queue runs and ask for them to be computed; lists the current data set's finished runs
 // (choose the active one, remove one, load one back for an edited copy). Emits requests as
-// spec text, the syntax the CLI takes; never runs anything itself. GUI thread only.
+// spec text (a model::RunSpec, the syntax the CLI takes); never runs anything itself. GUI
+// thread only.
 
 #include "model/Parameters.h"
 #include "model/Workbench.h"

@@ -1,5 +1,6 @@
 #include "model/data/ClusterRun.h"
 
+#include "model/RunSpec.h"
 #include "model/data/Error.h"
 
 #include <algorithm>
@@ -7,16 +8,11 @@
 namespace coalesce::model {
 
 std::string ClusterRunInfo::spec() const {
-    std::string out = kind + ":" + parameters;
-    const auto add = [&out](const std::string& item) {
-        if (out.back() != ':')
-            out += ',';
-        out += item;
-    };
+    RunSpec spec(kind, parameters);
     if (molecules)
-        add("molecules=true");
-    add("name=" + name);
-    return out;
+        spec.set("molecules", "true");
+    spec.set("name", name);
+    return spec.text();
 }
 
 ClusterRun::ClusterRun(ClusterRunInfo info, std::vector<std::int64_t> timesteps,

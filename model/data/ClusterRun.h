@@ -26,7 +26,9 @@ struct ClusterRunInfo {
     bool molecules = false;           // atoms grouped by mol ID before clustering
     std::string observableParameters; // canonical text of the observables' parameters
     std::string trajectoryPath;
-    // The spec the CLI and the session accept to repeat the run: "kind:parameters,name=...".
+    // The spec the CLI and the session accept to repeat the run: "kind:parameters,name=..."
+    // (a RunSpec). Throws Error when the kind is empty or the parameters repeat a key, which
+    // no analysis makes and the results file reader refuses.
     std::string spec() const;
 };
 

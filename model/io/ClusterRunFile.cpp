@@ -482,6 +482,13 @@ Header parseHeader(std::string_view text, const std::string& path) {
                    h.text(run, "parameters"),    h.text(run, "title"),
                    h.flag(run, "molecules"),     h.text(run, "observableParameters"),
                    h.text(run, "trajectoryPath")};
+    // The spec repeats the run: it must be one the analysis can read back.
+    try {
+        (void)header.info.spec();
+    } catch (const Error& e) {
+        throw Error("the JSON header's run is not a valid run spec: " + e.message(),
+                    ErrorContext::atByte(path, kFixedHeaderBytes, "header: run"), e.kind());
+    }
     const json& trajectory = h.object(root, "trajectory");
     header.stamp = {h.text(trajectory, "path"), h.text(trajectory, "absolutePath"),
                     h.count(trajectory, "bytes"), h.integer(trajectory, "modificationTimeNs"),
@@ -808,7 +815,8 @@ ClusterRunFileContents readClusterRunFile(const std::string& path) {
     if (version > kClusterRunFileVersion)
         throw Error("written by a newer Coalesce (format " + std::to_string(version) +
                         ", this build reads up to " + std::to_string(kClusterRunFileVersion) + ")",
-                    ErrorContext::atByte(path, 8, "version", std::to_string(version)));
+                    ErrorContext::atByte(path, 8, "version", std::to_string(version)),
+                    ErrorKind::NewerVersion);
     if (version != kClusterRunFileVersion)
         throw Error("was written by an earlier Coalesce (format " + std::to_string(version) +
                         ", this build reads " + std::to_string(kClusterRunFileVersion) +

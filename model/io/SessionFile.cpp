@@ -1,5 +1,6 @@
 #include "model/io/SessionFile.h"
 
+#include "model/RunSpec.h"
 #include "model/data/Error.h"
 #include "model/io/AtomicFileWriter.h"
 
@@ -177,7 +178,7 @@ public:
     }
     [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
         throw Error("is not a valid session: " + field + " " + problem,
-                    ErrorContext::inFile(file_, field));
+                    ErrorContext::inFile(file_, field), ErrorKind::Malformed);
     }
 
 private:
@@ -261,6 +262,13 @@ SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
                           resolvedPath(run.string("results"), folder)});
         if (d.runs.back().spec.empty())
             run.fail(run.field("spec"), "is empty");
+        // Only the grammar: whether the kind and keys exist is the analysis's to say, when
+        // the run is computed again.
+        try {
+            (void)RunSpec::parse(d.runs.back().spec);
+        } catch (const Error& e) {
+            run.fail(run.field("spec"), "is not a run spec: " + e.message());
+        }
     }
     d.activeRun = r.string("activeRun");
     if (r.has("types"))
@@ -383,7 +391,8 @@ SessionDocument readSessionFile(const std::string& path) {
         throw Error("was written by a newer Coalesce (session version " + std::to_string(version) +
                         "; this one reads up to " + std::to_string(kSessionFileVersion) +
                         "): update Coalesce to open it",
-                    ErrorContext::inFile(path, "version", std::to_string(version)));
+                    ErrorContext::inFile(path, "version", std::to_string(version)),
+                    ErrorKind::NewerVersion);
     if (version < 1)
         r.fail("version", "is " + std::to_string(version) + ", not a session version");
 
