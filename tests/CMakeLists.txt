@@ -27,6 +27,7 @@ endfunction()
 coalesce_add_unit_test(WorkbenchTest model/WorkbenchTest.cpp)
 coalesce_add_unit_test(TypeDefaultsTest model/TypeDefaultsTest.cpp)
 coalesce_add_unit_test(ParametersTest model/ParametersTest.cpp)
+coalesce_add_unit_test(RunSpecTest model/RunSpecTest.cpp)
 # model/data
 coalesce_add_unit_test(BoxTest model/data/BoxTest.cpp)
 coalesce_add_unit_test(ParticleTypesTest model/data/ParticleTypesTest.cpp)

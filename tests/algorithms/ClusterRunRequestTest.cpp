@@ -20,6 +20,16 @@ std::string errorOf(std::string_view spec) {
     return {};
 }
 
+// The kind of error parsing `spec` throws; General when it throws none.
+model::ErrorKind kindOf(std::string_view spec) {
+    try {
+        ClusterRunRequest::parse(spec);
+    } catch (const model::Error& error) {
+        return error.kind();
+    }
+    return model::ErrorKind::General;
+}
+
 } // namespace
 
 TEST(ClusterRunRequestTest, SpecGivesCriterionParametersNameAndMoleculeFlag) {
@@ -56,6 +66,31 @@ TEST(ClusterRunRequestTest, TitleShowsTheKindAndItsSymbolicParameters) {
               "geometric d=1.5 n≥4");
     EXPECT_EQ(ClusterRunRequest::parse("distance:cutoff=1.2,molecules=true").title(),
               "distance d=1.2 (molecules)");
+}
+
+TEST(ClusterRunRequestTest, ErrorKindsSayWhatIsWrongWithTheSpec) {
+    EXPECT_EQ(kindOf("voronoi:cutoff=1"), model::ErrorKind::UnknownKey);
+    EXPECT_EQ(kindOf("geometric:cut=1.5"), model::ErrorKind::UnknownKey);
+    EXPECT_EQ(kindOf("geometric:cutoff=-1"), model::ErrorKind::OutOfRange);
+    EXPECT_EQ(kindOf("distance:molecules=maybe"), model::ErrorKind::Malformed);
+    EXPECT_EQ(kindOf("distance:name=a,name=b"), model::ErrorKind::Duplicate);
+    EXPECT_EQ(kindOf("distance:cutoff=1,cutoff=2"), model::ErrorKind::Duplicate);
+    EXPECT_EQ(kindOf(":cutoff=1"), model::ErrorKind::Malformed);
+    EXPECT_EQ(kindOf("distance:name=a/b"), model::ErrorKind::Malformed);
+}
+
+TEST(ClusterRunRequestTest, AnItemWithoutValueListsEveryValidKey) {
+    const std::string bare = errorOf("geometric:cutoff,name=tw");
+    EXPECT_NE(bare.find("expected key=value, got 'cutoff'"), std::string::npos) << bare;
+    EXPECT_NE(bare.find("name, molecules"), std::string::npos) << bare;
+}
+
+TEST(ClusterRunRequestTest, SpacesAndEmptyItemsDoNotChangeTheRun) {
+    const auto spaced = ClusterRunRequest::parse(" geometric : cutoff = 1.4 ,, name = tw ,");
+    EXPECT_EQ(spaced.criterion->kind(), "geometric");
+    EXPECT_EQ(spaced.name, "tw");
+    EXPECT_EQ(spaced.parameterText(),
+              ClusterRunRequest::parse("geometric:cutoff=1.4,name=tw").parameterText());
 }
 
 TEST(ClusterRunRequestTest, ErrorsListTheValidKindsKeysAndRanges) {

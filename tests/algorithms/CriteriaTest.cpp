@@ -137,6 +137,7 @@ TEST(CriteriaTest, RegistryKnowsTheThreeCriteriaAndListsThemForAnUnknownKind) {
         CriterionRegistry::instance().get("voronoi");
         FAIL() << "no error";
     } catch (const model::Error& e) {
+        EXPECT_EQ(e.kind(), model::ErrorKind::UnknownKey);
         EXPECT_NE(e.message().find("distance, geometric, hill"), std::string::npos);
     }
 }

@@ -27,6 +27,16 @@ std::string errorOf(std::string_view text) {
     return {};
 }
 
+// The kind of error parsing `text` throws; General when it throws none.
+ErrorKind kindOf(std::string_view text) {
+    try {
+        parseParameters(kDeclarations, text, "geometric");
+    } catch (const Error& e) {
+        return e.kind();
+    }
+    return ErrorKind::General;
+}
+
 } // namespace
 
 TEST(ParametersTest, EmptyTextGivesTheDeclaredDefaults) {
@@ -47,24 +57,38 @@ TEST(ParametersTest, GivenValuesOverrideDefaultsIncludingPerTypeLists) {
 }
 
 TEST(ParametersTest, UnknownKeyErrorListsTheValidKeys) {
+    EXPECT_EQ(kindOf("cutof=1.5"), ErrorKind::UnknownKey);
     const std::string message = errorOf("cutof=1.5");
     EXPECT_NE(message.find("unknown parameter 'cutof'"), std::string::npos) << message;
     EXPECT_NE(message.find("cutoff, neighbours, shift, epsilon"), std::string::npos) << message;
 }
 
+TEST(ParametersTest, KeysTheCallerTakesOutAreListedAsValidToo) {
+    try {
+        parseParameters(kDeclarations, "cutof=1.5", "geometric", {"name", "molecules"});
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::UnknownKey);
+        EXPECT_NE(
+            e.message().find("valid keys: cutoff, neighbours, shift, epsilon, name, molecules"),
+            std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(ParametersTest, OutOfRangeErrorStatesTheRange) {
+    for (const char* text : {"cutoff=0", "neighbours=101", "epsilon=1/-2"})
+        EXPECT_EQ(kindOf(text), ErrorKind::OutOfRange) << text;
     EXPECT_NE(errorOf("cutoff=0").find("(0, inf)"), std::string::npos);
     EXPECT_NE(errorOf("neighbours=101").find("[1, 100]"), std::string::npos);
     EXPECT_NE(errorOf("epsilon=1/-2").find("outside its range"), std::string::npos);
 }
 
 TEST(ParametersTest, MalformedValuesAndRepeatedKeysAreErrors) {
-    EXPECT_NE(errorOf("cutoff=1.5x"), "");
-    EXPECT_NE(errorOf("neighbours=4.5"), "");
-    EXPECT_NE(errorOf("shift=maybe"), "");
-    EXPECT_NE(errorOf("cutoff"), "");
-    EXPECT_NE(errorOf("cutoff=1,cutoff=2"), "");
-    EXPECT_NE(errorOf("epsilon=1//2"), "");
+    for (const char* text :
+         {"cutoff=1.5x", "neighbours=4.5", "shift=maybe", "cutoff", "epsilon=1//2"})
+        EXPECT_EQ(kindOf(text), ErrorKind::Malformed) << text;
+    EXPECT_EQ(kindOf("cutoff=1,cutoff=2"), ErrorKind::Duplicate);
     EXPECT_EQ(errorOf("cutoff=2"), "");
 }
 

@@ -191,6 +191,7 @@ TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
 TEST_F(SessionFileTest, ANewerVersionIsRefusedAndSaysSo) {
     const auto error = refusalOf(writtenWith([](nlohmann::json& r) { r["version"] = 2; }));
     ASSERT_TRUE(error);
+    EXPECT_EQ(error->kind(), model::ErrorKind::NewerVersion);
     EXPECT_NE(std::string(error->what()).find("newer Coalesce"), std::string::npos)
         << error->what();
     EXPECT_EQ(error->context().file, path_);
@@ -216,6 +217,10 @@ TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
         {[](nlohmann::json& r) { r["dataSets"][0]["frame"] = 101; }, "dataSets[0].frame"},
         {[](nlohmann::json& r) { r["dataSets"][0]["runs"][1]["spec"] = ""; },
          "dataSets[0].runs[1].spec"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["runs"][1]["spec"] = ":cutoff=1.5"; },
+         "dataSets[0].runs[1].spec"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["runs"][0]["spec"] = "distance:name=a,name=b"; },
+         "dataSets[0].runs[0].spec"},
         {[](nlohmann::json& r) { r["dataSets"][0]["bytes"] = "many"; }, "dataSets[0].bytes"},
         {[](nlohmann::json& r) { r["currentDataSet"] = 2; }, "currentDataSet"},
         {[](nlohmann::json& r) { r["selection"]["dataSet"] = 5; }, "selection.dataSet"},
@@ -252,6 +257,7 @@ TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
         ASSERT_TRUE(error) << field;
         EXPECT_EQ(error->context().field, field) << error->what();
         EXPECT_EQ(error->context().file, path_);
+        EXPECT_EQ(error->kind(), model::ErrorKind::Malformed) << error->what();
     }
 }
 
