@@ -1,9 +1,10 @@
 // Drives the criteria panel in the real main window headless (xvfb-run): opens the demo
 // trajectory, types parameters into the generated form, runs the geometric criterion as a
 // background job and finds the run in the Workbench and the run list; a bad value disables
-// Run with a message; an edited copy comes back into the editors; a queue of runs can be
-// cancelled with the GUI still answering; a failing run reaches the log and the error
-// dialog; closing the data set during a job drops it.
+// Run with a message; an edited copy comes back into the editors, and a loaded spec edited in
+// the form gives the edited spec; a queue of runs can be cancelled with the GUI still
+// answering; a failing run reaches the log and the error dialog; closing the data set during
+// a job drops it.
 // Set COALESCE_SCREENSHOT_DIR to keep an image of the panel (cluster-run-panel-*.png).
 
 #include "views/ClusterRunPanel.h"
@@ -203,6 +204,38 @@ private Q_SLOTS:
         QCOMPARE(field("cutoff")->text(), QStringLiteral("1.5"));
         QCOMPARE(child<QLineEdit>("runNameEdit")->text(), QStringLiteral("geometric-2"));
         QVERIFY(runButton()->isEnabled());
+    }
+
+    void aLoadedSpecEditedInTheFormGivesTheEditedSpecBack() {
+        chooseCriterion("distance");
+        QCOMPARE(panel()->loadSpec(" geometric : cutoff = 1.3 ,, neighbours=5,molecules=true,"
+                                   "name=tw "),
+                 QString());
+        QCOMPARE(child<QComboBox>("criterionCombo")->currentData().toString(),
+                 QStringLiteral("geometric"));
+        QCOMPARE(panel()->spec(),
+                 QStringLiteral("geometric:cutoff=1.3,neighbours=5,min_size=2,molecules=true,"
+                                "name=tw"));
+        typeInto(field("cutoff"), "1.4");
+        const QString edited = panel()->spec();
+        QCOMPARE(edited, QStringLiteral("geometric:cutoff=1.4,neighbours=5,min_size=2,"
+                                        "molecules=true,name=tw"));
+        chooseCriterion("distance");
+        QCOMPARE(panel()->loadSpec(edited), QString());
+        QCOMPARE(panel()->spec(), edited);
+        QCOMPARE(child<QLineEdit>("specPreview")->text(), edited);
+        QTest::mouseClick(child<QPushButton>("defaultsButton"), Qt::LeftButton);
+    }
+
+    void aMalformedSpecIsNotLoadedAndSaysWhy() {
+        const QString before = panel()->spec();
+        QVERIFY(panel()->loadSpec(":cutoff=1").contains("names no criterion kind"));
+        QVERIFY(panel()->loadSpec("geometric:cutoff=1,cutoff=2").contains("given twice"));
+        QVERIFY(panel()->loadSpec("voronoi:cutoff=1").contains("no criterion 'voronoi'"));
+        QCOMPARE(panel()->spec(), before);
+        const QString unknown = panel()->loadSpec("geometric:cut=1");
+        QVERIFY2(unknown.contains("unknown parameter 'cut'"), qPrintable(unknown));
+        QTest::mouseClick(child<QPushButton>("defaultsButton"), Qt::LeftButton);
     }
 
     void cancellingAQueueOfRunsLeavesNoRunAndTheGuiAnswers() {
