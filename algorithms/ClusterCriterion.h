@@ -73,15 +73,14 @@ public:
 
     // Declared by every criterion: components smaller than this are monomers, not clusters.
     static model::ParameterDescriptor minSizeParameter() {
-        return {"min_size",
-                "Minimum cluster size",
-                model::ParameterType::Int,
-                "2",
-                1,
-                std::numeric_limits<double>::infinity(),
-                true,
-                "molecules",
-                "Connected groups with fewer molecules count as vapour (label 0)."};
+        return {.key = "min_size",
+                .label = "Minimum cluster size",
+                .type = model::ParameterType::Int,
+                .defaultValue = "2",
+                .minimum = 1,
+                .maximum = std::numeric_limits<double>::infinity(),
+                .unit = "molecules",
+                .help = "Connected groups with fewer molecules count as vapour (label 0)."};
     }
 };
 

@@ -17,8 +17,11 @@ constexpr std::size_t kMaxNameLength = 64;
 
 const std::vector<model::ParameterDescriptor>& ClusterRunRequest::runParameters() {
     static const std::vector<model::ParameterDescriptor> declarations{
-        {"molecules", "Group atoms into molecules", model::ParameterType::Bool, "false", 0, 0, true,
-         "", "Cluster the centres of mass of the molecules given by the mol column."},
+        {.key = "molecules",
+         .label = "Group atoms into molecules",
+         .type = model::ParameterType::Bool,
+         .defaultValue = "false",
+         .help = "Cluster the centres of mass of the molecules given by the mol column."},
     };
     return declarations;
 }

@@ -7,9 +7,16 @@ namespace coalesce::algorithms {
 
 const std::vector<model::ParameterDescriptor>& DistanceCriterion::parameters() const {
     static const std::vector<model::ParameterDescriptor> declarations{
-        {"cutoff", "Link distance", model::ParameterType::Double, "1.5", 0.0,
-         std::numeric_limits<double>::infinity(), false, "length",
-         "Molecules closer than this (strictly) belong to the same cluster.", "d="},
+        {.key = "cutoff",
+         .label = "Link distance",
+         .type = model::ParameterType::Double,
+         .defaultValue = "1.5",
+         .minimum = 0.0,
+         .maximum = std::numeric_limits<double>::infinity(),
+         .minimumInclusive = false,
+         .unit = "length",
+         .help = "Molecules closer than this (strictly) belong to the same cluster.",
+         .symbol = "d="},
         minSizeParameter(),
     };
     return declarations;

@@ -11,12 +11,26 @@ namespace coalesce::algorithms {
 
 const std::vector<model::ParameterDescriptor>& GeometricCriterion::parameters() const {
     static const std::vector<model::ParameterDescriptor> declarations{
-        {"cutoff", "Neighbour distance", model::ParameterType::Double, "1.5", 0.0,
-         std::numeric_limits<double>::infinity(), false, "length",
-         "Molecules closer than this (strictly) are neighbours; liquid neighbours are linked.",
-         "d="},
-        {"neighbours", "Liquid neighbour count", model::ParameterType::Int, "4", 1, 1000, true,
-         "molecules", "A molecule with at least this many neighbours (any phase) is liquid.", "n≥"},
+        {.key = "cutoff",
+         .label = "Neighbour distance",
+         .type = model::ParameterType::Double,
+         .defaultValue = "1.5",
+         .minimum = 0.0,
+         .maximum = std::numeric_limits<double>::infinity(),
+         .minimumInclusive = false,
+         .unit = "length",
+         .help = "Molecules closer than this (strictly) are neighbours; liquid neighbours are "
+                 "linked.",
+         .symbol = "d="},
+        {.key = "neighbours",
+         .label = "Liquid neighbour count",
+         .type = model::ParameterType::Int,
+         .defaultValue = "4",
+         .minimum = 1,
+         .maximum = 1000,
+         .unit = "molecules",
+         .help = "A molecule with at least this many neighbours (any phase) is liquid.",
+         .symbol = "n≥"},
         minSizeParameter(),
     };
     return declarations;

@@ -19,16 +19,19 @@ enum class ParameterType {
     PerTypeDoubles, // one value per particle type in type order, written "1/0.7"
 };
 
+// Declared with designated initialisers ({.key = "cutoff", .label = ..., .type = ...}) so each
+// field is named where it is set; a field left out keeps the default below (every member has
+// one, so leaving fields out is no -Wmissing-field-initializers warning).
 struct ParameterDescriptor {
-    std::string key;
-    std::string label;
+    std::string key = {};
+    std::string label = {};
     ParameterType type = ParameterType::Double;
-    std::string defaultValue; // in the same text syntax the user writes; may be empty for lists
-    double minimum = 0.0;     // applies to each element of a list; unused for Bool
+    std::string defaultValue = {}; // in the syntax the user writes; may be empty for lists
+    double minimum = 0.0;          // applies to each element of a list; unused for Bool
     double maximum = 0.0;
     bool minimumInclusive = true;
-    std::string unit;
-    std::string help;
+    std::string unit = {};
+    std::string help = {};
     // Short prefix for run titles, e.g. "d=" for a cut-off ("geometric d=1.5 n≥4"); empty:
     // the parameter is left out of titles.
     std::string symbol = {};

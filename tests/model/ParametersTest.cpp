@@ -10,12 +10,28 @@ using namespace coalesce::model;
 namespace {
 
 const std::vector<ParameterDescriptor> kDeclarations{
-    {"cutoff", "Cut-off", ParameterType::Double, "1.5", 0.0,
-     std::numeric_limits<double>::infinity(), false, "length", ""},
-    {"neighbours", "Neighbours", ParameterType::Int, "4", 1, 100, true, "", ""},
-    {"shift", "Shift", ParameterType::Bool, "false", 0, 0, true, "", ""},
-    {"epsilon", "Epsilon", ParameterType::PerTypeDoubles, "1", 0.0,
-     std::numeric_limits<double>::infinity(), false, "", ""},
+    {.key = "cutoff",
+     .label = "Cut-off",
+     .type = ParameterType::Double,
+     .defaultValue = "1.5",
+     .minimum = 0.0,
+     .maximum = std::numeric_limits<double>::infinity(),
+     .minimumInclusive = false,
+     .unit = "length"},
+    {.key = "neighbours",
+     .label = "Neighbours",
+     .type = ParameterType::Int,
+     .defaultValue = "4",
+     .minimum = 1,
+     .maximum = 100},
+    {.key = "shift", .label = "Shift", .type = ParameterType::Bool, .defaultValue = "false"},
+    {.key = "epsilon",
+     .label = "Epsilon",
+     .type = ParameterType::PerTypeDoubles,
+     .defaultValue = "1",
+     .minimum = 0.0,
+     .maximum = std::numeric_limits<double>::infinity(),
+     .minimumInclusive = false},
 };
 
 std::string errorOf(std::string_view text) {

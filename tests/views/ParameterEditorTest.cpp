@@ -44,15 +44,44 @@ const auto* const kEnvironment = ::testing::AddGlobalTestEnvironment(new Applica
 
 std::vector<ParameterDescriptor> declarations() {
     return {
-        {"cutoff", "Neighbour distance", ParameterType::Double, "1.5", 0.0, kInfinity, false,
-         "length", "Closer molecules are neighbours."},
-        {"neighbours", "Neighbour count", ParameterType::Int, "4", 1, 1000, true, "molecules",
-         "At least this many neighbours."},
-        {"min_size", "Minimum size", ParameterType::Int, "2", 1, kInfinity, true, "",
-         "Smaller: vapour."},
-        {"shift", "Shift potential", ParameterType::Bool, "false", 0, 0, true, "", "Shifted."},
-        {"epsilon", "LJ epsilon per type", ParameterType::PerTypeDoubles, "1", 0.0, kInfinity,
-         false, "energy", "Well depth per type."},
+        {.key = "cutoff",
+         .label = "Neighbour distance",
+         .type = ParameterType::Double,
+         .defaultValue = "1.5",
+         .minimum = 0.0,
+         .maximum = kInfinity,
+         .minimumInclusive = false,
+         .unit = "length",
+         .help = "Closer molecules are neighbours."},
+        {.key = "neighbours",
+         .label = "Neighbour count",
+         .type = ParameterType::Int,
+         .defaultValue = "4",
+         .minimum = 1,
+         .maximum = 1000,
+         .unit = "molecules",
+         .help = "At least this many neighbours."},
+        {.key = "min_size",
+         .label = "Minimum size",
+         .type = ParameterType::Int,
+         .defaultValue = "2",
+         .minimum = 1,
+         .maximum = kInfinity,
+         .help = "Smaller: vapour."},
+        {.key = "shift",
+         .label = "Shift potential",
+         .type = ParameterType::Bool,
+         .defaultValue = "false",
+         .help = "Shifted."},
+        {.key = "epsilon",
+         .label = "LJ epsilon per type",
+         .type = ParameterType::PerTypeDoubles,
+         .defaultValue = "1",
+         .minimum = 0.0,
+         .maximum = kInfinity,
+         .minimumInclusive = false,
+         .unit = "energy",
+         .help = "Well depth per type."},
     };
 }
 
@@ -98,8 +127,15 @@ TEST_F(ParameterEditorTest, IntegerFieldsHoldTheDeclaredRange) {
     EXPECT_EQ(minSize->maximum(), INT_MAX); // "no upper bound" as far as the box can go
 
     ParameterEditor exclusive;
-    exclusive.setDeclarations(
-        {{"count", "Count", ParameterType::Int, "3", 2, 9, false, "", "Above two."}}, "test");
+    exclusive.setDeclarations({{.key = "count",
+                                .label = "Count",
+                                .type = ParameterType::Int,
+                                .defaultValue = "3",
+                                .minimum = 2,
+                                .maximum = 9,
+                                .minimumInclusive = false,
+                                .help = "Above two."}},
+                              "test");
     EXPECT_EQ(qobject_cast<QSpinBox*>(exclusive.field("count"))->minimum(), 3);
 }
 
@@ -237,8 +273,15 @@ TEST_F(ParameterEditorTest, ResetToDefaultsRestoresEveryDefault) {
 }
 
 TEST_F(ParameterEditorTest, NewDeclarationsReplaceTheFields) {
-    editor_.setDeclarations({{"rc", "Cut-off", ParameterType::Double, "2.5", 0.0, kInfinity, false,
-                              "length", "Potential cut-off."}},
+    editor_.setDeclarations({{.key = "rc",
+                              .label = "Cut-off",
+                              .type = ParameterType::Double,
+                              .defaultValue = "2.5",
+                              .minimum = 0.0,
+                              .maximum = kInfinity,
+                              .minimumInclusive = false,
+                              .unit = "length",
+                              .help = "Potential cut-off."}},
                             "hill");
     EXPECT_EQ(editor_.field("cutoff"), nullptr);
     EXPECT_EQ(editor_.findChildren<QSpinBox*>().size(), 0);
