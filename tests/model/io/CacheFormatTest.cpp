@@ -7,6 +7,7 @@
 #include <cstring>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <optional>
 
 using namespace coalesce::model;
 using namespace coalesce::model::io;
@@ -49,8 +50,8 @@ std::uint64_t firstFrameOffset(const std::string& bytes) {
     return offset;
 }
 
-// Indexes the bytes and reads every frame: the error, or "" when all went well.
-std::string problemsOf(const std::string& bytes) {
+// Indexes the bytes and reads every frame: the error, or nullopt when all went well.
+std::optional<Error> refusalOf(const std::string& bytes) {
     static MemoryFile file;
     file.write(bytes);
     try {
@@ -58,9 +59,15 @@ std::string problemsOf(const std::string& bytes) {
         for (std::size_t i = 0; i < indexed.source->frameCount(); ++i)
             indexed.source->readFrame(i);
     } catch (const Error& error) {
-        return error.what();
+        return error;
     }
-    return {};
+    return std::nullopt;
+}
+
+// The error's text, or "" when all went well.
+std::string problemsOf(const std::string& bytes) {
+    const std::optional<Error> error = refusalOf(bytes);
+    return error ? error->what() : std::string();
 }
 
 } // namespace
@@ -185,6 +192,8 @@ TEST(CacheFormat, NewerVersionAndForeignFilesAreRefused) {
     std::string bytes = validFile(dir);
     patch(bytes, 12, std::uint32_t(2));
     EXPECT_THAT(problemsOf(bytes), HasSubstr("written by a newer Coalesce"));
+    ASSERT_TRUE(refusalOf(bytes));
+    EXPECT_EQ(refusalOf(bytes)->kind(), ErrorKind::NewerVersion);
     EXPECT_THAT(problemsOf(""), HasSubstr("probe.coalesce: byte 0: is empty"));
     EXPECT_THAT(problemsOf("ITEM: TIMESTEP\n0\n"), HasSubstr("wrong magic number"));
 }

@@ -315,6 +315,7 @@ TEST_F(ClusterRunFileTest, NewerFormatVersionIsRefusedNamingBothVersions) {
     EXPECT_EQ(error->message(), "written by a newer Coalesce (format " + std::to_string(newer) +
                                     ", this build reads up to " +
                                     std::to_string(model::io::kClusterRunFileVersion) + ")");
+    EXPECT_EQ(error->kind(), model::ErrorKind::NewerVersion);
     EXPECT_EQ(error->context().byteOffset, 8);
 }
 
@@ -330,6 +331,7 @@ TEST_F(ClusterRunFileTest, OlderFormatVersionIsRefusedAskingForANewAnalysis) {
                                     std::to_string(older) + ", this build reads " +
                                     std::to_string(model::io::kClusterRunFileVersion) +
                                     "); compute the analysis again");
+    EXPECT_NE(error->kind(), model::ErrorKind::NewerVersion); // no update of Coalesce helps
     EXPECT_EQ(error->context().byteOffset, 8);
 }
 
