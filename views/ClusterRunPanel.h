@@ -55,7 +55,8 @@ public:
     // The run the editors describe, "kind:key=value,...,name=NAME".
     QString spec() const;
     // Loads "kind:key=value,...,name=NAME" into the editors, with a name not taken yet.
-    // Returns the reason when the kind is unknown or a value is rejected; empty on success.
+    // Returns the reason when the spec is malformed, the kind unknown or a value rejected;
+    // empty on success.
     QString loadSpec(const QString& spec);
     QStringList queue() const;
 
