@@ -85,7 +85,7 @@ model::ClusterRecord record(std::uint32_t cluster, std::uint32_t size, double se
 }
 
 // Three frames; the particle set changes at frame 2, so frames 0 and 1 share their IDs.
-model::ClusterRun smallRun() {
+model::ClusterRun smallRun(const std::string& parameters = "cutoff=1.5,neighbours=4") {
     model::ClusterLabelSeries labels;
     labels.append(std::vector<std::int64_t>{10, 20, 30, 40},
                   model::ClusterLabels::fromLabels({1, 1, 0, 2}, 2));
@@ -123,9 +123,8 @@ model::ClusterRun smallRun() {
         2,
         {{0, 0.0, {{1, 1}, {2, 1}}, 1, 2}, {100, 0.5, {{3, 1}}, 1, 3}, {200, 1.0, {{2, 1}}, 1, 2}},
         rate, critical);
-    model::ClusterRunInfo info{
-        "small",    "geometric", "cutoff=1.5,neighbours=4", "geometric d=1.5 n≥4", true,
-        "dt=0.005", "small.dump"};
+    model::ClusterRunInfo info{"small", "geometric", parameters,  "geometric d=1.5 n≥4",
+                               true,    "dt=0.005",  "small.dump"};
     return model::ClusterRun(std::move(info), {0, 100, 200}, std::move(labels),
                              std::move(properties), std::move(tracks), std::move(flows),
                              std::move(observables));
@@ -333,6 +332,16 @@ TEST_F(ClusterRunFileTest, OlderFormatVersionIsRefusedAskingForANewAnalysis) {
                                     "); compute the analysis again");
     EXPECT_NE(error->kind(), model::ErrorKind::NewerVersion); // no update of Coalesce helps
     EXPECT_EQ(error->context().byteOffset, 8);
+}
+
+TEST_F(ClusterRunFileTest, ARunWhoseSpecCannotBeReadBackIsRefused) {
+    const std::string path = pathOf("repeated.coalesce-run");
+    writeClusterRunFile(smallRun("cutoff=1.5,cutoff=2"), kSmallStamp, path);
+    const std::optional<model::Error> error = refusalOf(path);
+    ASSERT_TRUE(error);
+    EXPECT_EQ(error->kind(), model::ErrorKind::Duplicate);
+    EXPECT_EQ(error->context().field, "header: run");
+    EXPECT_NE(error->message().find("'cutoff' is given twice"), std::string::npos) << error->what();
 }
 
 TEST_F(ClusterRunFileTest, AnotherFileIsRefusedAsNotAResultsFile) {
