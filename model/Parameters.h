@@ -19,16 +19,19 @@ enum class ParameterType {
     PerTypeDoubles, // one value per particle type in type order, written "1/0.7"
 };
 
+// Declared with designated initialisers ({.key = "cutoff", .label = ..., .type = ...}) so each
+// field is named where it is set; a field left out keeps the default below (every member has
+// one, so leaving fields out is no -Wmissing-field-initializers warning).
 struct ParameterDescriptor {
-    std::string key;
-    std::string label;
+    std::string key = {};
+    std::string label = {};
     ParameterType type = ParameterType::Double;
-    std::string defaultValue; // in the same text syntax the user writes; may be empty for lists
-    double minimum = 0.0;     // applies to each element of a list; unused for Bool
+    std::string defaultValue = {}; // in the syntax the user writes; may be empty for lists
+    double minimum = 0.0;          // applies to each element of a list; unused for Bool
     double maximum = 0.0;
     bool minimumInclusive = true;
-    std::string unit;
-    std::string help;
+    std::string unit = {};
+    std::string help = {};
     // Short prefix for run titles, e.g. "d=" for a cut-off ("geometric d=1.5 n≥4"); empty:
     // the parameter is left out of titles.
     std::string symbol = {};
@@ -66,9 +69,12 @@ std::vector<ParameterItem> splitParameterItems(std::string_view text);
 
 // Parses `text` ("key=value,key=value", empty = all defaults) against `declarations`;
 // `owner` names the algorithm in error messages. Unknown keys, malformed or out-of-range
-// values throw Error listing the valid keys or the range.
+// values throw Error (of kind UnknownKey, Malformed, OutOfRange or Duplicate) listing the
+// valid keys or the range. `otherKeys` are keys the caller takes out of the text itself
+// before: listed as valid too, so a message names everything the user may write.
 ParameterValues parseParameters(const std::vector<ParameterDescriptor>& declarations,
-                                std::string_view text, const std::string& owner);
+                                std::string_view text, const std::string& owner,
+                                const std::vector<std::string>& otherKeys = {});
 
 // The value of `declaration` in `values` as the parser reads it back exactly (shortest
 // round-trip numbers, lists joined by '/', "true"/"false").
