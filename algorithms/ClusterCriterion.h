@@ -18,6 +18,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace coalesce::algorithms {
@@ -69,6 +70,21 @@ public:
 
     model::ParameterValues parse(std::string_view text) const {
         return model::parseParameters(parameters(), text, std::string(kind()));
+    }
+
+    // The strict distance cut-off of the geometric criteria (d= in titles); `label` and `help`
+    // say what it links in that criterion.
+    static model::ParameterDescriptor cutoffParameter(std::string label, std::string help) {
+        return {.key = "cutoff",
+                .label = std::move(label),
+                .type = model::ParameterType::Double,
+                .defaultValue = "1.5",
+                .minimum = 0.0,
+                .maximum = std::numeric_limits<double>::infinity(),
+                .minimumInclusive = false,
+                .unit = "length",
+                .help = std::move(help),
+                .symbol = "d="};
     }
 
     // Declared by every criterion: components smaller than this are monomers, not clusters.

@@ -7,16 +7,8 @@ namespace coalesce::algorithms {
 
 const std::vector<model::ParameterDescriptor>& DistanceCriterion::parameters() const {
     static const std::vector<model::ParameterDescriptor> declarations{
-        {.key = "cutoff",
-         .label = "Link distance",
-         .type = model::ParameterType::Double,
-         .defaultValue = "1.5",
-         .minimum = 0.0,
-         .maximum = std::numeric_limits<double>::infinity(),
-         .minimumInclusive = false,
-         .unit = "length",
-         .help = "Molecules closer than this (strictly) belong to the same cluster.",
-         .symbol = "d="},
+        cutoffParameter("Link distance",
+                        "Molecules closer than this (strictly) belong to the same cluster."),
         minSizeParameter(),
     };
     return declarations;

@@ -11,17 +11,9 @@ namespace coalesce::algorithms {
 
 const std::vector<model::ParameterDescriptor>& GeometricCriterion::parameters() const {
     static const std::vector<model::ParameterDescriptor> declarations{
-        {.key = "cutoff",
-         .label = "Neighbour distance",
-         .type = model::ParameterType::Double,
-         .defaultValue = "1.5",
-         .minimum = 0.0,
-         .maximum = std::numeric_limits<double>::infinity(),
-         .minimumInclusive = false,
-         .unit = "length",
-         .help = "Molecules closer than this (strictly) are neighbours; liquid neighbours are "
-                 "linked.",
-         .symbol = "d="},
+        cutoffParameter("Neighbour distance",
+                        "Molecules closer than this (strictly) are neighbours; liquid neighbours "
+                        "are linked."),
         {.key = "neighbours",
          .label = "Liquid neighbour count",
          .type = model::ParameterType::Int,
