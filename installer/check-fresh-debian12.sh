@@ -57,7 +57,9 @@ fi
 # Every scratch path lies below $work; mounts below it exist only inside the chroot's
 # namespace, and this check makes sure before anything is deleted.
 work="$(mktemp -d /var/tmp/coalesce-fresh-root.XXXXXX)"
-mounted_below_work() { awk -v w="$work/" 'index($5, w) == 1 { found = 1 } END { exit !found }' /proc/self/mountinfo; }
+mounted_below_work() {
+    awk -v w="$work/" 'index($5, w) == 1 { found = 1 } END { exit !found }' /proc/self/mountinfo
+}
 cleanup() {
     if mounted_below_work; then
         say "something is still mounted below $work; it is left in place" >&2
