@@ -1,11 +1,13 @@
 #include "app/AntiAliasingMenu.h"
 
+#include "app/EditHistory.h"
+
 #include <QAction>
 #include <QActionGroup>
 
 namespace coalesce::app {
 
-AntiAliasingMenu::AntiAliasingMenu(views::ParticleView& view, QWidget* parent)
+AntiAliasingMenu::AntiAliasingMenu(views::ParticleView& view, EditHistory& edits, QWidget* parent)
     : QMenu(tr("Anti-&Aliasing"), parent) {
     setObjectName("antiAliasingMenu");
     using views::AntiAliasing;
@@ -31,8 +33,11 @@ AntiAliasingMenu::AntiAliasingMenu(views::ParticleView& view, QWidget* parent)
         action->setStatusTip(entry.tip);
         action->setCheckable(true);
         group->addAction(action);
-        connect(action, &QAction::triggered, &view,
-                [&view, mode = entry.mode] { view.setAntiAliasing(mode); });
+        connect(action, &QAction::triggered, &view, [this, &view, &edits, mode = entry.mode] {
+            model::ViewSettings settings = view.viewSettings();
+            settings.antiAliasing = mode;
+            edits.setViewSettings(tr("Anti-Aliasing"), settings);
+        });
         // Also each time the menu opens: the view may change its mode on its own (it falls
         // back to multisampling when FXAA cannot run).
         const auto showMode = [&view, action, mode = entry.mode] {

@@ -1,7 +1,8 @@
 #pragma once
 // View ▸ Anti-Aliasing: multisampling (4×, the default), FXAA or none for the 3D view, on
 // screen and in exported images. One checked entry, the view's mode each time the menu
-// opens. GUI thread; the view must outlive the menu.
+// opens; choosing one is an undoable step. GUI thread; the view and the history must outlive
+// the menu.
 
 #include "views/ParticleView.h"
 
@@ -9,10 +10,12 @@
 
 namespace coalesce::app {
 
+class EditHistory;
+
 class AntiAliasingMenu : public QMenu {
     Q_OBJECT
 public:
-    explicit AntiAliasingMenu(views::ParticleView& view, QWidget* parent = nullptr);
+    AntiAliasingMenu(views::ParticleView& view, EditHistory& edits, QWidget* parent = nullptr);
 };
 
 } // namespace coalesce::app

@@ -24,6 +24,7 @@ add_library(coalesce_gui STATIC
     BenchRenderCommand.cpp
     ClusterAnalysisController.cpp
     DisplayProbe.cpp
+    EditHistory.cpp
     GuiMain.cpp
     HeadlessPlatform.cpp
     ImageExportController.cpp

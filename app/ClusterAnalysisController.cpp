@@ -120,13 +120,12 @@ void ClusterAnalysisController::deliver(JobRunner::JobId job, RunResults results
     if (workbench_.dataSet(dataSet) == nullptr)
         return; // closed while the job ran: nothing to show the runs with
     QStringList titles;
-    model::ClusterRunId first = model::kNoClusterRun;
+    const model::ClusterRunId activeBefore = workbench_.activeClusterRun();
+    std::vector<model::ClusterRunId> added;
     for (auto& run : results) {
         const QString title = tr("%1 (%2)").arg(toQt(run->info().title), toQt(run->info().name));
         try {
-            const model::ClusterRunId id = workbench_.addClusterRun(dataSet, std::move(run));
-            if (first == model::kNoClusterRun)
-                first = id;
+            added.push_back(workbench_.addClusterRun(dataSet, std::move(run)));
             titles << title;
         } catch (const std::invalid_argument& error) {
             Q_EMIT failed(tr("Clustering result %1 was not kept: %2").arg(title, error.what()));
@@ -134,8 +133,10 @@ void ClusterAnalysisController::deliver(JobRunner::JobId job, RunResults results
     }
     // The runs show at once, unless the user has gone on to another data set meanwhile:
     // activating a run would pull them back to this one.
-    if (first != model::kNoClusterRun && dataSet == workbench_.currentDataSetId())
-        workbench_.setActiveClusterRun(first);
+    if (!added.empty() && dataSet == workbench_.currentDataSetId())
+        workbench_.setActiveClusterRun(added.front());
+    if (!added.empty())
+        Q_EMIT runsAdded(added, activeBefore, origin);
     if (!titles.isEmpty())
         Q_EMIT finished(dataSet, titles, origin);
 }

@@ -48,6 +48,10 @@ Q_SIGNALS:
     // A sentence for the log: the job was cancelled, by the user or by closing its data set.
     void cancelled(const QString& message);
     // The names of the runs being computed for `dataSet` changed (empty: none are).
+    // The runs one job added (in the Workbench now), and the run that was active before them.
+    void runsAdded(const std::vector<coalesce::model::ClusterRunId>& runs,
+                   coalesce::model::ClusterRunId activeBefore,
+                   coalesce::app::ClusterAnalysisController::Origin origin);
     void pendingNamesChanged(coalesce::model::DataSetId dataSet, const QStringList& names);
 
 private:

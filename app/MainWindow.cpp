@@ -3,6 +3,7 @@
 #include "app/AnalysisResultsController.h"
 #include "app/AntiAliasingMenu.h"
 #include "app/ClusterAnalysisController.h"
+#include "app/EditHistory.h"
 #include "app/ImageExportController.h"
 #include "app/JobStatusWidget.h"
 #include "app/ParticleSelectionController.h"
@@ -77,6 +78,7 @@ MainWindow::MainWindow(model::Workbench& workbench, QWidget* parent)
       dataSetPanel_(new views::DataSetPanel(workbench, this)),
       timeline_(new views::TimelinePanel(workbench, this)), log_(new views::LogPanel(this)) {
     initAppResources();
+    edits_ = new EditHistory(workbench_, *view_, this);
     setObjectName("mainWindow");
     setWindowIcon(QIcon(QStringLiteral(":/coalesce/icons/coalesce.svg")));
     setWindowTitle(QApplication::applicationDisplayName());
@@ -86,6 +88,7 @@ MainWindow::MainWindow(model::Workbench& workbench, QWidget* parent)
     setCentralWidget(view_);
 
     createDocks();
+    createEditActions();
     createActions();
     createAnalysisResultsActions();
     createSessionActions();
@@ -95,7 +98,7 @@ MainWindow::MainWindow(model::Workbench& workbench, QWidget* parent)
     connectAutosave();
     statusBar()->addPermanentWidget(new JobStatusWidget(*jobs_, this));
     connectModel();
-    auto* selection = new ParticleSelectionController(workbench_, *view_, this);
+    auto* selection = new ParticleSelectionController(workbench_, *view_, *edits_, this);
     connect(selection, &ParticleSelectionController::particleDescribed, this,
             [this](const QStringList& description) {
                 statusBar()->showMessage(description.join(QStringLiteral(" · ")));
@@ -212,6 +215,10 @@ void MainWindow::createMenus() {
     file->addAction(quitAction_);
     rebuildRecentMenu();
 
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(undoAction_);
+    edit->addAction(redoAction_);
+
     QMenu* view = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock : {dataSetDock_, timelineDock_, logDock_, clusterRunDock_})
         view->addAction(dock->toggleViewAction());
@@ -228,7 +235,7 @@ void MainWindow::createMenus() {
     for (QAction* action : viewSettings_->actions())
         view->addAction(action);
     view->addAction(ambientOcclusionSettingsAction_);
-    view->addMenu(new AntiAliasingMenu(*view_, view));
+    view->addMenu(new AntiAliasingMenu(*view_, *edits_, view));
     view->addAction(slabAction_);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -459,7 +466,10 @@ void MainWindow::createAnalysisResultsActions() {
 
     connect(
         analysisResults_, &AnalysisResultsController::added, this,
-        [this](const QString&, model::ClusterRunId, const QString& message) { announce(message); });
+        [this](const QString&, model::ClusterRunId, const QString& message) {
+            edits_->stack().clear(); // an opened file starts a new history (createEditActions())
+            announce(message);
+        });
     connect(analysisResults_, &AnalysisResultsController::saved, this,
             [this](const QString&, const QString& message) { announce(message); });
     connect(analysisResults_, &AnalysisResultsController::failed, this,

@@ -41,6 +41,7 @@ class TimelinePanel;
 namespace coalesce::app {
 
 class AnalysisResultsController;
+class EditHistory;
 class SessionAutosave;
 class SessionController;
 class SlabDialog;
@@ -70,6 +71,7 @@ public:
     ImageExportController& imageExport() { return *imageExport_; }
     SessionController& sessions() { return *sessions_; }
     SessionAutosave& autosave() { return *autosave_; }
+    EditHistory& edits() { return *edits_; }
     // Offers to restore the newest session a crashed Coalesce left autosaved, if any (a
     // dialog; the application calls this once the window is shown).
     void offerRecovery();
@@ -92,6 +94,8 @@ private:
     // The "Clusters" dock: the table of the active run's clusters at the shown frame.
     void createClusterTableDock();
     void createActions(); // MainWindowActions.cpp, with syncViewActions()
+    // Edit ▸ Undo / Redo, and the edits of the panels into the history (MainWindowActions.cpp).
+    void createEditActions();
     // File ▸ Open / Save Analysis Results and the controller behind them, which needs the
     // open and cluster-analysis controllers.
     void createAnalysisResultsActions();
@@ -152,6 +156,7 @@ private:
     void syncPlaybackClock();
 
     model::Workbench& workbench_;
+    EditHistory* edits_ = nullptr; // made first: every edit any part wires up goes through it
     JobRunner* jobs_;
     OpenController* opener_;
     views::ParticleView* view_;
@@ -185,6 +190,8 @@ private:
     QAction* openAction_ = nullptr;
     QAction* closeDataSetAction_ = nullptr;
     QAction* quitAction_ = nullptr;
+    QAction* undoAction_ = nullptr;
+    QAction* redoAction_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QActionGroup* projectionGroup_ = nullptr;
     QAction* perspectiveAction_ = nullptr;

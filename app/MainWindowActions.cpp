@@ -1,10 +1,14 @@
-// MainWindow's actions: File ▸ Open, Close and Quit and the View menu's camera entries, its
-// on/off settings (ViewSettingsActions) and the dialogs for the others.
+// MainWindow's actions: File ▸ Open, Close and Quit, Edit ▸ Undo / Redo, the View menu's camera
+// entries, its on/off settings (ViewSettingsActions) and the dialogs for the others.
 // The rest of the class is in MainWindow.cpp and MainWindowSession.cpp.
 #include "app/AmbientOcclusionDialog.h"
+#include "app/ClusterAnalysisController.h"
+#include "app/EditHistory.h"
 #include "app/MainWindow.h"
 #include "app/SlabDialog.h"
 #include "app/ViewSettingsActions.h"
+#include "views/ClusterRunPanel.h"
+#include "views/DataSetPanel.h"
 #include "views/ParticleView.h"
 
 #include <QAction>
@@ -79,7 +83,7 @@ void MainWindow::createActions() {
         presetActions_.push_back(action);
     }
 
-    viewSettings_ = new ViewSettingsActions(*view_, this);
+    viewSettings_ = new ViewSettingsActions(*view_, *edits_, this);
     for (const auto& [key, name, text] : {std::tuple{"showBox", "box", tr("Box")},
                                           std::tuple{"showLegend", "legend", tr("Legend")}}) {
         viewSettings_->action(key)->setIcon(icon(name)); // on the toolbar
@@ -90,8 +94,14 @@ void MainWindow::createActions() {
     connect(ambientOcclusionSettingsAction_, &QAction::triggered, this, [this] {
         auto* dialog = new AmbientOcclusionDialog(view_->ambientOcclusion(), this);
         dialog->setAttribute(Qt::WA_DeleteOnClose);
-        connect(dialog, &QDialog::accepted, this,
-                [this, dialog] { view_->setAmbientOcclusion(dialog->settings()); });
+        connect(dialog, &QDialog::accepted, this, [this, dialog] {
+            const views::render::AmbientOcclusionSettings chosen = dialog->settings();
+            model::ViewSettings settings = view_->viewSettings();
+            settings.ambientOcclusion = chosen.enabled;
+            settings.occlusionResolution = chosen.resolution;
+            settings.occlusionStrength = chosen.strength;
+            edits_->setViewSettings(tr("Ambient Occlusion Settings"), settings);
+        });
         dialog->open();
     });
     slabAction_ = new QAction(tr("S&lab…"), this);
@@ -105,6 +115,39 @@ void MainWindow::createActions() {
         slabDialog_->show();
         slabDialog_->raise();
     });
+}
+
+void MainWindow::createEditActions() {
+    QUndoStack& stack = edits_->stack();
+    // The texts name the step: "Undo Depth Cueing".
+    undoAction_ = stack.createUndoAction(this, tr("&Undo"));
+    undoAction_->setObjectName("undoAction");
+    undoAction_->setShortcut(QKeySequence::Undo);
+    redoAction_ = stack.createRedoAction(this, tr("&Redo"));
+    redoAction_->setObjectName("redoAction");
+    redoAction_->setShortcut(QKeySequence::Redo);
+    connect(edits_, &EditHistory::failed, this,
+            [this](const QString& message) { report(views::LogPanel::Severity::Error, message); });
+
+    // The panels ask; the history applies. New edits are one line here each.
+    connect(dataSetPanel_, &views::DataSetPanel::particleTypeEdited, edits_,
+            &EditHistory::setParticleType);
+    connect(clusterRunPanel_, &views::ClusterRunPanel::activeRunRequested, edits_,
+            &EditHistory::setActiveClusterRun);
+    connect(clusterRunPanel_, &views::ClusterRunPanel::runRemovalRequested, edits_,
+            &EditHistory::removeClusterRun);
+    // Runs a session or results file brings back are what was opened, not an edit.
+    connect(clusterAnalysis_, &ClusterAnalysisController::runsAdded, edits_,
+            [this](const std::vector<model::ClusterRunId>& runs, model::ClusterRunId activeBefore,
+                   ClusterAnalysisController::Origin origin) {
+                if (origin == ClusterAnalysisController::Origin::User)
+                    edits_->noteAddedClusterRuns(runs, activeBefore);
+            });
+    // Opening a file or a session starts a new history: the steps before it refer to what the
+    // Workbench held then, and undoing them across the opening would mix the two. Closing a
+    // data set ends the steps that refer to it (its types, runs and selection are gone).
+    for (const auto signal : {&model::Workbench::dataSetAdded, &model::Workbench::dataSetRemoved})
+        connect(&workbench_, signal, &stack, &QUndoStack::clear);
 }
 
 void MainWindow::syncViewActions() {

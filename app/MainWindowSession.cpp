@@ -3,6 +3,7 @@
 // MainWindow.cpp.
 #include "app/AnalysisResultsController.h"
 #include "app/ClusterAnalysisController.h"
+#include "app/EditHistory.h"
 #include "app/MainWindow.h"
 #include "app/SessionAutosave.h"
 #include "app/SessionController.h"
@@ -69,6 +70,8 @@ void MainWindow::createSessionActions() {
     connect(saveSessionAsAction_, &QAction::triggered, this, [this] { showSaveSessionDialog(); });
 
     connect(sessions_, &SessionController::pathChanged, this, &MainWindow::syncWindowTitle);
+    // An opened session starts a new history (see createEditActions()).
+    connect(sessions_, &SessionController::opened, &edits_->stack(), &QUndoStack::clear);
     for (const auto signal : {&SessionController::saved, &SessionController::opened})
         connect(sessions_, signal, this,
                 [this](const QString&, const QString& message) { announce(message); });

@@ -8,8 +8,9 @@
 namespace coalesce::app {
 
 ParticleSelectionController::ParticleSelectionController(model::Workbench& workbench,
-                                                         views::ParticleView& view, QObject* parent)
-    : QObject(parent), workbench_(workbench), view_(view) {
+                                                         views::ParticleView& view,
+                                                         EditHistory& edits, QObject* parent)
+    : QObject(parent), workbench_(workbench), view_(view), edits_(edits) {
     connect(&view_, &views::ParticleView::particlesPicked, this,
             &ParticleSelectionController::selectParticles);
     connect(&view_, &views::ParticleView::clusterPicked, this,
@@ -60,7 +61,7 @@ bool ParticleSelectionController::select(const std::vector<std::size_t>& indices
                                       ids.begin(), ids.end(), std::back_inserter(toggled));
         ids = std::move(toggled);
     }
-    workbench_.setSelection(model::Selection::ofParticles(dataSet, std::move(ids), origin));
+    edits_.setSelection(model::Selection::ofParticles(dataSet, std::move(ids), origin));
     return true;
 }
 

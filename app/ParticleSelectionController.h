@@ -3,9 +3,10 @@
 // picked indices of the shown frame become particle IDs of the current data set in the
 // Workbench's selection, and the selection goes back to the view by ID, so it follows the
 // particles through frame changes. A picked cluster ellipsoid selects its members. A single
-// picked particle or cluster is described for the status bar.
+// picked particle or cluster is described for the status bar. Each pick is an undoable step.
 // GUI thread; the Workbench and the view must outlive the controller.
 
+#include "app/EditHistory.h"
 #include "model/Workbench.h"
 #include "views/ParticleView.h"
 
@@ -19,7 +20,7 @@ class ParticleSelectionController : public QObject {
     Q_OBJECT
 public:
     ParticleSelectionController(model::Workbench& workbench, views::ParticleView& view,
-                                QObject* parent = nullptr);
+                                EditHistory& edits, QObject* parent = nullptr);
 
 Q_SIGNALS:
     // What a click picked (see describeParticle(), describeCluster()).
@@ -38,6 +39,7 @@ private:
 
     model::Workbench& workbench_;
     views::ParticleView& view_;
+    EditHistory& edits_;
 };
 
 } // namespace coalesce::app

@@ -1,5 +1,6 @@
 #include "app/ViewSettingsActions.h"
 
+#include "app/EditHistory.h"
 #include "views/ParticleView.h"
 
 #include <QAction>
@@ -8,7 +9,8 @@
 
 namespace coalesce::app {
 
-ViewSettingsActions::ViewSettingsActions(views::ParticleView& view, QObject* parent)
+ViewSettingsActions::ViewSettingsActions(views::ParticleView& view, EditHistory& edits,
+                                         QObject* parent)
     : QObject(parent), view_(view) {
     for (const model::ViewSettingDescriptor& d : model::viewSettingDescriptors()) {
         const auto* field = std::get_if<bool model::ViewSettings::*>(&d.field);
@@ -18,10 +20,11 @@ ViewSettingsActions::ViewSettingsActions(views::ParticleView& view, QObject* par
         action->setObjectName(QString::fromUtf8(d.key) + QStringLiteral("Action"));
         action->setCheckable(true);
         action->setStatusTip(QCoreApplication::translate("ViewSettings", d.tip));
-        connect(action, &QAction::toggled, this, [this, member = *field](bool on) {
+        // One place for every switch: each toggle is an undoable step of its own.
+        connect(action, &QAction::toggled, this, [this, &edits, action, member = *field](bool on) {
             model::ViewSettings settings = view_.viewSettings();
             settings.*member = on;
-            view_.setViewSettings(settings);
+            edits.setViewSettings(action->text().remove(QLatin1Char('&')), settings);
         });
         actions_.push_back(action);
         fields_.push_back(*field);

@@ -1,8 +1,8 @@
 #pragma once
 // The View menu's on/off entries, one checkable action per bool setting of the view settings
-// table (model/ViewSettings.h), bound to the 3D view: toggling one changes the view's settings,
-// and the check marks follow the view's settings however they change. GUI thread; the view
-// must outlive this.
+// table (model/ViewSettings.h), bound to the 3D view: toggling one is an undoable step changing
+// the view's settings, and the check marks follow the view's settings however they change. GUI
+// thread; the view and the history must outlive this.
 
 #include "model/ViewSettings.h"
 
@@ -18,10 +18,12 @@ class ParticleView;
 
 namespace coalesce::app {
 
+class EditHistory;
+
 class ViewSettingsActions : public QObject {
     Q_OBJECT
 public:
-    ViewSettingsActions(views::ParticleView& view, QObject* parent);
+    ViewSettingsActions(views::ParticleView& view, EditHistory& edits, QObject* parent);
 
     // In the table's order.
     const std::vector<QAction*>& actions() const { return actions_; }

@@ -343,7 +343,7 @@ void Workbench::adoptTypesOf(Entry& entry, const ParticleFrame& frame) {
         Q_EMIT particleTypesChanged(entry.dataSet->id());
 }
 
-ClusterRunId Workbench::addClusterRun(DataSetId id, std::shared_ptr<const ClusterRun> run) {
+void Workbench::checkNewClusterRun(DataSetId id, const ClusterRun* run) const {
     if (!run)
         throw std::invalid_argument("addClusterRun: null run");
     if (!find(id))
@@ -353,10 +353,29 @@ ClusterRunId Workbench::addClusterRun(DataSetId id, std::shared_ptr<const Cluste
         if (entry.dataSet == id && entry.run->info().name == run->info().name)
             throw std::invalid_argument("a run named '" + run->info().name +
                                         "' exists already for this data set");
+}
+
+ClusterRunId Workbench::addClusterRun(DataSetId id, std::shared_ptr<const ClusterRun> run) {
+    checkNewClusterRun(id, run.get());
     const ClusterRunId runId = nextRunId_++;
     runs_.push_back({runId, id, std::move(run)});
     Q_EMIT clusterRunAdded(id, runId);
     return runId;
+}
+
+void Workbench::restoreClusterRun(ClusterRunId run, DataSetId id,
+                                  std::shared_ptr<const ClusterRun> data) {
+    if (dataSetOfClusterRun(run) != kNoDataSet)
+        return;
+    if (run == kNoClusterRun || run >= nextRunId_)
+        throw std::invalid_argument("restoreClusterRun: run " + std::to_string(run) +
+                                    " was never added");
+    checkNewClusterRun(id, data.get());
+    // Ids grow in the order runs were added: the id's place keeps the panel's order.
+    const auto place = std::find_if(runs_.begin(), runs_.end(),
+                                    [run](const RunEntry& entry) { return entry.id > run; });
+    runs_.insert(place, {run, id, std::move(data)});
+    Q_EMIT clusterRunAdded(id, run);
 }
 
 void Workbench::removeClusterRun(ClusterRunId run) {

@@ -96,6 +96,11 @@ public:
     ClusterRunId addClusterRun(DataSetId id, std::shared_ptr<const ClusterRun> run);
     // Unknown ids are ignored; closing a data set removes its runs.
     void removeClusterRun(ClusterRunId run);
+    // Puts a removed run back under its former id and in its former place among the runs, so
+    // that whatever refers to the id (an undo step, the active run) finds it again. Does
+    // nothing when a run with that id is present. Throws std::invalid_argument like
+    // addClusterRun(), and for an id never handed out.
+    void restoreClusterRun(ClusterRunId run, DataSetId id, std::shared_ptr<const ClusterRun> data);
     std::vector<ClusterRunId> clusterRuns(DataSetId id) const;            // in the order added
     std::shared_ptr<const ClusterRun> clusterRun(ClusterRunId run) const; // nullptr if unknown
     DataSetId dataSetOfClusterRun(ClusterRunId run) const;                // kNoDataSet if unknown
@@ -159,6 +164,8 @@ private:
     void adoptTypesOf(Entry& entry, const ParticleFrame& frame);
     void changeCurrent(DataSetId id, std::size_t frame);
     void shareFrameMemoryBudget();
+    // Throws std::invalid_argument when `run` cannot join data set `id` (see addClusterRun()).
+    void checkNewClusterRun(DataSetId id, const ClusterRun* run) const;
 
     std::vector<std::unique_ptr<Entry>> entries_;
     DataSetId nextId_ = 1;

@@ -88,8 +88,10 @@ coalesce_add_gui_test(ClusterRunPanelTest gui/ClusterRunPanelTest.cpp
 coalesce_add_gui_test(OpenResultsTest gui/OpenResultsTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(ImageExportTest gui/ImageExportTest.cpp LIBS coalesce_gui)
+coalesce_add_gui_test(EditHistoryTest gui/EditHistoryTest.cpp LIBS coalesce_gui)
 # app (GUI shell)
 coalesce_add_unit_test(JobRunnerTest app/JobRunnerTest.cpp LIBS coalesce_gui)
+coalesce_add_unit_test(ChangeValueCommandTest app/ChangeValueCommandTest.cpp LIBS Qt6::Gui)
 coalesce_add_unit_test(FrameFilePatternTest app/FrameFilePatternTest.cpp LIBS coalesce_cli)
 # app (command line): runs the real executable
 coalesce_add_unit_test(CommandLineTest app/CommandLineTest.cpp LIBS Qt6::Core)

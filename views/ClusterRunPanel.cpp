@@ -156,7 +156,7 @@ ClusterRunPanel::ClusterRunPanel(model::Workbench& workbench, QWidget* parent)
         removeRunButton_->setEnabled(run != model::kNoClusterRun);
         editCopyButton_->setEnabled(run != model::kNoClusterRun);
         if (run != model::kNoClusterRun)
-            workbench_.setActiveClusterRun(run);
+            Q_EMIT activeRunRequested(run);
     });
     connect(runs_, &QTreeWidget::itemDoubleClicked, this, &ClusterRunPanel::editCopyOfSelectedRun);
     connect(editAction, &QAction::triggered, this, &ClusterRunPanel::editCopyOfSelectedRun);
@@ -417,7 +417,7 @@ void ClusterRunPanel::run() {
 
 void ClusterRunPanel::removeSelectedRun() {
     if (const model::ClusterRunId run = selectedRun(); run != model::kNoClusterRun)
-        workbench_.removeClusterRun(run);
+        Q_EMIT runRemovalRequested(run);
 }
 
 void ClusterRunPanel::editCopyOfSelectedRun() {

@@ -67,6 +67,10 @@ public Q_SLOTS:
 Q_SIGNALS:
     // The user asked for these runs on this data set.
     void runsRequested(coalesce::model::DataSetId dataSet, const QStringList& specs);
+    // The user chose this run to be shown, or asked to remove it: the window makes each an
+    // undoable step.
+    void activeRunRequested(coalesce::model::ClusterRunId run);
+    void runRemovalRequested(coalesce::model::ClusterRunId run);
 
 private:
     void chooseCriterion(int index);

@@ -340,7 +340,7 @@ void DataSetPanel::editRadius(int typeIndex, double radius) {
         return;
     model::ParticleType type = current->types()[typeIndex];
     type.radius = radius;
-    workbench_.setParticleType(current->id(), typeIndex, std::move(type));
+    Q_EMIT particleTypeEdited(current->id(), static_cast<std::size_t>(typeIndex), type);
 }
 
 void DataSetPanel::chooseColour(int typeIndex) {
@@ -364,7 +364,7 @@ void DataSetPanel::chooseColour(int typeIndex) {
                 edited.colour = {static_cast<float>(chosen.redF()),
                                  static_cast<float>(chosen.greenF()),
                                  static_cast<float>(chosen.blueF())};
-                workbench_.setParticleType(id, typeIndex, std::move(edited));
+                Q_EMIT particleTypeEdited(id, static_cast<std::size_t>(typeIndex), edited);
             });
     dialog->open();
 }

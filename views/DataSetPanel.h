@@ -1,7 +1,8 @@
 #pragma once
 // What is open and what is in it: a chooser of the current data set; its file, format,
 // frame and particle counts, box and columns; and its type table, whose display radius
-// and colour the user edits here (the edits go to the Workbench, every view follows).
+// and colour the user edits here (asked for by particleTypeEdited(): the window makes each
+// an undoable step in the Workbench, every view follows).
 // Reads the Workbench; never loads frames (the box is the shown frame's). GUI thread only.
 
 #include "model/Workbench.h"
@@ -24,6 +25,12 @@ public:
 
     // The table's columns, for tests and for whoever styles the panel.
     enum TypeColumn { NameColumn, RadiusColumn, ColourColumn, MassColumn, TypeColumnCount };
+
+Q_SIGNALS:
+    // The user edited type `typeIndex` of data set `dataSet` to `type` (one signal per
+    // spin-box step); nothing changes until someone applies it.
+    void particleTypeEdited(coalesce::model::DataSetId dataSet, std::size_t typeIndex,
+                            const coalesce::model::ParticleType& type);
 
 private:
     QLabel* addField(QFormLayout* form, const QString& label, const QString& objectName);
