@@ -23,7 +23,6 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
-#include <QMenuBar>
 #include <QStatusBar>
 #include <QTableView>
 #include <QTest>
@@ -232,7 +231,7 @@ private Q_SLOTS:
     void theViewMenuTogglesClusterEllipsoidsInPlaceOfTheClusters() {
         auto* action = window().findChild<QAction*>("clusterEllipsoidsAction");
         QVERIFY(action != nullptr);
-        const QList<QAction*> viewMenu = window().menuBar()->actions()[1]->menu()->actions();
+        const QList<QAction*> viewMenu = menuEntries("&View");
         QVERIFY(viewMenu.contains(action));
         QVERIFY(action->isCheckable() && !action->isChecked()); // off by default
         QCOMPARE(view().clusterEllipsoidCount(), 0u);
@@ -286,7 +285,7 @@ private Q_SLOTS:
 
     void theClusterTableListsTheClustersOfTheShownFrameLargestFirst() {
         auto* dock = child<QDockWidget>("clusterTableDock");
-        const QList<QAction*> viewMenu = window().menuBar()->actions()[1]->menu()->actions();
+        const QList<QAction*> viewMenu = menuEntries("&View");
         QVERIFY(viewMenu.contains(dock->toggleViewAction()));
         dock->raise();
         auto* table = child<QTableView>("clusterTable");

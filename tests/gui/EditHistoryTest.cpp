@@ -49,6 +49,14 @@ private Q_SLOTS:
         workbench_.reset();
     }
 
+    void theEditMenuFollowsTheFileMenuWithUndoAndRedo() {
+        const QList<QAction*> menus = window().menuBar()->actions();
+        QVERIFY(menus.size() > 2);
+        QCOMPARE(menus[0]->text(), QStringLiteral("&File"));
+        QCOMPARE(menus[1]->text(), QStringLiteral("&Edit"));
+        QCOMPARE(menuEntries("&Edit"), (QList<QAction*>{undo(), redo()}));
+    }
+
     void openingAFileLeavesNothingToUndo() {
         QCOMPARE(stack().count(), 0);
         QVERIFY(!undo()->isEnabled());

@@ -361,7 +361,7 @@ private Q_SLOTS:
     // the one, not the other, and stays checked meanwhile.
     void velocityArrowsAreSwitchedInTheViewMenuForFramesWithVelocities() {
         auto* action = child<QAction>("velocityArrowsAction");
-        const QList<QAction*> viewMenu = window().menuBar()->actions()[1]->menu()->actions();
+        const QList<QAction*> viewMenu = menuEntries("&View");
         QVERIFY(viewMenu.contains(action));
         QVERIFY(action->isCheckable() && !action->isChecked() && action->isEnabled());
         action->trigger();

@@ -508,6 +508,36 @@ TEST(Workbench, ActivatingARunMakesItsDataSetCurrentAndSwitchingAwayDeactivatesI
     EXPECT_EQ(active, (std::vector<ClusterRunId>{run, kNoClusterRun}));
 }
 
+TEST(Workbench, ARestoredRunComesBackUnderItsIdInItsPlace) {
+    Workbench workbench;
+    const DataSetId a = addSynthetic(workbench, 3);
+    const ClusterRunId first = workbench.addClusterRun(a, emptyRun("one"));
+    const ClusterRunId middle = workbench.addClusterRun(a, emptyRun("two"));
+    const ClusterRunId last = workbench.addClusterRun(a, emptyRun("three"));
+    const auto run = workbench.clusterRun(middle);
+    workbench.removeClusterRun(middle);
+    int added = 0;
+    QObject::connect(&workbench, &Workbench::clusterRunAdded, [&] { ++added; });
+    workbench.restoreClusterRun(middle, a, run);
+    EXPECT_EQ(workbench.clusterRuns(a), (std::vector<ClusterRunId>{first, middle, last}));
+    EXPECT_EQ(workbench.clusterRun(middle), run); // the same object
+    workbench.restoreClusterRun(middle, a, run);  // present: nothing happens
+    EXPECT_EQ(added, 1);
+}
+
+TEST(Workbench, RestoringARunChecksLikeAddingAndRefusesAnIdNeverHandedOut) {
+    Workbench workbench;
+    const DataSetId a = addSynthetic(workbench, 3);
+    const ClusterRunId run = workbench.addClusterRun(a, emptyRun("tw"));
+    const auto data = workbench.clusterRun(run);
+    workbench.removeClusterRun(run);
+    workbench.addClusterRun(a, emptyRun("tw")); // the name is taken again
+    EXPECT_THROW(workbench.restoreClusterRun(run, a, data), std::invalid_argument);
+    EXPECT_THROW(workbench.restoreClusterRun(run, 99, data), std::invalid_argument);
+    EXPECT_THROW(workbench.restoreClusterRun(12345, a, emptyRun("new")), std::invalid_argument);
+    EXPECT_EQ(workbench.clusterRun(run), nullptr);
+}
+
 TEST(Workbench, ClosingADataSetRemovesItsRuns) {
     Workbench workbench;
     const DataSetId a = addSynthetic(workbench, 3);

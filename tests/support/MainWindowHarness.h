@@ -15,6 +15,8 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QMenu>
+#include <QMenuBar>
 #include <QPainter>
 #include <QPixmap>
 #include <QScreen>
@@ -85,6 +87,14 @@ protected:
             QTest::qFail(qPrintable(QStringLiteral("no child named %1").arg(name)), __FILE__,
                          __LINE__);
         return widget;
+    }
+
+    // The entries of the menu bar's menu with this title ("&View"); empty when there is none.
+    QList<QAction*> menuEntries(const QString& title) {
+        for (QAction* menu : window_->menuBar()->actions())
+            if (menu->text() == title && menu->menu() != nullptr)
+                return menu->menu()->actions();
+        return {};
     }
 
     // Rows of the log with this severity whose message contains `text`.
