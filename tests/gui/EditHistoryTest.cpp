@@ -174,6 +174,29 @@ private Q_SLOTS:
         QCOMPARE(workbench_->activeClusterRun(), model::kNoClusterRun);
     }
 
+    void runsAFinishedJobAddedAreTakenAwayAndPutBackTheSame() {
+        const model::DataSetId dataSet = workbench_->currentDataSetId();
+        const std::vector<model::ClusterRunId> before = workbench_->clusterRuns(dataSet);
+        const model::ClusterRunId activeBefore = workbench_->activeClusterRun();
+        auto* run = child<QPushButton>("runButton");
+        QVERIFY(run->isEnabled());
+        QTest::mouseClick(run, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+        const std::vector<model::ClusterRunId> after = workbench_->clusterRuns(dataSet);
+        QCOMPARE(after.size(), before.size() + 1);
+        const model::ClusterRunId added = after.back();
+        const auto data = workbench_->clusterRun(added);
+        QCOMPARE(workbench_->activeClusterRun(), added);
+        QCOMPARE(undo()->text(), QStringLiteral("&Undo Add Run"));
+
+        undo()->trigger();
+        QVERIFY(workbench_->clusterRuns(dataSet) == before);
+        QCOMPARE(workbench_->activeClusterRun(), activeBefore);
+        redo()->trigger();
+        QCOMPARE(workbench_->clusterRun(added), data); // the same immutable run
+        QCOMPARE(workbench_->activeClusterRun(), added);
+    }
+
     void closingADataSetClearsTheHistory() {
         QVERIFY(stack().count() > 0);
         action("closeDataSetAction")->trigger();
