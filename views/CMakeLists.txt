@@ -15,6 +15,7 @@ add_library(coalesce_views STATIC
     ParticleView.cpp
     ParticleViewColours.cpp
     ParticleViewInput.cpp
+    SceneRenderer.cpp
     GlyphPicking.cpp
     render/ArrowRenderer.cpp
     render/BoxOutlineRenderer.cpp

@@ -4,25 +4,10 @@
 #include "model/data/ParticleShapes.h"
 #include "views/AxesGizmo.h"
 #include "views/ColourLegend.h"
-#include "views/render/ArrowRenderer.h"
-#include "views/render/BoxOutlineRenderer.h"
-#include "views/render/DeferredShading.h"
-#include "views/render/FxaaPass.h"
-#include "views/render/GlDebug.h"
-#include "views/render/InstancedGlyphs.h"
-#include "views/render/OffscreenTarget.h"
-#include "views/render/ReducedResolutionTarget.h"
-#include "views/render/SelectionHalo.h"
-#include "views/render/SingleSampleTarget.h"
-#include "views/render/SphereRenderer.h"
-#include "views/render/TileGrid.h"
 
-#include <QElapsedTimer>
 #include <QLocale>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
-#include <QOpenGLFunctions_4_5_Core>
-#include <QOpenGLVersionFunctionsFactory>
 #include <QPainter>
 #include <QRubberBand>
 #include <algorithm>
@@ -41,18 +26,20 @@ namespace {
 
 // Motion ends when no camera event came for this long; then a full-quality frame follows.
 constexpr int kRefineAfterMs = 250;
-constexpr float kBoxLineWidth = 1.6f; // logical pixels
-// Offscreen images are rendered in tiles of at most this side: a 2048² tile with 4 samples
-// of 16-bit colour and depth-stencil takes 200 MB, enough for software rasterisers.
-constexpr int kMaxTileSide = 2048;
-
 constexpr int kHoverDelayMs = 300; // the mouse rests this long before the tooltip shows
-constexpr float kHaloWidth = 2.5f; // logical pixels
 
 } // namespace
 
 ParticleView::ParticleView(QWidget* parent)
-    : QOpenGLWidget(parent), legend_(std::make_unique<ColourLegend>()) {
+    : QOpenGLWidget(parent),
+      renderer_({.info = [this](const QString& message) { Q_EMIT glInfo(message); },
+                 .error = [this](const QString& message) { Q_EMIT renderError(message); },
+                 .fellBack =
+                     [this](const model::ViewSettings& fallback) {
+                         settings_ = fallback;
+                         Q_EMIT viewSettingsChanged();
+                     }}),
+      legend_(std::make_unique<ColourLegend>()) {
     initShaderResources();
     setFocusPolicy(Qt::StrongFocus);
     refineTimer_ = new QTimer(this);
@@ -103,7 +90,8 @@ void ParticleView::setFrame(std::shared_ptr<const model::ParticleFrame> frame) {
     frame_ = std::move(frame);
     updateBounds();
     rebuildColours();
-    geometryDirty_ = coloursDirty_ = boxDirty_ = true;
+    renderer_.invalidate(SceneRenderer::Geometry | SceneRenderer::Colours |
+                         SceneRenderer::BoxOutline);
     hovered_.reset(); // an index of the old frame
     mapSelectedIds();
     if (!initialFitDone_ && (hasParticleBounds_ || hasBox())) {
@@ -119,7 +107,7 @@ void ParticleView::setParticleTypes(const model::ParticleTypes& types) {
     types_ = types;
     updateBounds();
     rebuildColours();
-    geometryDirty_ = coloursDirty_ = true;
+    renderer_.invalidate(SceneRenderer::Geometry | SceneRenderer::Colours);
     update();
 }
 
@@ -128,7 +116,7 @@ void ParticleView::setColouring(const Colouring& colouring) {
         return;
     colouring_ = colouring;
     rebuildColours();
-    coloursDirty_ = true;
+    renderer_.invalidate(SceneRenderer::Colours);
     update();
 }
 
@@ -137,7 +125,7 @@ void ParticleView::setClusterRun(std::shared_ptr<const model::ClusterRun> run) {
         return; // runs are immutable: same pointer, same content
     clusterRun_ = std::move(run);
     rebuildColours();
-    coloursDirty_ = true;
+    renderer_.invalidate(SceneRenderer::Colours);
     update();
 }
 
@@ -148,16 +136,16 @@ void ParticleView::setViewSettings(const model::ViewSettings& settings) {
     // What a repaint alone does not bring up to date.
     if (old.clusterEllipsoids != settings.clusterEllipsoids) {
         rebuildColours();
-        coloursDirty_ = true;
+        renderer_.invalidate(SceneRenderer::Colours);
     }
     if (old.velocityArrows != settings.velocityArrows)
-        arrowsDirty_ = true;
+        renderer_.invalidate(SceneRenderer::Arrows);
     if (old.colourBoxAxes != settings.colourBoxAxes)
-        boxDirty_ = true;
+        renderer_.invalidate(SceneRenderer::BoxOutline);
     if (ambientOcclusion() != render::AmbientOcclusionSettings{old.ambientOcclusion,
                                                                old.occlusionResolution,
                                                                old.occlusionStrength})
-        geometryDirty_ = true; // the volume is built from the uploaded spheres
+        renderer_.invalidate(SceneRenderer::Geometry); // the volume is built from the spheres
     update();
     Q_EMIT viewSettingsChanged();
 }
@@ -170,47 +158,12 @@ void ParticleView::setSlab(const Slab& slab) {
     if (valid == slab_)
         return;
     slab_ = valid;
-    geometryDirty_ = true;
+    renderer_.invalidate(SceneRenderer::Geometry);
     update();
 }
 
-render::DepthCueing ParticleView::depthCueingFor(const Camera& camera) const {
-    render::DepthCueing cueing;
-    const std::vector<glm::dvec3> corners = dataCorners();
-    if (!settings_.depthCueing || corners.empty())
-        return cueing;
-    double nearest = std::numeric_limits<double>::infinity(), farthest = -nearest;
-    for (const glm::dvec3& corner : corners) {
-        const double depth = glm::dot(corner - camera.eye(), camera.forward());
-        nearest = std::min(nearest, depth);
-        farthest = std::max(farthest, depth);
-    }
-    cueing.enabled = true;
-    cueing.colour = {float(background_.redF()), float(background_.greenF()),
-                     float(background_.blueF())};
-    cueing.nearDepth = float(std::max(nearest, 0.0));
-    cueing.farDepth = float(std::max(farthest, 0.0));
-    return cueing;
-}
-
-render::DeferredShading* ParticleView::deferredShading() {
-    if (!settings_.imageSpaceNormals)
-        return nullptr;
-    if (!deferred_) {
-        try {
-            deferred_ = std::make_unique<render::DeferredShading>(*gl_);
-        } catch (const model::Error& error) {
-            settings_.imageSpaceNormals = false; // reported once; the forward path draws meanwhile
-            Q_EMIT renderError(QString::fromStdString(error.what()));
-            Q_EMIT viewSettingsChanged();
-            return nullptr;
-        }
-    }
-    return deferred_.get();
-}
-
 render::SphereRenderer::Statistics ParticleView::renderStatistics() const {
-    return spheres_ ? spheres_->statistics() : render::SphereRenderer::Statistics{};
+    return renderer_.statistics();
 }
 
 QString ParticleView::statisticsText() const {
@@ -218,7 +171,7 @@ QString ParticleView::statisticsText() const {
     const QLocale locale;
     const auto number = [&](std::size_t n) { return locale.toString(qulonglong(n)); };
     const auto ms = [](double milliseconds) { return QString::number(milliseconds, 'f', 1); };
-    const std::size_t spheres = spheres_ ? spheres_->count() : 0;
+    const std::size_t spheres = renderer_.sphereCount();
     QString text = tr("spheres %1 of %2").arg(number(s.spheresDrawn), number(spheres));
     if (s.spheresShaded)
         text += tr(", %1 shaded").arg(number(*s.spheresShaded));
@@ -233,11 +186,12 @@ QString ParticleView::statisticsText() const {
     } else {
         text += settings_.occlusionCulling ? tr(" · culling: one cell") : tr(" · culling off");
     }
-    if (lastDetail_.pixelScale > 1.0 || lastDetail_.sphereFraction < 1.0)
+    const render::DetailController::Detail detail = renderer_.lastDetail();
+    if (detail.pixelScale > 1.0 || detail.sphereFraction < 1.0)
         text += tr(" · moving: 1/%1 resolution, %2 % of spheres")
-                    .arg(lastDetail_.pixelScale, 0, 'f', 2)
-                    .arg(100.0 * lastDetail_.sphereFraction, 0, 'f', 1);
-    return text + tr(" · total %1 ms").arg(ms(sphereMilliseconds_));
+                    .arg(detail.pixelScale, 0, 'f', 2)
+                    .arg(100.0 * detail.sphereFraction, 0, 'f', 1);
+    return text + tr(" · total %1 ms").arg(ms(renderer_.sphereMilliseconds()));
 }
 
 void ParticleView::setAmbientOcclusion(const render::AmbientOcclusionSettings& settings) {
@@ -253,7 +207,7 @@ render::AmbientOcclusionSettings ParticleView::ambientOcclusion() const {
 }
 
 void ParticleView::setFrameBudget(double milliseconds) {
-    detail_.setBudget(milliseconds);
+    renderer_.setFrameBudget(milliseconds);
     update();
 }
 
@@ -266,7 +220,7 @@ void ParticleView::setBackgroundColour(const QColor& colour) {
     background_ = colour;
     if (colouring_.usesClusters() && colouring_.vapour == VapourStyle::Dim) {
         rebuildColours(); // dimmed vapour is blended towards the background
-        coloursDirty_ = true;
+        renderer_.invalidate(SceneRenderer::Colours);
     }
     update();
 }
@@ -441,7 +395,7 @@ void ParticleView::rebuildShownSpheres() {
             glm::vec4(glm::vec3(finite ? p - dataOffset_ : glm::dvec3(0.0)), shown ? radius : 0.0f);
     }
     particleEllipsoids_ = frame_ ? takeParticleEllipsoids(*frame_, spheres) : ParticleEllipsoids{};
-    haloDirty_ = arrowsDirty_ = true;
+    renderer_.invalidate(SceneRenderer::Halo | SceneRenderer::Arrows);
 }
 
 void ParticleView::rebuildVelocityArrows() {
@@ -449,19 +403,6 @@ void ParticleView::rebuildVelocityArrows() {
                           ? velocityArrows(particleEllipsoids_.withBoundingSpheres(shownSpheres_),
                                            frame_->velocities, packedColours_)
                           : VelocityArrows{};
-}
-
-void ParticleView::uploadGeometry() {
-    rebuildShownSpheres();
-    const std::vector<glm::vec4>& spheres = shownSpheres_;
-    spheres_->setSpheres(spheres);
-    if (settings_.ambientOcclusion && hasParticleBounds_)
-        occlusion_->upload(render::OcclusionVolume(spheres, glm::vec3(particleLow_ - dataOffset_),
-                                                   glm::vec3(particleHigh_ - dataOffset_),
-                                                   settings_.occlusionResolution));
-    else
-        occlusion_->upload({});
-    occlusion_->setStrength(float(settings_.occlusionStrength));
 }
 
 void ParticleView::initializeGL() {
@@ -507,91 +448,11 @@ void ParticleView::initializeGl(QOpenGLContext& context) {
         releaseGl();
         doneGlCurrent();
     });
-
-    const QSurfaceFormat format = context.format();
-    gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(&context);
-    if (!gl_ || !gl_->initializeOpenGLFunctions()) {
-        gl_ = nullptr;
-        Q_EMIT renderError(QStringLiteral("OpenGL 4.5 core profile unavailable (the context "
-                                          "offers %1.%2): the 3D view stays empty")
-                               .arg(format.majorVersion())
-                               .arg(format.minorVersion()));
-        return;
-    }
-    glRendererInfo_ =
-        QStringLiteral("OpenGL %1 (%2, %3)")
-            .arg(QString::fromLatin1(reinterpret_cast<const char*>(gl_->glGetString(GL_VERSION))),
-                 QString::fromLatin1(reinterpret_cast<const char*>(gl_->glGetString(GL_RENDERER))),
-                 QString::fromLatin1(reinterpret_cast<const char*>(gl_->glGetString(GL_VENDOR))));
-    Q_EMIT glInfo(glRendererInfo_);
-
-    glDebug_ = std::make_unique<render::GlDebug>(
-        [this](const QString& message) { Q_EMIT renderError(message); },
-        [this](const QString& message) { Q_EMIT glInfo(message); });
-    glDebug_->start();
-
-    try {
-        spheres_ = std::make_unique<render::SphereRenderer>(*gl_);
-        ellipsoids_ = std::make_unique<render::EllipsoidRenderer>(*gl_);
-        particleEllipsoidRenderer_ = std::make_unique<render::EllipsoidRenderer>(*gl_);
-        arrows_ = std::make_unique<render::ArrowRenderer>(*gl_);
-        boxOutline_ = std::make_unique<render::BoxOutlineRenderer>(*gl_);
-        reduced_ = std::make_unique<render::ReducedResolutionTarget>(*gl_);
-        occlusion_ = std::make_unique<render::OcclusionTexture>(*gl_);
-        spheres_->setAmbientOcclusion(occlusion_.get());
-        halo_ = std::make_unique<render::SelectionHalo>(*gl_);
-        fxaa_ = std::make_unique<render::FxaaPass>(*gl_);
-    } catch (const model::Error& error) {
-        spheres_.reset();
-        ellipsoids_.reset();
-        particleEllipsoidRenderer_.reset();
-        arrows_.reset();
-        boxOutline_.reset();
-        reduced_.reset();
-        occlusion_.reset();
-        halo_.reset();
-        fxaa_.reset();
-        Q_EMIT renderError(QString::fromStdString(error.what()));
-    }
-    geometryDirty_ = coloursDirty_ = boxDirty_ = ellipsoidsDirty_ = arrowsDirty_ = haloDirty_ =
-        true;
-}
-
-bool ParticleView::hasRenderers() const {
-    return spheres_ && ellipsoids_ && particleEllipsoidRenderer_ && arrows_ && boxOutline_ &&
-           reduced_ && occlusion_ && halo_ && fxaa_;
-}
-
-void ParticleView::drawSpheres(GLuint framebuffer) {
-    const bool reduce = moving_ && detail_.enabled();
-    lastDetail_ = reduce ? detail_.detail() : render::DetailController::Detail{};
-    QElapsedTimer timer;
-    timer.start();
-    render::drawSpheresAtDetail(*spheres_, *reduced_, deferredShading(), camera_, dataOffset_,
-                                lastDetail_, framebuffer, background_);
-    // Frame times need the GPU finished; without a budget to keep, only for the statistics.
-    if (reduce || settings_.statistics) {
-        gl_->glFinish();
-        sphereMilliseconds_ = double(timer.nsecsElapsed()) * 1e-6;
-    }
-    if (reduce)
-        detail_.frameTook(sphereMilliseconds_);
+    renderer_.initialize(context);
 }
 
 void ParticleView::releaseGl() {
-    sceneTarget_.reset();
-    fxaa_.reset();
-    halo_.reset();
-    deferred_.reset();
-    reduced_.reset();
-    spheres_.reset();
-    occlusion_.reset();
-    ellipsoids_.reset();
-    particleEllipsoidRenderer_.reset();
-    arrows_.reset();
-    boxOutline_.reset();
-    glDebug_.reset();
-    gl_ = nullptr;
+    renderer_.release();
     disconnect(glContext(), &QOpenGLContext::aboutToBeDestroyed, this, nullptr);
 }
 
@@ -604,40 +465,19 @@ void ParticleView::resizeGL(int width, int height) {
         fitToData();
 }
 
+SceneRenderer::Target ParticleView::renderTarget() const {
+    return {.framebuffer = hostFramebuffer(), .pixelRatio = devicePixelRatioF(), .samples = {}};
+}
+
 void ParticleView::paintGL() {
-    if (!gl_) {
+    if (!renderer_.hasContext()) {
         // No 4.5 core context (reported once): show the background rather than garbage.
         QOpenGLFunctions* f = context()->functions();
         f->glClearColor(background_.redF(), background_.greenF(), background_.blueF(), 1.0f);
         f->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         return;
     }
-    resetGlState();
-    const int viewWidth = camera_.viewportWidth(), viewHeight = camera_.viewportHeight();
-    const bool ready = hasRenderers();
-    const GLuint scene =
-        ready ? bindSceneTarget(viewWidth, viewHeight) : defaultFramebufferObject();
-    gl_->glViewport(0, 0, viewWidth, viewHeight);
-    gl_->glClearColor(background_.redF(), background_.greenF(), background_.blueF(), 1.0f);
-    gl_->glClearDepth(1.0);
-    gl_->glDepthMask(GL_TRUE);
-    gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (ready) {
-        uploadChanges();
-        spheres_->setCulling(settings_.occlusionCulling);
-        spheres_->setTimeStages(settings_.statistics);
-        spheres_->setDepthCueing(depthCueingFor(camera_));
-        drawSpheres(scene);
-        drawOverSpheres(camera_, kBoxLineWidth * static_cast<float>(devicePixelRatioF()), scene);
-        // Halos and box lines belong to the scene, so FXAA smooths them like the silhouettes;
-        // the QPainter overlays below come after it: Qt anti-aliases their lines and text
-        // itself, and FXAA would only soften the text.
-        if (sceneTarget_) {
-            gl_->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-            fxaa_->draw(sceneTarget_->colour(), viewWidth, viewHeight,
-                        settings_.antiAliasing == AntiAliasing::Fxaa);
-        }
-    }
+    renderer_.drawFrame(scene(), camera_, settings_, background_, renderTarget(), moving_);
     if (settings_.showAxes && frame_ &&
         (drawnCount() > 0 || hasBox())) { // nothing to orient without data
         QPainter painter(this);
@@ -658,167 +498,49 @@ void ParticleView::paintGL() {
     }
 }
 
-GLuint ParticleView::bindSceneTarget(int width, int height) {
-    if (settings_.antiAliasing != AntiAliasing::Msaa) {
-        const int w = std::max(width, 1), h = std::max(height, 1);
-        try {
-            if (!sceneTarget_ || sceneTarget_->width() != w || sceneTarget_->height() != h)
-                sceneTarget_ = std::make_unique<render::SingleSampleTarget>(*gl_, w, h, false);
-            sceneTarget_->bind(w, h);
-            return sceneTarget_->framebuffer();
-        } catch (const model::Error& error) {
-            settings_.antiAliasing = AntiAliasing::Msaa; // reported once, not every frame
-            Q_EMIT renderError(QString::fromStdString(error.what()) +
-                               tr("; multisampling instead"));
-            Q_EMIT viewSettingsChanged();
-        }
-    }
-    sceneTarget_.reset(); // its memory is not kept while unused
-    gl_->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
-    return defaultFramebufferObject();
-}
-
-void ParticleView::resetGlState() {
-    gl_->glEnable(GL_MULTISAMPLE);
-    for (const GLenum capability :
-         {GL_SCISSOR_TEST, GL_STENCIL_TEST, GL_BLEND, GL_CULL_FACE, GL_SAMPLE_ALPHA_TO_COVERAGE})
-        gl_->glDisable(capability);
-    gl_->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-}
-
-void ParticleView::uploadChanges() {
-    if (geometryDirty_ || coloursDirty_) { // the particle ellipsoids carry their colours
-        if (geometryDirty_)
-            uploadGeometry();
-        particleEllipsoids_.colour(packedColours_);
-        particleEllipsoidRenderer_->setEllipsoids(particleEllipsoids_.ellipsoids);
-        geometryDirty_ = false;
-    }
-    if (coloursDirty_) {
-        spheres_->setColours(packedColours_);
-        coloursDirty_ = false;
-    }
-    if (ellipsoidsDirty_) {
-        ellipsoids_->setEllipsoids(clusterGlyphs_.ellipsoids());
-        ellipsoidsDirty_ = false;
-    }
-    if (arrowsDirty_) { // after the geometry: built from the shown spheres
+SceneRenderer::Scene ParticleView::scene() {
+    if (renderer_.stale(SceneRenderer::Geometry))
+        rebuildShownSpheres();
+    if (renderer_.stale(SceneRenderer::Geometry) || renderer_.stale(SceneRenderer::Colours))
+        particleEllipsoids_.colour(packedColours_); // the particle ellipsoids carry colours
+    if (renderer_.stale(SceneRenderer::Arrows))     // after the geometry: built from the spheres
         rebuildVelocityArrows();
-        arrows_->setArrows(velocityArrows_.arrows);
-        arrowsDirty_ = false;
-    }
-    if (haloDirty_) {
-        uploadHalo();
-        haloDirty_ = false;
-    }
-    if (boxDirty_) {
-        boxOutline_->setBox(hasBox() ? frame_->box : model::Box(), dataOffset_,
-                            settings_.colourBoxAxes);
-        boxDirty_ = false;
-    }
-}
-
-void ParticleView::drawScene(const Camera& camera, float boxLineWidthPixels) {
-    spheres_->setCulling(settings_.occlusionCulling);
-    spheres_->setDepthCueing(depthCueingFor(camera));
-    spheres_->setDetail(1.0);
-    render::drawShadedSpheres(*spheres_, deferredShading(), camera, dataOffset_);
-    // Halos mark the selection for the eye, not for images.
-    drawOverSpheres(camera, boxLineWidthPixels, std::nullopt);
-}
-
-void ParticleView::drawOverSpheres(const Camera& camera, float boxLineWidthPixels,
-                                   std::optional<GLuint> haloFramebuffer) {
-    const render::DepthCueing cueing = depthCueingFor(camera);
-    ellipsoids_->draw(camera, dataOffset_, cueing, occlusion_.get());
-    particleEllipsoidRenderer_->draw(camera, dataOffset_, cueing, occlusion_.get());
-    arrows_->draw(camera, dataOffset_, cueing, occlusion_.get());
-    // After everything with depth that may hide a selected sphere, before the box lines.
-    if (haloFramebuffer) {
-        halo_->setWidth(kHaloWidth * static_cast<float>(devicePixelRatioF()));
-        halo_->draw(camera, dataOffset_, *haloFramebuffer);
-    }
-    if (settings_.showBox)
-        boxOutline_->draw(camera, dataOffset_, boxLineWidthPixels);
+    if (renderer_.stale(SceneRenderer::Halo))
+        rebuildHalos();
+    return {
+        .spheres = shownSpheres_,
+        .colours = packedColours_,
+        .shapes = particleEllipsoids_.ellipsoids,
+        .clusterEllipsoids = clusterGlyphs_.ellipsoids(),
+        .arrows = velocityArrows_.arrows,
+        .selectedSpheres = halos_.spheres,
+        .hoveredSphere = halos_.hoveredSphere,
+        .selectedEllipsoids = halos_.ellipsoids,
+        .hoveredEllipsoid = halos_.hoveredEllipsoid,
+        .box = hasBox() ? frame_->box : model::Box(),
+        .offset = dataOffset_,
+        .particleBounds = hasParticleBounds_
+                              ? std::optional(std::pair(glm::vec3(particleLow_ - dataOffset_),
+                                                        glm::vec3(particleHigh_ - dataOffset_)))
+                              : std::nullopt,
+        .corners = dataCorners(),
+    };
 }
 
 QImage ParticleView::renderImage(const ImageRequest& request) {
-    if (!gl_ || !hasRenderers())
-        throw model::Error("cannot render an image: the 3D view has no working OpenGL 4.5 "
-                           "context (not shown yet, or the driver lacks it)");
-    if (request.width < 1 || request.height < 1)
-        throw model::Error("cannot render an image of " + std::to_string(request.width) + "x" +
-                           std::to_string(request.height) + " pixels");
-    QImage image(request.width, request.height,
-                 request.sixteenBits ? QImage::Format_RGBA64_Premultiplied
-                                     : QImage::Format_RGBA8888_Premultiplied);
-    if (image.isNull())
-        throw model::Error("not enough memory for a " + std::to_string(request.width) + "x" +
-                           std::to_string(request.height) + " image");
-
     makeGlCurrent();
-    // As many samples as the widget's framebuffer, bound by makeGlCurrent(): the context's
-    // format says 0 where Qt multisamples only the widget's framebuffer object. An offscreen
-    // context has no such framebuffer: the samples the view asks for (defaultSurfaceFormat).
-    const GLint samples = offscreenContext_ ? std::max(format().samples(), 0)
-                                            : render::framebufferSamples(*gl_).count;
-    const bool multisample = settings_.antiAliasing == AntiAliasing::Msaa;
-    // FXAA reads pixels up to its reach away: each tile is drawn with that much of its
-    // neighbours around it, so that the tiles join as the whole image would.
-    const int margin =
-        settings_.antiAliasing == AntiAliasing::Fxaa ? render::FxaaPass::kReachPixels : 0;
-    int tileSide = std::min(render::OffscreenTarget::maxSide(*gl_), kMaxTileSide) - 2 * margin;
-    if (request.maxTileSide > 0)
-        tileSide = std::min(tileSide, request.maxTileSide);
-    const std::vector<PixelRect> tiles = render::tileGrid(request.width, request.height, tileSide);
-    std::vector<PixelRect> drawn;
-    int targetWidth = 1, targetHeight = 1;
-    for (const PixelRect& tile : tiles) {
-        drawn.push_back(render::grownWithin(tile, margin, request.width, request.height));
-        targetWidth = std::max(targetWidth, drawn.back().width);
-        targetHeight = std::max(targetHeight, drawn.back().height);
-    }
-    Camera camera = camera_;
-    camera.setViewport(request.width, request.height);
-    const QColor clear = request.transparent ? QColor(Qt::transparent) : background_;
-    const float lineWidth =
-        kBoxLineWidth * static_cast<float>(devicePixelRatioF() * request.overlayScale);
+    QImage image;
     try {
-        resetGlState();
-        uploadChanges();
-        // One target of the largest drawn tile's size serves every tile; without multisampling
-        // the scene goes to a single-sample one first, which the FXAA pass (or a copy) reads.
-        render::OffscreenTarget target(*gl_, targetWidth, targetHeight, multisample ? samples : 0,
-                                       request.sixteenBits);
-        std::optional<render::SingleSampleTarget> scene;
-        if (!multisample)
-            scene.emplace(*gl_, targetWidth, targetHeight, request.sixteenBits);
-        for (std::size_t i = 0; i < tiles.size(); ++i) {
-            const PixelRect& region = drawn[i];
-            // A single tile is the whole image: the plain projection, no sub-frustum.
-            camera.setTile(tiles.size() > 1 ? std::optional(region) : std::nullopt);
-            if (scene)
-                scene->bind(region.width, region.height);
-            else
-                target.bind(region.width, region.height);
-            gl_->glClearColor(clear.redF(), clear.greenF(), clear.blueF(), clear.alphaF());
-            gl_->glClearDepth(1.0);
-            gl_->glDepthMask(GL_TRUE);
-            gl_->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-            drawScene(camera, lineWidth);
-            if (scene) {
-                target.bind(region.width, region.height);
-                fxaa_->draw(scene->colour(), region.width, region.height,
-                            settings_.antiAliasing == AntiAliasing::Fxaa);
-            }
-            target.readInto(image, tiles[i], region);
-        }
+        SceneRenderer::Target target = renderTarget();
+        // An offscreen context has no framebuffer of the widget's to count the samples of:
+        // the samples the view asks for (defaultSurfaceFormat).
+        if (offscreenContext_)
+            target.samples = std::max(format().samples(), 0);
+        image = renderer_.renderImage(scene(), camera_, settings_, background_, target, request);
     } catch (...) {
-        gl_->glBindFramebuffer(GL_FRAMEBUFFER, hostFramebuffer());
         doneGlCurrent();
         throw;
     }
-    gl_->glBindFramebuffer(GL_FRAMEBUFFER, hostFramebuffer());
     doneGlCurrent();
 
     if (settings_.showLegend && !legend_->isEmpty()) {
@@ -835,26 +557,25 @@ QImage ParticleView::renderImage(const ImageRequest& request) {
     return image;
 }
 
-void ParticleView::uploadHalo() {
+void ParticleView::rebuildHalos() {
     const auto sphereOf = [this](std::size_t i) {
         return i < shownSpheres_.size() ? shownSpheres_[i] : glm::vec4(0.0f);
     };
     const std::optional<std::size_t> hoveredParticle = this->hoveredParticle();
     const std::optional<std::size_t> hoveredEllipsoid = hoveredClusterEllipsoid();
-    std::vector<glm::vec4> selected;
-    selected.reserve(selectedIndices_.size());
+    halos_ = {};
+    halos_.spheres.reserve(selectedIndices_.size());
     for (const std::size_t i : selectedIndices_)
         if (i != hoveredParticle)
-            selected.push_back(sphereOf(i));
-    halo_->setSpheres(selected,
-                      hoveredParticle ? std::optional(sphereOf(*hoveredParticle)) : std::nullopt);
+            halos_.spheres.push_back(sphereOf(i));
+    if (hoveredParticle)
+        halos_.hoveredSphere = sphereOf(*hoveredParticle);
     const std::vector<render::Ellipsoid>& ellipsoids = clusterGlyphs_.ellipsoids();
-    std::vector<render::Ellipsoid> selectedEllipsoids;
     for (const std::size_t e : selectedClusterEllipsoids())
         if (e != hoveredEllipsoid)
-            selectedEllipsoids.push_back(ellipsoids[e]);
-    std::optional<render::Ellipsoid> hovered =
-        hoveredEllipsoid ? std::optional(ellipsoids[*hoveredEllipsoid]) : std::nullopt;
+            halos_.ellipsoids.push_back(ellipsoids[e]);
+    if (hoveredEllipsoid)
+        halos_.hoveredEllipsoid = ellipsoids[*hoveredEllipsoid];
     // Particles drawn as ellipsoids get their halo around the ellipsoid.
     const ParticleEllipsoids& shaped = particleEllipsoids_;
     const auto shapedAs = [&](std::size_t particle) -> const render::Ellipsoid* {
@@ -866,10 +587,9 @@ void ParticleView::uploadHalo() {
     };
     for (const std::size_t i : selectedIndices_)
         if (const render::Ellipsoid* e = shapedAs(i); e && i != hoveredParticle)
-            selectedEllipsoids.push_back(*e);
+            halos_.ellipsoids.push_back(*e);
     if (const render::Ellipsoid* e = hoveredParticle ? shapedAs(*hoveredParticle) : nullptr)
-        hovered = *e;
-    halo_->setEllipsoids(selectedEllipsoids, hovered);
+        halos_.hoveredEllipsoid = *e;
 }
 
 } // namespace coalesce::views

@@ -4,7 +4,8 @@
 // legend, with an orbit camera. Knows nothing of the Workbench: the owner feeds it frames,
 // types, colouring and the cluster run through setters and listens to its signals. GUI
 // thread only. Frames and runs are shared, never copied or changed; GPU buffers are rebuilt
-// only when one of those inputs changes.
+// only when one of those inputs changes. The widget keeps what is drawn (CPU side), input,
+// picking and hover; its SceneRenderer does the GL, on screen and in renderImage() alike.
 //
 // Mouse: left drag orbits, right drag or Shift+left drag pans, wheel zooms toward the
 // cursor; a left click picks the particle or cluster ellipsoid under the cursor (a velocity
@@ -22,10 +23,10 @@
 #include "views/Camera.h"
 #include "views/Colouring.h"
 #include "views/ParticleEllipsoids.h"
+#include "views/SceneRenderer.h"
 #include "views/ShownClusterGlyphs.h"
 #include "views/VelocityArrows.h"
 #include "views/render/DetailController.h"
-#include "views/render/EllipsoidRenderer.h"
 #include "views/render/SphereRenderer.h"
 
 #include <QColor>
@@ -39,35 +40,12 @@
 #include <optional>
 #include <vector>
 
-class QOpenGLFunctions_4_5_Core;
 class QRubberBand;
 class QSurface;
 
 namespace coalesce::views {
 
-namespace render {
-class BoxOutlineRenderer;
-class FxaaPass;
-class DeferredShading;
-class GlDebug;
-class ReducedResolutionTarget;
-class SelectionHalo;
-class SingleSampleTarget;
-} // namespace render
 class ColourLegend;
-
-// What ParticleView::renderImage() draws.
-struct ImageRequest {
-    int width = 0; // pixels
-    int height = 0;
-    bool transparent = false; // alpha 0 where nothing is drawn, instead of the background
-    bool sixteenBits = false; // 16 bits per channel (QImage::Format_RGBA64_Premultiplied)
-    // Box lines and the colour legend at this multiple of their size on screen, e.g. the
-    // image height over the view's height to look like an enlarged screenshot.
-    double overlayScale = 1.0;
-    // Largest tile side in pixels; 0 for the GL limits only (tests force tiles with less).
-    int maxTileSide = 0;
-};
 
 class ParticleView : public QOpenGLWidget {
     Q_OBJECT
@@ -180,12 +158,12 @@ public:
     // frames aim at this many milliseconds (default 50; 0 turns it off) by fewer pixels and
     // fewer, larger spheres, and a full-quality frame follows once the motion stops.
     void setFrameBudget(double milliseconds);
-    double frameBudget() const { return detail_.budget(); }
+    double frameBudget() const { return renderer_.frameBudget(); }
     // Playback and other continuous changes: the next frames count as motion too.
     void noteMotion();
     bool moving() const { return moving_; }
     // What the last paint drew at: {1, 1} at full quality.
-    render::DetailController::Detail lastDetail() const { return lastDetail_; }
+    render::DetailController::Detail lastDetail() const { return renderer_.lastDetail(); }
     void setBackgroundColour(const QColor& colour);
     QColor backgroundColour() const { return background_; }
 
@@ -250,7 +228,7 @@ public:
     };
 
     // The GL_RENDERER / GL_VERSION line once the context exists, else empty.
-    QString glRendererInfo() const { return glRendererInfo_; }
+    QString glRendererInfo() const { return renderer_.rendererInfo(); }
 
     QSize minimumSizeHint() const override { return {160, 120}; }
     QSize sizeHint() const override { return {800, 600}; }
@@ -317,24 +295,17 @@ private:
     // to `hidden`.
     void rebuildClusterEllipsoids(const std::optional<std::vector<std::uint32_t>>& categories,
                                   std::vector<bool>& hidden);
-    // What uploadGeometry() sends: per particle centre − dataOffset_ and radius (0: not drawn).
+    // What the renderer uploads: per particle centre − dataOffset_ and radius (0: not drawn).
     void rebuildShownSpheres();
     // velocityArrows_ from the shown spheres and colours (none while not shown).
     void rebuildVelocityArrows();
-    void uploadGeometry();
-    // Brings the GPU copies of geometry, colours and box up to date (context current).
-    void uploadChanges();
-    // Spheres and box into the bound framebuffer, already cleared.
-    void drawScene(const Camera& camera, float boxLineWidthPixels);
-    // What is drawn after the spheres: cluster ellipsoids, velocity arrows, the selection
-    // halos (into `haloFramebuffer`, whose depth they test; none without one), the box outline.
-    void drawOverSpheres(const Camera& camera, float boxLineWidthPixels,
-                         std::optional<GLuint> haloFramebuffer);
-    // The depth-cueing setting for `camera`: its range spans the data's depths.
-    render::DepthCueing depthCueingFor(const Camera& camera) const;
-    // QPainter (legend, gizmo, statistics) leaves its own state behind; the renderers
-    // expect OpenGL's defaults, multisampling on.
-    void resetGlState();
+    // The halos of the selection and the hovered glyph, from the shown spheres and glyphs.
+    void rebuildHalos();
+    // Brings the CPU copies the renderer finds stale up to date and returns the scene to draw;
+    // the renderer's flags stay for its upload.
+    SceneRenderer::Scene scene();
+    // The renderer's target: the framebuffer bound between drawings, at this widget's ratio.
+    SceneRenderer::Target renderTarget() const;
     void mapSelectedIds(); // selectedIds_ to selectedIndices_ for the shown frame
     // What a window position shows: a particle (its sphere or velocity arrow) or a cluster
     // ellipsoid.
@@ -349,21 +320,9 @@ private:
     void showHoverTooltip();
     // Of a left click (no drag) at `position`; `toggle` for Ctrl.
     void pickAt(const QPointF& position, bool toggle);
-    void uploadHalo();
     // Corners of everything drawn: the box and the particles' bounds grown by their radii.
     std::vector<glm::dvec3> dataCorners() const;
     void changeCamera(); // after any camera edit: repaint + cameraChanged()
-    // The spheres at the level of detail the motion allows (full quality when still), into
-    // the bound `framebuffer`.
-    void drawSpheres(GLuint framebuffer);
-    bool hasRenderers() const; // all of them built (a 4.5 core context and shaders that build)
-    // Binds the framebuffer paintGL draws the scene into and returns it: the widget's own
-    // (multisampled) for AntiAliasing::Msaa, else the single-sample target, made for this
-    // size, whose colour the FXAA pass then brings into the widget's.
-    GLuint bindSceneTarget(int width, int height);
-    // While image-space normals are on, what shades the spheres (made on first use); else,
-    // or when its shaders do not build (reported as a render error), nullptr.
-    render::DeferredShading* deferredShading();
 
     std::shared_ptr<const model::ParticleFrame> frame_;
     model::ParticleTypes types_;
@@ -379,13 +338,9 @@ private:
     bool refitOnResize_ = false;  // a fit made before the real aspect ratio was known
     model::ViewSettings settings_;
     Slab slab_;
-    render::DetailController detail_;
-    render::DetailController::Detail lastDetail_;
     bool moving_ = false;
-    QTimer* refineTimer_ = nullptr;   // ends the motion; child of this
-    double sphereMilliseconds_ = 0.0; // of the last paint, when timed
+    QTimer* refineTimer_ = nullptr; // ends the motion; child of this
     QColor background_{QColor::fromRgbF(0.11f, 0.12f, 0.14f)};
-    QString glRendererInfo_;
 
     // Positions go to the GPU as float relative to this point (the box centre, else the
     // particles' centre), so float keeps the precision the view needs.
@@ -395,12 +350,6 @@ private:
     bool hasParticleBounds_ = false; // some particle has a finite position
     double maxRadius_ = 0.0;
 
-    // Dirty flags: the GPU copy is refreshed in paintGL (the context is current there).
-    bool geometryDirty_ = true;
-    bool coloursDirty_ = true;
-    bool boxDirty_ = true;
-    bool ellipsoidsDirty_ = true;
-    bool arrowsDirty_ = true; // velocityArrows_ too, when picking needs them before a paint
     // Of the shown frame while shown, else empty.
     ShownClusterGlyphs clusterGlyphs_;
     std::vector<std::uint32_t> packedColours_; // RGBA8 per particle, ready to upload
@@ -409,31 +358,24 @@ private:
     // as uploaded, for picking and halos.
     ParticleEllipsoids particleEllipsoids_;
     VelocityArrows velocityArrows_; // as uploaded, for picking
+    // What the halos show, as uploaded: the hovered glyph's apart from the selected ones.
+    struct Halos {
+        std::vector<glm::vec4> spheres;
+        std::optional<glm::vec4> hoveredSphere;
+        std::vector<render::Ellipsoid> ellipsoids;
+        std::optional<render::Ellipsoid> hoveredEllipsoid;
+    } halos_;
 
     std::vector<std::int64_t> selectedIds_;    // ascending
     std::vector<std::size_t> selectedIndices_; // of them, those in the shown frame
     std::optional<Glyph> hovered_;
-    bool haloDirty_ = true;
     QTimer* hoverTimer_ = nullptr; // the mouse rested: tooltip and hover halo; child of this
     QPointF hoverPosition_;
     QRubberBand* rubberBand_ = nullptr; // child of this
 
     QOpenGLContext* offscreenContext_ = nullptr; // from drawOffscreenThrough(), else null
     QSurface* offscreenSurface_ = nullptr;
-    QOpenGLFunctions_4_5_Core* gl_ = nullptr; // owned by the context
-    std::unique_ptr<render::GlDebug> glDebug_;
-    std::unique_ptr<render::SphereRenderer> spheres_;
-    std::unique_ptr<render::EllipsoidRenderer> ellipsoids_; // cluster glyphs
-    std::unique_ptr<render::EllipsoidRenderer> particleEllipsoidRenderer_;
-    std::unique_ptr<render::ArrowRenderer> arrows_;
-    std::unique_ptr<render::BoxOutlineRenderer> boxOutline_;
-    std::unique_ptr<render::ReducedResolutionTarget> reduced_;
-    std::unique_ptr<render::DeferredShading> deferred_;
-    std::unique_ptr<render::OcclusionTexture> occlusion_; // shared by spheres and ellipsoids
-    std::unique_ptr<render::SelectionHalo> halo_;
-    std::unique_ptr<render::FxaaPass> fxaa_;
-    // Of the viewport's size while the view does not multisample; else none.
-    std::unique_ptr<render::SingleSampleTarget> sceneTarget_;
+    SceneRenderer renderer_;
     std::unique_ptr<ColourLegend> legend_;
 
     enum class Drag { None, Orbit, Pan, Box };

@@ -40,10 +40,10 @@ void ParticleView::rebuildColours() {
     else
         range = colourByMap();
     rebuildClusterEllipsoids(categories, hidden);
-    arrowsDirty_ = true; // arrows have their particles' colours
+    renderer_.invalidate(SceneRenderer::Arrows); // arrows have their particles' colours
     if (hidden != hidden_) {
         hidden_ = std::move(hidden);
-        geometryDirty_ = true;
+        renderer_.invalidate(SceneRenderer::Geometry);
     }
     if (range != colourRange_) {
         colourRange_ = range;
@@ -54,7 +54,7 @@ void ParticleView::rebuildColours() {
 void ParticleView::rebuildClusterEllipsoids(
     const std::optional<std::vector<std::uint32_t>>& categories, std::vector<bool>& hidden) {
     clusterGlyphs_ = {};
-    ellipsoidsDirty_ = haloDirty_ = true;
+    renderer_.invalidate(SceneRenderer::ClusterEllipsoids | SceneRenderer::Halo);
     if (hovered_ && hovered_->kind == Glyph::Kind::ClusterEllipsoid)
         hovered_.reset(); // an index of the old glyphs
     if (!settings_.clusterEllipsoids || !categories)

@@ -119,9 +119,9 @@ void ParticleView::pickAt(const QPointF& position, bool toggle) {
 
 std::optional<ParticleView::Glyph> ParticleView::glyphAt(const QPointF& position) {
     // What the next paint draws; the flags stay for its upload.
-    if (geometryDirty_)
+    if (renderer_.stale(SceneRenderer::Geometry))
         rebuildShownSpheres();
-    if (arrowsDirty_)
+    if (renderer_.stale(SceneRenderer::Arrows))
         rebuildVelocityArrows();
     // The device pixel under the position, at its centre, where the fragment shaders cast.
     const qreal ratio = devicePixelRatioF();
@@ -161,7 +161,7 @@ std::optional<std::size_t> ParticleView::clusterEllipsoidAt(const QPointF& posit
 }
 
 std::vector<std::size_t> ParticleView::particlesCentredIn(const QRectF& rectangle) {
-    if (geometryDirty_)
+    if (renderer_.stale(SceneRenderer::Geometry))
         rebuildShownSpheres();
     const qreal ratio = devicePixelRatioF();
     const glm::dvec2 low(rectangle.left() * ratio, rectangle.top() * ratio);
@@ -195,7 +195,7 @@ void ParticleView::setSelectedIds(std::vector<std::int64_t> ascendingIds) {
 
 void ParticleView::mapSelectedIds() {
     selectedIndices_.clear();
-    haloDirty_ = true;
+    renderer_.invalidate(SceneRenderer::Halo);
     if (!frame_ || selectedIds_.empty())
         return;
     for (std::size_t i = 0; i < frame_->ids.size(); ++i)
@@ -207,7 +207,7 @@ void ParticleView::setHovered(std::optional<Glyph> glyph) {
     if (glyph == hovered_)
         return;
     hovered_ = glyph;
-    haloDirty_ = true;
+    renderer_.invalidate(SceneRenderer::Halo);
     update();
 }
 
