@@ -79,6 +79,7 @@ coalesce_add_gui_test(GlyphGoldenTest gui/GlyphGoldenTest.cpp LIBS coalesce_view
 coalesce_add_gui_test(AntiAliasingTest gui/AntiAliasingTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(ImageSpaceNormalsTest gui/ImageSpaceNormalsTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(ParticleViewPickingTest gui/ParticleViewPickingTest.cpp LIBS coalesce_views)
+coalesce_add_gui_test(SceneRendererTest gui/SceneRendererTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(ClusterColouringTest gui/ClusterColouringTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
