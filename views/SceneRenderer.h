@@ -137,10 +137,6 @@ public:
                        const model::ViewSettings& settings, const QColor& background,
                        const Target& target, const ImageRequest& request);
 
-    // QPainter leaves its own state behind; the renderers expect OpenGL's defaults,
-    // multisampling on.
-    void resetGlState();
-
     // Level of detail while moving: frames aim at this many milliseconds (0: off).
     void setFrameBudget(double milliseconds) { detail_.setBudget(milliseconds); }
     double frameBudget() const { return detail_.budget(); }
@@ -152,6 +148,9 @@ public:
     double sphereMilliseconds() const { return sphereMilliseconds_; }
 
 private:
+    // QPainter leaves its own state behind; the renderers expect OpenGL's defaults,
+    // multisampling on.
+    void resetGlState();
     // Brings the stale GPU copies up to date from `scene`.
     void upload(const Scene& scene, const model::ViewSettings& settings);
     // Binds the framebuffer the frame's scene goes to and returns it: the host's
