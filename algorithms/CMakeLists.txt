@@ -9,7 +9,6 @@ add_library(coalesce_algorithms STATIC
     OverlapMatrix.cpp
     ClusterTracker.cpp
     FlowGroupExtractor.cpp
-    FlowGroupFilter.cpp
     ClusterPropertiesCalculator.cpp
     ObservablesCalculator.cpp
     ClusterRunRequest.cpp

@@ -1,7 +1,7 @@
 #include "app/AnalyzeCommand.h"
 
 #include "algorithms/ClusterAnalysis.h"
-#include "algorithms/FlowGroupFilter.h"
+#include "model/FlowGroupFilter.h"
 #include "app/CliSupport.h"
 #include "model/data/Error.h"
 #include "model/io/ClusterRunCsvWriter.h"
@@ -129,7 +129,7 @@ void printSummary(const model::ClusterRun& run, const std::string& folder) {
 // One run's folder: the chosen CSV tables and the results file, side by side.
 void writeRun(const model::ClusterRun& run, const std::filesystem::path& folder,
               const AnalyzeArguments& arguments, const model::io::TrajectoryStamp& stamp,
-              const algorithms::FlowGroupFilter& filter, model::ProgressToken& progress) {
+              const model::FlowGroupFilter& filter, model::ProgressToken& progress) {
     const bool all = arguments.tables.empty();
     std::future<void> results;
     if (all || arguments.tables.contains(kResultsTable))
@@ -251,8 +251,8 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
     std::vector<algorithms::ClusterRunRequest> requests;
     for (const std::string& spec : parsed->criteria)
         requests.push_back(algorithms::ClusterRunRequest::parse(spec));
-    const algorithms::FlowGroupFilter filter(model::parseParameters(
-        algorithms::FlowGroupFilter::parameters(), parsed->flowFilter, "flow-filter"));
+    const model::FlowGroupFilter filter(model::parseParameters(
+        model::FlowGroupFilter::parameters(), parsed->flowFilter, "flow-filter"));
     algorithms::ClusterAnalysisOptions options{parsed->observables, parsed->threads};
 
     model::Trajectory trajectory;

@@ -2,7 +2,7 @@
 
 #include "algorithms/ClusterRunRequest.h"
 #include "algorithms/CriterionRegistry.h"
-#include "algorithms/FlowGroupFilter.h"
+#include "model/FlowGroupFilter.h"
 #include "algorithms/ObservablesCalculator.h"
 
 #include <sstream>
@@ -56,7 +56,7 @@ std::string criteriaHelpText() {
     out << "\nObservables, --observables KEY=VALUE,... (shared by all runs)\n";
     describe(out, algorithms::ObservablesCalculator::parameters());
     out << "\nFlow-group filter, --flow-filter KEY=VALUE,... (flowgroups.csv's kept column)\n";
-    describe(out, algorithms::FlowGroupFilter::parameters());
+    describe(out, model::FlowGroupFilter::parameters());
     return out.str();
 }
 

@@ -48,6 +48,7 @@ add_library(coalesce_model STATIC
     # the shared model
     DataSet.cpp
     Parameters.cpp
+    FlowGroupFilter.cpp
     RunSpec.cpp
     TypeDefaults.cpp
     ViewSettings.cpp

@@ -48,7 +48,7 @@ public:
     const ClusterLabelSeries& labels() const { return labels_; }
     const ClusterProperties& properties(std::size_t frame) const { return properties_.at(frame); }
     const ClusterTracks& tracks() const { return tracks_; }
-    // Every flow group, unfiltered: views and writers apply a FlowGroupFilter.
+    // Every flow group, unfiltered: views and writers apply a model::FlowGroupFilter.
     const FlowGroups& flowGroups() const { return flowGroups_; }
     const Observables& observables() const { return observables_; }
     // Size change of cluster `cluster` of `frame` since the previous frame of its track;

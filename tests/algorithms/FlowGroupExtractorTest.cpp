@@ -4,7 +4,6 @@
 
 #include "algorithms/ClusterTracker.h"
 #include "algorithms/CriterionRegistry.h"
-#include "algorithms/FlowGroupFilter.h"
 #include "model/data/Error.h"
 #include "model/io/TrajectoryOpener.h"
 #include "tests/support/DevTrajectory.h"
@@ -162,50 +161,6 @@ TEST(FlowGroupExtractorTest, InconsistentFramesAreRejectedAndLeaveTheExtractorUn
     EXPECT_THROW(extractor.addFrame(ids, frame.labels()), model::Error);
     EXPECT_EQ(extractor.frameCount(), 1u);
     EXPECT_TRUE(extractor.finish().groups().empty());
-}
-
-TEST(FlowGroupFilterTest, DeclaresFourIntegerParametersWithDefaults) {
-    const auto values = model::parseParameters(FlowGroupFilter::parameters(), "", "flow groups");
-    EXPECT_EQ(values.integer("min_count"), 2);
-    EXPECT_EQ(values.integer("max_travel"), 5);
-    EXPECT_EQ(values.integer("short_time"), 1);
-    EXPECT_EQ(values.integer("large_group"), 10);
-    EXPECT_THROW(model::parseParameters(FlowGroupFilter::parameters(), "min_count=0", "flow"),
-                 model::Error);
-}
-
-TEST(FlowGroupFilterTest, SmallAndSlowGroupsAreDroppedUnlessShortLivedOrLarge) {
-    const auto values = model::parseParameters(
-        FlowGroupFilter::parameters(), "min_count=3,max_travel=4,short_time=2,large_group=6",
-        "flow groups");
-    const FlowGroupFilter filter(values);
-    const std::vector<std::int64_t> ids{0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
-    const auto group = [&](std::size_t travel, std::size_t count) {
-        return model::FlowGroup{0, 10, 1, 10 + travel, std::span(ids).first(count)};
-    };
-    EXPECT_TRUE(filter.keeps(group(3, 3)));  // big enough and fast enough
-    EXPECT_FALSE(filter.keeps(group(3, 2))); // too small, not short-lived
-    EXPECT_TRUE(filter.keeps(group(2, 1)));  // too small but short-lived
-    EXPECT_FALSE(filter.keeps(group(5, 5))); // too slow, not large
-    EXPECT_TRUE(filter.keeps(group(5, 6)));  // too slow but large
-    EXPECT_TRUE(filter.keeps(group(4, 3)));  // at both limits
-
-    // Coupling: a large group is kept however slow, but a short-lived one is still dropped when
-    // the short-time exception lies beyond the travel limit and it is small.
-    const FlowGroupFilter loose(model::parseParameters(
-        FlowGroupFilter::parameters(), "min_count=3,max_travel=1,short_time=3,large_group=6",
-        "flow groups"));
-    EXPECT_FALSE(loose.keeps(group(2, 1)));
-    EXPECT_FALSE(loose.keeps(group(2, 3)));
-    EXPECT_TRUE(loose.keeps(group(9, 6)));
-
-    model::FlowGroupList list;
-    for (const model::FlowGroup& g : {group(3, 2), group(5, 6)})
-        list.add(g.fromTrack, g.fromFrame, g.toTrack, g.toFrame, g.members);
-    const model::FlowGroups all(std::move(list), {}, {});
-    const model::FlowGroups kept = filter.apply(all);
-    ASSERT_EQ(kept.groupCount(), 1u);
-    EXPECT_EQ(kept.group(0).count(), 6u);
 }
 
 TEST(FlowGroupExtractorTest, EveryTrackSizeBalancesWithItsFlowsOnTheDevData) {

@@ -9,20 +9,20 @@
 #include <cstddef>
 #include <vector>
 
-namespace coalesce::algorithms {
+namespace coalesce::model {
 
 class FlowGroupFilter {
 public:
     // min_count, max_travel, short_time, large_group (travel times in frames).
-    static const std::vector<model::ParameterDescriptor>& parameters();
+    static const std::vector<ParameterDescriptor>& parameters();
 
     // `values` as parsed against parameters().
-    explicit FlowGroupFilter(const model::ParameterValues& values);
+    explicit FlowGroupFilter(const ParameterValues& values);
 
     // Kept when (count ≥ min_count or travel ≤ short_time) and
     // (travel ≤ max_travel or count ≥ large_group).
-    bool keeps(const model::FlowGroup& group) const;
-    model::FlowGroups apply(const model::FlowGroups& groups) const;
+    bool keeps(const FlowGroup& group) const;
+    FlowGroups apply(const FlowGroups& groups) const;
 
 private:
     std::size_t minCount_;
@@ -31,4 +31,4 @@ private:
     std::size_t largeGroup_;
 };
 
-} // namespace coalesce::algorithms
+} // namespace coalesce::model
