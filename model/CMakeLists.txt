@@ -49,6 +49,9 @@ add_library(coalesce_model STATIC
     DataSet.cpp
     Parameters.cpp
     FlowGroupFilter.cpp
+    DiagramFilter.cpp
+    DiagramLayout.cpp
+    DiagramState.cpp
     RunSpec.cpp
     TypeDefaults.cpp
     ViewSettings.cpp

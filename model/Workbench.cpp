@@ -90,8 +90,10 @@ void Workbench::removeDataSet(DataSetId id) {
         return;
     (*it)->detach();
     for (const RunEntry& run : std::vector<RunEntry>(runs_))
-        if (run.dataSet == id)
+        if (run.dataSet == id) {
             removeClusterRun(run.id);
+            diagramStates_.erase(run.id);
+        }
     entries_.erase(it);
     shareFrameMemoryBudget();
     if (id == currentId_) {
@@ -444,6 +446,19 @@ void Workbench::setActiveClusterRun(ClusterRunId run) {
         return;
     activeRun_ = run;
     Q_EMIT activeClusterRunChanged(run);
+}
+
+DiagramState Workbench::diagramState(ClusterRunId run) const {
+    const auto it = diagramStates_.find(run);
+    return it == diagramStates_.end() || dataSetOfClusterRun(run) == kNoDataSet ? DiagramState{}
+                                                                                : it->second;
+}
+
+void Workbench::setDiagramState(ClusterRunId run, DiagramState state) {
+    if (dataSetOfClusterRun(run) == kNoDataSet || diagramState(run) == state)
+        return;
+    diagramStates_[run] = std::move(state);
+    Q_EMIT diagramStateChanged(run);
 }
 
 } // namespace coalesce::model

@@ -6,6 +6,7 @@
 
 #include "model/CameraState.h"
 #include "model/DataSet.h"
+#include "model/DiagramState.h"
 #include "model/Selection.h"
 #include "model/TypeDefaults.h"
 #include "model/data/ClusterRun.h"
@@ -17,6 +18,7 @@
 #include <QObject>
 #include <QString>
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -114,6 +116,13 @@ public:
     ClusterRunId activeClusterRun() const { return activeRun_; }
     void setActiveClusterRun(ClusterRunId run);
 
+    // --- each run's evolution diagram ---
+    // How the diagram of run `run` is ordered, filtered and zoomed; the defaults for a run
+    // never set (or not open). Kept while an undo step may bring a removed run back; gone
+    // with its data set. setDiagramState() ignores a run that is not open.
+    DiagramState diagramState(ClusterRunId run) const;
+    void setDiagramState(ClusterRunId run, DiagramState state);
+
     // --- playback ---
     bool isPlaying() const { return playing_; }
     // Starting at the last frame without looping starts again from the first.
@@ -144,6 +153,7 @@ Q_SIGNALS:
     void clusterRunAdded(coalesce::model::DataSetId dataSet, coalesce::model::ClusterRunId run);
     void clusterRunRemoved(coalesce::model::DataSetId dataSet, coalesce::model::ClusterRunId run);
     void activeClusterRunChanged(coalesce::model::ClusterRunId run); // kNoClusterRun for none
+    void diagramStateChanged(coalesce::model::ClusterRunId run);
     // A frame could not be read in the background (the message names file and line).
     void frameLoadFailed(const QString& message);
 
@@ -186,6 +196,7 @@ private:
     std::vector<RunEntry> runs_;
     ClusterRunId nextRunId_ = 1;
     ClusterRunId activeRun_ = kNoClusterRun;
+    std::map<ClusterRunId, DiagramState> diagramStates_;
 };
 
 } // namespace coalesce::model

@@ -30,6 +30,7 @@ coalesce_add_unit_test(ParametersTest model/ParametersTest.cpp)
 coalesce_add_unit_test(ViewSettingsTest model/ViewSettingsTest.cpp)
 coalesce_add_unit_test(RunSpecTest model/RunSpecTest.cpp)
 coalesce_add_unit_test(FlowGroupFilterTest model/FlowGroupFilterTest.cpp)
+coalesce_add_unit_test(DiagramModelTest model/DiagramModelTest.cpp)
 # model/data
 coalesce_add_unit_test(BoxTest model/data/BoxTest.cpp)
 coalesce_add_unit_test(ParticleTypesTest model/data/ParticleTypesTest.cpp)

@@ -2,9 +2,8 @@
 
 #include "model/data/Error.h"
 
-#include <gtest/gtest.h>
-
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <span>
 #include <vector>
 
@@ -16,14 +15,13 @@ TEST(FlowGroupFilterTest, DeclaresFourIntegerParametersWithDefaults) {
     EXPECT_EQ(values.integer("max_travel"), 5);
     EXPECT_EQ(values.integer("short_time"), 1);
     EXPECT_EQ(values.integer("large_group"), 10);
-    EXPECT_THROW(parseParameters(FlowGroupFilter::parameters(), "min_count=0", "flow"),
-                 Error);
+    EXPECT_THROW(parseParameters(FlowGroupFilter::parameters(), "min_count=0", "flow"), Error);
 }
 
 TEST(FlowGroupFilterTest, SmallAndSlowGroupsAreDroppedUnlessShortLivedOrLarge) {
-    const auto values = parseParameters(
-        FlowGroupFilter::parameters(), "min_count=3,max_travel=4,short_time=2,large_group=6",
-        "flow groups");
+    const auto values =
+        parseParameters(FlowGroupFilter::parameters(),
+                        "min_count=3,max_travel=4,short_time=2,large_group=6", "flow groups");
     const FlowGroupFilter filter(values);
     const std::vector<std::int64_t> ids{0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
     const auto group = [&](std::size_t travel, std::size_t count) {
@@ -38,9 +36,9 @@ TEST(FlowGroupFilterTest, SmallAndSlowGroupsAreDroppedUnlessShortLivedOrLarge) {
 
     // Coupling: a large group is kept however slow, but a short-lived one is still dropped when
     // the short-time exception lies beyond the travel limit and it is small.
-    const FlowGroupFilter loose(parseParameters(
-        FlowGroupFilter::parameters(), "min_count=3,max_travel=1,short_time=3,large_group=6",
-        "flow groups"));
+    const FlowGroupFilter loose(
+        parseParameters(FlowGroupFilter::parameters(),
+                        "min_count=3,max_travel=1,short_time=3,large_group=6", "flow groups"));
     EXPECT_FALSE(loose.keeps(group(2, 1)));
     EXPECT_FALSE(loose.keeps(group(2, 3)));
     EXPECT_TRUE(loose.keeps(group(9, 6)));

@@ -16,6 +16,7 @@
 
 using coalesce::model::ClusterRunId;
 using coalesce::model::DataSetId;
+using coalesce::model::DiagramState;
 using coalesce::model::FrameSource;
 using coalesce::model::kNoClusterRun;
 using coalesce::model::kNoDataSet;
@@ -550,6 +551,38 @@ TEST(Workbench, ClosingADataSetRemovesItsRuns) {
     EXPECT_EQ(removed, std::vector<ClusterRunId>{run});
     EXPECT_EQ(workbench.activeClusterRun(), kNoClusterRun);
     EXPECT_EQ(workbench.clusterRun(run), nullptr);
+}
+
+TEST(Workbench, EachRunKeepsItsDiagramStateThroughRemovalAndRestoreButNotItsDataSet) {
+    Workbench workbench;
+    const DataSetId a = addSynthetic(workbench, 3);
+    const ClusterRunId run = workbench.addClusterRun(a, emptyRun("tw"));
+    const ClusterRunId other = workbench.addClusterRun(a, emptyRun("other"));
+    int changes = 0;
+    QObject::connect(&workbench, &Workbench::diagramStateChanged, [&](ClusterRunId changed) {
+        EXPECT_EQ(changed, run);
+        ++changes;
+    });
+    DiagramState state;
+    state.order = DiagramState::Order::Id;
+    state.movedTracks[4] = 12.5;
+    workbench.setDiagramState(run, state);
+    workbench.setDiagramState(run, state); // no change, no signal
+    workbench.setDiagramState(99, state);  // no such run
+    EXPECT_EQ(changes, 1);
+    EXPECT_EQ(workbench.diagramState(run), state);
+    EXPECT_EQ(workbench.diagramState(other), DiagramState{});
+
+    const auto data = workbench.clusterRun(run);
+    workbench.removeClusterRun(run);
+    EXPECT_EQ(workbench.diagramState(run), DiagramState{}); // not open
+    workbench.restoreClusterRun(run, a, data);
+    EXPECT_EQ(workbench.diagramState(run), state); // an undone removal brings it back
+
+    workbench.removeDataSet(a);
+    const DataSetId b = addSynthetic(workbench, 3);
+    workbench.restoreClusterRun(run, b, data);
+    EXPECT_EQ(workbench.diagramState(run), DiagramState{});
 }
 
 TEST(Workbench, TheSelectionIsSharedSignalledOnChangeAndClearedWithItsDataSet) {
