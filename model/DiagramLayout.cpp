@@ -30,4 +30,11 @@ DiagramLayout idOrderLayout(const ClusterTracks& tracks, const std::vector<bool>
     return layout;
 }
 
+DiagramLayout withMovedTracks(DiagramLayout layout, const std::map<std::uint32_t, double>& moved) {
+    for (const auto& [track, centre] : moved)
+        if (layout.shows(track) && std::isfinite(centre))
+            layout.centre[track] = std::clamp(centre, 0.0, layout.height);
+    return layout;
+}
+
 } // namespace coalesce::model

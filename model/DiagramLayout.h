@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <vector>
 
 namespace coalesce::model {
@@ -43,5 +44,11 @@ double diagramSlotHeight(const ClusterTrack& track);
 // The baseline order: every shown track in a row of its own, by ascending ID from the top
 // (y = 0), each row diagramSlotHeight() tall. `shown` by track ID (DiagramFilter::shownTracks).
 DiagramLayout idOrderLayout(const ClusterTracks& tracks, const std::vector<bool>& shown);
+
+// `layout` with the lines the user dragged (DiagramState::movedTracks: track ID to centre) at
+// the centres they were dropped at, kept within [0, height] so that the diagram's extent stays
+// the layout's. Moves of tracks the layout does not show are ignored: a filter may hide a line
+// the user once moved, and showing it again puts it back where it was dropped.
+DiagramLayout withMovedTracks(DiagramLayout layout, const std::map<std::uint32_t, double>& moved);
 
 } // namespace coalesce::model

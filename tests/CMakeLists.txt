@@ -75,6 +75,8 @@ coalesce_add_unit_test(GlyphPickingTest views/GlyphPickingTest.cpp LIBS coalesce
 coalesce_add_unit_test(ShownClusterGlyphsTest views/ShownClusterGlyphsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(VelocityArrowsTest views/VelocityArrowsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ParticleEllipsoidsTest views/ParticleEllipsoidsTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(EvolutionDiagramSceneTest views/EvolutionDiagramSceneTest.cpp
+    LIBS coalesce_views)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(GlyphGoldenTest gui/GlyphGoldenTest.cpp LIBS coalesce_views)

@@ -46,6 +46,9 @@ add_library(coalesce_views STATIC
     render/TubeRenderer.cpp
     # images of the 3D view in files
     image/ImageFileWriter.cpp
+    # evolution diagram (ARCHITECTURE.md §7)
+    DiagramSpatialIndex.cpp
+    EvolutionDiagramScene.cpp
     # panels of the main window
     ClusterTableModel.cpp
     ClusterTablePanel.cpp

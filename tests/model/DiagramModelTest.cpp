@@ -72,3 +72,14 @@ TEST(DiagramStateTest, OrderNamesRoundTrip) {
         EXPECT_EQ(diagramOrderNamed(diagramOrderName(order)), order);
     EXPECT_FALSE(diagramOrderNamed("crossings"));
 }
+
+TEST(DiagramLayoutTest, MovedTracksTakeTheirDroppedCentresWithinTheLayout) {
+    const DiagramLayout base = idOrderLayout(threeTracks(), {false, true, true});
+    const DiagramLayout moved =
+        withMovedTracks(base, {{0, 3.0}, {1, base.height + 50.0}, {2, 1.5}});
+    EXPECT_FALSE(moved.shows(0)); // hidden by the filter: the move waits
+    EXPECT_DOUBLE_EQ(moved.centre[1], base.height);
+    EXPECT_DOUBLE_EQ(moved.centre[2], 1.5);
+    EXPECT_DOUBLE_EQ(moved.height, base.height);
+    EXPECT_EQ(withMovedTracks(base, {}), base);
+}

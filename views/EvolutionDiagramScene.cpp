@@ -1,0 +1,370 @@
+#include "views/EvolutionDiagramScene.h"
+
+#include "views/DiagramStyle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace coalesce::views {
+namespace {
+
+// The index tells items apart by this bit.
+constexpr std::uint32_t kBandBit = 0x80000000u;
+
+// A scene's viewers need a flow count per line-frame, not the full FlowCounts.
+std::uint32_t countAt(const model::FlowGroups& groups, std::uint32_t track, std::size_t frame,
+                      std::uint32_t model::FlowCounts::*field) {
+    if (track >= groups.trackCount())
+        return 0;
+    const model::TrackFlows flows = groups.trackFlows(track);
+    if (frame < flows.firstFrame || frame - flows.firstFrame >= flows.frames.size())
+        return 0;
+    return flows.at(frame).*field;
+}
+
+// Columns (frame cells [c - 0.5, c + 0.5]) that [x0, x1] touches, clamped to the frames.
+std::pair<std::size_t, std::size_t> columnsOf(double x0, double x1, std::size_t frames) {
+    const double last = double(frames) - 1.0;
+    const double first = std::clamp(std::floor(x0 + 0.5), 0.0, last);
+    return {std::size_t(first), std::size_t(std::clamp(std::floor(x1 + 0.5), first, last))};
+}
+
+// How far outside [lo, hi] the value is (0 inside).
+double outside(double value, double lo, double hi) {
+    return value < lo ? lo - value : (value > hi ? value - hi : 0.0);
+}
+
+} // namespace
+
+EvolutionDiagramScene::EvolutionDiagramScene()
+    : tracks_(std::make_shared<model::ClusterTracks>()),
+      groups_(std::make_shared<model::FlowGroups>()) {}
+
+EvolutionDiagramScene::EvolutionDiagramScene(Input input)
+    : tracks_(input.tracks ? std::move(input.tracks) : std::make_shared<model::ClusterTracks>()),
+      groups_(input.groups ? std::move(input.groups) : std::make_shared<model::FlowGroups>()),
+      timesteps_(std::move(input.timesteps)), frameCount_(tracks_->frameCount()) {
+    buildLines(input.layout);
+    buildBands(input.shownGroups);
+    buildEvents();
+    if (!lines_.empty())
+        bounds_ = QRectF(QPointF(-0.5, 0.0),
+                         QPointF(double(frameCount_) - 0.5, std::max(input.layout.height, 1.0)));
+    buildIndex();
+}
+
+void EvolutionDiagramScene::buildLines(const model::DiagramLayout& layout) {
+    lineOfTrack_.assign(tracks_->trackCount(), kNoTrack);
+    for (std::uint32_t id = 0; id < tracks_->trackCount(); ++id) {
+        const model::ClusterTrack track = tracks_->track(id);
+        if (!layout.shows(id) || track.sizes.empty() || track.lastFrame() >= frameCount_)
+            continue;
+        Line line;
+        line.track = id;
+        line.firstFrame = std::uint32_t(track.firstFrame);
+        line.frames = std::uint32_t(track.sizes.size());
+        line.offset = std::uint32_t(halfThickness_.size());
+        line.centre = float(layout.centre[id]);
+        for (std::size_t i = 0; i < track.sizes.size(); ++i) {
+            const auto half = float(model::diagramThickness(track.sizes[i]) / 2.0);
+            halfThickness_.push_back(half);
+            line.maxHalf = std::max(line.maxHalf, half);
+            maxSize_ = std::max(maxSize_, track.sizes[i]);
+            const std::size_t frame = track.firstFrame + i;
+            evaporated_.push_back(countAt(*groups_, id, frame, &model::FlowCounts::evaporated));
+            condensed_.push_back(countAt(*groups_, id, frame, &model::FlowCounts::condensed));
+        }
+        lineOfTrack_[id] = std::uint32_t(lines_.size());
+        lines_.push_back(line);
+    }
+}
+
+void EvolutionDiagramScene::buildBands(const std::vector<std::uint32_t>& shownGroups) {
+    std::vector<std::uint32_t> shown = shownGroups;
+    std::ranges::sort(shown);
+    shown.erase(std::unique(shown.begin(), shown.end()), shown.end());
+    bands_.reserve(shown.size());
+    for (const std::uint32_t index : shown) {
+        if (index >= groups_->groupCount())
+            break;
+        const model::FlowGroup group = groups_->group(index);
+        const auto from = lineOfTrack(group.fromTrack);
+        const auto to = lineOfTrack(group.toTrack);
+        // A group must start and end inside its lines' spans to be drawn between them.
+        if (!from || !to || group.toFrame <= group.fromFrame ||
+            group.fromFrame < lines_[*from].firstFrame ||
+            group.fromFrame > lines_[*from].lastFrame() || group.toFrame < lines_[*to].firstFrame ||
+            group.toFrame > lines_[*to].lastFrame())
+            continue;
+        Band band;
+        band.group = index;
+        band.from = group.fromTrack;
+        band.to = group.toTrack;
+        band.x0 = float(group.fromFrame);
+        band.y0 = lines_[*from].centre;
+        band.x1 = float(group.toFrame);
+        band.y1 = lines_[*to].centre;
+        band.half = float(model::diagramThickness(std::uint32_t(group.count())) / 2.0);
+        band.colour = DiagramStyle::pairColour(group.fromTrack, group.toTrack).rgb();
+        bands_.push_back(band);
+    }
+}
+
+void EvolutionDiagramScene::buildEvents() {
+    const auto lineOf = [this](std::uint32_t track) -> Line* {
+        const auto index = lineOfTrack(track);
+        return index ? &lines_[*index] : nullptr;
+    };
+    const auto contains = [](std::span<const std::uint32_t> sorted, std::uint32_t track) {
+        return std::ranges::binary_search(sorted, track);
+    };
+    for (const model::TrackEvent& event : tracks_->events()) {
+        switch (event.kind) {
+        case model::TrackEventKind::Birth:
+            for (const std::uint32_t track : event.to)
+                if (Line* line = lineOf(track))
+                    line->start = LineEnd::Vapour;
+            break;
+        case model::TrackEventKind::Death:
+            for (const std::uint32_t track : event.from)
+                if (Line* line = lineOf(track))
+                    line->end = LineEnd::Vapour;
+            break;
+        case model::TrackEventKind::Merge:
+            for (const std::uint32_t into : event.to) {
+                Line* merged = lineOf(into);
+                for (const std::uint32_t track : event.from) {
+                    if (track == into)
+                        continue;
+                    if (Line* line = lineOf(track)) {
+                        line->end = LineEnd::Track;
+                        line->endPartner = into;
+                    }
+                    if (merged)
+                        ++merged->merges;
+                }
+                if (merged && !contains(event.from, into) && !event.from.empty()) {
+                    merged->start = LineEnd::Track;
+                    merged->startPartner = event.from.front();
+                }
+                if (merged && event.frame <= merged->lastFrame())
+                    marks_.push_back(
+                        {Mark::Kind::Merge, *lineOfTrack(into), std::uint32_t(event.frame)});
+            }
+            break;
+        case model::TrackEventKind::Split:
+            for (const std::uint32_t parent : event.from) {
+                Line* split = lineOf(parent);
+                for (const std::uint32_t track : event.to) {
+                    if (track == parent)
+                        continue;
+                    if (Line* line = lineOf(track)) {
+                        line->start = LineEnd::Track;
+                        line->startPartner = parent;
+                    }
+                    if (split)
+                        ++split->splits;
+                }
+                if (split && !contains(event.to, parent) && !event.to.empty()) {
+                    split->end = LineEnd::Track;
+                    split->endPartner = event.to.front();
+                }
+                if (split && event.frame >= 1 && event.frame - 1 >= split->firstFrame)
+                    marks_.push_back(
+                        {Mark::Kind::Split, *lineOfTrack(parent), std::uint32_t(event.frame - 1)});
+            }
+            break;
+        case model::TrackEventKind::Continuation:
+            break;
+        }
+    }
+}
+
+void EvolutionDiagramScene::buildIndex() {
+    if (lines_.empty())
+        return;
+    const double margin = 1.0 + double(maxSize_ > 0 ? model::diagramThickness(maxSize_) : 1.0);
+    DiagramSpatialIndex::Builder builder(frameCount_, bounds_.top() - margin,
+                                         bounds_.bottom() + margin);
+    for (std::uint32_t i = 0; i < lines_.size(); ++i) {
+        const Line& line = lines_[i];
+        for (std::uint32_t frame = line.firstFrame; frame <= line.lastFrame(); ++frame) {
+            const double half = maxHalfThicknessOver(line, frame - 0.5, frame + 0.5);
+            builder.add(i, frame, line.centre - half, line.centre + half);
+        }
+    }
+    for (std::uint32_t i = 0; i < bands_.size(); ++i) {
+        const Band& band = bands_[i];
+        const auto [first, last] = columnsOf(band.x0, band.x1, frameCount_);
+        for (std::size_t column = first; column <= last; ++column) {
+            const double a = bandCentreAt(band, std::max<double>(band.x0, column - 0.5));
+            const double b = bandCentreAt(band, std::min<double>(band.x1, column + 0.5));
+            builder.add(i | kBandBit, column, std::min(a, b) - band.half,
+                        std::max(a, b) + band.half);
+        }
+    }
+    index_ = std::move(builder).build();
+}
+
+double EvolutionDiagramScene::halfThicknessAt(const Line& line, double x) const {
+    const double f = std::clamp(x, double(line.firstFrame), double(line.lastFrame()));
+    const auto below = std::uint32_t(std::floor(f));
+    const double t = f - below;
+    const double a = halfThickness(line, below);
+    return t <= 0.0 || below >= line.lastFrame() ? a : a + (halfThickness(line, below + 1) - a) * t;
+}
+
+double EvolutionDiagramScene::maxHalfThicknessOver(const Line& line, double x0, double x1) const {
+    // Linear between frame centres: the maximum is at an end of [x0, x1] or a centre inside.
+    double most = std::max(halfThicknessAt(line, x0), halfThicknessAt(line, x1));
+    const double first = std::max(std::ceil(x0), double(line.firstFrame));
+    const double last = std::min(std::floor(x1), double(line.lastFrame()));
+    for (double f = first; f <= last; f += 1.0)
+        most = std::max(most, double(halfThickness(line, std::size_t(f))));
+    return most;
+}
+
+std::uint32_t EvolutionDiagramScene::sizeAt(const Line& line, std::size_t frame) const {
+    const model::ClusterTrack track = tracks_->track(line.track);
+    return track.existsAt(frame) ? track.sizeAt(frame) : 0;
+}
+
+double EvolutionDiagramScene::bandCentreAt(const Band& band, double x) {
+    const double length = double(band.x1) - band.x0;
+    const double u = length > 0.0 ? std::clamp((x - band.x0) / length, 0.0, 1.0) : 0.0;
+    return band.y0 + (double(band.y1) - band.y0) * bandShape(u);
+}
+
+std::optional<std::uint32_t> EvolutionDiagramScene::lineOfTrack(std::uint32_t track) const {
+    if (track >= lineOfTrack_.size() || lineOfTrack_[track] == kNoTrack)
+        return std::nullopt;
+    return lineOfTrack_[track];
+}
+
+std::optional<std::uint32_t> EvolutionDiagramScene::bandOfGroup(std::uint32_t group) const {
+    const auto found = std::ranges::lower_bound(bands_, group, {}, &Band::group);
+    if (found == bands_.end() || found->group != group)
+        return std::nullopt;
+    return std::uint32_t(found - bands_.begin());
+}
+
+QRectF EvolutionDiagramScene::boundingBox(const Line& line) const {
+    return QRectF(QPointF(line.left(), line.centre - line.maxHalf),
+                  QPointF(line.right(), line.centre + line.maxHalf));
+}
+
+QRectF EvolutionDiagramScene::boundingBox(const Band& band) const {
+    return QRectF(QPointF(band.x0, std::min(band.y0, band.y1) - band.half),
+                  QPointF(band.x1, std::max(band.y0, band.y1) + band.half));
+}
+
+template <typename Visit>
+void EvolutionDiagramScene::candidates(const QRectF& box, Visit&& visit) const {
+    if (lines_.empty() || box.right() < bounds_.left() || box.left() > bounds_.right())
+        return;
+    const auto [first, last] = columnsOf(box.left(), box.right(), frameCount_);
+    index_.query(first, last, box.top(), box.bottom(), [&](std::uint32_t item) {
+        visit(item & kBandBit ? Item{ItemKind::Band, item & ~kBandBit}
+                              : Item{ItemKind::Line, item});
+    });
+}
+
+std::optional<EvolutionDiagramScene::Item> EvolutionDiagramScene::hitTest(QPointF at,
+                                                                          QSizeF tolerance) const {
+    const double tx = std::max(tolerance.width(), 0.0);
+    const double ty = std::max(tolerance.height(), 1e-9);
+    std::optional<Item> inside;
+    std::optional<Item> nearest;
+    double nearestDistance = std::numeric_limits<double>::infinity();
+    // Draw order: bands first (by index), lines over them (by index).
+    const auto above = [](const Item& a, const Item& b) {
+        return a.kind != b.kind ? a.kind == ItemKind::Line : a.index > b.index;
+    };
+    const auto consider = [&](const Item& item, bool isInside, double distance) {
+        if (isInside && (!inside || above(item, *inside)))
+            inside = item;
+        if (distance <= 1.0 && (distance < nearestDistance || (distance == nearestDistance &&
+                                                               nearest && above(item, *nearest)))) {
+            nearest = item;
+            nearestDistance = distance;
+        }
+    };
+    candidates(QRectF(at.x() - tx, at.y() - ty, 2 * tx, 2 * ty), [&](const Item& item) {
+        if (item.kind == ItemKind::Line) {
+            const Line& line = lines_[item.index];
+            const double dx = outside(at.x(), line.left(), line.right());
+            if (dx > tx)
+                return;
+            const double half = halfThicknessAt(line, at.x());
+            const double dy = std::max(0.0, std::abs(at.y() - line.centre) - half);
+            consider(item, dx == 0.0 && dy == 0.0, std::max(tx > 0 ? dx / tx : 0.0, dy / ty));
+            return;
+        }
+        const Band& band = bands_[item.index];
+        const double dx = outside(at.x(), band.x0, band.x1);
+        if (dx > tx)
+            return;
+        // Within the pick box's x range the centre runs monotonically between these two.
+        const double a = bandCentreAt(band, std::max<double>(band.x0, at.x() - tx));
+        const double b = bandCentreAt(band, std::min<double>(band.x1, at.x() + tx));
+        const double dy = outside(at.y(), std::min(a, b) - band.half, std::max(a, b) + band.half);
+        const bool isInside =
+            dx == 0.0 && std::abs(at.y() - bandCentreAt(band, at.x())) <= band.half;
+        consider(item, isInside, std::max(tx > 0 ? dx / tx : 0.0, dy / ty));
+    });
+    return inside ? inside : nearest;
+}
+
+std::vector<std::uint32_t> EvolutionDiagramScene::tracksIn(const QRectF& rect) const {
+    const QRectF box = rect.normalized();
+    std::vector<std::uint32_t> found;
+    candidates(box, [&](const Item& item) {
+        if (item.kind != ItemKind::Line)
+            return;
+        const Line& line = lines_[item.index];
+        const double x0 = std::max(box.left(), line.left());
+        const double x1 = std::min(box.right(), line.right());
+        if (x0 > x1)
+            return;
+        const double half = maxHalfThicknessOver(line, x0, x1);
+        if (line.centre + half >= box.top() && line.centre - half <= box.bottom())
+            found.push_back(line.track);
+    });
+    std::ranges::sort(found);
+    found.erase(std::unique(found.begin(), found.end()), found.end());
+    return found;
+}
+
+EvolutionDiagramScene::Visible EvolutionDiagramScene::itemsIn(const QRectF& rect) const {
+    const QRectF box = rect.normalized();
+    Visible visible;
+    const auto meets = [&box](const QRectF& item) {
+        return item.right() >= box.left() && item.left() <= box.right() &&
+               item.bottom() >= box.top() && item.top() <= box.bottom();
+    };
+    // Most of the diagram in view: a pass over the arrays beats gathering index candidates.
+    const QRectF shown = box.intersected(bounds_);
+    if (shown.width() * shown.height() > 0.25 * bounds_.width() * bounds_.height()) {
+        for (std::uint32_t i = 0; i < lines_.size(); ++i)
+            if (meets(boundingBox(lines_[i])))
+                visible.lines.push_back(i);
+        for (std::uint32_t i = 0; i < bands_.size(); ++i)
+            if (meets(boundingBox(bands_[i])))
+                visible.bands.push_back(i);
+        return visible;
+    }
+    // The index's buckets are coarser than the items: candidates still need the box test.
+    candidates(box, [&](const Item& item) {
+        if (item.kind == ItemKind::Line ? meets(boundingBox(lines_[item.index]))
+                                        : meets(boundingBox(bands_[item.index])))
+            (item.kind == ItemKind::Line ? visible.lines : visible.bands).push_back(item.index);
+    });
+    for (auto* list : {&visible.lines, &visible.bands}) {
+        std::ranges::sort(*list);
+        list->erase(std::unique(list->begin(), list->end()), list->end());
+    }
+    return visible;
+}
+
+} // namespace coalesce::views
