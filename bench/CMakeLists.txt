@@ -9,3 +9,6 @@ add_executable(coalesce_bench_cluster ClusterBenchmark.cpp)
 target_link_libraries(coalesce_bench_cluster PRIVATE coalesce_algorithms)
 add_executable(coalesce_bench_tracking TrackingBenchmark.cpp)
 target_link_libraries(coalesce_bench_tracking PRIVATE coalesce_algorithms)
+add_executable(coalesce_bench_diagram_view DiagramViewBenchmark.cpp)
+target_link_libraries(coalesce_bench_diagram_view PRIVATE coalesce_views coalesce_model
+    nlohmann_json::nlohmann_json)

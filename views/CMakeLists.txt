@@ -47,7 +47,12 @@ add_library(coalesce_views STATIC
     # images of the 3D view in files
     image/ImageFileWriter.cpp
     # evolution diagram (ARCHITECTURE.md §7)
+    DiagramDecorations.cpp
+    DiagramRasteriser.cpp
     DiagramSpatialIndex.cpp
+    EvolutionDiagram.cpp
+    EvolutionDiagramInput.cpp
+    EvolutionDiagramPainter.cpp
     EvolutionDiagramScene.cpp
     # panels of the main window
     ClusterTableModel.cpp

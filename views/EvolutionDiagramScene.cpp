@@ -3,8 +3,10 @@
 #include "views/DiagramStyle.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace coalesce::views {
 namespace {
@@ -52,6 +54,7 @@ EvolutionDiagramScene::EvolutionDiagramScene(Input input)
         bounds_ = QRectF(QPointF(-0.5, 0.0),
                          QPointF(double(frameCount_) - 0.5, std::max(input.layout.height, 1.0)));
     buildIndex();
+    buildBoxes();
 }
 
 void EvolutionDiagramScene::buildLines(const model::DiagramLayout& layout) {
@@ -207,6 +210,23 @@ void EvolutionDiagramScene::buildIndex() {
     index_ = std::move(builder).build();
 }
 
+void EvolutionDiagramScene::buildBoxes() {
+    // Rounded outwards: a box never misses a view its item meets.
+    const auto down = [](double v) { return std::nextafter(float(v), -HUGE_VALF); };
+    const auto up = [](double v) { return std::nextafter(float(v), HUGE_VALF); };
+    const auto box = [&](const QRectF& r) {
+        return Box{down(r.left()), down(r.top()), up(r.right()), up(r.bottom())};
+    };
+    lineBoxes_.reserve(lines_.size());
+    for (const Line& line : lines_)
+        lineBoxes_.push_back(box(boundingBox(line)));
+    bandBoxes_.reserve(bands_.size());
+    for (const Band& band : bands_) {
+        bandBoxes_.push_back(box(boundingBox(band)));
+        maxBandHalf_ = std::max(maxBandHalf_, double(band.half));
+    }
+}
+
 double EvolutionDiagramScene::halfThicknessAt(const Line& line, double x) const {
     const double f = std::clamp(x, double(line.firstFrame), double(line.lastFrame()));
     const auto below = std::uint32_t(std::floor(f));
@@ -339,31 +359,48 @@ std::vector<std::uint32_t> EvolutionDiagramScene::tracksIn(const QRectF& rect) c
 EvolutionDiagramScene::Visible EvolutionDiagramScene::itemsIn(const QRectF& rect) const {
     const QRectF box = rect.normalized();
     Visible visible;
-    const auto meets = [&box](const QRectF& item) {
-        return item.right() >= box.left() && item.left() <= box.right() &&
-               item.bottom() >= box.top() && item.top() <= box.bottom();
+    // All of the diagram in view (fitted): everything, without a test.
+    if (box.contains(bounds_) && !bounds_.isEmpty()) {
+        visible.lines.resize(lines_.size());
+        std::iota(visible.lines.begin(), visible.lines.end(), 0u);
+        visible.bands.resize(bands_.size());
+        std::iota(visible.bands.begin(), visible.bands.end(), 0u);
+        return visible;
+    }
+    const Box view{float(box.left()), float(box.top()), float(box.right()), float(box.bottom())};
+    const auto meets = [&view](const Box& item) {
+        return item.right >= view.left && item.left <= view.right && item.bottom >= view.top &&
+               item.top <= view.bottom;
     };
-    // Most of the diagram in view: a pass over the arrays beats gathering index candidates.
+    // Most of the diagram in view: a pass over the boxes beats gathering index candidates.
     const QRectF shown = box.intersected(bounds_);
     if (shown.width() * shown.height() > 0.25 * bounds_.width() * bounds_.height()) {
-        for (std::uint32_t i = 0; i < lines_.size(); ++i)
-            if (meets(boundingBox(lines_[i])))
+        for (std::uint32_t i = 0; i < lineBoxes_.size(); ++i)
+            if (meets(lineBoxes_[i]))
                 visible.lines.push_back(i);
-        for (std::uint32_t i = 0; i < bands_.size(); ++i)
-            if (meets(boundingBox(bands_[i])))
+        for (std::uint32_t i = 0; i < bandBoxes_.size(); ++i)
+            if (meets(bandBoxes_[i]))
                 visible.bands.push_back(i);
         return visible;
     }
     // The index's buckets are coarser than the items: candidates still need the box test.
+    // An item comes once per column it spans: bits, read out in order, drop the repeats.
+    std::vector<std::uint64_t> lineBits((lines_.size() + 63) / 64);
+    std::vector<std::uint64_t> bandBits((bands_.size() + 63) / 64);
     candidates(box, [&](const Item& item) {
-        if (item.kind == ItemKind::Line ? meets(boundingBox(lines_[item.index]))
-                                        : meets(boundingBox(bands_[item.index])))
-            (item.kind == ItemKind::Line ? visible.lines : visible.bands).push_back(item.index);
+        const bool isLine = item.kind == ItemKind::Line;
+        if (meets(isLine ? lineBoxes_[item.index] : bandBoxes_[item.index]))
+            (isLine ? lineBits : bandBits)[item.index / 64] |= std::uint64_t(1)
+                                                               << (item.index % 64);
     });
-    for (auto* list : {&visible.lines, &visible.bands}) {
-        std::ranges::sort(*list);
-        list->erase(std::unique(list->begin(), list->end()), list->end());
-    }
+    const auto readOut = [](const std::vector<std::uint64_t>& bits,
+                            std::vector<std::uint32_t>& out) {
+        for (std::size_t word = 0; word < bits.size(); ++word)
+            for (std::uint64_t w = bits[word]; w != 0; w &= w - 1)
+                out.push_back(std::uint32_t(word * 64 + std::size_t(std::countr_zero(w))));
+    };
+    readOut(lineBits, visible.lines);
+    readOut(bandBits, visible.bands);
     return visible;
 }
 

@@ -130,6 +130,10 @@ public:
     const std::vector<std::int64_t>& timesteps() const { return timesteps_; }
     // The largest cluster among the shown lines (for the legend).
     std::uint32_t maxSize() const { return maxSize_; }
+    // Half the thickness of the thickest line and band: when these are thinner than a pixel,
+    // so is every item (the level of detail skips its per-item tests).
+    double maxLineHalf() const { return model::diagramThickness(maxSize_) / 2.0; }
+    double maxBandHalf() const { return maxBandHalf_; }
     const model::ClusterTracks& tracks() const { return *tracks_; }
     const model::FlowGroups& groups() const { return *groups_; }
 
@@ -159,6 +163,7 @@ private:
     void buildBands(const std::vector<std::uint32_t>& shownGroups);
     void buildEvents();
     void buildIndex();
+    void buildBoxes();
     // Index candidates around a box: visit(Item) once per column the item was indexed in.
     template <typename Visit> void candidates(const QRectF& box, Visit&& visit) const;
 
@@ -175,7 +180,15 @@ private:
     std::vector<std::uint32_t> lineOfTrack_; // by track ID; kNoTrack when not shown
     QRectF bounds_;
     std::uint32_t maxSize_ = 0;
+    double maxBandHalf_ = 0.0;
     DiagramSpatialIndex index_;
+    // Bounding boxes in compact floats: culling a zoomed-out view tests every item, and
+    // streaming these is several times faster than streaming the items.
+    struct Box {
+        float left, top, right, bottom;
+    };
+    std::vector<Box> lineBoxes_;
+    std::vector<Box> bandBoxes_;
 };
 
 } // namespace coalesce::views
