@@ -23,6 +23,7 @@ add_library(coalesce_gui STATIC
     AntiAliasingMenu.cpp
     BenchRenderCommand.cpp
     ClusterAnalysisController.cpp
+    DiagramLayoutController.cpp
     DisplayProbe.cpp
     EditHistory.cpp
     GuiMain.cpp
@@ -33,6 +34,7 @@ add_library(coalesce_gui STATIC
     JobStatusWidget.cpp
     MainWindow.cpp
     MainWindowActions.cpp
+    MainWindowDiagram.cpp
     MainWindowSession.cpp
     OpenController.cpp
     ParticleDescription.cpp

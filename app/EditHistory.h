@@ -55,6 +55,21 @@ public:
     // before it: undo takes them away, redo puts the same runs back.
     void noteAddedClusterRuns(const std::vector<model::ClusterRunId>& runs,
                               model::ClusterRunId activeBefore);
+    // One field of run `run`'s evolution diagram state (filter, order, moved lines, "connected
+    // only"): undo puts back that field alone, leaving the viewport and the others as they
+    // are then. A run that is not open takes no step.
+    template <typename Field>
+    void setDiagramField(model::ClusterRunId run, const QString& text, const QString& mergeKey,
+                         Field model::DiagramState::*field, Field value) {
+        if (!workbench_.clusterRun(run))
+            return;
+        change(text, mergeKey, workbench_.diagramState(run).*field, std::move(value),
+               [this, run, field](const Field& v) {
+                   model::DiagramState state = workbench_.diagramState(run);
+                   state.*field = v;
+                   workbench_.setDiagramState(run, std::move(state));
+               });
+    }
 
 Q_SIGNALS:
     // A step could not be undone or redone (the message says why); the model is unchanged.

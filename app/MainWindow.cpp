@@ -137,6 +137,7 @@ void MainWindow::createDocks() {
     resizeDocks({logDock_}, {140}, Qt::Vertical);
     createClusterRunDock();
     createClusterTableDock();
+    createDiagramDock();
     // What the last click picked, one item a line; the status bar has it on one line.
     pickedParticle_ = new QLabel(tr("Click a particle in the 3D view to see its values."), this);
     pickedParticle_->setObjectName("pickedParticleLabel");
@@ -223,6 +224,7 @@ void MainWindow::createMenus() {
     for (QDockWidget* dock : {dataSetDock_, timelineDock_, logDock_, clusterRunDock_})
         view->addAction(dock->toggleViewAction());
     view->addAction(clusterTableDock_->toggleViewAction());
+    view->addAction(diagramDock_->toggleViewAction());
     view->addAction(pickedParticleDock_->toggleViewAction());
     view->addSeparator();
     view->addAction(perspectiveAction_);

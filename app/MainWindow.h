@@ -34,6 +34,7 @@ namespace coalesce::views {
 class ClusterRunPanel;
 class ClusterTablePanel;
 class DataSetPanel;
+class DiagramPanel;
 class ParticleView;
 class TimelinePanel;
 } // namespace coalesce::views
@@ -41,6 +42,7 @@ class TimelinePanel;
 namespace coalesce::app {
 
 class AnalysisResultsController;
+class DiagramLayoutController;
 class EditHistory;
 class SessionAutosave;
 class SessionController;
@@ -61,7 +63,7 @@ public:
     void openFiles(const QStringList& paths);
 
     // Bump when docks are renamed or added, so an old saved layout is not forced onto them.
-    static constexpr int kLayoutVersion = 2;
+    static constexpr int kLayoutVersion = 3;
     static constexpr const char* kLastDirectoryKey = "files/lastDirectory";
 
     model::Workbench& workbench() { return workbench_; }
@@ -72,6 +74,9 @@ public:
     SessionController& sessions() { return *sessions_; }
     SessionAutosave& autosave() { return *autosave_; }
     EditHistory& edits() { return *edits_; }
+    views::DiagramPanel& diagramPanel() { return *diagramPanel_; }
+    // Where the crossing-minimising layout is plugged in (setLayoutFunction).
+    DiagramLayoutController& diagramLayout() { return *diagramLayout_; }
     // Offers to restore the newest session a crashed Coalesce left autosaved, if any (a
     // dialog; the application calls this once the window is shown).
     void offerRecovery();
@@ -93,6 +98,9 @@ private:
     void createClusterRunDock();
     // The "Clusters" dock: the table of the active run's clusters at the shown frame.
     void createClusterTableDock();
+    // The "Evolution" dock: the active run's evolution diagram, its edits as undo steps and
+    // the controller that lays it out (MainWindowDiagram.cpp).
+    void createDiagramDock();
     void createActions(); // MainWindowActions.cpp, with syncViewActions()
     // Edit ▸ Undo / Redo, and the edits of the panels into the history (MainWindowActions.cpp).
     void createEditActions();
@@ -184,6 +192,9 @@ private:
     QDockWidget* clusterRunDock_ = nullptr;
     views::ClusterTablePanel* clusterTable_ = nullptr;
     QDockWidget* clusterTableDock_ = nullptr;
+    views::DiagramPanel* diagramPanel_ = nullptr;
+    QDockWidget* diagramDock_ = nullptr;
+    DiagramLayoutController* diagramLayout_ = nullptr;
     QLabel* pickedParticle_ = nullptr; // what the last click picked, one item a line
     QDockWidget* pickedParticleDock_ = nullptr;
 

@@ -48,6 +48,8 @@ add_library(coalesce_views STATIC
     image/ImageFileWriter.cpp
     # evolution diagram (ARCHITECTURE.md §7)
     DiagramDecorations.cpp
+    DiagramExport.cpp
+    DiagramPanel.cpp
     DiagramRasteriser.cpp
     DiagramSpatialIndex.cpp
     EvolutionDiagram.cpp
@@ -67,3 +69,4 @@ add_library(coalesce_views STATIC
 target_link_libraries(coalesce_views PUBLIC coalesce_model Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 target_link_libraries(coalesce_views PRIVATE OpenImageIO::OpenImageIO) # image/ImageFileWriter
 target_link_libraries(coalesce_views PRIVATE OpenGL::EGL) # render/OffscreenGlContext
+target_link_libraries(coalesce_views PRIVATE Qt6::Svg) # DiagramExport

@@ -18,6 +18,7 @@ QString tr(const char* text) {
 }
 
 constexpr double kMinTickSpacingPixels = 64.0;
+constexpr double kMargin = 8.0;
 constexpr int kLabelPixels = 11;
 // Legend samples thicker than this would cover the diagram.
 constexpr double kMaxSamplePixels = 34.0;
@@ -35,6 +36,16 @@ DiagramDecorations::DiagramDecorations(const DiagramTransform& transform,
                                        const std::vector<std::int64_t>& timesteps,
                                        std::size_t frameCount)
     : transform_(transform), timesteps_(timesteps), frameCount_(frameCount) {}
+
+QRectF DiagramDecorations::plotRect(QSizeF size, const std::vector<std::int64_t>& timesteps) {
+    return QRectF(kMargin, kMargin, std::max(1.0, size.width() - 2 * kMargin),
+                  std::max(1.0, size.height() - kMargin - axisHeight(timesteps)));
+}
+
+QRectF DiagramDecorations::axisRect(QSizeF size, const std::vector<std::int64_t>& timesteps) {
+    const QRectF plot = plotRect(size, timesteps);
+    return QRectF(0.0, plot.bottom(), size.width(), std::max(0.0, size.height() - plot.bottom()));
+}
 
 double DiagramDecorations::tickStep() const {
     const double wanted = kMinTickSpacingPixels / transform_.scaleX();
@@ -210,9 +221,11 @@ void DiagramDecorations::paintTimeCursor(QPainter& painter, const QRectF& axis,
     if (x < transform_.plot.left() - 1.0 || x > transform_.plot.right() + 1.0)
         return;
     painter.save();
+    // Two whole pixels wide: crisp, and the same colour at every pixel it covers.
+    const double left = std::round(x) - 1.0;
+    painter.fillRect(QRectF(left, transform_.plot.top(), 2.0, axis.top() - transform_.plot.top()),
+                     DiagramStyle::kTimeCursor);
     painter.setRenderHint(QPainter::Antialiasing, true);
-    painter.setPen(QPen(DiagramStyle::kTimeCursor, 1.5));
-    painter.drawLine(QPointF(x, transform_.plot.top()), QPointF(x, axis.top()));
     // A tab on the axis with the frame number.
     painter.setFont(pixelFont(painter, kLabelPixels, true));
     const QString text = QString::number(frame);

@@ -28,6 +28,9 @@ public:
     static double axisHeight(const std::vector<std::int64_t>& timesteps) {
         return timesteps.empty() ? kAxisHeight : kAxisHeightWithSteps;
     }
+    // Where the plot and the axis go in a figure of `size` (the widget, an exported page).
+    static QRectF plotRect(QSizeF size, const std::vector<std::int64_t>& timesteps);
+    static QRectF axisRect(QSizeF size, const std::vector<std::int64_t>& timesteps);
     // Frames between two labelled ticks at the transform's zoom: 1, 2, 5, 10, 20, ...
     double tickStep() const;
 

@@ -104,7 +104,9 @@ void DiagramRasteriser::addLine(const EvolutionDiagramScene& scene,
         if (2.0 * h >= 1.0)
             addLineBox(x0, x1, yc - h, yc + h, weight);
         else
-            addLineBox(x0, x1, yc - 0.5, yc + 0.5, weight * std::max(2.0 * h, kMinLineInk));
+            // A stand-in for several thin lines is at most as dark as one full line.
+            addLineBox(x0, x1, yc - 0.5, yc + 0.5,
+                       std::min(1.0, weight * std::max(2.0 * h, kMinLineInk)));
     }
 }
 
@@ -162,8 +164,11 @@ void DiagramRasteriser::addBand(const EvolutionDiagramScene::Band& band,
             continue;
         // The band's area in this column spread over the rows it passes, but never fainter
         // than a hairline where it runs steeply.
+        // A stand-in for several thin bands is at most as strong as one full band.
         const double density =
-            opacity * (xb - xa) * std::max(area / (hi - lo), std::min(area, kMinBandInk));
+            std::min(opacity * std::max(area / (hi - lo), std::min(area, kMinBandInk)),
+                     DiagramStyle::kBandOpacity) *
+            (xb - xa);
         empty_ = false;
         // Down the column tile by tile; only the end rows are partly covered.
         for (int ty = r0 / kTile; ty <= (r1 - 1) / kTile; ++ty) {

@@ -12,14 +12,13 @@
 #include <QToolTip>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <utility>
 
 namespace coalesce::views {
 namespace {
 
 using Scene = EvolutionDiagramScene;
-
-constexpr double kMargin = 8.0;
 
 std::vector<std::uint32_t> sortedUnique(std::vector<std::uint32_t> values) {
     std::ranges::sort(values);
@@ -57,6 +56,11 @@ void EvolutionDiagram::setScene(std::shared_ptr<const EvolutionDiagramScene> sce
 
 void EvolutionDiagram::setPlaceholderText(const QString& text) {
     placeholder_ = text;
+    update();
+}
+
+void EvolutionDiagram::setLegendVisible(bool visible) {
+    legend_ = visible;
     update();
 }
 
@@ -119,14 +123,11 @@ void EvolutionDiagram::fit() {
 }
 
 QRectF EvolutionDiagram::plotRect() const {
-    const double axis = DiagramDecorations::axisHeight(scene_->timesteps());
-    return QRectF(kMargin, kMargin, std::max(1.0, width() - 2 * kMargin),
-                  std::max(1.0, height() - kMargin - axis));
+    return DiagramDecorations::plotRect(QSizeF(size()), scene_->timesteps());
 }
 
 QRectF EvolutionDiagram::axisRect() const {
-    const QRectF plot = plotRect();
-    return QRectF(0.0, plot.bottom(), width(), height() - plot.bottom());
+    return DiagramDecorations::axisRect(QSizeF(size()), scene_->timesteps());
 }
 
 void EvolutionDiagram::invalidateStatic() {
@@ -210,7 +211,8 @@ void EvolutionDiagram::paintEvent(QPaintEvent*) {
         items.paintDraggedLine(painter, pressItem_->index, moveCentre_);
     if (currentFrame_ < scene_->frameCount())
         decorations.paintTimeCursor(painter, axis, currentFrame_);
-    decorations.paintLegend(painter, scene_->maxSize());
+    if (legend_)
+        decorations.paintLegend(painter, scene_->maxSize());
     if (gesture_ == Gesture::RubberBand && gestureMoved_) {
         painter.setPen(QPen(DiagramStyle::kTimeCursor, 1.0, Qt::DashLine));
         QColor fill = DiagramStyle::kTimeCursor;
@@ -253,7 +255,9 @@ QString EvolutionDiagram::describe(const EvolutionDiagramScene::Item& item, doub
             const std::uint32_t size = line ? scene_->sizeAt(scene_->lines()[*line], frame) : 0;
             return size == 0 ? QStringLiteral("–") : percent(double(group.count()) / size);
         };
-        return tr("Flow group: %n molecule(s)", nullptr, int(group.count())) + '\n' +
+        const QString molecules =
+            group.count() == 1 ? tr("1 molecule") : tr("%1 molecules").arg(group.count());
+        return tr("Flow group: %1").arg(molecules) + '\n' +
                tr("frame %1 → %2 (%3 frames)")
                    .arg(group.fromFrame)
                    .arg(group.toFrame)
@@ -282,14 +286,30 @@ QString EvolutionDiagram::describe(const EvolutionDiagramScene::Item& item, doub
     };
     QString text = tr("Track #%1").arg(line.track) + '\n' +
                    tr("size %1 at frame %2").arg(scene_->sizeAt(line, frame)).arg(frame) + '\n' +
-                   tr("frames %1–%2 (%n frame(s))", nullptr, int(line.frames))
+                   tr("frames %1–%2 (%3)")
                        .arg(line.firstFrame)
-                       .arg(line.lastFrame()) +
+                       .arg(line.lastFrame())
+                       .arg(line.frames == 1 ? tr("1 frame") : tr("%1 frames").arg(line.frames)) +
                    '\n' + ending(line.start, line.startPartner, true) + " · " +
                    ending(line.end, line.endPartner, false);
     if (line.merges > 0 || line.splits > 0)
         text += '\n' + tr("%1 merged in · %2 split off").arg(line.merges).arg(line.splits);
     return text;
+}
+
+std::vector<std::uint32_t> EvolutionDiagram::applyPick(std::vector<std::uint32_t> current,
+                                                       std::vector<std::uint32_t> items,
+                                                       PickMode mode) {
+    items = sortedUnique(std::move(items));
+    if (mode == PickMode::Replace)
+        return items;
+    current = sortedUnique(std::move(current));
+    std::vector<std::uint32_t> result;
+    if (mode == PickMode::Add)
+        std::ranges::set_union(current, items, std::back_inserter(result));
+    else
+        std::ranges::set_symmetric_difference(current, items, std::back_inserter(result));
+    return result;
 }
 
 QString EvolutionDiagram::gestureHelp() {

@@ -47,6 +47,9 @@ public:
 
     void setCurrentFrame(std::size_t frame);
     std::size_t currentFrame() const { return currentFrame_; }
+    // The legend (thickness mapping and symbols) over the plot's top right corner; on.
+    void setLegendVisible(bool visible);
+    bool isLegendVisible() const { return legend_; }
     // Drawn red; by track ID and flow-group index (run.flowGroups()), any order.
     void setSelection(std::vector<std::uint32_t> tracks, std::vector<std::uint32_t> groups);
     const DiagramHighlight& highlight() const { return highlight_; }
@@ -73,6 +76,9 @@ public:
     DiagramItemCount drawnItems() const { return drawn_; }
     // The gestures, for the panel's help button.
     static QString gestureHelp();
+    // `current` (ascending) after a pick of `items` in `mode`, ascending.
+    static std::vector<std::uint32_t> applyPick(std::vector<std::uint32_t> current,
+                                                std::vector<std::uint32_t> items, PickMode mode);
 
 Q_SIGNALS:
     void tracksPicked(const std::vector<std::uint32_t>& tracks,
@@ -123,6 +129,7 @@ private:
     std::vector<std::uint32_t> brushedTracks_, brushedGroups_;
     std::optional<EvolutionDiagramScene::Item> hover_;
     QString placeholder_;
+    bool legend_ = true;
 
     // The static part: background, grid and items, as last painted.
     QImage static_;

@@ -1,0 +1,128 @@
+// MainWindow's "Evolution" dock (ARCHITECTURE.md §7): the diagram panel, the controller that
+// lays out the active run's diagram in the background, and the panel's edits as undo steps.
+// The rest of the class is in MainWindow.cpp, MainWindowActions.cpp and MainWindowSession.cpp.
+#include "app/DiagramLayoutController.h"
+#include "app/EditHistory.h"
+#include "app/MainWindow.h"
+#include "model/DiagramFilter.h"
+#include "model/data/Error.h"
+#include "views/DiagramPanel.h"
+
+#include <QDockWidget>
+
+namespace coalesce::app {
+namespace {
+
+// The one filter parameter an edit changed, so that a spin box's steps on it merge into one
+// undo step; empty when none or several did.
+QString changedFilterKey(const std::string& before, const std::string& after) {
+    const auto& declarations = model::DiagramFilter::parameters();
+    try {
+        const model::ParameterValues a = model::parseParameters(declarations, before, "diagram");
+        const model::ParameterValues b = model::parseParameters(declarations, after, "diagram");
+        QString changed;
+        for (const model::ParameterDescriptor& d : declarations)
+            if (model::formatParameterValue(d, a) != model::formatParameterValue(d, b)) {
+                if (!changed.isEmpty())
+                    return {};
+                changed = QString::fromStdString(d.key);
+            }
+        return changed;
+    } catch (const model::Error&) {
+        return {};
+    }
+}
+
+} // namespace
+
+void MainWindow::createDiagramDock() {
+    using State = model::DiagramState;
+    diagramPanel_ = new views::DiagramPanel(workbench_, this);
+    diagramPanel_->setObjectName("diagramPanel");
+    diagramLayout_ = new DiagramLayoutController(workbench_, *jobs_, this);
+    diagramDock_ = new QDockWidget(tr("Evolution"), this);
+    diagramDock_->setObjectName("diagramDock"); // saveState() finds docks by name
+    diagramDock_->setWidget(diagramPanel_);
+    // Time runs across: a wide tab under the view, beside the log.
+    addDockWidget(Qt::BottomDockWidgetArea, diagramDock_);
+    tabifyDockWidget(logDock_, diagramDock_);
+    logDock_->raise();
+
+    connect(diagramLayout_, &DiagramLayoutController::sceneReady, diagramPanel_,
+            &views::DiagramPanel::setScene);
+    connect(diagramLayout_, &DiagramLayoutController::failed, this,
+            [this](const QString& message) { report(views::LogPanel::Severity::Error, message); });
+
+    views::DiagramPanel& panel = *diagramPanel_;
+    connect(&panel, &views::DiagramPanel::filterEdited, this,
+            [this](model::ClusterRunId run, const QString& text) {
+                const std::string after = text.toStdString();
+                const QString key = changedFilterKey(workbench_.diagramState(run).filter, after);
+                edits_->setDiagramField(
+                    run, tr("Diagram Filter"),
+                    key.isEmpty() ? QString()
+                                  : QStringLiteral("diagramFilter/%1/%2").arg(run).arg(key),
+                    &State::filter, after);
+            });
+    connect(&panel, &views::DiagramPanel::orderRequested, this,
+            [this](model::ClusterRunId run, State::Order order) {
+                edits_->setDiagramField(run, tr("Diagram Order"), {}, &State::order, order);
+            });
+    connect(&panel, &views::DiagramPanel::connectedOnlyRequested, this,
+            [this](model::ClusterRunId run, bool on) {
+                edits_->setDiagramField(run, tr("Selected and Connected Only"), {},
+                                        &State::selectedAndConnectedOnly, on);
+            });
+    connect(&panel, &views::DiagramPanel::resetMovesRequested, this,
+            [this](model::ClusterRunId run) {
+                edits_->setDiagramField(run, tr("Reset Moved Lines"), {}, &State::movedTracks, {});
+            });
+    connect(&panel, &views::DiagramPanel::trackMoveRequested, this,
+            [this](model::ClusterRunId run, std::uint32_t track, double centre) {
+                std::map<std::uint32_t, double> moved = workbench_.diagramState(run).movedTracks;
+                moved[track] = centre;
+                edits_->setDiagramField(run, tr("Move Line #%1").arg(track), {},
+                                        &State::movedTracks, std::move(moved));
+            });
+    // Where the diagram looks is no edit, as camera moves are none.
+    connect(&panel, &views::DiagramPanel::viewportChanged, this,
+            [this](model::ClusterRunId run, const std::optional<model::DiagramViewport>& viewport) {
+                State state = workbench_.diagramState(run);
+                state.viewport = viewport;
+                workbench_.setDiagramState(run, std::move(state));
+            });
+    connect(&panel, &views::DiagramPanel::frameRequested, &workbench_,
+            &model::Workbench::setCurrentFrameIndex);
+    connect(&panel, &views::DiagramPanel::exported, this, &MainWindow::announce);
+    connect(&panel, &views::DiagramPanel::exportFailed, this,
+            [this](const QString& message) { report(views::LogPanel::Severity::Error, message); });
+
+    // Until model::Selection has track and flow-group origins, a pick selects in the diagram
+    // alone (and feeds "selected and connected only"); then it becomes a Selection edit.
+    views::EvolutionDiagram& diagram = panel.diagram();
+    connect(&diagram, &views::EvolutionDiagram::tracksPicked, this,
+            [this, &diagram](const std::vector<std::uint32_t>& tracks,
+                             views::EvolutionDiagram::PickMode mode) {
+                std::vector<std::uint32_t> selected = views::EvolutionDiagram::applyPick(
+                    diagram.highlight().selectedTracks, tracks, mode);
+                const bool keepGroups = mode != views::EvolutionDiagram::PickMode::Replace;
+                diagram.setSelection(selected, keepGroups ? diagram.highlight().selectedGroups
+                                                          : std::vector<std::uint32_t>{});
+                diagramLayout_->setSelectedTracks(std::move(selected));
+            });
+    connect(&diagram, &views::EvolutionDiagram::flowGroupPicked, this,
+            [&diagram](std::uint32_t group, views::EvolutionDiagram::PickMode mode) {
+                const bool keepTracks = mode != views::EvolutionDiagram::PickMode::Replace;
+                diagram.setSelection(
+                    keepTracks ? diagram.highlight().selectedTracks : std::vector<std::uint32_t>{},
+                    views::EvolutionDiagram::applyPick(diagram.highlight().selectedGroups, {group},
+                                                       mode));
+            });
+    // Another run's picks must not stay marked on this one's lines.
+    connect(&workbench_, &model::Workbench::activeClusterRunChanged, this, [this, &diagram] {
+        diagram.setSelection({}, {});
+        diagramLayout_->setSelectedTracks({});
+    });
+}
+
+} // namespace coalesce::app

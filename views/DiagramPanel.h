@@ -1,0 +1,81 @@
+#pragma once
+// The "Evolution" dock (ARCHITECTURE.md §7): the active run's evolution diagram with a toolbar
+// (line order, "selected and connected only", Fit, Reset moved lines, Export as SVG / PDF / PNG
+// of the visible part or the whole diagram, the gestures) and the filter, a form generated
+// from model::DiagramFilter::parameters(). Reads the Workbench (active run, its DiagramState,
+// current frame) and writes back only through its signals: the window turns edits into undo
+// steps and the layout controller hands back the scene to show. GUI thread only; the Workbench
+// must outlive the panel.
+
+#include "model/Workbench.h"
+#include "views/EvolutionDiagram.h"
+
+#include <QString>
+#include <QWidget>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QToolButton;
+
+namespace coalesce::views {
+
+class ParameterEditor;
+
+class DiagramPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit DiagramPanel(model::Workbench& workbench, QWidget* parent = nullptr);
+
+    EvolutionDiagram& diagram() { return *diagram_; }
+    ParameterEditor& filterEditor() { return *filter_; }
+    // The run whose diagram is shown (the active one); kNoClusterRun for none.
+    model::ClusterRunId run() const { return run_; }
+
+    // What to draw for `run`, made off the GUI thread; dropped unless `run` is the one shown.
+    // Null: the run's layout is being computed.
+    void setScene(model::ClusterRunId run, std::shared_ptr<const EvolutionDiagramScene> scene);
+    // Writes the diagram to `path` (format from its suffix), the visible part or all of it;
+    // reports through exported() / exportFailed().
+    void exportTo(const QString& path, bool wholeDiagram);
+
+Q_SIGNALS:
+    // Edits of run `run`'s DiagramState, for the window to make undo steps of.
+    void filterEdited(coalesce::model::ClusterRunId run, const QString& text);
+    void orderRequested(coalesce::model::ClusterRunId run,
+                        coalesce::model::DiagramState::Order order);
+    void connectedOnlyRequested(coalesce::model::ClusterRunId run, bool on);
+    void resetMovesRequested(coalesce::model::ClusterRunId run);
+    void trackMoveRequested(coalesce::model::ClusterRunId run, std::uint32_t track, double centre);
+    // Not an edit: kept in the DiagramState without an undo step, as camera moves are.
+    void viewportChanged(coalesce::model::ClusterRunId run,
+                         const std::optional<coalesce::model::DiagramViewport>& viewport);
+    void frameRequested(std::size_t frame);
+    void exported(const QString& message);
+    void exportFailed(const QString& message);
+
+private:
+    QToolButton* makeButton(const char* name, const QString& text, const QString& tip);
+    void showExportDialog(bool wholeDiagram);
+    // The Workbench's active run and its state into the controls.
+    void sync();
+    void syncState();
+
+    model::Workbench& workbench_;
+    EvolutionDiagram* diagram_;
+    ParameterEditor* filter_;
+    QComboBox* order_;
+    QCheckBox* connectedOnly_;
+    QToolButton* reset_;
+    QToolButton* export_;
+    QToolButton* legend_;
+    QLabel* caption_;
+    model::ClusterRunId run_ = model::kNoClusterRun;
+    bool syncing_ = false; // the controls are being set from the model: no edits
+};
+
+} // namespace coalesce::views
