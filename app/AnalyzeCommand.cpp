@@ -1,8 +1,8 @@
 #include "app/AnalyzeCommand.h"
 
 #include "algorithms/ClusterAnalysis.h"
-#include "model/FlowGroupFilter.h"
 #include "app/CliSupport.h"
+#include "model/FlowGroupFilter.h"
 #include "model/data/Error.h"
 #include "model/io/ClusterRunCsvWriter.h"
 #include "model/io/ClusterRunFile.h"
@@ -251,8 +251,8 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
     std::vector<algorithms::ClusterRunRequest> requests;
     for (const std::string& spec : parsed->criteria)
         requests.push_back(algorithms::ClusterRunRequest::parse(spec));
-    const model::FlowGroupFilter filter(model::parseParameters(
-        model::FlowGroupFilter::parameters(), parsed->flowFilter, "flow-filter"));
+    const model::FlowGroupFilter filter(model::parseParameters(model::FlowGroupFilter::parameters(),
+                                                               parsed->flowFilter, "flow-filter"));
     algorithms::ClusterAnalysisOptions options{parsed->observables, parsed->threads};
 
     model::Trajectory trajectory;

@@ -77,6 +77,9 @@ coalesce_add_unit_test(VelocityArrowsTest views/VelocityArrowsTest.cpp LIBS coal
 coalesce_add_unit_test(ParticleEllipsoidsTest views/ParticleEllipsoidsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(EvolutionDiagramSceneTest views/EvolutionDiagramSceneTest.cpp
     LIBS coalesce_views)
+coalesce_add_unit_test(EvolutionDiagramPainterTest views/EvolutionDiagramPainterTest.cpp
+    LIBS coalesce_views)
+coalesce_add_unit_test(DiagramExportTest views/DiagramExportTest.cpp LIBS coalesce_views)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(GlyphGoldenTest gui/GlyphGoldenTest.cpp LIBS coalesce_views)
@@ -95,6 +98,7 @@ coalesce_add_gui_test(OpenResultsTest gui/OpenResultsTest.cpp
 coalesce_add_gui_test(ImageExportTest gui/ImageExportTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(EditHistoryTest gui/EditHistoryTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(EvolutionDiagramTest gui/EvolutionDiagramTest.cpp LIBS coalesce_views)
+coalesce_add_gui_test(DiagramDockTest gui/DiagramDockTest.cpp LIBS coalesce_gui coalesce_algorithms)
 # app (GUI shell)
 coalesce_add_unit_test(JobRunnerTest app/JobRunnerTest.cpp LIBS coalesce_gui)
 coalesce_add_unit_test(ChangeValueCommandTest app/ChangeValueCommandTest.cpp LIBS Qt6::Gui)

@@ -9,6 +9,7 @@
 #include <QPainterPath>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace coalesce::views {
 namespace {
@@ -20,8 +21,6 @@ QString tr(const char* text) {
 constexpr double kMinTickSpacingPixels = 64.0;
 constexpr double kMargin = 8.0;
 constexpr int kLabelPixels = 11;
-// Legend samples thicker than this would cover the diagram.
-constexpr double kMaxSamplePixels = 34.0;
 
 QFont pixelFont(const QPainter& painter, int pixels, bool bold = false) {
     QFont font = painter.font();
@@ -37,14 +36,17 @@ DiagramDecorations::DiagramDecorations(const DiagramTransform& transform,
                                        std::size_t frameCount)
     : transform_(transform), timesteps_(timesteps), frameCount_(frameCount) {}
 
-QRectF DiagramDecorations::plotRect(QSizeF size, const std::vector<std::int64_t>& timesteps) {
-    return QRectF(kMargin, kMargin, std::max(1.0, size.width() - 2 * kMargin),
-                  std::max(1.0, size.height() - kMargin - axisHeight(timesteps)));
-}
-
-QRectF DiagramDecorations::axisRect(QSizeF size, const std::vector<std::int64_t>& timesteps) {
-    const QRectF plot = plotRect(size, timesteps);
-    return QRectF(0.0, plot.bottom(), size.width(), std::max(0.0, size.height() - plot.bottom()));
+DiagramDecorations::Layout
+DiagramDecorations::layout(QSizeF size, const std::vector<std::int64_t>& timesteps, bool legend) {
+    const double legendHeight = legend ? kLegendHeight : 0.0;
+    const double axis = axisHeight(timesteps);
+    Layout out;
+    out.plot = QRectF(kMargin, kMargin, std::max(1.0, size.width() - 2 * kMargin),
+                      std::max(1.0, size.height() - kMargin - axis - legendHeight));
+    out.axis = QRectF(0.0, out.plot.bottom(), size.width(), axis);
+    if (legend)
+        out.legend = QRectF(0.0, out.axis.bottom(), size.width(), legendHeight);
+    return out;
 }
 
 double DiagramDecorations::tickStep() const {
@@ -79,6 +81,16 @@ void DiagramDecorations::paintTimeAxis(QPainter& painter, const QRectF& axis) co
                      QPointF(axis.right(), axis.top() + 0.5));
     const QFont font = pixelFont(painter, kLabelPixels);
     const QFont small = pixelFont(painter, kLabelPixels - 1);
+    const QFont bold = pixelFont(painter, kLabelPixels, true);
+    // The axis title at the right end; tick labels stay clear of it and of the left edge.
+    const QString title = timesteps_.empty() ? tr("frame") : tr("frame / step");
+    const double titleWidth = QFontMetricsF(bold).horizontalAdvance(title) + 8.0;
+    const QRectF titleRect(axis.right() - titleWidth, axis.top() + 6.0, titleWidth,
+                           kLabelPixels + 3.0);
+    const auto fits = [&](double x, const QString& text, const QFont& f) {
+        const double half = QFontMetricsF(f).horizontalAdvance(text) / 2.0 + 2.0;
+        return x - half >= axis.left() && x + half <= titleRect.left();
+    };
     const double step = tickStep();
     const double last = double(frameCount_) - 1.0;
     const double first = std::max(0.0, std::ceil(transform_.viewport.firstFrame / step) * step);
@@ -87,131 +99,115 @@ void DiagramDecorations::paintTimeAxis(QPainter& painter, const QRectF& axis) co
         const double x = std::floor(transform_.pixelX(f)) + 0.5;
         painter.setPen(QPen(DiagramStyle::kAxis, 1.0));
         painter.drawLine(QPointF(x, axis.top()), QPointF(x, axis.top() + 5.0));
-        painter.setFont(font);
-        const QRectF label(x - 40.0, axis.top() + 6.0, 80.0, kLabelPixels + 3.0);
-        painter.drawText(label, Qt::AlignHCenter | Qt::AlignTop, QString::number(qint64(f)));
+        const QRectF label(x - 60.0, axis.top() + 6.0, 120.0, kLabelPixels + 3.0);
+        const QString frame = QString::number(qint64(f));
+        if (fits(x, frame, font)) {
+            painter.setFont(font);
+            painter.drawText(label, Qt::AlignHCenter | Qt::AlignTop, frame);
+        }
         if (!timesteps_.empty() && std::size_t(f) < timesteps_.size()) {
+            const QString timestep = QString::number(timesteps_[std::size_t(f)]);
+            if (!fits(x, timestep, small))
+                continue;
             painter.setFont(small);
             painter.setPen(DiagramStyle::kAxis.lighter(140));
             painter.drawText(label.translated(0.0, kLabelPixels + 2.0),
-                             Qt::AlignHCenter | Qt::AlignTop,
-                             QString::number(timesteps_[std::size_t(f)]));
+                             Qt::AlignHCenter | Qt::AlignTop, timestep);
         }
     }
-    // Axis titles at the right end, over the ticks there.
-    painter.setFont(pixelFont(painter, kLabelPixels, true));
-    const QString title = timesteps_.empty() ? tr("frame") : tr("frame / step");
-    const double width = QFontMetricsF(painter.font()).horizontalAdvance(title) + 8.0;
-    const QRectF titleRect(axis.right() - width, axis.top() + 6.0, width, kLabelPixels + 3.0);
-    painter.fillRect(titleRect, DiagramStyle::kBackground);
+    painter.setFont(bold);
     painter.setPen(DiagramStyle::kAxis);
     painter.drawText(titleRect, Qt::AlignCenter, title);
     painter.restore();
 }
 
-void DiagramDecorations::paintLegend(QPainter& painter, std::uint32_t largestSize) const {
+void DiagramDecorations::paintLegend(QPainter& painter, const QRectF& strip,
+                                     std::uint32_t largestSize) const {
     painter.save();
+    painter.fillRect(strip, DiagramStyle::kBackground);
+    painter.setClipRect(strip);
     painter.setRenderHint(QPainter::Antialiasing, true);
     const QFont font = pixelFont(painter, kLabelPixels);
-    const QFontMetricsF metrics(font);
-    const double row = kLabelPixels + 7.0, swatch = 30.0, pad = 8.0;
-
-    std::vector<std::uint32_t> samples;
-    for (std::uint32_t size = 1; size <= std::max(largestSize, 1u); size *= 10)
-        if (model::diagramThickness(size) * transform_.scaleY() <= kMaxSamplePixels)
-            samples.push_back(size);
-    if (samples.size() > 4)
-        samples.erase(samples.begin(), samples.end() - 4);
-    const auto sampleHeight = [&](std::uint32_t size) {
-        return std::max(1.0, model::diagramThickness(size) * transform_.scaleY());
-    };
-    double samplesHeight = 0.0;
-    for (const std::uint32_t size : samples)
-        samplesHeight += std::max(row, sampleHeight(size) + 6.0);
-
-    const QStringList keys = {tr("flow group (colour: track pair)"), tr("selected"),
-                              tr("merge · split"), tr("round end: from / to vapour"),
-                              tr("evaporation · condensation")};
-    const QString title = tr("Line thickness = √ size");
-    double textWidth =
-        QFontMetricsF(pixelFont(painter, kLabelPixels, true)).horizontalAdvance(title);
-    for (const QString& key : keys)
-        textWidth = std::max(textWidth, swatch + 6.0 + metrics.horizontalAdvance(key));
-    const double width = textWidth + 2 * pad;
-    const double height = pad + row + samplesHeight + 4.0 + keys.size() * row + pad;
-    const QRectF box(transform_.plot.right() - width - 10.0, transform_.plot.top() + 10.0, width,
-                     height);
-    painter.setPen(QPen(DiagramStyle::kGrid.darker(115), 1.0));
-    painter.setBrush(QColor(255, 255, 255, 230));
-    painter.drawRoundedRect(box, 4.0, 4.0);
-
-    double y = box.top() + pad;
-    const double x = box.left() + pad;
-    painter.setFont(pixelFont(painter, kLabelPixels, true));
-    painter.setPen(DiagramStyle::kLine);
-    painter.drawText(QRectF(x, y, textWidth, row), Qt::AlignLeft | Qt::AlignVCenter, title);
-    y += row;
-    painter.setFont(font);
-    for (const std::uint32_t size : samples) {
-        const double h = sampleHeight(size), slot = std::max(row, h + 6.0);
-        painter.fillRect(QRectF(x, y + (slot - h) / 2, swatch, h), DiagramStyle::kLine);
+    const QFont bold = pixelFont(painter, kLabelPixels, true);
+    constexpr double kSwatch = 22.0, kGap = 5.0, kSpacing = 14.0;
+    const double cy = strip.center().y();
+    double x = strip.left() + kMargin;
+    // Left to right while there is room: first the thickness, then what the marks mean.
+    const auto text = [&](const QString& words, const QFont& f) {
+        const double width = QFontMetricsF(f).horizontalAdvance(words);
+        if (x + width > strip.right() - kMargin)
+            return false;
+        painter.setFont(f);
         painter.setPen(DiagramStyle::kLine);
-        painter.drawText(QRectF(x + swatch + 6.0, y, textWidth, slot),
-                         Qt::AlignLeft | Qt::AlignVCenter,
-                         size == 1 ? tr("1 particle") : tr("%1 particles").arg(size));
-        y += slot;
+        painter.drawText(QRectF(x, strip.top(), width + 1.0, strip.height()),
+                         Qt::AlignLeft | Qt::AlignVCenter, words);
+        x += width + kSpacing;
+        return true;
+    };
+    const auto entry = [&](const QString& words, const std::function<void(const QRectF&)>& swatch) {
+        const double width = kSwatch + kGap + QFontMetricsF(font).horizontalAdvance(words);
+        if (x + width > strip.right() - kMargin)
+            return false;
+        painter.save();
+        swatch(QRectF(x, cy - 7.0, kSwatch, 14.0));
+        painter.restore();
+        x += kSwatch + kGap;
+        return text(words, font);
+    };
+    bool room = text(tr("Thickness = √size"), bold);
+    for (std::uint32_t size = 1; room && size <= std::max(largestSize, 1u); size *= 10) {
+        const double pixels = model::diagramThickness(size) * transform_.scaleY();
+        const QString count = QString::number(size);
+        // A sample the strip can hold is drawn; a thicker one is told in pixels.
+        room =
+            pixels <= 14.0
+                ? entry(count,
+                        [&painter, pixels](const QRectF& r) {
+                            const double h = std::max(1.0, pixels);
+                            painter.fillRect(QRectF(r.left(), r.center().y() - h / 2, r.width(), h),
+                                             DiagramStyle::kLine);
+                        })
+                : text(tr("%1: %2 px").arg(count).arg(qRound(pixels)), font);
     }
-    y += 4.0;
-    const auto keyRow = [&](const QString& text, const auto& drawSwatch) {
-        const QRectF swatchRect(x, y + 3.0, swatch, row - 6.0);
-        drawSwatch(swatchRect);
-        painter.setPen(DiagramStyle::kLine);
-        painter.setBrush(Qt::NoBrush);
-        painter.drawText(QRectF(x + swatch + 6.0, y, textWidth, row),
-                         Qt::AlignLeft | Qt::AlignVCenter, text);
-        y += row;
-    };
-    keyRow(keys[0], [&](const QRectF& r) {
-        QLinearGradient gradient(r.topLeft(), r.topRight());
-        gradient.setColorAt(0.0, DiagramStyle::pairColour(1, 2));
-        gradient.setColorAt(1.0, DiagramStyle::pairColour(3, 7));
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(gradient);
-        painter.setOpacity(DiagramStyle::kBandOpacity + 0.2);
-        painter.drawRect(r);
-        painter.setOpacity(1.0);
-    });
-    keyRow(keys[1], [&](const QRectF& r) {
-        painter.fillRect(r.adjusted(0, 2, 0, -2), DiagramStyle::kSelected);
-    });
-    keyRow(keys[2], [&](const QRectF& r) {
-        painter.fillRect(QRectF(r.left(), r.center().y() - 1.5, r.width(), 3.0),
-                         DiagramStyle::kLine);
-        painter.setPen(QPen(DiagramStyle::kLine, 1.2));
-        painter.setBrush(DiagramStyle::kMark);
-        painter.drawEllipse(QPointF(r.left() + 8.0, r.center().y()), 3.0, 3.0);
-        painter.drawRect(QRectF(r.right() - 11.0, r.center().y() - 3.0, 6.0, 6.0));
-    });
-    keyRow(keys[3], [&](const QRectF& r) {
-        const QRectF bar = r.adjusted(4.0, 1.0, 0.0, -1.0);
-        QPainterPath path;
-        path.moveTo(bar.right(), bar.top());
-        path.lineTo(bar.left() + bar.height() / 2, bar.top());
-        path.arcTo(QRectF(bar.left(), bar.top(), bar.height(), bar.height()), 90.0, 180.0);
-        path.lineTo(bar.right(), bar.bottom());
-        path.closeSubpath();
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(DiagramStyle::kLine);
-        painter.drawPath(path);
-    });
-    keyRow(keys[4], [&](const QRectF& r) {
-        const double cy = r.center().y();
-        painter.fillRect(QRectF(r.left(), cy - 1.5, r.width(), 3.0), DiagramStyle::kLine);
-        painter.setPen(QPen(DiagramStyle::kEvaporation, 1.5, Qt::SolidLine, Qt::RoundCap));
-        painter.drawLine(QPointF(r.left() + 6.0, cy - 2.0), QPointF(r.left() + 11.0, cy - 7.0));
-        painter.setPen(QPen(DiagramStyle::kCondensation, 1.5, Qt::SolidLine, Qt::RoundCap));
-        painter.drawLine(QPointF(r.right() - 12.0, cy + 7.0), QPointF(r.right() - 7.0, cy + 2.0));
-    });
+    room = room && entry(tr("flow group (colour: track pair)"), [&painter](const QRectF& r) {
+               QLinearGradient gradient(r.topLeft(), r.topRight());
+               gradient.setColorAt(0.0, DiagramStyle::pairColour(1, 2));
+               gradient.setColorAt(1.0, DiagramStyle::pairColour(3, 7));
+               painter.setOpacity(DiagramStyle::kBandOpacity + 0.2);
+               painter.fillRect(r.adjusted(0, 3, 0, -3), gradient);
+           });
+    room = room && entry(tr("selected"), [&painter](const QRectF& r) {
+               painter.fillRect(r.adjusted(0, 3, 0, -3), DiagramStyle::kSelected);
+           });
+    room = room && entry(tr("merge · split"), [&painter](const QRectF& r) {
+               const double y = r.center().y();
+               painter.fillRect(QRectF(r.left(), y - 1.5, r.width(), 3.0), DiagramStyle::kLine);
+               painter.setPen(QPen(DiagramStyle::kLine, 1.2));
+               painter.setBrush(DiagramStyle::kMark);
+               painter.drawEllipse(QPointF(r.left() + 5.0, y), 3.0, 3.0);
+               painter.drawRect(QRectF(r.right() - 8.0, y - 3.0, 6.0, 6.0));
+           });
+    room = room && entry(tr("round end: to / from vapour"), [&painter](const QRectF& r) {
+               const QRectF bar = r.adjusted(2.0, 2.0, 0.0, -2.0);
+               QPainterPath path;
+               path.moveTo(bar.right(), bar.top());
+               path.lineTo(bar.left() + bar.height() / 2, bar.top());
+               path.arcTo(QRectF(bar.left(), bar.top(), bar.height(), bar.height()), 90.0, 180.0);
+               path.lineTo(bar.right(), bar.bottom());
+               path.closeSubpath();
+               painter.setPen(Qt::NoPen);
+               painter.setBrush(DiagramStyle::kLine);
+               painter.drawPath(path);
+           });
+    room =
+        room && entry(tr("evaporation · condensation"), [&painter](const QRectF& r) {
+            const double y = r.center().y();
+            painter.fillRect(QRectF(r.left(), y - 1.5, r.width(), 3.0), DiagramStyle::kLine);
+            painter.setPen(QPen(DiagramStyle::kEvaporation, 1.5, Qt::SolidLine, Qt::RoundCap));
+            painter.drawLine(QPointF(r.left() + 3.0, y - 2.0), QPointF(r.left() + 8.0, y - 7.0));
+            painter.setPen(QPen(DiagramStyle::kCondensation, 1.5, Qt::SolidLine, Qt::RoundCap));
+            painter.drawLine(QPointF(r.right() - 8.0, y + 7.0), QPointF(r.right() - 3.0, y + 2.0));
+        });
     painter.restore();
 }
 

@@ -47,10 +47,12 @@ std::optional<DiagramExport::Format> DiagramExport::formatOf(const std::string& 
 void DiagramExport::paint(QPainter& painter, const EvolutionDiagramScene& scene,
                           const Request& request) {
     const QSizeF size(request.size);
+    const DiagramDecorations::Layout layout =
+        DiagramDecorations::layout(size, scene.timesteps(), request.legend);
     const DiagramTransform transform{request.viewport ? *request.viewport
                                                       : DiagramTransform::fitting(scene.bounds()),
-                                     DiagramDecorations::plotRect(size, scene.timesteps())};
-    const QRectF axis = DiagramDecorations::axisRect(size, scene.timesteps());
+                                     layout.plot};
+    const QRectF& axis = layout.axis;
     const DiagramDecorations decorations(transform, scene.timesteps(), scene.frameCount());
     painter.setRenderHint(QPainter::Antialiasing, true);
     painter.setRenderHint(QPainter::TextAntialiasing, true);
@@ -65,8 +67,8 @@ void DiagramExport::paint(QPainter& painter, const EvolutionDiagramScene& scene,
     decorations.paintTimeAxis(painter, axis);
     if (request.currentFrame && *request.currentFrame < scene.frameCount())
         decorations.paintTimeCursor(painter, axis, *request.currentFrame);
-    if (request.legend && !scene.lines().empty())
-        decorations.paintLegend(painter, scene.maxSize());
+    if (request.legend)
+        decorations.paintLegend(painter, layout.legend, scene.maxSize());
 }
 
 void DiagramExport::write(const EvolutionDiagramScene& scene, const Request& request) {

@@ -41,7 +41,7 @@ const QString& defaultFilterText() {
 DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
     : QWidget(parent), workbench_(workbench), diagram_(new EvolutionDiagram(this)),
       filter_(new ParameterEditor(this)), order_(new QComboBox(this)),
-      connectedOnly_(new QCheckBox(tr("Selected and connected only"), this)),
+      connectedOnly_(new QCheckBox(tr("Connected only"), this)),
       reset_(makeButton("diagramResetMovesButton", tr("Reset Lines"),
                         tr("Put every line you moved back where the order puts it"))),
       export_(makeButton("diagramExportButton", tr("Export"),
@@ -57,8 +57,8 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
     order_->addItem(tr("Track ID"), int(model::DiagramState::Order::Id));
     order_->setToolTip(tr("Line order: few crossings (Layout) or by track ID"));
     connectedOnly_->setObjectName("diagramConnectedOnly");
-    connectedOnly_->setToolTip(
-        tr("Show only the selected tracks and those that exchange molecules with them"));
+    connectedOnly_->setToolTip(tr("Selected and connected only: show only the selected tracks "
+                                  "and those that exchange molecules with them"));
     caption_->setObjectName("diagramCaption");
     caption_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
@@ -100,8 +100,9 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
     side->setWidget(filterBox);
     side->setWidgetResizable(true);
     side->setFrameShape(QFrame::NoFrame);
-    side->setMinimumWidth(230);
-    side->setMaximumWidth(300);
+    side->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    side->setMinimumWidth(250);
+    side->setMaximumWidth(280);
 
     auto* body = new QHBoxLayout;
     body->setContentsMargins(0, 0, 0, 0);
@@ -247,7 +248,8 @@ void DiagramPanel::exportTo(const QString& path, bool wholeDiagram) {
     request.legend = diagram_->isLegendVisible();
     if (wholeDiagram) {
         // Room for every line: a few pixels each, within what viewers open.
-        const double axis = DiagramDecorations::axisHeight(scene.timesteps());
+        const double axis =
+            DiagramDecorations::axisHeight(scene.timesteps()) + DiagramDecorations::kLegendHeight;
         request.size = QSize(std::max(diagram_->width(), 1600),
                              std::clamp(int(4 * scene.lines().size() + axis + 16),
                                         std::max(diagram_->height(), 600), 8000));

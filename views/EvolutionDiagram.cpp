@@ -41,7 +41,7 @@ EvolutionDiagram::EvolutionDiagram(QWidget* parent)
     : QWidget(parent), scene_(std::make_shared<Scene>()) {
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
-    setMinimumSize(320, 160);
+    setMinimumSize(320, 100);
     setAttribute(Qt::WA_OpaquePaintEvent);
 }
 
@@ -60,8 +60,10 @@ void EvolutionDiagram::setPlaceholderText(const QString& text) {
 }
 
 void EvolutionDiagram::setLegendVisible(bool visible) {
+    if (visible == legend_)
+        return;
     legend_ = visible;
-    update();
+    invalidateStatic(); // the plot changes height
 }
 
 void EvolutionDiagram::setCurrentFrame(std::size_t frame) {
@@ -123,11 +125,11 @@ void EvolutionDiagram::fit() {
 }
 
 QRectF EvolutionDiagram::plotRect() const {
-    return DiagramDecorations::plotRect(QSizeF(size()), scene_->timesteps());
+    return DiagramDecorations::layout(QSizeF(size()), scene_->timesteps(), legend_).plot;
 }
 
 QRectF EvolutionDiagram::axisRect() const {
-    return DiagramDecorations::axisRect(QSizeF(size()), scene_->timesteps());
+    return DiagramDecorations::layout(QSizeF(size()), scene_->timesteps(), legend_).axis;
 }
 
 void EvolutionDiagram::invalidateStatic() {
@@ -181,6 +183,7 @@ void EvolutionDiagram::updateStaticImage() {
             .paintBackground(painter, QRectF(plot));
         drawn_ = EvolutionDiagramPainter(*scene_, now, highlight_)
                      .paintItems(painter, plot, detail_, &visible);
+        ++fullRedraws_;
     }
     painter.end();
     spare_ = std::exchange(static_, std::move(next));
@@ -212,7 +215,9 @@ void EvolutionDiagram::paintEvent(QPaintEvent*) {
     if (currentFrame_ < scene_->frameCount())
         decorations.paintTimeCursor(painter, axis, currentFrame_);
     if (legend_)
-        decorations.paintLegend(painter, scene_->maxSize());
+        decorations.paintLegend(
+            painter, DiagramDecorations::layout(QSizeF(size()), scene_->timesteps(), true).legend,
+            scene_->maxSize());
     if (gesture_ == Gesture::RubberBand && gestureMoved_) {
         painter.setPen(QPen(DiagramStyle::kTimeCursor, 1.0, Qt::DashLine));
         QColor fill = DiagramStyle::kTimeCursor;

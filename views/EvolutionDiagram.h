@@ -47,7 +47,7 @@ public:
 
     void setCurrentFrame(std::size_t frame);
     std::size_t currentFrame() const { return currentFrame_; }
-    // The legend (thickness mapping and symbols) over the plot's top right corner; on.
+    // The legend (thickness mapping and symbols) in a strip under the time axis; on.
     void setLegendVisible(bool visible);
     bool isLegendVisible() const { return legend_; }
     // Drawn red; by track ID and flow-group index (run.flowGroups()), any order.
@@ -64,6 +64,9 @@ public:
     bool isFitted() const { return !viewport_.has_value(); }
     void fit();
 
+    // Room for a few dozen lines over a hundred frames.
+    QSize sizeHint() const override { return {800, 300}; }
+
     // Where things are, in widget pixels (for the panel, exports and tests).
     QRectF plotRect() const;
     QRectF axisRect() const;
@@ -72,8 +75,10 @@ public:
     QString describe(const EvolutionDiagramScene::Item& item, double atFrame) const;
     // The tooltip at widget pixel `at`; empty over nothing.
     QString toolTipAt(QPointF at) const;
-    // The lines and bands in view at the last full redraw of the static part.
+    // The lines and bands in view at the last full redraw of the static part, and how many
+    // full redraws there were (a pan by whole pixels repaints only the strip that comes in).
     DiagramItemCount drawnItems() const { return drawn_; }
+    std::size_t fullRedraws() const { return fullRedraws_; }
     // The gestures, for the panel's help button.
     static QString gestureHelp();
     // `current` (ascending) after a pick of `items` in `mode`, ascending.
@@ -139,6 +144,7 @@ private:
     DiagramDetail detail_;
     bool staticValid_ = false;
     DiagramItemCount drawn_;
+    std::size_t fullRedraws_ = 0;
 
     Gesture gesture_ = Gesture::None;
     Qt::MouseButton button_ = Qt::NoButton;

@@ -77,8 +77,8 @@ public:
         QRgb colour = 0; // DiagramStyle::pairColour
     };
 
-    // Where another track merged into a line (at the frame after) or split off it (at the
-    // frame before).
+    // Where another shown track merged into a line (at the frame after) or split off it (at
+    // the frame before); events with tracks the filter hides leave no mark.
     struct Mark {
         enum class Kind : std::uint8_t { Merge, Split };
         Kind kind = Kind::Merge;

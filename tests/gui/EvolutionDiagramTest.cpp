@@ -7,6 +7,7 @@
 
 #include "views/EvolutionDiagram.h"
 
+#include "tests/support/RandomTrackingGraph.h"
 #include "tests/support/SmallDiagram.h"
 #include "views/DiagramStyle.h"
 
@@ -19,6 +20,7 @@
 #include <QToolTip>
 #include <QWheelEvent>
 #include <memory>
+#include <numeric>
 
 using namespace coalesce;
 using views::DiagramStyle;
@@ -247,6 +249,53 @@ private Q_SLOTS:
         drag(at(3.0, 1.5), at(3.0, 1.5) + QPoint(0, 30), Qt::AltModifier);
         QCOMPARE(moved.count(), 1);
         QCOMPARE(moved[0][0].value<std::uint32_t>(), 0u);
+    }
+
+    void aPanRedrawsWhatAFreshViewDraws() {
+        // Thousands of items, some rasterised and thinned out: the strips a pan paints must
+        // join the shifted part seamlessly.
+        auto graph = tests::randomTrackingGraph({.tracks = 5000, .flowGroups = 20000}, 3);
+        auto tracks = std::make_shared<model::ClusterTracks>(std::move(graph.tracks));
+        auto groups = std::make_shared<model::FlowGroups>(std::move(graph.groups));
+        std::vector<std::uint32_t> all(groups->groupCount());
+        std::iota(all.begin(), all.end(), 0u);
+        auto scene = std::make_shared<const views::EvolutionDiagramScene>(
+            views::EvolutionDiagramScene::Input{
+                tracks,
+                groups,
+                std::move(all),
+                model::idOrderLayout(*tracks, std::vector<bool>(tracks->trackCount(), true)),
+                {}});
+        const QPointF centre = scene->bounds().center();
+        const auto show = [&](EvolutionDiagram& diagram) {
+            diagram.resize(600, 300);
+            diagram.setLegendVisible(false);
+            diagram.setScene(scene);
+            diagram.setViewport(model::DiagramViewport{centre.x() - 20, centre.x() + 20,
+                                                       centre.y() - 900, centre.y() + 900});
+        };
+        show(*diagram_);
+        diagram_->grab(); // the static part cached at this view
+        const std::size_t redraws = diagram_->fullRedraws();
+        drag(at(centre.x(), centre.y()), at(centre.x(), centre.y()) + QPoint(-40, 25));
+        const QImage panned = image();
+        QCOMPARE(diagram_->fullRedraws(), redraws);
+        EvolutionDiagram fresh;
+        show(fresh);
+        fresh.setViewport(diagram_->viewport());
+        const QImage expected = fresh.grab().toImage();
+        QCOMPARE(panned.size(), expected.size());
+        int differing = 0;
+        for (int y = 0; y < panned.height(); ++y)
+            for (int x = 0; x < panned.width(); ++x) {
+                const QRgb a = panned.pixel(x, y), b = expected.pixel(x, y);
+                differing += std::abs(qRed(a) - qRed(b)) > 3 ||
+                             std::abs(qGreen(a) - qGreen(b)) > 3 ||
+                             std::abs(qBlue(a) - qBlue(b)) > 3;
+            }
+        QVERIFY2(differing < panned.width() * panned.height() / 500,
+                 qPrintable(QStringLiteral("%1 pixels differ").arg(differing)));
+        QVERIFY(diagram_->drawnItems().lines > 100);
     }
 
     void linesBandsAndSelectionShowWhereTheGeometryIs() {
