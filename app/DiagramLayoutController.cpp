@@ -95,6 +95,11 @@ void DiagramLayoutController::setSelectedTracks(std::vector<std::uint32_t> track
     refresh();
 }
 
+void DiagramLayoutController::setShown(bool shown) {
+    shown_ = shown;
+    refresh();
+}
+
 DiagramLayoutController::LayoutKey
 DiagramLayoutController::keyOf(const model::DiagramState& state) const {
     LayoutKey key;
@@ -109,6 +114,8 @@ DiagramLayoutController::keyOf(const model::DiagramState& state) const {
 }
 
 void DiagramLayoutController::refresh() {
+    if (!shown_)
+        return;
     const model::ClusterRunId active = workbench_.activeClusterRun();
     const auto run = workbench_.clusterRun(active);
     if (!run) {

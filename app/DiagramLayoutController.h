@@ -4,8 +4,8 @@
 // change: the filter's tracks and groups, the layout (the crossing-minimising one for
 // Order::Layout, ID order otherwise), the user's moves on top, and the scene the view draws.
 // A change of the moved lines alone reuses the last layout. A newer request cancels the job
-// still running; viewport changes start none. GUI thread only; the Workbench and JobRunner
-// must outlive it.
+// still running; viewport changes start none, and nothing is computed while the diagram is not
+// shown (setShown). GUI thread only; the Workbench and JobRunner must outlive it.
 
 #include "app/JobRunner.h"
 #include "model/Workbench.h"
@@ -56,6 +56,9 @@ public:
     void setLayoutFunction(LayoutFunction layout);
     // The tracks selected in the active run, for "selected and connected only".
     void setSelectedTracks(std::vector<std::uint32_t> tracks);
+    // Whether anyone sees the diagram (its dock is open and in front); while not, changes only
+    // wait, and showing it brings the scene up to date. Shown at first.
+    void setShown(bool shown);
 
 Q_SIGNALS:
     // The scene for `run`; null when there is no active run. Never for a run no longer
@@ -83,6 +86,7 @@ private:
     JobRunner& jobs_;
     LayoutFunction layoutFunction_;
     std::vector<std::uint32_t> selectedTracks_;
+    bool shown_ = true;
     JobRunner::JobId job_ = 0;
     // What the last request was made from: run, key and moves.
     model::ClusterRunId requestedRun_ = model::kNoClusterRun;

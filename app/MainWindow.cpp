@@ -746,10 +746,7 @@ void MainWindow::restoreLayout() {
         resize(std::min(1400, available.width() * 9 / 10),
                std::min(900, available.height() * 9 / 10));
     }
-    // Without a saved layout the row of the log and the diagram gets room for a few dozen
-    // lines once the window has its size.
-    if (!restoreState(settings.value(kStateKey).toByteArray(), kLayoutVersion))
-        resizeDocks({logDock_}, {230}, Qt::Vertical);
+    restoreState(settings.value(kStateKey).toByteArray(), kLayoutVersion);
 }
 
 void MainWindow::saveLayout() const {

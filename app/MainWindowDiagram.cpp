@@ -43,15 +43,19 @@ void MainWindow::createDiagramDock() {
     diagramDock_ = new QDockWidget(tr("Evolution"), this);
     diagramDock_->setObjectName("diagramDock"); // saveState() finds docks by name
     diagramDock_->setWidget(diagramPanel_);
-    // Time runs across: a wide tab under the view, with the log (restoreLayout() makes that row
-    // taller). A row of its own would make the window taller than a laptop's screen beside the
-    // criteria panel.
+    // Time runs across: a wide tab under the view, with the log. A row of its own would make
+    // the window taller than a laptop's screen beside the criteria panel; floated, the dock is
+    // as large as the user wants.
     addDockWidget(Qt::BottomDockWidgetArea, diagramDock_);
     tabifyDockWidget(logDock_, diagramDock_);
     logDock_->raise();
 
     connect(diagramLayout_, &DiagramLayoutController::sceneReady, diagramPanel_,
             &views::DiagramPanel::setScene);
+    // A diagram behind another tab costs nothing until it comes forward.
+    diagramLayout_->setShown(false);
+    connect(diagramDock_, &QDockWidget::visibilityChanged, diagramLayout_,
+            &DiagramLayoutController::setShown);
     connect(diagramLayout_, &DiagramLayoutController::failed, this,
             [this](const QString& message) { report(views::LogPanel::Severity::Error, message); });
 
@@ -120,17 +124,11 @@ void MainWindow::createDiagramDock() {
                     views::EvolutionDiagram::applyPick(diagram.highlight().selectedGroups, {group},
                                                        mode));
             });
-    // Another run's picks must not stay marked on this one's lines. The first run to show
-    // brings the diagram's tab forward.
-    connect(&workbench_, &model::Workbench::activeClusterRunChanged, this,
-            [this, &diagram, shown = false](model::ClusterRunId run) mutable {
-                diagram.setSelection({}, {});
-                diagramLayout_->setSelectedTracks({});
-                if (run != model::kNoClusterRun && !shown) {
-                    diagramDock_->raise();
-                    shown = true;
-                }
-            });
+    // Another run's picks must not stay marked on this one's lines.
+    connect(&workbench_, &model::Workbench::activeClusterRunChanged, this, [this, &diagram] {
+        diagram.setSelection({}, {});
+        diagramLayout_->setSelectedTracks({});
+    });
 }
 
 } // namespace coalesce::app

@@ -101,7 +101,7 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
     side->setWidgetResizable(true);
     side->setFrameShape(QFrame::NoFrame);
     side->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    side->setMinimumWidth(250);
+    side->setMinimumSize(250, 40); // scrolls: the dock may be short
     side->setMaximumWidth(280);
 
     auto* body = new QHBoxLayout;

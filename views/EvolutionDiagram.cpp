@@ -41,7 +41,8 @@ EvolutionDiagram::EvolutionDiagram(QWidget* parent)
     : QWidget(parent), scene_(std::make_shared<Scene>()) {
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
-    setMinimumSize(320, 100);
+    // Small enough to share the log's row without making it taller.
+    setMinimumSize(240, 56);
     setAttribute(Qt::WA_OpaquePaintEvent);
 }
 

@@ -64,9 +64,6 @@ public:
     bool isFitted() const { return !viewport_.has_value(); }
     void fit();
 
-    // Room for a few dozen lines over a hundred frames.
-    QSize sizeHint() const override { return {800, 300}; }
-
     // Where things are, in widget pixels (for the panel, exports and tests).
     QRectF plotRect() const;
     QRectF axisRect() const;

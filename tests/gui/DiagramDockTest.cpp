@@ -59,6 +59,12 @@ private Q_SLOTS:
         run_ = tests::addComputedRun(*workbench_, "geometric:cutoff=1.5,name=tw");
         QVERIFY(run_);
         runId_ = workbench_->activeClusterRun();
+        // Behind the log's tab the diagram waits; brought forward it is laid out.
+        auto* dock = child<QDockWidget>("diagramDock");
+        QVERIFY(!dock->isVisible() || diagram().visibleRegion().isEmpty());
+        QTest::qWait(100);
+        QVERIFY(diagram().scene().lines().empty());
+        dock->raise();
         QVERIFY(waitForScene([&] { return !diagram().scene().lines().empty(); }));
     }
 
@@ -75,7 +81,7 @@ private Q_SLOTS:
         QCOMPARE(diagram().scene().lines().size(), std::size_t(std::ranges::count(shown, true)));
         QCOMPARE(diagram().scene().bands().size(),
                  filter.shownGroups(run_->flowGroups(), shown).size());
-        QVERIFY(diagram().isVisible() && diagram().width() > 300 && diagram().height() >= 100);
+        QVERIFY(diagram().isVisible() && diagram().width() > 300 && diagram().height() >= 50);
         keepWindowScreenshot("diagram-dock-window.png");
         // Floated, the dock is as large as the user makes it.
         auto* dock = child<QDockWidget>("diagramDock");
@@ -89,6 +95,8 @@ private Q_SLOTS:
         diagram().fit();
         workbench_->setCurrentFrameIndex(0);
         dock->setFloating(false);
+        dock->raise();
+        QVERIFY(tests::eventually([&] { return diagram().isVisible(); }, kJobTimeoutMs));
     }
 
     void draggingALineIsAStepThatUndoAndRedoTakeBackAndForth() {
