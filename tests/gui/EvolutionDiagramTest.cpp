@@ -298,6 +298,17 @@ private Q_SLOTS:
         QVERIFY(diagram_->drawnItems().lines > 100);
     }
 
+    void linesSharedWithAnotherRunsSelectionAreShaded() {
+        // Two pixels above line 0's top edge (y 0.5): background, then the overlap's shade.
+        const QPoint above(at(0.5, 0.5).x(), at(0.5, 0.5).y() - 2);
+        QVERIFY(white(image().pixel(above)));
+        diagram_->setOverlap({1.0f, 0.0f, 0.0f});
+        const QRgb shaded = image().pixel(above);
+        QVERIFY(qRed(shaded) > qGreen(shaded) + 40 && qRed(shaded) > qBlue(shaded) + 40);
+        const QPoint aboveLine2(at(4.3, 8.5).x(), at(4.3, 8.5).y() - 2);
+        QVERIFY(white(image().pixel(aboveLine2)));
+    }
+
     void linesBandsAndSelectionShowWhereTheGeometryIs() {
         QImage drawn = image();
         QVERIFY(dark(drawn.pixel(at(1.2, 6.5))));
