@@ -294,46 +294,55 @@ std::optional<EvolutionDiagramScene::Item> EvolutionDiagramScene::hitTest(QPoint
                                                                           QSizeF tolerance) const {
     const double tx = std::max(tolerance.width(), 0.0);
     const double ty = std::max(tolerance.height(), 1e-9);
-    std::optional<Item> inside;
-    std::optional<Item> nearest;
-    double nearestDistance = std::numeric_limits<double>::infinity();
     // Draw order: bands first (by index), lines over them (by index).
     const auto above = [](const Item& a, const Item& b) {
         return a.kind != b.kind ? a.kind == ItemKind::Line : a.index > b.index;
     };
-    const auto consider = [&](const Item& item, bool isInside, double distance) {
-        if (isInside && (!inside || above(item, *inside)))
-            inside = item;
-        if (distance <= 1.0 && (distance < nearestDistance || (distance == nearestDistance &&
-                                                               nearest && above(item, *nearest)))) {
-            nearest = item;
-            nearestDistance = distance;
-        }
-    };
-    candidates(QRectF(at.x() - tx, at.y() - ty, 2 * tx, 2 * ty), [&](const Item& item) {
-        if (item.kind == ItemKind::Line) {
-            const Line& line = lines_[item.index];
-            const double dx = outside(at.x(), line.left(), line.right());
-            if (dx > tx)
+    // The items that meet the pick box shrunk to `r` of the tolerance: the topmost one that
+    // contains the point (insideOnly), or the nearest one (distance in tolerances).
+    const auto scan = [&](double r, bool insideOnly) {
+        const double rx = r * tx, ry = r * ty;
+        std::optional<Item> best;
+        double bestDistance = std::numeric_limits<double>::infinity();
+        const auto consider = [&](const Item& item, double dx, double dy, bool isInside) {
+            if (dx > rx || dy > ry || (insideOnly && !isInside))
                 return;
-            const double half = halfThicknessAt(line, at.x());
-            const double dy = std::max(0.0, std::abs(at.y() - line.centre) - half);
-            consider(item, dx == 0.0 && dy == 0.0, std::max(tx > 0 ? dx / tx : 0.0, dy / ty));
-            return;
-        }
-        const Band& band = bands_[item.index];
-        const double dx = outside(at.x(), band.x0, band.x1);
-        if (dx > tx)
-            return;
-        // Within the pick box's x range the centre runs monotonically between these two.
-        const double a = bandCentreAt(band, std::max<double>(band.x0, at.x() - tx));
-        const double b = bandCentreAt(band, std::min<double>(band.x1, at.x() + tx));
-        const double dy = outside(at.y(), std::min(a, b) - band.half, std::max(a, b) + band.half);
-        const bool isInside =
-            dx == 0.0 && std::abs(at.y() - bandCentreAt(band, at.x())) <= band.half;
-        consider(item, isInside, std::max(tx > 0 ? dx / tx : 0.0, dy / ty));
-    });
-    return inside ? inside : nearest;
+            const double distance = insideOnly ? 0.0 : std::max(tx > 0 ? dx / tx : 0.0, dy / ty);
+            if (!best || distance < bestDistance ||
+                (distance == bestDistance && above(item, *best))) {
+                best = item;
+                bestDistance = distance;
+            }
+        };
+        candidates(QRectF(at.x() - rx, at.y() - ry, 2 * rx, 2 * ry), [&](const Item& item) {
+            if (item.kind == ItemKind::Line) {
+                const Line& line = lines_[item.index];
+                const double dx = outside(at.x(), line.left(), line.right());
+                const double half = halfThicknessAt(line, at.x());
+                const double dy = std::max(0.0, std::abs(at.y() - line.centre) - half);
+                consider(item, dx, dy, dx == 0.0 && dy == 0.0);
+                return;
+            }
+            const Band& band = bands_[item.index];
+            const double dx = outside(at.x(), band.x0, band.x1);
+            // Within the box's x range the centre runs monotonically between these two.
+            const double a = bandCentreAt(band, std::max<double>(band.x0, at.x() - rx));
+            const double b = bandCentreAt(band, std::min<double>(band.x1, at.x() + rx));
+            const double dy =
+                outside(at.y(), std::min(a, b) - band.half, std::max(a, b) + band.half);
+            consider(item, dx, dy,
+                     dx == 0.0 && std::abs(at.y() - bandCentreAt(band, at.x())) <= band.half);
+        });
+        return best;
+    };
+    if (const auto hit = scan(0.0, true))
+        return hit;
+    // Growing boxes: the first that meets an item holds the nearest, and in a dense region a
+    // small box has far fewer candidates than the whole pick radius.
+    for (const double r : {1.0 / 16.0, 1.0 / 4.0, 1.0})
+        if (const auto hit = scan(r, false))
+            return hit;
+    return std::nullopt;
 }
 
 std::vector<std::uint32_t> EvolutionDiagramScene::tracksIn(const QRectF& rect) const {
