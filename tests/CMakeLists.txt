@@ -75,6 +75,7 @@ coalesce_add_unit_test(GlyphPickingTest views/GlyphPickingTest.cpp LIBS coalesce
 coalesce_add_unit_test(ShownClusterGlyphsTest views/ShownClusterGlyphsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(VelocityArrowsTest views/VelocityArrowsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ParticleEllipsoidsTest views/ParticleEllipsoidsTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(DiagramSpatialIndexTest views/DiagramSpatialIndexTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(EvolutionDiagramSceneTest views/EvolutionDiagramSceneTest.cpp
     LIBS coalesce_views)
 coalesce_add_unit_test(EvolutionDiagramPainterTest views/EvolutionDiagramPainterTest.cpp

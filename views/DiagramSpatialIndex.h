@@ -56,8 +56,6 @@ public:
         }
     }
 
-    std::size_t entryCount() const { return items_.size(); }
-
 private:
     // The buckets of `level` that [lo, hi] touches, clamped to the index's extent.
     std::pair<std::uint32_t, std::uint32_t> bucketRange(std::size_t level, double lo,

@@ -39,7 +39,6 @@ public:
     // What is shown; never null (an empty scene for no run). A fitted view stays fitted.
     void setScene(std::shared_ptr<const EvolutionDiagramScene> scene);
     const EvolutionDiagramScene& scene() const { return *scene_; }
-    const std::shared_ptr<const EvolutionDiagramScene>& sharedScene() const { return scene_; }
 
     // Shown in place of the diagram while the scene has no lines ("no run", "nothing passes
     // the filter").
