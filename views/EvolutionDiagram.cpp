@@ -107,6 +107,12 @@ void EvolutionDiagram::setOverlap(std::vector<float> overlap) {
 }
 
 void EvolutionDiagram::setViewport(std::optional<model::DiagramViewport> viewport) {
+    // A viewport that is no area (from a damaged file) shows the whole diagram instead.
+    if (viewport &&
+        !(std::isfinite(viewport->firstFrame) && std::isfinite(viewport->lastFrame) &&
+          std::isfinite(viewport->top) && std::isfinite(viewport->bottom) &&
+          viewport->lastFrame > viewport->firstFrame && viewport->bottom > viewport->top))
+        viewport.reset();
     if (viewport == viewport_)
         return;
     viewport_ = viewport;

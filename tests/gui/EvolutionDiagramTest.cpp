@@ -19,6 +19,7 @@
 #include <QTest>
 #include <QToolTip>
 #include <QWheelEvent>
+#include <cmath>
 #include <memory>
 #include <numeric>
 
@@ -186,6 +187,15 @@ private Q_SLOTS:
         QVERIFY(!changed[0][0].value<std::optional<model::DiagramViewport>>().has_value());
         QCOMPARE(diagram_->viewport(),
                  views::DiagramTransform::fitting(diagram_->scene().bounds()));
+    }
+
+    void aViewportThatIsNoAreaShowsTheWholeDiagram() {
+        diagram_->setViewport(model::DiagramViewport{3.0, 3.0, 1.0, 5.0});
+        QVERIFY(diagram_->isFitted());
+        diagram_->setViewport(model::DiagramViewport{0.0, std::nan(""), 1.0, 5.0});
+        QVERIFY(diagram_->isFitted());
+        diagram_->setViewport(model::DiagramViewport{0.0, 2.0, 1.0, 5.0});
+        QVERIFY(!diagram_->isFitted());
     }
 
     void draggingEmptySpacePans() {
