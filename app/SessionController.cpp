@@ -1,6 +1,7 @@
 #include "app/SessionController.h"
 
 #include "app/NativePath.h"
+#include "model/RunSpec.h"
 #include "model/data/Error.h"
 
 #include <QDir>
@@ -75,8 +76,8 @@ model::io::SessionDocument SessionController::capture(const QString& path) {
         for (std::size_t position = 0; position < runs.size(); ++position) {
             const auto run = workbench_.clusterRun(runs[position]);
             const QString file = resultsFileFor(path, index, position, run->info().name);
-            d.runs.push_back(
-                {run->info().spec(), run->info().observableParameters, toNativePath(file)});
+            d.runs.push_back({run->info().spec(), run->info().observableParameters,
+                              toNativePath(file), workbench_.diagramState(runs[position])});
             if (runs[position] == workbench_.activeClusterRun())
                 d.activeRun = run->info().name;
         }
@@ -184,6 +185,7 @@ void SessionController::open(const QString& path, OpenMode mode) {
     arriving_.clear();
     openedDataSets_.clear();
     resultsBeingRead_.clear();
+    pendingDiagrams_.clear();
     wantedActive_.reset();
     pendingSelection_ = session.selection;
     pendingCurrent_ = session.currentDataSet;
@@ -263,6 +265,9 @@ void SessionController::restoreRuns(const Arriving& arriving, model::DataSetId i
                         .arg(fromNativePath(arriving.dataSet.trajectory.path), toQt(changed)));
     QStringList files;
     for (const model::io::SessionRun& run : arriving.dataSet.runs) {
+        // The reader checked the spec's grammar.
+        pendingDiagrams_[{id, model::RunSpec::parse(run.spec).find("name").value_or("")}] =
+            run.diagram;
         const QString file = fromNativePath(run.resultsFile);
         if (changed.empty() && !file.isEmpty() && QFileInfo::exists(file)) {
             files << file;
@@ -293,6 +298,13 @@ void SessionController::onResultsUnreadable(const QString& file) {
 }
 
 void SessionController::onRunAdded(model::DataSetId dataSet, model::ClusterRunId run) {
+    if (const auto added = workbench_.clusterRun(run)) {
+        const auto diagram = pendingDiagrams_.find({dataSet, added->info().name});
+        if (diagram != pendingDiagrams_.end()) {
+            workbench_.setDiagramState(run, diagram->second);
+            pendingDiagrams_.erase(diagram);
+        }
+    }
     if (!wantedActive_ || wantedActive_->dataSet != dataSet)
         return;
     WantedActiveRun& wanted = *wantedActive_;

@@ -135,6 +135,8 @@ private:
         model::io::SessionRun run;
     };
     QHash<QString, RunToRestore> resultsBeingRead_; // by results file
+    // The diagram state of each run to come, by data set and run name.
+    std::map<std::pair<model::DataSetId, std::string>, model::DiagramState> pendingDiagrams_;
     std::optional<model::io::SessionSelection> pendingSelection_;
     std::optional<std::size_t> pendingCurrent_;
 };

@@ -1,5 +1,6 @@
 #include "model/io/SessionFile.h"
 
+#include "model/DiagramFilter.h"
 #include "model/Overloaded.h"
 #include "model/RunSpec.h"
 #include "model/data/Error.h"
@@ -77,6 +78,23 @@ void writeViewSettings(const ViewSettings& settings, json& view) {
     }
 }
 
+json diagramJson(const DiagramState& d) {
+    json moved = json::array();
+    for (const auto& [track, centre] : d.movedTracks)
+        moved.push_back({track, centre});
+    json viewport = nullptr;
+    if (const auto& v = d.viewport)
+        viewport = {{"firstFrame", v->firstFrame},
+                    {"lastFrame", v->lastFrame},
+                    {"top", v->top},
+                    {"bottom", v->bottom}};
+    return {{"order", diagramOrderName(d.order)},
+            {"filter", d.filter},
+            {"movedTracks", moved},
+            {"selectedAndConnectedOnly", d.selectedAndConnectedOnly},
+            {"viewport", viewport}};
+}
+
 json sessionJson(const SessionDocument& session, const fs::path& folder) {
     json dataSets = json::array();
     for (const SessionDataSet& d : session.dataSets) {
@@ -84,7 +102,8 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
         for (const SessionRun& r : d.runs)
             runs.push_back({{"spec", r.spec},
                             {"observables", r.observables},
-                            {"results", storedPath(r.resultsFile, folder)}});
+                            {"results", storedPath(r.resultsFile, folder)},
+                            {"diagram", diagramJson(r.diagram)}});
         json types = json::array();
         for (const ParticleType& t : d.types)
             types.push_back({{"name", t.name},
@@ -265,6 +284,44 @@ ParticleType readType(const FieldReader& r) {
     return t;
 }
 
+DiagramState readDiagram(const FieldReader& r) {
+    DiagramState d;
+    const std::string order = r.string("order");
+    if (const auto named = diagramOrderNamed(order))
+        d.order = *named;
+    else
+        r.fail(r.field("order"), "is '" + order + "', not layout or id");
+    d.filter = r.string("filter");
+    try {
+        (void)parseParameters(DiagramFilter::parameters(), d.filter, "diagram filter");
+    } catch (const Error& e) {
+        r.fail(r.field("filter"), "is not a diagram filter: " + e.message());
+    }
+    const json& moved = r.array("movedTracks");
+    for (std::size_t i = 0; i < moved.size(); ++i) {
+        const json& pair = moved[i];
+        const std::string field = r.field("movedTracks") + "[" + std::to_string(i) + "]";
+        if (!pair.is_array() || pair.size() != 2 || !pair[0].is_number_unsigned() ||
+            pair[0].get<std::uint64_t>() > UINT32_MAX || !pair[1].is_number() ||
+            !std::isfinite(pair[1].get<double>()))
+            r.fail(field, "is not [track ID, finite centre]");
+        const auto track = std::uint32_t(pair[0].get<std::uint64_t>());
+        if (!d.movedTracks.empty() && track <= d.movedTracks.rbegin()->first)
+            r.fail(field, "repeats a track or is out of ascending order");
+        d.movedTracks[track] = pair[1].get<double>();
+    }
+    d.selectedAndConnectedOnly = r.boolean("selectedAndConnectedOnly");
+    if (r.has("viewport")) {
+        const FieldReader v = r.object("viewport");
+        d.viewport = DiagramViewport{v.number("firstFrame"), v.number("lastFrame"), v.number("top"),
+                                     v.number("bottom")};
+        if (d.viewport->lastFrame <= d.viewport->firstFrame ||
+            d.viewport->bottom <= d.viewport->top)
+            r.fail(r.field("viewport"), "is empty (it needs firstFrame < lastFrame, top < bottom)");
+    }
+    return d;
+}
+
 SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
     SessionDataSet d;
     const std::string stored = resolvedPath(r.string("path"), folder);
@@ -295,6 +352,8 @@ SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
         } catch (const Error& e) {
             run.fail(run.field("spec"), "is not a run spec: " + e.message());
         }
+        if (run.has("diagram"))
+            d.runs.back().diagram = readDiagram(run.object("diagram"));
     }
     d.activeRun = r.string("activeRun");
     if (r.has("types"))

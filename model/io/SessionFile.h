@@ -17,7 +17,14 @@
 //                  "frame": current frame index,
 //                  "types": [{"name", "radius", "colour": [r, g, b] in 0..1, "mass"}],
 //                  "runs": [{"spec": "kind:parameters,name=NAME", "observables":
-//                            "key=value,..." (empty: defaults), "results": path or ""}],
+//                            "key=value,..." (empty: defaults), "results": path or "",
+//                            "diagram": the run's evolution diagram (DiagramState):
+//                              {"order": "layout" | "id",
+//                               "filter": DiagramFilter "key=value,..." (empty: defaults),
+//                               "movedTracks": [[track ID, centre], ...] (ascending IDs),
+//                               "selectedAndConnectedOnly": true | false,
+//                               "viewport": null or {"firstFrame", "lastFrame", "top",
+//                                                    "bottom"}}}],
 //                  "activeRun": run name or "",
 //                  "camera": as the view's below: how this data set was last looked at}],
 //    "currentDataSet": index into dataSets, or null,
@@ -35,11 +42,12 @@
 //             "slab": {"enabled", "axis": 0 | 1 | 2, "from", "to": fractions, from ≤ to}},
 //    "windowLayout": base64 of the window's dock layout, or ""}
 // Unknown fields are ignored, so later versions may add some without a version change;
-// "types", "ambientOcclusion", "antiAliasing", "slab", any view setting and a data set's
-// "camera" may be missing (defaults then; a data set without a camera is fitted, or the
-// current one takes the view's).
+// "types", "ambientOcclusion", "antiAliasing", "slab", any view setting, a data set's
+// "camera" and a run's "diagram" may be missing (defaults then; a data set without a camera is
+// fitted, or the current one takes the view's).
 
 #include "model/CameraState.h"
+#include "model/DiagramState.h"
 #include "model/Selection.h"
 #include "model/ViewSettings.h"
 #include "model/data/ParticleTypes.h"
@@ -58,6 +66,7 @@ struct SessionRun {
     std::string spec;        // ClusterRunInfo::spec(): what computes the run again
     std::string observables; // ClusterRunInfo::observableParameters
     std::string resultsFile; // absolute in memory; empty when the run has no results file
+    DiagramState diagram = {};
 };
 
 struct SessionDataSet {

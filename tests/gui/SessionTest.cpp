@@ -51,6 +51,7 @@ private:
     model::ParticleType type_;
     views::ParticleView::Slab slab_{true, 0, 0.2, 0.7};
     std::string colouring_;
+    model::DiagramState diagram_;
 
     // A fresh Workbench and window, as after starting Coalesce again, with the session opened
     // and given time to come back whole.
@@ -103,6 +104,7 @@ private:
         QCOMPARE(dataSet->types()[0], type_);
         QCOMPARE(view().antiAliasing(), views::AntiAliasing::Fxaa);
         QVERIFY(view().slab() == slab_);
+        QVERIFY(workbench_->diagramState(workbench_->activeClusterRun()) == diagram_);
         QCOMPARE(view().ambientOcclusion().resolution, 48);
         QCOMPARE(view().ambientOcclusion().strength, 2.5);
         QVERIFY(window().windowTitle().contains(QStringLiteral("analysis.coalesce-session")));
@@ -151,6 +153,11 @@ private Q_SLOTS:
         camera_.distance *= 0.7;
         camera_.projection = views::Projection::Orthographic;
         view().setCameraState(camera_);
+        diagram_.order = model::DiagramState::Order::Id;
+        diagram_.filter = "min_track_size=4";
+        diagram_.movedTracks = {{3, 17.5}};
+        diagram_.viewport = model::DiagramViewport{5.0, 50.0, 0.0, 120.0};
+        workbench_->setDiagramState(workbench_->activeClusterRun(), diagram_);
 
         for (const char* name : {"openSessionAction", "saveSessionAction", "saveSessionAsAction"})
             QVERIFY(window().menuBar()->actions()[0]->menu()->actions().contains(

@@ -40,6 +40,12 @@ SessionDocument exampleSession(const std::string& folder) {
     inside.runs = {{"geometric:cutoff=1.5,min_size=4,name=tw", "threshold=10",
                     folder + "/s.cache/0-tw.coalesce-run"},
                    {"distance:cutoff=1.2,name=d", "", ""}};
+    inside.runs[0].diagram.order = model::DiagramState::Order::Id;
+    inside.runs[0].diagram.filter = "min_track_size=3,min_count=2,max_travel=7,short_time=1,"
+                                    "large_group=10";
+    inside.runs[0].diagram.movedTracks = {{4, 12.5}, {70000, -3.25}};
+    inside.runs[0].diagram.selectedAndConnectedOnly = true;
+    inside.runs[0].diagram.viewport = model::DiagramViewport{10.5, 40.0, -2.0, 310.75};
     inside.activeRun = "tw";
     inside.camera =
         model::CameraState{{4.0, 5.0, -6.5}, 12.5, 0.3, -0.2, 0.7, model::Projection::Perspective};
@@ -78,6 +84,7 @@ void expectSame(const SessionDocument& a, const SessionDocument& b) {
             EXPECT_EQ(a.dataSets[i].runs[k].spec, b.dataSets[i].runs[k].spec);
             EXPECT_EQ(a.dataSets[i].runs[k].observables, b.dataSets[i].runs[k].observables);
             EXPECT_EQ(a.dataSets[i].runs[k].resultsFile, b.dataSets[i].runs[k].resultsFile);
+            EXPECT_EQ(a.dataSets[i].runs[k].diagram, b.dataSets[i].runs[k].diagram);
         }
         EXPECT_EQ(a.dataSets[i].activeRun, b.dataSets[i].activeRun);
         EXPECT_EQ(a.dataSets[i].camera, b.dataSets[i].camera) << i; // doubles bit for bit
@@ -179,6 +186,7 @@ TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
         r["view"].erase("ambientOcclusion");
         r["view"].erase("antiAliasing");
         r["view"].erase("slab");
+        r["dataSets"][0]["runs"][0].erase("diagram"); // sessions from before the diagram
     });
     const SessionDocument read = readSessionFile(path_);
     EXPECT_TRUE(read.dataSets[0].types.empty());
@@ -186,6 +194,7 @@ TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
     EXPECT_EQ(read.view.settings.occlusionResolution, 64);
     EXPECT_EQ(read.view.settings.antiAliasing, model::AntiAliasing::Msaa);
     EXPECT_FALSE(read.view.slab.enabled);
+    EXPECT_EQ(read.dataSets[0].runs[0].diagram, model::DiagramState{});
 }
 
 TEST_F(SessionFileTest, TheViewSettingsAreWrittenWhereFilesHaveAlwaysKeptThem) {
@@ -282,6 +291,28 @@ TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
         {[](nlohmann::json& r) { r["view"]["antiAliasing"] = "ssaa"; }, "view.antiAliasing"},
         {[](nlohmann::json& r) { r["view"]["slab"]["axis"] = 3; }, "view.slab.axis"},
         {[](nlohmann::json& r) { r["view"]["slab"]["from"] = 0.9; }, "view.slab.to"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["runs"][0]["diagram"]["order"] = "crossings"; },
+         "dataSets[0].runs[0].diagram.order"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["runs"][0]["diagram"]["filter"] = "min_track_size=0";
+         },
+         "dataSets[0].runs[0].diagram.filter"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["runs"][0]["diagram"]["movedTracks"] = {{5, 1.0}, {5, 2.0}};
+         },
+         "dataSets[0].runs[0].diagram.movedTracks[1]"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["runs"][0]["diagram"]["movedTracks"] = {{-1, 1.0}};
+         },
+         "dataSets[0].runs[0].diagram.movedTracks[0]"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["runs"][0]["diagram"]["viewport"]["lastFrame"] = 1.0;
+         },
+         "dataSets[0].runs[0].diagram.viewport"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["runs"][0]["diagram"]["selectedAndConnectedOnly"] = "yes";
+         },
+         "dataSets[0].runs[0].diagram.selectedAndConnectedOnly"},
     };
     for (const auto& [edit, field] : cases) {
         const auto error = refusalOf(writtenWith(edit));
