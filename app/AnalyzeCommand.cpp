@@ -1,13 +1,15 @@
 #include "app/AnalyzeCommand.h"
 
 #include "algorithms/ClusterAnalysis.h"
-#include "model/FlowGroupFilter.h"
 #include "app/CliSupport.h"
+#include "model/FlowGroupFilter.h"
 #include "model/data/Error.h"
 #include "model/io/ClusterRunCsvWriter.h"
 #include "model/io/ClusterRunFile.h"
 #include "model/io/LabelsCsvWriter.h"
+#include "model/io/SessionFile.h"
 #include "model/io/TrajectoryOpener.h"
+#include "views/Colouring.h"
 
 #include <algorithm>
 #include <charconv>
@@ -23,7 +25,7 @@ namespace coalesce::app {
 const char kAnalyzeUsage[] =
     "usage: coalesce analyze TRAJ --criterion KIND:KEY=VALUE,... [--criterion ...] --out DIR\n"
     "                        [--observables KEY=VALUE,...] [--flow-filter KEY=VALUE,...]\n"
-    "                        [--threads N] [--tables GROUP,...]\n"
+    "                        [--threads N] [--tables GROUP,...] [--session FILE.coalesce-session]\n"
     "  writes DIR/NAME/ per run (NAME from name=, default the kind): labels.csv, clusters.csv,\n"
     "  tracks.csv, events.csv, flowgroups.csv, track_flows.csv, observables.csv,\n"
     "  size_distribution.csv, growth.csv and results.coalesce-run.\n"
@@ -31,6 +33,8 @@ const char kAnalyzeUsage[] =
     "  events.csv), flowgroups (flowgroups.csv, track_flows.csv), observables\n"
     "  (observables.csv, size_distribution.csv, growth.csv), results (results.coalesce-run);\n"
     "  --tables labels alone computes only the criteria and streams labels.csv.\n"
+    "  --session also writes a session that opens the trajectory with these runs in the\n"
+    "  desktop application (results read from DIR, or computed again without them).\n"
     "  `coalesce help criteria` lists every criterion and parameter.\n";
 
 namespace {
@@ -43,6 +47,7 @@ struct AnalyzeArguments {
     std::string out;
     std::string observables;
     std::string flowFilter;
+    std::string session; // empty: none
     unsigned threads = 0;
     std::set<std::string, std::less<>> tables; // empty: all
 };
@@ -85,7 +90,13 @@ std::optional<AnalyzeArguments> parseArguments(const std::vector<std::string>& a
             parsed.observables = arguments[++i];
         else if (a == "--flow-filter" && hasValue)
             parsed.flowFilter = arguments[++i];
-        else if (a == "--tables" && hasValue)
+        else if (a == "--session" && hasValue) {
+            parsed.session = arguments[++i];
+            if (!parsed.session.ends_with(model::io::kSessionFileSuffix))
+                throw model::Error(std::string("a session file's name ends with ") +
+                                       model::io::kSessionFileSuffix,
+                                   model::ErrorContext::inFile({}, "--session", parsed.session));
+        } else if (a == "--tables" && hasValue)
             parsed.tables = parseTables(arguments[++i]);
         else if (a == "--threads" && hasValue) {
             const std::string& v = arguments[++i];
@@ -105,6 +116,10 @@ std::optional<AnalyzeArguments> parseArguments(const std::vector<std::string>& a
         std::cerr << kAnalyzeUsage;
         return std::nullopt;
     }
+    if (!parsed.session.empty() && parsed.tables == std::set<std::string, std::less<>>{"labels"})
+        throw model::Error("a session needs the whole runs, which --tables labels alone does not "
+                           "compute",
+                           model::ErrorContext::inFile({}, "--session", parsed.session));
     parsed.trajectory = files.front();
     return parsed;
 }
@@ -145,6 +160,33 @@ void writeRun(const model::ClusterRun& run, const std::filesystem::path& folder,
             csv);
     if (results.valid())
         results.get();
+}
+
+// A session with the trajectory and its runs, the first one active and colouring the particles
+// by track, so that the GUI opens on what was just computed. The runs' results files are named
+// when they were written; else the GUI computes the runs again from their specs.
+void writeSession(const AnalyzeArguments& arguments, model::io::TrajectoryStamp stamp,
+                  const std::vector<std::shared_ptr<const model::ClusterRun>>& runs,
+                  const std::vector<std::filesystem::path>& folders) {
+    const bool results = arguments.tables.empty() || arguments.tables.contains(kResultsTable);
+    model::io::SessionDataSet dataSet;
+    stamp.path = stamp.absolutePath; // the session stores it relative to itself where it can
+    dataSet.trajectory = stamp;
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+        const std::filesystem::path file =
+            std::filesystem::absolute(folders[r] / kResultsFileName).lexically_normal();
+        dataSet.runs.push_back({.spec = runs[r]->info().spec(),
+                                .observables = runs[r]->info().observableParameters,
+                                .resultsFile = results ? file.string() : std::string()});
+    }
+    dataSet.activeRun = runs.front()->info().name;
+    model::io::SessionDocument session;
+    session.dataSets.push_back(std::move(dataSet));
+    session.currentDataSet = 0;
+    session.view.colourBy =
+        views::Colouring::byClusters(views::Colouring::Source::Track, runs.front()->info().title)
+            .label();
+    model::io::writeSessionFile(session, arguments.session);
 }
 
 // The folder of every run, created before the long work starts so that a bad --out fails at
@@ -251,8 +293,8 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
     std::vector<algorithms::ClusterRunRequest> requests;
     for (const std::string& spec : parsed->criteria)
         requests.push_back(algorithms::ClusterRunRequest::parse(spec));
-    const model::FlowGroupFilter filter(model::parseParameters(
-        model::FlowGroupFilter::parameters(), parsed->flowFilter, "flow-filter"));
+    const model::FlowGroupFilter filter(model::parseParameters(model::FlowGroupFilter::parameters(),
+                                                               parsed->flowFilter, "flow-filter"));
     algorithms::ClusterAnalysisOptions options{parsed->observables, parsed->threads};
 
     model::Trajectory trajectory;
@@ -293,6 +335,10 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
     runFolders.keep();
     for (std::size_t r = 0; r < runs.size(); ++r)
         printSummary(*runs[r], folders[r].string());
+    if (!parsed->session.empty()) {
+        writeSession(*parsed, stamp, runs, folders);
+        std::cout << "session -> " << parsed->session << "\n";
+    }
     return kExitOk;
 }
 

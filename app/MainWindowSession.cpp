@@ -222,7 +222,8 @@ model::io::SessionView MainWindow::captureSessionView() const {
 }
 
 void MainWindow::applySessionView(const model::io::SessionView& view) {
-    view_->setCameraState(view.camera);
+    if (view.camera)
+        view_->setCameraState(*view.camera);
     view_->setViewSettings(model::withSessionSettings(view_->viewSettings(), view.settings));
     view_->setSlab({view.slab.enabled, view.slab.axis, view.slab.from, view.slab.to});
     if (slabDialog_) {

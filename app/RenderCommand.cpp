@@ -273,7 +273,7 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
             throw usageError("unknown option " + a + "\n\n" + renderUsage());
         }
     }
-    if (options.trajectory.ends_with(".coalesce-session")) {
+    if (options.trajectory.ends_with(model::io::kSessionFileSuffix)) {
         options.session = readRenderedSession(options.trajectory);
         takeSessionSettings(options, given);
     }
@@ -344,7 +344,8 @@ public:
         view_.setParticleTypes(types);
         view_.setViewSettings(options.settings);
         if (options.session) { // before a fit
-            view_.setCameraState(options.session->view.camera);
+            if (const auto& camera = options.session->view.camera)
+                view_.setCameraState(*camera);
             const model::io::SessionSlab& slab = options.session->view.slab;
             view_.setSlab({slab.enabled, slab.axis, slab.from, slab.to});
         }

@@ -38,7 +38,10 @@ SessionController::SessionController(model::Workbench& workbench, OpenController
     connect(&opener_, &OpenController::cancelled, this, &SessionController::onDataSetNotOpened);
     connect(&results_, &AnalysisResultsController::unreadable, this,
             &SessionController::onResultsUnreadable);
-    connect(&workbench_, &model::Workbench::clusterRunAdded, this, &SessionController::onRunAdded);
+    // Queued: whoever adds a run makes it active right after adding it, and the session's
+    // choice of active run must come after that, not before.
+    connect(&workbench_, &model::Workbench::clusterRunAdded, this, &SessionController::onRunAdded,
+            Qt::QueuedConnection);
 }
 
 bool SessionController::isSessionFile(const QString& path) {
@@ -46,7 +49,7 @@ bool SessionController::isSessionFile(const QString& path) {
 }
 
 QString SessionController::fileSuffix() {
-    return QStringLiteral("coalesce-session");
+    return QString::fromLatin1(model::io::kSessionFileSuffix + 1); // without the dot
 }
 
 QString SessionController::resultsFileFor(const QString& path, std::size_t index,
@@ -179,7 +182,8 @@ void SessionController::open(const QString& path, OpenMode mode) {
     }
     // A session from before each data set kept its own camera has only the view's, which is
     // the current data set's.
-    if (session.currentDataSet && !session.dataSets[*session.currentDataSet].camera)
+    if (session.currentDataSet && !session.dataSets[*session.currentDataSet].camera &&
+        session.view.camera)
         session.dataSets[*session.currentDataSet].camera = session.view.camera;
     // A session opened before this one stops restoring.
     arriving_.clear();

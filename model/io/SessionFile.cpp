@@ -139,7 +139,7 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
         {"currentDataSet", session.currentDataSet ? json(*session.currentDataSet) : json(nullptr)},
         {"selection", selection},
         {"view",
-         {{"camera", cameraJson(v.camera)},
+         {{"camera", v.camera ? cameraJson(*v.camera) : json(nullptr)},
           {"colourBy", v.colourBy},
           {"colourMap", v.colourMap},
           {"vapour", v.vapour},
@@ -438,7 +438,8 @@ void readViewSettings(const FieldReader& view, ViewSettings& settings) {
 
 SessionView readView(const FieldReader& r) {
     SessionView v;
-    v.camera = readCamera(r.object("camera"));
+    if (r.has("camera"))
+        v.camera = readCamera(r.object("camera"));
     v.colourBy = r.string("colourBy");
     v.colourMap = r.string("colourMap");
     v.vapour = r.string("vapour");

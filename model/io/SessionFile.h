@@ -31,7 +31,7 @@
 //    "selection": null or {"dataSet": index, "origin": "particles" | "cluster",
 //                          "particleIds": [ascending integers]},
 //    "view": {"camera": {"target": [x, y, z], "distance", "yaw", "pitch", "fovY",
-//                        "projection": "perspective" | "orthographic"},
+//                        "projection": "perspective" | "orthographic"} or null (fit the data),
 //             "colourBy": the colour menu's label ("type", "vx", "track (RUN TITLE)", ...),
 //             "colourMap": map name,
 //             "vapour": "show" | "dim" | "hide",
@@ -61,6 +61,8 @@
 namespace coalesce::model::io {
 
 inline constexpr int kSessionFileVersion = 1;
+// What a session file's name ends with; the GUI and `coalesce render` tell sessions by it.
+inline constexpr const char* kSessionFileSuffix = ".coalesce-session";
 
 struct SessionRun {
     std::string spec;        // ClusterRunInfo::spec(): what computes the run again
@@ -92,7 +94,8 @@ struct SessionSlab {
 };
 
 struct SessionView {
-    CameraState camera;
+    // nullopt: fit the data (a session written by `coalesce analyze`, which saw no view).
+    std::optional<CameraState> camera;
     std::string colourBy; // Colouring::label(); empty: the window's own
     std::string colourMap = "viridis";
     std::string vapour = "show";

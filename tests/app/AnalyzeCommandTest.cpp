@@ -1,6 +1,7 @@
 // `coalesce analyze` and `coalesce help criteria` run as a user or a script would: the
 // output folders and CSV contracts, labels identical to the independent references, errors
 // that list what is valid, and Ctrl-C.
+#include "model/io/SessionFile.h"
 #include "tests/algorithms/ReferencePartitions.h"
 #include "tests/support/CoalesceProcess.h"
 
@@ -8,6 +9,7 @@
 #include <QFile>
 #include <QTemporaryDir>
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
@@ -265,4 +267,49 @@ TEST_F(AnalyzeCommand, TablesOptionWritesOnlyTheChosenGroups) {
                          "flowgroups, observables, results"),
               std::string::npos)
         << error;
+}
+
+TEST_F(AnalyzeCommand, ASessionNamesTheTrajectoryAndEveryRunWithItsResults) {
+    const QString session = out.filePath("demo.coalesce-session");
+    const tests::ProcessResult r =
+        run({"analyze", kDemo, "--criterion", "geometric:name=tw", "--criterion", "distance",
+             "--out", out.filePath("runs"), "--tables", "results", "--session", session});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains(("session -> " + session).toUtf8())) << r.out.toStdString();
+    const model::io::SessionDocument read = model::io::readSessionFile(session.toStdString());
+    ASSERT_EQ(read.dataSets.size(), 1u);
+    const model::io::SessionDataSet& dataSet = read.dataSets[0];
+    EXPECT_EQ(dataSet.trajectory.absolutePath,
+              std::filesystem::canonical(kDemo.toStdString()).string());
+    EXPECT_EQ(dataSet.trajectory.frameCount, 101u);
+    ASSERT_EQ(dataSet.runs.size(), 2u);
+    EXPECT_TRUE(dataSet.runs[0].spec.starts_with("geometric:")) << dataSet.runs[0].spec;
+    EXPECT_TRUE(dataSet.runs[0].spec.ends_with(",name=tw")) << dataSet.runs[0].spec;
+    EXPECT_EQ(dataSet.runs[0].resultsFile,
+              out.filePath("runs/tw/results.coalesce-run").toStdString());
+    EXPECT_EQ(dataSet.runs[1].resultsFile,
+              out.filePath("runs/distance/results.coalesce-run").toStdString());
+    EXPECT_EQ(dataSet.activeRun, "tw");
+    EXPECT_EQ(read.currentDataSet, 0u);
+    EXPECT_TRUE(read.view.colourBy.starts_with("track (geometric")) << read.view.colourBy;
+    EXPECT_FALSE(read.view.camera.has_value()); // the GUI fits the data
+
+    // Without results files the GUI computes the runs again: the session names none.
+    const QString bare = out.filePath("bare.coalesce-session");
+    ASSERT_EQ(run({"analyze", kDemo, "--criterion", "geometric", "--out", out.filePath("bare"),
+                   "--tables", "observables", "--session", bare})
+                  .exitCode,
+              0);
+    EXPECT_EQ(model::io::readSessionFile(bare.toStdString()).dataSets[0].runs[0].resultsFile, "");
+}
+
+TEST_F(AnalyzeCommand, ASessionNeedsItsSuffixAndWholeRuns) {
+    std::string error = errorOf({"analyze", kDemo, "--criterion", "geometric", "--out", out.path(),
+                                 "--session", out.filePath("demo.json")});
+    EXPECT_NE(error.find("--session"), std::string::npos) << error;
+    EXPECT_NE(error.find(".coalesce-session"), std::string::npos) << error;
+    error = errorOf({"analyze", kDemo, "--criterion", "geometric", "--out", out.path(), "--tables",
+                     "labels", "--session", out.filePath("demo.coalesce-session")});
+    EXPECT_NE(error.find("--tables labels"), std::string::npos) << error;
+    EXPECT_TRUE(QDir(out.path()).isEmpty()); // refused before any work
 }

@@ -42,10 +42,11 @@ protected:
         dataSet.runs = {{"geometric:cutoff=1.5,name=tw", "", ""}};
         session.dataSets = {dataSet};
         session.currentDataSet = 0;
-        session.view.camera.target = {23.4, 23.4, 23.4};
-        session.view.camera.distance = 90.0;
-        session.view.camera.yaw = std::numbers::pi / 2.0;
-        session.view.camera.pitch = std::numbers::pi / 2.0;
+        session.view.camera = model::CameraState{};
+        session.view.camera->target = {23.4, 23.4, 23.4};
+        session.view.camera->distance = 90.0;
+        session.view.camera->yaw = std::numbers::pi / 2.0;
+        session.view.camera->pitch = std::numbers::pi / 2.0;
         session.view.colourBy = "type";
         session.view.settings.showBox = false;
         session.view.settings.showLegend = false;
@@ -72,7 +73,7 @@ TEST_F(RenderSession, TheSessionsFrameAndCameraAreDrawn) {
 
     // Turned to look away from the data (the target far beside it): nothing is drawn.
     model::io::SessionDocument away = demoSession();
-    away.view.camera.target = {500.0, 500.0, 23.4};
+    away.view.camera->target = {500.0, 500.0, 23.4};
     const QString empty = cache.filePath("away.png");
     ASSERT_EQ(run({write(away, "away"), "--size", "240x240", "--out", empty}).exitCode, 0);
     EXPECT_EQ(coveredInTheMiddle(QImage(empty)), 0);

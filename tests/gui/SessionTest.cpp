@@ -9,6 +9,7 @@
 // session is refused with its file and field, and changes nothing.
 // Set COALESCE_SCREENSHOT_DIR to keep images of the window (session-*.png).
 
+#include "app/AnalyzeCommand.h"
 #include "app/MainWindow.h"
 #include "app/SessionAutosave.h"
 #include "app/SessionController.h"
@@ -65,7 +66,8 @@ private:
             [&] {
                 const auto active = workbench_->clusterRun(workbench_->activeClusterRun());
                 return window().jobs().isIdle() && active && active->info().name == "tw" &&
-                       view().frame() && view().colouring().label() == colouring_;
+                       view().frame() && view().colouring().label() == colouring_ &&
+                       workbench_->diagramState(workbench_->activeClusterRun()) == diagram_;
             },
             kJobTimeoutMs);
     }
@@ -309,6 +311,30 @@ private Q_SLOTS:
                  qPrintable(errors.front()));
         QVERIFY(window().jobs().isIdle());
         QVERIFY(workbench_->dataSets().empty());
+    }
+
+    void aSessionWrittenByAnalyzeOpensItsRunsFromTheirResults() {
+        const QString session = QDir(temp_.path()).filePath("analyzed.coalesce-session");
+        QCOMPARE(
+            app::runAnalyzeCommand({kDemo.toStdString(), "--criterion",
+                                    "geometric:cutoff=1.5,name=tw", "--criterion", "distance",
+                                    "--out", QDir(temp_.path()).filePath("cli").toStdString(),
+                                    "--tables", "results", "--session", session.toStdString()}),
+            0);
+        window_.reset();
+        workbench_ = std::make_unique<model::Workbench>();
+        QVERIFY(showNewWindow());
+        window().openFiles({session});
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window().jobs().isIdle() && workbench_->currentDataSet() &&
+                workbench_->clusterRuns(workbench_->currentDataSetId()).size() == 2,
+            kJobTimeoutMs);
+        // The session's active run, though the other one came back last.
+        QTRY_VERIFY(workbench_->clusterRun(workbench_->activeClusterRun()) &&
+                    workbench_->clusterRun(workbench_->activeClusterRun())->info().name == "tw");
+        QTRY_VERIFY(view().colouring().label().starts_with("track (geometric"));
+        QVERIFY(view().frame() != nullptr);
+        QVERIFY(logged(Severity::Info, QStringLiteral("computed again")).isEmpty());
     }
 };
 

@@ -54,12 +54,13 @@ SessionDocument exampleSession(const std::string& folder) {
     s.dataSets = {inside, outside};
     s.currentDataSet = 1;
     s.selection = model::io::SessionSelection{0, model::Selection::Origin::Cluster, {-3, 4, 90}};
-    s.view.camera.target = {1.5, -2.25, 1e-7};
-    s.view.camera.distance = 33.0;
-    s.view.camera.yaw = -0.1;
-    s.view.camera.pitch = 1.2;
-    s.view.camera.fovY = 0.4;
-    s.view.camera.projection = model::Projection::Orthographic;
+    s.view.camera = model::CameraState{};
+    s.view.camera->target = {1.5, -2.25, 1e-7};
+    s.view.camera->distance = 33.0;
+    s.view.camera->yaw = -0.1;
+    s.view.camera->pitch = 1.2;
+    s.view.camera->fovY = 0.4;
+    s.view.camera->projection = model::Projection::Orthographic;
     s.view.colourBy = "track (geometric d=1.5 n≥4)";
     s.view.colourMap = "coolwarm";
     s.view.vapour = "dim";
@@ -187,6 +188,7 @@ TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
         r["view"].erase("antiAliasing");
         r["view"].erase("slab");
         r["dataSets"][0]["runs"][0].erase("diagram"); // sessions from before the diagram
+        r["view"]["camera"] = nullptr; // `coalesce analyze --session` saw no view
     });
     const SessionDocument read = readSessionFile(path_);
     EXPECT_TRUE(read.dataSets[0].types.empty());
@@ -195,6 +197,7 @@ TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
     EXPECT_EQ(read.view.settings.antiAliasing, model::AntiAliasing::Msaa);
     EXPECT_FALSE(read.view.slab.enabled);
     EXPECT_EQ(read.dataSets[0].runs[0].diagram, model::DiagramState{});
+    EXPECT_FALSE(read.view.camera.has_value());
 }
 
 TEST_F(SessionFileTest, TheViewSettingsAreWrittenWhereFilesHaveAlwaysKeptThem) {
