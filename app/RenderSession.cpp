@@ -24,21 +24,24 @@ RenderedSession readRenderedSession(const std::string& path) {
     return {path, std::move(document.dataSets[index]), std::move(document.view)};
 }
 
-std::shared_ptr<const model::ClusterRun> activeRunOf(const RenderedSession& session,
-                                                     const model::Trajectory& trajectory) {
+std::shared_ptr<const model::ClusterRun>
+runNamed(const RenderedSession& session, const std::string& name,
+         const std::function<const model::Trajectory&()>& trajectory) {
     const model::io::SessionDataSet& dataSet = session.dataSet;
     for (const model::io::SessionRun& run : dataSet.runs) {
         const algorithms::ClusterRunRequest request =
             algorithms::ClusterRunRequest::parse(run.spec);
-        if (request.name != dataSet.activeRun)
+        if (request.name != name)
             continue;
         std::string stale;
         if (!run.resultsFile.empty() && std::filesystem::exists(run.resultsFile)) {
             try {
                 model::io::ClusterRunFileContents contents =
                     model::io::readClusterRunFile(run.resultsFile);
+                // The session's frame count: a file that changed differs in size or time too,
+                // and the trajectory need not be indexed for a run that is still valid.
                 stale = contents.stamp.describeMismatch(
-                    model::io::stampOf(trajectory.path, trajectory.frameCount()));
+                    model::io::stampOf(dataSet.trajectory.path, dataSet.trajectory.frameCount));
                 if (stale.empty())
                     return std::move(contents.run);
             } catch (const model::Error& error) {
@@ -49,16 +52,25 @@ std::shared_ptr<const model::ClusterRun> activeRunOf(const RenderedSession& sess
         }
         std::cerr << "computing the run " << request.name << " again (" << stale << ")"
                   << std::endl;
+        const model::Trajectory& opened = trajectory();
         std::shared_ptr<const model::ClusterRun> computed;
         runWithProgress("computing " + request.name, [&](model::ProgressToken& token) {
-            computed = algorithms::ClusterAnalysis::run(trajectory, trajectory.types, {request},
+            computed = algorithms::ClusterAnalysis::run(opened, opened.types, {request},
                                                         {run.observables, 0}, token)
                            .front();
         });
         return computed;
     }
+    return nullptr;
+}
+
+std::shared_ptr<const model::ClusterRun> activeRunOf(const RenderedSession& session,
+                                                     const model::Trajectory& trajectory) {
+    if (auto run = runNamed(session, session.dataSet.activeRun,
+                            [&]() -> const model::Trajectory& { return trajectory; }))
+        return run;
     throw model::Error("colours by '" + session.view.colourBy + "' but has no run named '" +
-                           dataSet.activeRun + "' to colour by",
+                           session.dataSet.activeRun + "' to colour by",
                        model::ErrorContext::inFile(session.path, "view.colourBy"));
 }
 

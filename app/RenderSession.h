@@ -9,6 +9,7 @@
 #include "model/data/Trajectory.h"
 #include "model/io/SessionFile.h"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,9 +29,16 @@ struct RenderedSession {
 // data set.
 RenderedSession readRenderedSession(const std::string& path);
 
-// The data set's active run, once `trajectory` (the data set's file) is open; reports on
-// stderr when it is computed again. Throws model::Error when the session names no active run
-// or it cannot be computed.
+// The data set's run named `name` from its results file when that matches the trajectory as
+// it is now, else computed again from its spec (reported on stderr); `trajectory` opens the
+// data set's file, called only when the run must be computed. nullptr when the data set has no
+// run of that name. Throws model::Error when the run cannot be computed.
+std::shared_ptr<const model::ClusterRun>
+runNamed(const RenderedSession& session, const std::string& name,
+         const std::function<const model::Trajectory&()>& trajectory);
+
+// The data set's active run, once `trajectory` (the data set's file) is open, as runNamed().
+// Throws model::Error when the session names no active run or it cannot be computed.
 std::shared_ptr<const model::ClusterRun> activeRunOf(const RenderedSession& session,
                                                      const model::Trajectory& trajectory);
 
