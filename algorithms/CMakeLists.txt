@@ -14,6 +14,12 @@ add_library(coalesce_algorithms STATIC
     ClusterRunRequest.cpp
     ClusterAnalysis.cpp
     MoleculeGrouping.cpp
+    DiagramCrossings.cpp
+    DiagramRows.cpp
+    TrackExchanges.cpp
+    TrackOrderSweep.cpp
+    SpectralTrackOrder.cpp
+    EvolutionLayout.cpp
 )
 target_link_libraries(coalesce_algorithms PUBLIC coalesce_model)
 # Eigen only inside ClusterPropertiesCalculator.cpp (the gyration tensor's eigenvectors).
