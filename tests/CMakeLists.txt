@@ -139,3 +139,11 @@ coalesce_add_unit_test(MoleculeGroupingTest algorithms/MoleculeGroupingTest.cpp 
 coalesce_add_unit_test(ClusterRunRequestTest algorithms/ClusterRunRequestTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(ClusterAnalysisTest algorithms/ClusterAnalysisTest.cpp
                        algorithms/ReferencePartitions.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(DiagramCrossingsTest algorithms/DiagramCrossingsTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(EvolutionLayoutTest algorithms/EvolutionLayoutTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(FenwickTreeTest algorithms/FenwickTreeTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(DiagramRowsTest algorithms/DiagramRowsTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(TrackExchangesTest algorithms/TrackExchangesTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(TrackOrderSweepTest algorithms/TrackOrderSweepTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(SpectralTrackOrderTest algorithms/SpectralTrackOrderTest.cpp
+    LIBS coalesce_algorithms)
