@@ -8,7 +8,6 @@
 #include <bit>
 #include <cmath>
 #include <string>
-#include <utility>
 
 namespace coalesce::algorithms {
 
@@ -102,7 +101,7 @@ double DiagramCrossingCounter::count(const model::DiagramLayout& layout,
 }
 
 std::uint64_t DiagramCrossingCounter::countInterval(std::vector<Segment>& segments,
-                                                    std::vector<Segment>& scratch) const {
+                                                    std::vector<Segment>& scratch) {
     // A pair crosses when one starts strictly lower and ends strictly higher. Sorted by end,
     // the ends become ranks (equal ends, equal ranks); sorted stably by start on top of that,
     // segments go up the starts, each meeting the weight of those that started strictly below
@@ -151,10 +150,13 @@ void DiagramCrossingCounter::sortByHeight(std::vector<Segment>& segments,
         for (const Segment& s : segments)
             ++counts[(ordered(s) >> shift) & (kBuckets - 1)];
         if (std::ranges::find(counts, segments.size()) != counts.end())
-            continue; // every segment has this digit: the order stays
-        std::size_t sum = 0;
-        for (std::size_t& c : counts)
-            sum = std::exchange(c, sum) + sum;
+            continue;           // every segment has this digit: the order stays
+        std::size_t before = 0; // counts become the first place of each digit
+        for (std::size_t& c : counts) {
+            const std::size_t digits = c;
+            c = before;
+            before += digits;
+        }
         for (const Segment& s : segments)
             scratch[counts[(ordered(s) >> shift) & (kBuckets - 1)]++] = s;
         segments.swap(scratch);

@@ -15,7 +15,8 @@
 // a1 > b1, or the reverse); equal heights at either end (a band leaving its own track's line,
 // two bands of one track) are no crossing, so horizontal lines never cross each other. The
 // count is the sum of w_a * w_b over the crossing pairs of every interval, exact below 2^53.
-// O(E log E) per interval for its E segments: a sort and a weighted inversion count.
+// O(E log E) per interval for its E segments: two sorts and a weighted inversion count over
+// the ranks of the ends (a Fenwick tree).
 
 #include "model/DiagramLayout.h"
 #include "model/data/ClusterTracks.h"
@@ -56,8 +57,8 @@ private:
         std::uint32_t weight = 0;
         std::uint32_t endRank = 0; // filled by countInterval
     };
-    std::uint64_t countInterval(std::vector<Segment>& segments,
-                                std::vector<Segment>& scratch) const;
+    static std::uint64_t countInterval(std::vector<Segment>& segments,
+                                       std::vector<Segment>& scratch);
     static void sortByHeight(std::vector<Segment>& segments, std::vector<Segment>& scratch,
                              double Segment::*height);
 

@@ -125,13 +125,14 @@ private:
                                                   : low + (high - low) / 2.0;
         return between > low && between < high ? between : std::nan("");
     }
-    // Every placed key renumbered 0, 1, ... in their order: room again between neighbours.
+    // Every placed key renumbered 0, 1, ... in their order (equal keys, only ever a gone track's
+    // and another's, by ID): room again between neighbours.
     void renumber(std::span<const std::uint32_t> members) {
         std::vector<std::uint32_t> placed;
         for (const std::uint32_t t : members)
             if (state_[t] != State::Unplaced)
                 placed.push_back(t);
-        std::ranges::sort(placed, {}, [&](std::uint32_t t) { return key_[t]; });
+        std::ranges::stable_sort(placed, {}, [&](std::uint32_t t) { return key_[t]; });
         for (std::size_t i = 0; i < placed.size(); ++i)
             key_[placed[i]] = double(i);
     }

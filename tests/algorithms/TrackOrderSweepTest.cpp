@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <gtest/gtest.h>
+#include <numeric>
 
 using namespace coalesce;
 using algorithms::TrackExchanges;
@@ -85,6 +86,31 @@ TEST(TrackOrderSweepTest, ATrackSitsNextToThePartnerCarryingMostOfItsExchange) {
                      4),
             1u);
     }
+}
+
+TEST(TrackOrderSweepTest, ManyTracksCrowdingIntoOneGapKeepTheirOrder) {
+    // Tracks 0-199 live at frame 0 only. Track 200 lives over frames 0-80; tracks 201-270 split
+    // off it one frame after another and live on to frame 80, each going in right below track
+    // 200, above the one before: more places nested in one gap than doubles near 200 can halve,
+    // so the keys are renumbered on the way.
+    std::vector<tests::HandTrack> tracks(200, {0, {2}});
+    tracks.push_back({0, std::vector<std::uint32_t>(81, 200)});
+    std::vector<tests::HandGroup> groups;
+    for (std::uint32_t t = 1; t <= 70; ++t) {
+        tracks.push_back({t, std::vector<std::uint32_t>(81 - t, 2)});
+        groups.push_back({200, t - 1, 200 + t, t, 2});
+    }
+    const tests::TrackingGraph graph = tests::handBuiltTrackingGraph(tracks, groups);
+    const std::vector<bool> shown(tracks.size(), true);
+    const TrackExchanges exchanges(tracks.size(), graph.groups, tests::allGroups(graph.groups),
+                                   shown);
+    const TrackOrderSweep sweep(graph.tracks, shown, exchanges);
+    model::ProgressToken token;
+    std::vector<std::uint32_t> expected(201);
+    std::iota(expected.begin(), expected.end(), 0u);
+    for (std::uint32_t t = 270; t > 200; --t)
+        expected.push_back(t);
+    EXPECT_EQ(sweep.run(TrackOrderSweep::Direction::Forward, sweep.tracks(), token), expected);
 }
 
 TEST(TrackOrderSweepTest, StopsWhenCancelled) {
