@@ -6,8 +6,8 @@
 // 151 frames) with every track and group shown; with FILE on the tracks and flow groups of one
 // run of SPEC (a run spec, default "distance") over every frame, analysed first (not timed),
 // laid out once with the default diagram filter and once with min_track_size=1. Prints one
-// JSON line per layout: sizes, what is shown, seconds for the layout and for one crossing
-// count, both layouts' weighted crossings and heights.
+// JSON line per layout: sizes, what is shown, wall and CPU seconds for the layout, seconds for
+// one crossing count, both layouts' weighted crossings and heights, and the load average.
 
 #include "algorithms/ClusterAnalysis.h"
 #include "algorithms/ClusterRunRequest.h"
@@ -22,6 +22,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -36,11 +37,16 @@ constexpr char kSynopsis[] = "coalesce_bench_diagram_layout [FILE] [--criterion 
 void benchmark(const char* source, const model::ClusterTracks& tracks,
                const model::FlowGroups& groups, const std::vector<bool>& shownTracks,
                const std::vector<std::uint32_t>& shownGroups) {
+    double load1 = 0.0;
+    if (getloadavg(&load1, 1) != 1)
+        load1 = -1.0;
     model::ProgressToken progress;
     auto start = std::chrono::steady_clock::now();
+    const double cpuStart = bench::cpuSeconds();
     const model::DiagramLayout layout =
         algorithms::computeEvolutionLayout(tracks, groups, shownGroups, shownTracks, progress);
     const double layoutSeconds = bench::secondsSince(start);
+    const double layoutCpuSeconds = bench::cpuSeconds() - cpuStart;
 
     const model::DiagramLayout idOrder = model::idOrderLayout(tracks, shownTracks);
     start = std::chrono::steady_clock::now();
@@ -51,14 +57,15 @@ void benchmark(const char* source, const model::ClusterTracks& tracks,
 
     std::printf("{\"source\": \"%s\", \"tracks\": %zu, \"flow_groups\": %zu, "
                 "\"tracks_shown\": %zu, \"groups_shown\": %zu, \"layout_seconds\": %.3f, "
+                "\"layout_cpu_seconds\": %.3f, "
                 "\"crossings_seconds\": %.3f, \"crossings_weighted_id\": %.0f, "
                 "\"crossings_weighted_layout\": %.0f, \"crossings_ratio\": %.3g, "
-                "\"height_id\": %.1f, \"height_layout\": %.1f}\n",
+                "\"height_id\": %.1f, \"height_layout\": %.1f, \"load1\": %.2f}\n",
                 source, tracks.trackCount(), groups.groupCount(),
                 std::size_t(std::count(shownTracks.begin(), shownTracks.end(), true)),
-                shownGroups.size(), layoutSeconds, crossingsSeconds, idCrossings, layoutCrossings,
-                idCrossings > 0 ? layoutCrossings / idCrossings : 1.0, idOrder.height,
-                layout.height);
+                shownGroups.size(), layoutSeconds, layoutCpuSeconds, crossingsSeconds, idCrossings,
+                layoutCrossings, idCrossings > 0 ? layoutCrossings / idCrossings : 1.0,
+                idOrder.height, layout.height, load1);
     std::fflush(stdout);
 }
 
