@@ -63,8 +63,8 @@ model::DiagramLayout packIntoRows(const model::ClusterTracks& tracks,
         const std::uint32_t lowest = belowHeld.empty() ? 0 : std::ranges::max(belowHeld);
         std::uint32_t row = lowest;
         if (packing.reachRows > 0) {
-            for (std::uint32_t r = lowest - std::min<std::uint32_t>(lowest, packing.reachRows);
-                 r < lowest; ++r)
+            const auto reach = std::uint32_t(std::min<std::size_t>(lowest, packing.reachRows));
+            for (std::uint32_t r = lowest - reach; r < lowest; ++r)
                 if (occupancy.freeOver(r, held)) {
                     row = r;
                     break;
