@@ -9,6 +9,7 @@ add_library(coalesce_algorithms STATIC
     OverlapMatrix.cpp
     ClusterTracker.cpp
     FlowGroupExtractor.cpp
+    FlowGroupPositionExtractor.cpp
     ClusterPropertiesCalculator.cpp
     ObservablesCalculator.cpp
     ClusterRunRequest.cpp

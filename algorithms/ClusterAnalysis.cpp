@@ -3,6 +3,7 @@
 #include "algorithms/ClusterPropertiesCalculator.h"
 #include "algorithms/ClusterTracker.h"
 #include "algorithms/FlowGroupExtractor.h"
+#include "algorithms/FlowGroupPositionExtractor.h"
 #include "algorithms/FrameLabelling.h"
 #include "algorithms/MoleculeGrouping.h"
 #include "algorithms/ObservablesCalculator.h"
@@ -29,24 +30,35 @@ struct LabelledFrame {
     double volume = 0.0;
     std::vector<model::ClusterLabels> labels;         // per run
     std::vector<model::ClusterProperties> properties; // per run; empty in a labels-only pass
+    // For the flow groups' positions, also empty in a labels-only pass: the box, per atom its
+    // position and, when a run groups atoms into molecules, its molecule's centre of mass.
+    model::Box box;
+    std::vector<glm::dvec3> positions;
+    std::vector<glm::dvec3> moleculeCentres;
+
+    // Where run `request` has each particle.
+    std::span<const glm::dvec3> positionsFor(const ClusterRunRequest& request) const {
+        return request.molecules ? moleculeCentres : positions;
+    }
 };
 
 // The growing result of one run while frames stream through it in order.
 struct RunBuilder {
     const ClusterRunRequest* request;
     ClusterTracker tracker;
+    FlowGroupPositionExtractor positions;
     ObservablesCalculator observables;
     model::ClusterLabelSeries labels;
     std::vector<model::ClusterProperties> properties;
 };
 
 // Every run's labels of one frame: runs on atoms and runs on molecule centres each share
-// their neighbour searches (labelWithEach), and the molecules are grouped once.
-std::vector<model::ClusterLabels> labelRuns(const std::vector<ClusterRunRequest>& requests,
-                                            const model::ParticleFrame& frame,
-                                            const model::ParticleTypes& types,
-                                            model::ProgressToken& progress,
-                                            const std::string& source) {
+// their neighbour searches (labelWithEach), and the molecules are grouped once. With
+// `moleculeCentres`, per atom its molecule's centre goes there when a run groups molecules.
+std::vector<model::ClusterLabels>
+labelRuns(const std::vector<ClusterRunRequest>& requests, const model::ParticleFrame& frame,
+          const model::ParticleTypes& types, model::ProgressToken& progress,
+          const std::string& source, std::vector<glm::dvec3>* moleculeCentres) {
     std::vector<model::ClusterLabels> labels(requests.size());
     for (const bool molecules : {false, true}) {
         std::vector<CriterionUse> uses;
@@ -66,6 +78,9 @@ std::vector<model::ClusterLabels> labelRuns(const std::vector<ClusterRunRequest>
             continue;
         }
         const MoleculeFrame grouping = groupIntoMolecules(frame, types, source);
+        if (moleculeCentres)
+            for (const std::uint32_t molecule : grouping.moleculeOfAtom)
+                moleculeCentres->push_back(grouping.molecules.positions[molecule]);
         std::vector<model::ClusterLabels> own =
             labelWithEach(grouping.molecules, types, uses, progress, source);
         for (std::size_t k = 0; k < runs.size(); ++k)
@@ -81,12 +96,16 @@ LabelledFrame labelAll(const std::vector<ClusterRunRequest>& requests,
     LabelledFrame out;
     out.timestep = frame.timestep;
     out.volume = frame.box.volume();
-    out.labels = labelRuns(requests, frame, types, progress, source);
-    if (withProperties)
+    out.labels = labelRuns(requests, frame, types, progress, source,
+                           withProperties ? &out.moleculeCentres : nullptr);
+    if (withProperties) {
         for (std::size_t r = 0; r < requests.size(); ++r)
             out.properties.push_back(ClusterPropertiesCalculator::compute(
                 frame, types, out.labels[r], requests[r].criterion->linkRange(requests[r].values),
                 source));
+        out.box = frame.box;
+        out.positions = frame.positions;
+    }
     out.ids = frame.ids;
     return out;
 }
@@ -189,6 +208,7 @@ std::shared_ptr<const model::ClusterRun> finishRun(RunBuilder& run,
         extractor.addFrame(*frame.ids, frame.labels);
     }
     model::FlowGroups flowGroups = extractor.finish();
+    model::FlowGroupPositions flowGroupPositions = run.positions.finish(flowGroups);
     model::Observables observables = run.observables.finish(tracks);
     const ClusterRunRequest& request = *run.request;
     model::ClusterRunInfo info{
@@ -201,7 +221,8 @@ std::shared_ptr<const model::ClusterRun> finishRun(RunBuilder& run,
         source};
     return std::make_shared<const model::ClusterRun>(
         std::move(info), timesteps, std::move(run.labels), std::move(run.properties),
-        std::move(tracks), std::move(flowGroups), std::move(observables));
+        std::move(tracks), std::move(flowGroups), std::move(flowGroupPositions),
+        std::move(observables));
 }
 
 void checkRequests(const std::vector<ClusterRunRequest>& requests, const std::string& source) {
@@ -245,7 +266,7 @@ ClusterAnalysis::run(const model::Trajectory& trajectory, const model::ParticleT
     builders.reserve(requests.size());
     for (const ClusterRunRequest& request : requests)
         builders.push_back(
-            {&request, {}, ObservablesCalculator(observableValues, trajectory.path), {}, {}});
+            {&request, {}, {}, ObservablesCalculator(observableValues, trajectory.path), {}, {}});
     std::vector<std::int64_t> timesteps;
     const unsigned threads = labellingThreads(options.threads, frameCount);
     {
@@ -257,6 +278,10 @@ ClusterAnalysis::run(const model::Trajectory& trajectory, const model::ParticleT
             for (std::size_t r = 0; r < builders.size(); ++r) {
                 RunBuilder& run = builders[r];
                 run.tracker.addFrame(frame.ids, frame.labels[r]);
+                // While this frame's positions and the previous one's are at hand.
+                run.positions.addFrame({frame.ids, frame.labels[r], run.tracker.tracksOfLastFrame(),
+                                        frame.positionsFor(*run.request), frame.properties[r],
+                                        frame.box});
                 run.observables.addFrame(frame.timestep, frame.volume, frame.labels[r]);
                 run.labels.append(frame.ids, frame.labels[r]);
                 run.properties.push_back(std::move(frame.properties[r]));

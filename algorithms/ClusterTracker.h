@@ -30,6 +30,9 @@ public:
     void addFrame(std::span<const std::int64_t> ids, const model::ClusterLabels& labels);
 
     std::size_t frameCount() const { return trackOfCluster_.size(); }
+    // The track of each cluster (number k at [k - 1]) of the frame added last, as finish() will
+    // give them: track IDs never change once given. Needs a frame added.
+    std::span<const std::uint32_t> tracksOfLastFrame() const { return trackOfCluster_.back(); }
 
     // The tracks of all frames added so far; the tracker is left empty, ready for a new run.
     model::ClusterTracks finish();

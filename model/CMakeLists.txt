@@ -7,6 +7,7 @@ add_library(coalesce_model STATIC
     data/ClusterRun.cpp
     data/ClusterTracks.cpp
     data/FlowGroups.cpp
+    data/FlowGroupPositions.cpp
     data/ClusterProperties.cpp
     data/Observables.cpp
     data/Error.cpp

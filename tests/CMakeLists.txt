@@ -135,6 +135,8 @@ coalesce_add_unit_test(ObservablesCalculatorTest algorithms/ObservablesCalculato
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(FlowGroupExtractorTest algorithms/FlowGroupExtractorTest.cpp
     LIBS coalesce_algorithms)
+coalesce_add_unit_test(FlowGroupPositionExtractorTest algorithms/FlowGroupPositionExtractorTest.cpp
+    LIBS coalesce_algorithms)
 coalesce_add_unit_test(MoleculeGroupingTest algorithms/MoleculeGroupingTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(ClusterRunRequestTest algorithms/ClusterRunRequestTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(ClusterAnalysisTest algorithms/ClusterAnalysisTest.cpp

@@ -17,10 +17,12 @@ std::string ClusterRunInfo::spec() const {
 
 ClusterRun::ClusterRun(ClusterRunInfo info, std::vector<std::int64_t> timesteps,
                        ClusterLabelSeries labels, std::vector<ClusterProperties> properties,
-                       ClusterTracks tracks, FlowGroups flowGroups, Observables observables)
+                       ClusterTracks tracks, FlowGroups flowGroups,
+                       FlowGroupPositions flowGroupPositions, Observables observables)
     : info_(std::move(info)), timesteps_(std::move(timesteps)), labels_(std::move(labels)),
       properties_(std::move(properties)), tracks_(std::move(tracks)),
-      flowGroups_(std::move(flowGroups)), observables_(std::move(observables)) {
+      flowGroups_(std::move(flowGroups)), flowGroupPositions_(std::move(flowGroupPositions)),
+      observables_(std::move(observables)) {
     const std::size_t n = timesteps_.size();
     const auto mismatch = [&](const std::string& part, std::size_t count) {
         throw Error("run '" + info_.name + "' has " + std::to_string(n) + " frames but " +
@@ -37,6 +39,11 @@ ClusterRun::ClusterRun(ClusterRunInfo info, std::vector<std::int64_t> timesteps,
         mismatch("observables", observables_.frames().size());
     if (flowGroups_.trackCount() != tracks_.trackCount())
         mismatch("flow groups per track", flowGroups_.trackCount());
+    if (flowGroupPositions_.size() != flowGroups_.groupCount())
+        throw Error("run '" + info_.name + "' has " + std::to_string(flowGroups_.groupCount()) +
+                        " flow groups but positions of " +
+                        std::to_string(flowGroupPositions_.size()),
+                    ErrorContext::inFile(info_.trajectoryPath, "flow group positions"));
     for (std::size_t f = 0; f < n; ++f)
         if (properties_[f].clusterCount() != labels_.clusterCount(f) ||
             tracks_.tracksOfFrame(f).size() != labels_.clusterCount(f))

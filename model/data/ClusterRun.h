@@ -1,13 +1,15 @@
 #pragma once
 // The complete result of one criterion run over a trajectory (ARCHITECTURE.md §2, §5, §6): what was
 // run (criterion kind, canonical parameters, name), per frame the labels and cluster
-// geometry, the tracks with their events, the flow groups and the nucleation observables.
+// geometry, the tracks with their events, the flow groups with their mean positions and the
+// nucleation observables.
 // Built once by algorithms::ClusterAnalysis; immutable afterwards and shared as
 // std::shared_ptr<const ClusterRun>: re-running with other parameters makes a new run.
 
 #include "model/data/ClusterLabelSeries.h"
 #include "model/data/ClusterProperties.h"
 #include "model/data/ClusterTracks.h"
+#include "model/data/FlowGroupPositions.h"
 #include "model/data/FlowGroups.h"
 #include "model/data/Observables.h"
 
@@ -35,10 +37,12 @@ struct ClusterRunInfo {
 class ClusterRun {
 public:
     // Throws Error when the per-frame parts disagree in frame count (timesteps, labels,
-    // properties, tracks, observables) or a frame's properties miss clusters.
+    // properties, tracks, observables), a frame's properties miss clusters or the flow groups'
+    // positions are not one per group.
     ClusterRun(ClusterRunInfo info, std::vector<std::int64_t> timesteps, ClusterLabelSeries labels,
                std::vector<ClusterProperties> properties, ClusterTracks tracks,
-               FlowGroups flowGroups, Observables observables);
+               FlowGroups flowGroups, FlowGroupPositions flowGroupPositions,
+               Observables observables);
 
     const ClusterRunInfo& info() const { return info_; }
     std::size_t frameCount() const { return timesteps_.size(); }
@@ -50,6 +54,8 @@ public:
     const ClusterTracks& tracks() const { return tracks_; }
     // Every flow group, unfiltered: views and writers apply a model::FlowGroupFilter.
     const FlowGroups& flowGroups() const { return flowGroups_; }
+    // Per group of flowGroups(), where its molecules were at its two ends.
+    const FlowGroupPositions& flowGroupPositions() const { return flowGroupPositions_; }
     const Observables& observables() const { return observables_; }
     // Size change of cluster `cluster` of `frame` since the previous frame of its track;
     // nullopt for a cluster whose track is born at this frame.
@@ -62,6 +68,7 @@ private:
     std::vector<ClusterProperties> properties_;
     ClusterTracks tracks_;
     FlowGroups flowGroups_;
+    FlowGroupPositions flowGroupPositions_;
     Observables observables_;
 };
 

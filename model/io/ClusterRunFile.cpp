@@ -248,14 +248,18 @@ void writeTracks(SectionWriter& w, const ClusterTracks& tracks) {
     }
 }
 
-void writeFlows(SectionWriter& w, const FlowGroups& flows) {
-    for (const FlowGroup& group : flows.groups()) {
+void writeFlows(SectionWriter& w, const FlowGroups& flows, const FlowGroupPositions& positions) {
+    for (std::size_t g = 0; g < flows.groupCount(); ++g) {
+        const FlowGroup group = flows.group(g);
         w.u32(group.fromTrack);
         w.u64(group.fromFrame);
         w.u32(group.toTrack);
         w.u64(group.toFrame);
         w.u64(group.members.size());
         w.array(group.members);
+        const FlowGroupPlace& place = positions[g];
+        w.vector3(place.departure);
+        w.vector3(place.arrival);
     }
     for (std::uint32_t t = 0; t < flows.trackCount(); ++t) {
         const TrackFlows track = flows.trackFlows(t);
@@ -608,9 +612,16 @@ ClusterTracks readTracks(SectionReader& r, const Counts& counts, const ClusterLa
                          std::move(events));
 }
 
-FlowGroups readFlows(SectionReader& r, const Counts& counts, const ClusterTracks& tracks) {
-    r.require(counts.flowGroups, 32, "groups"); // each takes at least 32 bytes
+struct StoredFlows {
+    FlowGroups groups;
+    FlowGroupPositions positions;
+};
+
+StoredFlows readFlows(SectionReader& r, const Counts& counts, const ClusterTracks& tracks) {
+    r.require(counts.flowGroups, 80, "groups"); // each takes at least 80 bytes
     FlowGroupList groups;
+    HugePageVector<FlowGroupPlace> places;
+    places.reserve(counts.flowGroups);
     for (std::uint64_t g = 0; g < counts.flowGroups; ++g) {
         const std::uint64_t at = r.offset();
         const auto fromTrack = r.read<std::uint32_t>("from track");
@@ -640,6 +651,10 @@ FlowGroups readFlows(SectionReader& r, const Counts& counts, const ClusterTracks
             r.fail(membersAt + 8 * std::uint64_t(repeat - members.begin() + 1), "members",
                    "members must be strictly ascending particle IDs");
         groups.add(fromTrack, fromFrame, toTrack, toFrame, members);
+        FlowGroupPlace place;
+        place.departure = r.vector3("mean departure");
+        place.arrival = r.vector3("mean arrival");
+        places.push_back(place);
     }
     std::vector<std::size_t> firstFrames;
     JaggedArray<FlowCounts> flowCounts;
@@ -654,7 +669,8 @@ FlowGroups readFlows(SectionReader& r, const Counts& counts, const ClusterTracks
                 frames[k].*field = values[k];
         }
     }
-    return FlowGroups(std::move(groups), std::move(firstFrames), std::move(flowCounts));
+    return {FlowGroups(std::move(groups), std::move(firstFrames), std::move(flowCounts)),
+            FlowGroupPositions(std::move(places))};
 }
 
 Observables readObservables(SectionReader& r, const std::vector<std::int64_t>& timesteps) {
@@ -776,7 +792,7 @@ void writeClusterRunFile(const ClusterRun& run, const TrajectoryStamp& stamp,
     table[Properties] = w.finish();
     writeTracks(w, run.tracks());
     table[Tracks] = w.finish();
-    writeFlows(w, run.flowGroups());
+    writeFlows(w, run.flowGroups(), run.flowGroupPositions());
     table[Flows] = w.finish();
     writeObservables(w, run.observables());
     table[Observed] = w.finish();
@@ -896,7 +912,7 @@ ClusterRunFileContents readClusterRunFile(const std::string& path) {
     ClusterTracks tracks = readTracks(trackReader, counts, labels);
     trackReader.finish();
     SectionReader flowReader = section(Flows);
-    FlowGroups flows = readFlows(flowReader, counts, tracks);
+    StoredFlows flows = readFlows(flowReader, counts, tracks);
     flowReader.finish();
     SectionReader observableReader = section(Observed);
     Observables observables = readObservables(observableReader, timesteps);
@@ -905,7 +921,8 @@ ClusterRunFileContents readClusterRunFile(const std::string& path) {
     try {
         return {std::make_shared<const ClusterRun>(
                     header.info, std::move(timesteps), std::move(labels), std::move(properties),
-                    std::move(tracks), std::move(flows), std::move(observables)),
+                    std::move(tracks), std::move(flows.groups), std::move(flows.positions),
+                    std::move(observables)),
                 header.stamp};
     } catch (const Error& e) {
         throw Error("the stored run is inconsistent: " + e.message(),

@@ -5,13 +5,14 @@
 // refuses a newer, damaged or truncated file with an Error naming file, byte offset and field.
 // Free functions, no state: thread-safe for different files.
 //
-// Byte layout, format version 2 (integers and floats little-endian, doubles bit for bit).
-// Version 1 also stored each cluster's gyration tensor and a second copy of its centre; its
-// files are refused with a request to compute again.
+// Byte layout, format version 3 (integers and floats little-endian, doubles bit for bit).
+// Version 2 lacked the flow groups' mean positions, version 1 also stored each cluster's
+// gyration tensor and a second copy of its centre; their files are refused with a request to
+// compute again (a session recomputes them from its spec).
 //
 // Fixed header, 28 bytes
 //   0   8 B   magic "COALRUN\0"
-//   8   u32   format version (2); read before anything else, so a newer file says so
+//   8   u32   format version (3); read before anything else, so a newer file says so
 //   12  u32   JSON header length H (at most 16 MiB)
 //   16  u64   file length in bytes (a shorter file was truncated)
 //   24  u32   CRC-32 (zlib) of bytes 0..23 followed by the H bytes of the JSON header
@@ -36,7 +37,8 @@
 //         (sorted)
 //   FLOW  G groups, sorted by (from track, from frame, to track, to frame): u32 from track,
 //         u64 from frame, u32 to track, u64 to frame (> from frame), u64 n, n × i64 member
-//         IDs ascending; then per track 4 × L u32 (to tracks, evaporated, from tracks,
+//         IDs ascending, 3 f64 mean position at the from frame, 3 f64 at the to frame
+//         (FlowGroupPlace); then per track 4 × L u32 (to tracks, evaporated, from tracks,
 //         condensed) over the track's span
 //   OBSV  u64 threshold; per frame: i64 timestep, f64 time, u64 D, D × (u32 size, u32
 //         clusters) ascending by size, u32 clusters at threshold, u32 largest cluster;
@@ -79,7 +81,7 @@ struct ClusterRunFileContents {
     TrajectoryStamp stamp;
 };
 
-inline constexpr std::uint32_t kClusterRunFileVersion = 2;
+inline constexpr std::uint32_t kClusterRunFileVersion = 3;
 
 // Writes atomically: on any Error (naming `path`) an existing file at `path` is unchanged and
 // no temporary file is left.

@@ -62,7 +62,7 @@ inline std::shared_ptr<const model::ClusterRun> handBuiltClusterRun() {
     return std::make_shared<const model::ClusterRun>(
         std::move(info), std::vector<std::int64_t>{0, 100}, std::move(labels),
         std::move(properties), std::move(clusterTracks),
-        model::FlowGroups({}, {0, 0, 1}, {{{}, {}}, {{}, {}}, {{}}}),
+        model::FlowGroups({}, {0, 0, 1}, {{{}, {}}, {{}, {}}, {{}}}), model::FlowGroupPositions(),
         model::Observables(2, std::move(frames), {}, {}));
 }
 

@@ -109,6 +109,9 @@ model::ClusterRun smallRun(const std::string& parameters = "cutoff=1.5,neighbour
     groups.add(1, 0, 0, 1, std::vector<std::int64_t>{40});
     model::FlowGroups flows(std::move(groups), {0, 0},
                             {{{0, 0, 0, 0}, {1, 1, 1, 0}, {0, 0, 0, 1}}, {{1, 0, 0, 1}}});
+    // Outside the box and a negative zero: what the analysis computed, bit for bit.
+    model::FlowGroupPositions positions(model::HugePageVector<model::FlowGroupPlace>{
+        {{1.25, -0.0, 48.5}, {-0.75, 2.0, 1e-310}}, {{7.0, 7.5, 8.0}, {2.5, 3.0, 3.5}}});
     model::NucleationRate rate{true,
                                0,
                                2,
@@ -127,7 +130,7 @@ model::ClusterRun smallRun(const std::string& parameters = "cutoff=1.5,neighbour
                                true,    "dt=0.005",  "small.dump"};
     return model::ClusterRun(std::move(info), {0, 100, 200}, std::move(labels),
                              std::move(properties), std::move(tracks), std::move(flows),
-                             std::move(observables));
+                             std::move(positions), std::move(observables));
 }
 
 const TrajectoryStamp kSmallStamp{"small.dump", "/data/small.dump", 12'345,
@@ -178,6 +181,13 @@ void expectSameRun(const model::ClusterRun& a, const model::ClusterRun& b) {
     // Tracks, events, flow groups and counts as a whole.
     EXPECT_TRUE(a.tracks() == b.tracks());
     EXPECT_TRUE(a.flowGroups() == b.flowGroups());
+    ASSERT_EQ(a.flowGroupPositions().size(), b.flowGroupPositions().size());
+    for (std::size_t g = 0; g < a.flowGroupPositions().size(); ++g)
+        for (const auto end : {&model::FlowGroupPlace::departure, &model::FlowGroupPlace::arrival})
+            for (int i = 0; i < 3; ++i)
+                EXPECT_EQ(bits((a.flowGroupPositions()[g].*end)[i]),
+                          bits((b.flowGroupPositions()[g].*end)[i]))
+                    << "flow group " << g;
     const model::Observables& oa = a.observables();
     const model::Observables& ob = b.observables();
     EXPECT_EQ(oa.threshold(), ob.threshold());
