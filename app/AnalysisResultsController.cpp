@@ -27,9 +27,9 @@ std::shared_ptr<const model::ClusterRun> renamed(const model::ClusterRun& run, s
     properties.reserve(run.frameCount());
     for (std::size_t f = 0; f < run.frameCount(); ++f)
         properties.push_back(run.properties(f));
-    return std::make_shared<const model::ClusterRun>(std::move(info), run.timesteps(), run.labels(),
-                                                     std::move(properties), run.tracks(),
-                                                     run.flowGroups(), run.observables());
+    return std::make_shared<const model::ClusterRun>(
+        std::move(info), run.timesteps(), run.labels(), std::move(properties), run.tracks(),
+        run.flowGroups(), run.flowGroupPositions(), run.observables());
 }
 
 QString describe(const model::ClusterRunInfo& info) {
