@@ -41,6 +41,7 @@ add_library(coalesce_gui STATIC
     RenderSession.cpp
     SessionAutosave.cpp
     SessionController.cpp
+    ShownFlowGroups.cpp
     SlabDialog.cpp
     ViewSettingsActions.cpp
     ${COALESCE_APP_RESOURCES}

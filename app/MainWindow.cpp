@@ -9,7 +9,9 @@
 #include "app/ParticleSelectionController.h"
 #include "app/SessionAutosave.h"
 #include "app/SessionController.h"
+#include "app/ShownFlowGroups.h"
 #include "app/ViewSettingsActions.h"
+#include "model/data/Error.h"
 #include "views/ClusterRunPanel.h"
 #include "views/ClusterTablePanel.h"
 #include "views/ColourMap.h"
@@ -232,8 +234,15 @@ void MainWindow::createMenus() {
     for (QAction* action : presetActions_)
         presets->addAction(action);
     view->addSeparator();
-    for (QAction* action : viewSettings_->actions())
+    for (QAction* action : viewSettings_->actions()) {
         view->addAction(action);
+        if (action == viewSettings_->action("tendencyColours")) {
+            QMenu* colours = view->addMenu(tr("Tendency &Colours"));
+            colours->setObjectName("tendencyColoursMenu");
+            for (QAction* colour : viewSettings_->colourActions())
+                colours->addAction(colour);
+        }
+    }
     view->addAction(ambientOcclusionSettingsAction_);
     view->addMenu(new AntiAliasingMenu(*view_, *edits_, view));
     view->addAction(slabAction_);
@@ -330,6 +339,13 @@ void MainWindow::connectModel() {
             &MainWindow::syncColouringChoices);
     connect(&workbench_, &model::Workbench::activeClusterRunChanged, this,
             &MainWindow::syncColouringChoices);
+    connect(&workbench_, &model::Workbench::activeClusterRunChanged, this,
+            &MainWindow::syncFlowGroups);
+    connect(&workbench_, &model::Workbench::diagramStateChanged, this,
+            [this](model::ClusterRunId run) {
+                if (run == workbench_.activeClusterRun())
+                    syncFlowGroups();
+            });
     connect(&workbench_, &model::Workbench::currentDataSetChanged, this, &MainWindow::syncDataSet);
     connect(&workbench_, &model::Workbench::particleTypesChanged, this,
             [this](model::DataSetId id) {
@@ -699,6 +715,20 @@ void MainWindow::syncColouringChoices() {
     colourBy_->setEnabled(colourings_.size() > 1);
     if (!choosePendingColouring())
         applyColouring();
+}
+
+void MainWindow::syncFlowGroups() {
+    const model::ClusterRunId id = workbench_.activeClusterRun();
+    const auto run = workbench_.clusterRun(id);
+    std::vector<std::uint32_t> shown;
+    try {
+        if (run)
+            shown = shownFlowGroups(*run, workbench_.diagramState(id));
+    } catch (const model::Error& error) {
+        report(Severity::Error, tr("The flow groups of the run are not drawn: %1")
+                                    .arg(QString::fromStdString(error.what())));
+    }
+    view_->setShownFlowGroups(std::move(shown));
 }
 
 void MainWindow::applyColouring() {

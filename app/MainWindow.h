@@ -147,6 +147,8 @@ private:
     // The workbench's shown frame into the view, and the actions that depend on the frame.
     void showFrame();
     void syncColouringChoices();
+    // The view's flow-group arrows: the groups the active run's diagram filter shows.
+    void syncFlowGroups();
     void applyColouring();
     // After a run the user started on the current data set finished (with "Colour by Finished
     // Run" on): the view colours by the active run's clusters, so a new run shows without a

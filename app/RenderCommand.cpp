@@ -4,6 +4,7 @@
 #include "app/FrameFilePattern.h"
 #include "app/HeadlessPlatform.h"
 #include "app/RenderSession.h"
+#include "app/ShownFlowGroups.h"
 #include "model/Overloaded.h"
 #include "model/TypeDefaults.h"
 #include "model/ViewSettings.h"
@@ -131,10 +132,11 @@ std::string makeRenderUsage() {
            "  A session (*.coalesce-session) gives the trajectory (its current data set), the "
            "frame\n"
            "  (when neither --frame nor --frames is given), the camera, the colouring (unless\n"
-           "  --colour-by; a cluster or track colouring takes the active run from its results "
-           "file,\n"
-           "  or computes it again when that is missing or stale), its slab and its view "
-           "settings:\n"
+           "  --colour-by; a cluster or track colouring, and --flow-arrows, take the active run "
+           "from\n"
+           "  its results file, or compute it again when that is missing or stale; the arrows "
+           "are\n"
+           "  of the groups the default diagram filter shows), its slab and its view settings:\n"
            "  the switches above add to the session's, the options with a value replace its.\n"
            "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's "
            "EGL.\n";
@@ -178,6 +180,14 @@ void parseSetting(const model::ViewSettingDescriptor& d, const std::string& valu
                                                 model::antiAliasingChoices(),
                                             d.renderOption, value);
                        settings.*m = *mode;
+                   },
+                   [&](glm::vec3 model::ViewSettings::*m) {
+                       const auto colour = model::colourFromHex(value);
+                       if (!colour)
+                           throw usageError(std::string(d.renderOption) +
+                                                " expects a colour as six hex digits RRGGBB",
+                                            d.renderOption, value);
+                       settings.*m = *colour;
                    }},
                d.field);
 }
@@ -350,6 +360,9 @@ public:
             view_.setSlab({slab.enabled, slab.axis, slab.from, slab.to});
         }
         view_.setClusterRun(run);
+        // Sessions keep no diagram state yet: the groups the default diagram filter shows.
+        if (run)
+            view_.setShownFlowGroups(shownFlowGroups(*run, model::DiagramState{}));
         view_.setFrame(first);
         if (!options.colourBy.empty())
             view_.setColouring(colouringNamed(options.colourBy, *first, run.get(),
@@ -401,10 +414,15 @@ int render(const RenderOptions& options) {
         trajectory = model::io::openTrajectory(options.trajectory, token);
     });
     model::TypeDefaults().applyTo(trajectory.types);
+    const bool clusterColours =
+        options.session && options.colourBy.empty() && options.session->coloursByClusters();
+    if (options.settings.flowArrows && !options.session)
+        throw usageError("--flow-arrows draws the flow groups of a session's active run: render "
+                         "a session (*.coalesce-session)",
+                         "--flow-arrows");
     const std::shared_ptr<const model::ClusterRun> run =
-        options.session && options.colourBy.empty() && options.session->coloursByClusters()
-            ? activeRunOf(*options.session, trajectory)
-            : nullptr;
+        clusterColours || options.settings.flowArrows ? activeRunOf(*options.session, trajectory)
+                                                      : nullptr;
     if (options.frame) {
         checkFrameIndex(trajectory, *options.frame, options);
         const auto frame = trajectory.frames->readFrame(*options.frame);

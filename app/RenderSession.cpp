@@ -69,6 +69,10 @@ std::shared_ptr<const model::ClusterRun> activeRunOf(const RenderedSession& sess
     if (auto run = runNamed(session, session.dataSet.activeRun,
                             [&]() -> const model::Trajectory& { return trajectory; }))
         return run;
+    if (!session.coloursByClusters())
+        throw model::Error("has no active run (named '" + session.dataSet.activeRun +
+                               "') whose flow groups to draw",
+                           model::ErrorContext::inFile(session.path, "activeRun"));
     throw model::Error("colours by '" + session.view.colourBy + "' but has no run named '" +
                            session.dataSet.activeRun + "' to colour by",
                        model::ErrorContext::inFile(session.path, "view.colourBy"));

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
+#include <cmath>
 
 namespace coalesce::model {
 namespace {
@@ -38,6 +40,47 @@ const std::array kDescriptors = {
                                  "(colouring by cluster or track)",
                           .field = &S::clusterEllipsoids,
                           .sessionField = "switches.clusterEllipsoids"},
+    ViewSettingDescriptor{.key = "tendencyColours",
+                          .label = "Colour Ellipsoids by &Tendency",
+                          .tip = "Colour each cluster ellipsoid by how its size changed since the "
+                                 "previous frame: growing, steady, decaying (the full colour "
+                                 "from 10 % a frame on)",
+                          .field = &S::tendencyColours,
+                          .sessionField = "switches.tendencyColours",
+                          .renderOption = "--tendency"},
+    ViewSettingDescriptor{.key = "steadyColour",
+                          .label = "&Steady Colour…",
+                          .tip = "The colour of a cluster ellipsoid of the same size as in the "
+                                 "previous frame, or born in this one",
+                          .field = &S::steadyColour,
+                          .sessionField = "tendency.steady",
+                          .renderOption = "--steady-colour",
+                          .renderValue = "RRGGBB"},
+    ViewSettingDescriptor{.key = "growingColour",
+                          .label = "&Growing Colour…",
+                          .tip = "The colour of a cluster ellipsoid that grew since the previous "
+                                 "frame",
+                          .field = &S::growingColour,
+                          .sessionField = "tendency.growing",
+                          .renderOption = "--growing-colour",
+                          .renderValue = "RRGGBB"},
+    ViewSettingDescriptor{.key = "decayingColour",
+                          .label = "&Decaying Colour…",
+                          .tip = "The colour of a cluster ellipsoid that shrank since the "
+                                 "previous frame",
+                          .field = &S::decayingColour,
+                          .sessionField = "tendency.decaying",
+                          .renderOption = "--decaying-colour",
+                          .renderValue = "RRGGBB"},
+    ViewSettingDescriptor{.key = "flowArrows",
+                          .label = "&Flow-Group Arrows",
+                          .tip = "Draw each flow group the run's diagram shows as an arrow moving "
+                                 "from where its molecules left a cluster to where they joined "
+                                 "the next, sized by the cube root of its count, red to blue by "
+                                 "the share of its source cluster it carries",
+                          .field = &S::flowArrows,
+                          .sessionField = "switches.flowArrows",
+                          .renderOption = "--flow-arrows"},
     ViewSettingDescriptor{.key = "colourByFinishedRun",
                           .label = "Colour by &Finished Run",
                           .tip = "When a cluster run finishes, colour the particles by its "
@@ -141,8 +184,37 @@ std::string viewSettingText(const ViewSettingDescriptor& d, const ViewSettings& 
         Overloaded{[&](bool ViewSettings::*m) { return std::string(settings.*m ? "on" : "off"); },
                    [&](int ViewSettings::*m) { return std::to_string(settings.*m); },
                    [&](double ViewSettings::*m) { return numberText(settings.*m); },
-                   [&](AntiAliasing ViewSettings::*m) { return std::string(nameOf(settings.*m)); }},
+                   [&](AntiAliasing ViewSettings::*m) { return std::string(nameOf(settings.*m)); },
+                   [&](glm::vec3 ViewSettings::*m) { return hexColour(settings.*m); }},
         d.field);
+}
+
+std::string hexColour(const glm::vec3& colour) {
+    constexpr char kDigits[] = "0123456789abcdef";
+    std::string text;
+    for (int c = 0; c < 3; ++c) {
+        const int byte = int(std::lround(std::clamp(colour[c], 0.0f, 1.0f) * 255.0f));
+        text += kDigits[byte / 16];
+        text += kDigits[byte % 16];
+    }
+    return text;
+}
+
+std::optional<glm::vec3> colourFromHex(std::string_view text) {
+    if (text.starts_with('#'))
+        text.remove_prefix(1);
+    if (text.size() != 6)
+        return std::nullopt;
+    glm::vec3 colour;
+    for (int c = 0; c < 3; ++c) {
+        unsigned byte = 0;
+        const char* first = text.data() + 2 * c;
+        const auto [end, error] = std::from_chars(first, first + 2, byte, 16);
+        if (error != std::errc() || end != first + 2)
+            return std::nullopt;
+        colour[c] = float(byte) / 255.0f;
+    }
+    return colour;
 }
 
 ViewSettings withSessionSettings(ViewSettings current, const ViewSettings& session) {

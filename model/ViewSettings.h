@@ -5,6 +5,8 @@
 
 #include "model/AntiAliasing.h"
 
+#include <glm/glm.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -18,6 +20,13 @@ struct ViewSettings {
     bool showLegend = true;
     bool showAxes = true; // the gizmo in the bottom-right corner
     bool clusterEllipsoids = false;
+    // The ellipsoids in the colours of their clusters' tendency (views/ClusterTendency.h)
+    // instead of their cluster or track colours. sRGB in [0, 1].
+    bool tendencyColours = false;
+    glm::vec3 steadyColour{0.95f, 0.80f, 0.15f};   // yellow
+    glm::vec3 growingColour{0.20f, 0.75f, 0.25f};  // green
+    glm::vec3 decayingColour{0.85f, 0.20f, 0.15f}; // red
+    bool flowArrows = false; // the flow groups the run's diagram shows, as moving arrows
     // On from the start: a new user's first run should show its clusters at once. The
     // window's, not the renderer's: it decides what a finished run does to the colouring.
     bool colourByFinishedRun = true;
@@ -35,10 +44,12 @@ struct ViewSettings {
 };
 
 // Where a setting lives in ViewSettings; the type decides how the menu (a checkable entry for
-// bool only), the session file (JSON bool, integer, number or name) and the command line (a
-// flag for bool, else an option with a value) present it.
-using ViewSettingField = std::variant<bool ViewSettings::*, int ViewSettings::*,
-                                      double ViewSettings::*, AntiAliasing ViewSettings::*>;
+// bool, a colour chooser for a colour), the session file (JSON bool, integer, number, name or
+// [r, g, b] from 0 to 1) and the command line (a flag for bool, else an option with a value;
+// a colour as hex RRGGBB) present it.
+using ViewSettingField =
+    std::variant<bool ViewSettings::*, int ViewSettings::*, double ViewSettings::*,
+                 AntiAliasing ViewSettings::*, glm::vec3 ViewSettings::*>;
 
 // One setting, declared once. Its default is what ViewSettings{} holds.
 struct ViewSettingDescriptor {
@@ -63,8 +74,13 @@ const ViewSettingDescriptor* viewSettingDescriptor(std::string_view key);
 // "4 to 256": an int or double setting's range, for messages and help.
 std::string viewSettingRange(const ViewSettingDescriptor& d);
 // The setting's value in `settings` as the command line writes it: "on" / "off", "64", "2.5",
-// "msaa".
+// "msaa", "f2cc26".
 std::string viewSettingText(const ViewSettingDescriptor& d, const ViewSettings& settings);
+
+// A colour as the command line writes it: six hex digits RRGGBB, optionally after a '#'.
+std::string hexColour(const glm::vec3& colour);
+// nullopt for text that is not such a colour.
+std::optional<glm::vec3> colourFromHex(std::string_view text);
 
 // `current` with every setting a session keeps taken from `session`: applying a session leaves
 // the others as the user has them.

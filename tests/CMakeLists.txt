@@ -67,6 +67,7 @@ coalesce_add_unit_test(DepthPyramidLevelTest views/DepthPyramidLevelTest.cpp LIB
 coalesce_add_unit_test(OcclusionVolumeTest views/OcclusionVolumeTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(DetailControllerTest views/DetailControllerTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ClusterEllipsoidsTest views/ClusterEllipsoidsTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(ClusterTendencyTest views/ClusterTendencyTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(CatmullRomTest views/CatmullRomTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(TileGridTest views/TileGridTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ImageFileWriterTest views/ImageFileWriterTest.cpp
@@ -74,6 +75,7 @@ coalesce_add_unit_test(ImageFileWriterTest views/ImageFileWriterTest.cpp
 coalesce_add_unit_test(GlyphPickingTest views/GlyphPickingTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ShownClusterGlyphsTest views/ShownClusterGlyphsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(VelocityArrowsTest views/VelocityArrowsTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(FlowGroupArrowsTest views/FlowGroupArrowsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ParticleEllipsoidsTest views/ParticleEllipsoidsTest.cpp LIBS coalesce_views)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)

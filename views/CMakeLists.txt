@@ -6,8 +6,10 @@ add_library(coalesce_views STATIC
     AxesGizmo.cpp
     Camera.cpp
     ClusterEllipsoids.cpp
+    ClusterTendency.cpp
     ShownClusterGlyphs.cpp
     VelocityArrows.cpp
+    FlowGroupArrows.cpp
     ParticleEllipsoids.cpp
     ColourLegend.cpp
     ColourMap.cpp

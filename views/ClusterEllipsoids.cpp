@@ -5,7 +5,8 @@ namespace coalesce::views {
 std::optional<ClusterGlyphs> clusterEllipsoids(const model::ParticleFrame& frame,
                                                const model::ClusterRun& run,
                                                const Colouring& colouring, const glm::dvec3& offset,
-                                               double minimumSemiAxis) {
+                                               double minimumSemiAxis,
+                                               const std::optional<TendencyColours>& tendency) {
     if (!colouring.usesClusters())
         return std::nullopt;
     const auto runFrame = run.frameOfTimestep(frame.timestep);
@@ -23,10 +24,13 @@ std::optional<ClusterGlyphs> clusterEllipsoids(const model::ParticleFrame& frame
                                            : 0;
         if (category == 0)
             continue;
+        const glm::vec3 colour =
+            tendency ? tendencyColour(growthRate(run, *runFrame, record.cluster), *tendency)
+                     : Colouring::categoryColour(category);
         out.ellipsoids.push_back(
             {glm::vec3(record.centre - offset), glm::quat(glm::quat_cast(record.ellipsoid.axes)),
              glm::vec3(glm::max(record.ellipsoid.radii, glm::dvec3(minimumSemiAxis))),
-             render::packRgba8(Colouring::categoryColour(category))});
+             render::packRgba8(colour)});
         out.clusters.push_back(record.cluster);
         out.categories.push_back(category);
     }

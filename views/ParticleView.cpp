@@ -91,7 +91,7 @@ void ParticleView::setFrame(std::shared_ptr<const model::ParticleFrame> frame) {
     updateBounds();
     rebuildColours();
     renderer_.invalidate(SceneRenderer::Geometry | SceneRenderer::Colours |
-                         SceneRenderer::BoxOutline);
+                         SceneRenderer::BoxOutline | SceneRenderer::FlowArrows);
     hovered_.reset(); // an index of the old frame
     mapSelectedIds();
     if (!initialFitDone_ && (hasParticleBounds_ || hasBox())) {
@@ -107,7 +107,9 @@ void ParticleView::setParticleTypes(const model::ParticleTypes& types) {
     types_ = types;
     updateBounds();
     rebuildColours();
-    renderer_.invalidate(SceneRenderer::Geometry | SceneRenderer::Colours);
+    // The flow-group arrows are sized by the largest radius.
+    renderer_.invalidate(SceneRenderer::Geometry | SceneRenderer::Colours |
+                         SceneRenderer::FlowArrows);
     update();
 }
 
@@ -124,8 +126,18 @@ void ParticleView::setClusterRun(std::shared_ptr<const model::ClusterRun> run) {
     if (run == clusterRun_)
         return; // runs are immutable: same pointer, same content
     clusterRun_ = std::move(run);
+    if (hovered_ && hovered_->kind == Glyph::Kind::FlowGroup)
+        hovered_.reset(); // a group of the old run
     rebuildColours();
-    renderer_.invalidate(SceneRenderer::Colours);
+    renderer_.invalidate(SceneRenderer::Colours | SceneRenderer::FlowArrows);
+    update();
+}
+
+void ParticleView::setShownFlowGroups(std::vector<std::uint32_t> groups) {
+    if (groups == shownFlowGroups_)
+        return;
+    shownFlowGroups_ = std::move(groups);
+    renderer_.invalidate(SceneRenderer::FlowArrows);
     update();
 }
 
@@ -134,12 +146,16 @@ void ParticleView::setViewSettings(const model::ViewSettings& settings) {
     if (old == settings)
         return;
     // What a repaint alone does not bring up to date.
-    if (old.clusterEllipsoids != settings.clusterEllipsoids) {
-        rebuildColours();
+    if (old.clusterEllipsoids != settings.clusterEllipsoids ||
+        old.tendencyColours != settings.tendencyColours ||
+        TendencyColours::of(old) != TendencyColours::of(settings)) {
+        rebuildColours(); // the ellipsoids and the legend
         renderer_.invalidate(SceneRenderer::Colours);
     }
     if (old.velocityArrows != settings.velocityArrows)
         renderer_.invalidate(SceneRenderer::Arrows);
+    if (old.flowArrows != settings.flowArrows)
+        renderer_.invalidate(SceneRenderer::FlowArrows);
     if (old.colourBoxAxes != settings.colourBoxAxes)
         renderer_.invalidate(SceneRenderer::BoxOutline);
     if (ambientOcclusion() != render::AmbientOcclusionSettings{old.ambientOcclusion,
@@ -405,6 +421,23 @@ void ParticleView::rebuildVelocityArrows() {
                           : VelocityArrows{};
 }
 
+void ParticleView::rebuildFlowGroupArrows() {
+    flowArrows_ = {};
+    renderer_.invalidate(SceneRenderer::Halo);
+    if (!settings_.flowArrows || !frame_ || !clusterRun_)
+        return;
+    if (const auto runFrame = clusterRun_->frameOfTimestep(frame_->timestep))
+        flowArrows_ = views::flowGroupArrows(*clusterRun_, shownFlowGroups_, *runFrame, dataOffset_,
+                                             maxRadius_);
+}
+
+std::optional<std::size_t> ParticleView::arrowOfFlowGroup(std::size_t group) const {
+    const auto at = std::find(flowArrows_.groups.begin(), flowArrows_.groups.end(), group);
+    return at == flowArrows_.groups.end()
+               ? std::nullopt
+               : std::optional(std::size_t(at - flowArrows_.groups.begin()));
+}
+
 void ParticleView::initializeGL() {
     initializeGl(*context());
 }
@@ -505,6 +538,8 @@ SceneRenderer::Scene ParticleView::scene() {
         particleEllipsoids_.colour(packedColours_); // the particle ellipsoids carry colours
     if (renderer_.stale(SceneRenderer::Arrows))     // after the geometry: built from the spheres
         rebuildVelocityArrows();
+    if (renderer_.stale(SceneRenderer::FlowArrows)) // before the halos, which it may change
+        rebuildFlowGroupArrows();
     if (renderer_.stale(SceneRenderer::Halo))
         rebuildHalos();
     return {
@@ -513,10 +548,13 @@ SceneRenderer::Scene ParticleView::scene() {
         .shapes = particleEllipsoids_.ellipsoids,
         .clusterEllipsoids = clusterGlyphs_.ellipsoids(),
         .arrows = velocityArrows_.arrows,
+        .flowArrows = flowArrows_.arrows,
         .selectedSpheres = halos_.spheres,
         .hoveredSphere = halos_.hoveredSphere,
         .selectedEllipsoids = halos_.ellipsoids,
         .hoveredEllipsoid = halos_.hoveredEllipsoid,
+        .selectedArrows = halos_.arrows,
+        .hoveredArrow = halos_.hoveredArrow,
         .box = hasBox() ? frame_->box : model::Box(),
         .offset = dataOffset_,
         .particleBounds = hasParticleBounds_
@@ -576,6 +614,13 @@ void ParticleView::rebuildHalos() {
             halos_.ellipsoids.push_back(ellipsoids[e]);
     if (hoveredEllipsoid)
         halos_.hoveredEllipsoid = ellipsoids[*hoveredEllipsoid];
+    const std::optional<std::size_t> hoveredArrow =
+        hoveredFlowGroup() ? arrowOfFlowGroup(*hoveredFlowGroup()) : std::nullopt;
+    for (const std::size_t group : selectedFlowGroups())
+        if (const auto arrow = arrowOfFlowGroup(group); arrow && arrow != hoveredArrow)
+            halos_.arrows.push_back(flowArrows_.arrows[*arrow]);
+    if (hoveredArrow)
+        halos_.hoveredArrow = flowArrows_.arrows[*hoveredArrow];
     // Particles drawn as ellipsoids get their halo around the ellipsoid.
     const ParticleEllipsoids& shaped = particleEllipsoids_;
     const auto shapedAs = [&](std::size_t particle) -> const render::Ellipsoid* {

@@ -1,15 +1,16 @@
 #pragma once
 // The 3D particle view: ray-cast sphere impostors (one vertex per sphere, true depth),
-// optionally cluster ellipsoids and velocity arrows, the periodic box outline and a colour
-// legend, with an orbit camera. Knows nothing of the Workbench: the owner feeds it frames,
-// types, colouring and the cluster run through setters and listens to its signals. GUI
-// thread only. Frames and runs are shared, never copied or changed; GPU buffers are rebuilt
-// only when one of those inputs changes. The widget keeps what is drawn (CPU side), input,
-// picking and hover; its SceneRenderer does the GL, on screen and in renderImage() alike.
+// optionally cluster ellipsoids (in cluster, track or tendency colours), velocity arrows and
+// flow-group arrows, the periodic box outline and a colour legend, with an orbit camera. Knows
+// nothing of the Workbench: the owner feeds it frames, types, colouring and the cluster run through
+// setters and listens to its signals. GUI thread only. Frames and runs are shared, never copied or
+// changed; GPU buffers are rebuilt only when one of those inputs changes. The widget keeps what is
+// drawn (CPU side), input, picking and hover; its SceneRenderer does the GL, on screen and in
+// renderImage() alike.
 //
 // Mouse: left drag orbits, right drag or Shift+left drag pans, wheel zooms toward the
-// cursor; a left click picks the particle or cluster ellipsoid under the cursor (a velocity
-// arrow stands for its particle; nothing: clears), Ctrl+click adds or removes one,
+// cursor; a left click picks the particle, cluster ellipsoid or flow group under the cursor (a
+// velocity arrow stands for its particle; nothing: clears), Ctrl+click adds or removes one,
 // Ctrl+drag selects the particles (and the members of the ellipsoids) whose centres lie in
 // the rubber band; resting the mouse shows what is under it in a tooltip. The selection is
 // drawn as halos, never by recolouring. Keys: F fit, arrows orbit (Shift+arrows pan), +/-
@@ -22,6 +23,7 @@
 #include "views/AntiAliasing.h"
 #include "views/Camera.h"
 #include "views/Colouring.h"
+#include "views/FlowGroupArrows.h"
 #include "views/ParticleEllipsoids.h"
 #include "views/SceneRenderer.h"
 #include "views/ShownClusterGlyphs.h"
@@ -98,6 +100,21 @@ public:
     bool showClusterEllipsoids() const { return settings_.clusterEllipsoids; }
     std::size_t clusterEllipsoidCount() const { return clusterGlyphs_.size(); }
     const ShownClusterGlyphs& clusterGlyphs() const { return clusterGlyphs_; }
+    // The ellipsoids in their clusters' tendency colours (views/ClusterTendency.h, the colours
+    // of the view settings) instead of cluster or track colours (off by default); the legend
+    // then shows the tendency colours.
+    void setTendencyColours(bool on) { change(&model::ViewSettings::tendencyColours, on); }
+    bool tendencyColours() const { return settings_.tendencyColours; }
+
+    // The flow groups of the run to draw as arrows (FlowGroupArrows.h) while flow-group arrows
+    // are on (off by default): indices into the run's flowGroups(), as the owner's diagram
+    // filter shows them. The count is of the arrows last drawn or picked.
+    void setShownFlowGroups(std::vector<std::uint32_t> groups);
+    const std::vector<std::uint32_t>& shownFlowGroups() const { return shownFlowGroups_; }
+    void setShowFlowGroupArrows(bool show) { change(&model::ViewSettings::flowArrows, show); }
+    bool showFlowGroupArrows() const { return settings_.flowArrows; }
+    std::size_t flowGroupArrowCount() const { return flowArrows_.arrows.size(); }
+    const FlowGroupArrows& flowGroupArrows() const { return flowArrows_; }
 
     // One arrow per drawn particle along its velocity, in its colour (off by default; none
     // for a frame without velocities). VelocityArrows says how they are sized. The count is
@@ -205,6 +222,8 @@ public:
     std::optional<std::size_t> particleAt(const QPointF& position);
     // The same for the cluster ellipsoids: the index into clusterGlyphs().
     std::optional<std::size_t> clusterEllipsoidAt(const QPointF& position);
+    // The same for the flow-group arrows: the group, an index into the run's flowGroups().
+    std::optional<std::size_t> flowGroupAt(const QPointF& position);
     // The drawn particles, and the members of the ellipsoids, whose centres project into a
     // widget rectangle, ascending.
     std::vector<std::size_t> particlesCentredIn(const QRectF& rectangle);
@@ -214,13 +233,19 @@ public:
     const std::vector<std::size_t>& selectedParticles() const { return selectedIndices_; }
     // The ellipsoids the selection marks (see ShownClusterGlyphs::selectedBy), ascending.
     std::vector<std::size_t> selectedClusterEllipsoids() const;
-    // The particle or ellipsoid the mouse rests on (its halo has the hover colour).
+    // The flow groups drawn now whose molecules are more than half selected (by ID: the
+    // molecules need not be in the shown frame), ascending.
+    std::vector<std::size_t> selectedFlowGroups() const;
+    // The particle, ellipsoid or flow group the mouse rests on (its halo has the hover colour).
     std::optional<std::size_t> hoveredParticle() const;
     std::optional<std::size_t> hoveredClusterEllipsoid() const;
+    std::optional<std::size_t> hoveredFlowGroup() const;
     // "ID · type · position" of a particle of the shown frame, as the tooltip shows it.
     QString particleSummary(std::size_t index) const;
     // "cluster 3 · 42 particles · Rg 1.25" (and its track) of a cluster ellipsoid.
     QString clusterEllipsoidSummary(std::size_t ellipsoid) const;
+    // "flow group · 3 molecules · track 4 → 7 · frames 10 → 12 · 25 % of track 4" of a group.
+    QString flowGroupSummary(std::size_t group) const;
 
     enum class PickMode {
         Replace, // the selection becomes these particles (none: cleared)
@@ -252,6 +277,9 @@ Q_SIGNALS:
     void clusterPicked(std::size_t runFrame, std::uint32_t cluster,
                        const std::vector<std::size_t>& indices,
                        coalesce::views::ParticleView::PickMode mode);
+    // The same for a click or Ctrl+click on a flow-group arrow: group `group` of the run's
+    // flowGroups(), to select (Replace) or to add or remove (Toggle).
+    void flowGroupPicked(std::size_t group, coalesce::views::ParticleView::PickMode mode);
 
 protected:
     void initializeGL() override;
@@ -291,6 +319,8 @@ private:
     std::optional<ValueRange> colourByMap(); // the range applied, if the frame has values
     // Colours per cluster or track category; returns the particles to hide (empty: none).
     std::vector<bool> colourByCategories(const std::vector<std::uint32_t>& categories);
+    // Whether cluster ellipsoids, when the colouring gives them, take tendency colours.
+    bool tendencyShown() const { return settings_.clusterEllipsoids && settings_.tendencyColours; }
     // The cluster ellipsoids when shown (and the categories exist); their particles are added
     // to `hidden`.
     void rebuildClusterEllipsoids(const std::optional<std::vector<std::uint32_t>>& categories,
@@ -299,6 +329,10 @@ private:
     void rebuildShownSpheres();
     // velocityArrows_ from the shown spheres and colours (none while not shown).
     void rebuildVelocityArrows();
+    // flowArrows_ for the shown frame's run frame (none while not shown).
+    void rebuildFlowGroupArrows();
+    // Where the arrow of flow group `group` is drawn now, if it is.
+    std::optional<std::size_t> arrowOfFlowGroup(std::size_t group) const;
     // The halos of the selection and the hovered glyph, from the shown spheres and glyphs.
     void rebuildHalos();
     // Brings the CPU copies the renderer finds stale up to date and returns the scene to draw;
@@ -307,15 +341,18 @@ private:
     // The renderer's target: the framebuffer bound between drawings, at this widget's ratio.
     SceneRenderer::Target renderTarget() const;
     void mapSelectedIds(); // selectedIds_ to selectedIndices_ for the shown frame
-    // What a window position shows: a particle (its sphere or velocity arrow) or a cluster
-    // ellipsoid.
+    // What a window position shows: a particle (its sphere or velocity arrow), a cluster
+    // ellipsoid or a flow group (its arrow).
     struct Glyph {
-        enum class Kind { Particle, ClusterEllipsoid };
+        enum class Kind { Particle, ClusterEllipsoid, FlowGroup };
         Kind kind;
-        std::size_t index; // into the shown frame, or into clusterGlyphs_
+        std::size_t index; // into the shown frame, into clusterGlyphs_ or into the run's groups
         bool operator==(const Glyph&) const = default;
     };
     std::optional<Glyph> glyphAt(const QPointF& position);
+    // glyphAt()'s index when the glyph there is of `kind`.
+    std::optional<std::size_t> glyphIndexAt(const QPointF& position, Glyph::Kind kind);
+    std::optional<std::size_t> hoveredIndex(Glyph::Kind kind) const;
     void setHovered(std::optional<Glyph> glyph);
     void showHoverTooltip();
     // Of a left click (no drag) at `position`; `toggle` for Ctrl.
@@ -358,12 +395,16 @@ private:
     // as uploaded, for picking and halos.
     ParticleEllipsoids particleEllipsoids_;
     VelocityArrows velocityArrows_; // as uploaded, for picking
+    std::vector<std::uint32_t> shownFlowGroups_;
+    FlowGroupArrows flowArrows_; // as uploaded, for picking and halos
     // What the halos show, as uploaded: the hovered glyph's apart from the selected ones.
     struct Halos {
         std::vector<glm::vec4> spheres;
         std::optional<glm::vec4> hoveredSphere;
         std::vector<render::Ellipsoid> ellipsoids;
         std::optional<render::Ellipsoid> hoveredEllipsoid;
+        std::vector<render::Arrow> arrows;
+        std::optional<render::Arrow> hoveredArrow;
     } halos_;
 
     std::vector<std::int64_t> selectedIds_;    // ascending

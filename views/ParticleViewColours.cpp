@@ -1,6 +1,7 @@
 // ParticleView's colours: per particle by type, through a colour map or by cluster / track
 // category with the vapour style, the legend's swatches, and the cluster ellipsoids that
-// stand for their clusters' particles (see ParticleView.h). The rest of the class is in
+// stand for their clusters' particles, in their category or tendency colours (see
+// ParticleView.h). The rest of the class is in
 // ParticleView.cpp and ParticleViewInput.cpp.
 #include "views/ClusterEllipsoids.h"
 #include "views/ColourLegend.h"
@@ -59,7 +60,9 @@ void ParticleView::rebuildClusterEllipsoids(
         hovered_.reset(); // an index of the old glyphs
     if (!settings_.clusterEllipsoids || !categories)
         return;
-    auto glyphs = clusterEllipsoids(*frame_, *clusterRun_, colouring_, dataOffset_, maxRadius_);
+    auto glyphs = clusterEllipsoids(*frame_, *clusterRun_, colouring_, dataOffset_, maxRadius_,
+                                    tendencyShown() ? std::optional(TendencyColours::of(settings_))
+                                                    : std::nullopt);
     if (!glyphs)
         return;
     clusterGlyphs_ = ShownClusterGlyphs(std::move(*glyphs), *categories);
@@ -151,13 +154,24 @@ std::vector<bool> ParticleView::colourByCategories(const std::vector<std::uint32
     std::vector<ColourLegend::Swatch> swatches;
     if (style != VapourStyle::Hide && sizes[0] > 0)
         swatches.push_back({tr("vapour · %1").arg(sizes[0]), toQColor(vapourColour)});
+    const QString count = shown.size() == 1 ? tr("1 cluster") : tr("%1 clusters").arg(shown.size());
+    if (tendencyShown()) {
+        // The ellipsoids blend between these; the legend names the ends and the middle.
+        const int percent = int(std::lround(100.0 * kSaturatingGrowthRate));
+        swatches.push_back(
+            {tr("growing · +%1 % a frame").arg(percent), toQColor(settings_.growingColour)});
+        swatches.push_back({tr("steady or born"), toQColor(settings_.steadyColour)});
+        swatches.push_back(
+            {tr("decaying · −%1 % a frame").arg(percent), toQColor(settings_.decayingColour)});
+        legend_->showSwatches(std::move(swatches), tr("tendency · %1").arg(count));
+        return hidden;
+    }
     const bool byTrack = colouring_.source == Colouring::Source::Track;
     for (const std::uint32_t c : shown)
         swatches.push_back({(byTrack ? tr("track %1 · %2") : tr("cluster %1 · %2"))
                                 .arg(byTrack ? c - 1 : c)
                                 .arg(sizes[c]),
                             toQColor(Colouring::categoryColour(c))});
-    const QString count = shown.size() == 1 ? tr("1 cluster") : tr("%1 clusters").arg(shown.size());
     legend_->showSwatches(
         std::move(swatches),
         QStringLiteral("%1 · %2").arg(QString::fromStdString(colouring_.label()), count));

@@ -1,5 +1,6 @@
 // ParticleView's input: the mouse and keys that move the camera, picking of particles (by
-// their spheres or velocity arrows) and cluster ellipsoids, box selection and the hover tooltip
+// their spheres or velocity arrows), cluster ellipsoids and flow groups (by their arrows), box
+// selection and the hover tooltip
 // (see ParticleView.h). The rest of the class is in ParticleView.cpp and
 // ParticleViewColours.cpp.
 #include "views/GlyphPicking.h"
@@ -113,6 +114,10 @@ void ParticleView::pickAt(const QPointF& position, bool toggle) {
                              mode);
         return;
     }
+    if (picked && picked->kind == Glyph::Kind::FlowGroup) {
+        Q_EMIT flowGroupPicked(picked->index, mode);
+        return;
+    }
     Q_EMIT particlesPicked(
         picked ? std::vector<std::size_t>{picked->index} : std::vector<std::size_t>{}, mode);
 }
@@ -123,6 +128,8 @@ std::optional<ParticleView::Glyph> ParticleView::glyphAt(const QPointF& position
         rebuildShownSpheres();
     if (renderer_.stale(SceneRenderer::Arrows))
         rebuildVelocityArrows();
+    if (renderer_.stale(SceneRenderer::FlowArrows))
+        rebuildFlowGroupArrows();
     // The device pixel under the position, at its centre, where the fragment shaders cast.
     const qreal ratio = devicePixelRatioF();
     const double x = std::floor(position.x() * ratio) + 0.5;
@@ -145,19 +152,26 @@ std::optional<ParticleView::Glyph> ParticleView::glyphAt(const QPointF& position
     // An arrow stands for its particle: a click, hover or halo acts on the particle.
     consider(firstArrowHit(velocityArrows_.arrows, dataOffset_, camera_, x, y),
              Glyph::Kind::Particle, velocityArrows_.particles);
+    consider(firstArrowHit(flowArrows_.arrows, dataOffset_, camera_, x, y), Glyph::Kind::FlowGroup,
+             flowArrows_.groups);
     return nearest;
 }
 
-std::optional<std::size_t> ParticleView::particleAt(const QPointF& position) {
+std::optional<std::size_t> ParticleView::glyphIndexAt(const QPointF& position, Glyph::Kind kind) {
     const std::optional<Glyph> glyph = glyphAt(position);
-    return glyph && glyph->kind == Glyph::Kind::Particle ? std::optional(glyph->index)
-                                                         : std::nullopt;
+    return glyph && glyph->kind == kind ? std::optional(glyph->index) : std::nullopt;
+}
+
+std::optional<std::size_t> ParticleView::particleAt(const QPointF& position) {
+    return glyphIndexAt(position, Glyph::Kind::Particle);
 }
 
 std::optional<std::size_t> ParticleView::clusterEllipsoidAt(const QPointF& position) {
-    const std::optional<Glyph> glyph = glyphAt(position);
-    return glyph && glyph->kind == Glyph::Kind::ClusterEllipsoid ? std::optional(glyph->index)
-                                                                 : std::nullopt;
+    return glyphIndexAt(position, Glyph::Kind::ClusterEllipsoid);
+}
+
+std::optional<std::size_t> ParticleView::flowGroupAt(const QPointF& position) {
+    return glyphIndexAt(position, Glyph::Kind::FlowGroup);
 }
 
 std::vector<std::size_t> ParticleView::particlesCentredIn(const QRectF& rectangle) {
@@ -185,11 +199,28 @@ std::vector<std::size_t> ParticleView::selectedClusterEllipsoids() const {
     return clusterGlyphs_.selectedBy(selectedIndices_);
 }
 
+std::vector<std::size_t> ParticleView::selectedFlowGroups() const {
+    std::vector<std::size_t> selected;
+    if (!clusterRun_ || selectedIds_.empty())
+        return selected;
+    for (const std::size_t group : flowArrows_.groups) {
+        const std::span<const std::int64_t> members =
+            clusterRun_->flowGroups().group(group).members;
+        std::size_t chosen = 0;
+        for (const std::int64_t id : members)
+            chosen += std::binary_search(selectedIds_.begin(), selectedIds_.end(), id);
+        if (2 * chosen > members.size())
+            selected.push_back(group);
+    }
+    std::sort(selected.begin(), selected.end());
+    return selected;
+}
+
 void ParticleView::setSelectedIds(std::vector<std::int64_t> ascendingIds) {
     if (ascendingIds == selectedIds_)
         return;
     selectedIds_ = std::move(ascendingIds);
-    mapSelectedIds();
+    mapSelectedIds(); // marks the halos stale, the flow groups' among them
     update();
 }
 
@@ -211,15 +242,20 @@ void ParticleView::setHovered(std::optional<Glyph> glyph) {
     update();
 }
 
+std::optional<std::size_t> ParticleView::hoveredIndex(Glyph::Kind kind) const {
+    return hovered_ && hovered_->kind == kind ? std::optional(hovered_->index) : std::nullopt;
+}
+
 std::optional<std::size_t> ParticleView::hoveredParticle() const {
-    return hovered_ && hovered_->kind == Glyph::Kind::Particle ? std::optional(hovered_->index)
-                                                               : std::nullopt;
+    return hoveredIndex(Glyph::Kind::Particle);
 }
 
 std::optional<std::size_t> ParticleView::hoveredClusterEllipsoid() const {
-    return hovered_ && hovered_->kind == Glyph::Kind::ClusterEllipsoid
-               ? std::optional(hovered_->index)
-               : std::nullopt;
+    return hoveredIndex(Glyph::Kind::ClusterEllipsoid);
+}
+
+std::optional<std::size_t> ParticleView::hoveredFlowGroup() const {
+    return hoveredIndex(Glyph::Kind::FlowGroup);
 }
 
 void ParticleView::showHoverTooltip() {
@@ -227,14 +263,16 @@ void ParticleView::showHoverTooltip() {
         return;
     const std::optional<Glyph> glyph = glyphAt(hoverPosition_);
     setHovered(glyph);
-    if (glyph)
-        QToolTip::showText(
-            mapToGlobal(hoverPosition_.toPoint()),
-            glyph->kind == Glyph::Kind::Particle ? particleSummary(glyph->index)
-                                                 : clusterEllipsoidSummary(glyph->index),
-            this, QRect(hoverPosition_.toPoint(), QSize(1, 1)).adjusted(-4, -4, 4, 4));
-    else
+    if (!glyph) {
         QToolTip::hideText();
+        return;
+    }
+    const QString text = glyph->kind == Glyph::Kind::Particle ? particleSummary(glyph->index)
+                         : glyph->kind == Glyph::Kind::ClusterEllipsoid
+                             ? clusterEllipsoidSummary(glyph->index)
+                             : flowGroupSummary(glyph->index);
+    QToolTip::showText(mapToGlobal(hoverPosition_.toPoint()), text, this,
+                       QRect(hoverPosition_.toPoint(), QSize(1, 1)).adjusted(-4, -4, 4, 4));
 }
 
 QString ParticleView::particleSummary(std::size_t index) const {
@@ -263,6 +301,19 @@ QString ParticleView::clusterEllipsoidSummary(std::size_t ellipsoid) const {
     if (cluster <= tracks.size())
         text += tr(" · track %1").arg(tracks[cluster - 1]);
     return text;
+}
+
+QString ParticleView::flowGroupSummary(std::size_t group) const {
+    if (!clusterRun_ || group >= clusterRun_->flowGroups().groupCount())
+        return {};
+    const model::FlowGroup g = clusterRun_->flowGroups().group(group);
+    return tr("flow group · %1 · track %2 → %3 · frames %4 → %5 · %6 % of track %2")
+        .arg(g.count() == 1 ? tr("1 molecule") : tr("%1 molecules").arg(g.count()))
+        .arg(g.fromTrack)
+        .arg(g.toTrack)
+        .arg(g.fromFrame)
+        .arg(g.toFrame)
+        .arg(100.0 * carriedFraction(*clusterRun_, group), 0, 'f', 0);
 }
 
 void ParticleView::wheelEvent(QWheelEvent* event) {

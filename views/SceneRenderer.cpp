@@ -65,6 +65,7 @@ void SceneRenderer::initialize(QOpenGLContext& context) {
         clusterEllipsoids_ = std::make_unique<render::EllipsoidRenderer>(*gl_);
         shapes_ = std::make_unique<render::EllipsoidRenderer>(*gl_);
         arrows_ = std::make_unique<render::ArrowRenderer>(*gl_);
+        flowArrows_ = std::make_unique<render::ArrowRenderer>(*gl_);
         boxOutline_ = std::make_unique<render::BoxOutlineRenderer>(*gl_);
         reduced_ = std::make_unique<render::ReducedResolutionTarget>(*gl_);
         occlusion_ = std::make_unique<render::OcclusionTexture>(*gl_);
@@ -76,6 +77,7 @@ void SceneRenderer::initialize(QOpenGLContext& context) {
         clusterEllipsoids_.reset();
         shapes_.reset();
         arrows_.reset();
+        flowArrows_.reset();
         boxOutline_.reset();
         reduced_.reset();
         occlusion_.reset();
@@ -97,14 +99,15 @@ void SceneRenderer::release() {
     clusterEllipsoids_.reset();
     shapes_.reset();
     arrows_.reset();
+    flowArrows_.reset();
     boxOutline_.reset();
     glDebug_.reset();
     gl_ = nullptr;
 }
 
 bool SceneRenderer::ready() const {
-    return spheres_ && clusterEllipsoids_ && shapes_ && arrows_ && boxOutline_ && reduced_ &&
-           occlusion_ && halo_ && fxaa_;
+    return spheres_ && clusterEllipsoids_ && shapes_ && arrows_ && flowArrows_ && boxOutline_ &&
+           reduced_ && occlusion_ && halo_ && fxaa_;
 }
 
 render::SphereRenderer::Statistics SceneRenderer::statistics() const {
@@ -184,9 +187,12 @@ void SceneRenderer::upload(const Scene& scene, const model::ViewSettings& settin
         clusterEllipsoids_->setEllipsoids(scene.clusterEllipsoids);
     if (stale(Arrows))
         arrows_->setArrows(scene.arrows);
+    if (stale(FlowArrows))
+        flowArrows_->setArrows(scene.flowArrows);
     if (stale(Halo)) {
         halo_->setSpheres(scene.selectedSpheres, scene.hoveredSphere);
         halo_->setEllipsoids(scene.selectedEllipsoids, scene.hoveredEllipsoid);
+        halo_->setArrows(scene.selectedArrows, scene.hoveredArrow);
     }
     if (stale(BoxOutline))
         boxOutline_->setBox(scene.box, scene.offset, settings.colourBoxAxes);
@@ -287,6 +293,7 @@ void SceneRenderer::drawOverSpheres(const Scene& scene, const Camera& camera,
     clusterEllipsoids_->draw(camera, scene.offset, cueing, occlusion_.get());
     shapes_->draw(camera, scene.offset, cueing, occlusion_.get());
     arrows_->draw(camera, scene.offset, cueing, occlusion_.get());
+    flowArrows_->draw(camera, scene.offset, cueing, occlusion_.get());
     // After everything with depth that may hide a selected sphere, before the box lines.
     if (haloFramebuffer) {
         halo_->setWidth(kHaloWidth * static_cast<float>(pixelRatio));

@@ -61,13 +61,16 @@ public:
         const std::vector<std::uint32_t>& colours;    // RGBA8 per sphere
         const std::vector<render::Ellipsoid>& shapes; // the particles drawn as ellipsoids
         const std::vector<render::Ellipsoid>& clusterEllipsoids;
-        const std::vector<render::Arrow>& arrows;
+        const std::vector<render::Arrow>& arrows;     // velocity arrows
+        const std::vector<render::Arrow>& flowArrows; // flow-group arrows
         // The selection's and the hovered glyph's halos (the hovered one not among the
         // selected), on screen only.
         const std::vector<glm::vec4>& selectedSpheres;
         std::optional<glm::vec4> hoveredSphere;
         const std::vector<render::Ellipsoid>& selectedEllipsoids;
         std::optional<render::Ellipsoid> hoveredEllipsoid;
+        const std::vector<render::Arrow>& selectedArrows;
+        std::optional<render::Arrow> hoveredArrow;
         model::Box box; // empty: no outline
         glm::dvec3 offset;
         // The particles' bounds relative to `offset`, for the occlusion volume; none without.
@@ -84,7 +87,8 @@ public:
         Arrows = 1u << 3,
         Halo = 1u << 4,
         BoxOutline = 1u << 5,
-        AllParts = (1u << 6) - 1u,
+        FlowArrows = 1u << 6,
+        AllParts = (1u << 7) - 1u,
     };
 
     // How the renderer tells its owner what happens: informational lines (renderer string,
@@ -162,9 +166,9 @@ private:
     // Spheres and all over them into the bound framebuffer, already cleared (images).
     void drawScene(const Scene& scene, const Camera& camera, const model::ViewSettings& settings,
                    const QColor& background, float boxLineWidthPixels);
-    // What is drawn after the spheres: cluster ellipsoids, particle ellipsoids, velocity
-    // arrows, the halos (into `haloFramebuffer`, whose depth they test; none without one),
-    // the box outline.
+    // What is drawn after the spheres: cluster ellipsoids, particle ellipsoids, velocity and
+    // flow-group arrows, the halos (into `haloFramebuffer`, whose depth they test; none without
+    // one), the box outline.
     void drawOverSpheres(const Scene& scene, const Camera& camera,
                          const model::ViewSettings& settings, const QColor& background,
                          float boxLineWidthPixels, double pixelRatio,
@@ -190,7 +194,8 @@ private:
     std::unique_ptr<render::SphereRenderer> spheres_;
     std::unique_ptr<render::EllipsoidRenderer> clusterEllipsoids_;
     std::unique_ptr<render::EllipsoidRenderer> shapes_; // particles drawn as ellipsoids
-    std::unique_ptr<render::ArrowRenderer> arrows_;
+    std::unique_ptr<render::ArrowRenderer> arrows_;     // velocity arrows
+    std::unique_ptr<render::ArrowRenderer> flowArrows_; // flow-group arrows
     std::unique_ptr<render::BoxOutlineRenderer> boxOutline_;
     std::unique_ptr<render::ReducedResolutionTarget> reduced_;
     std::unique_ptr<render::DeferredShading> deferred_;

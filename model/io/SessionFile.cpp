@@ -73,6 +73,10 @@ void writeViewSettings(const ViewSettings& settings, json& view) {
         parent[key] = std::visit(Overloaded{[&](AntiAliasing ViewSettings::*m) {
                                                 return json(std::string(nameOf(settings.*m)));
                                             },
+                                            [&](glm::vec3 ViewSettings::*m) {
+                                                const glm::vec3& c = settings.*m;
+                                                return json::array({c.r, c.g, c.b});
+                                            },
                                             [&](auto m) { return json(settings.*m); }},
                                  d.field);
     }
@@ -210,6 +214,15 @@ public:
             fail(field(key), "is not a list");
         return v;
     }
+    // Three numbers from 0 to 1, as sRGB colours are kept.
+    glm::vec3 colour(const std::string& key) const {
+        const json& v = array(key);
+        if (v.size() != 3 || !std::all_of(v.begin(), v.end(), [](const json& c) {
+                return c.is_number() && c.get<double>() >= 0.0 && c.get<double>() <= 1.0;
+            }))
+            fail(field(key), "is not three numbers from 0 to 1");
+        return {v[0].get<float>(), v[1].get<float>(), v[2].get<float>()};
+    }
     FieldReader object(const std::string& key) const {
         return FieldReader(file_, member(key), field(key));
     }
@@ -275,12 +288,7 @@ ParticleType readType(const FieldReader& r) {
         r.fail(r.field("radius"), "is not positive");
     if (t.mass <= 0.0)
         r.fail(r.field("mass"), "is not positive");
-    const json& colour = r.array("colour");
-    if (colour.size() != 3 || !std::all_of(colour.begin(), colour.end(), [](const json& c) {
-            return c.is_number() && c.get<double>() >= 0.0 && c.get<double>() <= 1.0;
-        }))
-        r.fail(r.field("colour"), "is not three numbers from 0 to 1");
-    t.colour = {colour[0].get<float>(), colour[1].get<float>(), colour[2].get<float>()};
+    t.colour = r.colour("colour");
     return t;
 }
 
@@ -414,7 +422,8 @@ void readViewSetting(const FieldReader& r, const std::string& key, const ViewSet
                                   r.fail(r.field(key),
                                          "is '" + name + "', not " + antiAliasingChoices());
                               settings.*m = *mode;
-                          }},
+                          },
+                          [&](glm::vec3 ViewSettings::*m) { settings.*m = r.colour(key); }},
                d.field);
 }
 

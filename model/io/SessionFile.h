@@ -38,13 +38,14 @@
 //             "switches": {"name": true | false, ...},
 //             "ambientOcclusion": {"resolution": 4..256, "strength": 0..10},
 //             "antiAliasing": "msaa" | "fxaa" | "none",
-//             (these three as model/ViewSettings.h's table names and bounds them)
+//             "tendency": {"steady", "growing", "decaying": [r, g, b] in 0..1},
+//             (these four as model/ViewSettings.h's table names and bounds them)
 //             "slab": {"enabled", "axis": 0 | 1 | 2, "from", "to": fractions, from ≤ to}},
 //    "windowLayout": base64 of the window's dock layout, or ""}
 // Unknown fields are ignored, so later versions may add some without a version change;
-// "types", "ambientOcclusion", "antiAliasing", "slab", any view setting, a data set's
-// "camera" and a run's "diagram" may be missing (defaults then; a data set without a camera is
-// fitted, or the current one takes the view's).
+// "types", "ambientOcclusion", "antiAliasing", "tendency", "slab", any view setting, a data
+// set's "camera" and a run's "diagram" may be missing (defaults then; a data set without a
+// camera is fitted, or the current one takes the view's).
 
 #include "model/CameraState.h"
 #include "model/DiagramState.h"

@@ -26,6 +26,7 @@ struct OneSphere {
     std::vector<std::uint32_t> colours{views::render::packRgba8({1.0f, 0.0f, 0.0f})};
     std::vector<views::render::Ellipsoid> noEllipsoids;
     std::vector<views::render::Arrow> noArrows;
+    std::vector<views::render::Arrow> flowArrows;
     std::vector<glm::vec4> noHalos;
 
     SceneRenderer::Scene scene() const {
@@ -34,10 +35,13 @@ struct OneSphere {
                 .shapes = noEllipsoids,
                 .clusterEllipsoids = noEllipsoids,
                 .arrows = noArrows,
+                .flowArrows = flowArrows,
                 .selectedSpheres = noHalos,
                 .hoveredSphere = std::nullopt,
                 .selectedEllipsoids = noEllipsoids,
                 .hoveredEllipsoid = std::nullopt,
+                .selectedArrows = noArrows,
+                .hoveredArrow = std::nullopt,
                 .box = model::Box(),
                 .offset = glm::dvec3(0.0),
                 .particleBounds = std::nullopt,
@@ -109,6 +113,40 @@ private Q_SLOTS:
         QCOMPARE(corner.rgb(), kBackground.rgb());
         QVERIFY2(centre.red() > 100 && centre.green() < 40 && centre.blue() < 40,
                  qPrintable(centre.name()));
+    }
+
+    void drawsTheFlowGroupArrowsInTheirColours() {
+        views::render::OffscreenGlContext gl(views::ParticleView::defaultSurfaceFormat());
+        QVERIFY(gl.context().makeCurrent(&gl.surface()));
+        QImage image;
+        {
+            SceneRenderer renderer(reports());
+            renderer.initialize(gl.context());
+            OneSphere data;
+            data.spheres[0].w = 0.0f; // not drawn: the arrow alone
+            views::render::Arrow arrow;
+            arrow.base = {-1.0f, 0.0f, 0.0f};
+            arrow.tip = {1.0f, 0.0f, 0.0f};
+            arrow.shaftRadius = 0.6f;
+            arrow.headRadius = 0.9f;
+            arrow.headLength = 0.5f;
+            arrow.rgba = views::render::packRgba8({0.0f, 0.0f, 1.0f});
+            data.flowArrows = {arrow};
+            const SceneRenderer::Scene scene = data.scene();
+            const SceneRenderer::Target target{.framebuffer =
+                                                   gl.context().defaultFramebufferObject(),
+                                               .pixelRatio = 1.0,
+                                               .samples = 4};
+            image = renderer.renderImage(scene, cameraOn(scene), model::ViewSettings{}, kBackground,
+                                         target, imageOf(64, 64));
+            renderer.release();
+        }
+        gl.context().doneCurrent();
+        QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join('\n')));
+        const QColor centre = image.pixelColor(32, 32), corner = image.pixelColor(0, 0);
+        QVERIFY2(centre.blue() > 100 && centre.red() < 60 && centre.green() < 60,
+                 qPrintable(centre.name()));
+        QCOMPARE(corner.rgb(), kBackground.rgb());
     }
 
     void anUploadLeavesNoPartStaleUntilOneIsInvalidated() {

@@ -20,14 +20,15 @@ namespace {
 // `settings` with `d`'s value changed to another valid one.
 ViewSettings changed(const ViewSettingDescriptor& d, ViewSettings settings) {
     std::visit(
-        model::Overloaded{[&](bool ViewSettings::*m) { settings.*m = !(settings.*m); },
-                          [&](int ViewSettings::*m) { settings.*m = static_cast<int>(d.maximum); },
-                          [&](double ViewSettings::*m) { settings.*m = d.maximum / 4.0; },
-                          [&](model::AntiAliasing ViewSettings::*m) {
-                              settings.*m = settings.*m == model::AntiAliasing::None
-                                                ? model::AntiAliasing::Fxaa
-                                                : model::AntiAliasing::None;
-                          }},
+        model::Overloaded{
+            [&](bool ViewSettings::*m) { settings.*m = !(settings.*m); },
+            [&](int ViewSettings::*m) { settings.*m = static_cast<int>(d.maximum); },
+            [&](double ViewSettings::*m) { settings.*m = d.maximum / 4.0; },
+            [&](model::AntiAliasing ViewSettings::*m) {
+                settings.*m = settings.*m == model::AntiAliasing::None ? model::AntiAliasing::Fxaa
+                                                                       : model::AntiAliasing::None;
+            },
+            [&](glm::vec3 ViewSettings::*m) { settings.*m = glm::vec3(1.0f) - settings.*m; }},
         d.field);
     return settings;
 }
@@ -77,17 +78,20 @@ TEST(ViewSettingsTest, NumbersHaveARangeThatHoldsTheirDefault) {
 }
 
 TEST(ViewSettingsTest, TheNamesFilesAndScriptsUseStayAsTheyWere) {
+    EXPECT_EQ(namesOf(&ViewSettingDescriptor::renderOption),
+              (std::set<std::string>{"--ao", "--ao-resolution", "--ao-strength", "--anti-aliasing",
+                                     "--depth-cueing", "--image-space-normals", "--velocity-arrows",
+                                     "--tendency", "--steady-colour", "--growing-colour",
+                                     "--decaying-colour", "--flow-arrows"}));
     EXPECT_EQ(
-        namesOf(&ViewSettingDescriptor::renderOption),
-        (std::set<std::string>{"--ao", "--ao-resolution", "--ao-strength", "--anti-aliasing",
-                               "--depth-cueing", "--image-space-normals", "--velocity-arrows"}));
-    EXPECT_EQ(namesOf(&ViewSettingDescriptor::sessionField),
-              (std::set<std::string>{
-                  "switches.showBox", "switches.colourBoxAxes", "switches.showLegend",
-                  "switches.showAxes", "switches.clusterEllipsoids", "switches.occlusionCulling",
-                  "switches.ambientOcclusion", "switches.depthCueing", "switches.imageSpaceNormals",
-                  "switches.velocityArrows", "switches.statistics", "ambientOcclusion.resolution",
-                  "ambientOcclusion.strength", "antiAliasing"}));
+        namesOf(&ViewSettingDescriptor::sessionField),
+        (std::set<std::string>{
+            "switches.showBox", "switches.colourBoxAxes", "switches.showLegend",
+            "switches.showAxes", "switches.clusterEllipsoids", "switches.occlusionCulling",
+            "switches.ambientOcclusion", "switches.depthCueing", "switches.imageSpaceNormals",
+            "switches.velocityArrows", "switches.statistics", "ambientOcclusion.resolution",
+            "ambientOcclusion.strength", "antiAliasing", "switches.tendencyColours",
+            "tendency.steady", "tendency.growing", "tendency.decaying", "switches.flowArrows"}));
 }
 
 TEST(ViewSettingsTest, EverySettingASessionKeepsComesBackFromTheSessionFile) {
@@ -111,4 +115,16 @@ TEST(ViewSettingsTest, ASessionLeavesTheSettingsItDoesNotKeepAsTheyAre) {
         const ViewSettings applied = model::withSessionSettings(mine, ViewSettings{});
         EXPECT_EQ(applied, *d.sessionField ? ViewSettings{} : mine) << d.key;
     }
+}
+
+TEST(ViewSettingsTest, ColoursAreWrittenAsHexDigitsAndReadBack) {
+    const ViewSettings defaults;
+    const ViewSettingDescriptor* steady = model::viewSettingDescriptor("steadyColour");
+    ASSERT_NE(steady, nullptr);
+    EXPECT_EQ(model::viewSettingText(*steady, defaults), model::hexColour(defaults.steadyColour));
+    EXPECT_EQ(model::hexColour({1.0f, 0.5f, 0.0f}), "ff8000");
+    EXPECT_EQ(model::colourFromHex("#ff8000"), glm::vec3(1.0f, 128.0f / 255.0f, 0.0f));
+    EXPECT_EQ(model::colourFromHex("00FF00"), glm::vec3(0.0f, 1.0f, 0.0f));
+    for (const char* bad : {"", "ff80", "ff80000", "gg8000", "#-f8000", "ff 800"})
+        EXPECT_EQ(model::colourFromHex(bad), std::nullopt) << bad;
 }

@@ -21,7 +21,8 @@ TEST(ClusterEllipsoidsTest, OneEllipsoidPerClusterOfTheFrameInItsTrackColour) {
     const auto run = tests::handBuiltClusterRun();
     const glm::dvec3 offset(1.0, 2.0, 3.0);
     const auto glyphs = views::clusterEllipsoids(
-        frameAt(100), *run, Colouring::byClusters(Colouring::Source::Track, ""), offset, 0.25);
+        frameAt(100), *run, Colouring::byClusters(Colouring::Source::Track, ""), offset, 0.25,
+        std::nullopt);
     ASSERT_TRUE(glyphs.has_value());
     ASSERT_EQ(glyphs->ellipsoids.size(), 3u);
     EXPECT_EQ(glyphs->runFrame, 1u);
@@ -42,7 +43,8 @@ TEST(ClusterEllipsoidsTest, OneEllipsoidPerClusterOfTheFrameInItsTrackColour) {
 TEST(ClusterEllipsoidsTest, ClusterColouringUsesTheClusterNumbers) {
     const auto run = tests::handBuiltClusterRun();
     const auto glyphs = views::clusterEllipsoids(
-        frameAt(0), *run, Colouring::byClusters(Colouring::Source::Cluster, ""), {}, 0.0);
+        frameAt(0), *run, Colouring::byClusters(Colouring::Source::Cluster, ""), {}, 0.0,
+        std::nullopt);
     ASSERT_TRUE(glyphs.has_value());
     ASSERT_EQ(glyphs->ellipsoids.size(), 2u);
     EXPECT_EQ(glyphs->categories, (std::vector<std::uint32_t>{1, 2}));
@@ -51,7 +53,24 @@ TEST(ClusterEllipsoidsTest, ClusterColouringUsesTheClusterNumbers) {
 
 TEST(ClusterEllipsoidsTest, NothingWithoutClusterColouringOrForAnotherTimestep) {
     const auto run = tests::handBuiltClusterRun();
-    EXPECT_FALSE(views::clusterEllipsoids(frameAt(0), *run, Colouring::byType(), {}, 0.0));
-    EXPECT_FALSE(views::clusterEllipsoids(
-        frameAt(50), *run, Colouring::byClusters(Colouring::Source::Cluster, ""), {}, 0.0));
+    EXPECT_FALSE(
+        views::clusterEllipsoids(frameAt(0), *run, Colouring::byType(), {}, 0.0, std::nullopt));
+    EXPECT_FALSE(views::clusterEllipsoids(frameAt(50), *run,
+                                          Colouring::byClusters(Colouring::Source::Cluster, ""), {},
+                                          0.0, std::nullopt));
+}
+
+TEST(ClusterEllipsoidsTest, WithTendencyColoursEachEllipsoidShowsItsClustersGrowth) {
+    const auto run = tests::handBuiltClusterRun();
+    const views::TendencyColours tendency{{1, 1, 0}, {0, 1, 0}, {1, 0, 0}};
+    const auto glyphs = views::clusterEllipsoids(
+        frameAt(100), *run, Colouring::byClusters(Colouring::Source::Track, ""), {}, 0.0, tendency);
+    ASSERT_TRUE(glyphs.has_value());
+    ASSERT_EQ(glyphs->ellipsoids.size(), 3u);
+    // Cluster 1 grew 5 → 6 (+20 %: all green), cluster 2 shrank 3 → 2, cluster 3 was born.
+    EXPECT_EQ(glyphs->ellipsoids[0].rgba, views::render::packRgba8(tendency.growing));
+    EXPECT_EQ(glyphs->ellipsoids[1].rgba, views::render::packRgba8(tendency.decaying));
+    EXPECT_EQ(glyphs->ellipsoids[2].rgba, views::render::packRgba8(tendency.steady));
+    // The categories still say which particles each stands for.
+    EXPECT_EQ(glyphs->categories, (std::vector<std::uint32_t>{2, 1, 3}));
 }

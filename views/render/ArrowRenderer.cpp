@@ -16,8 +16,8 @@ static_assert(offsetof(Arrow, headRadius) == offsetof(Arrow, shaftRadius) + size
 
 } // namespace
 
-ArrowRenderer::ArrowRenderer(QOpenGLFunctions_4_5_Core& gl)
+ArrowRenderer::ArrowRenderer(QOpenGLFunctions_4_5_Core& gl, SurfaceOutput output)
     : InstancedGlyphs(gl, QStringLiteral(":/shaders/arrow.vert"),
-                      QStringLiteral(":/shaders/arrow.frag"), kAttributes, sizeof(Arrow)) {}
+                      QStringLiteral(":/shaders/arrow.frag"), kAttributes, sizeof(Arrow), output) {}
 
 } // namespace coalesce::views::render

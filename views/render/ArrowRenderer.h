@@ -29,7 +29,8 @@ static_assert(std::is_standard_layout_v<Arrow>);
 class ArrowRenderer : private InstancedGlyphs {
 public:
     // Throws model::Error when the shaders do not build.
-    explicit ArrowRenderer(QOpenGLFunctions_4_5_Core& gl);
+    explicit ArrowRenderer(QOpenGLFunctions_4_5_Core& gl,
+                           SurfaceOutput output = SurfaceOutput::Shaded);
 
     void setArrows(std::span<const Arrow> arrows) { setInstances(arrows); }
     using InstancedGlyphs::count;

@@ -23,7 +23,8 @@ const std::uint32_t kHoveredMask = packRgba8({0.0f, 1.0f, 0.0f});
 
 SelectionHalo::SelectionHalo(QOpenGLFunctions_4_5_Core& gl)
     : gl_(gl), coverage_(gl, SurfaceOutput::CoverageOfDrawn),
-      ellipsoidCoverage_(gl, SurfaceOutput::CoverageOfDrawn), triangle_(gl) {
+      ellipsoidCoverage_(gl, SurfaceOutput::CoverageOfDrawn),
+      arrowCoverage_(gl, SurfaceOutput::CoverageOfDrawn), triangle_(gl) {
     outline_ = buildShaderProgram(QStringLiteral(":/shaders/upscale.vert"),
                                   QStringLiteral(":/shaders/halo.frag"));
     const GLuint id = outline_->programId();
@@ -52,16 +53,30 @@ void SelectionHalo::setSpheres(std::span<const glm::vec4> selected,
     coverage_.setColours(masks);
 }
 
+namespace {
+
+// The glyphs with the selected mask colour, then the hovered one with the hovered colour.
+template <class Glyph>
+std::vector<Glyph> masked(std::span<const Glyph> selected, const std::optional<Glyph>& hovered) {
+    std::vector<Glyph> glyphs(selected.begin(), selected.end());
+    for (Glyph& g : glyphs)
+        g.rgba = kSelectedMask;
+    if (hovered) {
+        glyphs.push_back(*hovered);
+        glyphs.back().rgba = kHoveredMask;
+    }
+    return glyphs;
+}
+
+} // namespace
+
 void SelectionHalo::setEllipsoids(std::span<const Ellipsoid> selected,
                                   std::optional<Ellipsoid> hovered) {
-    std::vector<Ellipsoid> ellipsoids(selected.begin(), selected.end());
-    for (Ellipsoid& e : ellipsoids)
-        e.rgba = kSelectedMask;
-    if (hovered) {
-        ellipsoids.push_back(*hovered);
-        ellipsoids.back().rgba = kHoveredMask;
-    }
-    ellipsoidCoverage_.setEllipsoids(ellipsoids);
+    ellipsoidCoverage_.setEllipsoids(masked(selected, hovered));
+}
+
+void SelectionHalo::setArrows(std::span<const Arrow> selected, std::optional<Arrow> hovered) {
+    arrowCoverage_.setArrows(masked(selected, hovered));
 }
 
 void SelectionHalo::releaseMask() {
@@ -127,6 +142,7 @@ void SelectionHalo::draw(const Camera& camera, const glm::dvec3& offset, GLuint 
     gl_.glClearNamedFramebufferfv(maskFramebuffer_, GL_COLOR, 0, empty);
     coverage_.draw(camera, offset);
     ellipsoidCoverage_.draw(camera, offset);
+    arrowCoverage_.draw(camera, offset);
     // A pixel counts as covered when any of its samples is: the resolve averages them.
     if (resolved_ != mask_)
         gl_.glBlitNamedFramebuffer(maskFramebuffer_, resolveFramebuffer_, 0, 0, width, height, 0, 0,

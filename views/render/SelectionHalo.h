@@ -1,5 +1,6 @@
 #pragma once
-// Halos around the selected spheres and ellipsoids and the hovered one (ARCHITECTURE.md §4: the
+// Halos around the selected spheres, ellipsoids and arrows and the hovered one (ARCHITECTURE.md
+// §4: the
 // selection is an outline in screen space, never a colour change). The glyphs are ray cast
 // once more, unlit,
 // into a coverage mask with the view's own depth buffer (attached, not copied), so only
@@ -8,6 +9,7 @@
 // are never touched. Works with a multisampled view (the mask has the view's samples).
 // Needs the current 4.5 core context in every call, including the destructor; GUI thread.
 
+#include "views/render/ArrowRenderer.h"
 #include "views/render/EllipsoidRenderer.h"
 #include "views/render/FullScreenTriangle.h"
 #include "views/render/SphereRenderer.h"
@@ -43,7 +45,12 @@ public:
     void setSpheres(std::span<const glm::vec4> selected, std::optional<glm::vec4> hovered);
     // In EllipsoidRenderer's coordinates; their colours are not used.
     void setEllipsoids(std::span<const Ellipsoid> selected, std::optional<Ellipsoid> hovered);
-    bool isEmpty() const { return coverage_.count() == 0 && ellipsoidCoverage_.count() == 0; }
+    // In ArrowRenderer's coordinates; their colours are not used.
+    void setArrows(std::span<const Arrow> selected, std::optional<Arrow> hovered);
+    bool isEmpty() const {
+        return coverage_.count() == 0 && ellipsoidCoverage_.count() == 0 &&
+               arrowCoverage_.count() == 0;
+    }
 
     void setWidth(float pixels) { widthPixels_ = pixels; } // device pixels, at most 8
 
@@ -62,6 +69,7 @@ private:
     // Unlit: red marks the selected glyphs, green the hovered one.
     SphereRenderer coverage_;
     EllipsoidRenderer ellipsoidCoverage_;
+    ArrowRenderer arrowCoverage_;
     std::unique_ptr<QOpenGLShaderProgram> outline_;
     GLint colourLocations_[3] = {};
     GLuint maskFramebuffer_ = 0;

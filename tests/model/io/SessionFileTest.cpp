@@ -208,12 +208,18 @@ TEST_F(SessionFileTest, TheViewSettingsAreWrittenWhereFilesHaveAlwaysKeptThem) {
         EXPECT_TRUE(value.is_boolean()) << name;
         switches.push_back(name);
     }
-    EXPECT_EQ(switches, (std::vector<std::string>{
-                            "ambientOcclusion", "clusterEllipsoids", "colourBoxAxes", "depthCueing",
-                            "imageSpaceNormals", "occlusionCulling", "showAxes", "showBox",
-                            "showLegend", "statistics", "velocityArrows"}));
+    EXPECT_EQ(switches,
+              (std::vector<std::string>{"ambientOcclusion", "clusterEllipsoids", "colourBoxAxes",
+                                        "depthCueing", "flowArrows", "imageSpaceNormals",
+                                        "occlusionCulling", "showAxes", "showBox", "showLegend",
+                                        "statistics", "tendencyColours", "velocityArrows"}));
     EXPECT_EQ(view["ambientOcclusion"], (nlohmann::json{{"resolution", 96}, {"strength", 2.5}}));
     EXPECT_EQ(view["antiAliasing"], "fxaa");
+    const model::ViewSettings defaults;
+    const auto colour = [](const glm::vec3& c) { return nlohmann::json{c.r, c.g, c.b}; };
+    EXPECT_EQ(view["tendency"], (nlohmann::json{{"steady", colour(defaults.steadyColour)},
+                                                {"growing", colour(defaults.growingColour)},
+                                                {"decaying", colour(defaults.decayingColour)}}));
 }
 
 TEST_F(SessionFileTest, ViewSettingsOfAnOlderFileLoadAndTheMissingOnesTakeTheirDefaults) {
@@ -292,6 +298,10 @@ TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
         {[](nlohmann::json& r) { r["view"]["ambientOcclusion"]["resolution"] = 1000; },
          "view.ambientOcclusion.resolution"},
         {[](nlohmann::json& r) { r["view"]["antiAliasing"] = "ssaa"; }, "view.antiAliasing"},
+        {[](nlohmann::json& r) {
+             r["view"]["tendency"]["growing"] = {0.5, 0.5};
+         },
+         "view.tendency.growing"},
         {[](nlohmann::json& r) { r["view"]["slab"]["axis"] = 3; }, "view.slab.axis"},
         {[](nlohmann::json& r) { r["view"]["slab"]["from"] = 0.9; }, "view.slab.to"},
         {[](nlohmann::json& r) { r["dataSets"][0]["runs"][0]["diagram"]["order"] = "crossings"; },
