@@ -84,6 +84,8 @@ coalesce_add_gui_test(AntiAliasingTest gui/AntiAliasingTest.cpp LIBS coalesce_vi
 coalesce_add_gui_test(ImageSpaceNormalsTest gui/ImageSpaceNormalsTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(ParticleViewPickingTest gui/ParticleViewPickingTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(SceneRendererTest gui/SceneRendererTest.cpp LIBS coalesce_views)
+coalesce_add_gui_test(TendencyEllipsoidsTest gui/TendencyEllipsoidsTest.cpp LIBS coalesce_views)
+coalesce_add_gui_test(FlowGroupArrowsViewTest gui/FlowGroupArrowsViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(ClusterColouringTest gui/ClusterColouringTest.cpp
     LIBS coalesce_gui coalesce_algorithms)

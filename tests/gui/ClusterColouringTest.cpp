@@ -11,6 +11,7 @@
 #include "app/ParticleDescription.h"
 #include "model/Workbench.h"
 #include "tests/support/ComputedClusterRun.h"
+#include "tests/support/LitColour.h"
 #include "tests/support/MainWindowHarness.h"
 #include "views/ClusterTableModel.h"
 #include "views/Colouring.h"
@@ -34,6 +35,7 @@
 using namespace coalesce;
 using tests::pixelAt;
 using tests::ProjectedParticle;
+using tests::showsColour;
 using views::Colouring;
 using views::VapourStyle;
 
@@ -42,27 +44,10 @@ namespace {
 constexpr int kJobTimeoutMs = 120000; // indexing, inflating and the first frame
 constexpr std::size_t kFrame = 100;   // the last frame: the most clusters
 
-glm::vec3 rgb(QRgb pixel) {
-    return glm::vec3(qRed(pixel), qGreen(pixel), qBlue(pixel)) / 255.0f;
-}
-
 // Largest channel difference, 0..255.
 int channelDistance(QRgb pixel, const QColor& colour) {
     return std::max({std::abs(qRed(pixel) - colour.red()), std::abs(qGreen(pixel) - colour.green()),
                      std::abs(qBlue(pixel) - colour.blue())});
-}
-
-// A lit sphere's pixel shows its colour scaled by the lighting plus a white highlight:
-// p ≈ s·colour + w·(1, 1, 1) with plausible s and w, which only a colour of that hue fits.
-bool showsColour(QRgb pixel, const glm::vec3& colour) {
-    const glm::dvec3 p = rgb(pixel), c = colour, one(1.0);
-    // Least squares for s and w: the 2×2 normal equations.
-    const double cc = glm::dot(c, c), c1 = glm::dot(c, one), pc = glm::dot(p, c),
-                 p1 = glm::dot(p, one);
-    const double det = cc * 3.0 - c1 * c1;
-    const double s = (pc * 3.0 - c1 * p1) / det, w = (cc * p1 - c1 * pc) / det;
-    const glm::dvec3 off = glm::abs(p - s * c - w * one);
-    return s > 0.5 && s < 1.3 && w > -0.05 && w < 0.35 && std::max({off.r, off.g, off.b}) < 0.04;
 }
 
 } // namespace

@@ -13,7 +13,10 @@
 #include "tests/support/FrameBuilder.h"
 #include "tests/support/HandBuiltClusterRun.h"
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <numbers>
 #include <numeric>
 #include <vector>
 
@@ -112,7 +115,7 @@ inline std::shared_ptr<const model::ParticleFrame> flowGroupFrame(std::size_t fr
     for (const auto& [ids, centre] :
          {std::pair{&m.source, kSourceCentre}, std::pair{&m.target, kTargetCentre}})
         for (std::size_t k = 0; k < ids->size(); ++k) {
-            const double angle = 2.0 * 3.141592653589793 * double(k) / double(ids->size());
+            const double angle = 2.0 * std::numbers::pi * double(k) / double(ids->size());
             placed.emplace_back((*ids)[k],
                                 centre + glm::dvec3(std::cos(angle), std::sin(angle), 0.0));
         }
