@@ -1,16 +1,20 @@
 // `coalesce render SESSION`: the session's data set, frame and camera are drawn (a camera
 // turned away from the data draws nothing; the session's frame is drawn without --frame), its
 // view switches apply, a track colouring takes the active run from the results file or
-// computes it again when the file is missing, and a session whose colouring names no run is
-// refused naming the field. Needs an X server with OpenGL 4.5 (ctest under xvfb-run).
+// computes it again when the file is missing or of an earlier format, --tendency colours the
+// ellipsoids in the chosen colours and --flow-arrows draws the active run's flow groups in red
+// to blue, and a session whose colouring names no run is refused naming the field. Needs an X
+// server with OpenGL 4.5 (ctest under xvfb-run).
 #include "model/io/ClusterRunFile.h"
 #include "model/io/SessionFile.h"
 #include "tests/support/CoalesceProcess.h"
 #include "tests/support/ImageCoverage.h"
+#include "tests/support/LitColour.h"
 
 #include <QDir>
 #include <QImage>
 #include <QTemporaryDir>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <numbers>
 
@@ -58,7 +62,32 @@ protected:
         model::io::writeSessionFile(session, path.toStdString());
         return path;
     }
+
+    // The demo's run tw as track-coloured ellipsoids, vapour hidden, at frame 81 (37 clusters,
+    // 43 flow groups on their way), drawn with `options`.
+    QImage ellipsoids(const QString& name, const QStringList& options) {
+        model::io::SessionDocument session = demoSession();
+        session.view.colourBy = kTrackColouring;
+        session.view.vapour = "hide";
+        session.view.settings.clusterEllipsoids = true;
+        session.dataSets[0].activeRun = "tw";
+        const QString out = cache.filePath(name + ".png");
+        const tests::ProcessResult r = run(
+            QStringList{write(session, name), "--frame", "81", "--size", "240x240", "--out", out} +
+            options);
+        EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+        return QImage(out);
+    }
 };
+
+// Pixels of `image` that show the lit colour `colour`.
+int pixelsShowing(const QImage& image, const glm::vec3& colour) {
+    int count = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            count += tests::showsColour(image.pixel(x, y), colour);
+    return count;
+}
 
 } // namespace
 
@@ -121,6 +150,70 @@ TEST_F(RenderSession, ATrackColouringComesFromTheResultsFileOrIsComputedAgain) {
     ASSERT_EQ(fromFile.exitCode, 0) << fromFile.err.toStdString();
     EXPECT_FALSE(fromFile.err.contains("computing")) << fromFile.err.toStdString();
     EXPECT_EQ(QImage(read), QImage(computed));
+
+    // A results file of an earlier format (without the flow groups' positions) is computed
+    // again, saying why.
+    {
+        std::fstream file(session.dataSets[0].runs[0].resultsFile,
+                          std::ios::binary | std::ios::in | std::ios::out);
+        file.seekp(8); // the format version
+        file.put(char(model::io::kClusterRunFileVersion - 1));
+    }
+    const QString older = cache.filePath("older.png");
+    const tests::ProcessResult fromOlder =
+        run({write(session, "older"), "--size", "240x240", "--out", older});
+    ASSERT_EQ(fromOlder.exitCode, 0) << fromOlder.err.toStdString();
+    EXPECT_TRUE(fromOlder.err.contains("computing the run tw again"))
+        << fromOlder.err.toStdString();
+    EXPECT_TRUE(fromOlder.err.contains("earlier Coalesce (format 2, this build reads 3)"))
+        << fromOlder.err.toStdString();
+    EXPECT_EQ(QImage(older), QImage(computed));
+}
+
+TEST_F(RenderSession, TendencyColoursTheEllipsoidsInTheChosenColours) {
+    const QImage byTrack = ellipsoids("tracks", {});
+    const QImage magenta =
+        ellipsoids("magenta", {"--tendency", "--steady-colour", "ff00ff", "--growing-colour",
+                               "#FF00FF", "--decaying-colour", "ff00ff"});
+    const glm::vec3 kMagenta(1.0f, 0.0f, 1.0f);
+    EXPECT_GT(pixelsShowing(magenta, kMagenta), 500);
+    EXPECT_LT(pixelsShowing(byTrack, kMagenta), pixelsShowing(magenta, kMagenta) / 20);
+    // The default colours: growing, steady and decaying clusters all lie in that frame.
+    const QImage tendency = ellipsoids("tendency", {"--tendency"});
+    const model::ViewSettings defaults;
+    for (const glm::vec3& colour :
+         {defaults.steadyColour, defaults.growingColour, defaults.decayingColour})
+        EXPECT_GT(pixelsShowing(tendency, colour), 20) << model::hexColour(colour);
+    const tests::ProcessResult bad =
+        run({kDemo, "--frame", "0", "--size", "64x64", "--out", cache.filePath("never.png"),
+             "--growing-colour", "green"});
+    EXPECT_NE(bad.exitCode, 0);
+    EXPECT_TRUE(bad.err.contains("--growing-colour expects a colour")) << bad.err.toStdString();
+}
+
+TEST_F(RenderSession, FlowArrowsDrawTheActiveRunsFlowGroupsInRedToBlue) {
+    const QImage without = ellipsoids("without", {"--tendency"});
+    const QImage with = ellipsoids("arrows", {"--tendency", "--flow-arrows"});
+    ASSERT_EQ(with.size(), without.size());
+    // Where the arrows lie in front, their colours: blends of red and blue, green the least.
+    int changed = 0, redToBlue = 0;
+    for (int y = 0; y < with.height(); ++y)
+        for (int x = 0; x < with.width(); ++x) {
+            const QRgb p = with.pixel(x, y);
+            if (p == without.pixel(x, y))
+                continue;
+            ++changed;
+            redToBlue += std::max(qRed(p), qBlue(p)) >= qGreen(p) + 25;
+        }
+    EXPECT_GT(changed, 20);
+    EXPECT_GT(redToBlue, changed * 8 / 10) << redToBlue << " of " << changed;
+
+    // The arrows are the active run's: a trajectory alone has none to draw.
+    const tests::ProcessResult alone = run({kDemo, "--frame", "81", "--size", "64x64", "--out",
+                                            cache.filePath("never.png"), "--flow-arrows"});
+    EXPECT_NE(alone.exitCode, 0);
+    EXPECT_TRUE(alone.err.contains("--flow-arrows")) << alone.err.toStdString();
+    EXPECT_FALSE(QFile::exists(cache.filePath("never.png")));
 }
 
 TEST_F(RenderSession, AColouringByAMissingRunIsRefusedNamingTheField) {

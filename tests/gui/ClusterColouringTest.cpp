@@ -4,11 +4,15 @@
 // where cluster particles lie in front, background where hidden vapour was, near-background
 // where dimmed vapour is), then the Clusters table (rows, largest first, Ctrl+C as CSV) and
 // the fallback to type colours without an active run; a picked particle is described with its
-// cluster in the run, a clicked cluster ellipsoid selects and describes its cluster.
+// cluster in the run, a clicked cluster ellipsoid selects and describes its cluster. The View
+// menu colours the ellipsoids by tendency in colours the user chooses (an undoable step) and
+// draws the flow groups the run's diagram filter shows as arrows.
 // Set COALESCE_SCREENSHOT_DIR to keep images of the window (clusters-*.png).
 
+#include "app/EditHistory.h"
 #include "app/MainWindow.h"
 #include "app/ParticleDescription.h"
+#include "app/ShownFlowGroups.h"
 #include "model/Workbench.h"
 #include "tests/support/ComputedClusterRun.h"
 #include "tests/support/LitColour.h"
@@ -21,9 +25,11 @@
 #include <QAction>
 #include <QApplication>
 #include <QClipboard>
+#include <QColorDialog>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
+#include <QMenu>
 #include <QStatusBar>
 #include <QTableView>
 #include <QTest>
@@ -266,6 +272,102 @@ private Q_SLOTS:
         action->trigger();
         QVERIFY(!view().showClusterEllipsoids());
         QCOMPARE(view().clusterEllipsoidCount(), 0u);
+    }
+
+    void theViewMenuColoursEllipsoidsByTendencyInColoursTheUserChooses() {
+        auto* ellipsoids = window().findChild<QAction*>("clusterEllipsoidsAction");
+        auto* tendency = window().findChild<QAction*>("tendencyColoursAction");
+        auto* colours = window().findChild<QMenu*>("tendencyColoursMenu");
+        QVERIFY(ellipsoids && tendency && colours);
+        QVERIFY(menuEntries("&View").contains(tendency));
+        QVERIFY(menuEntries("&View").contains(colours->menuAction()));
+        QVERIFY(tendency->isCheckable() && !tendency->isChecked()); // off by default
+        QStringList names;
+        for (const QAction* action : colours->actions())
+            names << action->objectName();
+        QCOMPARE(names, (QStringList{"steadyColourAction", "growingColourAction",
+                                     "decayingColourAction"}));
+
+        ellipsoids->trigger();
+        tendency->trigger();
+        QVERIFY(view().tendencyColours());
+        // The largest cluster's centre shows the colour of its growth since frame 99.
+        const model::ClusterProperties& properties = run_->properties(kFrame);
+        const auto largest =
+            std::max_element(properties.clusters().begin(), properties.clusters().end(),
+                             [](const auto& a, const auto& b) { return a.size < b.size; });
+        const glm::vec3 expected =
+            views::tendencyColour(views::growthRate(*run_, kFrame, largest->cluster),
+                                  views::TendencyColours::of(view().viewSettings()));
+        const QImage image = grabView();
+        const glm::dvec3 centre = view().camera().project(largest->centre);
+        const QRgb pixel = image.pixel(int(centre.x), int(centre.y));
+        QVERIFY2(showsColour(pixel, expected), qPrintable(tests::describePixel(pixel)));
+        keepScreenshot("tendency");
+
+        // Choosing a colour in the dialog is one step, which undo takes back.
+        colours->actions()[1]->trigger();
+        QColorDialog* dialog = nullptr;
+        QTRY_VERIFY((dialog = window().findChild<QColorDialog*>("viewColourDialog")) != nullptr);
+        dialog->setCurrentColor(QColor(20, 60, 230));
+        dialog->accept();
+        QCOMPARE(model::hexColour(view().viewSettings().growingColour), std::string("143ce6"));
+        QUndoStack& steps = window().edits().stack();
+        QCOMPARE(steps.undoText(), QStringLiteral("Growing Colour"));
+        steps.undo();
+        QCOMPARE(view().viewSettings().growingColour, model::ViewSettings{}.growingColour);
+
+        tendency->trigger();
+        ellipsoids->trigger();
+        QVERIFY(!view().tendencyColours() && !view().showClusterEllipsoids());
+    }
+
+    void flowGroupArrowsShowTheGroupsTheRunsDiagramFilterKeeps() {
+        auto* arrows = window().findChild<QAction*>("flowArrowsAction");
+        QVERIFY(arrows != nullptr);
+        QVERIFY(menuEntries("&View").contains(arrows));
+        QVERIFY(arrows->isCheckable() && !arrows->isChecked()); // off by default
+        const std::vector<std::uint32_t> shown =
+            app::shownFlowGroups(*run_, workbench_->diagramState(runId_));
+        QVERIFY(!shown.empty());
+        QCOMPARE(view().shownFlowGroups(), shown);
+        arrows->trigger();
+        QVERIFY(view().showFlowGroupArrows());
+        // At the frame with the most shown groups on their way, one arrow each.
+        const auto onTheirWay = [&](std::size_t frame) {
+            std::size_t n = 0;
+            for (const std::uint32_t g : shown) {
+                const model::FlowGroup group = run_->flowGroups().group(g);
+                const model::FlowGroupPlace& place = run_->flowGroupPositions()[g];
+                n += group.fromFrame <= frame && frame <= group.toFrame &&
+                     place.arrival != place.departure;
+            }
+            return n;
+        };
+        std::size_t busiest = 0;
+        for (std::size_t f = 0; f < run_->frameCount(); ++f)
+            if (onTheirWay(f) > onTheirWay(busiest))
+                busiest = f;
+        QVERIFY(onTheirWay(busiest) > 5);
+        workbench_->setCurrentFrameIndex(busiest);
+        QVERIFY(waitForCurrentFrame());
+        grabView();
+        QCOMPARE(view().flowGroupArrowCount(), onTheirWay(busiest));
+        keepScreenshot("flow-arrows");
+
+        // The diagram's filter decides: a stricter one shows none.
+        model::DiagramState strict = workbench_->diagramState(runId_);
+        strict.filter = "min_track_size=1000000";
+        workbench_->setDiagramState(runId_, strict);
+        QVERIFY(view().shownFlowGroups().empty());
+        grabView();
+        QCOMPARE(view().flowGroupArrowCount(), 0u);
+        workbench_->setDiagramState(runId_, {});
+        QCOMPARE(view().shownFlowGroups(), shown);
+
+        arrows->trigger();
+        workbench_->setCurrentFrameIndex(kFrame);
+        QVERIFY(waitForCurrentFrame());
     }
 
     void theClusterTableListsTheClustersOfTheShownFrameLargestFirst() {
