@@ -445,7 +445,7 @@ std::shared_ptr<const coalesce::model::ClusterRun> emptyRun(const std::string& n
     info.kind = "distance";
     return std::make_shared<const ClusterRun>(
         info, std::vector<std::int64_t>{0}, std::move(labels), std::vector<ClusterProperties>(1),
-        ClusterTracks({{}}, {}, {}, {}), FlowGroups({}, {}, {}),
+        ClusterTracks({{}}, {}, {}, {}), FlowGroups({}, {}, {}), FlowGroupPositions(),
         Observables(10, {FrameObservables{}}, {}, {}));
 }
 
