@@ -1,5 +1,6 @@
 #include "app/RenderCommand.h"
 
+#include "algorithms/ClusterRunRequest.h"
 #include "app/CliSupport.h"
 #include "app/FrameFilePattern.h"
 #include "app/HeadlessPlatform.h"
@@ -136,7 +137,7 @@ std::string makeRenderUsage() {
            "from\n"
            "  its results file, or compute it again when that is missing or stale; the arrows "
            "are\n"
-           "  of the groups the default diagram filter shows), its slab and its view settings:\n"
+           "  of the groups its diagram filter shows), its slab and its view settings:\n"
            "  the switches above add to the session's, the options with a value replace its.\n"
            "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's "
            "EGL.\n";
@@ -341,6 +342,15 @@ void checkFrameIndex(const model::Trajectory& trajectory, std::size_t frame,
                                                        std::to_string(frame)));
 }
 
+// The evolution diagram's state the session keeps for its active run; the defaults when it
+// keeps none.
+model::DiagramState activeDiagramState(const RenderedSession& session) {
+    for (const model::io::SessionRun& run : session.dataSet.runs)
+        if (algorithms::ClusterRunRequest::parse(run.spec).name == session.dataSet.activeRun)
+            return run.diagram;
+    return {};
+}
+
 // The view that draws every image, never shown: sized to the image's aspect ratio (scaled
 // down), so the camera fits the first frame as opening the file does. It draws through an
 // offscreen context, which needs no X server on the EGL route.
@@ -360,9 +370,8 @@ public:
             view_.setSlab({slab.enabled, slab.axis, slab.from, slab.to});
         }
         view_.setClusterRun(run);
-        // Sessions keep no diagram state yet: the groups the default diagram filter shows.
-        if (run)
-            view_.setShownFlowGroups(shownFlowGroups(*run, model::DiagramState{}));
+        if (run) // the groups its diagram shows
+            view_.setShownFlowGroups(shownFlowGroups(*run, activeDiagramState(*options.session)));
         view_.setFrame(first);
         if (!options.colourBy.empty())
             view_.setColouring(colouringNamed(options.colourBy, *first, run.get(),

@@ -64,13 +64,15 @@ protected:
     }
 
     // The demo's run tw as track-coloured ellipsoids, vapour hidden, at frame 81 (37 clusters,
-    // 43 flow groups on their way), drawn with `options`.
-    QImage ellipsoids(const QString& name, const QStringList& options) {
+    // 43 flow groups on their way), drawn with `options`; `filter` is its diagram's.
+    QImage ellipsoids(const QString& name, const QStringList& options,
+                      const std::string& filter = {}) {
         model::io::SessionDocument session = demoSession();
         session.view.colourBy = kTrackColouring;
         session.view.vapour = "hide";
         session.view.settings.clusterEllipsoids = true;
         session.dataSets[0].activeRun = "tw";
+        session.dataSets[0].runs[0].diagram.filter = filter;
         const QString out = cache.filePath(name + ".png");
         const tests::ProcessResult r = run(
             QStringList{write(session, name), "--frame", "81", "--size", "240x240", "--out", out} +
@@ -207,6 +209,9 @@ TEST_F(RenderSession, FlowArrowsDrawTheActiveRunsFlowGroupsInRedToBlue) {
         }
     EXPECT_GT(changed, 20);
     EXPECT_GT(redToBlue, changed * 8 / 10) << redToBlue << " of " << changed;
+    // The groups the run's diagram shows: with no track shown, none.
+    EXPECT_EQ(ellipsoids("filtered", {"--tendency", "--flow-arrows"}, "min_track_size=1000000"),
+              without);
 
     // The arrows are the active run's: a trajectory alone has none to draw.
     const tests::ProcessResult alone = run({kDemo, "--frame", "81", "--size", "64x64", "--out",
