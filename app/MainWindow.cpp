@@ -150,6 +150,8 @@ void MainWindow::createDocks() {
 
 void MainWindow::createClusterTableDock() {
     clusterTable_ = new views::ClusterTablePanel(workbench_, this);
+    connect(clusterTable_, &views::ClusterTablePanel::selectionRequested, edits_,
+            &EditHistory::setSelection);
     clusterTableDock_ = new QDockWidget(tr("Clusters"), this);
     clusterTableDock_->setObjectName("clusterTableDock"); // saveState() finds docks by name
     clusterTableDock_->setWidget(clusterTable_);

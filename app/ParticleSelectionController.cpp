@@ -1,6 +1,7 @@
 #include "app/ParticleSelectionController.h"
 
 #include "app/ParticleDescription.h"
+#include "model/SelectionAtFrame.h"
 
 #include <algorithm>
 #include <iterator>
@@ -15,16 +16,29 @@ ParticleSelectionController::ParticleSelectionController(model::Workbench& workb
             &ParticleSelectionController::selectParticles);
     connect(&view_, &views::ParticleView::clusterPicked, this,
             &ParticleSelectionController::selectCluster);
+    connect(&view_, &views::ParticleView::hoverChanged, this,
+            &ParticleSelectionController::hoverGlyph);
     connect(&workbench_, &model::Workbench::selectionChanged, this,
             &ParticleSelectionController::showSelection);
-    connect(&workbench_, &model::Workbench::currentDataSetChanged, this,
-            &ParticleSelectionController::showSelection);
-    showSelection();
+    connect(&workbench_, &model::Workbench::hoverChanged, this,
+            &ParticleSelectionController::showHover);
+    // What the selection and the hover mean changes with the frame, the active run and the
+    // presence of the selection's own run (a Track selection follows its tracks).
+    const auto showBoth = [this] {
+        showSelection();
+        showHover();
+    };
+    connect(&workbench_, &model::Workbench::currentDataSetChanged, this, showBoth);
+    connect(&workbench_, &model::Workbench::shownFrameChanged, this, showBoth);
+    connect(&workbench_, &model::Workbench::activeClusterRunChanged, this, showBoth);
+    connect(&workbench_, &model::Workbench::clusterRunAdded, this, showBoth);
+    connect(&workbench_, &model::Workbench::clusterRunRemoved, this, showBoth);
+    showBoth();
 }
 
 void ParticleSelectionController::selectParticles(const std::vector<std::size_t>& indices,
                                                   views::ParticleView::PickMode mode) {
-    if (select(indices, mode, model::Selection::Origin::Particles) && indices.size() == 1)
+    if (select(indices, mode) && indices.size() == 1)
         Q_EMIT particleDescribed(describeParticle(workbench_, workbench_.currentDataSetId(),
                                                   *workbench_.shownFrame(), indices.front()));
 }
@@ -32,18 +46,21 @@ void ParticleSelectionController::selectParticles(const std::vector<std::size_t>
 void ParticleSelectionController::selectCluster(std::size_t runFrame, std::uint32_t cluster,
                                                 const std::vector<std::size_t>& indices,
                                                 views::ParticleView::PickMode mode) {
+    const auto& run = view_.clusterRun();
+    const model::ClusterRunId active = workbench_.activeClusterRun();
     // A toggle leaves a set of particles, not one cluster.
-    const bool whole = mode == views::ParticleView::PickMode::Replace;
-    if (!select(indices, mode,
-                whole ? model::Selection::Origin::Cluster : model::Selection::Origin::Particles))
+    if (mode == views::ParticleView::PickMode::Replace && run &&
+        run == workbench_.clusterRun(active))
+        edits_.setSelection(model::Selection::ofClusters(workbench_.currentDataSetId(), active,
+                                                         *run, runFrame, {cluster}));
+    else if (!select(indices, mode))
         return;
-    if (const auto& run = view_.clusterRun())
+    if (run)
         Q_EMIT particleDescribed(describeCluster(*run, runFrame, cluster));
 }
 
 bool ParticleSelectionController::select(const std::vector<std::size_t>& indices,
-                                         views::ParticleView::PickMode mode,
-                                         model::Selection::Origin origin) {
+                                         views::ParticleView::PickMode mode) {
     const auto frame = workbench_.shownFrame();
     const model::DataSetId dataSet = workbench_.currentDataSetId();
     if (!frame || dataSet == model::kNoDataSet)
@@ -55,21 +72,70 @@ bool ParticleSelectionController::select(const std::vector<std::size_t>& indices
     std::sort(ids.begin(), ids.end());
     const model::Selection& current = workbench_.selection();
     if (mode == views::ParticleView::PickMode::Toggle && current.dataSet == dataSet) {
-        // Picked and selected: removed; picked only: added.
+        // Picked and shown selected: removed; picked only: added.
+        const std::vector<std::int64_t> shown = model::selectedMoleculesAt(
+            current, workbench_.clusterRun(current.run).get(), frame->timestep);
         std::vector<std::int64_t> toggled;
-        std::set_symmetric_difference(current.particleIds.begin(), current.particleIds.end(),
-                                      ids.begin(), ids.end(), std::back_inserter(toggled));
+        std::set_symmetric_difference(shown.begin(), shown.end(), ids.begin(), ids.end(),
+                                      std::back_inserter(toggled));
         ids = std::move(toggled);
     }
-    edits_.setSelection(model::Selection::ofParticles(dataSet, std::move(ids), origin));
+    edits_.setSelection(model::Selection::ofParticles(dataSet, std::move(ids)));
     return true;
 }
 
+void ParticleSelectionController::hoverGlyph() {
+    const model::DataSetId dataSet = workbench_.currentDataSetId();
+    const auto& frame = view_.frame();
+    model::Selection hover;
+    if (const auto particle = view_.hoveredParticle();
+        particle && frame && *particle < frame->ids.size()) {
+        hover = model::Selection::ofParticles(dataSet, {frame->ids[*particle]});
+    } else if (const auto ellipsoid = view_.hoveredClusterEllipsoid()) {
+        const model::ClusterRunId active = workbench_.activeClusterRun();
+        const auto& run = view_.clusterRun();
+        const views::ShownClusterGlyphs& glyphs = view_.clusterGlyphs();
+        if (run && run == workbench_.clusterRun(active) && *ellipsoid < glyphs.size())
+            hover = model::Selection::ofClusters(dataSet, active, *run, glyphs.runFrame(),
+                                                 {glyphs.cluster(*ellipsoid)});
+    }
+    workbench_.setHover(std::move(hover));
+}
+
+ParticleSelectionController::Marks
+ParticleSelectionController::marksOf(const model::Selection& selection,
+                                     ClusterMarks clusters) const {
+    Marks marks;
+    const auto frame = workbench_.shownFrame();
+    if (selection.isEmpty() || !frame || selection.dataSet != workbench_.currentDataSetId())
+        return marks;
+    const auto selectionRun = workbench_.clusterRun(selection.run);
+    const model::ClusterRunId active = workbench_.activeClusterRun();
+    const auto run = workbench_.clusterRun(active);
+    const std::optional<std::size_t> runFrame = workbench_.shownFrameOfRun(active);
+    if (!run || !runFrame) {
+        marks.ids = model::selectedMoleculesAt(selection, selectionRun.get(), frame->timestep);
+        return marks;
+    }
+    model::SelectionAtFrame at =
+        model::selectionAtFrame(selection, selectionRun.get(), active, *run, *runFrame);
+    marks.ids = std::move(at.molecules);
+    marks.runFrame = *runFrame;
+    marks.clusters = clusters == ClusterMarks::Selected ? std::move(at.selectedClusters)
+                                                        : at.clustersHoldingAny();
+    return marks;
+}
+
 void ParticleSelectionController::showSelection() {
-    const model::Selection& selection = workbench_.selection();
-    view_.setSelectedIds(selection.dataSet == workbench_.currentDataSetId()
-                             ? selection.particleIds
-                             : std::vector<std::int64_t>{});
+    Marks marks = marksOf(workbench_.selection(), ClusterMarks::Selected);
+    view_.setSelectedIds(std::move(marks.ids));
+    view_.setSelectedClusters(marks.runFrame, std::move(marks.clusters));
+}
+
+void ParticleSelectionController::showHover() {
+    Marks marks = marksOf(workbench_.hover(), ClusterMarks::HoldingAny);
+    view_.setBrushedIds(std::move(marks.ids));
+    view_.setBrushedClusters(marks.runFrame, std::move(marks.clusters));
 }
 
 } // namespace coalesce::app

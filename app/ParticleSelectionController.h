@@ -1,10 +1,13 @@
 #pragma once
-// Joins the 3D view's picking to the Workbench selection (the view knows no Workbench):
-// picked indices of the shown frame become particle IDs of the current data set in the
-// Workbench's selection, and the selection goes back to the view by ID, so it follows the
-// particles through frame changes. A picked cluster ellipsoid selects its members. A single
-// picked particle or cluster is described for the status bar. Each pick is an undoable step.
-// GUI thread; the Workbench and the view must outlive the controller.
+// Joins the 3D view to the Workbench's selection and hover brush (the view knows no Workbench;
+// ARCHITECTURE.md §2). Picks become selections, each an undoable step: picked indices of the
+// shown frame become particle IDs of the current data set, a clicked cluster ellipsoid a
+// Cluster selection of the active run. The glyph the mouse rests on becomes the Workbench's
+// hover (no step). Back to the view go the selection and the hover as model/SelectionAtFrame.h
+// defines them at the shown frame: the molecules to halo (a Track selection's follow their
+// tracks through time) and the active run's clusters whose ellipsoids to mark (for the hover,
+// those holding any hovered molecule). A single picked particle or cluster is described for
+// the status bar. GUI thread; the Workbench and the view must outlive the controller.
 
 #include "app/EditHistory.h"
 #include "model/Workbench.h"
@@ -12,6 +15,7 @@
 
 #include <QObject>
 #include <QStringList>
+#include <cstdint>
 #include <vector>
 
 namespace coalesce::app {
@@ -27,15 +31,26 @@ Q_SIGNALS:
     void particleDescribed(const QStringList& description);
 
 private:
+    // What the view marks of a selection or hover at the shown frame.
+    struct Marks {
+        std::vector<std::int64_t> ids;
+        std::size_t runFrame = 0;
+        std::vector<std::uint32_t> clusters;
+    };
+    enum class ClusterMarks { Selected, HoldingAny };
+
     void selectParticles(const std::vector<std::size_t>& indices,
                          views::ParticleView::PickMode mode);
     void selectCluster(std::size_t runFrame, std::uint32_t cluster,
                        const std::vector<std::size_t>& indices, views::ParticleView::PickMode mode);
-    // The picked particles of the shown frame into the selection; false when there is no
-    // frame to pick from.
-    bool select(const std::vector<std::size_t>& indices, views::ParticleView::PickMode mode,
-                model::Selection::Origin origin);
+    // The picked particles of the shown frame into the selection (a Toggle flips them in what
+    // the view shows selected); false when there is no frame to pick from.
+    bool select(const std::vector<std::size_t>& indices, views::ParticleView::PickMode mode);
+    // The glyph the view's mouse rests on into the Workbench's hover.
+    void hoverGlyph();
+    Marks marksOf(const model::Selection& selection, ClusterMarks clusters) const;
     void showSelection(); // the Workbench selection in the view
+    void showHover();     // the Workbench hover in the view
 
     model::Workbench& workbench_;
     views::ParticleView& view_;

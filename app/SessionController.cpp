@@ -22,6 +22,41 @@ QString counted(std::size_t n, const char* one, const char* many) {
     return QStringLiteral("%1 %2").arg(n).arg(QLatin1String(n == 1 ? one : many));
 }
 
+// `selection` as the session keeps it; entities whose run is gone as their particles.
+model::io::SessionSelection toSession(const model::Selection& selection, std::size_t dataSet,
+                                      const model::ClusterRun* run) {
+    model::io::SessionSelection saved;
+    saved.dataSet = dataSet;
+    saved.particleIds = selection.particleIds;
+    if (run == nullptr || selection.origin == model::Selection::Origin::Particles)
+        return saved;
+    saved.origin = selection.origin;
+    saved.run = run->info().name;
+    saved.frame = selection.frame;
+    saved.clusters = selection.clusters;
+    saved.tracks = selection.tracks;
+    saved.flowGroups = selection.flowGroups;
+    return saved;
+}
+
+// The entities of a saved selection, of run `run` (id `runId`). Throws model::Error for
+// entities the run lacks.
+model::Selection fromSession(const model::io::SessionSelection& saved, model::DataSetId dataSet,
+                             model::ClusterRunId runId, const model::ClusterRun& run) {
+    switch (saved.origin) {
+    case model::Selection::Origin::Cluster:
+        return model::Selection::ofClusters(dataSet, runId, run, saved.frame, saved.clusters);
+    case model::Selection::Origin::Track:
+        return model::Selection::ofTracks(dataSet, runId, run, saved.tracks);
+    case model::Selection::Origin::FlowGroup:
+        return model::Selection::ofFlowGroups(dataSet, runId, run, saved.flowGroups);
+    case model::Selection::Origin::None:
+    case model::Selection::Origin::Particles:
+        break;
+    }
+    return model::Selection::ofParticles(dataSet, saved.particleIds);
+}
+
 } // namespace
 
 SessionController::SessionController(model::Workbench& workbench, OpenController& opener,
@@ -86,7 +121,7 @@ model::io::SessionDocument SessionController::capture(const QString& path) {
         const model::Selection& selection = workbench_.selection();
         if (!selection.isEmpty() && selection.dataSet == id)
             session.selection =
-                model::io::SessionSelection{index, selection.origin, selection.particleIds};
+                toSession(selection, index, workbench_.clusterRun(selection.run).get());
     }
     session.view = window_.captureView();
     session.windowLayout = window_.captureLayout().toBase64().toStdString();
@@ -185,7 +220,9 @@ void SessionController::open(const QString& path, OpenMode mode) {
     openedDataSets_.clear();
     resultsBeingRead_.clear();
     wantedActive_.reset();
-    pendingSelection_ = session.selection;
+    pendingSelection_.reset();
+    if (session.selection)
+        pendingSelection_.emplace().saved = *session.selection;
     pendingCurrent_ = session.currentDataSet;
     if (session.currentDataSet) {
         const model::io::SessionDataSet& current = session.dataSets[*session.currentDataSet];
@@ -238,10 +275,14 @@ void SessionController::onDataSetOpened(const QString& path, model::DataSetId id
     for (const model::ParticleType& type : arriving.dataSet.types)
         if (const auto index = workbench_.dataSet(id)->types().find(type.name))
             workbench_.setParticleType(id, *index, type);
-    if (pendingSelection_ && pendingSelection_->dataSet == arriving.index) {
-        workbench_.setSelection(model::Selection::ofParticles(id, pendingSelection_->particleIds,
-                                                              pendingSelection_->origin));
-        pendingSelection_.reset();
+    if (pendingSelection_ && pendingSelection_->saved.dataSet == arriving.index) {
+        // Entities mean something only with their run, which comes back later.
+        pendingSelection_->ofParticles =
+            model::Selection::ofParticles(id, pendingSelection_->saved.particleIds);
+        pendingSelection_->dataSet = id;
+        workbench_.setSelection(pendingSelection_->ofParticles);
+        if (pendingSelection_->saved.run.empty())
+            pendingSelection_.reset();
     }
     if (wantedActive_ && wantedActive_->dataSetIndex == arriving.index)
         wantedActive_->dataSet = id;
@@ -293,6 +334,7 @@ void SessionController::onResultsUnreadable(const QString& file) {
 }
 
 void SessionController::onRunAdded(model::DataSetId dataSet, model::ClusterRunId run) {
+    restoreSelectionOfRun(dataSet, run);
     if (!wantedActive_ || wantedActive_->dataSet != dataSet)
         return;
     WantedActiveRun& wanted = *wantedActive_;
@@ -304,6 +346,23 @@ void SessionController::onRunAdded(model::DataSetId dataSet, model::ClusterRunId
         --wanted.runsToCome;
     if (wanted.runsToCome == 0)
         wantedActive_.reset();
+}
+
+void SessionController::restoreSelectionOfRun(model::DataSetId dataSet, model::ClusterRunId run) {
+    const auto added = workbench_.clusterRun(run);
+    if (!pendingSelection_ || pendingSelection_->dataSet != dataSet || !added ||
+        added->info().name != pendingSelection_->saved.run)
+        return;
+    const PendingSelection pending = *std::exchange(pendingSelection_, std::nullopt);
+    if (workbench_.selection() != pending.ofParticles)
+        return; // the user chose another selection meanwhile
+    try {
+        workbench_.setSelection(fromSession(pending.saved, dataSet, run, *added));
+    } catch (const model::Error& error) {
+        Q_EMIT note(tr("The session's selection in run %1 is not in it any more (%2): its "
+                       "particles stay selected.")
+                        .arg(toQt(added->info().name), toQt(error.what())));
+    }
 }
 
 void SessionController::restoreCurrentDataSet() {

@@ -11,8 +11,10 @@
 // already is reused), each returns to its frame and type table, its runs come back from their
 // results files or, where a file is missing or the trajectory changed since, are computed again
 // from their specs; then the session's active run, selection and current data set are restored as
-// their data sets arrive. The window's part (camera, colouring, view switches, dock layout) goes
-// through WindowState at once. GUI thread only; everything passed in must outlive it.
+// their data sets arrive (a selection of clusters, tracks or flow groups as its particles first,
+// as those entities once their run is back). The window's part (camera, colouring, view switches,
+// dock layout) goes through WindowState at once. GUI thread only; everything passed in must outlive
+// it.
 
 #include "app/AnalysisResultsController.h"
 #include "app/ClusterAnalysisController.h"
@@ -114,6 +116,8 @@ private:
     // A results file the session named could not be read: its run is computed again.
     void onResultsUnreadable(const QString& file);
     void onRunAdded(model::DataSetId dataSet, model::ClusterRunId run);
+    // The pending selection's entities, when `run` is the run they belong to.
+    void restoreSelectionOfRun(model::DataSetId dataSet, model::ClusterRunId run);
     // The session's current data set becomes current again when it is open.
     void restoreCurrentDataSet();
 
@@ -135,7 +139,14 @@ private:
         model::io::SessionRun run;
     };
     QHash<QString, RunToRestore> resultsBeingRead_; // by results file
-    std::optional<model::io::SessionSelection> pendingSelection_;
+    // The session's selection: its particles are selected as its data set arrives, its
+    // entities once their run is back, unless the user selected something else meanwhile.
+    struct PendingSelection {
+        model::io::SessionSelection saved;
+        model::DataSetId dataSet = model::kNoDataSet; // once open
+        model::Selection ofParticles;                 // what was selected then
+    };
+    std::optional<PendingSelection> pendingSelection_;
     std::optional<std::size_t> pendingCurrent_;
 };
 

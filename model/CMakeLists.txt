@@ -56,6 +56,7 @@ add_library(coalesce_model STATIC
     TypeDefaults.cpp
     ViewSettings.cpp
     Selection.cpp
+    SelectionAtFrame.cpp
     Workbench.cpp
 )
 target_link_libraries(coalesce_model PUBLIC Qt6::Core glm::glm ZLIB::ZLIB Threads::Threads)

@@ -106,6 +106,8 @@ void Workbench::removeDataSet(DataSetId id) {
     }
     if (selection_.dataSet == id)
         setSelection({});
+    if (hover_.dataSet == id)
+        setHover({});
     Q_EMIT dataSetRemoved(id);
 }
 
@@ -114,6 +116,13 @@ void Workbench::setSelection(Selection selection) {
         return;
     selection_ = std::move(selection);
     Q_EMIT selectionChanged();
+}
+
+void Workbench::setHover(Selection hover) {
+    if (hover == hover_)
+        return;
+    hover_ = std::move(hover);
+    Q_EMIT hoverChanged();
 }
 
 std::vector<const DataSet*> Workbench::dataSets() const {
@@ -446,6 +455,13 @@ void Workbench::setActiveClusterRun(ClusterRunId run) {
         return;
     activeRun_ = run;
     Q_EMIT activeClusterRunChanged(run);
+}
+
+std::optional<std::size_t> Workbench::shownFrameOfRun(ClusterRunId run) const {
+    const std::shared_ptr<const ClusterRun> data = clusterRun(run);
+    if (!data || !shownFrame_ || dataSetOfClusterRun(run) != currentId_)
+        return std::nullopt;
+    return data->frameOfTimestep(shownFrame_->timestep);
 }
 
 DiagramState Workbench::diagramState(ClusterRunId run) const {

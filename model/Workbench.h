@@ -5,6 +5,7 @@
 // is replaced (on the GUI thread) when a closer frame arrives, so the caller never blocks.
 
 #include "model/CameraState.h"
+#include "model/ClusterRunId.h"
 #include "model/DataSet.h"
 #include "model/DiagramState.h"
 #include "model/Selection.h"
@@ -25,9 +26,6 @@
 #include <vector>
 
 namespace coalesce::model {
-
-using ClusterRunId = std::uint64_t;
-inline constexpr ClusterRunId kNoClusterRun = 0;
 
 class Workbench : public QObject {
     Q_OBJECT
@@ -115,6 +113,9 @@ public:
     // a run of another data set, that data set becomes current.
     ClusterRunId activeClusterRun() const { return activeRun_; }
     void setActiveClusterRun(ClusterRunId run);
+    // The frame of run `run` that the shown frame is (by timestep); nullopt when nothing is
+    // shown, the run is not one of the current data set's, or it lacks that frame.
+    std::optional<std::size_t> shownFrameOfRun(ClusterRunId run) const;
 
     // --- each run's evolution diagram ---
     // How the diagram of run `run` is ordered, filtered and zoomed; the defaults for a run
@@ -135,13 +136,19 @@ public:
     // else stops playing. Does nothing while paused.
     void advancePlayback();
 
-    // --- selection ---
+    // --- selection and hover ---
     // One selection for all views; cleared when its data set closes.
     const Selection& selection() const { return selection_; }
     void setSelection(Selection selection);
+    // What the mouse rests on in some view (a particle, a cluster ellipsoid, a table row, a
+    // diagram's track): every view brushes it, a transient highlight beside the selection
+    // (ARCHITECTURE.md §2). Never an edit, never undone; cleared when its data set closes.
+    const Selection& hover() const { return hover_; }
+    void setHover(Selection hover);
 
 Q_SIGNALS:
     void selectionChanged();
+    void hoverChanged();
     void dataSetAdded(coalesce::model::DataSetId id);
     void dataSetRemoved(coalesce::model::DataSetId id);
     void currentDataSetChanged(coalesce::model::DataSetId id); // kNoDataSet when none
@@ -184,6 +191,7 @@ private:
     std::shared_ptr<const ParticleFrame> shownFrame_;
     bool playing_ = false;
     Selection selection_;
+    Selection hover_;
     double framesPerSecond_ = 10.0;
     bool loops_ = false;
     std::shared_ptr<TypeDefaults> typeDefaults_;

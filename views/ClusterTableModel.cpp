@@ -1,6 +1,10 @@
 #include "views/ClusterTableModel.h"
 
+#include "views/HighlightColours.h"
+
+#include <QBrush>
 #include <QStringList>
+#include <algorithm>
 
 namespace coalesce::views {
 namespace {
@@ -68,7 +72,50 @@ void ClusterTableModel::show(std::shared_ptr<const model::ClusterRun> run,
     beginResetModel();
     run_ = std::move(run);
     frame_ = run_ ? frame : std::nullopt;
+    overlap_.clear(); // of the clusters shown before
+    brushed_.clear();
     endResetModel();
+}
+
+int ClusterTableModel::rowOfCluster(std::uint32_t cluster) const {
+    return cluster >= 1 && int(cluster) <= rowCount() ? int(cluster) - 1 : -1;
+}
+
+void ClusterTableModel::setOverlap(std::vector<double> perCluster) {
+    if (perCluster == overlap_)
+        return;
+    overlap_ = std::move(perCluster);
+    backgroundsChanged();
+}
+
+void ClusterTableModel::setBrushedClusters(std::vector<std::uint32_t> clusters) {
+    if (clusters == brushed_)
+        return;
+    brushed_ = std::move(clusters);
+    backgroundsChanged();
+}
+
+void ClusterTableModel::backgroundsChanged() {
+    if (rowCount() > 0)
+        Q_EMIT dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1),
+                           {Qt::BackgroundRole, Qt::ToolTipRole, OverlapRole});
+}
+
+double ClusterTableModel::overlap(int row) const {
+    const std::uint32_t cluster = clusterOfRow(row);
+    return cluster - 1 < overlap_.size() ? overlap_[cluster - 1] : 0.0;
+}
+
+QVariant ClusterTableModel::background(int row) const {
+    if (std::binary_search(brushed_.begin(), brushed_.end(), clusterOfRow(row)))
+        return QBrush(kHoverColour);
+    if (const double share = overlap(row); share > 0.0) {
+        // Even a molecule or two shows; a cluster holding the whole selection is solid.
+        QColor shade = kOverlapColour;
+        shade.setAlphaF(float(0.15 + 0.85 * std::min(share, 1.0)));
+        return QBrush(shade);
+    }
+    return {};
 }
 
 QString ClusterTableModel::emptyMessage() const {
@@ -160,6 +207,14 @@ QVariant ClusterTableModel::data(const QModelIndex& index, int role) const {
         return number(index.row(), index.column());
     case Qt::TextAlignmentRole:
         return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
+    case Qt::BackgroundRole:
+        return background(index.row());
+    case OverlapRole:
+        return overlap(index.row());
+    case Qt::ToolTipRole:
+        if (const double share = overlap(index.row()); share > 0.0)
+            return tr("Holds %1 % of the selected molecules").arg(100.0 * share, 0, 'f', 1);
+        return {};
     default:
         return {};
     }

@@ -9,6 +9,8 @@
 #include <QItemSelectionModel>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QMouseEvent>
+#include <QScopedValueRollback>
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -20,7 +22,8 @@ ClusterTablePanel::ClusterTablePanel(model::Workbench& workbench, QWidget* paren
     : QWidget(parent), workbench_(workbench), model_(new ClusterTableModel(this)),
       proxy_(new QSortFilterProxyModel(this)), table_(new QTableView(this)),
       caption_(new QLabel(this)), emptyHint_(new QLabel(this)),
-      copyAction_(new QAction(tr("&Copy Rows as CSV"), this)) {
+      copyAction_(new QAction(tr("&Copy Rows as CSV"), this)),
+      selectTracksAction_(new QAction(tr("Select &Tracks of These Clusters"), this)) {
     proxy_->setSourceModel(model_);
     proxy_->setSortRole(ClusterTableModel::SortRole); // numbers, not their display text
 
@@ -42,7 +45,16 @@ ClusterTablePanel::ClusterTablePanel(model::Workbench& workbench, QWidget* paren
     connect(copyAction_, &QAction::triggered, this, &ClusterTablePanel::copySelectedRows);
     table_->addAction(copyAction_); // its context menu; the key goes through eventFilter()
     table_->installEventFilter(this);
+    selectTracksAction_->setObjectName("selectClusterTracksAction");
+    selectTracksAction_->setStatusTip(
+        tr("Select the tracks of the selected clusters: the selection follows them through time"));
+    connect(selectTracksAction_, &QAction::triggered, this, &ClusterTablePanel::selectTracksOfRows);
+    table_->addAction(selectTracksAction_);
     table_->setContextMenuPolicy(Qt::ActionsContextMenu);
+    table_->setMouseTracking(true); // resting on a row brushes its cluster
+    table_->viewport()->installEventFilter(this);
+    connect(table_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            &ClusterTablePanel::onRowsSelected);
 
     caption_->setObjectName("clusterTableCaption");
     caption_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -60,16 +72,28 @@ ClusterTablePanel::ClusterTablePanel(model::Workbench& workbench, QWidget* paren
     connect(&workbench_, &model::Workbench::activeClusterRunChanged, this,
             &ClusterTablePanel::sync);
     connect(&workbench_, &model::Workbench::shownFrameChanged, this, &ClusterTablePanel::sync);
+    connect(&workbench_, &model::Workbench::selectionChanged, this,
+            &ClusterTablePanel::showSelection);
+    connect(&workbench_, &model::Workbench::hoverChanged, this, &ClusterTablePanel::showHover);
+    // A Track selection follows its tracks only while their run is there.
+    for (const auto signal :
+         {&model::Workbench::clusterRunAdded, &model::Workbench::clusterRunRemoved})
+        connect(&workbench_, signal, this, [this] {
+            showSelection();
+            showHover();
+        });
     sync();
 }
 
 void ClusterTablePanel::sync() {
-    const auto run = workbench_.clusterRun(workbench_.activeClusterRun());
-    const auto frame = workbench_.shownFrame();
-    std::optional<std::size_t> runFrame;
-    if (run && frame)
-        runFrame = run->frameOfTimestep(frame->timestep);
-    model_->show(run, runFrame);
+    const model::ClusterRunId active = workbench_.activeClusterRun();
+    const auto run = workbench_.clusterRun(active);
+    const std::optional<std::size_t> runFrame = workbench_.shownFrameOfRun(active);
+    {
+        // A reset of the rows is no selection of the user's.
+        const QScopedValueRollback guard(showingSelection_, true);
+        model_->show(run, runFrame);
+    }
 
     const int rows = model_->rowCount();
     caption_->setVisible(run != nullptr);
@@ -88,6 +112,101 @@ void ClusterTablePanel::sync() {
     emptyHint_->setVisible(rows == 0);
     emptyHint_->setText(model_->emptyMessage());
     copyAction_->setEnabled(rows > 0);
+    showSelection();
+    showHover();
+}
+
+model::SelectionAtFrame ClusterTablePanel::shownAtFrame(const model::Selection& selection) const {
+    const model::ClusterRunId active = workbench_.activeClusterRun();
+    const auto& run = model_->run();
+    if (!run || !model_->frame() || selection.isEmpty() ||
+        selection.dataSet != workbench_.dataSetOfClusterRun(active))
+        return {};
+    return model::selectionAtFrame(selection, workbench_.clusterRun(selection.run).get(), active,
+                                   *run, *model_->frame());
+}
+
+void ClusterTablePanel::showSelection() {
+    const model::Selection& selection = workbench_.selection();
+    const model::SelectionAtFrame shown = shownAtFrame(selection);
+    model_->setOverlap(selection.isOfRun(workbench_.activeClusterRun()) ? std::vector<double>{}
+                                                                        : shown.clusterOverlap);
+    QItemSelection rows;
+    for (const std::uint32_t cluster : shown.selectedClusters)
+        if (const int row = model_->rowOfCluster(cluster); row >= 0)
+            rows.select(
+                proxy_->mapFromSource(model_->index(row, 0)),
+                proxy_->mapFromSource(model_->index(row, ClusterTableModel::ColumnCount - 1)));
+    QItemSelectionModel& selectionModel = *table_->selectionModel();
+    {
+        const QScopedValueRollback guard(showingSelection_, true);
+        selectionModel.select(rows, QItemSelectionModel::ClearAndSelect);
+    }
+    if (!rows.isEmpty()) {
+        // Where a Shift+click extends from, and in sight (an ellipsoid picked in 3D).
+        const QModelIndex first = proxy_->index(
+            std::min_element(rows.begin(), rows.end(),
+                             [](const QItemSelectionRange& a, const QItemSelectionRange& b) {
+                                 return a.top() < b.top();
+                             })
+                ->top(),
+            0);
+        selectionModel.setCurrentIndex(first, QItemSelectionModel::NoUpdate);
+        table_->scrollTo(first);
+    }
+    selectTracksAction_->setEnabled(!rows.isEmpty());
+}
+
+void ClusterTablePanel::showHover() {
+    model_->setBrushedClusters(shownAtFrame(workbench_.hover()).clustersHoldingAny());
+}
+
+std::vector<std::uint32_t> ClusterTablePanel::selectedClusters() const {
+    std::vector<std::uint32_t> clusters;
+    for (const QModelIndex& index : table_->selectionModel()->selectedRows())
+        clusters.push_back(model_->clusterOfRow(proxy_->mapToSource(index).row()));
+    std::sort(clusters.begin(), clusters.end());
+    return clusters;
+}
+
+void ClusterTablePanel::onRowsSelected() {
+    selectTracksAction_->setEnabled(table_->selectionModel()->hasSelection());
+    const auto& run = model_->run();
+    if (showingSelection_ || !run || !model_->frame())
+        return;
+    const model::ClusterRunId active = workbench_.activeClusterRun();
+    Q_EMIT selectionRequested(model::Selection::ofClusters(workbench_.dataSetOfClusterRun(active),
+                                                           active, *run, *model_->frame(),
+                                                           selectedClusters()));
+}
+
+void ClusterTablePanel::selectTracksOfRows() {
+    const auto& run = model_->run();
+    if (!run || !model_->frame())
+        return;
+    std::vector<std::uint32_t> tracks;
+    for (const std::uint32_t cluster : selectedClusters())
+        tracks.push_back(run->tracks().trackOf(*model_->frame(), cluster));
+    if (tracks.empty())
+        return;
+    const model::ClusterRunId active = workbench_.activeClusterRun();
+    Q_EMIT selectionRequested(model::Selection::ofTracks(workbench_.dataSetOfClusterRun(active),
+                                                         active, *run, std::move(tracks)));
+}
+
+void ClusterTablePanel::hoverRow(const QModelIndex& index) {
+    const auto& run = model_->run();
+    std::optional<HoveredRow> row;
+    if (index.isValid() && run && model_->frame())
+        row = HoveredRow{workbench_.activeClusterRun(), *model_->frame(),
+                         model_->clusterOfRow(proxy_->mapToSource(index).row())};
+    if (row == hoveredRow_)
+        return;
+    hoveredRow_ = row;
+    workbench_.setHover(row ? model::Selection::ofClusters(workbench_.dataSetOfClusterRun(row->run),
+                                                           row->run, *run, row->frame,
+                                                           {row->cluster})
+                            : model::Selection{});
 }
 
 bool ClusterTablePanel::eventFilter(QObject* watched, QEvent* event) {
@@ -95,6 +214,12 @@ bool ClusterTablePanel::eventFilter(QObject* watched, QEvent* event) {
         static_cast<QKeyEvent*>(event)->matches(QKeySequence::Copy)) {
         copySelectedRows();
         return true;
+    }
+    if (watched == table_->viewport()) {
+        if (event->type() == QEvent::MouseMove)
+            hoverRow(table_->indexAt(static_cast<QMouseEvent*>(event)->position().toPoint()));
+        else if (event->type() == QEvent::Leave)
+            hoverRow({});
     }
     return QWidget::eventFilter(watched, event);
 }

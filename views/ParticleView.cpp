@@ -93,7 +93,8 @@ void ParticleView::setFrame(std::shared_ptr<const model::ParticleFrame> frame) {
     renderer_.invalidate(SceneRenderer::Geometry | SceneRenderer::Colours |
                          SceneRenderer::BoxOutline);
     hovered_.reset(); // an index of the old frame
-    mapSelectedIds();
+    mapIds(selected_);
+    mapIds(brushed_);
     if (!initialFitDone_ && (hasParticleBounds_ || hasBox())) {
         initialFitDone_ = true;
         fitToData();
@@ -514,9 +515,9 @@ SceneRenderer::Scene ParticleView::scene() {
         .clusterEllipsoids = clusterGlyphs_.ellipsoids(),
         .arrows = velocityArrows_.arrows,
         .selectedSpheres = halos_.spheres,
-        .hoveredSphere = halos_.hoveredSphere,
+        .hoveredSpheres = halos_.hoveredSpheres,
         .selectedEllipsoids = halos_.ellipsoids,
-        .hoveredEllipsoid = halos_.hoveredEllipsoid,
+        .hoveredEllipsoids = halos_.hoveredEllipsoids,
         .box = hasBox() ? frame_->box : model::Box(),
         .offset = dataOffset_,
         .particleBounds = hasParticleBounds_
@@ -561,21 +562,33 @@ void ParticleView::rebuildHalos() {
     const auto sphereOf = [this](std::size_t i) {
         return i < shownSpheres_.size() ? shownSpheres_[i] : glm::vec4(0.0f);
     };
-    const std::optional<std::size_t> hoveredParticle = this->hoveredParticle();
-    const std::optional<std::size_t> hoveredEllipsoid = hoveredClusterEllipsoid();
+    // The brush and the glyph the mouse rests on here, ascending; a hovered glyph's halo
+    // takes the hover colour even when it is selected too.
+    const auto withHovered = [](std::vector<std::size_t> brushed, std::optional<std::size_t> own) {
+        if (own && !std::binary_search(brushed.begin(), brushed.end(), *own))
+            brushed.insert(std::upper_bound(brushed.begin(), brushed.end(), *own), *own);
+        return brushed;
+    };
+    const std::vector<std::size_t> hoveredParticles =
+        withHovered(brushed_.indices, hoveredParticle());
+    const std::vector<std::size_t> hoveredEllipsoids =
+        withHovered(brushedClusterEllipsoids(), hoveredClusterEllipsoid());
+    const auto hovered = [](const std::vector<std::size_t>& set, std::size_t i) {
+        return std::binary_search(set.begin(), set.end(), i);
+    };
     halos_ = {};
-    halos_.spheres.reserve(selectedIndices_.size());
-    for (const std::size_t i : selectedIndices_)
-        if (i != hoveredParticle)
+    halos_.spheres.reserve(selected_.indices.size());
+    for (const std::size_t i : selected_.indices)
+        if (!hovered(hoveredParticles, i))
             halos_.spheres.push_back(sphereOf(i));
-    if (hoveredParticle)
-        halos_.hoveredSphere = sphereOf(*hoveredParticle);
+    for (const std::size_t i : hoveredParticles)
+        halos_.hoveredSpheres.push_back(sphereOf(i));
     const std::vector<render::Ellipsoid>& ellipsoids = clusterGlyphs_.ellipsoids();
     for (const std::size_t e : selectedClusterEllipsoids())
-        if (e != hoveredEllipsoid)
+        if (!hovered(hoveredEllipsoids, e))
             halos_.ellipsoids.push_back(ellipsoids[e]);
-    if (hoveredEllipsoid)
-        halos_.hoveredEllipsoid = ellipsoids[*hoveredEllipsoid];
+    for (const std::size_t e : hoveredEllipsoids)
+        halos_.hoveredEllipsoids.push_back(ellipsoids[e]);
     // Particles drawn as ellipsoids get their halo around the ellipsoid.
     const ParticleEllipsoids& shaped = particleEllipsoids_;
     const auto shapedAs = [&](std::size_t particle) -> const render::Ellipsoid* {
@@ -585,11 +598,12 @@ void ParticleView::rebuildHalos() {
                    ? &shaped.ellipsoids[std::size_t(at - shaped.particles.begin())]
                    : nullptr;
     };
-    for (const std::size_t i : selectedIndices_)
-        if (const render::Ellipsoid* e = shapedAs(i); e && i != hoveredParticle)
+    for (const std::size_t i : selected_.indices)
+        if (const render::Ellipsoid* e = shapedAs(i); e && !hovered(hoveredParticles, i))
             halos_.ellipsoids.push_back(*e);
-    if (const render::Ellipsoid* e = hoveredParticle ? shapedAs(*hoveredParticle) : nullptr)
-        halos_.hoveredEllipsoid = *e;
+    for (const std::size_t i : hoveredParticles)
+        if (const render::Ellipsoid* e = shapedAs(i))
+            halos_.hoveredEllipsoids.push_back(*e);
 }
 
 } // namespace coalesce::views

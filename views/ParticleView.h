@@ -2,7 +2,8 @@
 // The 3D particle view: ray-cast sphere impostors (one vertex per sphere, true depth),
 // optionally cluster ellipsoids and velocity arrows, the periodic box outline and a colour
 // legend, with an orbit camera. Knows nothing of the Workbench: the owner feeds it frames,
-// types, colouring and the cluster run through setters and listens to its signals. GUI
+// types, colouring, the cluster run and the glyphs to mark as selected or brushed through
+// setters and listens to its signals. GUI
 // thread only. Frames and runs are shared, never copied or changed; GPU buffers are rebuilt
 // only when one of those inputs changes. The widget keeps what is drawn (CPU side), input,
 // picking and hover; its SceneRenderer does the GL, on screen and in renderImage() alike.
@@ -208,13 +209,23 @@ public:
     // The drawn particles, and the members of the ellipsoids, whose centres project into a
     // widget rectangle, ascending.
     std::vector<std::size_t> particlesCentredIn(const QRectF& rectangle);
-    // The selection to show as halos, by stable particle ID (ascending): it follows the
-    // particles through frame changes. IDs the shown frame lacks show nothing.
+    // The selection to show as halos: particles by stable ID (ascending), so that it follows
+    // them through frame changes (IDs the shown frame lacks show nothing), and cluster
+    // ellipsoids by cluster number (ascending) of the run's frame `runFrame` (marked while the
+    // ellipsoids are of that frame). The owner decides what counts as selected
+    // (model/SelectionAtFrame.h); the view draws it.
     void setSelectedIds(std::vector<std::int64_t> ascendingIds);
-    const std::vector<std::size_t>& selectedParticles() const { return selectedIndices_; }
-    // The ellipsoids the selection marks (see ShownClusterGlyphs::selectedBy), ascending.
-    std::vector<std::size_t> selectedClusterEllipsoids() const;
-    // The particle or ellipsoid the mouse rests on (its halo has the hover colour).
+    void setSelectedClusters(std::size_t runFrame, std::vector<std::uint32_t> ascendingClusters);
+    const std::vector<std::size_t>& selectedParticles() const { return selected_.indices; }
+    std::vector<std::size_t> selectedClusterEllipsoids() const; // ascending
+    // The hover brush of the other views (what the mouse rests on there), in the same terms as
+    // the selection; drawn with hover halos, as the glyph the mouse rests on here.
+    void setBrushedIds(std::vector<std::int64_t> ascendingIds);
+    void setBrushedClusters(std::size_t runFrame, std::vector<std::uint32_t> ascendingClusters);
+    const std::vector<std::size_t>& brushedParticles() const { return brushed_.indices; }
+    std::vector<std::size_t> brushedClusterEllipsoids() const; // ascending
+    // The particle or ellipsoid the mouse rests on here (its halo has the hover colour);
+    // hoverChanged() follows each change.
     std::optional<std::size_t> hoveredParticle() const;
     std::optional<std::size_t> hoveredClusterEllipsoid() const;
     // "ID · type · position" of a particle of the shown frame, as the tooltip shows it.
@@ -252,6 +263,9 @@ Q_SIGNALS:
     void clusterPicked(std::size_t runFrame, std::uint32_t cluster,
                        const std::vector<std::size_t>& indices,
                        coalesce::views::ParticleView::PickMode mode);
+    // The mouse came to rest on another glyph, or left them (hoveredParticle(),
+    // hoveredClusterEllipsoid()); the owner may brush it in the other views.
+    void hoverChanged();
 
 protected:
     void initializeGL() override;
@@ -306,7 +320,17 @@ private:
     SceneRenderer::Scene scene();
     // The renderer's target: the framebuffer bound between drawings, at this widget's ratio.
     SceneRenderer::Target renderTarget() const;
-    void mapSelectedIds(); // selectedIds_ to selectedIndices_ for the shown frame
+    // Glyphs to mark with halos, as the owner gives them (the selection, the brush).
+    struct Marks {
+        std::vector<std::int64_t> ids;       // ascending
+        std::vector<std::size_t> indices;    // of them, those in the shown frame
+        std::size_t runFrame = 0;            // of the clusters
+        std::vector<std::uint32_t> clusters; // ascending cluster numbers
+    };
+    void setMarkedIds(Marks& marks, std::vector<std::int64_t> ascendingIds);
+    void setMarkedClusters(Marks& marks, std::size_t runFrame,
+                           std::vector<std::uint32_t> ascendingClusters);
+    void mapIds(Marks& marks); // marks.ids to marks.indices for the shown frame
     // What a window position shows: a particle (its sphere or velocity arrow) or a cluster
     // ellipsoid.
     struct Glyph {
@@ -358,16 +382,16 @@ private:
     // as uploaded, for picking and halos.
     ParticleEllipsoids particleEllipsoids_;
     VelocityArrows velocityArrows_; // as uploaded, for picking
-    // What the halos show, as uploaded: the hovered glyph's apart from the selected ones.
+    // What the halos show, as uploaded: the hovered glyphs' apart from the selected ones.
     struct Halos {
         std::vector<glm::vec4> spheres;
-        std::optional<glm::vec4> hoveredSphere;
+        std::vector<glm::vec4> hoveredSpheres;
         std::vector<render::Ellipsoid> ellipsoids;
-        std::optional<render::Ellipsoid> hoveredEllipsoid;
+        std::vector<render::Ellipsoid> hoveredEllipsoids;
     } halos_;
 
-    std::vector<std::int64_t> selectedIds_;    // ascending
-    std::vector<std::size_t> selectedIndices_; // of them, those in the shown frame
+    Marks selected_;
+    Marks brushed_;
     std::optional<Glyph> hovered_;
     QTimer* hoverTimer_ = nullptr; // the mouse rested: tooltip and hover halo; child of this
     QPointF hoverPosition_;

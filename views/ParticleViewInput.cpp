@@ -108,7 +108,7 @@ void ParticleView::pickAt(const QPointF& position, bool toggle) {
     if (picked && picked->kind == Glyph::Kind::ClusterEllipsoid) {
         const std::size_t e = picked->index;
         Q_EMIT clusterPicked(clusterGlyphs_.runFrame(), clusterGlyphs_.cluster(e),
-                             toggle ? clusterGlyphs_.toggledBy(e, selectedIndices_)
+                             toggle ? clusterGlyphs_.toggledBy(e, selected_.indices)
                                     : clusterGlyphs_.members(e),
                              mode);
         return;
@@ -182,25 +182,57 @@ std::vector<std::size_t> ParticleView::particlesCentredIn(const QRectF& rectangl
 }
 
 std::vector<std::size_t> ParticleView::selectedClusterEllipsoids() const {
-    return clusterGlyphs_.selectedBy(selectedIndices_);
+    return clusterGlyphs_.ellipsoidsOf(selected_.runFrame, selected_.clusters);
+}
+
+std::vector<std::size_t> ParticleView::brushedClusterEllipsoids() const {
+    return clusterGlyphs_.ellipsoidsOf(brushed_.runFrame, brushed_.clusters);
 }
 
 void ParticleView::setSelectedIds(std::vector<std::int64_t> ascendingIds) {
-    if (ascendingIds == selectedIds_)
+    setMarkedIds(selected_, std::move(ascendingIds));
+}
+
+void ParticleView::setSelectedClusters(std::size_t runFrame,
+                                       std::vector<std::uint32_t> ascendingClusters) {
+    setMarkedClusters(selected_, runFrame, std::move(ascendingClusters));
+}
+
+void ParticleView::setBrushedIds(std::vector<std::int64_t> ascendingIds) {
+    setMarkedIds(brushed_, std::move(ascendingIds));
+}
+
+void ParticleView::setBrushedClusters(std::size_t runFrame,
+                                      std::vector<std::uint32_t> ascendingClusters) {
+    setMarkedClusters(brushed_, runFrame, std::move(ascendingClusters));
+}
+
+void ParticleView::setMarkedIds(Marks& marks, std::vector<std::int64_t> ascendingIds) {
+    if (ascendingIds == marks.ids)
         return;
-    selectedIds_ = std::move(ascendingIds);
-    mapSelectedIds();
+    marks.ids = std::move(ascendingIds);
+    mapIds(marks);
     update();
 }
 
-void ParticleView::mapSelectedIds() {
-    selectedIndices_.clear();
+void ParticleView::setMarkedClusters(Marks& marks, std::size_t runFrame,
+                                     std::vector<std::uint32_t> ascendingClusters) {
+    if (runFrame == marks.runFrame && ascendingClusters == marks.clusters)
+        return;
+    marks.runFrame = runFrame;
+    marks.clusters = std::move(ascendingClusters);
     renderer_.invalidate(SceneRenderer::Halo);
-    if (!frame_ || selectedIds_.empty())
+    update();
+}
+
+void ParticleView::mapIds(Marks& marks) {
+    marks.indices.clear();
+    renderer_.invalidate(SceneRenderer::Halo);
+    if (!frame_ || marks.ids.empty())
         return;
     for (std::size_t i = 0; i < frame_->ids.size(); ++i)
-        if (std::binary_search(selectedIds_.begin(), selectedIds_.end(), frame_->ids[i]))
-            selectedIndices_.push_back(i);
+        if (std::binary_search(marks.ids.begin(), marks.ids.end(), frame_->ids[i]))
+            marks.indices.push_back(i);
 }
 
 void ParticleView::setHovered(std::optional<Glyph> glyph) {
@@ -209,6 +241,7 @@ void ParticleView::setHovered(std::optional<Glyph> glyph) {
     hovered_ = glyph;
     renderer_.invalidate(SceneRenderer::Halo);
     update();
+    Q_EMIT hoverChanged();
 }
 
 std::optional<std::size_t> ParticleView::hoveredParticle() const {

@@ -185,8 +185,8 @@ void SceneRenderer::upload(const Scene& scene, const model::ViewSettings& settin
     if (stale(Arrows))
         arrows_->setArrows(scene.arrows);
     if (stale(Halo)) {
-        halo_->setSpheres(scene.selectedSpheres, scene.hoveredSphere);
-        halo_->setEllipsoids(scene.selectedEllipsoids, scene.hoveredEllipsoid);
+        halo_->setSpheres(scene.selectedSpheres, scene.hoveredSpheres);
+        halo_->setEllipsoids(scene.selectedEllipsoids, scene.hoveredEllipsoids);
     }
     if (stale(BoxOutline))
         boxOutline_->setBox(scene.box, scene.offset, settings.colourBoxAxes);

@@ -62,12 +62,12 @@ public:
         const std::vector<render::Ellipsoid>& shapes; // the particles drawn as ellipsoids
         const std::vector<render::Ellipsoid>& clusterEllipsoids;
         const std::vector<render::Arrow>& arrows;
-        // The selection's and the hovered glyph's halos (the hovered one not among the
+        // The selection's and the hovered glyphs' halos (the hovered ones not among the
         // selected), on screen only.
         const std::vector<glm::vec4>& selectedSpheres;
-        std::optional<glm::vec4> hoveredSphere;
+        const std::vector<glm::vec4>& hoveredSpheres;
         const std::vector<render::Ellipsoid>& selectedEllipsoids;
-        std::optional<render::Ellipsoid> hoveredEllipsoid;
+        const std::vector<render::Ellipsoid>& hoveredEllipsoids;
         model::Box box; // empty: no outline
         glm::dvec3 offset;
         // The particles' bounds relative to `offset`, for the occlusion volume; none without.

@@ -55,22 +55,15 @@ bool ShownClusterGlyphs::isMember(std::size_t particle) const {
 }
 
 std::vector<std::size_t>
-ShownClusterGlyphs::memberCounts(std::span<const std::size_t> particles) const {
-    std::vector<std::size_t> counts(size(), 0);
-    for (const std::size_t i : particles)
-        if (isMember(i))
-            ++counts[ellipsoidOfParticle_[i]];
-    return counts;
-}
-
-std::vector<std::size_t>
-ShownClusterGlyphs::selectedBy(std::span<const std::size_t> selectedParticles) const {
-    const std::vector<std::size_t> counts = memberCounts(selectedParticles);
-    std::vector<std::size_t> selected;
+ShownClusterGlyphs::ellipsoidsOf(std::size_t runFrame,
+                                 std::span<const std::uint32_t> clusters) const {
+    std::vector<std::size_t> ellipsoids;
+    if (runFrame != glyphs_.runFrame)
+        return ellipsoids;
     for (std::size_t e = 0; e < size(); ++e)
-        if (2 * counts[e] > sizes_[e])
-            selected.push_back(e);
-    return selected;
+        if (std::binary_search(clusters.begin(), clusters.end(), glyphs_.clusters[e]))
+            ellipsoids.push_back(e);
+    return ellipsoids;
 }
 
 std::vector<std::size_t>

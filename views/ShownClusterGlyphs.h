@@ -1,7 +1,7 @@
 #pragma once
 // The cluster ellipsoids the 3D view shows for a frame, with the particles each stands for
 // (indices into the frame): what picking an ellipsoid selects, what a Ctrl+click toggles,
-// which ellipsoids the selection marks with a halo. Pure data, no GL.
+// which ellipsoids stand for the clusters to mark with a halo. Pure data, no GL.
 
 #include "views/ClusterEllipsoids.h"
 
@@ -32,19 +32,17 @@ public:
     // Whether the particle is one an ellipsoid stands for (and so not drawn itself).
     bool isMember(std::size_t particle) const;
 
-    // The ellipsoids more than half of whose members are among `selectedParticles`
-    // (ascending): a selection made of those particles, by a click on the ellipsoid or on
-    // another criterion's cluster sharing most of them, marks the ellipsoid.
-    std::vector<std::size_t> selectedBy(std::span<const std::size_t> selectedParticles) const;
+    // The ellipsoids (ascending) of these clusters (ascending cluster numbers of the run's
+    // frame `runFrame`); none when the glyphs show another frame.
+    std::vector<std::size_t> ellipsoidsOf(std::size_t runFrame,
+                                          std::span<const std::uint32_t> clusters) const;
     // The members whose selection a Ctrl+click on the ellipsoid flips: those selected when
-    // the ellipsoid counts as selected (it leaves the selection), else the others (it joins).
+    // more than half of them are (it leaves the selection), else the others (it joins).
     std::vector<std::size_t> toggledBy(std::size_t ellipsoid,
                                        std::span<const std::size_t> selectedParticles) const;
 
 private:
     static constexpr std::uint32_t kNoEllipsoid = ~std::uint32_t{0};
-    // Per ellipsoid, how many of `particles` (ascending) are its members.
-    std::vector<std::size_t> memberCounts(std::span<const std::size_t> particles) const;
 
     ClusterGlyphs glyphs_;
     std::vector<std::uint32_t> ellipsoidOfParticle_; // kNoEllipsoid for the others

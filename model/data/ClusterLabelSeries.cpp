@@ -19,17 +19,6 @@ void putVarint(std::vector<std::uint8_t>& out, std::uint64_t value) {
     out.push_back(static_cast<std::uint8_t>(value));
 }
 
-// For streams known to be complete (see frame()).
-std::uint64_t getVarint(const std::uint8_t*& p) {
-    std::uint64_t value = 0;
-    for (int shift = 0;; shift += 7) {
-        const std::uint8_t byte = *p++;
-        value |= std::uint64_t(byte & 0x7f) << shift;
-        if (!(byte & 0x80))
-            return value;
-    }
-}
-
 // getVarint for bytes from outside: false when [p, end) ends inside the value or the value
 // does not fit 64 bits.
 bool getCheckedVarint(const std::uint8_t*& p, const std::uint8_t* end, std::uint64_t& value) {
@@ -93,10 +82,25 @@ ClusterLabelSeries::Frame ClusterLabelSeries::frame(std::size_t index) const {
     const std::uint8_t* end = p + encoded.labels.size();
     // Every stream was checked on its way in (append() wrote it, appendEncoded() verified it).
     for (std::size_t i = 0; p < end; ++i) {
-        i += getVarint(p);
-        labels[i] = static_cast<std::uint32_t>(getVarint(p));
+        i += readVarint(p);
+        labels[i] = static_cast<std::uint32_t>(readVarint(p));
     }
     return {encoded.ids, ClusterLabels::fromLabels(std::move(labels), encoded.clusterCount)};
+}
+
+std::vector<std::int64_t>
+ClusterLabelSeries::membersOf(std::size_t index, std::span<const std::uint32_t> clusters) const {
+    const std::uint32_t count = frames_.at(index).clusterCount;
+    std::vector<bool> wanted(std::size_t(count) + 1, false);
+    for (const std::uint32_t cluster : clusters)
+        if (cluster >= 1 && cluster <= count)
+            wanted[cluster] = true;
+    std::vector<std::int64_t> members;
+    forEachClustered(index, [&](std::int64_t id, std::uint32_t label) {
+        if (wanted[label])
+            members.push_back(id);
+    });
+    return members;
 }
 
 std::vector<std::uint32_t> ClusterLabelSeries::labelsFor(std::size_t index,

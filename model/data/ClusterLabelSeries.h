@@ -34,6 +34,24 @@ public:
     // order): 0 for an ID the frame does not have.
     std::vector<std::uint32_t> labelsFor(std::size_t index,
                                          std::span<const std::int64_t> ids) const;
+    // Calls visit(id, label) for every particle of frame `index` that is in a cluster, in
+    // ascending ID order, reading only the label stream (the vapour costs nothing): what
+    // selections resolve by, frame after frame. Throws std::out_of_range.
+    template <typename Visit> void forEachClustered(std::size_t index, Visit&& visit) const {
+        const Encoded& encoded = frames_.at(index);
+        const std::int64_t* const ids = encoded.ids->data();
+        const std::uint8_t* p = encoded.labels.data();
+        const std::uint8_t* const end = p + encoded.labels.size();
+        // Every stream was checked on its way in (append() wrote it, appendEncoded() verified it).
+        for (std::size_t i = 0; p < end; ++i) {
+            i += static_cast<std::size_t>(readVarint(p));
+            visit(ids[i], static_cast<std::uint32_t>(readVarint(p)));
+        }
+    }
+    // The IDs (ascending) of the particles of frame `index` in any of `clusters` (cluster
+    // numbers in any order; numbers the frame lacks match nothing). Throws std::out_of_range.
+    std::vector<std::int64_t> membersOf(std::size_t index,
+                                        std::span<const std::uint32_t> clusters) const;
     // Bytes held, for memory reports and tests of compactness.
     std::size_t memoryBytes() const;
 
@@ -55,6 +73,17 @@ public:
                        std::span<const std::uint8_t> labels, std::uint32_t clusterCount);
 
 private:
+    // One value of a stream known to be complete.
+    static std::uint64_t readVarint(const std::uint8_t*& p) {
+        std::uint64_t value = 0;
+        for (int shift = 0;; shift += 7) {
+            const std::uint8_t byte = *p++;
+            value |= std::uint64_t(byte & 0x7f) << shift;
+            if (!(byte & 0x80))
+                return value;
+        }
+    }
+
     struct Encoded {
         std::shared_ptr<const std::vector<std::int64_t>> ids;
         std::vector<std::uint8_t> labels; // varint (gap, label) pairs

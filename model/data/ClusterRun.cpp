@@ -4,6 +4,7 @@
 #include "model/data/Error.h"
 
 #include <algorithm>
+#include <iterator>
 
 namespace coalesce::model {
 
@@ -59,6 +60,79 @@ std::optional<std::int64_t> ClusterRun::growth(std::size_t frame, std::uint32_t 
     if (frame == track.firstFrame)
         return std::nullopt;
     return std::int64_t(track.sizeAt(frame)) - std::int64_t(track.sizeAt(frame - 1));
+}
+
+void ClusterRun::throwNoSuch(const char* kind, const std::string& entity) const {
+    throw Error("run '" + info_.name + "' has no " + entity,
+                ErrorContext::inFile(info_.trajectoryPath, kind, entity), ErrorKind::OutOfRange);
+}
+
+std::vector<std::int64_t>
+ClusterRun::clusterMembers(std::size_t frame, std::span<const std::uint32_t> clusters) const {
+    if (frame >= frameCount())
+        throwNoSuch("frame", "frame " + std::to_string(frame));
+    for (const std::uint32_t cluster : clusters)
+        if (cluster == 0 || cluster > labels_.clusterCount(frame))
+            throwNoSuch("cluster", "cluster " + std::to_string(cluster) + " at frame " +
+                                       std::to_string(frame));
+    return labels_.membersOf(frame, clusters);
+}
+
+std::vector<std::uint32_t>
+ClusterRun::clustersOfTracks(std::size_t frame,
+                             std::span<const std::uint32_t> ascendingTracks) const {
+    if (frame >= frameCount())
+        throwNoSuch("frame", "frame " + std::to_string(frame));
+    std::vector<std::uint32_t> clusters;
+    const std::span<const std::uint32_t> tracks = tracks_.tracksOfFrame(frame);
+    for (std::size_t k = 0; k < tracks.size(); ++k)
+        if (std::binary_search(ascendingTracks.begin(), ascendingTracks.end(), tracks[k]))
+            clusters.push_back(static_cast<std::uint32_t>(k + 1));
+    return clusters;
+}
+
+std::vector<std::int64_t> ClusterRun::trackMembers(std::span<const std::uint32_t> tracks) const {
+    std::vector<std::uint32_t> wanted(tracks.begin(), tracks.end());
+    std::sort(wanted.begin(), wanted.end());
+    wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+    if (wanted.empty())
+        return {};
+    if (wanted.back() >= tracks_.trackCount())
+        throwNoSuch("track", "track " + std::to_string(wanted.back()));
+    std::size_t first = frameCount(), last = 0;
+    for (const std::uint32_t id : wanted) {
+        const ClusterTrack track = tracks_.track(id);
+        first = std::min(first, track.firstFrame);
+        last = std::max(last, track.lastFrame());
+    }
+    // Each frame's members are ascending: merging them frame by frame keeps the union sorted
+    // without sorting the (much longer) concatenation of every frame's members.
+    std::vector<std::int64_t> members, merged;
+    for (std::size_t frame = first; frame <= last; ++frame) {
+        const std::vector<std::uint32_t> clusters = clustersOfTracks(frame, wanted);
+        if (clusters.empty())
+            continue;
+        const std::vector<std::int64_t> atFrame = labels_.membersOf(frame, clusters);
+        merged.clear();
+        merged.reserve(members.size() + atFrame.size());
+        std::set_union(members.begin(), members.end(), atFrame.begin(), atFrame.end(),
+                       std::back_inserter(merged));
+        members.swap(merged);
+    }
+    return members;
+}
+
+std::vector<std::int64_t> ClusterRun::flowGroupMembers(std::span<const std::size_t> groups) const {
+    std::vector<std::int64_t> members;
+    for (const std::size_t group : groups) {
+        if (group >= flowGroups_.groupCount())
+            throwNoSuch("flow group", "flow group " + std::to_string(group));
+        const std::span<const std::int64_t> add = flowGroups_.group(group).members;
+        members.insert(members.end(), add.begin(), add.end());
+    }
+    std::sort(members.begin(), members.end());
+    members.erase(std::unique(members.begin(), members.end()), members.end());
+    return members;
 }
 
 } // namespace coalesce::model

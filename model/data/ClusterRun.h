@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -55,7 +56,26 @@ public:
     // nullopt for a cluster whose track is born at this frame.
     std::optional<std::int64_t> growth(std::size_t frame, std::uint32_t cluster) const;
 
+    // --- members of clusters, tracks and flow groups: stable particle IDs, ascending ---
+    // Each throws Error (ErrorKind::OutOfRange, naming the run) for a frame, cluster, track or
+    // flow group the run lacks. Entities may be given in any order, repeats allowed.
+    std::vector<std::int64_t> clusterMembers(std::size_t frame,
+                                             std::span<const std::uint32_t> clusters) const;
+    // Every particle ever in any of the tracks: the union over their lives of their clusters'
+    // members. Decodes only the frames the tracks live in, and only their clustered particles.
+    std::vector<std::int64_t> trackMembers(std::span<const std::uint32_t> tracks) const;
+    // The union of the members of flow groups `groups` (indices into flowGroups()).
+    std::vector<std::int64_t> flowGroupMembers(std::span<const std::size_t> groups) const;
+    // The clusters of frame `frame` (ascending) whose track is one of `ascendingTracks`; none
+    // where no such track lives. Throws like the above for a frame the run lacks.
+    std::vector<std::uint32_t>
+    clustersOfTracks(std::size_t frame, std::span<const std::uint32_t> ascendingTracks) const;
+
 private:
+    // Error (OutOfRange) "run 'NAME' has no ENTITY", e.g. "cluster 7 at frame 3"; `kind` is
+    // the field named in its context.
+    [[noreturn]] void throwNoSuch(const char* kind, const std::string& entity) const;
+
     ClusterRunInfo info_;
     std::vector<std::int64_t> timesteps_;
     ClusterLabelSeries labels_;

@@ -9,9 +9,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -27,6 +30,8 @@ constexpr std::uintmax_t kMaxSessionBytes = 256u << 20; // a session is small; m
 const std::pair<Selection::Origin, const char*> kOrigins[] = {
     {Selection::Origin::Particles, "particles"},
     {Selection::Origin::Cluster, "cluster"},
+    {Selection::Origin::Track, "track"},
+    {Selection::Origin::FlowGroup, "flowGroup"},
 };
 
 // --- writing ---
@@ -111,6 +116,23 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
             if (value == s->origin)
                 origin = name;
         selection = {{"dataSet", s->dataSet}, {"origin", origin}, {"particleIds", s->particleIds}};
+        if (s->origin != Selection::Origin::Particles && !s->run.empty())
+            selection["run"] = s->run;
+        switch (s->run.empty() ? Selection::Origin::Particles : s->origin) {
+        case Selection::Origin::Cluster:
+            selection["frame"] = s->frame;
+            selection["clusters"] = s->clusters;
+            break;
+        case Selection::Origin::Track:
+            selection["tracks"] = s->tracks;
+            break;
+        case Selection::Origin::FlowGroup:
+            selection["flowGroups"] = s->flowGroups;
+            break;
+        case Selection::Origin::None:
+        case Selection::Origin::Particles:
+            break;
+        }
     }
     const SessionView& v = session.view;
     json root = {
@@ -305,10 +327,37 @@ SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
     return d;
 }
 
-SessionSelection readSelection(const FieldReader& r, std::size_t dataSets) {
+// A non-empty ascending list without repeats of whole numbers that fit T.
+template <typename T>
+std::vector<T> readAscendingList(const FieldReader& r, const std::string& key) {
+    std::vector<T> values;
+    for (const json& v : r.array(key)) {
+        const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <=
+                                                       std::uint64_t(std::numeric_limits<T>::max())
+                                                 : v.is_number_integer() && std::is_signed_v<T>;
+        if (!fits)
+            r.fail(r.field(key), std::is_signed_v<T>
+                                     ? "holds something that is not a whole number"
+                                     : "holds something that is not a whole number from 0");
+        values.push_back(v.get<T>());
+    }
+    if (values.empty() ||
+        std::adjacent_find(values.begin(), values.end(), std::greater_equal<>()) != values.end())
+        r.fail(r.field(key), "is not a non-empty ascending list without repeats");
+    return values;
+}
+
+// The run names a data set's specs give.
+bool namesRun(const SessionDataSet& dataSet, const std::string& name) {
+    return std::any_of(dataSet.runs.begin(), dataSet.runs.end(), [&](const SessionRun& run) {
+        return RunSpec::parse(run.spec).find("name") == name;
+    });
+}
+
+SessionSelection readSelection(const FieldReader& r, const std::vector<SessionDataSet>& dataSets) {
     SessionSelection s;
     s.dataSet = r.count("dataSet");
-    if (s.dataSet >= dataSets)
+    if (s.dataSet >= dataSets.size())
         r.fail(r.field("dataSet"), "names no data set of the session");
     const std::string origin = r.string("origin");
     bool known = false;
@@ -318,15 +367,25 @@ SessionSelection readSelection(const FieldReader& r, std::size_t dataSets) {
             known = true;
         }
     if (!known)
-        r.fail(r.field("origin"), "is '" + origin + "', not particles or cluster");
-    for (const json& id : r.array("particleIds")) {
-        if (!id.is_number_integer())
-            r.fail(r.field("particleIds"), "holds something that is not a whole number");
-        s.particleIds.push_back(id.get<std::int64_t>());
+        r.fail(r.field("origin"),
+               "is '" + origin + "', not particles, cluster, track or flowGroup");
+    s.particleIds = readAscendingList<std::int64_t>(r, "particleIds");
+    if (s.origin == Selection::Origin::Particles ||
+        (s.origin == Selection::Origin::Cluster && !r.has("run")))
+        return s;
+    s.run = r.string("run");
+    if (!namesRun(dataSets[s.dataSet], s.run))
+        r.fail(r.field("run"), "is '" + s.run + "', which names no run of its data set");
+    if (s.origin == Selection::Origin::Cluster) {
+        s.frame = r.count("frame");
+        s.clusters = readAscendingList<std::uint32_t>(r, "clusters");
+        if (s.clusters.front() == 0)
+            r.fail(r.field("clusters"), "holds 0, which numbers no cluster");
+    } else if (s.origin == Selection::Origin::Track) {
+        s.tracks = readAscendingList<std::uint32_t>(r, "tracks");
+    } else {
+        s.flowGroups = readAscendingList<std::size_t>(r, "flowGroups");
     }
-    if (s.particleIds.empty() || !std::is_sorted(s.particleIds.begin(), s.particleIds.end()) ||
-        std::adjacent_find(s.particleIds.begin(), s.particleIds.end()) != s.particleIds.end())
-        r.fail(r.field("particleIds"), "is not a non-empty ascending list without repeats");
     return s;
 }
 
@@ -464,7 +523,7 @@ SessionDocument readSessionFile(const std::string& path) {
             r.fail("currentDataSet", "names no data set of the session");
     }
     if (r.has("selection"))
-        session.selection = readSelection(r.object("selection"), session.dataSets.size());
+        session.selection = readSelection(r.object("selection"), session.dataSets);
     session.view = readView(r.object("view"));
     session.windowLayout = r.string("windowLayout");
     return session;

@@ -21,8 +21,13 @@
 //                  "activeRun": run name or "",
 //                  "camera": as the view's below: how this data set was last looked at}],
 //    "currentDataSet": index into dataSets, or null,
-//    "selection": null or {"dataSet": index, "origin": "particles" | "cluster",
-//                          "particleIds": [ascending integers]},
+//    "selection": null or {"dataSet": index,
+//                          "origin": "particles" | "cluster" | "track" | "flowGroup",
+//                          "particleIds": [ascending integers],
+//                          for the other origins "run": a run name of that data set, and
+//                          "frame" and "clusters": [ascending cluster numbers] (cluster),
+//                          "tracks": [ascending track IDs] (track) or
+//                          "flowGroups": [ascending indices into the run's groups] (flowGroup)},
 //    "view": {"camera": {"target": [x, y, z], "distance", "yaw", "pitch", "fovY",
 //                        "projection": "perspective" | "orthographic"},
 //             "colourBy": the colour menu's label ("type", "vx", "track (RUN TITLE)", ...),
@@ -37,7 +42,8 @@
 // Unknown fields are ignored, so later versions may add some without a version change;
 // "types", "ambientOcclusion", "antiAliasing", "slab", any view setting and a data set's
 // "camera" may be missing (defaults then; a data set without a camera is fitted, or the
-// current one takes the view's).
+// current one takes the view's), and so may a cluster selection's "run", "frame" and
+// "clusters" (files written before selections kept their entities).
 
 #include "model/CameraState.h"
 #include "model/Selection.h"
@@ -74,6 +80,16 @@ struct SessionSelection {
     std::size_t dataSet = 0; // index into SessionDocument::dataSets
     Selection::Origin origin = Selection::Origin::Particles;
     std::vector<std::int64_t> particleIds; // ascending, no repeats, not empty
+    // The entities of the other origins: the name of their run (one of the data set's runs) and,
+    // by origin, its frame and clusters, its tracks or its flow groups (ascending, not empty).
+    // A cluster selection may lack its run (sessions from before entities were kept): its
+    // particles come back alone then.
+    std::string run;
+    std::size_t frame = 0;
+    std::vector<std::uint32_t> clusters;
+    std::vector<std::uint32_t> tracks;
+    std::vector<std::size_t> flowGroups;
+    bool operator==(const SessionSelection&) const = default;
 };
 
 struct SessionSlab {

@@ -14,8 +14,8 @@
 #include "tests/support/FrameBuilder.h"
 #include "tests/support/HandBuiltClusterRun.h"
 #include "tests/support/ParticleViewFixture.h"
+#include "views/HighlightColours.h"
 #include "views/ParticleView.h"
-#include "views/render/SelectionHalo.h"
 
 #include <QApplication>
 #include <QDir>
@@ -287,7 +287,7 @@ private Q_SLOTS:
 
         view().setSelectedIds({2}); // the middle one, on the view axis: a round silhouette
         const QImage selected = grab(QStringLiteral("selected"));
-        const QColor halo = views::render::SelectionHalo::kSelectedColour;
+        const QColor halo = views::kSelectionHaloColour;
         const glm::dvec3 centre = view().frame()->positions[1];
         const glm::dvec3 s = view().camera().project(centre);
         const double r = pixelRadius(centre, 1.0);
@@ -378,8 +378,7 @@ private Q_SLOTS:
         const int y = int(s.y);
         view().setSelectedIds({4, 5, 6, 7, 8});
         const QImage selected = grab(QStringLiteral("ellipsoid-selected"));
-        QVERIFY(
-            near(selected.pixel(edge + 1, y), views::render::SelectionHalo::kSelectedColour, 40));
+        QVERIFY(near(selected.pixel(edge + 1, y), views::kSelectionHaloColour, 40));
         QCOMPARE(selected.pixel(edge - 3, y), plain.pixel(edge - 3, y)); // its own colour stays
         QCOMPARE(selected.pixel(edge + 12, y), plain.pixel(edge + 12, y));
 
@@ -393,7 +392,7 @@ private Q_SLOTS:
         QVERIFY2(QToolTip::text() == QStringLiteral("cluster 2 · 5 particles · Rg 1.2 · track 1"),
                  qPrintable(QToolTip::text()));
         const QImage hovered = grab(QStringLiteral("ellipsoid-hovered"));
-        QVERIFY(near(hovered.pixel(edge + 1, y), views::render::SelectionHalo::kHoveredColour, 40));
+        QVERIFY(near(hovered.pixel(edge + 1, y), views::kHoverColour, 40));
     }
 
     // LAMMPS's shape columns (diameters 3, 1, 1): particle 0 long along x, particle 1 turned
@@ -499,8 +498,7 @@ private Q_SLOTS:
         const glm::dvec2 c(view().camera().project(centre));
         const glm::dvec2 edge(view().camera().project(centre + glm::dvec3(0.0, 1.0, 0.0)));
         const glm::dvec2 halo = edge + 1.2 * glm::normalize(edge - c);
-        QVERIFY(near(hovered.pixel(int(halo.x), int(halo.y)),
-                     views::render::SelectionHalo::kHoveredColour, 40));
+        QVERIFY(near(hovered.pixel(int(halo.x), int(halo.y)), views::kHoverColour, 40));
     }
 
     void restingTheMouseShowsTheParticleInATooltip() {
@@ -519,7 +517,7 @@ private Q_SLOTS:
         const double r = pixelRadius(centre, 1.0);
         const int x = int(s.x + r + 1.2), y = int(s.y);
         QVERIFY(plain.pixel(x, y) != hovered.pixel(x, y));
-        QVERIFY(near(hovered.pixel(x, y), views::render::SelectionHalo::kHoveredColour, 40));
+        QVERIFY(near(hovered.pixel(x, y), views::kHoverColour, 40));
         // Pressing a button ends it.
         QTest::mousePress(&view(), Qt::LeftButton, Qt::NoModifier, at);
         QTRY_VERIFY_WITH_TIMEOUT(!QToolTip::isVisible(), 5000);

@@ -1,13 +1,12 @@
 // Sessions in the real main window, headless (xvfb-run, Mesa llvmpipe): the demo trajectory
-// with a cluster run, a frame, a selection, a colouring, ellipsoids, an edited type, a slab,
-// anti-aliasing and ambient occlusion settings and a camera, saved and
-// opened in a fresh Workbench and window, comes back exactly, the run from its results file
-// (and results of runs removed since an earlier save are deleted);
-// a deleted results file is computed again from the spec; the autosave keeps a copy that a
-// normal close removes, and a crashed process's autosave is offered and restored; closing
-// with unsaved changes asks (Cancel keeps the window, Save writes them first); a damaged
-// session is refused with its file and field, and changes nothing.
-// Set COALESCE_SCREENSHOT_DIR to keep images of the window (session-*.png).
+// with a cluster run, a frame, a selection of a track, a colouring, ellipsoids, an edited type, a
+// slab, anti-aliasing and ambient occlusion settings and a camera, saved and opened in a fresh
+// Workbench and window, comes back exactly, the run from its results file (and results of runs
+// removed since an earlier save are deleted); a deleted results file is computed again from the
+// spec; the autosave keeps a copy that a normal close removes, and a crashed process's autosave is
+// offered and restored; closing with unsaved changes asks (Cancel keeps the window, Save writes
+// them first); a damaged session is refused with its file and field, and changes nothing. Set
+// COALESCE_SCREENSHOT_DIR to keep images of the window (session-*.png).
 
 #include "app/MainWindow.h"
 #include "app/SessionAutosave.h"
@@ -36,7 +35,6 @@ namespace {
 
 constexpr int kJobTimeoutMs = 180000; // indexing, the first frame and a recomputed run
 constexpr std::size_t kFrame = 60;
-const std::vector<std::int64_t> kSelected{5, 17, 33};
 
 } // namespace
 
@@ -47,6 +45,7 @@ private:
     QString sessionPath_;
     QString resultsFile_;
     std::shared_ptr<const model::ClusterRun> run_;
+    model::Selection selected_;
     views::CameraState camera_;
     model::ParticleType type_;
     views::ParticleView::Slab slab_{true, 0, 0.2, 0.7};
@@ -94,9 +93,13 @@ private:
         const auto run = workbench_->clusterRun(workbench_->activeClusterRun());
         QCOMPARE(run->info().spec(), run_->info().spec());
         QCOMPARE(run->labels().clusterCount(kFrame), run_->labels().clusterCount(kFrame));
-        QCOMPARE(workbench_->selection().dataSet, dataSet->id());
-        QCOMPARE(workbench_->selection().origin, model::Selection::Origin::Cluster);
-        QCOMPARE(workbench_->selection().particleIds, kSelected);
+        // The track itself, of the run as it came back, not only its molecules.
+        const model::Selection& selection = workbench_->selection();
+        QCOMPARE(selection.dataSet, dataSet->id());
+        QCOMPARE(selection.origin, model::Selection::Origin::Track);
+        QCOMPARE(selection.run, workbench_->activeClusterRun());
+        QCOMPARE(selection.tracks, selected_.tracks);
+        QCOMPARE(selection.particleIds, selected_.particleIds);
         QVERIFY(view().cameraState() == camera_);
         QVERIFY(view().showClusterEllipsoids());
         QVERIFY(!view().showBox());
@@ -137,8 +140,11 @@ private Q_SLOTS:
         QVERIFY(colouring_.starts_with("track ("));
         window().findChild<QAction*>("clusterEllipsoidsAction")->trigger();
         window().findChild<QAction*>("showBoxAction")->trigger();
-        workbench_->setSelection(model::Selection::ofParticles(
-            workbench_->currentDataSetId(), kSelected, model::Selection::Origin::Cluster));
+        selected_ = model::Selection::ofTracks(workbench_->currentDataSetId(),
+                                               workbench_->activeClusterRun(), *run_,
+                                               {run_->tracks().trackOf(kFrame, 1)});
+        QVERIFY(selected_.particleIds.size() > 1);
+        workbench_->setSelection(selected_);
         type_ = workbench_->currentDataSet()->types()[0];
         type_.radius = 0.35;
         type_.colour = {0.2f, 0.6f, 0.4f};

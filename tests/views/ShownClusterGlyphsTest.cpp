@@ -38,13 +38,14 @@ TEST(ShownClusterGlyphsTest, AnEllipsoidsMembersAreTheParticlesOfItsCategory) {
     EXPECT_FALSE(glyphs.isMember(9));
 }
 
-TEST(ShownClusterGlyphsTest, MoreThanHalfOfItsMembersSelectAnEllipsoid) {
+TEST(ShownClusterGlyphsTest, ClustersOfTheShownFrameFindTheirEllipsoids) {
     const ShownClusterGlyphs glyphs = twoClusters();
-    EXPECT_EQ(glyphs.selectedBy(Indices{0, 2, 7}), Indices{0});
-    // Two of four is not more than half.
-    EXPECT_TRUE(glyphs.selectedBy(Indices{1, 3}).empty());
-    EXPECT_EQ(glyphs.selectedBy(Indices{0, 1, 2, 3, 4, 5}), (Indices{0, 1}));
-    EXPECT_TRUE(glyphs.selectedBy(Indices{}).empty());
+    using Clusters = std::vector<std::uint32_t>;
+    EXPECT_EQ(glyphs.ellipsoidsOf(4, Clusters{2}), Indices{1});
+    EXPECT_EQ(glyphs.ellipsoidsOf(4, Clusters{1, 2, 9}), (Indices{0, 1}));
+    EXPECT_TRUE(glyphs.ellipsoidsOf(4, Clusters{}).empty());
+    // The same numbers of another frame name other clusters.
+    EXPECT_TRUE(glyphs.ellipsoidsOf(3, Clusters{1, 2}).empty());
 }
 
 TEST(ShownClusterGlyphsTest, AToggleAddsTheMissingMembersOrRemovesTheSelectedOnes) {
@@ -59,5 +60,5 @@ TEST(ShownClusterGlyphsTest, NoGlyphsHaveNoMembers) {
     const ShownClusterGlyphs glyphs;
     EXPECT_EQ(glyphs.size(), 0u);
     EXPECT_FALSE(glyphs.isMember(0));
-    EXPECT_TRUE(glyphs.selectedBy(Indices{0, 1}).empty());
+    EXPECT_TRUE(glyphs.ellipsoidsOf(0, std::vector<std::uint32_t>{1}).empty());
 }

@@ -1,6 +1,7 @@
 #include "views/render/SelectionHalo.h"
 
 #include "views/Camera.h"
+#include "views/HighlightColours.h"
 #include "views/render/InstancedGlyphs.h"
 #include "views/render/ShaderProgram.h"
 
@@ -41,26 +42,21 @@ SelectionHalo::~SelectionHalo() {
 }
 
 void SelectionHalo::setSpheres(std::span<const glm::vec4> selected,
-                               std::optional<glm::vec4> hovered) {
+                               std::span<const glm::vec4> hovered) {
     std::vector<glm::vec4> spheres(selected.begin(), selected.end());
-    std::vector<std::uint32_t> masks(spheres.size(), kSelectedMask);
-    if (hovered) {
-        spheres.push_back(*hovered);
-        masks.push_back(kHoveredMask);
-    }
+    spheres.insert(spheres.end(), hovered.begin(), hovered.end());
+    std::vector<std::uint32_t> masks(spheres.size(), kHoveredMask);
+    std::fill_n(masks.begin(), selected.size(), kSelectedMask);
     coverage_.setSpheres(spheres);
     coverage_.setColours(masks);
 }
 
 void SelectionHalo::setEllipsoids(std::span<const Ellipsoid> selected,
-                                  std::optional<Ellipsoid> hovered) {
+                                  std::span<const Ellipsoid> hovered) {
     std::vector<Ellipsoid> ellipsoids(selected.begin(), selected.end());
-    for (Ellipsoid& e : ellipsoids)
-        e.rgba = kSelectedMask;
-    if (hovered) {
-        ellipsoids.push_back(*hovered);
-        ellipsoids.back().rgba = kHoveredMask;
-    }
+    ellipsoids.insert(ellipsoids.end(), hovered.begin(), hovered.end());
+    for (std::size_t e = 0; e < ellipsoids.size(); ++e)
+        ellipsoids[e].rgba = e < selected.size() ? kSelectedMask : kHoveredMask;
     ellipsoidCoverage_.setEllipsoids(ellipsoids);
 }
 
@@ -138,8 +134,8 @@ void SelectionHalo::draw(const Camera& camera, const glm::dvec3& offset, GLuint 
     gl_.glDepthMask(GL_FALSE);
     const GLuint id = outline_->programId();
     gl_.glUseProgram(id);
-    for (const auto& [location, colour] : {std::pair{colourLocations_[0], kSelectedColour},
-                                           std::pair{colourLocations_[1], kHoveredColour}})
+    for (const auto& [location, colour] : {std::pair{colourLocations_[0], kSelectionHaloColour},
+                                           std::pair{colourLocations_[1], kHoverColour}})
         gl_.glProgramUniform3f(id, location, float(colour.redF()), float(colour.greenF()),
                                float(colour.blueF()));
     gl_.glProgramUniform1f(id, colourLocations_[2],

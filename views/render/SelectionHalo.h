@@ -1,5 +1,5 @@
 #pragma once
-// Halos around the selected spheres and ellipsoids and the hovered one (ARCHITECTURE.md §4: the
+// Halos around the selected spheres and ellipsoids and the hovered ones (ARCHITECTURE.md §4: the
 // selection is an outline in screen space, never a colour change). The glyphs are ray cast
 // once more, unlit,
 // into a coverage mask with the view's own depth buffer (attached, not copied), so only
@@ -12,11 +12,9 @@
 #include "views/render/FullScreenTriangle.h"
 #include "views/render/SphereRenderer.h"
 
-#include <QColor>
 #include <QOpenGLFunctions_4_5_Core>
 #include <glm/glm.hpp>
 #include <memory>
-#include <optional>
 #include <span>
 
 class QOpenGLShaderProgram;
@@ -31,18 +29,16 @@ class SelectionHalo {
 public:
     // Throws model::Error when the shaders do not build.
     explicit SelectionHalo(QOpenGLFunctions_4_5_Core& gl);
-    // Light, so they stand out against the dark background and on every type colour.
-    static inline const QColor kSelectedColour{250, 250, 250};
-    static inline const QColor kHoveredColour{70, 190, 255};
     ~SelectionHalo();
     SelectionHalo(const SelectionHalo&) = delete;
     SelectionHalo& operator=(const SelectionHalo&) = delete;
 
     // In SphereRenderer's coordinates (centre relative to the draw offset, w = radius). The
-    // hovered sphere takes the hover colour; it need not be among the selected.
-    void setSpheres(std::span<const glm::vec4> selected, std::optional<glm::vec4> hovered);
+    // hovered spheres take the hover colour (views/HighlightColours.h); they need not be among
+    // the selected.
+    void setSpheres(std::span<const glm::vec4> selected, std::span<const glm::vec4> hovered);
     // In EllipsoidRenderer's coordinates; their colours are not used.
-    void setEllipsoids(std::span<const Ellipsoid> selected, std::optional<Ellipsoid> hovered);
+    void setEllipsoids(std::span<const Ellipsoid> selected, std::span<const Ellipsoid> hovered);
     bool isEmpty() const { return coverage_.count() == 0 && ellipsoidCoverage_.count() == 0; }
 
     void setWidth(float pixels) { widthPixels_ = pixels; } // device pixels, at most 8

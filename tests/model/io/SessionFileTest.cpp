@@ -47,7 +47,11 @@ SessionDocument exampleSession(const std::string& folder) {
     outside.trajectory = {"/elsewhere/other.xyz", "/elsewhere/other.xyz", 7, -5, 3};
     s.dataSets = {inside, outside};
     s.currentDataSet = 1;
-    s.selection = model::io::SessionSelection{0, model::Selection::Origin::Cluster, {-3, 4, 90}};
+    s.selection.emplace();
+    s.selection->origin = model::Selection::Origin::Track;
+    s.selection->particleIds = {-3, 4, 90};
+    s.selection->run = "tw";
+    s.selection->tracks = {2, 7};
     s.view.camera.target = {1.5, -2.25, 1e-7};
     s.view.camera.distance = 33.0;
     s.view.camera.yaw = -0.1;
@@ -83,12 +87,7 @@ void expectSame(const SessionDocument& a, const SessionDocument& b) {
         EXPECT_EQ(a.dataSets[i].camera, b.dataSets[i].camera) << i; // doubles bit for bit
     }
     EXPECT_EQ(a.currentDataSet, b.currentDataSet);
-    ASSERT_EQ(a.selection.has_value(), b.selection.has_value());
-    if (a.selection) {
-        EXPECT_EQ(a.selection->dataSet, b.selection->dataSet);
-        EXPECT_EQ(a.selection->origin, b.selection->origin);
-        EXPECT_EQ(a.selection->particleIds, b.selection->particleIds);
-    }
+    EXPECT_TRUE(a.selection == b.selection);
     EXPECT_EQ(a.view.camera, b.view.camera); // doubles bit for bit
     EXPECT_EQ(a.view.colourBy, b.view.colourBy);
     EXPECT_EQ(a.view.colourMap, b.view.colourMap);
@@ -144,6 +143,39 @@ TEST_F(SessionFileTest, ASessionComesBackExactly) {
     expectSame(readSessionFile(path_), empty);
 }
 
+TEST_F(SessionFileTest, ASelectionOfClustersOrFlowGroupsComesBackWithItsEntities) {
+    SessionDocument written = exampleSession(folder_);
+    model::io::SessionSelection clusters;
+    clusters.origin = model::Selection::Origin::Cluster;
+    clusters.particleIds = {8, 9};
+    clusters.run = written.dataSets[0].activeRun;
+    clusters.frame = 12;
+    clusters.clusters = {1, 4};
+    written.selection = clusters;
+    writeSessionFile(written, path_);
+    expectSame(readSessionFile(path_), written);
+    model::io::SessionSelection groups = clusters;
+    groups.origin = model::Selection::Origin::FlowGroup;
+    groups.frame = 0;
+    groups.clusters.clear();
+    groups.flowGroups = {0, 31};
+    written.selection = groups;
+    writeSessionFile(written, path_);
+    expectSame(readSessionFile(path_), written);
+}
+
+TEST_F(SessionFileTest, AClusterSelectionFromBeforeEntitiesWereKeptOpensAsItsParticles) {
+    const std::string path = writtenWith([](nlohmann::json& r) {
+        r["selection"] = {{"dataSet", 0}, {"origin", "cluster"}, {"particleIds", {5, 17, 33}}};
+    });
+    const SessionDocument read = readSessionFile(path);
+    ASSERT_TRUE(read.selection);
+    EXPECT_EQ(read.selection->origin, model::Selection::Origin::Cluster);
+    EXPECT_EQ(read.selection->particleIds, (std::vector<std::int64_t>{5, 17, 33}));
+    EXPECT_TRUE(read.selection->run.empty()); // no entities to restore
+    EXPECT_TRUE(read.selection->clusters.empty());
+}
+
 TEST_F(SessionFileTest, PathsBelowTheSessionAreStoredRelativeToIt) {
     writeSessionFile(exampleSession(folder_), path_);
     const nlohmann::json root = nlohmann::json::parse(readFileBytes(path_));
@@ -152,7 +184,9 @@ TEST_F(SessionFileTest, PathsBelowTheSessionAreStoredRelativeToIt) {
     EXPECT_EQ(root["dataSets"][0]["path"], "data/traj.dump.gz");
     EXPECT_EQ(root["dataSets"][0]["runs"][0]["results"], "s.cache/0-tw.coalesce-run");
     EXPECT_EQ(root["dataSets"][1]["path"], "/elsewhere/other.xyz");
-    EXPECT_EQ(root["selection"]["origin"], "cluster");
+    EXPECT_EQ(root["selection"]["origin"], "track");
+    EXPECT_EQ(root["selection"]["run"], "tw");
+    EXPECT_EQ(root["selection"]["tracks"], nlohmann::json({2, 7}));
     EXPECT_EQ(root["view"]["camera"]["projection"], "orthographic");
 }
 
@@ -255,7 +289,26 @@ TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
         {[](nlohmann::json& r) { r["dataSets"][0]["bytes"] = "many"; }, "dataSets[0].bytes"},
         {[](nlohmann::json& r) { r["currentDataSet"] = 2; }, "currentDataSet"},
         {[](nlohmann::json& r) { r["selection"]["dataSet"] = 5; }, "selection.dataSet"},
-        {[](nlohmann::json& r) { r["selection"]["origin"] = "track"; }, "selection.origin"},
+        {[](nlohmann::json& r) { r["selection"]["origin"] = "trajectory"; }, "selection.origin"},
+        {[](nlohmann::json& r) { r["selection"]["run"] = "d2"; }, "selection.run"},
+        {[](nlohmann::json& r) { r["selection"].erase("run"); }, "selection.run"},
+        {[](nlohmann::json& r) {
+             r["selection"]["tracks"] = {7, 7};
+         },
+         "selection.tracks"},
+        {[](nlohmann::json& r) { r["selection"]["tracks"] = {-1}; }, "selection.tracks"},
+        {[](nlohmann::json& r) { r["selection"].erase("tracks"); }, "selection.tracks"},
+        {[](nlohmann::json& r) {
+             r["selection"]["origin"] = "cluster";
+             r["selection"]["frame"] = 3;
+             r["selection"]["clusters"] = {0, 2};
+         },
+         "selection.clusters"},
+        {[](nlohmann::json& r) {
+             r["selection"]["origin"] = "flowGroup";
+             r["selection"]["flowGroups"] = nlohmann::json::array();
+         },
+         "selection.flowGroups"},
         {[](nlohmann::json& r) {
              r["selection"]["particleIds"] = {4, 3};
          },
