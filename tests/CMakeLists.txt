@@ -31,6 +31,9 @@ coalesce_add_unit_test(ViewSettingsTest model/ViewSettingsTest.cpp)
 coalesce_add_unit_test(RunSpecTest model/RunSpecTest.cpp)
 coalesce_add_unit_test(FlowGroupFilterTest model/FlowGroupFilterTest.cpp)
 coalesce_add_unit_test(DiagramModelTest model/DiagramModelTest.cpp)
+coalesce_add_unit_test(SelectionTest model/SelectionTest.cpp LIBS coalesce_algorithms Qt6::Core)
+coalesce_add_unit_test(SelectionAtFrameTest model/SelectionAtFrameTest.cpp
+    LIBS coalesce_algorithms Qt6::Core)
 # model/data
 coalesce_add_unit_test(BoxTest model/data/BoxTest.cpp)
 coalesce_add_unit_test(ParticleTypesTest model/data/ParticleTypesTest.cpp)

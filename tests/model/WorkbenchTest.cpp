@@ -3,6 +3,7 @@
 #include "model/data/Error.h"
 #include "model/io/FrameCache.h"
 #include "tests/support/CoreApplicationEnvironment.h"
+#include "tests/support/HandBuiltClusterRun.h"
 
 #include <QCoreApplication>
 #include <QDeadlineTimer>
@@ -605,4 +606,45 @@ TEST(Workbench, TheSelectionIsSharedSignalledOnChangeAndClearedWithItsDataSet) {
     EXPECT_EQ(changes, 2);
     EXPECT_TRUE(Selection::ofParticles(first, {}).isEmpty());
     EXPECT_EQ(Selection::ofParticles(first, {}).origin, Selection::Origin::None);
+}
+
+TEST(Workbench, TheHoverIsABrushOfItsOwnSignalledOnChangeAndClearedWithItsDataSet) {
+    Workbench workbench;
+    const DataSetId first = addSynthetic(workbench, 3);
+    const DataSetId second = addSynthetic(workbench, 3, "/data/other.dump");
+    int hovers = 0, selections = 0;
+    QObject::connect(&workbench, &Workbench::hoverChanged, [&] { ++hovers; });
+    QObject::connect(&workbench, &Workbench::selectionChanged, [&] { ++selections; });
+    const Selection hovered = Selection::ofParticles(first, {4});
+    workbench.setHover(hovered);
+    workbench.setHover(hovered); // no change, no signal
+    EXPECT_EQ(hovers, 1);
+    EXPECT_EQ(workbench.hover(), hovered);
+    EXPECT_TRUE(workbench.selection().isEmpty()); // the selection is another thing
+    EXPECT_EQ(selections, 0);
+    workbench.removeDataSet(second);
+    EXPECT_EQ(workbench.hover(), hovered);
+    workbench.removeDataSet(first);
+    EXPECT_TRUE(workbench.hover().isEmpty());
+    EXPECT_EQ(hovers, 2);
+}
+
+TEST(Workbench, TheShownFrameIsFoundInARunOfTheCurrentDataSetByItsTimestep) {
+    Workbench workbench;
+    const DataSetId a = addSynthetic(workbench, 3); // timesteps 0, 100, 200
+    // The hand-built run has frames of timesteps 0 and 100.
+    const ClusterRunId run = workbench.addClusterRun(a, coalesce::tests::handBuiltClusterRun());
+    ASSERT_TRUE(processEventsUntil([&] { return showsTimestep(workbench, 0); }));
+    EXPECT_EQ(workbench.shownFrameOfRun(run), std::optional<std::size_t>(0));
+    workbench.setCurrentFrameIndex(1);
+    ASSERT_TRUE(processEventsUntil([&] { return showsTimestep(workbench, 100); }));
+    EXPECT_EQ(workbench.shownFrameOfRun(run), std::optional<std::size_t>(1));
+    workbench.setCurrentFrameIndex(2);
+    ASSERT_TRUE(processEventsUntil([&] { return showsTimestep(workbench, 200); }));
+    EXPECT_EQ(workbench.shownFrameOfRun(run), std::nullopt); // the run lacks it
+    workbench.setCurrentFrameIndex(1);
+    ASSERT_TRUE(processEventsUntil([&] { return showsTimestep(workbench, 100); }));
+    EXPECT_EQ(workbench.shownFrameOfRun(kNoClusterRun), std::nullopt);
+    addSynthetic(workbench, 3, "/data/other.dump"); // now current: the run is not its own
+    EXPECT_EQ(workbench.shownFrameOfRun(run), std::nullopt);
 }

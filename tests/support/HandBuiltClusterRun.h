@@ -4,7 +4,9 @@
 //   frame 0 (step 0):   cluster 1 = {1,2,3} (track 0), cluster 2 = {4..8} (track 1), 9, 10 vapour
 //   frame 1 (step 100): cluster 1 = {1,4..8} (track 1, +1), cluster 2 = {2,3} (track 0, −1),
 //                       cluster 3 = {9,10} (track 2, born)
-// Masses are 1 per particle; centres, Rg and semi-axes are the values set below.
+// One flow group: particle 1 leaves track 0 at frame 0 and joins track 1 at frame 1 (the
+// per-track exchange counts are all 0). Masses are 1 per particle; centres, Rg and semi-axes
+// are the values set below.
 
 #include "model/data/ClusterRun.h"
 #include "model/data/ParticleFrame.h"
@@ -54,6 +56,9 @@ inline std::shared_ptr<const model::ClusterRun> handBuiltClusterRun() {
     std::vector<model::FrameObservables> frames(2);
     frames[0].timestep = 0;
     frames[1].timestep = 100;
+    model::FlowGroupList flowGroups;
+    flowGroups.add(0, 0, 1, 1, std::vector<std::int64_t>{1});
+
     model::ClusterRunInfo info;
     info.name = "hand";
     info.kind = "distance";
@@ -62,7 +67,7 @@ inline std::shared_ptr<const model::ClusterRun> handBuiltClusterRun() {
     return std::make_shared<const model::ClusterRun>(
         std::move(info), std::vector<std::int64_t>{0, 100}, std::move(labels),
         std::move(properties), std::move(clusterTracks),
-        model::FlowGroups({}, {0, 0, 1}, {{{}, {}}, {{}, {}}, {{}}}),
+        model::FlowGroups(std::move(flowGroups), {0, 0, 1}, {{{}, {}}, {{}, {}}, {{}}}),
         model::Observables(2, std::move(frames), {}, {}));
 }
 

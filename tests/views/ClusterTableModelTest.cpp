@@ -1,7 +1,9 @@
 #include "views/ClusterTableModel.h"
 
 #include "tests/support/HandBuiltClusterRun.h"
+#include "views/HighlightColours.h"
 
+#include <QBrush>
 #include <QSortFilterProxyModel>
 #include <QStringList>
 #include <gtest/gtest.h>
@@ -119,4 +121,35 @@ TEST(ClusterTableModelTest, CsvHasAHeaderAndPlainNumbersInTheGivenOrder) {
     EXPECT_EQ(lines[0], "cluster,track,size,growth,mass,x,y,z,rg,a,b,c");
     EXPECT_EQ(lines[1], "3,2,2,new,2,15,16,17,0.5,0.5,0.2,0.1");
     EXPECT_EQ(lines[2], "2,0,2,-1,2,10.25,2,3,0.5,0.6,0.4,0.3");
+}
+
+TEST(ClusterTableModelTest, RowsAreShadedByTheirOverlapAndTheBrushedOnesHighlighted) {
+    ClusterTableModel model;
+    model.show(coalesce::tests::handBuiltClusterRun(), 1);
+    const auto background = [&](int row) {
+        return model.data(model.index(row, 0), Qt::BackgroundRole).value<QBrush>().color();
+    };
+    const auto overlap = [&](int row) {
+        return model.data(model.index(row, 3), ClusterTableModel::OverlapRole).toDouble();
+    };
+    EXPECT_FALSE(model.data(model.index(0, 0), Qt::BackgroundRole).isValid());
+    EXPECT_EQ(model.rowOfCluster(3), 2);
+    EXPECT_EQ(model.clusterOfRow(2), 3u);
+    EXPECT_EQ(model.rowOfCluster(4), -1);
+
+    model.setOverlap({0.75, 0.0, 0.25});
+    EXPECT_EQ(overlap(0), 0.75);
+    EXPECT_EQ(overlap(1), 0.0);
+    EXPECT_FALSE(model.data(model.index(1, 0), Qt::BackgroundRole).isValid());
+    EXPECT_EQ(background(0).rgb(), coalesce::views::kOverlapColour.rgb());
+    EXPECT_GT(background(0).alphaF(), background(2).alphaF()); // the larger share, the stronger
+    EXPECT_TRUE(model.data(model.index(0, 5), Qt::ToolTipRole).toString().contains("75.0 %"));
+
+    model.setBrushedClusters({3});
+    EXPECT_EQ(background(2), coalesce::views::kHoverColour); // the brush over the shade
+    EXPECT_EQ(background(0).rgb(), coalesce::views::kOverlapColour.rgb());
+
+    model.show(coalesce::tests::handBuiltClusterRun(), 0); // another frame: neither stays
+    EXPECT_FALSE(model.data(model.index(0, 0), Qt::BackgroundRole).isValid());
+    EXPECT_EQ(overlap(0), 0.0);
 }

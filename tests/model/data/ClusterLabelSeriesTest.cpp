@@ -102,3 +102,21 @@ TEST(ClusterLabelSeriesTest, MismatchedOrRepeatedIdsAreRefusedAndLeaveTheSeriesU
     }
     EXPECT_EQ(series.frameCount(), 0u);
 }
+
+TEST(ClusterLabelSeriesTest, TheClusteredParticlesComeInIdOrderAndClustersGiveTheirMembers) {
+    ClusterLabelSeries series;
+    const std::vector<std::int64_t> ids{30, 10, 20, 40, 50, 60};
+    series.append(ids, labelsOf({1, 0, 2, 1, 0, 3}));
+    std::vector<std::pair<std::int64_t, std::uint32_t>> visited;
+    series.forEachClustered(
+        0, [&](std::int64_t id, std::uint32_t label) { visited.emplace_back(id, label); });
+    EXPECT_EQ(visited, (std::vector<std::pair<std::int64_t, std::uint32_t>>{
+                           {20, 2}, {30, 1}, {40, 1}, {60, 3}}));
+    EXPECT_EQ(series.membersOf(0, std::vector<std::uint32_t>{3, 1}),
+              (std::vector<std::int64_t>{30, 40, 60}));
+    // Numbers the frame lacks match nothing.
+    EXPECT_EQ(series.membersOf(0, std::vector<std::uint32_t>{0, 2, 9}),
+              (std::vector<std::int64_t>{20}));
+    EXPECT_TRUE(series.membersOf(0, std::vector<std::uint32_t>{}).empty());
+    EXPECT_THROW(series.membersOf(1, std::vector<std::uint32_t>{1}), std::out_of_range);
+}
