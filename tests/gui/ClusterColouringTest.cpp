@@ -74,16 +74,6 @@ private:
     std::shared_ptr<const model::ClusterRun> run_;
     model::ClusterRunId runId_ = model::kNoClusterRun;
 
-    // Steps a combo box with the keyboard, as a user would, to the entry starting with `text`.
-    bool chooseEntry(QComboBox* combo, const QString& text) {
-        const int target = combo->findText(text, Qt::MatchStartsWith);
-        if (target < 0 || !combo->isEnabled())
-            return false;
-        while (combo->currentIndex() != target)
-            QTest::keyClick(combo, combo->currentIndex() < target ? Qt::Key_Down : Qt::Key_Up);
-        return true;
-    }
-
     void keepScreenshot(const QString& tag) {
         keepWindowScreenshot(QStringLiteral("clusters-%1.png").arg(tag));
     }

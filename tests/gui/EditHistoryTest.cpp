@@ -1,18 +1,24 @@
 // Edit ▸ Undo / Redo in the real main window (xvfb-run): each kind of edit the user makes is
-// one step that undo and redo take back and forth exactly, and the actions name the step.
+// one step that undo and redo take back and forth exactly, and the actions name the step; views
+// showing an undone or redone selection (the Clusters table's rows) make no step of their own.
 #include "app/EditHistory.h"
 
 #include "tests/support/HandBuiltClusterRun.h"
 #include "tests/support/MainWindowHarness.h"
 #include "views/ClusterRunPanel.h"
+#include "views/ClusterTableModel.h"
 
 #include <QAction>
 #include <QColorDialog>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QPushButton>
+#include <QTableView>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QUndoStack>
+#include <algorithm>
+#include <vector>
 
 namespace coalesce {
 
@@ -195,6 +201,57 @@ private Q_SLOTS:
         redo()->trigger();
         QCOMPARE(workbench_->clusterRun(added), data); // the same immutable run
         QCOMPARE(workbench_->activeClusterRun(), added);
+    }
+
+    void rowsSelectedInTheClusterTableAreUndoneAndRedoneAndTheRowsFollow() {
+        // The run the previous test added is active; its clusters at the last frame.
+        workbench_->setCurrentFrameIndex(workbench_->currentDataSet()->frameCount() - 1);
+        QVERIFY(waitForCurrentFrame());
+        auto* dock = child<QDockWidget>("clusterTableDock");
+        dock->raise();
+        window().resizeDocks({dock}, {320}, Qt::Vertical);
+        auto* table = child<QTableView>("clusterTable");
+        QTRY_VERIFY_WITH_TIMEOUT(table->isVisible() && table->model()->rowCount() >= 2,
+                                 kJobTimeoutMs);
+        const auto clusterOf = [&](int row) {
+            return table->model()
+                ->index(row, views::ClusterTableModel::ClusterColumn)
+                .data()
+                .toUInt();
+        };
+        const auto selectedRows = [&] {
+            std::vector<std::uint32_t> clusters;
+            for (const QModelIndex& row : table->selectionModel()->selectedRows())
+                clusters.push_back(clusterOf(row.row()));
+            std::sort(clusters.begin(), clusters.end());
+            return clusters;
+        };
+        const auto click = [&](int row, Qt::KeyboardModifiers modifiers) {
+            QTest::mouseClick(table->viewport(), Qt::LeftButton, modifiers,
+                              table->visualRect(table->model()->index(row, 0)).center());
+        };
+        const model::Selection before = workbench_->selection();
+        click(0, Qt::NoModifier);
+        const model::Selection one = workbench_->selection();
+        QCOMPARE(one.origin, model::Selection::Origin::Cluster);
+        QCOMPARE(undo()->text(), QStringLiteral("&Undo Selection"));
+        click(1, Qt::ControlModifier);
+        const model::Selection two = workbench_->selection();
+        std::vector<std::uint32_t> both{clusterOf(0), clusterOf(1)};
+        std::sort(both.begin(), both.end());
+        QCOMPARE(two.clusters, both);
+        const int steps = stack().count();
+
+        undo()->trigger();
+        QVERIFY(workbench_->selection() == one);
+        QCOMPARE(selectedRows(), std::vector<std::uint32_t>{clusterOf(0)});
+        undo()->trigger();
+        QVERIFY(workbench_->selection() == before);
+        redo()->trigger();
+        redo()->trigger();
+        QVERIFY(workbench_->selection() == two);
+        QCOMPARE(selectedRows(), both);
+        QCOMPARE(stack().count(), steps); // rows selected to show a step are no steps
     }
 
     void closingADataSetClearsTheHistory() {

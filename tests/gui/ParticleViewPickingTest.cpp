@@ -3,7 +3,8 @@
 // selects the particles whose centres project into the box; a drag still orbits; the
 // selection follows particle IDs through frames; selected spheres get a halo around them
 // while their own pixels keep their colour, with and without occlusion culling, and hidden
-// ones get none; resting the mouse shows a tooltip and the hover halo. Cluster ellipsoids
+// ones get none; resting the mouse shows a tooltip and the hover halo and signals the hover,
+// and what other views brush gets hover halos. Cluster ellipsoids
 // are picked, toggled, boxed, hovered and haloed as their clusters, velocity arrows as their
 // particles; particles the file shapes as ellipsoids or sizes by a radius column are drawn
 // and picked so. Any GL debug error fails the test. Set COALESCE_SCREENSHOT_DIR to keep every
@@ -340,14 +341,12 @@ private Q_SLOTS:
         const QPoint at = widgetPoint({9.5, 4.6, 5.0});
         // Two of five members selected: not the cluster's selection yet, so the rest joins.
         view().setSelectedIds({5, 6});
-        QVERIFY(view().selectedClusterEllipsoids().empty());
         QTest::mouseClick(&view(), Qt::LeftButton, Qt::ControlModifier, at);
         QCOMPARE(clusters.size(), 1);
         QCOMPARE(clusters.at(0).at(2).value<Indices>(), (Indices{3, 6, 7}));
         QCOMPARE(clusters.at(0).at(3).value<PickMode>(), PickMode::Toggle);
         // Four of five: the cluster counts as selected, and its selected members leave.
         view().setSelectedIds({4, 5, 6, 7});
-        QCOMPARE(view().selectedClusterEllipsoids(), Indices{1});
         QTest::mouseClick(&view(), Qt::LeftButton, Qt::ControlModifier, at);
         QCOMPARE(clusters.size(), 2);
         QCOMPARE(clusters.at(1).at(2).value<Indices>(), (Indices{3, 4, 5, 6}));
@@ -376,13 +375,27 @@ private Q_SLOTS:
             view().camera().project(centre + glm::dvec3(1.0, 0.0, 0.0)).x - s.x;
         const int edge = int(s.x + 1.6 * pixelsPerUnit + 0.5);
         const int y = int(s.y);
+        // Its members' IDs alone halo nothing (they are not drawn); the cluster does.
         view().setSelectedIds({4, 5, 6, 7, 8});
+        QCOMPARE(grab(), plain);
+        view().setSelectedClusters(1, {2}); // cluster 2 of another frame: nothing
+        QCOMPARE(grab(), plain);
+        view().setSelectedClusters(0, {2});
+        QCOMPARE(view().selectedClusterEllipsoids(), Indices{1});
         const QImage selected = grab(QStringLiteral("ellipsoid-selected"));
         QVERIFY(near(selected.pixel(edge + 1, y), views::kSelectionHaloColour, 40));
         QCOMPARE(selected.pixel(edge - 3, y), plain.pixel(edge - 3, y)); // its own colour stays
         QCOMPARE(selected.pixel(edge + 12, y), plain.pixel(edge + 12, y));
 
         view().setSelectedIds({});
+        view().setSelectedClusters(0, {});
+        // Brushed from another view: the hover halo.
+        view().setBrushedClusters(0, {2});
+        QCOMPARE(view().brushedClusterEllipsoids(), Indices{1});
+        const QImage brushed = grab(QStringLiteral("ellipsoid-brushed"));
+        QVERIFY(near(brushed.pixel(edge + 1, y), views::kHoverColour, 40));
+        view().setBrushedClusters(0, {});
+        QCOMPARE(grab(), plain);
         const QPoint at = widgetPoint({10.6, 4.4, 5.0});
         move(at, Qt::NoButton, Qt::NoModifier);
         QTRY_COMPARE_WITH_TIMEOUT(view().hoveredClusterEllipsoid(), std::optional<std::size_t>(1),
@@ -499,6 +512,37 @@ private Q_SLOTS:
         const glm::dvec2 edge(view().camera().project(centre + glm::dvec3(0.0, 1.0, 0.0)));
         const glm::dvec2 halo = edge + 1.2 * glm::normalize(edge - c);
         QVERIFY(near(hovered.pixel(int(halo.x), int(halo.y)), views::kHoverColour, 40));
+    }
+
+    void theBrushOfOtherViewsGetsHoverHalosBesideTheSelection() {
+        showRow();
+        const QImage plain = grab();
+        view().setSelectedIds({2});
+        view().setBrushedIds({1, 3}); // the outer two
+        QCOMPARE(view().brushedParticles(), (Indices{0, 2}));
+        const QImage brushed = grab(QStringLiteral("brushed"));
+        const auto beside = [&](std::size_t i, double side) {
+            const glm::dvec3 centre = view().frame()->positions[i];
+            const glm::dvec3 s = view().camera().project(centre);
+            return brushed.pixel(int(s.x + side * (pixelRadius(centre, 1.0) + 1.2)), int(s.y));
+        };
+        QVERIFY(near(beside(0, -1.0), views::kHoverColour, 40));
+        QVERIFY(near(beside(2, 1.0), views::kHoverColour, 40));
+        QVERIFY(near(beside(1, 1.0), views::kSelectionHaloColour, 40));
+        view().setBrushedIds({});
+        view().setSelectedIds({});
+        QCOMPARE(grab(), plain);
+    }
+
+    void restingTheMouseSignalsTheHoverOnceEachChange() {
+        showRow();
+        QSignalSpy hovers(&view(), &ParticleView::hoverChanged);
+        move(widgetPoint(view().frame()->positions[1]), Qt::NoButton, Qt::NoModifier);
+        QTRY_COMPARE_WITH_TIMEOUT(view().hoveredParticle(), std::optional<std::size_t>(1), 5000);
+        QCOMPARE(hovers.size(), 1);
+        move(widgetPoint({2.0, 0.0, 0.0}), Qt::NoButton, Qt::NoModifier); // between spheres
+        QTRY_COMPARE_WITH_TIMEOUT(view().hoveredParticle(), std::nullopt, 5000);
+        QCOMPARE(hovers.size(), 2);
     }
 
     void restingTheMouseShowsTheParticleInATooltip() {

@@ -10,6 +10,7 @@
 #include "views/ParticleView.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QCursor>
 #include <QDeadlineTimer>
 #include <QDir>
@@ -87,6 +88,17 @@ protected:
             QTest::qFail(qPrintable(QStringLiteral("no child named %1").arg(name)), __FILE__,
                          __LINE__);
         return widget;
+    }
+
+    // Steps a combo box with the keyboard, as a user would, to the entry starting with `text`;
+    // false when there is none or the box is disabled.
+    static bool chooseEntry(QComboBox* combo, const QString& text) {
+        const int target = combo->findText(text, Qt::MatchStartsWith);
+        if (target < 0 || !combo->isEnabled())
+            return false;
+        while (combo->currentIndex() != target)
+            QTest::keyClick(combo, combo->currentIndex() < target ? Qt::Key_Down : Qt::Key_Up);
+        return true;
     }
 
     // The entries of the menu bar's menu with this title ("&View"); empty when there is none.

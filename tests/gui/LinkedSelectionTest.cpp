@@ -1,0 +1,396 @@
+// One selection and one hover brush across the 3D view and the Clusters table, in the real main
+// window headless (xvfb-run, Mesa llvmpipe) on the demo trajectory with two computed runs: a
+// clicked table row selects its cluster (exactly its particles, one undo step) and halos them in
+// the rendered 3D image; a clicked ellipsoid selects its row; a Track selection keeps its
+// track's cluster selected in the table and haloed in 3D frame after frame; resting the mouse
+// on a row brushes the 3D view with hover halos and changes neither the selection nor the undo
+// history; a selection made in one run shades the other run's rows by the share they hold.
+// Set COALESCE_SCREENSHOT_DIR to keep images of the window (linked-*.png).
+
+#include "app/EditHistory.h"
+#include "app/MainWindow.h"
+#include "model/SelectionAtFrame.h"
+#include "model/Workbench.h"
+#include "tests/support/ComputedClusterRun.h"
+#include "tests/support/MainWindowHarness.h"
+#include "views/ClusterTableModel.h"
+#include "views/HighlightColours.h"
+#include "views/ParticleView.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QItemSelectionModel>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QTest>
+#include <QUndoStack>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+using namespace coalesce;
+using tests::ProjectedParticle;
+using Indices = std::vector<std::size_t>;
+using Ids = std::vector<std::int64_t>;
+using Clusters = std::vector<std::uint32_t>;
+
+namespace {
+
+constexpr int kJobTimeoutMs = 120000; // indexing, inflating and the first frame
+constexpr std::size_t kFrame = 100;   // the last frame: the most clusters
+
+bool near(QRgb pixel, const QColor& colour, int tolerance) {
+    return std::abs(qRed(pixel) - colour.red()) <= tolerance &&
+           std::abs(qGreen(pixel) - colour.green()) <= tolerance &&
+           std::abs(qBlue(pixel) - colour.blue()) <= tolerance;
+}
+
+// Where the halos of a change are: pixels that show `colour` after it and did not before.
+struct HaloPixels {
+    int total = 0;
+    int besideMarked = 0; // of them, within a halo's reach of a marked particle's silhouette
+};
+
+} // namespace
+
+class LinkedSelectionTest : public QObject, public tests::MainWindowHarness {
+    Q_OBJECT
+
+private:
+    std::shared_ptr<const model::ClusterRun> tw_, d_;
+    model::ClusterRunId twId_ = model::kNoClusterRun, dId_ = model::kNoClusterRun;
+
+    QTableView* table() { return child<QTableView>("clusterTable"); }
+    QUndoStack& history() { return window().edits().stack(); }
+
+    // The view-ready grab once the window has drawn what it last asked for.
+    QImage grabView() {
+        QImage image;
+        tests::eventually(
+            [&] {
+                image = view().grabFramebuffer();
+                return !image.isNull();
+            },
+            kRenderTimeoutMs);
+        return image;
+    }
+
+    void showFrame(std::size_t frame) {
+        workbench_->setCurrentFrameIndex(frame);
+        QVERIFY(waitForCurrentFrame());
+    }
+
+    // Of the shown frame, the indices of the particles in cluster `cluster` of run `run`.
+    Indices membersShown(const model::ClusterRun& run, std::size_t runFrame,
+                         std::uint32_t cluster) {
+        const auto frame = view().frame();
+        const std::vector<std::uint32_t> labels = run.labels().labelsFor(runFrame, frame->ids);
+        Indices members;
+        for (std::size_t i = 0; i < labels.size(); ++i)
+            if (labels[i] == cluster)
+                members.push_back(i);
+        return members;
+    }
+    Ids idsOf(const Indices& indices) {
+        Ids ids;
+        for (const std::size_t i : indices)
+            ids.push_back(view().frame()->ids[i]);
+        std::sort(ids.begin(), ids.end());
+        return ids;
+    }
+
+    // The table's row (in its sorted order) of cluster `cluster`, in sight.
+    QModelIndex rowOf(std::uint32_t cluster) {
+        const auto& model = dynamic_cast<const views::ClusterTableModel&>(
+            *static_cast<QSortFilterProxyModel*>(table()->model())->sourceModel());
+        const QModelIndex source = model.index(model.rowOfCluster(cluster), 0);
+        const QModelIndex row =
+            static_cast<QSortFilterProxyModel*>(table()->model())->mapFromSource(source);
+        table()->scrollTo(row);
+        return row;
+    }
+    std::uint32_t clusterAt(const QModelIndex& row) {
+        return row.sibling(row.row(), views::ClusterTableModel::ClusterColumn).data().toUInt();
+    }
+    Clusters selectedRows() {
+        Clusters clusters;
+        for (const QModelIndex& row : table()->selectionModel()->selectedRows())
+            clusters.push_back(clusterAt(row));
+        std::sort(clusters.begin(), clusters.end());
+        return clusters;
+    }
+    void clickRow(const QModelIndex& row, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+        QTest::mouseClick(table()->viewport(), Qt::LeftButton, modifiers,
+                          table()->visualRect(row).center());
+    }
+
+    // The clusters of `run` at `frame`, largest first.
+    Clusters bySize(const model::ClusterRun& run, std::size_t frame) {
+        Clusters clusters;
+        for (const model::ClusterRecord& r : run.properties(frame).clusters())
+            clusters.push_back(r.cluster);
+        std::stable_sort(clusters.begin(), clusters.end(), [&](std::uint32_t a, std::uint32_t b) {
+            return run.properties(frame).cluster(a).size > run.properties(frame).cluster(b).size;
+        });
+        return clusters;
+    }
+
+    HaloPixels haloPixels(const QImage& before, const QImage& after, const QColor& colour,
+                          const Indices& marked) {
+        std::vector<ProjectedParticle> outlines;
+        for (const ProjectedParticle& p : projectParticles(after))
+            if (std::binary_search(marked.begin(), marked.end(), p.index))
+                outlines.push_back(p);
+        HaloPixels pixels;
+        for (int y = 0; y < after.height(); ++y)
+            for (int x = 0; x < after.width(); ++x) {
+                if (!near(after.pixel(x, y), colour, 40) || near(before.pixel(x, y), colour, 40))
+                    continue;
+                ++pixels.total;
+                const glm::dvec2 at(x + 0.5, y + 0.5);
+                pixels.besideMarked +=
+                    std::any_of(outlines.begin(), outlines.end(), [&](const ProjectedParticle& p) {
+                        const double d = glm::length(at - p.centre);
+                        return d > p.radiusPixels - 2.0 && d < p.radiusPixels + 5.0;
+                    });
+            }
+        return pixels;
+    }
+
+private Q_SLOTS:
+    void initTestCase() {
+        QVERIFY(startWorkbench("coalesce-linked-selection-test"));
+        QVERIFY(showNewWindow());
+        window().openFiles({kDemo});
+        QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+        d_ = tests::addComputedRun(*workbench_, "distance:cutoff=1.1,name=d");
+        dId_ = workbench_->activeClusterRun();
+        tw_ = tests::addComputedRun(*workbench_, "geometric:cutoff=1.5,name=tw");
+        twId_ = workbench_->activeClusterRun();
+        QVERIFY(tw_ && d_ && twId_ != dId_);
+        showFrame(kFrame);
+        view().setShowBox(false);
+        view().setShowLegend(false);
+        // Clusters in their colours, vapour hidden: the clusters' particles lie in view.
+        QVERIFY(chooseEntry(child<QComboBox>("colourByCombo"), QStringLiteral("cluster (")));
+        QVERIFY(chooseEntry(child<QComboBox>("vapourCombo"), QStringLiteral("Hide")));
+        auto* dock = child<QDockWidget>("clusterTableDock");
+        dock->raise();
+        window().resizeDocks({dock}, {320}, Qt::Vertical);
+        QTRY_VERIFY_WITH_TIMEOUT(table()->isVisible(), kRenderTimeoutMs);
+        QCOMPARE(table()->model()->rowCount(), int(tw_->labels().clusterCount(kFrame)));
+    }
+
+    void cleanupTestCase() {
+        window_.reset();
+        workbench_.reset();
+    }
+
+    void clickingARowSelectsExactlyItsClusterAndHalosItsParticlesIn3D() {
+        const QImage before = grabView();
+        const int steps = history().count();
+        const std::uint32_t largest = bySize(*tw_, kFrame).front();
+        clickRow(rowOf(largest));
+
+        const model::Selection& selection = workbench_->selection();
+        QCOMPARE(selection.origin, model::Selection::Origin::Cluster);
+        QCOMPARE(selection.run, twId_);
+        QCOMPARE(selection.frame, kFrame);
+        QCOMPARE(selection.clusters, Clusters{largest});
+        const Indices members = membersShown(*tw_, kFrame, largest);
+        QCOMPARE(selection.particleIds, idsOf(members));
+        QCOMPARE(history().count(), steps + 1);
+        QCOMPARE(selectedRows(), Clusters{largest}); // no echo changed the rows
+
+        QCOMPARE(view().selectedParticles(), members);
+        const HaloPixels halo =
+            haloPixels(before, grabView(), views::kSelectionHaloColour, members);
+        QVERIFY2(halo.total > 50 && halo.besideMarked >= 0.95 * halo.total,
+                 qPrintable(QStringLiteral("%1 halo pixels, %2 beside the cluster's particles")
+                                .arg(halo.total)
+                                .arg(halo.besideMarked)));
+        keepWindowScreenshot(QStringLiteral("linked-row-selected.png"));
+    }
+
+    void clickingAnEllipsoidSelectsItsRow() {
+        workbench_->setSelection({});
+        QVERIFY(selectedRows().empty());
+        window().findChild<QAction*>("clusterEllipsoidsAction")->trigger();
+        QVERIFY(view().showClusterEllipsoids());
+        grabView();
+        // The largest cluster whose centre shows its own ellipsoid, not one in front.
+        const double ratio = view().devicePixelRatioF();
+        for (const std::uint32_t cluster : bySize(*tw_, kFrame)) {
+            const glm::dvec3 centre =
+                view().camera().project(tw_->properties(kFrame).cluster(cluster).centre);
+            const QPoint at(int(centre.x / ratio), int(centre.y / ratio));
+            const auto ellipsoid = view().clusterEllipsoidAt(at);
+            if (!ellipsoid || view().clusterGlyphs().cluster(*ellipsoid) != cluster)
+                continue;
+            QTest::mouseClick(&view(), Qt::LeftButton, Qt::NoModifier, at);
+            QCOMPARE(workbench_->selection().clusters, Clusters{cluster});
+            QCOMPARE(selectedRows(), Clusters{cluster});
+            QCOMPARE(view().selectedClusterEllipsoids(), Indices{*ellipsoid});
+            keepWindowScreenshot(QStringLiteral("linked-ellipsoid-picked.png"));
+            return;
+        }
+        QFAIL("no cluster's centre shows its ellipsoid");
+    }
+
+    void aTrackSelectionFollowsItsTrackInTheTableAndIn3D() {
+        const std::uint32_t largest = bySize(*tw_, kFrame).front();
+        const std::uint32_t track = tw_->tracks().trackOf(kFrame, largest);
+        QVERIFY(tw_->tracks().track(track).firstFrame + 3 <= kFrame);
+        clickRow(rowOf(largest));
+        auto* selectTracks = window().findChild<QAction*>("selectClusterTracksAction");
+        QVERIFY(selectTracks && selectTracks->isEnabled());
+        QVERIFY(table()->actions().contains(selectTracks)); // in the rows' context menu
+        selectTracks->trigger();
+        QCOMPARE(workbench_->selection().origin, model::Selection::Origin::Track);
+        QCOMPARE(workbench_->selection().tracks, Clusters{track});
+
+        for (const std::size_t frame : {kFrame - 1, kFrame - 3}) {
+            showFrame(frame);
+            const Clusters clusters = tw_->clustersOfTracks(frame, std::vector{track});
+            QCOMPARE(clusters.size(), 1u);
+            QTRY_COMPARE_WITH_TIMEOUT(selectedRows(), clusters, kRenderTimeoutMs);
+            const Indices members = membersShown(*tw_, frame, clusters.front());
+            QCOMPARE(view().selectedParticles(), members);
+            QCOMPARE(view().selectedClusterEllipsoids().size(), 1u);
+            QCOMPARE(view().clusterGlyphs().cluster(view().selectedClusterEllipsoids().front()),
+                     clusters.front());
+        }
+        // The halo in the rendered image, around the track's cluster of this frame.
+        window().findChild<QAction*>("clusterEllipsoidsAction")->trigger();
+        const model::Selection followed = workbench_->selection();
+        const QImage with = grabView();
+        workbench_->setSelection({});
+        const QImage without = grabView();
+        workbench_->setSelection(followed);
+        const Clusters clusters = tw_->clustersOfTracks(kFrame - 3, std::vector{track});
+        const HaloPixels halo = haloPixels(without, with, views::kSelectionHaloColour,
+                                           membersShown(*tw_, kFrame - 3, clusters.front()));
+        QVERIFY2(halo.total > 50 && halo.besideMarked >= 0.95 * halo.total,
+                 qPrintable(QStringLiteral("%1 halo pixels, %2 beside the track's cluster")
+                                .arg(halo.total)
+                                .arg(halo.besideMarked)));
+        keepWindowScreenshot(QStringLiteral("linked-track-followed.png"));
+        showFrame(kFrame);
+    }
+
+    void restingOnARowBrushesThe3DViewAndChangesNeitherSelectionNorHistory() {
+        const model::Selection selection = workbench_->selection();
+        const int steps = history().count();
+        const QImage before = grabView();
+        // A row the selection leaves alone.
+        const Clusters clusters = bySize(*tw_, kFrame);
+        const auto brushed = std::find_if(clusters.begin(), clusters.end(), [&](std::uint32_t k) {
+            const Clusters rows = selectedRows();
+            return std::find(rows.begin(), rows.end(), k) == rows.end();
+        });
+        QVERIFY(brushed != clusters.end());
+        const QModelIndex row = rowOf(*brushed);
+        QTest::mouseMove(table()->viewport(), table()->visualRect(row).center());
+
+        QTRY_COMPARE_WITH_TIMEOUT(workbench_->hover().clusters, Clusters{*brushed}, 5000);
+        QCOMPARE(workbench_->hover().origin, model::Selection::Origin::Cluster);
+        const Indices members = membersShown(*tw_, kFrame, *brushed);
+        QCOMPARE(view().brushedParticles(), members);
+        const HaloPixels halo = haloPixels(before, grabView(), views::kHoverColour, members);
+        QVERIFY2(halo.total > 20 && halo.besideMarked >= 0.95 * halo.total,
+                 qPrintable(QStringLiteral("%1 hover halo pixels, %2 beside the row's cluster")
+                                .arg(halo.total)
+                                .arg(halo.besideMarked)));
+        // The row itself in the hover colour, in the table's own pixels.
+        QCOMPARE(row.data(Qt::BackgroundRole).value<QBrush>().color(), views::kHoverColour);
+        const QImage rows = table()->viewport()->grab().toImage();
+        const QRect cell = table()->visualRect(row);
+        QVERIFY(near(rows.pixel(cell.left() + 2, cell.center().y()), views::kHoverColour, 8));
+        keepWindowScreenshot(QStringLiteral("linked-row-hovered.png"));
+
+        QCOMPARE(workbench_->selection(), selection);
+        QCOMPARE(history().count(), steps);
+        QEvent leave(QEvent::Leave);
+        QApplication::sendEvent(table()->viewport(), &leave);
+        QVERIFY(workbench_->hover().isEmpty());
+        QVERIFY(view().brushedParticles().empty());
+        QCOMPARE(history().count(), steps);
+    }
+
+    void aSelectionMadeInOneRunShadesTheRowsOfAnotherByTheShareTheyHold() {
+        // A cluster of the distance run lying mostly inside a larger one of the geometric run:
+        // that one holds much of it, though it is mostly other molecules (so not selected).
+        workbench_->setActiveClusterRun(dId_);
+        QTRY_COMPARE_WITH_TIMEOUT(table()->model()->rowCount(),
+                                  int(d_->labels().clusterCount(kFrame)), kRenderTimeoutMs);
+        std::uint32_t picked = 0;
+        model::SelectionAtFrame expected;
+        for (const std::uint32_t cluster : bySize(*d_, kFrame)) {
+            const model::Selection candidate = model::Selection::ofClusters(
+                workbench_->currentDataSetId(), dId_, *d_, kFrame, {cluster});
+            expected = model::selectionAtFrame(candidate, d_.get(), twId_, *tw_, kFrame);
+            for (std::uint32_t k = 1; k <= expected.clusterOverlap.size() && picked == 0; ++k)
+                if (expected.clusterOverlap[k - 1] > 0.5 &&
+                    !std::binary_search(expected.selectedClusters.begin(),
+                                        expected.selectedClusters.end(), k))
+                    picked = cluster;
+            if (picked != 0)
+                break;
+        }
+        QVERIFY(picked != 0);
+        clickRow(rowOf(picked));
+        const model::Selection selection = workbench_->selection();
+        QCOMPARE(selection.run, dId_);
+        QCOMPARE(selection.clusters, Clusters{picked});
+
+        workbench_->setActiveClusterRun(twId_);
+        QTRY_COMPARE_WITH_TIMEOUT(table()->model()->rowCount(),
+                                  int(tw_->labels().clusterCount(kFrame)), kRenderTimeoutMs);
+        QCOMPARE(workbench_->selection(), selection); // activating changed nothing else
+        QCOMPARE(selectedRows(), expected.selectedClusters);
+        // Every row's share is the model's overlap.
+        const QAbstractItemModel& rows = *table()->model();
+        double largestShare = 0.0;
+        QModelIndex strongest, unshaded;
+        for (int r = 0; r < rows.rowCount(); ++r) {
+            const QModelIndex row = rows.index(r, 0);
+            const double share = row.data(views::ClusterTableModel::OverlapRole).toDouble();
+            QCOMPARE(share, expected.clusterOverlap[clusterAt(row) - 1]);
+            if (!table()->selectionModel()->isRowSelected(r, {}) && share > largestShare) {
+                largestShare = share;
+                strongest = row;
+            }
+            if (share == 0.0 && !unshaded.isValid())
+                unshaded = row;
+        }
+        QVERIFY2(largestShare > 0.5, qPrintable(QString::number(largestShare)));
+        QVERIFY(unshaded.isValid());
+        // In the table's pixels: the shaded row is orange beside an unshaded one.
+        const auto orange = [&](const QModelIndex& row) {
+            table()->scrollTo(row);
+            const QImage image = table()->viewport()->grab().toImage();
+            const QRect cell = table()->visualRect(row);
+            const QRgb pixel = image.pixel(cell.left() + 2, cell.center().y());
+            return qRed(pixel) - qBlue(pixel);
+        };
+        QVERIFY2(orange(strongest) > orange(unshaded) + 60,
+                 qPrintable(
+                     QStringLiteral("%1 against %2").arg(orange(strongest)).arg(orange(unshaded))));
+        table()->scrollTo(strongest);
+        keepWindowScreenshot(QStringLiteral("linked-overlap.png"));
+
+        // In the run it was made in, its row is selected, not shaded.
+        workbench_->setActiveClusterRun(dId_);
+        QTRY_COMPARE_WITH_TIMEOUT(selectedRows(), Clusters{picked}, kRenderTimeoutMs);
+        QCOMPARE(rowOf(picked).data(views::ClusterTableModel::OverlapRole).toDouble(), 0.0);
+        workbench_->setActiveClusterRun(twId_);
+    }
+};
+
+int main(int argc, char** argv) {
+    return tests::runMainWindowTest<LinkedSelectionTest>(argc, argv);
+}
+
+#include "LinkedSelectionTest.moc"
