@@ -1,5 +1,7 @@
 #include "model/SelectionAtFrame.h"
 
+#include "model/data/Slices.h"
+
 #include <algorithm>
 #include <limits>
 #include <utility>
@@ -114,24 +116,39 @@ std::vector<double> trackOverlap(const Selection& selection, const ClusterRun& r
         return overlap;
     constexpr std::uint32_t kNoTrack = std::numeric_limits<std::uint32_t>::max();
     // A molecule usually stays in one track for many frames: only its changes of track are
-    // kept, as (track, molecule index) pairs, and counted once each at the end.
-    std::vector<std::uint32_t> lastTrack(ids.size(), kNoTrack);
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> visits;
-    for (std::size_t frame = 0; frame < run.frameCount(); ++frame) {
-        const std::span<const std::uint32_t> tracks = run.tracks().tracksOfFrame(frame);
-        std::size_t m = 0;
-        run.labels().forEachClustered(frame, [&](std::int64_t id, std::uint32_t label) {
-            while (m < ids.size() && ids[m] < id)
-                ++m;
-            if (m == ids.size() || ids[m] != id)
-                return;
-            const std::uint32_t track = tracks[label - 1];
-            if (lastTrack[m] != track) {
-                lastTrack[m] = track;
-                visits.emplace_back(track, static_cast<std::uint32_t>(m));
-            }
-        });
-    }
+    // kept, as (track, molecule index) pairs, and counted once each at the end. Slices of the
+    // frames are read on several cores.
+    using Visits = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+    const auto visitsOver = [&](std::size_t begin, std::size_t end) {
+        Visits visits;
+        std::vector<std::uint32_t> lastTrack(ids.size(), kNoTrack);
+        for (std::size_t frame = begin; frame < end; ++frame) {
+            const std::span<const std::uint32_t> tracks = run.tracks().tracksOfFrame(frame);
+            std::size_t m = 0;
+            run.labels().forEachClustered(frame, [&](std::int64_t id, std::uint32_t label) {
+                while (m < ids.size() && ids[m] < id)
+                    ++m;
+                if (m == ids.size() || ids[m] != id)
+                    return;
+                const std::uint32_t track = tracks[label - 1];
+                if (lastTrack[m] != track) {
+                    lastTrack[m] = track;
+                    visits.emplace_back(track, static_cast<std::uint32_t>(m));
+                }
+            });
+        }
+        return visits;
+    };
+    constexpr std::size_t kFramesPerSlice = 32;
+    const unsigned slices = static_cast<unsigned>(std::min<std::size_t>(
+        usableCores(), (run.frameCount() + kFramesPerSlice - 1) / kFramesPerSlice));
+    std::vector<Visits> sliced(std::max(slices, 1u));
+    inSlices(run.frameCount(), slices, [&](std::size_t begin, std::size_t end, unsigned slice) {
+        sliced[slice] = visitsOver(begin, end);
+    });
+    Visits visits;
+    for (const Visits& slice : sliced)
+        visits.insert(visits.end(), slice.begin(), slice.end());
     std::sort(visits.begin(), visits.end());
     visits.erase(std::unique(visits.begin(), visits.end()), visits.end());
     for (const auto& [track, molecule] : visits)

@@ -56,7 +56,9 @@ SelectionAtFrame selectionAtFrame(const Selection& selection, const ClusterRun* 
                                   ClusterRunId runId, const ClusterRun& run, std::size_t frame);
 
 // Per track of `run` (by ID) the fraction of the selection's particleIds ever in it; all 0 for
-// the empty selection. One pass over the clustered particles of every frame of the run.
+// the empty selection. One pass over the clustered particles of every frame of the run, in
+// slices of frames on all usable cores (bench/: about 0.1 s for 10^5 particles × 1000 frames
+// on one core).
 std::vector<double> trackOverlap(const Selection& selection, const ClusterRun& run);
 
 } // namespace coalesce::model

@@ -174,10 +174,15 @@ void ClusterTablePanel::onRowsSelected() {
     const auto& run = model_->run();
     if (showingSelection_ || !run || !model_->frame())
         return;
+    // Rows that show what is selected already (re-sorted, say) ask for nothing: a Track
+    // selection stays one.
+    std::vector<std::uint32_t> clusters = selectedClusters();
+    if (clusters == shownAtFrame(workbench_.selection()).selectedClusters)
+        return;
     const model::ClusterRunId active = workbench_.activeClusterRun();
     Q_EMIT selectionRequested(model::Selection::ofClusters(workbench_.dataSetOfClusterRun(active),
                                                            active, *run, *model_->frame(),
-                                                           selectedClusters()));
+                                                           std::move(clusters)));
 }
 
 void ClusterTablePanel::selectTracksOfRows() {

@@ -91,10 +91,10 @@ ClusterLabelSeries::Frame ClusterLabelSeries::frame(std::size_t index) const {
 std::vector<std::int64_t>
 ClusterLabelSeries::membersOf(std::size_t index, std::span<const std::uint32_t> clusters) const {
     const std::uint32_t count = frames_.at(index).clusterCount;
-    std::vector<bool> wanted(std::size_t(count) + 1, false);
+    std::vector<std::uint8_t> wanted(std::size_t(count) + 1, 0);
     for (const std::uint32_t cluster : clusters)
         if (cluster >= 1 && cluster <= count)
-            wanted[cluster] = true;
+            wanted[cluster] = 1;
     std::vector<std::int64_t> members;
     forEachClustered(index, [&](std::int64_t id, std::uint32_t label) {
         if (wanted[label])

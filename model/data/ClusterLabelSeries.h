@@ -73,10 +73,17 @@ public:
                        std::span<const std::uint8_t> labels, std::uint32_t clusterCount);
 
 private:
-    // One value of a stream known to be complete.
+    // One value of a stream known to be complete. Most gaps and labels take one byte or two:
+    // those are read without a loop.
     static std::uint64_t readVarint(const std::uint8_t*& p) {
-        std::uint64_t value = 0;
-        for (int shift = 0;; shift += 7) {
+        const std::uint8_t first = *p++;
+        if (!(first & 0x80))
+            return first;
+        const std::uint8_t second = *p++;
+        std::uint64_t value = std::uint64_t(first & 0x7f) | std::uint64_t(second & 0x7f) << 7;
+        if (!(second & 0x80))
+            return value;
+        for (int shift = 14;; shift += 7) {
             const std::uint8_t byte = *p++;
             value |= std::uint64_t(byte & 0x7f) << shift;
             if (!(byte & 0x80))

@@ -2,6 +2,7 @@
 
 #include "model/RunSpec.h"
 #include "model/data/Error.h"
+#include "model/data/Slices.h"
 
 #include <algorithm>
 #include <iterator>
@@ -106,16 +107,35 @@ std::vector<std::int64_t> ClusterRun::trackMembers(std::span<const std::uint32_t
         last = std::max(last, track.lastFrame());
     }
     // Each frame's members are ascending: merging them frame by frame keeps the union sorted
-    // without sorting the (much longer) concatenation of every frame's members.
+    // without sorting the (much longer) concatenation of every frame's members. Long lives are
+    // read in slices of frames on several cores, and the slices' unions merged.
+    const auto unionOver = [&](std::size_t begin, std::size_t end) {
+        std::vector<std::int64_t> members, merged;
+        for (std::size_t frame = begin; frame < end; ++frame) {
+            const std::vector<std::uint32_t> clusters = clustersOfTracks(frame, wanted);
+            if (clusters.empty())
+                continue;
+            const std::vector<std::int64_t> atFrame = labels_.membersOf(frame, clusters);
+            merged.clear();
+            merged.reserve(members.size() + atFrame.size());
+            std::set_union(members.begin(), members.end(), atFrame.begin(), atFrame.end(),
+                           std::back_inserter(merged));
+            members.swap(merged);
+        }
+        return members;
+    };
+    constexpr std::size_t kFramesPerSlice = 32;
+    const std::size_t frames = last - first + 1;
+    const unsigned slices = static_cast<unsigned>(
+        std::min<std::size_t>(usableCores(), (frames + kFramesPerSlice - 1) / kFramesPerSlice));
+    std::vector<std::vector<std::int64_t>> unions(slices);
+    inSlices(frames, slices, [&](std::size_t begin, std::size_t end, unsigned slice) {
+        unions[slice] = unionOver(first + begin, first + end);
+    });
     std::vector<std::int64_t> members, merged;
-    for (std::size_t frame = first; frame <= last; ++frame) {
-        const std::vector<std::uint32_t> clusters = clustersOfTracks(frame, wanted);
-        if (clusters.empty())
-            continue;
-        const std::vector<std::int64_t> atFrame = labels_.membersOf(frame, clusters);
+    for (const std::vector<std::int64_t>& slice : unions) {
         merged.clear();
-        merged.reserve(members.size() + atFrame.size());
-        std::set_union(members.begin(), members.end(), atFrame.begin(), atFrame.end(),
+        std::set_union(members.begin(), members.end(), slice.begin(), slice.end(),
                        std::back_inserter(merged));
         members.swap(merged);
     }

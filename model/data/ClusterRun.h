@@ -62,7 +62,8 @@ public:
     std::vector<std::int64_t> clusterMembers(std::size_t frame,
                                              std::span<const std::uint32_t> clusters) const;
     // Every particle ever in any of the tracks: the union over their lives of their clusters'
-    // members. Decodes only the frames the tracks live in, and only their clustered particles.
+    // members. Reads only the frames the tracks live in, and there only the clustered
+    // particles' labels; long lives in slices of frames on all usable cores.
     std::vector<std::int64_t> trackMembers(std::span<const std::uint32_t> tracks) const;
     // The union of the members of flow groups `groups` (indices into flowGroups()).
     std::vector<std::int64_t> flowGroupMembers(std::span<const std::size_t> groups) const;

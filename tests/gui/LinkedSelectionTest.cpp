@@ -21,6 +21,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QItemSelectionModel>
+#include <QMouseEvent>
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QTest>
@@ -292,7 +293,12 @@ private Q_SLOTS:
         });
         QVERIFY(brushed != clusters.end());
         const QModelIndex row = rowOf(*brushed);
-        QTest::mouseMove(table()->viewport(), table()->visualRect(row).center());
+        // Straight to the rows, as ParticleViewPickingTest moves over the view: the pointer of
+        // the X server may not agree with where the window thinks it is.
+        const QPointF over = table()->visualRect(row).center();
+        QMouseEvent move(QEvent::MouseMove, over, table()->viewport()->mapToGlobal(over),
+                         Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(table()->viewport(), &move);
 
         QTRY_COMPARE_WITH_TIMEOUT(workbench_->hover().clusters, Clusters{*brushed}, 5000);
         QCOMPARE(workbench_->hover().origin, model::Selection::Origin::Cluster);
