@@ -4,7 +4,8 @@
 // the rendered 3D image; a clicked ellipsoid selects its row; a Track selection keeps its
 // track's cluster selected in the table and haloed in 3D frame after frame; resting the mouse
 // on a row brushes the 3D view with hover halos and changes neither the selection nor the undo
-// history; a selection made in one run shades the other run's rows by the share they hold.
+// history; a selection made in one run shades the other run's rows by the share they hold; a
+// flow group's molecules are haloed at every frame, its ends' clusters selected.
 // Set COALESCE_SCREENSHOT_DIR to keep images of the window (linked-*.png).
 
 #include "app/EditHistory.h"
@@ -392,6 +393,42 @@ private Q_SLOTS:
         QTRY_COMPARE_WITH_TIMEOUT(selectedRows(), Clusters{picked}, kRenderTimeoutMs);
         QCOMPARE(rowOf(picked).data(views::ClusterTableModel::OverlapRole).toDouble(), 0.0);
         workbench_->setActiveClusterRun(twId_);
+    }
+
+    void aFlowGroupSelectionHalosItsMoleculesAtEveryFrame() {
+        // The largest flow group of the geometric run, as the evolution diagram would select it.
+        const model::FlowGroups& groups = tw_->flowGroups();
+        QVERIFY(groups.groupCount() > 0);
+        std::size_t largest = 0;
+        for (std::size_t g = 1; g < groups.groupCount(); ++g)
+            if (groups.group(g).count() > groups.group(largest).count())
+                largest = g;
+        const model::FlowGroup group = groups.group(largest);
+        QVERIFY(group.count() >= 2);
+        workbench_->setSelection(
+            model::Selection::ofFlowGroups(workbench_->currentDataSetId(), twId_, *tw_, {largest}));
+        for (const std::size_t frame : {group.fromFrame, group.toFrame, kFrame}) {
+            showFrame(frame);
+            const auto shown = view().frame();
+            Indices members;
+            for (std::size_t i = 0; i < shown->ids.size(); ++i)
+                if (std::binary_search(group.members.begin(), group.members.end(), shown->ids[i]))
+                    members.push_back(i);
+            QCOMPARE(view().selectedParticles(), members);
+            const model::SelectionAtFrame at =
+                model::selectionAtFrame(workbench_->selection(), tw_.get(), twId_, *tw_, frame);
+            QTRY_COMPARE_WITH_TIMEOUT(selectedRows(), at.selectedClusters, kRenderTimeoutMs);
+        }
+        // Where the group leaves its track and where it joins the next, those clusters.
+        const auto at = [&](std::size_t frame) {
+            return model::selectionAtFrame(workbench_->selection(), tw_.get(), twId_, *tw_, frame)
+                .selectedClusters;
+        };
+        QCOMPARE(at(group.fromFrame),
+                 tw_->clustersOfTracks(group.fromFrame, std::vector{group.fromTrack}));
+        QCOMPARE(at(group.toFrame),
+                 tw_->clustersOfTracks(group.toFrame, std::vector{group.toTrack}));
+        showFrame(kFrame);
     }
 };
 
