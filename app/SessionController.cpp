@@ -283,6 +283,9 @@ void SessionController::onDataSetOpened(const QString& path, model::DataSetId id
         workbench_.setSelection(pendingSelection_->ofParticles);
         if (pendingSelection_->saved.run.empty())
             pendingSelection_.reset();
+        // A data set open already may have the run already.
+        for (const model::ClusterRunId run : workbench_.clusterRuns(id))
+            restoreSelectionOfRun(id, run);
     }
     if (wantedActive_ && wantedActive_->dataSetIndex == arriving.index)
         wantedActive_->dataSet = id;
