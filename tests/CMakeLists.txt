@@ -31,6 +31,9 @@ coalesce_add_unit_test(ViewSettingsTest model/ViewSettingsTest.cpp)
 coalesce_add_unit_test(RunSpecTest model/RunSpecTest.cpp)
 coalesce_add_unit_test(FlowGroupFilterTest model/FlowGroupFilterTest.cpp)
 coalesce_add_unit_test(DiagramModelTest model/DiagramModelTest.cpp)
+coalesce_add_unit_test(SelectionTest model/SelectionTest.cpp LIBS coalesce_algorithms Qt6::Core)
+coalesce_add_unit_test(SelectionAtFrameTest model/SelectionAtFrameTest.cpp
+    LIBS coalesce_algorithms Qt6::Core)
 # model/data
 coalesce_add_unit_test(BoxTest model/data/BoxTest.cpp)
 coalesce_add_unit_test(ParticleTypesTest model/data/ParticleTypesTest.cpp)
@@ -90,6 +93,8 @@ coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(ClusterColouringTest gui/ClusterColouringTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(SessionTest gui/SessionTest.cpp LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(LinkedSelectionTest gui/LinkedSelectionTest.cpp
+    LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(ClusterRunPanelTest gui/ClusterRunPanelTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(OpenResultsTest gui/OpenResultsTest.cpp

@@ -190,9 +190,9 @@ void SceneRenderer::upload(const Scene& scene, const model::ViewSettings& settin
     if (stale(FlowArrows))
         flowArrows_->setArrows(scene.flowArrows);
     if (stale(Halo)) {
-        halo_->setSpheres(scene.selectedSpheres, scene.hoveredSphere);
-        halo_->setEllipsoids(scene.selectedEllipsoids, scene.hoveredEllipsoid);
-        halo_->setArrows(scene.selectedArrows, scene.hoveredArrow);
+        halo_->setSpheres(scene.selectedSpheres, scene.hoveredSpheres);
+        halo_->setEllipsoids(scene.selectedEllipsoids, scene.hoveredEllipsoids);
+        halo_->setArrows(scene.selectedArrows, scene.hoveredArrows);
     }
     if (stale(BoxOutline))
         boxOutline_->setBox(scene.box, scene.offset, settings.colourBoxAxes);

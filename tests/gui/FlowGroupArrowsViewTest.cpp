@@ -10,7 +10,7 @@
 #include "tests/support/ParticleViewFixture.h"
 #include "views/FlowGroupArrows.h"
 #include "views/ParticleView.h"
-#include "views/render/SelectionHalo.h"
+#include "views/HighlightColours.h"
 
 #include <QApplication>
 #include <QMouseEvent>
@@ -187,7 +187,7 @@ private Q_SLOTS:
         QCOMPARE(view().selectedFlowGroups(), std::vector<std::size_t>{0});
         const QImage selected = grab(QStringLiteral("selected"));
         QVERIFY2(
-            near(selected.pixel(x, edge - 2), views::render::SelectionHalo::kSelectedColour, 40),
+            near(selected.pixel(x, edge - 2), views::kSelectionHaloColour, 40),
             qPrintable(describePixel(selected.pixel(x, edge - 2))));
         QCOMPARE(selected.pixel(x, int(s.y)), plain.pixel(x, int(s.y))); // its own colour stays
         // One of its two molecules is not more than half.
@@ -203,7 +203,7 @@ private Q_SLOTS:
                                     "25 % of track 0"),
                  qPrintable(QToolTip::text()));
         const QImage hovered = grab(QStringLiteral("hovered"));
-        QVERIFY(near(hovered.pixel(x, edge - 2), views::render::SelectionHalo::kHoveredColour, 40));
+        QVERIFY(near(hovered.pixel(x, edge - 2), views::kHoverColour, 40));
     }
 };
 

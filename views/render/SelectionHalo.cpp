@@ -1,6 +1,7 @@
 #include "views/render/SelectionHalo.h"
 
 #include "views/Camera.h"
+#include "views/HighlightColours.h"
 #include "views/render/InstancedGlyphs.h"
 #include "views/render/ShaderProgram.h"
 
@@ -42,40 +43,36 @@ SelectionHalo::~SelectionHalo() {
 }
 
 void SelectionHalo::setSpheres(std::span<const glm::vec4> selected,
-                               std::optional<glm::vec4> hovered) {
+                               std::span<const glm::vec4> hovered) {
     std::vector<glm::vec4> spheres(selected.begin(), selected.end());
-    std::vector<std::uint32_t> masks(spheres.size(), kSelectedMask);
-    if (hovered) {
-        spheres.push_back(*hovered);
-        masks.push_back(kHoveredMask);
-    }
+    spheres.insert(spheres.end(), hovered.begin(), hovered.end());
+    std::vector<std::uint32_t> masks(spheres.size(), kHoveredMask);
+    std::fill_n(masks.begin(), selected.size(), kSelectedMask);
     coverage_.setSpheres(spheres);
     coverage_.setColours(masks);
 }
 
 namespace {
 
-// The glyphs with the selected mask colour, then the hovered one with the hovered colour.
+// The selected glyphs with the selected mask colour, then the hovered ones with the hovered
+// colour.
 template <class Glyph>
-std::vector<Glyph> masked(std::span<const Glyph> selected, const std::optional<Glyph>& hovered) {
+std::vector<Glyph> masked(std::span<const Glyph> selected, std::span<const Glyph> hovered) {
     std::vector<Glyph> glyphs(selected.begin(), selected.end());
-    for (Glyph& g : glyphs)
-        g.rgba = kSelectedMask;
-    if (hovered) {
-        glyphs.push_back(*hovered);
-        glyphs.back().rgba = kHoveredMask;
-    }
+    glyphs.insert(glyphs.end(), hovered.begin(), hovered.end());
+    for (std::size_t g = 0; g < glyphs.size(); ++g)
+        glyphs[g].rgba = g < selected.size() ? kSelectedMask : kHoveredMask;
     return glyphs;
 }
 
 } // namespace
 
 void SelectionHalo::setEllipsoids(std::span<const Ellipsoid> selected,
-                                  std::optional<Ellipsoid> hovered) {
+                                  std::span<const Ellipsoid> hovered) {
     ellipsoidCoverage_.setEllipsoids(masked(selected, hovered));
 }
 
-void SelectionHalo::setArrows(std::span<const Arrow> selected, std::optional<Arrow> hovered) {
+void SelectionHalo::setArrows(std::span<const Arrow> selected, std::span<const Arrow> hovered) {
     arrowCoverage_.setArrows(masked(selected, hovered));
 }
 
@@ -154,8 +151,8 @@ void SelectionHalo::draw(const Camera& camera, const glm::dvec3& offset, GLuint 
     gl_.glDepthMask(GL_FALSE);
     const GLuint id = outline_->programId();
     gl_.glUseProgram(id);
-    for (const auto& [location, colour] : {std::pair{colourLocations_[0], kSelectedColour},
-                                           std::pair{colourLocations_[1], kHoveredColour}})
+    for (const auto& [location, colour] : {std::pair{colourLocations_[0], kSelectionHaloColour},
+                                           std::pair{colourLocations_[1], kHoverColour}})
         gl_.glProgramUniform3f(id, location, float(colour.redF()), float(colour.greenF()),
                                float(colour.blueF()));
     gl_.glProgramUniform1f(id, colourLocations_[2],

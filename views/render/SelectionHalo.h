@@ -1,5 +1,5 @@
 #pragma once
-// Halos around the selected spheres, ellipsoids and arrows and the hovered one (ARCHITECTURE.md
+// Halos around the selected spheres, ellipsoids and arrows and the hovered ones (ARCHITECTURE.md
 // §4: the
 // selection is an outline in screen space, never a colour change). The glyphs are ray cast
 // once more, unlit,
@@ -14,11 +14,9 @@
 #include "views/render/FullScreenTriangle.h"
 #include "views/render/SphereRenderer.h"
 
-#include <QColor>
 #include <QOpenGLFunctions_4_5_Core>
 #include <glm/glm.hpp>
 #include <memory>
-#include <optional>
 #include <span>
 
 class QOpenGLShaderProgram;
@@ -33,20 +31,18 @@ class SelectionHalo {
 public:
     // Throws model::Error when the shaders do not build.
     explicit SelectionHalo(QOpenGLFunctions_4_5_Core& gl);
-    // Light, so they stand out against the dark background and on every type colour.
-    static inline const QColor kSelectedColour{250, 250, 250};
-    static inline const QColor kHoveredColour{70, 190, 255};
     ~SelectionHalo();
     SelectionHalo(const SelectionHalo&) = delete;
     SelectionHalo& operator=(const SelectionHalo&) = delete;
 
     // In SphereRenderer's coordinates (centre relative to the draw offset, w = radius). The
-    // hovered sphere takes the hover colour; it need not be among the selected.
-    void setSpheres(std::span<const glm::vec4> selected, std::optional<glm::vec4> hovered);
+    // hovered spheres take the hover colour (views/HighlightColours.h); they need not be among
+    // the selected.
+    void setSpheres(std::span<const glm::vec4> selected, std::span<const glm::vec4> hovered);
     // In EllipsoidRenderer's coordinates; their colours are not used.
-    void setEllipsoids(std::span<const Ellipsoid> selected, std::optional<Ellipsoid> hovered);
+    void setEllipsoids(std::span<const Ellipsoid> selected, std::span<const Ellipsoid> hovered);
     // In ArrowRenderer's coordinates; their colours are not used.
-    void setArrows(std::span<const Arrow> selected, std::optional<Arrow> hovered);
+    void setArrows(std::span<const Arrow> selected, std::span<const Arrow> hovered);
     bool isEmpty() const {
         return coverage_.count() == 0 && ellipsoidCoverage_.count() == 0 &&
                arrowCoverage_.count() == 0;
