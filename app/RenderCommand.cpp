@@ -1,9 +1,11 @@
 #include "app/RenderCommand.h"
 
+#include "algorithms/ClusterRunRequest.h"
 #include "app/CliSupport.h"
 #include "app/FrameFilePattern.h"
 #include "app/HeadlessPlatform.h"
 #include "app/RenderSession.h"
+#include "app/ShownFlowGroups.h"
 #include "model/Overloaded.h"
 #include "model/TypeDefaults.h"
 #include "model/ViewSettings.h"
@@ -131,10 +133,11 @@ std::string makeRenderUsage() {
            "  A session (*.coalesce-session) gives the trajectory (its current data set), the "
            "frame\n"
            "  (when neither --frame nor --frames is given), the camera, the colouring (unless\n"
-           "  --colour-by; a cluster or track colouring takes the active run from its results "
-           "file,\n"
-           "  or computes it again when that is missing or stale), its slab and its view "
-           "settings:\n"
+           "  --colour-by; a cluster or track colouring, and --flow-arrows, take the active run "
+           "from\n"
+           "  its results file, or compute it again when that is missing or stale; the arrows "
+           "are\n"
+           "  of the groups its diagram filter shows), its slab and its view settings:\n"
            "  the switches above add to the session's, the options with a value replace its.\n"
            "  Needs OpenGL 4.5: an X server (xvfb-run works) or, with DISPLAY unset, Mesa's "
            "EGL.\n";
@@ -178,6 +181,14 @@ void parseSetting(const model::ViewSettingDescriptor& d, const std::string& valu
                                                 model::antiAliasingChoices(),
                                             d.renderOption, value);
                        settings.*m = *mode;
+                   },
+                   [&](glm::vec3 model::ViewSettings::*m) {
+                       const auto colour = model::colourFromHex(value);
+                       if (!colour)
+                           throw usageError(std::string(d.renderOption) +
+                                                " expects a colour as six hex digits RRGGBB",
+                                            d.renderOption, value);
+                       settings.*m = *colour;
                    }},
                d.field);
 }
@@ -273,7 +284,7 @@ RenderOptions parseOptions(const std::vector<std::string>& arguments) {
             throw usageError("unknown option " + a + "\n\n" + renderUsage());
         }
     }
-    if (options.trajectory.ends_with(".coalesce-session")) {
+    if (options.trajectory.ends_with(model::io::kSessionFileSuffix)) {
         options.session = readRenderedSession(options.trajectory);
         takeSessionSettings(options, given);
     }
@@ -331,6 +342,15 @@ void checkFrameIndex(const model::Trajectory& trajectory, std::size_t frame,
                                                        std::to_string(frame)));
 }
 
+// The evolution diagram's state the session keeps for its active run; the defaults when it
+// keeps none.
+model::DiagramState activeDiagramState(const RenderedSession& session) {
+    for (const model::io::SessionRun& run : session.dataSet.runs)
+        if (algorithms::ClusterRunRequest::parse(run.spec).name == session.dataSet.activeRun)
+            return run.diagram;
+    return {};
+}
+
 // The view that draws every image, never shown: sized to the image's aspect ratio (scaled
 // down), so the camera fits the first frame as opening the file does. It draws through an
 // offscreen context, which needs no X server on the EGL route.
@@ -344,11 +364,14 @@ public:
         view_.setParticleTypes(types);
         view_.setViewSettings(options.settings);
         if (options.session) { // before a fit
-            view_.setCameraState(options.session->view.camera);
+            if (const auto& camera = options.session->view.camera)
+                view_.setCameraState(*camera);
             const model::io::SessionSlab& slab = options.session->view.slab;
             view_.setSlab({slab.enabled, slab.axis, slab.from, slab.to});
         }
         view_.setClusterRun(run);
+        if (run) // the groups its diagram shows
+            view_.setShownFlowGroups(shownFlowGroups(*run, activeDiagramState(*options.session)));
         view_.setFrame(first);
         if (!options.colourBy.empty())
             view_.setColouring(colouringNamed(options.colourBy, *first, run.get(),
@@ -400,10 +423,15 @@ int render(const RenderOptions& options) {
         trajectory = model::io::openTrajectory(options.trajectory, token);
     });
     model::TypeDefaults().applyTo(trajectory.types);
+    const bool clusterColours =
+        options.session && options.colourBy.empty() && options.session->coloursByClusters();
+    if (options.settings.flowArrows && !options.session)
+        throw usageError("--flow-arrows draws the flow groups of a session's active run: render "
+                         "a session (*.coalesce-session)",
+                         "--flow-arrows");
     const std::shared_ptr<const model::ClusterRun> run =
-        options.session && options.colourBy.empty() && options.session->coloursByClusters()
-            ? activeRunOf(*options.session, trajectory)
-            : nullptr;
+        clusterColours || options.settings.flowArrows ? activeRunOf(*options.session, trajectory)
+                                                      : nullptr;
     if (options.frame) {
         checkFrameIndex(trajectory, *options.frame, options);
         const auto frame = trajectory.frames->readFrame(*options.frame);

@@ -1,6 +1,7 @@
 #include "app/SessionController.h"
 
 #include "app/NativePath.h"
+#include "model/RunSpec.h"
 #include "model/data/Error.h"
 
 #include <QDir>
@@ -22,6 +23,41 @@ QString counted(std::size_t n, const char* one, const char* many) {
     return QStringLiteral("%1 %2").arg(n).arg(QLatin1String(n == 1 ? one : many));
 }
 
+// `selection` as the session keeps it; entities whose run is gone as their particles.
+model::io::SessionSelection toSession(const model::Selection& selection, std::size_t dataSet,
+                                      const model::ClusterRun* run) {
+    model::io::SessionSelection saved;
+    saved.dataSet = dataSet;
+    saved.particleIds = selection.particleIds;
+    if (run == nullptr || selection.origin == model::Selection::Origin::Particles)
+        return saved;
+    saved.origin = selection.origin;
+    saved.run = run->info().name;
+    saved.frame = selection.frame;
+    saved.clusters = selection.clusters;
+    saved.tracks = selection.tracks;
+    saved.flowGroups = selection.flowGroups;
+    return saved;
+}
+
+// The entities of a saved selection, of run `run` (id `runId`). Throws model::Error for
+// entities the run lacks.
+model::Selection fromSession(const model::io::SessionSelection& saved, model::DataSetId dataSet,
+                             model::ClusterRunId runId, const model::ClusterRun& run) {
+    switch (saved.origin) {
+    case model::Selection::Origin::Cluster:
+        return model::Selection::ofClusters(dataSet, runId, run, saved.frame, saved.clusters);
+    case model::Selection::Origin::Track:
+        return model::Selection::ofTracks(dataSet, runId, run, saved.tracks);
+    case model::Selection::Origin::FlowGroup:
+        return model::Selection::ofFlowGroups(dataSet, runId, run, saved.flowGroups);
+    case model::Selection::Origin::None:
+    case model::Selection::Origin::Particles:
+        break;
+    }
+    return model::Selection::ofParticles(dataSet, saved.particleIds);
+}
+
 } // namespace
 
 SessionController::SessionController(model::Workbench& workbench, OpenController& opener,
@@ -37,7 +73,10 @@ SessionController::SessionController(model::Workbench& workbench, OpenController
     connect(&opener_, &OpenController::cancelled, this, &SessionController::onDataSetNotOpened);
     connect(&results_, &AnalysisResultsController::unreadable, this,
             &SessionController::onResultsUnreadable);
-    connect(&workbench_, &model::Workbench::clusterRunAdded, this, &SessionController::onRunAdded);
+    // Queued: whoever adds a run makes it active right after adding it, and the session's
+    // choice of active run must come after that, not before.
+    connect(&workbench_, &model::Workbench::clusterRunAdded, this, &SessionController::onRunAdded,
+            Qt::QueuedConnection);
 }
 
 bool SessionController::isSessionFile(const QString& path) {
@@ -45,7 +84,7 @@ bool SessionController::isSessionFile(const QString& path) {
 }
 
 QString SessionController::fileSuffix() {
-    return QStringLiteral("coalesce-session");
+    return QString::fromLatin1(model::io::kSessionFileSuffix + 1); // without the dot
 }
 
 QString SessionController::resultsFileFor(const QString& path, std::size_t index,
@@ -75,8 +114,8 @@ model::io::SessionDocument SessionController::capture(const QString& path) {
         for (std::size_t position = 0; position < runs.size(); ++position) {
             const auto run = workbench_.clusterRun(runs[position]);
             const QString file = resultsFileFor(path, index, position, run->info().name);
-            d.runs.push_back(
-                {run->info().spec(), run->info().observableParameters, toNativePath(file)});
+            d.runs.push_back({run->info().spec(), run->info().observableParameters,
+                              toNativePath(file), workbench_.diagramState(runs[position])});
             if (runs[position] == workbench_.activeClusterRun())
                 d.activeRun = run->info().name;
         }
@@ -86,7 +125,7 @@ model::io::SessionDocument SessionController::capture(const QString& path) {
         const model::Selection& selection = workbench_.selection();
         if (!selection.isEmpty() && selection.dataSet == id)
             session.selection =
-                model::io::SessionSelection{index, selection.origin, selection.particleIds};
+                toSession(selection, index, workbench_.clusterRun(selection.run).get());
     }
     session.view = window_.captureView();
     session.windowLayout = window_.captureLayout().toBase64().toStdString();
@@ -178,14 +217,18 @@ void SessionController::open(const QString& path, OpenMode mode) {
     }
     // A session from before each data set kept its own camera has only the view's, which is
     // the current data set's.
-    if (session.currentDataSet && !session.dataSets[*session.currentDataSet].camera)
+    if (session.currentDataSet && !session.dataSets[*session.currentDataSet].camera &&
+        session.view.camera)
         session.dataSets[*session.currentDataSet].camera = session.view.camera;
     // A session opened before this one stops restoring.
     arriving_.clear();
     openedDataSets_.clear();
     resultsBeingRead_.clear();
+    pendingDiagrams_.clear();
     wantedActive_.reset();
-    pendingSelection_ = session.selection;
+    pendingSelection_.reset();
+    if (session.selection)
+        pendingSelection_.emplace().saved = *session.selection;
     pendingCurrent_ = session.currentDataSet;
     if (session.currentDataSet) {
         const model::io::SessionDataSet& current = session.dataSets[*session.currentDataSet];
@@ -238,10 +281,17 @@ void SessionController::onDataSetOpened(const QString& path, model::DataSetId id
     for (const model::ParticleType& type : arriving.dataSet.types)
         if (const auto index = workbench_.dataSet(id)->types().find(type.name))
             workbench_.setParticleType(id, *index, type);
-    if (pendingSelection_ && pendingSelection_->dataSet == arriving.index) {
-        workbench_.setSelection(model::Selection::ofParticles(id, pendingSelection_->particleIds,
-                                                              pendingSelection_->origin));
-        pendingSelection_.reset();
+    if (pendingSelection_ && pendingSelection_->saved.dataSet == arriving.index) {
+        // Entities mean something only with their run, which comes back later.
+        pendingSelection_->ofParticles =
+            model::Selection::ofParticles(id, pendingSelection_->saved.particleIds);
+        pendingSelection_->dataSet = id;
+        workbench_.setSelection(pendingSelection_->ofParticles);
+        if (pendingSelection_->saved.run.empty())
+            pendingSelection_.reset();
+        // A data set open already may have the run already.
+        for (const model::ClusterRunId run : workbench_.clusterRuns(id))
+            restoreSelectionOfRun(id, run);
     }
     if (wantedActive_ && wantedActive_->dataSetIndex == arriving.index)
         wantedActive_->dataSet = id;
@@ -263,6 +313,9 @@ void SessionController::restoreRuns(const Arriving& arriving, model::DataSetId i
                         .arg(fromNativePath(arriving.dataSet.trajectory.path), toQt(changed)));
     QStringList files;
     for (const model::io::SessionRun& run : arriving.dataSet.runs) {
+        // The reader checked the spec's grammar.
+        pendingDiagrams_[{id, model::RunSpec::parse(run.spec).find("name").value_or("")}] =
+            run.diagram;
         const QString file = fromNativePath(run.resultsFile);
         if (changed.empty() && !file.isEmpty() && QFileInfo::exists(file)) {
             files << file;
@@ -293,6 +346,14 @@ void SessionController::onResultsUnreadable(const QString& file) {
 }
 
 void SessionController::onRunAdded(model::DataSetId dataSet, model::ClusterRunId run) {
+    if (const auto added = workbench_.clusterRun(run)) {
+        const auto diagram = pendingDiagrams_.find({dataSet, added->info().name});
+        if (diagram != pendingDiagrams_.end()) {
+            workbench_.setDiagramState(run, diagram->second);
+            pendingDiagrams_.erase(diagram);
+        }
+    }
+    restoreSelectionOfRun(dataSet, run);
     if (!wantedActive_ || wantedActive_->dataSet != dataSet)
         return;
     WantedActiveRun& wanted = *wantedActive_;
@@ -304,6 +365,23 @@ void SessionController::onRunAdded(model::DataSetId dataSet, model::ClusterRunId
         --wanted.runsToCome;
     if (wanted.runsToCome == 0)
         wantedActive_.reset();
+}
+
+void SessionController::restoreSelectionOfRun(model::DataSetId dataSet, model::ClusterRunId run) {
+    const auto added = workbench_.clusterRun(run);
+    if (!pendingSelection_ || pendingSelection_->dataSet != dataSet || !added ||
+        added->info().name != pendingSelection_->saved.run)
+        return;
+    const PendingSelection pending = *std::exchange(pendingSelection_, std::nullopt);
+    if (workbench_.selection() != pending.ofParticles)
+        return; // the user chose another selection meanwhile
+    try {
+        workbench_.setSelection(fromSession(pending.saved, dataSet, run, *added));
+    } catch (const model::Error& error) {
+        Q_EMIT note(tr("The session's selection in run %1 is not in it any more (%2): its "
+                       "particles stay selected.")
+                        .arg(toQt(added->info().name), toQt(error.what())));
+    }
 }
 
 void SessionController::restoreCurrentDataSet() {

@@ -12,3 +12,7 @@ target_link_libraries(coalesce_bench_tracking PRIVATE coalesce_algorithms)
 add_executable(coalesce_bench_diagram_view DiagramViewBenchmark.cpp)
 target_link_libraries(coalesce_bench_diagram_view PRIVATE coalesce_views coalesce_model
     nlohmann_json::nlohmann_json)
+add_executable(coalesce_bench_diagram_layout DiagramLayoutBenchmark.cpp)
+target_link_libraries(coalesce_bench_diagram_layout PRIVATE coalesce_algorithms)
+add_executable(coalesce_bench_selection SelectionBenchmark.cpp)
+target_link_libraries(coalesce_bench_selection PRIVATE coalesce_model)

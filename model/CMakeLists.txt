@@ -7,6 +7,7 @@ add_library(coalesce_model STATIC
     data/ClusterRun.cpp
     data/ClusterTracks.cpp
     data/FlowGroups.cpp
+    data/FlowGroupPositions.cpp
     data/ClusterProperties.cpp
     data/Observables.cpp
     data/Error.cpp
@@ -56,6 +57,7 @@ add_library(coalesce_model STATIC
     TypeDefaults.cpp
     ViewSettings.cpp
     Selection.cpp
+    SelectionAtFrame.cpp
     Workbench.cpp
 )
 target_link_libraries(coalesce_model PUBLIC Qt6::Core glm::glm ZLIB::ZLIB Threads::Threads)

@@ -31,6 +31,9 @@ coalesce_add_unit_test(ViewSettingsTest model/ViewSettingsTest.cpp)
 coalesce_add_unit_test(RunSpecTest model/RunSpecTest.cpp)
 coalesce_add_unit_test(FlowGroupFilterTest model/FlowGroupFilterTest.cpp)
 coalesce_add_unit_test(DiagramModelTest model/DiagramModelTest.cpp)
+coalesce_add_unit_test(SelectionTest model/SelectionTest.cpp LIBS coalesce_algorithms Qt6::Core)
+coalesce_add_unit_test(SelectionAtFrameTest model/SelectionAtFrameTest.cpp
+    LIBS coalesce_algorithms Qt6::Core)
 # model/data
 coalesce_add_unit_test(BoxTest model/data/BoxTest.cpp)
 coalesce_add_unit_test(ParticleTypesTest model/data/ParticleTypesTest.cpp)
@@ -67,6 +70,7 @@ coalesce_add_unit_test(DepthPyramidLevelTest views/DepthPyramidLevelTest.cpp LIB
 coalesce_add_unit_test(OcclusionVolumeTest views/OcclusionVolumeTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(DetailControllerTest views/DetailControllerTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ClusterEllipsoidsTest views/ClusterEllipsoidsTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(ClusterTendencyTest views/ClusterTendencyTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(CatmullRomTest views/CatmullRomTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(TileGridTest views/TileGridTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ImageFileWriterTest views/ImageFileWriterTest.cpp
@@ -74,6 +78,7 @@ coalesce_add_unit_test(ImageFileWriterTest views/ImageFileWriterTest.cpp
 coalesce_add_unit_test(GlyphPickingTest views/GlyphPickingTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ShownClusterGlyphsTest views/ShownClusterGlyphsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(VelocityArrowsTest views/VelocityArrowsTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(FlowGroupArrowsTest views/FlowGroupArrowsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ParticleEllipsoidsTest views/ParticleEllipsoidsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(DiagramSpatialIndexTest views/DiagramSpatialIndexTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(EvolutionDiagramSceneTest views/EvolutionDiagramSceneTest.cpp
@@ -88,10 +93,14 @@ coalesce_add_gui_test(AntiAliasingTest gui/AntiAliasingTest.cpp LIBS coalesce_vi
 coalesce_add_gui_test(ImageSpaceNormalsTest gui/ImageSpaceNormalsTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(ParticleViewPickingTest gui/ParticleViewPickingTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(SceneRendererTest gui/SceneRendererTest.cpp LIBS coalesce_views)
+coalesce_add_gui_test(TendencyEllipsoidsTest gui/TendencyEllipsoidsTest.cpp LIBS coalesce_views)
+coalesce_add_gui_test(FlowGroupArrowsViewTest gui/FlowGroupArrowsViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(MainWindowTest gui/MainWindowTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(ClusterColouringTest gui/ClusterColouringTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(SessionTest gui/SessionTest.cpp LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(LinkedSelectionTest gui/LinkedSelectionTest.cpp
+    LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(ClusterRunPanelTest gui/ClusterRunPanelTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(OpenResultsTest gui/OpenResultsTest.cpp
@@ -143,7 +152,17 @@ coalesce_add_unit_test(ObservablesCalculatorTest algorithms/ObservablesCalculato
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(FlowGroupExtractorTest algorithms/FlowGroupExtractorTest.cpp
     LIBS coalesce_algorithms)
+coalesce_add_unit_test(FlowGroupPositionExtractorTest algorithms/FlowGroupPositionExtractorTest.cpp
+    LIBS coalesce_algorithms)
 coalesce_add_unit_test(MoleculeGroupingTest algorithms/MoleculeGroupingTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(ClusterRunRequestTest algorithms/ClusterRunRequestTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(ClusterAnalysisTest algorithms/ClusterAnalysisTest.cpp
                        algorithms/ReferencePartitions.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(DiagramCrossingsTest algorithms/DiagramCrossingsTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(EvolutionLayoutTest algorithms/EvolutionLayoutTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(FenwickTreeTest algorithms/FenwickTreeTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(DiagramRowsTest algorithms/DiagramRowsTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(TrackExchangesTest algorithms/TrackExchangesTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(TrackOrderSweepTest algorithms/TrackOrderSweepTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(SpectralTrackOrderTest algorithms/SpectralTrackOrderTest.cpp
+    LIBS coalesce_algorithms)

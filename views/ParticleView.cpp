@@ -91,9 +91,10 @@ void ParticleView::setFrame(std::shared_ptr<const model::ParticleFrame> frame) {
     updateBounds();
     rebuildColours();
     renderer_.invalidate(SceneRenderer::Geometry | SceneRenderer::Colours |
-                         SceneRenderer::BoxOutline);
+                         SceneRenderer::BoxOutline | SceneRenderer::FlowArrows);
     hovered_.reset(); // an index of the old frame
-    mapSelectedIds();
+    mapIds(selected_);
+    mapIds(brushed_);
     if (!initialFitDone_ && (hasParticleBounds_ || hasBox())) {
         initialFitDone_ = true;
         fitToData();
@@ -107,7 +108,9 @@ void ParticleView::setParticleTypes(const model::ParticleTypes& types) {
     types_ = types;
     updateBounds();
     rebuildColours();
-    renderer_.invalidate(SceneRenderer::Geometry | SceneRenderer::Colours);
+    // The flow-group arrows are sized by the largest radius.
+    renderer_.invalidate(SceneRenderer::Geometry | SceneRenderer::Colours |
+                         SceneRenderer::FlowArrows);
     update();
 }
 
@@ -124,8 +127,18 @@ void ParticleView::setClusterRun(std::shared_ptr<const model::ClusterRun> run) {
     if (run == clusterRun_)
         return; // runs are immutable: same pointer, same content
     clusterRun_ = std::move(run);
+    if (hovered_ && hovered_->kind == Glyph::Kind::FlowGroup)
+        hovered_.reset(); // a group of the old run
     rebuildColours();
-    renderer_.invalidate(SceneRenderer::Colours);
+    renderer_.invalidate(SceneRenderer::Colours | SceneRenderer::FlowArrows);
+    update();
+}
+
+void ParticleView::setShownFlowGroups(std::vector<std::uint32_t> groups) {
+    if (groups == shownFlowGroups_)
+        return;
+    shownFlowGroups_ = std::move(groups);
+    renderer_.invalidate(SceneRenderer::FlowArrows);
     update();
 }
 
@@ -134,12 +147,16 @@ void ParticleView::setViewSettings(const model::ViewSettings& settings) {
     if (old == settings)
         return;
     // What a repaint alone does not bring up to date.
-    if (old.clusterEllipsoids != settings.clusterEllipsoids) {
-        rebuildColours();
+    if (old.clusterEllipsoids != settings.clusterEllipsoids ||
+        old.tendencyColours != settings.tendencyColours ||
+        TendencyColours::of(old) != TendencyColours::of(settings)) {
+        rebuildColours(); // the ellipsoids and the legend
         renderer_.invalidate(SceneRenderer::Colours);
     }
     if (old.velocityArrows != settings.velocityArrows)
         renderer_.invalidate(SceneRenderer::Arrows);
+    if (old.flowArrows != settings.flowArrows)
+        renderer_.invalidate(SceneRenderer::FlowArrows);
     if (old.colourBoxAxes != settings.colourBoxAxes)
         renderer_.invalidate(SceneRenderer::BoxOutline);
     if (ambientOcclusion() != render::AmbientOcclusionSettings{old.ambientOcclusion,
@@ -405,6 +422,23 @@ void ParticleView::rebuildVelocityArrows() {
                           : VelocityArrows{};
 }
 
+void ParticleView::rebuildFlowGroupArrows() {
+    flowArrows_ = {};
+    renderer_.invalidate(SceneRenderer::Halo);
+    if (!settings_.flowArrows || !frame_ || !clusterRun_)
+        return;
+    if (const auto runFrame = clusterRun_->frameOfTimestep(frame_->timestep))
+        flowArrows_ = views::flowGroupArrows(*clusterRun_, shownFlowGroups_, *runFrame, dataOffset_,
+                                             maxRadius_);
+}
+
+std::optional<std::size_t> ParticleView::arrowOfFlowGroup(std::size_t group) const {
+    const auto at = std::find(flowArrows_.groups.begin(), flowArrows_.groups.end(), group);
+    return at == flowArrows_.groups.end()
+               ? std::nullopt
+               : std::optional(std::size_t(at - flowArrows_.groups.begin()));
+}
+
 void ParticleView::initializeGL() {
     initializeGl(*context());
 }
@@ -505,6 +539,8 @@ SceneRenderer::Scene ParticleView::scene() {
         particleEllipsoids_.colour(packedColours_); // the particle ellipsoids carry colours
     if (renderer_.stale(SceneRenderer::Arrows))     // after the geometry: built from the spheres
         rebuildVelocityArrows();
+    if (renderer_.stale(SceneRenderer::FlowArrows)) // before the halos, which it may change
+        rebuildFlowGroupArrows();
     if (renderer_.stale(SceneRenderer::Halo))
         rebuildHalos();
     return {
@@ -513,10 +549,13 @@ SceneRenderer::Scene ParticleView::scene() {
         .shapes = particleEllipsoids_.ellipsoids,
         .clusterEllipsoids = clusterGlyphs_.ellipsoids(),
         .arrows = velocityArrows_.arrows,
+        .flowArrows = flowArrows_.arrows,
         .selectedSpheres = halos_.spheres,
-        .hoveredSphere = halos_.hoveredSphere,
+        .hoveredSpheres = halos_.hoveredSpheres,
         .selectedEllipsoids = halos_.ellipsoids,
-        .hoveredEllipsoid = halos_.hoveredEllipsoid,
+        .hoveredEllipsoids = halos_.hoveredEllipsoids,
+        .selectedArrows = halos_.arrows,
+        .hoveredArrows = halos_.hoveredArrows,
         .box = hasBox() ? frame_->box : model::Box(),
         .offset = dataOffset_,
         .particleBounds = hasParticleBounds_
@@ -561,21 +600,42 @@ void ParticleView::rebuildHalos() {
     const auto sphereOf = [this](std::size_t i) {
         return i < shownSpheres_.size() ? shownSpheres_[i] : glm::vec4(0.0f);
     };
-    const std::optional<std::size_t> hoveredParticle = this->hoveredParticle();
-    const std::optional<std::size_t> hoveredEllipsoid = hoveredClusterEllipsoid();
+    // The brush and the glyph the mouse rests on here, ascending; a hovered glyph's halo
+    // takes the hover colour even when it is selected too.
+    const auto withHovered = [](std::vector<std::size_t> brushed, std::optional<std::size_t> own) {
+        if (own && !std::binary_search(brushed.begin(), brushed.end(), *own))
+            brushed.insert(std::upper_bound(brushed.begin(), brushed.end(), *own), *own);
+        return brushed;
+    };
+    const std::vector<std::size_t> hoveredParticles =
+        withHovered(brushed_.indices, hoveredParticle());
+    const std::vector<std::size_t> hoveredEllipsoids =
+        withHovered(brushedClusterEllipsoids(), hoveredClusterEllipsoid());
+    const auto hovered = [](const std::vector<std::size_t>& set, std::size_t i) {
+        return std::binary_search(set.begin(), set.end(), i);
+    };
     halos_ = {};
-    halos_.spheres.reserve(selectedIndices_.size());
-    for (const std::size_t i : selectedIndices_)
-        if (i != hoveredParticle)
+    halos_.spheres.reserve(selected_.indices.size());
+    for (const std::size_t i : selected_.indices)
+        if (!hovered(hoveredParticles, i))
             halos_.spheres.push_back(sphereOf(i));
-    if (hoveredParticle)
-        halos_.hoveredSphere = sphereOf(*hoveredParticle);
+    for (const std::size_t i : hoveredParticles)
+        halos_.hoveredSpheres.push_back(sphereOf(i));
     const std::vector<render::Ellipsoid>& ellipsoids = clusterGlyphs_.ellipsoids();
     for (const std::size_t e : selectedClusterEllipsoids())
-        if (e != hoveredEllipsoid)
+        if (!hovered(hoveredEllipsoids, e))
             halos_.ellipsoids.push_back(ellipsoids[e]);
-    if (hoveredEllipsoid)
-        halos_.hoveredEllipsoid = ellipsoids[*hoveredEllipsoid];
+    for (const std::size_t e : hoveredEllipsoids)
+        halos_.hoveredEllipsoids.push_back(ellipsoids[e]);
+    constexpr std::size_t kNoArrow = std::numeric_limits<std::size_t>::max();
+    const std::size_t hoveredArrow =
+        hoveredFlowGroup() ? arrowOfFlowGroup(*hoveredFlowGroup()).value_or(kNoArrow) : kNoArrow;
+    for (const std::size_t group : selectedFlowGroups())
+        if (const std::size_t arrow = arrowOfFlowGroup(group).value_or(kNoArrow);
+            arrow != kNoArrow && arrow != hoveredArrow)
+            halos_.arrows.push_back(flowArrows_.arrows[arrow]);
+    if (hoveredArrow != kNoArrow)
+        halos_.hoveredArrows.push_back(flowArrows_.arrows[hoveredArrow]);
     // Particles drawn as ellipsoids get their halo around the ellipsoid.
     const ParticleEllipsoids& shaped = particleEllipsoids_;
     const auto shapedAs = [&](std::size_t particle) -> const render::Ellipsoid* {
@@ -585,11 +645,12 @@ void ParticleView::rebuildHalos() {
                    ? &shaped.ellipsoids[std::size_t(at - shaped.particles.begin())]
                    : nullptr;
     };
-    for (const std::size_t i : selectedIndices_)
-        if (const render::Ellipsoid* e = shapedAs(i); e && i != hoveredParticle)
+    for (const std::size_t i : selected_.indices)
+        if (const render::Ellipsoid* e = shapedAs(i); e && !hovered(hoveredParticles, i))
             halos_.ellipsoids.push_back(*e);
-    if (const render::Ellipsoid* e = hoveredParticle ? shapedAs(*hoveredParticle) : nullptr)
-        halos_.hoveredEllipsoid = *e;
+    for (const std::size_t i : hoveredParticles)
+        if (const render::Ellipsoid* e = shapedAs(i))
+            halos_.hoveredEllipsoids.push_back(*e);
 }
 
 } // namespace coalesce::views

@@ -1,5 +1,6 @@
 #include "model/io/SessionFile.h"
 
+#include "model/DiagramFilter.h"
 #include "model/Overloaded.h"
 #include "model/RunSpec.h"
 #include "model/data/Error.h"
@@ -9,9 +10,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -27,6 +31,8 @@ constexpr std::uintmax_t kMaxSessionBytes = 256u << 20; // a session is small; m
 const std::pair<Selection::Origin, const char*> kOrigins[] = {
     {Selection::Origin::Particles, "particles"},
     {Selection::Origin::Cluster, "cluster"},
+    {Selection::Origin::Track, "track"},
+    {Selection::Origin::FlowGroup, "flowGroup"},
 };
 
 // --- writing ---
@@ -72,9 +78,30 @@ void writeViewSettings(const ViewSettings& settings, json& view) {
         parent[key] = std::visit(Overloaded{[&](AntiAliasing ViewSettings::*m) {
                                                 return json(std::string(nameOf(settings.*m)));
                                             },
+                                            [&](glm::vec3 ViewSettings::*m) {
+                                                const glm::vec3& c = settings.*m;
+                                                return json::array({c.r, c.g, c.b});
+                                            },
                                             [&](auto m) { return json(settings.*m); }},
                                  d.field);
     }
+}
+
+json diagramJson(const DiagramState& d) {
+    json moved = json::array();
+    for (const auto& [track, centre] : d.movedTracks)
+        moved.push_back({track, centre});
+    json viewport = nullptr;
+    if (const auto& v = d.viewport)
+        viewport = {{"firstFrame", v->firstFrame},
+                    {"lastFrame", v->lastFrame},
+                    {"top", v->top},
+                    {"bottom", v->bottom}};
+    return {{"order", diagramOrderName(d.order)},
+            {"filter", d.filter},
+            {"movedTracks", moved},
+            {"selectedAndConnectedOnly", d.selectedAndConnectedOnly},
+            {"viewport", viewport}};
 }
 
 json sessionJson(const SessionDocument& session, const fs::path& folder) {
@@ -84,7 +111,8 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
         for (const SessionRun& r : d.runs)
             runs.push_back({{"spec", r.spec},
                             {"observables", r.observables},
-                            {"results", storedPath(r.resultsFile, folder)}});
+                            {"results", storedPath(r.resultsFile, folder)},
+                            {"diagram", diagramJson(r.diagram)}});
         json types = json::array();
         for (const ParticleType& t : d.types)
             types.push_back({{"name", t.name},
@@ -111,6 +139,23 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
             if (value == s->origin)
                 origin = name;
         selection = {{"dataSet", s->dataSet}, {"origin", origin}, {"particleIds", s->particleIds}};
+        if (s->origin != Selection::Origin::Particles && !s->run.empty())
+            selection["run"] = s->run;
+        switch (s->run.empty() ? Selection::Origin::Particles : s->origin) {
+        case Selection::Origin::Cluster:
+            selection["frame"] = s->frame;
+            selection["clusters"] = s->clusters;
+            break;
+        case Selection::Origin::Track:
+            selection["tracks"] = s->tracks;
+            break;
+        case Selection::Origin::FlowGroup:
+            selection["flowGroups"] = s->flowGroups;
+            break;
+        case Selection::Origin::None:
+        case Selection::Origin::Particles:
+            break;
+        }
     }
     const SessionView& v = session.view;
     json root = {
@@ -120,7 +165,7 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
         {"currentDataSet", session.currentDataSet ? json(*session.currentDataSet) : json(nullptr)},
         {"selection", selection},
         {"view",
-         {{"camera", cameraJson(v.camera)},
+         {{"camera", v.camera ? cameraJson(*v.camera) : json(nullptr)},
           {"colourBy", v.colourBy},
           {"colourMap", v.colourMap},
           {"vapour", v.vapour},
@@ -191,6 +236,15 @@ public:
             fail(field(key), "is not a list");
         return v;
     }
+    // Three numbers from 0 to 1, as sRGB colours are kept.
+    glm::vec3 colour(const std::string& key) const {
+        const json& v = array(key);
+        if (v.size() != 3 || !std::all_of(v.begin(), v.end(), [](const json& c) {
+                return c.is_number() && c.get<double>() >= 0.0 && c.get<double>() <= 1.0;
+            }))
+            fail(field(key), "is not three numbers from 0 to 1");
+        return {v[0].get<float>(), v[1].get<float>(), v[2].get<float>()};
+    }
     FieldReader object(const std::string& key) const {
         return FieldReader(file_, member(key), field(key));
     }
@@ -256,13 +310,46 @@ ParticleType readType(const FieldReader& r) {
         r.fail(r.field("radius"), "is not positive");
     if (t.mass <= 0.0)
         r.fail(r.field("mass"), "is not positive");
-    const json& colour = r.array("colour");
-    if (colour.size() != 3 || !std::all_of(colour.begin(), colour.end(), [](const json& c) {
-            return c.is_number() && c.get<double>() >= 0.0 && c.get<double>() <= 1.0;
-        }))
-        r.fail(r.field("colour"), "is not three numbers from 0 to 1");
-    t.colour = {colour[0].get<float>(), colour[1].get<float>(), colour[2].get<float>()};
+    t.colour = r.colour("colour");
     return t;
+}
+
+DiagramState readDiagram(const FieldReader& r) {
+    DiagramState d;
+    const std::string order = r.string("order");
+    if (const auto named = diagramOrderNamed(order))
+        d.order = *named;
+    else
+        r.fail(r.field("order"), "is '" + order + "', not layout or id");
+    d.filter = r.string("filter");
+    try {
+        (void)parseParameters(DiagramFilter::parameters(), d.filter, "diagram filter");
+    } catch (const Error& e) {
+        r.fail(r.field("filter"), "is not a diagram filter: " + e.message());
+    }
+    const json& moved = r.array("movedTracks");
+    for (std::size_t i = 0; i < moved.size(); ++i) {
+        const json& pair = moved[i];
+        const std::string field = r.field("movedTracks") + "[" + std::to_string(i) + "]";
+        if (!pair.is_array() || pair.size() != 2 || !pair[0].is_number_unsigned() ||
+            pair[0].get<std::uint64_t>() > UINT32_MAX || !pair[1].is_number() ||
+            !std::isfinite(pair[1].get<double>()))
+            r.fail(field, "is not [track ID, finite centre]");
+        const auto track = std::uint32_t(pair[0].get<std::uint64_t>());
+        if (!d.movedTracks.empty() && track <= d.movedTracks.rbegin()->first)
+            r.fail(field, "repeats a track or is out of ascending order");
+        d.movedTracks[track] = pair[1].get<double>();
+    }
+    d.selectedAndConnectedOnly = r.boolean("selectedAndConnectedOnly");
+    if (r.has("viewport")) {
+        const FieldReader v = r.object("viewport");
+        d.viewport = DiagramViewport{v.number("firstFrame"), v.number("lastFrame"), v.number("top"),
+                                     v.number("bottom")};
+        if (d.viewport->lastFrame <= d.viewport->firstFrame ||
+            d.viewport->bottom <= d.viewport->top)
+            r.fail(r.field("viewport"), "is empty (it needs firstFrame < lastFrame, top < bottom)");
+    }
+    return d;
 }
 
 SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
@@ -295,6 +382,8 @@ SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
         } catch (const Error& e) {
             run.fail(run.field("spec"), "is not a run spec: " + e.message());
         }
+        if (run.has("diagram"))
+            d.runs.back().diagram = readDiagram(run.object("diagram"));
     }
     d.activeRun = r.string("activeRun");
     if (r.has("types"))
@@ -305,10 +394,37 @@ SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
     return d;
 }
 
-SessionSelection readSelection(const FieldReader& r, std::size_t dataSets) {
+// A non-empty ascending list without repeats of whole numbers that fit T.
+template <typename T>
+std::vector<T> readAscendingList(const FieldReader& r, const std::string& key) {
+    std::vector<T> values;
+    for (const json& v : r.array(key)) {
+        const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <=
+                                                       std::uint64_t(std::numeric_limits<T>::max())
+                                                 : v.is_number_integer() && std::is_signed_v<T>;
+        if (!fits)
+            r.fail(r.field(key), std::is_signed_v<T>
+                                     ? "holds something that is not a whole number"
+                                     : "holds something that is not a whole number from 0");
+        values.push_back(v.get<T>());
+    }
+    if (values.empty() ||
+        std::adjacent_find(values.begin(), values.end(), std::greater_equal<>()) != values.end())
+        r.fail(r.field(key), "is not a non-empty ascending list without repeats");
+    return values;
+}
+
+// The run names a data set's specs give.
+bool namesRun(const SessionDataSet& dataSet, const std::string& name) {
+    return std::any_of(dataSet.runs.begin(), dataSet.runs.end(), [&](const SessionRun& run) {
+        return RunSpec::parse(run.spec).find("name") == name;
+    });
+}
+
+SessionSelection readSelection(const FieldReader& r, const std::vector<SessionDataSet>& dataSets) {
     SessionSelection s;
     s.dataSet = r.count("dataSet");
-    if (s.dataSet >= dataSets)
+    if (s.dataSet >= dataSets.size())
         r.fail(r.field("dataSet"), "names no data set of the session");
     const std::string origin = r.string("origin");
     bool known = false;
@@ -318,15 +434,25 @@ SessionSelection readSelection(const FieldReader& r, std::size_t dataSets) {
             known = true;
         }
     if (!known)
-        r.fail(r.field("origin"), "is '" + origin + "', not particles or cluster");
-    for (const json& id : r.array("particleIds")) {
-        if (!id.is_number_integer())
-            r.fail(r.field("particleIds"), "holds something that is not a whole number");
-        s.particleIds.push_back(id.get<std::int64_t>());
+        r.fail(r.field("origin"),
+               "is '" + origin + "', not particles, cluster, track or flowGroup");
+    s.particleIds = readAscendingList<std::int64_t>(r, "particleIds");
+    if (s.origin == Selection::Origin::Particles ||
+        (s.origin == Selection::Origin::Cluster && !r.has("run")))
+        return s;
+    s.run = r.string("run");
+    if (!namesRun(dataSets[s.dataSet], s.run))
+        r.fail(r.field("run"), "is '" + s.run + "', which names no run of its data set");
+    if (s.origin == Selection::Origin::Cluster) {
+        s.frame = r.count("frame");
+        s.clusters = readAscendingList<std::uint32_t>(r, "clusters");
+        if (s.clusters.front() == 0)
+            r.fail(r.field("clusters"), "holds 0, which numbers no cluster");
+    } else if (s.origin == Selection::Origin::Track) {
+        s.tracks = readAscendingList<std::uint32_t>(r, "tracks");
+    } else {
+        s.flowGroups = readAscendingList<std::size_t>(r, "flowGroups");
     }
-    if (s.particleIds.empty() || !std::is_sorted(s.particleIds.begin(), s.particleIds.end()) ||
-        std::adjacent_find(s.particleIds.begin(), s.particleIds.end()) != s.particleIds.end())
-        r.fail(r.field("particleIds"), "is not a non-empty ascending list without repeats");
     return s;
 }
 
@@ -355,7 +481,8 @@ void readViewSetting(const FieldReader& r, const std::string& key, const ViewSet
                                   r.fail(r.field(key),
                                          "is '" + name + "', not " + antiAliasingChoices());
                               settings.*m = *mode;
-                          }},
+                          },
+                          [&](glm::vec3 ViewSettings::*m) { settings.*m = r.colour(key); }},
                d.field);
 }
 
@@ -379,7 +506,8 @@ void readViewSettings(const FieldReader& view, ViewSettings& settings) {
 
 SessionView readView(const FieldReader& r) {
     SessionView v;
-    v.camera = readCamera(r.object("camera"));
+    if (r.has("camera"))
+        v.camera = readCamera(r.object("camera"));
     v.colourBy = r.string("colourBy");
     v.colourMap = r.string("colourMap");
     v.vapour = r.string("vapour");
@@ -464,7 +592,7 @@ SessionDocument readSessionFile(const std::string& path) {
             r.fail("currentDataSet", "names no data set of the session");
     }
     if (r.has("selection"))
-        session.selection = readSelection(r.object("selection"), session.dataSets.size());
+        session.selection = readSelection(r.object("selection"), session.dataSets);
     session.view = readView(r.object("view"));
     session.windowLayout = r.string("windowLayout");
     return session;

@@ -17,29 +17,44 @@
 //                  "frame": current frame index,
 //                  "types": [{"name", "radius", "colour": [r, g, b] in 0..1, "mass"}],
 //                  "runs": [{"spec": "kind:parameters,name=NAME", "observables":
-//                            "key=value,..." (empty: defaults), "results": path or ""}],
+//                            "key=value,..." (empty: defaults), "results": path or "",
+//                            "diagram": the run's evolution diagram (DiagramState):
+//                              {"order": "layout" | "id",
+//                               "filter": DiagramFilter "key=value,..." (empty: defaults),
+//                               "movedTracks": [[track ID, centre], ...] (ascending IDs),
+//                               "selectedAndConnectedOnly": true | false,
+//                               "viewport": null or {"firstFrame", "lastFrame", "top",
+//                                                    "bottom"}}}],
 //                  "activeRun": run name or "",
 //                  "camera": as the view's below: how this data set was last looked at}],
 //    "currentDataSet": index into dataSets, or null,
-//    "selection": null or {"dataSet": index, "origin": "particles" | "cluster",
-//                          "particleIds": [ascending integers]},
+//    "selection": null or {"dataSet": index,
+//                          "origin": "particles" | "cluster" | "track" | "flowGroup",
+//                          "particleIds": [ascending integers],
+//                          for the other origins "run": a run name of that data set, and
+//                          "frame" and "clusters": [ascending cluster numbers] (cluster),
+//                          "tracks": [ascending track IDs] (track) or
+//                          "flowGroups": [ascending indices into the run's groups] (flowGroup)},
 //    "view": {"camera": {"target": [x, y, z], "distance", "yaw", "pitch", "fovY",
-//                        "projection": "perspective" | "orthographic"},
+//                        "projection": "perspective" | "orthographic"} or null (fit the data),
 //             "colourBy": the colour menu's label ("type", "vx", "track (RUN TITLE)", ...),
 //             "colourMap": map name,
 //             "vapour": "show" | "dim" | "hide",
 //             "switches": {"name": true | false, ...},
 //             "ambientOcclusion": {"resolution": 4..256, "strength": 0..10},
 //             "antiAliasing": "msaa" | "fxaa" | "none",
-//             (these three as model/ViewSettings.h's table names and bounds them)
+//             "tendency": {"steady", "growing", "decaying": [r, g, b] in 0..1},
+//             (these four as model/ViewSettings.h's table names and bounds them)
 //             "slab": {"enabled", "axis": 0 | 1 | 2, "from", "to": fractions, from ≤ to}},
 //    "windowLayout": base64 of the window's dock layout, or ""}
 // Unknown fields are ignored, so later versions may add some without a version change;
-// "types", "ambientOcclusion", "antiAliasing", "slab", any view setting and a data set's
-// "camera" may be missing (defaults then; a data set without a camera is fitted, or the
-// current one takes the view's).
+// "types", "ambientOcclusion", "antiAliasing", "tendency", "slab", any view setting, a data
+// set's "camera" and a run's "diagram" may be missing (defaults then; a data set without a
+// camera is fitted, or the current one takes the view's), and so may a cluster selection's
+// "run", "frame" and "clusters" (files written before selections kept their entities).
 
 #include "model/CameraState.h"
+#include "model/DiagramState.h"
 #include "model/Selection.h"
 #include "model/ViewSettings.h"
 #include "model/data/ParticleTypes.h"
@@ -53,11 +68,14 @@
 namespace coalesce::model::io {
 
 inline constexpr int kSessionFileVersion = 1;
+// What a session file's name ends with; the GUI and `coalesce render` tell sessions by it.
+inline constexpr const char* kSessionFileSuffix = ".coalesce-session";
 
 struct SessionRun {
     std::string spec;        // ClusterRunInfo::spec(): what computes the run again
     std::string observables; // ClusterRunInfo::observableParameters
     std::string resultsFile; // absolute in memory; empty when the run has no results file
+    DiagramState diagram = {};
 };
 
 struct SessionDataSet {
@@ -74,6 +92,16 @@ struct SessionSelection {
     std::size_t dataSet = 0; // index into SessionDocument::dataSets
     Selection::Origin origin = Selection::Origin::Particles;
     std::vector<std::int64_t> particleIds; // ascending, no repeats, not empty
+    // The entities of the other origins: the name of their run (one of the data set's runs) and,
+    // by origin, its frame and clusters, its tracks or its flow groups (ascending, not empty).
+    // A cluster selection may lack its run (sessions from before entities were kept): its
+    // particles come back alone then.
+    std::string run;
+    std::size_t frame = 0;
+    std::vector<std::uint32_t> clusters;
+    std::vector<std::uint32_t> tracks;
+    std::vector<std::size_t> flowGroups;
+    bool operator==(const SessionSelection&) const = default;
 };
 
 struct SessionSlab {
@@ -83,7 +111,8 @@ struct SessionSlab {
 };
 
 struct SessionView {
-    CameraState camera;
+    // nullopt: fit the data (a session written by `coalesce analyze`, which saw no view).
+    std::optional<CameraState> camera;
     std::string colourBy; // Colouring::label(); empty: the window's own
     std::string colourMap = "viridis";
     std::string vapour = "show";

@@ -1,14 +1,14 @@
 // Sessions in the real main window, headless (xvfb-run, Mesa llvmpipe): the demo trajectory
-// with a cluster run, a frame, a selection, a colouring, ellipsoids, an edited type, a slab,
-// anti-aliasing and ambient occlusion settings and a camera, saved and
-// opened in a fresh Workbench and window, comes back exactly, the run from its results file
-// (and results of runs removed since an earlier save are deleted);
-// a deleted results file is computed again from the spec; the autosave keeps a copy that a
-// normal close removes, and a crashed process's autosave is offered and restored; closing
-// with unsaved changes asks (Cancel keeps the window, Save writes them first); a damaged
-// session is refused with its file and field, and changes nothing.
-// Set COALESCE_SCREENSHOT_DIR to keep images of the window (session-*.png).
+// with a cluster run, a frame, a selection of a track, a colouring, ellipsoids, an edited type, a
+// slab, anti-aliasing and ambient occlusion settings and a camera, saved and opened in a fresh
+// Workbench and window, comes back exactly, the run from its results file (and results of runs
+// removed since an earlier save are deleted); a deleted results file is computed again from the
+// spec; the autosave keeps a copy that a normal close removes, and a crashed process's autosave is
+// offered and restored; closing with unsaved changes asks (Cancel keeps the window, Save writes
+// them first); a damaged session is refused with its file and field, and changes nothing. Set
+// COALESCE_SCREENSHOT_DIR to keep images of the window (session-*.png).
 
+#include "app/AnalyzeCommand.h"
 #include "app/MainWindow.h"
 #include "app/SessionAutosave.h"
 #include "app/SessionController.h"
@@ -36,7 +36,6 @@ namespace {
 
 constexpr int kJobTimeoutMs = 180000; // indexing, the first frame and a recomputed run
 constexpr std::size_t kFrame = 60;
-const std::vector<std::int64_t> kSelected{5, 17, 33};
 
 } // namespace
 
@@ -47,10 +46,12 @@ private:
     QString sessionPath_;
     QString resultsFile_;
     std::shared_ptr<const model::ClusterRun> run_;
+    model::Selection selected_;
     views::CameraState camera_;
     model::ParticleType type_;
     views::ParticleView::Slab slab_{true, 0, 0.2, 0.7};
     std::string colouring_;
+    model::DiagramState diagram_;
 
     // A fresh Workbench and window, as after starting Coalesce again, with the session opened
     // and given time to come back whole.
@@ -64,7 +65,8 @@ private:
             [&] {
                 const auto active = workbench_->clusterRun(workbench_->activeClusterRun());
                 return window().jobs().isIdle() && active && active->info().name == "tw" &&
-                       view().frame() && view().colouring().label() == colouring_;
+                       view().frame() && view().colouring().label() == colouring_ &&
+                       workbench_->diagramState(workbench_->activeClusterRun()) == diagram_;
             },
             kJobTimeoutMs);
     }
@@ -94,15 +96,20 @@ private:
         const auto run = workbench_->clusterRun(workbench_->activeClusterRun());
         QCOMPARE(run->info().spec(), run_->info().spec());
         QCOMPARE(run->labels().clusterCount(kFrame), run_->labels().clusterCount(kFrame));
-        QCOMPARE(workbench_->selection().dataSet, dataSet->id());
-        QCOMPARE(workbench_->selection().origin, model::Selection::Origin::Cluster);
-        QCOMPARE(workbench_->selection().particleIds, kSelected);
+        // The track itself, of the run as it came back, not only its molecules.
+        const model::Selection& selection = workbench_->selection();
+        QCOMPARE(selection.dataSet, dataSet->id());
+        QCOMPARE(selection.origin, model::Selection::Origin::Track);
+        QCOMPARE(selection.run, workbench_->activeClusterRun());
+        QCOMPARE(selection.tracks, selected_.tracks);
+        QCOMPARE(selection.particleIds, selected_.particleIds);
         QVERIFY(view().cameraState() == camera_);
         QVERIFY(view().showClusterEllipsoids());
         QVERIFY(!view().showBox());
         QCOMPARE(dataSet->types()[0], type_);
         QCOMPARE(view().antiAliasing(), views::AntiAliasing::Fxaa);
         QVERIFY(view().slab() == slab_);
+        QVERIFY(workbench_->diagramState(workbench_->activeClusterRun()) == diagram_);
         QCOMPARE(view().ambientOcclusion().resolution, 48);
         QCOMPARE(view().ambientOcclusion().strength, 2.5);
         QVERIFY(window().windowTitle().contains(QStringLiteral("analysis.coalesce-session")));
@@ -137,8 +144,11 @@ private Q_SLOTS:
         QVERIFY(colouring_.starts_with("track ("));
         window().findChild<QAction*>("clusterEllipsoidsAction")->trigger();
         window().findChild<QAction*>("showBoxAction")->trigger();
-        workbench_->setSelection(model::Selection::ofParticles(
-            workbench_->currentDataSetId(), kSelected, model::Selection::Origin::Cluster));
+        selected_ = model::Selection::ofTracks(workbench_->currentDataSetId(),
+                                               workbench_->activeClusterRun(), *run_,
+                                               {run_->tracks().trackOf(kFrame, 1)});
+        QVERIFY(selected_.particleIds.size() > 1);
+        workbench_->setSelection(selected_);
         type_ = workbench_->currentDataSet()->types()[0];
         type_.radius = 0.35;
         type_.colour = {0.2f, 0.6f, 0.4f};
@@ -151,6 +161,11 @@ private Q_SLOTS:
         camera_.distance *= 0.7;
         camera_.projection = views::Projection::Orthographic;
         view().setCameraState(camera_);
+        diagram_.order = model::DiagramState::Order::Id;
+        diagram_.filter = "min_track_size=4";
+        diagram_.movedTracks = {{3, 17.5}};
+        diagram_.viewport = model::DiagramViewport{5.0, 50.0, 0.0, 120.0};
+        workbench_->setDiagramState(workbench_->activeClusterRun(), diagram_);
 
         for (const char* name : {"openSessionAction", "saveSessionAction", "saveSessionAsAction"})
             QVERIFY(window().menuBar()->actions()[0]->menu()->actions().contains(
@@ -302,6 +317,30 @@ private Q_SLOTS:
                  qPrintable(errors.front()));
         QVERIFY(window().jobs().isIdle());
         QVERIFY(workbench_->dataSets().empty());
+    }
+
+    void aSessionWrittenByAnalyzeOpensItsRunsFromTheirResults() {
+        const QString session = QDir(temp_.path()).filePath("analyzed.coalesce-session");
+        QCOMPARE(
+            app::runAnalyzeCommand({kDemo.toStdString(), "--criterion",
+                                    "geometric:cutoff=1.5,name=tw", "--criterion", "distance",
+                                    "--out", QDir(temp_.path()).filePath("cli").toStdString(),
+                                    "--tables", "results", "--session", session.toStdString()}),
+            0);
+        window_.reset();
+        workbench_ = std::make_unique<model::Workbench>();
+        QVERIFY(showNewWindow());
+        window().openFiles({session});
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window().jobs().isIdle() && workbench_->currentDataSet() &&
+                workbench_->clusterRuns(workbench_->currentDataSetId()).size() == 2,
+            kJobTimeoutMs);
+        // The session's active run, though the other one came back last.
+        QTRY_VERIFY(workbench_->clusterRun(workbench_->activeClusterRun()) &&
+                    workbench_->clusterRun(workbench_->activeClusterRun())->info().name == "tw");
+        QTRY_VERIFY(view().colouring().label().starts_with("track (geometric"));
+        QVERIFY(view().frame() != nullptr);
+        QVERIFY(logged(Severity::Info, QStringLiteral("computed again")).isEmpty());
     }
 };
 

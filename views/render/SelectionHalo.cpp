@@ -1,6 +1,7 @@
 #include "views/render/SelectionHalo.h"
 
 #include "views/Camera.h"
+#include "views/HighlightColours.h"
 #include "views/render/InstancedGlyphs.h"
 #include "views/render/ShaderProgram.h"
 
@@ -23,7 +24,8 @@ const std::uint32_t kHoveredMask = packRgba8({0.0f, 1.0f, 0.0f});
 
 SelectionHalo::SelectionHalo(QOpenGLFunctions_4_5_Core& gl)
     : gl_(gl), coverage_(gl, SurfaceOutput::CoverageOfDrawn),
-      ellipsoidCoverage_(gl, SurfaceOutput::CoverageOfDrawn), triangle_(gl) {
+      ellipsoidCoverage_(gl, SurfaceOutput::CoverageOfDrawn),
+      arrowCoverage_(gl, SurfaceOutput::CoverageOfDrawn), triangle_(gl) {
     outline_ = buildShaderProgram(QStringLiteral(":/shaders/upscale.vert"),
                                   QStringLiteral(":/shaders/halo.frag"));
     const GLuint id = outline_->programId();
@@ -41,27 +43,37 @@ SelectionHalo::~SelectionHalo() {
 }
 
 void SelectionHalo::setSpheres(std::span<const glm::vec4> selected,
-                               std::optional<glm::vec4> hovered) {
+                               std::span<const glm::vec4> hovered) {
     std::vector<glm::vec4> spheres(selected.begin(), selected.end());
-    std::vector<std::uint32_t> masks(spheres.size(), kSelectedMask);
-    if (hovered) {
-        spheres.push_back(*hovered);
-        masks.push_back(kHoveredMask);
-    }
+    spheres.insert(spheres.end(), hovered.begin(), hovered.end());
+    std::vector<std::uint32_t> masks(spheres.size(), kHoveredMask);
+    std::fill_n(masks.begin(), selected.size(), kSelectedMask);
     coverage_.setSpheres(spheres);
     coverage_.setColours(masks);
 }
 
+namespace {
+
+// The selected glyphs with the selected mask colour, then the hovered ones with the hovered
+// colour.
+template <class Glyph>
+std::vector<Glyph> masked(std::span<const Glyph> selected, std::span<const Glyph> hovered) {
+    std::vector<Glyph> glyphs(selected.begin(), selected.end());
+    glyphs.insert(glyphs.end(), hovered.begin(), hovered.end());
+    for (std::size_t g = 0; g < glyphs.size(); ++g)
+        glyphs[g].rgba = g < selected.size() ? kSelectedMask : kHoveredMask;
+    return glyphs;
+}
+
+} // namespace
+
 void SelectionHalo::setEllipsoids(std::span<const Ellipsoid> selected,
-                                  std::optional<Ellipsoid> hovered) {
-    std::vector<Ellipsoid> ellipsoids(selected.begin(), selected.end());
-    for (Ellipsoid& e : ellipsoids)
-        e.rgba = kSelectedMask;
-    if (hovered) {
-        ellipsoids.push_back(*hovered);
-        ellipsoids.back().rgba = kHoveredMask;
-    }
-    ellipsoidCoverage_.setEllipsoids(ellipsoids);
+                                  std::span<const Ellipsoid> hovered) {
+    ellipsoidCoverage_.setEllipsoids(masked(selected, hovered));
+}
+
+void SelectionHalo::setArrows(std::span<const Arrow> selected, std::span<const Arrow> hovered) {
+    arrowCoverage_.setArrows(masked(selected, hovered));
 }
 
 void SelectionHalo::releaseMask() {
@@ -127,6 +139,7 @@ void SelectionHalo::draw(const Camera& camera, const glm::dvec3& offset, GLuint 
     gl_.glClearNamedFramebufferfv(maskFramebuffer_, GL_COLOR, 0, empty);
     coverage_.draw(camera, offset);
     ellipsoidCoverage_.draw(camera, offset);
+    arrowCoverage_.draw(camera, offset);
     // A pixel counts as covered when any of its samples is: the resolve averages them.
     if (resolved_ != mask_)
         gl_.glBlitNamedFramebuffer(maskFramebuffer_, resolveFramebuffer_, 0, 0, width, height, 0, 0,
@@ -138,8 +151,8 @@ void SelectionHalo::draw(const Camera& camera, const glm::dvec3& offset, GLuint 
     gl_.glDepthMask(GL_FALSE);
     const GLuint id = outline_->programId();
     gl_.glUseProgram(id);
-    for (const auto& [location, colour] : {std::pair{colourLocations_[0], kSelectedColour},
-                                           std::pair{colourLocations_[1], kHoveredColour}})
+    for (const auto& [location, colour] : {std::pair{colourLocations_[0], kSelectionHaloColour},
+                                           std::pair{colourLocations_[1], kHoverColour}})
         gl_.glProgramUniform3f(id, location, float(colour.redF()), float(colour.greenF()),
                                float(colour.blueF()));
     gl_.glProgramUniform1f(id, colourLocations_[2],

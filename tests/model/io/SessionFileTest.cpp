@@ -40,6 +40,12 @@ SessionDocument exampleSession(const std::string& folder) {
     inside.runs = {{"geometric:cutoff=1.5,min_size=4,name=tw", "threshold=10",
                     folder + "/s.cache/0-tw.coalesce-run"},
                    {"distance:cutoff=1.2,name=d", "", ""}};
+    inside.runs[0].diagram.order = model::DiagramState::Order::Id;
+    inside.runs[0].diagram.filter = "min_track_size=3,min_count=2,max_travel=7,short_time=1,"
+                                    "large_group=10";
+    inside.runs[0].diagram.movedTracks = {{4, 12.5}, {70000, -3.25}};
+    inside.runs[0].diagram.selectedAndConnectedOnly = true;
+    inside.runs[0].diagram.viewport = model::DiagramViewport{10.5, 40.0, -2.0, 310.75};
     inside.activeRun = "tw";
     inside.camera =
         model::CameraState{{4.0, 5.0, -6.5}, 12.5, 0.3, -0.2, 0.7, model::Projection::Perspective};
@@ -47,13 +53,18 @@ SessionDocument exampleSession(const std::string& folder) {
     outside.trajectory = {"/elsewhere/other.xyz", "/elsewhere/other.xyz", 7, -5, 3};
     s.dataSets = {inside, outside};
     s.currentDataSet = 1;
-    s.selection = model::io::SessionSelection{0, model::Selection::Origin::Cluster, {-3, 4, 90}};
-    s.view.camera.target = {1.5, -2.25, 1e-7};
-    s.view.camera.distance = 33.0;
-    s.view.camera.yaw = -0.1;
-    s.view.camera.pitch = 1.2;
-    s.view.camera.fovY = 0.4;
-    s.view.camera.projection = model::Projection::Orthographic;
+    s.selection.emplace();
+    s.selection->origin = model::Selection::Origin::Track;
+    s.selection->particleIds = {-3, 4, 90};
+    s.selection->run = "tw";
+    s.selection->tracks = {2, 7};
+    s.view.camera = model::CameraState{};
+    s.view.camera->target = {1.5, -2.25, 1e-7};
+    s.view.camera->distance = 33.0;
+    s.view.camera->yaw = -0.1;
+    s.view.camera->pitch = 1.2;
+    s.view.camera->fovY = 0.4;
+    s.view.camera->projection = model::Projection::Orthographic;
     s.view.colourBy = "track (geometric d=1.5 n≥4)";
     s.view.colourMap = "coolwarm";
     s.view.vapour = "dim";
@@ -78,17 +89,13 @@ void expectSame(const SessionDocument& a, const SessionDocument& b) {
             EXPECT_EQ(a.dataSets[i].runs[k].spec, b.dataSets[i].runs[k].spec);
             EXPECT_EQ(a.dataSets[i].runs[k].observables, b.dataSets[i].runs[k].observables);
             EXPECT_EQ(a.dataSets[i].runs[k].resultsFile, b.dataSets[i].runs[k].resultsFile);
+            EXPECT_EQ(a.dataSets[i].runs[k].diagram, b.dataSets[i].runs[k].diagram);
         }
         EXPECT_EQ(a.dataSets[i].activeRun, b.dataSets[i].activeRun);
         EXPECT_EQ(a.dataSets[i].camera, b.dataSets[i].camera) << i; // doubles bit for bit
     }
     EXPECT_EQ(a.currentDataSet, b.currentDataSet);
-    ASSERT_EQ(a.selection.has_value(), b.selection.has_value());
-    if (a.selection) {
-        EXPECT_EQ(a.selection->dataSet, b.selection->dataSet);
-        EXPECT_EQ(a.selection->origin, b.selection->origin);
-        EXPECT_EQ(a.selection->particleIds, b.selection->particleIds);
-    }
+    EXPECT_TRUE(a.selection == b.selection);
     EXPECT_EQ(a.view.camera, b.view.camera); // doubles bit for bit
     EXPECT_EQ(a.view.colourBy, b.view.colourBy);
     EXPECT_EQ(a.view.colourMap, b.view.colourMap);
@@ -144,6 +151,39 @@ TEST_F(SessionFileTest, ASessionComesBackExactly) {
     expectSame(readSessionFile(path_), empty);
 }
 
+TEST_F(SessionFileTest, ASelectionOfClustersOrFlowGroupsComesBackWithItsEntities) {
+    SessionDocument written = exampleSession(folder_);
+    model::io::SessionSelection clusters;
+    clusters.origin = model::Selection::Origin::Cluster;
+    clusters.particleIds = {8, 9};
+    clusters.run = written.dataSets[0].activeRun;
+    clusters.frame = 12;
+    clusters.clusters = {1, 4};
+    written.selection = clusters;
+    writeSessionFile(written, path_);
+    expectSame(readSessionFile(path_), written);
+    model::io::SessionSelection groups = clusters;
+    groups.origin = model::Selection::Origin::FlowGroup;
+    groups.frame = 0;
+    groups.clusters.clear();
+    groups.flowGroups = {0, 31};
+    written.selection = groups;
+    writeSessionFile(written, path_);
+    expectSame(readSessionFile(path_), written);
+}
+
+TEST_F(SessionFileTest, AClusterSelectionFromBeforeEntitiesWereKeptOpensAsItsParticles) {
+    const std::string path = writtenWith([](nlohmann::json& r) {
+        r["selection"] = {{"dataSet", 0}, {"origin", "cluster"}, {"particleIds", {5, 17, 33}}};
+    });
+    const SessionDocument read = readSessionFile(path);
+    ASSERT_TRUE(read.selection);
+    EXPECT_EQ(read.selection->origin, model::Selection::Origin::Cluster);
+    EXPECT_EQ(read.selection->particleIds, (std::vector<std::int64_t>{5, 17, 33}));
+    EXPECT_TRUE(read.selection->run.empty()); // no entities to restore
+    EXPECT_TRUE(read.selection->clusters.empty());
+}
+
 TEST_F(SessionFileTest, PathsBelowTheSessionAreStoredRelativeToIt) {
     writeSessionFile(exampleSession(folder_), path_);
     const nlohmann::json root = nlohmann::json::parse(readFileBytes(path_));
@@ -152,7 +192,9 @@ TEST_F(SessionFileTest, PathsBelowTheSessionAreStoredRelativeToIt) {
     EXPECT_EQ(root["dataSets"][0]["path"], "data/traj.dump.gz");
     EXPECT_EQ(root["dataSets"][0]["runs"][0]["results"], "s.cache/0-tw.coalesce-run");
     EXPECT_EQ(root["dataSets"][1]["path"], "/elsewhere/other.xyz");
-    EXPECT_EQ(root["selection"]["origin"], "cluster");
+    EXPECT_EQ(root["selection"]["origin"], "track");
+    EXPECT_EQ(root["selection"]["run"], "tw");
+    EXPECT_EQ(root["selection"]["tracks"], nlohmann::json({2, 7}));
     EXPECT_EQ(root["view"]["camera"]["projection"], "orthographic");
 }
 
@@ -179,6 +221,8 @@ TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
         r["view"].erase("ambientOcclusion");
         r["view"].erase("antiAliasing");
         r["view"].erase("slab");
+        r["dataSets"][0]["runs"][0].erase("diagram"); // sessions from before the diagram
+        r["view"]["camera"] = nullptr; // `coalesce analyze --session` saw no view
     });
     const SessionDocument read = readSessionFile(path_);
     EXPECT_TRUE(read.dataSets[0].types.empty());
@@ -186,6 +230,8 @@ TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
     EXPECT_EQ(read.view.settings.occlusionResolution, 64);
     EXPECT_EQ(read.view.settings.antiAliasing, model::AntiAliasing::Msaa);
     EXPECT_FALSE(read.view.slab.enabled);
+    EXPECT_EQ(read.dataSets[0].runs[0].diagram, model::DiagramState{});
+    EXPECT_FALSE(read.view.camera.has_value());
 }
 
 TEST_F(SessionFileTest, TheViewSettingsAreWrittenWhereFilesHaveAlwaysKeptThem) {
@@ -196,12 +242,18 @@ TEST_F(SessionFileTest, TheViewSettingsAreWrittenWhereFilesHaveAlwaysKeptThem) {
         EXPECT_TRUE(value.is_boolean()) << name;
         switches.push_back(name);
     }
-    EXPECT_EQ(switches, (std::vector<std::string>{
-                            "ambientOcclusion", "clusterEllipsoids", "colourBoxAxes", "depthCueing",
-                            "imageSpaceNormals", "occlusionCulling", "showAxes", "showBox",
-                            "showLegend", "statistics", "velocityArrows"}));
+    EXPECT_EQ(switches,
+              (std::vector<std::string>{"ambientOcclusion", "clusterEllipsoids", "colourBoxAxes",
+                                        "depthCueing", "flowArrows", "imageSpaceNormals",
+                                        "occlusionCulling", "showAxes", "showBox", "showLegend",
+                                        "statistics", "tendencyColours", "velocityArrows"}));
     EXPECT_EQ(view["ambientOcclusion"], (nlohmann::json{{"resolution", 96}, {"strength", 2.5}}));
     EXPECT_EQ(view["antiAliasing"], "fxaa");
+    const model::ViewSettings defaults;
+    const auto colour = [](const glm::vec3& c) { return nlohmann::json{c.r, c.g, c.b}; };
+    EXPECT_EQ(view["tendency"], (nlohmann::json{{"steady", colour(defaults.steadyColour)},
+                                                {"growing", colour(defaults.growingColour)},
+                                                {"decaying", colour(defaults.decayingColour)}}));
 }
 
 TEST_F(SessionFileTest, ViewSettingsOfAnOlderFileLoadAndTheMissingOnesTakeTheirDefaults) {
@@ -255,7 +307,26 @@ TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
         {[](nlohmann::json& r) { r["dataSets"][0]["bytes"] = "many"; }, "dataSets[0].bytes"},
         {[](nlohmann::json& r) { r["currentDataSet"] = 2; }, "currentDataSet"},
         {[](nlohmann::json& r) { r["selection"]["dataSet"] = 5; }, "selection.dataSet"},
-        {[](nlohmann::json& r) { r["selection"]["origin"] = "track"; }, "selection.origin"},
+        {[](nlohmann::json& r) { r["selection"]["origin"] = "trajectory"; }, "selection.origin"},
+        {[](nlohmann::json& r) { r["selection"]["run"] = "d2"; }, "selection.run"},
+        {[](nlohmann::json& r) { r["selection"].erase("run"); }, "selection.run"},
+        {[](nlohmann::json& r) {
+             r["selection"]["tracks"] = {7, 7};
+         },
+         "selection.tracks"},
+        {[](nlohmann::json& r) { r["selection"]["tracks"] = {-1}; }, "selection.tracks"},
+        {[](nlohmann::json& r) { r["selection"].erase("tracks"); }, "selection.tracks"},
+        {[](nlohmann::json& r) {
+             r["selection"]["origin"] = "cluster";
+             r["selection"]["frame"] = 3;
+             r["selection"]["clusters"] = {0, 2};
+         },
+         "selection.clusters"},
+        {[](nlohmann::json& r) {
+             r["selection"]["origin"] = "flowGroup";
+             r["selection"]["flowGroups"] = nlohmann::json::array();
+         },
+         "selection.flowGroups"},
         {[](nlohmann::json& r) {
              r["selection"]["particleIds"] = {4, 3};
          },
@@ -280,8 +351,34 @@ TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
         {[](nlohmann::json& r) { r["view"]["ambientOcclusion"]["resolution"] = 1000; },
          "view.ambientOcclusion.resolution"},
         {[](nlohmann::json& r) { r["view"]["antiAliasing"] = "ssaa"; }, "view.antiAliasing"},
+        {[](nlohmann::json& r) {
+             r["view"]["tendency"]["growing"] = {0.5, 0.5};
+         },
+         "view.tendency.growing"},
         {[](nlohmann::json& r) { r["view"]["slab"]["axis"] = 3; }, "view.slab.axis"},
         {[](nlohmann::json& r) { r["view"]["slab"]["from"] = 0.9; }, "view.slab.to"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["runs"][0]["diagram"]["order"] = "crossings"; },
+         "dataSets[0].runs[0].diagram.order"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["runs"][0]["diagram"]["filter"] = "min_track_size=0";
+         },
+         "dataSets[0].runs[0].diagram.filter"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["runs"][0]["diagram"]["movedTracks"] = {{5, 1.0}, {5, 2.0}};
+         },
+         "dataSets[0].runs[0].diagram.movedTracks[1]"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["runs"][0]["diagram"]["movedTracks"] = {{-1, 1.0}};
+         },
+         "dataSets[0].runs[0].diagram.movedTracks[0]"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["runs"][0]["diagram"]["viewport"]["lastFrame"] = 1.0;
+         },
+         "dataSets[0].runs[0].diagram.viewport"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["runs"][0]["diagram"]["selectedAndConnectedOnly"] = "yes";
+         },
+         "dataSets[0].runs[0].diagram.selectedAndConnectedOnly"},
     };
     for (const auto& [edit, field] : cases) {
         const auto error = refusalOf(writtenWith(edit));
