@@ -24,6 +24,8 @@ add_library(coalesce_gui STATIC
     BenchRenderCommand.cpp
     ClusterAnalysisController.cpp
     DiagramLayoutController.cpp
+    DiagramSelectionController.cpp
+    DiagramCommand.cpp
     DisplayProbe.cpp
     EditHistory.cpp
     GuiMain.cpp

@@ -1,7 +1,9 @@
 // MainWindow's "Evolution" dock (ARCHITECTURE.md §7): the diagram panel, the controller that
 // lays out the active run's diagram in the background, and the panel's edits as undo steps.
 // The rest of the class is in MainWindow.cpp, MainWindowActions.cpp and MainWindowSession.cpp.
+#include "algorithms/EvolutionLayout.h"
 #include "app/DiagramLayoutController.h"
+#include "app/DiagramSelectionController.h"
 #include "app/EditHistory.h"
 #include "app/MainWindow.h"
 #include "model/DiagramFilter.h"
@@ -103,32 +105,15 @@ void MainWindow::createDiagramDock() {
     connect(&panel, &views::DiagramPanel::exportFailed, this,
             [this](const QString& message) { report(views::LogPanel::Severity::Error, message); });
 
-    // Until model::Selection has track and flow-group origins, a pick selects in the diagram
-    // alone (and feeds "selected and connected only"); then it becomes a Selection edit.
-    views::EvolutionDiagram& diagram = panel.diagram();
-    connect(&diagram, &views::EvolutionDiagram::tracksPicked, this,
-            [this, &diagram](const std::vector<std::uint32_t>& tracks,
-                             views::EvolutionDiagram::PickMode mode) {
-                std::vector<std::uint32_t> selected = views::EvolutionDiagram::applyPick(
-                    diagram.highlight().selectedTracks, tracks, mode);
-                const bool keepGroups = mode != views::EvolutionDiagram::PickMode::Replace;
-                diagram.setSelection(selected, keepGroups ? diagram.highlight().selectedGroups
-                                                          : std::vector<std::uint32_t>{});
-                diagramLayout_->setSelectedTracks(std::move(selected));
-            });
-    connect(&diagram, &views::EvolutionDiagram::flowGroupPicked, this,
-            [&diagram](std::uint32_t group, views::EvolutionDiagram::PickMode mode) {
-                const bool keepTracks = mode != views::EvolutionDiagram::PickMode::Replace;
-                diagram.setSelection(
-                    keepTracks ? diagram.highlight().selectedTracks : std::vector<std::uint32_t>{},
-                    views::EvolutionDiagram::applyPick(diagram.highlight().selectedGroups, {group},
-                                                       mode));
-            });
-    // Another run's picks must not stay marked on this one's lines.
-    connect(&workbench_, &model::Workbench::activeClusterRunChanged, this, [this, &diagram] {
-        diagram.setSelection({}, {});
-        diagramLayout_->setSelectedTracks({});
-    });
+    new DiagramSelectionController(workbench_, panel.diagram(), *diagramLayout_, *edits_, this);
+    // The crossing-minimising order for Order::Layout (ID order is the controller's own).
+    diagramLayout_->setLayoutFunction(
+        [](const model::ClusterTracks& tracks, const model::FlowGroups& groups,
+           const std::vector<std::uint32_t>& shownGroups, const std::vector<bool>& shownTracks,
+           model::ProgressToken& progress) {
+            return algorithms::computeEvolutionLayout(tracks, groups, shownGroups, shownTracks,
+                                                      progress);
+        });
 }
 
 } // namespace coalesce::app

@@ -4,7 +4,6 @@
 // in, the user's manual moves on top of it, the filter, and what part of the diagram is shown.
 // Plain value.
 
-#include <compare>
 #include <cstdint>
 #include <map>
 #include <optional>
