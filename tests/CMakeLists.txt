@@ -115,6 +115,10 @@ coalesce_add_unit_test(ChangeValueCommandTest app/ChangeValueCommandTest.cpp LIB
 coalesce_add_unit_test(FrameFilePatternTest app/FrameFilePatternTest.cpp LIBS coalesce_cli)
 # app (command line): runs the real executable
 coalesce_add_unit_test(CommandLineTest app/CommandLineTest.cpp LIBS Qt6::Core)
+coalesce_add_unit_test(DiagramCommandTest app/DiagramCommandTest.cpp
+                       LIBS Qt6::Gui nlohmann_json::nlohmann_json)
+target_compile_definitions(DiagramCommandTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
+add_dependencies(DiagramCommandTest coalesce)
 target_compile_definitions(CommandLineTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 coalesce_add_unit_test(AnalyzeCommandTest app/AnalyzeCommandTest.cpp
                        algorithms/ReferencePartitions.cpp LIBS Qt6::Core)
