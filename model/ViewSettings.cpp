@@ -39,12 +39,13 @@ const std::array kDescriptors = {
                           .tip = "Draw each cluster as its ellipsoid instead of its particles "
                                  "(colouring by cluster or track)",
                           .field = &S::clusterEllipsoids,
-                          .sessionField = "switches.clusterEllipsoids"},
+                          .sessionField = "switches.clusterEllipsoids",
+                          .renderOption = "--cluster-ellipsoids"},
     ViewSettingDescriptor{.key = "tendencyColours",
                           .label = "Colour Ellipsoids by &Tendency",
                           .tip = "Colour each cluster ellipsoid by how its size changed since the "
                                  "previous frame: growing, steady, decaying (the full colour "
-                                 "from 10 % a frame on)",
+                                 "from 20 % a frame on)",
                           .field = &S::tendencyColours,
                           .sessionField = "switches.tendencyColours",
                           .renderOption = "--tendency"},
