@@ -39,39 +39,38 @@ DiagramSelectionController::DiagramSelectionController(model::Workbench& workben
 
 void DiagramSelectionController::selectTracks(const std::vector<std::uint32_t>& tracks,
                                               views::EvolutionDiagram::PickMode mode) {
-    const model::ClusterRunId active = workbench_.activeClusterRun();
-    const auto run = workbench_.clusterRun(active);
-    if (!run)
-        return;
-    const model::Selection& current = workbench_.selection();
-    std::vector<std::uint32_t> kept;
-    if (current.origin == Origin::Track && current.isOfRun(active))
-        kept = current.tracks;
-    std::vector<std::uint32_t> picked = views::EvolutionDiagram::applyPick(kept, tracks, mode);
-    edits_.setSelection(picked.empty()
-                            ? model::Selection{}
-                            : model::Selection::ofTracks(workbench_.dataSetOfClusterRun(active),
-                                                         active, *run, std::move(picked)));
+    pick(Origin::Track, tracks, mode);
 }
 
 void DiagramSelectionController::selectFlowGroup(std::uint32_t group,
                                                  views::EvolutionDiagram::PickMode mode) {
+    pick(Origin::FlowGroup, {group}, mode);
+}
+
+void DiagramSelectionController::pick(Origin origin, const std::vector<std::uint32_t>& items,
+                                      views::EvolutionDiagram::PickMode mode) {
     const model::ClusterRunId active = workbench_.activeClusterRun();
     const auto run = workbench_.clusterRun(active);
     if (!run)
         return;
+    // Shift and Ctrl act on a selection of the same kind in this run; any other is replaced.
     const model::Selection& current = workbench_.selection();
     std::vector<std::uint32_t> kept;
-    if (current.origin == Origin::FlowGroup && current.isOfRun(active))
-        for (const std::size_t g : current.flowGroups)
-            kept.push_back(std::uint32_t(g));
-    const std::vector<std::uint32_t> picked =
-        views::EvolutionDiagram::applyPick(kept, {group}, mode);
-    edits_.setSelection(picked.empty()
-                            ? model::Selection{}
-                            : model::Selection::ofFlowGroups(
-                                  workbench_.dataSetOfClusterRun(active), active, *run,
-                                  std::vector<std::size_t>(picked.begin(), picked.end())));
+    if (current.origin == origin && current.isOfRun(active)) {
+        if (origin == Origin::Track)
+            kept = current.tracks;
+        else
+            kept.assign(current.flowGroups.begin(), current.flowGroups.end());
+    }
+    const std::vector<std::uint32_t> picked = views::EvolutionDiagram::applyPick(kept, items, mode);
+    const model::DataSetId dataSet = workbench_.dataSetOfClusterRun(active);
+    if (picked.empty())
+        edits_.setSelection({});
+    else if (origin == Origin::Track)
+        edits_.setSelection(model::Selection::ofTracks(dataSet, active, *run, picked));
+    else
+        edits_.setSelection(model::Selection::ofFlowGroups(
+            dataSet, active, *run, std::vector<std::size_t>(picked.begin(), picked.end())));
 }
 
 void DiagramSelectionController::hover(std::optional<std::uint32_t> track,

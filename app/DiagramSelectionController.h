@@ -33,6 +33,9 @@ private:
     void selectTracks(const std::vector<std::uint32_t>& tracks,
                       views::EvolutionDiagram::PickMode mode);
     void selectFlowGroup(std::uint32_t group, views::EvolutionDiagram::PickMode mode);
+    // A pick of lines (Track) or bands (FlowGroup) into the selection.
+    void pick(model::Selection::Origin origin, const std::vector<std::uint32_t>& items,
+              views::EvolutionDiagram::PickMode mode);
     void hover(std::optional<std::uint32_t> track, std::optional<std::uint32_t> group);
     void showSelection();
     void showHover();
