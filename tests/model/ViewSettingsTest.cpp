@@ -78,11 +78,12 @@ TEST(ViewSettingsTest, NumbersHaveARangeThatHoldsTheirDefault) {
 }
 
 TEST(ViewSettingsTest, TheNamesFilesAndScriptsUseStayAsTheyWere) {
-    EXPECT_EQ(namesOf(&ViewSettingDescriptor::renderOption),
-              (std::set<std::string>{"--ao", "--ao-resolution", "--ao-strength", "--anti-aliasing",
-                                     "--depth-cueing", "--image-space-normals", "--velocity-arrows",
-                                     "--tendency", "--steady-colour", "--growing-colour",
-                                     "--decaying-colour", "--flow-arrows"}));
+    EXPECT_EQ(
+        namesOf(&ViewSettingDescriptor::renderOption),
+        (std::set<std::string>{"--ao", "--ao-resolution", "--ao-strength", "--anti-aliasing",
+                               "--cluster-ellipsoids", "--depth-cueing", "--image-space-normals",
+                               "--velocity-arrows", "--tendency", "--steady-colour",
+                               "--growing-colour", "--decaying-colour", "--flow-arrows"}));
     EXPECT_EQ(
         namesOf(&ViewSettingDescriptor::sessionField),
         (std::set<std::string>{
