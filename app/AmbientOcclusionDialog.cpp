@@ -1,5 +1,7 @@
 #include "app/AmbientOcclusionDialog.h"
 
+#include "model/ViewSettings.h"
+
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -8,7 +10,19 @@
 namespace coalesce::app {
 
 using views::render::AmbientOcclusionSettings;
-using views::render::OcclusionVolume;
+
+namespace {
+
+// A field's range, tip and row label from its view setting's declaration.
+template <class SpinBox> QString declared(SpinBox& box, const char* key, double value) {
+    const model::ViewSettingDescriptor& d = *model::viewSettingDescriptor(key);
+    box.setRange(d.minimum, d.maximum);
+    box.setValue(value);
+    box.setToolTip(QString::fromUtf8(d.tip));
+    return QString::fromUtf8(d.label) + QLatin1Char(':');
+}
+
+} // namespace
 
 AmbientOcclusionDialog::AmbientOcclusionDialog(const AmbientOcclusionSettings& settings,
                                                QWidget* parent)
@@ -17,23 +31,19 @@ AmbientOcclusionDialog::AmbientOcclusionDialog(const AmbientOcclusionSettings& s
     setWindowTitle(tr("Ambient Occlusion"));
     resolution_ = new QSpinBox(this);
     resolution_->setObjectName("aoResolution");
-    resolution_->setRange(OcclusionVolume::kMinResolution, OcclusionVolume::kMaxResolution);
-    resolution_->setValue(settings.resolution);
     resolution_->setSuffix(tr(" cells"));
-    resolution_->setToolTip(tr("Density cells along the data's longest axis: more show finer "
-                               "cavities, fewer give smoother shading"));
+    const QString resolutionLabel =
+        declared(*resolution_, "occlusionResolution", settings.resolution);
     strength_ = new QDoubleSpinBox(this);
     strength_->setObjectName("aoStrength");
-    strength_->setRange(0.0, AmbientOcclusionSettings::kMaxStrength);
     strength_->setSingleStep(0.1);
-    strength_->setValue(settings.strength);
-    strength_->setToolTip(tr("How strongly dense surroundings darken"));
+    const QString strengthLabel = declared(*strength_, "occlusionStrength", settings.strength);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto* form = new QFormLayout(this);
-    form->addRow(tr("Resolution:"), resolution_);
-    form->addRow(tr("Strength:"), strength_);
+    form->addRow(resolutionLabel, resolution_);
+    form->addRow(strengthLabel, strength_);
     form->addRow(buttons);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // View ▸ Ambient Occlusion Settings…: the density volume's resolution and the darkening
-// strength, within the ranges the renderer accepts.
+// strength, each field's range, tip and label from its view setting's declaration
+// (model/ViewSettings.h), as the menu, sessions and `coalesce render` have them.
 
 #include "views/render/OcclusionVolume.h"
 
