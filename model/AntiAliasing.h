@@ -22,6 +22,29 @@ enum class AntiAliasing {
 inline constexpr AntiAliasing kAntiAliasingModes[] = {AntiAliasing::Msaa, AntiAliasing::Fxaa,
                                                       AntiAliasing::None};
 
+// Each mode for people, declared once: the View ▸ Anti-Aliasing entries are made from these.
+struct AntiAliasingDescription {
+    const char* label;      // the menu's text, '&' before the mnemonic
+    const char* tip;        // the status bar's text
+    const char* actionName; // the menu action's object name
+};
+constexpr AntiAliasingDescription describe(AntiAliasing mode) {
+    switch (mode) {
+    case AntiAliasing::Msaa:
+        return {"&Multisampling (MSAA 4×)",
+                "Smooth edges from four samples per pixel: the most exact",
+                "antiAliasingMsaaAction"};
+    case AntiAliasing::Fxaa:
+        return {"&FXAA",
+                "One sample per pixel, edges smoothed afterwards from the colours: less work "
+                "per pixel",
+                "antiAliasingFxaaAction"};
+    case AntiAliasing::None:
+        break;
+    }
+    return {"&None", "One sample per pixel, hard edges", "antiAliasingNoneAction"};
+}
+
 // "msaa", "fxaa", "none": the command line's and the session file's names.
 constexpr std::string_view nameOf(AntiAliasing mode) {
     return mode == AntiAliasing::Msaa ? "msaa" : mode == AntiAliasing::Fxaa ? "fxaa" : "none";
