@@ -25,6 +25,7 @@ add_library(coalesce_gui STATIC
     ClusterAnalysisController.cpp
     DiagramLayoutController.cpp
     DiagramSelectionController.cpp
+    DockExposure.cpp
     DiagramCommand.cpp
     DisplayProbe.cpp
     EditHistory.cpp

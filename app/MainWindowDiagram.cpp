@@ -4,6 +4,7 @@
 #include "algorithms/EvolutionLayout.h"
 #include "app/DiagramLayoutController.h"
 #include "app/DiagramSelectionController.h"
+#include "app/DockExposure.h"
 #include "app/EditHistory.h"
 #include "app/MainWindow.h"
 #include "model/DiagramFilter.h"
@@ -56,7 +57,7 @@ void MainWindow::createDiagramDock() {
             &views::DiagramPanel::setScene);
     // A diagram behind another tab costs nothing until it comes forward.
     diagramLayout_->setShown(false);
-    connect(diagramDock_, &QDockWidget::visibilityChanged, diagramLayout_,
+    connect(new DockExposure(*diagramDock_), &DockExposure::exposedChanged, diagramLayout_,
             &DiagramLayoutController::setShown);
     connect(diagramLayout_, &DiagramLayoutController::failed, this,
             [this](const QString& message) { report(views::LogPanel::Severity::Error, message); });

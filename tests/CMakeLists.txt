@@ -109,6 +109,8 @@ coalesce_add_gui_test(ImageExportTest gui/ImageExportTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(EditHistoryTest gui/EditHistoryTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(EvolutionDiagramTest gui/EvolutionDiagramTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(DiagramDockTest gui/DiagramDockTest.cpp LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(LinkedDiagramTest gui/LinkedDiagramTest.cpp
+    LIBS coalesce_gui coalesce_algorithms)
 # app (GUI shell)
 coalesce_add_unit_test(JobRunnerTest app/JobRunnerTest.cpp LIBS coalesce_gui)
 coalesce_add_unit_test(ChangeValueCommandTest app/ChangeValueCommandTest.cpp LIBS Qt6::Gui)

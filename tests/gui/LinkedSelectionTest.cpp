@@ -13,7 +13,7 @@
 #include "model/SelectionAtFrame.h"
 #include "model/Workbench.h"
 #include "tests/support/ComputedClusterRun.h"
-#include "tests/support/MainWindowHarness.h"
+#include "tests/support/LinkedViewsHarness.h"
 #include "views/ClusterTableModel.h"
 #include "views/HighlightColours.h"
 #include "views/ParticleView.h"
@@ -21,145 +21,31 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
-#include <QItemSelectionModel>
 #include <QMouseEvent>
-#include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QTest>
-#include <QUndoStack>
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
 
 using namespace coalesce;
+using tests::HaloPixels;
 using tests::ProjectedParticle;
-using Indices = std::vector<std::size_t>;
-using Ids = std::vector<std::int64_t>;
-using Clusters = std::vector<std::uint32_t>;
 
 namespace {
 
 constexpr int kJobTimeoutMs = 120000; // indexing, inflating and the first frame
 constexpr std::size_t kFrame = 100;   // the last frame: the most clusters
 
-bool near(QRgb pixel, const QColor& colour, int tolerance) {
-    return std::abs(qRed(pixel) - colour.red()) <= tolerance &&
-           std::abs(qGreen(pixel) - colour.green()) <= tolerance &&
-           std::abs(qBlue(pixel) - colour.blue()) <= tolerance;
-}
-
-// Where the halos of a change are: pixels that show `colour` after it and did not before.
-struct HaloPixels {
-    int total = 0;
-    int besideMarked = 0; // of them, within a halo's reach of a marked particle's silhouette
-};
-
 } // namespace
 
-class LinkedSelectionTest : public QObject, public tests::MainWindowHarness {
+class LinkedSelectionTest : public QObject, public tests::LinkedViewsHarness {
     Q_OBJECT
 
 private:
     std::shared_ptr<const model::ClusterRun> tw_, d_;
     model::ClusterRunId twId_ = model::kNoClusterRun, dId_ = model::kNoClusterRun;
-
-    QTableView* table() { return child<QTableView>("clusterTable"); }
-    QUndoStack& history() { return window().edits().stack(); }
-
-    // The view-ready grab once the window has drawn what it last asked for.
-    QImage grabView() {
-        QImage image;
-        tests::eventually(
-            [&] {
-                image = view().grabFramebuffer();
-                return !image.isNull();
-            },
-            kRenderTimeoutMs);
-        return image;
-    }
-
-    void showFrame(std::size_t frame) {
-        workbench_->setCurrentFrameIndex(frame);
-        QVERIFY(waitForCurrentFrame());
-    }
-
-    // Of the shown frame, the indices of the particles in cluster `cluster` of run `run`.
-    Indices membersShown(const model::ClusterRun& run, std::size_t runFrame,
-                         std::uint32_t cluster) {
-        const auto frame = view().frame();
-        const std::vector<std::uint32_t> labels = run.labels().labelsFor(runFrame, frame->ids);
-        Indices members;
-        for (std::size_t i = 0; i < labels.size(); ++i)
-            if (labels[i] == cluster)
-                members.push_back(i);
-        return members;
-    }
-    Ids idsOf(const Indices& indices) {
-        Ids ids;
-        for (const std::size_t i : indices)
-            ids.push_back(view().frame()->ids[i]);
-        std::sort(ids.begin(), ids.end());
-        return ids;
-    }
-
-    // The table's row (in its sorted order) of cluster `cluster`, in sight.
-    QModelIndex rowOf(std::uint32_t cluster) {
-        const auto& model = dynamic_cast<const views::ClusterTableModel&>(
-            *static_cast<QSortFilterProxyModel*>(table()->model())->sourceModel());
-        const QModelIndex source = model.index(model.rowOfCluster(cluster), 0);
-        const QModelIndex row =
-            static_cast<QSortFilterProxyModel*>(table()->model())->mapFromSource(source);
-        table()->scrollTo(row);
-        return row;
-    }
-    std::uint32_t clusterAt(const QModelIndex& row) {
-        return row.sibling(row.row(), views::ClusterTableModel::ClusterColumn).data().toUInt();
-    }
-    Clusters selectedRows() {
-        Clusters clusters;
-        for (const QModelIndex& row : table()->selectionModel()->selectedRows())
-            clusters.push_back(clusterAt(row));
-        std::sort(clusters.begin(), clusters.end());
-        return clusters;
-    }
-    void clickRow(const QModelIndex& row, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
-        QTest::mouseClick(table()->viewport(), Qt::LeftButton, modifiers,
-                          table()->visualRect(row).center());
-    }
-
-    // The clusters of `run` at `frame`, largest first.
-    Clusters bySize(const model::ClusterRun& run, std::size_t frame) {
-        Clusters clusters;
-        for (const model::ClusterRecord& r : run.properties(frame).clusters())
-            clusters.push_back(r.cluster);
-        std::stable_sort(clusters.begin(), clusters.end(), [&](std::uint32_t a, std::uint32_t b) {
-            return run.properties(frame).cluster(a).size > run.properties(frame).cluster(b).size;
-        });
-        return clusters;
-    }
-
-    HaloPixels haloPixels(const QImage& before, const QImage& after, const QColor& colour,
-                          const Indices& marked) {
-        std::vector<ProjectedParticle> outlines;
-        for (const ProjectedParticle& p : projectParticles(after))
-            if (std::binary_search(marked.begin(), marked.end(), p.index))
-                outlines.push_back(p);
-        HaloPixels pixels;
-        for (int y = 0; y < after.height(); ++y)
-            for (int x = 0; x < after.width(); ++x) {
-                if (!near(after.pixel(x, y), colour, 40) || near(before.pixel(x, y), colour, 40))
-                    continue;
-                ++pixels.total;
-                const glm::dvec2 at(x + 0.5, y + 0.5);
-                pixels.besideMarked +=
-                    std::any_of(outlines.begin(), outlines.end(), [&](const ProjectedParticle& p) {
-                        const double d = glm::length(at - p.centre);
-                        return d > p.radiusPixels - 2.0 && d < p.radiusPixels + 5.0;
-                    });
-            }
-        return pixels;
-    }
 
 private Q_SLOTS:
     void initTestCase() {
@@ -209,7 +95,7 @@ private Q_SLOTS:
         QCOMPARE(view().selectedParticles(), members);
         const HaloPixels halo =
             haloPixels(before, grabView(), views::kSelectionHaloColour, members);
-        QVERIFY2(halo.total > 50 && halo.besideMarked >= 0.95 * halo.total,
+        QVERIFY2(haloAroundMarked(halo, 50),
                  qPrintable(QStringLiteral("%1 halo pixels, %2 beside the cluster's particles")
                                 .arg(halo.total)
                                 .arg(halo.besideMarked)));
@@ -274,7 +160,7 @@ private Q_SLOTS:
         const Clusters clusters = tw_->clustersOfTracks(kFrame - 3, std::vector{track});
         const HaloPixels halo = haloPixels(without, with, views::kSelectionHaloColour,
                                            membersShown(*tw_, kFrame - 3, clusters.front()));
-        QVERIFY2(halo.total > 50 && halo.besideMarked >= 0.95 * halo.total,
+        QVERIFY2(haloAroundMarked(halo, 50),
                  qPrintable(QStringLiteral("%1 halo pixels, %2 beside the track's cluster")
                                 .arg(halo.total)
                                 .arg(halo.besideMarked)));
@@ -306,7 +192,7 @@ private Q_SLOTS:
         const Indices members = membersShown(*tw_, kFrame, *brushed);
         QCOMPARE(view().brushedParticles(), members);
         const HaloPixels halo = haloPixels(before, grabView(), views::kHoverColour, members);
-        QVERIFY2(halo.total > 20 && halo.besideMarked >= 0.95 * halo.total,
+        QVERIFY2(haloAroundMarked(halo, 20),
                  qPrintable(QStringLiteral("%1 hover halo pixels, %2 beside the row's cluster")
                                 .arg(halo.total)
                                 .arg(halo.besideMarked)));
@@ -314,7 +200,8 @@ private Q_SLOTS:
         QCOMPARE(row.data(Qt::BackgroundRole).value<QBrush>().color(), views::kHoverColour);
         const QImage rows = table()->viewport()->grab().toImage();
         const QRect cell = table()->visualRect(row);
-        QVERIFY(near(rows.pixel(cell.left() + 2, cell.center().y()), views::kHoverColour, 8));
+        QVERIFY(tests::nearColour(rows.pixel(cell.left() + 2, cell.center().y()),
+                                  views::kHoverColour, 8));
         keepWindowScreenshot(QStringLiteral("linked-row-hovered.png"));
 
         QCOMPARE(workbench_->selection(), selection);
@@ -409,12 +296,7 @@ private Q_SLOTS:
             model::Selection::ofFlowGroups(workbench_->currentDataSetId(), twId_, *tw_, {largest}));
         for (const std::size_t frame : {group.fromFrame, group.toFrame, kFrame}) {
             showFrame(frame);
-            const auto shown = view().frame();
-            Indices members;
-            for (std::size_t i = 0; i < shown->ids.size(); ++i)
-                if (std::binary_search(group.members.begin(), group.members.end(), shown->ids[i]))
-                    members.push_back(i);
-            QCOMPARE(view().selectedParticles(), members);
+            QCOMPARE(view().selectedParticles(), indicesOf(group.members));
             const model::SelectionAtFrame at =
                 model::selectionAtFrame(workbench_->selection(), tw_.get(), twId_, *tw_, frame);
             QTRY_COMPARE_WITH_TIMEOUT(selectedRows(), at.selectedClusters, kRenderTimeoutMs);
