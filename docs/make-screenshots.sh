@@ -27,5 +27,5 @@ xvfb-run "${screen[@]}" "$coalesce" render "$scratch/glyphs.coalesce-session" --
     --out "$out/evolution-diagram.png"
 COALESCE_SCREENSHOT_DIR="$scratch/shots" xvfb-run "${screen[@]}" "$build/tests/LinkedDiagramTest" \
     >/dev/null
-cp "$scratch/shots/workbench.png" "$out/workbench.png"
+cp "$scratch/shots/linked-diagram-track.png" "$out/workbench.png"
 echo "made: $out/tendency-ellipsoids.png $out/evolution-diagram.png $out/workbench.png"
