@@ -14,7 +14,7 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 screen=(-a -s "-screen 0 1600x1200x24")
 
-mkdir -p "$out"
+mkdir -p "$out" "$scratch/shots"
 "$coalesce" analyze "$root/resources/demo/traj.dump.gz" --criterion geometric:cutoff=1.5,name=tw \
     --out "$scratch/runs" --tables results --session "$scratch/demo.coalesce-session" >/dev/null
 # The glyphs alone: the session's vapour hidden (a session field the command line does not set).
