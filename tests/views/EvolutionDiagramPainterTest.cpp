@@ -5,7 +5,7 @@
 #include "views/EvolutionDiagramPainter.h"
 
 #include "tests/support/GuiApplicationEnvironment.h"
-#include "tests/support/RandomTrackingGraph.h"
+#include "tests/support/RandomDiagramScene.h"
 
 #include <QImage>
 #include <QPainter>
@@ -27,14 +27,7 @@ const auto* const environment =
 class EvolutionDiagramPainterTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        auto graph = tests::randomTrackingGraph({.tracks = 20000, .flowGroups = 80000}, 5);
-        auto tracks = std::make_shared<model::ClusterTracks>(std::move(graph.tracks));
-        auto groups = std::make_shared<model::FlowGroups>(std::move(graph.groups));
-        std::vector<std::uint32_t> all(groups->groupCount());
-        std::iota(all.begin(), all.end(), 0u);
-        model::DiagramLayout layout =
-            model::idOrderLayout(*tracks, std::vector<bool>(tracks->trackCount(), true));
-        scene_ = new Scene({tracks, groups, std::move(all), std::move(layout), {}});
+        scene_ = tests::randomDiagramScene({.tracks = 20000, .flowGroups = 80000}, 5).release();
     }
     static void TearDownTestSuite() { delete scene_; }
     static inline Scene* scene_ = nullptr;

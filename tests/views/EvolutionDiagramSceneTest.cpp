@@ -3,7 +3,7 @@
 // and on a large random graph agreement with a brute-force look at every item.
 #include "views/EvolutionDiagramScene.h"
 
-#include "tests/support/RandomTrackingGraph.h"
+#include "tests/support/RandomDiagramScene.h"
 #include "tests/support/SmallDiagram.h"
 
 #include <gtest/gtest.h>
@@ -115,14 +115,7 @@ TEST(EvolutionDiagramSceneTest, AnEmptySceneHitsNothing) {
 class LargeSceneTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        auto graph = tests::randomTrackingGraph({.tracks = 3000, .flowGroups = 12000}, 7);
-        auto tracks = std::make_shared<model::ClusterTracks>(std::move(graph.tracks));
-        auto groups = std::make_shared<model::FlowGroups>(std::move(graph.groups));
-        std::vector<std::uint32_t> all(groups->groupCount());
-        std::iota(all.begin(), all.end(), 0u);
-        model::DiagramLayout layout =
-            model::idOrderLayout(*tracks, std::vector<bool>(tracks->trackCount(), true));
-        scene_ = new Scene({tracks, groups, std::move(all), std::move(layout), {}});
+        scene_ = tests::randomDiagramScene({.tracks = 3000, .flowGroups = 12000}, 7).release();
     }
     static void TearDownTestSuite() { delete scene_; }
     static inline Scene* scene_ = nullptr;
