@@ -76,6 +76,31 @@ private:
                 .fellBack = [](const model::ViewSettings&) {}};
     }
 
+    // `data` drawn into a 64×64 image through an offscreen context, as `coalesce render` draws;
+    // a null image when the context or the renderer could not start (errors_ says why).
+    QImage renderedImage(const OneSphere& data) {
+        views::render::OffscreenGlContext gl(views::ParticleView::defaultSurfaceFormat());
+        if (!gl.context().makeCurrent(&gl.surface()))
+            return {};
+        QImage image;
+        {
+            SceneRenderer renderer(reports());
+            renderer.initialize(gl.context());
+            if (renderer.ready()) {
+                const SceneRenderer::Scene scene = data.scene();
+                const SceneRenderer::Target target{.framebuffer =
+                                                       gl.context().defaultFramebufferObject(),
+                                                   .pixelRatio = 1.0,
+                                                   .samples = 4};
+                image = renderer.renderImage(scene, cameraOn(scene), model::ViewSettings{},
+                                             kBackground, target, imageOf(64, 64));
+            }
+            renderer.release();
+        }
+        gl.context().doneCurrent();
+        return image;
+    }
+
 private Q_SLOTS:
     void init() { errors_.clear(); }
 
@@ -89,24 +114,7 @@ private Q_SLOTS:
     }
 
     void drawsTheSceneIntoAnImageWithoutAWidget() {
-        views::render::OffscreenGlContext gl(views::ParticleView::defaultSurfaceFormat());
-        QVERIFY(gl.context().makeCurrent(&gl.surface()));
-        QImage image;
-        {
-            SceneRenderer renderer(reports());
-            renderer.initialize(gl.context());
-            QVERIFY2(renderer.ready(), qPrintable(errors_.join('\n')));
-            const OneSphere data;
-            const SceneRenderer::Scene scene = data.scene();
-            const SceneRenderer::Target target{.framebuffer =
-                                                   gl.context().defaultFramebufferObject(),
-                                               .pixelRatio = 1.0,
-                                               .samples = 4};
-            image = renderer.renderImage(scene, cameraOn(scene), model::ViewSettings{}, kBackground,
-                                         target, imageOf(64, 64));
-            renderer.release();
-        }
-        gl.context().doneCurrent();
+        const QImage image = renderedImage(OneSphere());
         QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join('\n')));
         QCOMPARE(image.size(), QSize(64, 64));
         const QColor centre = image.pixelColor(32, 32), corner = image.pixelColor(0, 0);
@@ -116,32 +124,17 @@ private Q_SLOTS:
     }
 
     void drawsTheFlowGroupArrowsInTheirColours() {
-        views::render::OffscreenGlContext gl(views::ParticleView::defaultSurfaceFormat());
-        QVERIFY(gl.context().makeCurrent(&gl.surface()));
-        QImage image;
-        {
-            SceneRenderer renderer(reports());
-            renderer.initialize(gl.context());
-            OneSphere data;
-            data.spheres[0].w = 0.0f; // not drawn: the arrow alone
-            views::render::Arrow arrow;
-            arrow.base = {-1.0f, 0.0f, 0.0f};
-            arrow.tip = {1.0f, 0.0f, 0.0f};
-            arrow.shaftRadius = 0.6f;
-            arrow.headRadius = 0.9f;
-            arrow.headLength = 0.5f;
-            arrow.rgba = views::render::packRgba8({0.0f, 0.0f, 1.0f});
-            data.flowArrows = {arrow};
-            const SceneRenderer::Scene scene = data.scene();
-            const SceneRenderer::Target target{.framebuffer =
-                                                   gl.context().defaultFramebufferObject(),
-                                               .pixelRatio = 1.0,
-                                               .samples = 4};
-            image = renderer.renderImage(scene, cameraOn(scene), model::ViewSettings{}, kBackground,
-                                         target, imageOf(64, 64));
-            renderer.release();
-        }
-        gl.context().doneCurrent();
+        OneSphere data;
+        data.spheres[0].w = 0.0f; // not drawn: the arrow alone
+        views::render::Arrow arrow;
+        arrow.base = {-1.0f, 0.0f, 0.0f};
+        arrow.tip = {1.0f, 0.0f, 0.0f};
+        arrow.shaftRadius = 0.6f;
+        arrow.headRadius = 0.9f;
+        arrow.headLength = 0.5f;
+        arrow.rgba = views::render::packRgba8({0.0f, 0.0f, 1.0f});
+        data.flowArrows = {arrow};
+        const QImage image = renderedImage(data);
         QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join('\n')));
         const QColor centre = image.pixelColor(32, 32), corner = image.pixelColor(0, 0);
         QVERIFY2(centre.blue() > 100 && centre.red() < 60 && centre.green() < 60,
