@@ -9,8 +9,8 @@
 #include "tests/support/LitColour.h"
 #include "tests/support/ParticleViewFixture.h"
 #include "views/FlowGroupArrows.h"
-#include "views/ParticleView.h"
 #include "views/HighlightColours.h"
+#include "views/ParticleView.h"
 
 #include <QApplication>
 #include <QMouseEvent>
@@ -60,12 +60,7 @@ private:
         view().setFrame(tests::flowGroupFrame(frame, movers));
         view().setShowLegend(false);
         view().setShowBox(false);
-        views::CameraState camera;
-        camera.distance = 30.0;
-        camera.yaw = std::numbers::pi / 2.0;
-        camera.pitch = std::numbers::pi / 2.0;
-        camera.projection = views::Projection::Orthographic;
-        view().setCameraState(camera);
+        view().setCameraState(tests::topDownCamera());
     }
 
     void showFrame(std::size_t frame, std::uint32_t movers) {
@@ -186,9 +181,8 @@ private Q_SLOTS:
         view().setSelectedIds({1, 2});
         QCOMPARE(view().selectedFlowGroups(), std::vector<std::size_t>{0});
         const QImage selected = grab(QStringLiteral("selected"));
-        QVERIFY2(
-            near(selected.pixel(x, edge - 2), views::kSelectionHaloColour, 40),
-            qPrintable(describePixel(selected.pixel(x, edge - 2))));
+        QVERIFY2(near(selected.pixel(x, edge - 2), views::kSelectionHaloColour, 40),
+                 qPrintable(describePixel(selected.pixel(x, edge - 2))));
         QCOMPARE(selected.pixel(x, int(s.y)), plain.pixel(x, int(s.y))); // its own colour stays
         // One of its two molecules is not more than half.
         view().setSelectedIds({1});

@@ -99,12 +99,7 @@ private:
         view().setShowClusterEllipsoids(true);
         view().setTendencyColours(tendency);
         view().setShowBox(false);
-        views::CameraState camera;
-        camera.distance = 30.0;
-        camera.yaw = std::numbers::pi / 2.0;
-        camera.pitch = std::numbers::pi / 2.0;
-        camera.projection = views::Projection::Orthographic;
-        view().setCameraState(camera);
+        view().setCameraState(tests::topDownCamera());
     }
 
     QRgb pixelAt(const QImage& image, const glm::dvec3& world) {

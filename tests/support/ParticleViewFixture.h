@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <memory>
+#include <numbers>
 
 namespace coalesce::tests {
 
@@ -51,6 +52,17 @@ inline model::ParticleTypes redAndBlueTypes(double radius = 1.0) {
     types.set(types.ensure("R"), {"R", radius, kRed, 1.0});
     types.set(types.ensure("B"), {"B", radius, kBlue, 1.0});
     return types;
+}
+
+// Looking down the z axis onto the x-y plane from `distance`, orthographic: world x and y map
+// to image columns and rows linearly, so a test can say where a glyph lands.
+inline views::CameraState topDownCamera(double distance = 30.0) {
+    views::CameraState camera;
+    camera.distance = distance;
+    camera.yaw = std::numbers::pi / 2.0;
+    camera.pitch = std::numbers::pi / 2.0;
+    camera.projection = views::Projection::Orthographic;
+    return camera;
 }
 
 class ParticleViewFixture {
