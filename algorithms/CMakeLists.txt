@@ -21,6 +21,7 @@ add_library(coalesce_algorithms STATIC
     TrackOrderSweep.cpp
     SpectralTrackOrder.cpp
     EvolutionLayout.cpp
+    PartitionComparison.cpp
 )
 target_link_libraries(coalesce_algorithms PUBLIC coalesce_model)
 # Eigen only inside ClusterPropertiesCalculator.cpp (the gyration tensor's eigenvectors).

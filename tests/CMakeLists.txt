@@ -154,6 +154,8 @@ coalesce_add_unit_test(ClusterPropertiesCalculatorTest algorithms/ClusterPropert
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(ClusterTrackerTest algorithms/ClusterTrackerTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(OverlapMatrixTest algorithms/OverlapMatrixTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(PartitionComparisonTest algorithms/PartitionComparisonTest.cpp
+                       LIBS coalesce_algorithms)
 coalesce_add_unit_test(ObservablesCalculatorTest algorithms/ObservablesCalculatorTest.cpp
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(FlowGroupExtractorTest algorithms/FlowGroupExtractorTest.cpp
