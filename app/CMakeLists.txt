@@ -6,10 +6,12 @@ add_library(coalesce_cli STATIC
     CliSupport.cpp
     ClosestName.cpp
     CommandLine.cpp
+    CompareCommand.cpp
     ConvertCommand.cpp
     CriteriaHelp.cpp
     FrameFilePattern.cpp
     InfoCommand.cpp
+    RenderSession.cpp # reads sessions for compare, render and diagram
 )
 target_link_libraries(coalesce_cli PUBLIC coalesce_model coalesce_algorithms)
 target_compile_definitions(coalesce_cli PRIVATE COALESCE_VERSION="${PROJECT_VERSION}")
@@ -43,7 +45,6 @@ add_library(coalesce_gui STATIC
     ParticleDescription.cpp
     ParticleSelectionController.cpp
     RenderCommand.cpp
-    RenderSession.cpp
     SessionAutosave.cpp
     SessionController.cpp
     ShownFlowGroups.cpp

@@ -3,6 +3,7 @@
 #include "app/AnalyzeCommand.h"
 #include "app/CliSupport.h"
 #include "app/ClosestName.h"
+#include "app/CompareCommand.h"
 #include "app/ConvertCommand.h"
 #include "app/CriteriaHelp.h"
 #include "app/InfoCommand.h"
@@ -32,6 +33,9 @@ constexpr const char* kHelp =
     "                                     cluster criteria, tracks, flow groups and\n"
     "                                     nucleation observables of every frame, as CSV\n"
     "                                     tables in DIR/NAME/ (`coalesce analyze -h`)\n"
+    "  coalesce compare SESSION_OR_DIR --runs A,B --out DIR\n"
+    "                                     two runs frame by frame: adjusted Rand index\n"
+    "                                     and matched clusters, as CSV tables in DIR\n"
     "  coalesce render TRAJ (--frame N | --frames FIRST:LAST[:STEP]) --size WxH --out IMAGE\n"
     "                  [--colour-by COLUMN] [--transparent] [--bits 8|16]\n"
     "                                     one frame or an image sequence as the 3D view\n"
@@ -68,6 +72,7 @@ constexpr Subcommand kCoreSubcommands[] = {
     {"info", kInfoUsage, runCoreCommand<runInfoCommand>},
     {"convert", kConvertUsage, runCoreCommand<runConvertCommand>},
     {"analyze", kAnalyzeUsage, runCoreCommand<runAnalyzeCommand>},
+    {"compare", kCompareUsage, runCoreCommand<runCompareCommand>},
 };
 
 bool isHelpOption(std::string_view argument) {
