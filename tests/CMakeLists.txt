@@ -121,6 +121,10 @@ coalesce_add_unit_test(DiagramCommandTest app/DiagramCommandTest.cpp
                        LIBS Qt6::Gui nlohmann_json::nlohmann_json)
 target_compile_definitions(DiagramCommandTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 add_dependencies(DiagramCommandTest coalesce)
+coalesce_add_unit_test(CompareCommandTest app/CompareCommandTest.cpp
+                       LIBS Qt6::Core nlohmann_json::nlohmann_json)
+target_compile_definitions(CompareCommandTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
+add_dependencies(CompareCommandTest coalesce)
 target_compile_definitions(CommandLineTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
 coalesce_add_unit_test(AnalyzeCommandTest app/AnalyzeCommandTest.cpp
                        algorithms/ReferencePartitions.cpp LIBS Qt6::Core)
