@@ -2,7 +2,7 @@
 // the two tables' headers, rows and value ranges, a run compared with itself, and refusals of
 // corrupt, truncated and newer sessions and of bad options, each with a message and an exit
 // status.
-#include "tests/support/CoalesceProcess.h"
+#include "tests/support/AnalyzedDemoSession.h"
 #include "tests/support/FileBytes.h"
 
 #include <QFile>
@@ -41,34 +41,12 @@ Table readTable(const QString& path) {
     return table;
 }
 
-class CompareCommand : public ::testing::Test {
+class CompareCommand : public tests::AnalyzedDemoSession {
 protected:
-    static void SetUpTestSuite() {
-        folder_ = new QTemporaryDir;
-        session_ = folder_->filePath("demo.coalesce-session");
-        const tests::ProcessResult r = tests::runCoalesce(
-            {"analyze", kDemo, "--criterion", "geometric:cutoff=1.5,name=tw", "--criterion",
-             "distance:cutoff=1.5,name=d", "--out", folder_->filePath("runs"), "--tables",
-             "results", "--session", session_},
-            folder_->filePath("cache"));
-        ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    static tests::ProcessResult run(const QStringList& arguments) {
+        return AnalyzedDemoSession::run("compare", arguments);
     }
-    static void TearDownTestSuite() {
-        delete folder_;
-        folder_ = nullptr;
-    }
-
-    tests::ProcessResult run(const QStringList& arguments) {
-        return tests::runCoalesce(QStringList{"compare"} + arguments, folder_->filePath("cache"));
-    }
-    QString out(const QString& name) const { return folder_->filePath(name); }
-
-    static QTemporaryDir* folder_;
-    static QString session_;
 };
-
-QTemporaryDir* CompareCommand::folder_ = nullptr;
-QString CompareCommand::session_;
 
 } // namespace
 
@@ -130,24 +108,13 @@ TEST_F(CompareCommand, ARunComparedWithItselfFromASessionHasIndexOneAndWholeMatc
 }
 
 TEST_F(CompareCommand, CorruptTruncatedAndNewerSessionsAreRefused) {
-    const std::string text = tests::readFileBytes(session_.toStdString());
-    const auto refusal = [&](const std::string& name, const std::string& bytes) {
-        const QString path = out(QString::fromStdString(name));
-        tests::writeFileBytes(path.toStdString(), bytes);
-        const tests::ProcessResult r = run({path, "--runs", "tw,d", "--out", out("refused")});
-        EXPECT_EQ(r.exitCode, 1) << name;
-        EXPECT_TRUE(r.err.contains(path.toUtf8())) << r.err.toStdString();
-        EXPECT_FALSE(QFile::exists(out("refused/frames.csv"))) << name;
-        return r.err.toStdString();
-    };
-    refusal("truncated.coalesce-session", text.substr(0, text.size() / 2));
-    nlohmann::json newer = nlohmann::json::parse(text);
-    newer["version"] = 99;
-    EXPECT_NE(refusal("newer.coalesce-session", newer.dump()).find("newer"), std::string::npos);
-    nlohmann::json corrupt = nlohmann::json::parse(text);
-    corrupt["dataSets"][0]["runs"][0]["diagram"] = {{"order", "sideways"}};
-    EXPECT_NE(refusal("corrupt.coalesce-session", corrupt.dump()).find("diagram.order"),
-              std::string::npos);
+    for (const auto& d : damagedSessions()) {
+        const tests::ProcessResult r = run({d.path, "--runs", "tw,d", "--out", out("refused")});
+        EXPECT_EQ(r.exitCode, 1) << d.path.toStdString();
+        EXPECT_TRUE(r.err.contains(d.path.toUtf8())) << r.err.toStdString();
+        EXPECT_NE(r.err.toStdString().find(d.says), std::string::npos) << r.err.toStdString();
+        EXPECT_FALSE(QFile::exists(out("refused/frames.csv"))) << d.path.toStdString();
+    }
 }
 
 TEST_F(CompareCommand, BadOptionsAreUsageErrorsAndMissingRunsErrors) {

@@ -4,7 +4,7 @@
 // corrupt, truncated and newer sessions and of bad options, each with a message and an exit
 // status.
 #include "model/io/SessionFile.h"
-#include "tests/support/CoalesceProcess.h"
+#include "tests/support/AnalyzedDemoSession.h"
 #include "tests/support/FileBytes.h"
 
 #include <QDir>
@@ -19,27 +19,10 @@ using namespace coalesce;
 
 namespace {
 
-const QString kDemo = QStringLiteral(COALESCE_TEST_DATA_DIR "/dev-small/traj.dump.gz");
-
-class DiagramCommand : public ::testing::Test {
+class DiagramCommand : public tests::AnalyzedDemoSession {
 protected:
-    static void SetUpTestSuite() {
-        folder_ = new QTemporaryDir;
-        session_ = folder_->filePath("demo.coalesce-session");
-        const tests::ProcessResult r = tests::runCoalesce(
-            {"analyze", kDemo, "--criterion", "geometric:cutoff=1.5,name=tw", "--criterion",
-             "distance:cutoff=1.5,name=d", "--out", folder_->filePath("runs"), "--tables",
-             "results", "--session", session_},
-            folder_->filePath("cache"));
-        ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
-    }
-    static void TearDownTestSuite() {
-        delete folder_;
-        folder_ = nullptr;
-    }
-
-    tests::ProcessResult run(const QStringList& arguments) {
-        return tests::runCoalesce(QStringList{"diagram"} + arguments, folder_->filePath("cache"));
+    static tests::ProcessResult run(const QStringList& arguments) {
+        return AnalyzedDemoSession::run("diagram", arguments);
     }
     // The JSON line of a successful run.
     nlohmann::json lineOf(const QStringList& arguments) {
@@ -47,14 +30,7 @@ protected:
         EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
         return nlohmann::json::parse(r.out.toStdString(), nullptr, false);
     }
-    QString out(const QString& name) const { return folder_->filePath(name); }
-
-    static QTemporaryDir* folder_;
-    static QString session_;
 };
-
-QTemporaryDir* DiagramCommand::folder_ = nullptr;
-QString DiagramCommand::session_;
 
 } // namespace
 
@@ -105,24 +81,13 @@ TEST_F(DiagramCommand, AResultsFileIsDrawnAlone) {
 }
 
 TEST_F(DiagramCommand, CorruptTruncatedAndNewerSessionsAreRefused) {
-    const std::string text = tests::readFileBytes(session_.toStdString());
-    const auto refusal = [&](const std::string& name, const std::string& bytes) {
-        const QString path = out(QString::fromStdString(name));
-        tests::writeFileBytes(path.toStdString(), bytes);
-        const tests::ProcessResult r = run({path, "--out", out("refused.svg")});
-        EXPECT_EQ(r.exitCode, 1) << name;
-        EXPECT_TRUE(r.err.contains(path.toUtf8())) << r.err.toStdString();
-        EXPECT_FALSE(QFile::exists(out("refused.svg"))) << name;
-        return r.err.toStdString();
-    };
-    refusal("truncated.coalesce-session", text.substr(0, text.size() / 2));
-    nlohmann::json newer = nlohmann::json::parse(text);
-    newer["version"] = 99;
-    EXPECT_NE(refusal("newer.coalesce-session", newer.dump()).find("newer"), std::string::npos);
-    nlohmann::json corrupt = nlohmann::json::parse(text);
-    corrupt["dataSets"][0]["runs"][0]["diagram"] = {{"order", "sideways"}};
-    EXPECT_NE(refusal("corrupt.coalesce-session", corrupt.dump()).find("diagram.order"),
-              std::string::npos);
+    for (const auto& d : damagedSessions()) {
+        const tests::ProcessResult r = run({d.path, "--out", out("refused.svg")});
+        EXPECT_EQ(r.exitCode, 1) << d.path.toStdString();
+        EXPECT_TRUE(r.err.contains(d.path.toUtf8())) << r.err.toStdString();
+        EXPECT_NE(r.err.toStdString().find(d.says), std::string::npos) << r.err.toStdString();
+        EXPECT_FALSE(QFile::exists(out("refused.svg"))) << d.path.toStdString();
+    }
 }
 
 TEST_F(DiagramCommand, BadOptionsAreUsageErrorsAndAMissingRunAnError) {
