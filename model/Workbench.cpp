@@ -48,6 +48,7 @@ struct Workbench::Entry {
     std::optional<std::string> lastLoaderError; // reported once, not on every refresh
     std::size_t frame = 0; // where the user was in this data set, restored when it is current
     std::optional<CameraState> camera; // how the view last looked at it
+    ComparisonSetup comparison;        // as set; comparison() drops runs that are not open
 
     void detach() {
         relay->detach();
@@ -387,6 +388,7 @@ void Workbench::restoreClusterRun(ClusterRunId run, DataSetId id,
                                     [run](const RunEntry& entry) { return entry.id > run; });
     runs_.insert(place, {run, id, std::move(data)});
     Q_EMIT clusterRunAdded(id, run);
+    notifyIfCompared(id, run);
 }
 
 void Workbench::removeClusterRun(ClusterRunId run) {
@@ -401,6 +403,13 @@ void Workbench::removeClusterRun(ClusterRunId run) {
         Q_EMIT activeClusterRunChanged(kNoClusterRun);
     }
     Q_EMIT clusterRunRemoved(dataSet, run);
+    notifyIfCompared(dataSet, run);
+}
+
+void Workbench::notifyIfCompared(DataSetId id, ClusterRunId run) {
+    const Entry* entry = find(id);
+    if (entry && std::ranges::find(entry->comparison.runs, run) != entry->comparison.runs.end())
+        Q_EMIT comparisonChanged(id);
 }
 
 std::vector<ClusterRunId> Workbench::clusterRuns(DataSetId id) const {
@@ -475,6 +484,26 @@ void Workbench::setDiagramState(ClusterRunId run, DiagramState state) {
         return;
     diagramStates_[run] = std::move(state);
     Q_EMIT diagramStateChanged(run);
+}
+
+ComparisonSetup Workbench::comparison(DataSetId id) const {
+    const Entry* entry = find(id);
+    if (!entry)
+        return {};
+    ComparisonSetup setup = entry->comparison;
+    std::erase_if(setup.runs, [&](ClusterRunId run) { return dataSetOfClusterRun(run) != id; });
+    return setup;
+}
+
+void Workbench::setComparison(DataSetId id, ComparisonSetup setup) {
+    Entry* entry = find(id);
+    if (!entry)
+        return;
+    std::erase_if(setup.runs, [&](ClusterRunId run) { return dataSetOfClusterRun(run) != id; });
+    if (entry->comparison == setup)
+        return;
+    entry->comparison = std::move(setup);
+    Q_EMIT comparisonChanged(id);
 }
 
 } // namespace coalesce::model

@@ -6,6 +6,7 @@
 
 #include "model/CameraState.h"
 #include "model/ClusterRunId.h"
+#include "model/ComparisonSetup.h"
 #include "model/DataSet.h"
 #include "model/DiagramState.h"
 #include "model/Selection.h"
@@ -124,6 +125,14 @@ public:
     DiagramState diagramState(ClusterRunId run) const;
     void setDiagramState(ClusterRunId run, DiagramState state);
 
+    // --- comparing runs ---
+    // The comparison set-up of data set `id`; its runs are those still open, in the order set
+    // (a run removed and brought back by undo returns to its place). The default for an id
+    // never set or not open. setComparison() ignores an id that is not open and drops run ids
+    // that are not the data set's.
+    ComparisonSetup comparison(DataSetId id) const;
+    void setComparison(DataSetId id, ComparisonSetup setup);
+
     // --- playback ---
     bool isPlaying() const { return playing_; }
     // Starting at the last frame without looping starts again from the first.
@@ -161,6 +170,8 @@ Q_SIGNALS:
     void clusterRunRemoved(coalesce::model::DataSetId dataSet, coalesce::model::ClusterRunId run);
     void activeClusterRunChanged(coalesce::model::ClusterRunId run); // kNoClusterRun for none
     void diagramStateChanged(coalesce::model::ClusterRunId run);
+    // The comparison set-up of a data set changed, or one of its compared runs came or went.
+    void comparisonChanged(coalesce::model::DataSetId id);
     // A frame could not be read in the background (the message names file and line).
     void frameLoadFailed(const QString& message);
 
@@ -181,6 +192,8 @@ private:
     void adoptTypesOf(Entry& entry, const ParticleFrame& frame);
     void changeCurrent(DataSetId id, std::size_t frame);
     void shareFrameMemoryBudget();
+    // comparisonChanged(id) when `run` is one of data set `id`'s compared runs.
+    void notifyIfCompared(DataSetId id, ClusterRunId run);
     // Throws std::invalid_argument when `run` cannot join data set `id` (see addClusterRun()).
     void checkNewClusterRun(DataSetId id, const ClusterRun* run) const;
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 using coalesce::model::ClusterRunId;
+using coalesce::model::ComparisonSetup;
 using coalesce::model::DataSetId;
 using coalesce::model::DiagramState;
 using coalesce::model::FrameSource;
@@ -584,6 +585,40 @@ TEST(Workbench, EachRunKeepsItsDiagramStateThroughRemovalAndRestoreButNotItsData
     const DataSetId b = addSynthetic(workbench, 3);
     workbench.restoreClusterRun(run, b, data);
     EXPECT_EQ(workbench.diagramState(run), DiagramState{});
+}
+
+TEST(Workbench, AComparisonKeepsItsRunsInOrderAndShowsOnlyThoseOpen) {
+    Workbench workbench;
+    const DataSetId a = addSynthetic(workbench, 3);
+    const DataSetId b = addSynthetic(workbench, 3);
+    const ClusterRunId first = workbench.addClusterRun(a, emptyRun("first"));
+    const ClusterRunId second = workbench.addClusterRun(a, emptyRun("second"));
+    const ClusterRunId elsewhere = workbench.addClusterRun(b, emptyRun("elsewhere"));
+    std::vector<DataSetId> changes;
+    QObject::connect(&workbench, &Workbench::comparisonChanged,
+                     [&](DataSetId changed) { changes.push_back(changed); });
+
+    ComparisonSetup setup{
+        .runs = {second, elsewhere, first}, .alignToFirst = false, .plots = {"largest"}};
+    workbench.setComparison(a, setup);
+    workbench.setComparison(a, setup);  // the same again: no signal
+    workbench.setComparison(77, setup); // no such data set
+    const ComparisonSetup kept = workbench.comparison(a);
+    EXPECT_EQ(kept.runs, (std::vector<ClusterRunId>{second, first})); // b's run dropped
+    EXPECT_FALSE(kept.alignToFirst);
+    EXPECT_EQ(kept.plots, std::vector<std::string>{"largest"});
+    EXPECT_TRUE(kept.compares());
+    EXPECT_EQ(workbench.comparison(b), ComparisonSetup{});
+    EXPECT_EQ(changes, std::vector<DataSetId>{a});
+
+    const auto data = workbench.clusterRun(second);
+    workbench.removeClusterRun(second);
+    EXPECT_EQ(workbench.comparison(a).runs, std::vector<ClusterRunId>{first});
+    EXPECT_FALSE(workbench.comparison(a).compares());
+    workbench.restoreClusterRun(second, a, data);
+    EXPECT_EQ(workbench.comparison(a).runs, (std::vector<ClusterRunId>{second, first}));
+    workbench.removeClusterRun(elsewhere); // not compared: no signal
+    EXPECT_EQ(changes, (std::vector<DataSetId>{a, a, a}));
 }
 
 TEST(Workbench, TheSelectionIsSharedSignalledOnChangeAndClearedWithItsDataSet) {
