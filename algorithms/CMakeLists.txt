@@ -12,6 +12,7 @@ add_library(coalesce_algorithms STATIC
     FlowGroupPositionExtractor.cpp
     ClusterPropertiesCalculator.cpp
     ObservablesCalculator.cpp
+    MfptFit.cpp
     ClusterRunRequest.cpp
     ClusterAnalysis.cpp
     MoleculeGrouping.cpp
@@ -24,5 +25,6 @@ add_library(coalesce_algorithms STATIC
     PartitionComparison.cpp
 )
 target_link_libraries(coalesce_algorithms PUBLIC coalesce_model)
-# Eigen only inside ClusterPropertiesCalculator.cpp (the gyration tensor's eigenvectors).
+# Eigen only inside ClusterPropertiesCalculator.cpp (the gyration tensor's eigenvectors) and
+# MfptFit.cpp (its Levenberg–Marquardt fit).
 target_link_libraries(coalesce_algorithms PRIVATE Eigen3::Eigen)

@@ -1,5 +1,6 @@
 #include "algorithms/ObservablesCalculator.h"
 
+#include "algorithms/MfptFit.h"
 #include "model/data/Error.h"
 
 #include <algorithm>
@@ -51,6 +52,12 @@ std::string formatNumber(double value) {
     return text.str();
 }
 
+// "WHAT / (length^3 · timestep)", or per time when a timestep is not the time unit.
+std::string rateUnit(const std::string& what, double dt) {
+    return dt == 1.0 ? what + " / (length^3 · timestep)"
+                     : what + " / (length^3 · time), time = timestep × " + formatNumber(dt);
+}
+
 } // namespace
 
 const std::vector<model::ParameterDescriptor>& ObservablesCalculator::parameters() {
@@ -96,6 +103,24 @@ const std::vector<model::ParameterDescriptor>& ObservablesCalculator::parameters
          .maximum = kInf,
          .unit = "clusters",
          .help = "Sizes observed fewer times are reported but not used to locate n*."},
+        {.key = "mfpt_window",
+         .label = "MFPT fit window",
+         .type = model::ParameterType::Double,
+         .defaultValue = "2",
+         .minimum = 1.0,
+         .maximum = kInf,
+         .minimumInclusive = false,
+         .unit = "× n*",
+         .help = "The mean-first-passage-time fit covers sizes up to this multiple of its n*, "
+                 "found by iteration."},
+        {.key = "mfpt_min_sizes",
+         .label = "Minimum sizes of the MFPT fit",
+         .type = model::ParameterType::Int,
+         .defaultValue = "5",
+         .minimum = 4,
+         .maximum = kInf,
+         .unit = "sizes",
+         .help = "Shorter MFPT fit windows give no rate."},
     };
     return declarations;
 }
@@ -106,7 +131,9 @@ ObservablesCalculator::ObservablesCalculator(const model::ParameterValues& value
       threshold_(static_cast<std::uint32_t>(values.integer("n_threshold"))), dt_(values.real("dt")),
       minRSquared_(values.real("fit_r2")),
       minFitFrames_(static_cast<std::size_t>(values.integer("fit_min_frames"))),
-      minGrowthSamples_(static_cast<std::uint32_t>(values.integer("growth_min_samples"))) {}
+      minGrowthSamples_(static_cast<std::uint32_t>(values.integer("growth_min_samples"))),
+      mfptWindowFactor_(values.real("mfpt_window")),
+      mfptMinSizes_(static_cast<std::size_t>(values.integer("mfpt_min_sizes"))) {}
 
 void ObservablesCalculator::addFrame(std::int64_t timestep, double boxVolume,
                                      const model::ClusterLabels& labels) {
@@ -138,8 +165,7 @@ model::NucleationRate ObservablesCalculator::fitRate() const {
     rate.windowRule = "longest window from the first rise of N(>= " + std::to_string(threshold_) +
                       ") with a rising least-squares line, R² >= " + formatNumber(minRSquared_) +
                       ", at least " + std::to_string(minFitFrames_) + " frames";
-    rate.unit = dt_ == 1.0 ? "clusters / (length^3 · timestep)"
-                           : "clusters / (length^3 · time), time = timestep × " + formatNumber(dt_);
+    rate.unit = rateUnit("clusters", dt_);
     std::size_t start = 0;
     while (start + 1 < frames_.size() &&
            frames_[start + 1].clustersAtThreshold <= frames_[start].clustersAtThreshold)
@@ -206,8 +232,11 @@ model::Observables ObservablesCalculator::finish(const model::ClusterTracks& tra
                                                        std::to_string(tracks.frameCount())));
     model::NucleationRate rate = fitRate();
     model::CriticalSize critical = criticalSize(tracks);
+    model::MfptRate mfpt = fitMfpt(
+        frames_, volumes_,
+        {.windowFactor = mfptWindowFactor_, .minSizes = mfptMinSizes_, .unit = rateUnit("1", dt_)});
     model::Observables observables(threshold_, std::move(frames_), std::move(rate),
-                                   std::move(critical));
+                                   std::move(critical), std::move(mfpt));
     frames_.clear();
     volumes_.clear();
     return observables;

@@ -10,6 +10,8 @@
 // Critical size rule: sizes with fewer than growth_min_samples observations are reported but
 // skipped; n* lies between the first pair of consecutive kept sizes a < b with
 // P(grow | a) < 0.5 <= P(grow | b), interpolated linearly (n* = b when P(b) is exactly 0.5).
+// Rate and critical size by the mean-first-passage-time method: algorithms/MfptFit.h, with its
+// window rule (mfpt_window, mfpt_min_sizes).
 
 #include "model/Parameters.h"
 #include "model/data/ClusterLabels.h"
@@ -49,6 +51,8 @@ private:
     double minRSquared_ = 0.0;
     std::size_t minFitFrames_ = 0;
     std::uint32_t minGrowthSamples_ = 0;
+    double mfptWindowFactor_ = 2.0;
+    std::size_t mfptMinSizes_ = 0;
     std::vector<model::FrameObservables> frames_;
     std::vector<double> volumes_;
 };

@@ -28,10 +28,14 @@ const char kAnalyzeUsage[] =
     "                        [--threads N] [--tables GROUP,...] [--session FILE.coalesce-session]\n"
     "  writes DIR/NAME/ per run (NAME from name=, default the kind): labels.csv, clusters.csv,\n"
     "  tracks.csv, events.csv, flowgroups.csv, track_flows.csv, observables.csv,\n"
-    "  size_distribution.csv, growth.csv and results.coalesce-run.\n"
+    "  size_distribution.csv, growth.csv, mfpt.csv, observables_summary.csv and\n"
+    "  results.coalesce-run. observables_summary.csv holds the nucleation rate and critical\n"
+    "  size by the threshold method (window in frames) and by the mean-first-passage-time\n"
+    "  method (window in sizes; mfpt.csv its first passage times, size,tau).\n"
     "  --tables picks what to write (default all): labels, clusters, tracks (tracks.csv,\n"
     "  events.csv), flowgroups (flowgroups.csv, track_flows.csv), observables\n"
-    "  (observables.csv, size_distribution.csv, growth.csv), results (results.coalesce-run);\n"
+    "  (observables.csv, size_distribution.csv, growth.csv, mfpt.csv,\n"
+    "  observables_summary.csv), results (results.coalesce-run);\n"
     "  --tables labels alone computes only the criteria and streams labels.csv.\n"
     "  --session also writes a session that opens the trajectory with these runs in the\n"
     "  desktop application (results read from DIR, or computed again without them).\n"
@@ -138,6 +142,11 @@ void printSummary(const model::ClusterRun& run, const std::string& folder) {
     const model::CriticalSize& critical = run.observables().criticalSize();
     if (critical.found)
         std::cout << ", critical size " << critical.size;
+    const model::MfptRate& mfpt = run.observables().mfpt();
+    if (mfpt.found)
+        std::cout << ", MFPT rate " << mfpt.rate << " " << mfpt.unit << " and critical size "
+                  << mfpt.criticalSize << " (sizes " << mfpt.firstSize << "-" << mfpt.lastSize
+                  << ")";
     std::cout << "\n  -> " << folder << "\n";
 }
 

@@ -162,6 +162,7 @@ coalesce_add_unit_test(PartitionComparisonTest algorithms/PartitionComparisonTes
                        LIBS coalesce_algorithms)
 coalesce_add_unit_test(ObservablesCalculatorTest algorithms/ObservablesCalculatorTest.cpp
     LIBS coalesce_algorithms)
+coalesce_add_unit_test(MfptFitTest algorithms/MfptFitTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(FlowGroupExtractorTest algorithms/FlowGroupExtractorTest.cpp
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(FlowGroupPositionExtractorTest algorithms/FlowGroupPositionExtractorTest.cpp

@@ -32,13 +32,16 @@ public:
     CsvFile& geometry(double v) { return number(static_cast<float>(v)); }
     CsvFile& operator<<(std::string_view text) {
         separate();
-        for (std::size_t done = 0; done < text.size();) {
-            const std::size_t chunk = std::min(text.size() - done, kLongestField);
-            room();
-            std::copy_n(text.data() + done, chunk, block_.data() + used_);
-            used_ += chunk;
-            done += chunk;
-        }
+        appendText(text);
+        return *this;
+    }
+    // Text that may hold commas (a unit such as "..., time = timestep × 0.005"), in RFC 4180
+    // quotes; the text holds no quote of its own.
+    CsvFile& quoted(std::string_view text) {
+        separate();
+        appendText("\"");
+        appendText(text);
+        appendText("\"");
         return *this;
     }
     // A field holding several numbers, separated by spaces ("3 7 12").
@@ -81,6 +84,15 @@ private:
         room();
         char* const at = block_.data() + used_;
         used_ += std::size_t(std::to_chars(at, at + kLongestField, v).ptr - at);
+    }
+    void appendText(std::string_view text) {
+        for (std::size_t done = 0; done < text.size();) {
+            const std::size_t chunk = std::min(text.size() - done, kLongestField);
+            room();
+            std::copy_n(text.data() + done, chunk, block_.data() + used_);
+            used_ += chunk;
+            done += chunk;
+        }
     }
     void separate() {
         if (!fresh_) {
@@ -219,6 +231,32 @@ void writeFlowGroups(const ClusterRun& run, const std::string& directory,
     flows.commit();
 }
 
+// Both nucleation-rate methods side by side, one row each; the window's unit differs (frames
+// for the threshold method, cluster sizes for the MFPT one) and is named in `window`.
+void writeObservablesSummary(const Observables& observables, const std::string& directory) {
+    CsvFile summary(directory, "observables_summary.csv",
+                    "method,rate,rate_unit,critical_size,window,window_first,window_last,"
+                    "r_squared,found");
+    const NucleationRate& rate = observables.nucleationRate();
+    const CriticalSize& critical = observables.criticalSize();
+    summary << std::string_view("threshold") << rate.rate;
+    summary.quoted(rate.unit);
+    if (critical.found)
+        summary << critical.size;
+    else
+        summary.empty();
+    summary << std::string_view("frames") << u(rate.firstFrame) << u(rate.lastFrame)
+            << rate.rSquared << std::uint32_t(rate.found ? 1 : 0);
+    summary.endRow();
+    const MfptRate& mfpt = observables.mfpt();
+    summary << std::string_view("mfpt") << mfpt.rate;
+    summary.quoted(mfpt.unit) << mfpt.criticalSize << std::string_view("sizes") << mfpt.firstSize
+                              << mfpt.lastSize << mfpt.rSquared
+                              << std::uint32_t(mfpt.found ? 1 : 0);
+    summary.endRow();
+    summary.commit();
+}
+
 void writeObservables(const ClusterRun& run, const std::string& directory) {
     const Observables& observables = run.observables();
     CsvFile csv(directory, "observables.csv",
@@ -250,6 +288,14 @@ void writeObservables(const ClusterRun& run, const std::string& directory) {
         growth.endRow();
     }
     growth.commit();
+
+    CsvFile mfpt(directory, "mfpt.csv", "size,tau");
+    for (const FirstPassageTime& passage : observables.mfpt().passageTimes) {
+        mfpt << passage.size << passage.time;
+        mfpt.endRow();
+    }
+    mfpt.commit();
+    writeObservablesSummary(observables, directory);
 }
 
 } // namespace

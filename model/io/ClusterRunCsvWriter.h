@@ -2,9 +2,12 @@
 // Writes a ClusterRun as the CSV tables of `coalesce analyze` into one folder: labels.csv
 // (header exactly "frame,timestep,id,cluster", rows sorted by frame then id), clusters.csv,
 // tracks.csv, events.csv, flowgroups.csv, track_flows.csv, observables.csv,
-// size_distribution.csv and growth.csv. Frames are 0-based indices into the trajectory;
-// counts, times and masses read back exactly, cluster geometry to float precision (the
-// positions it comes from carry no more). Each file is written atomically.
+// size_distribution.csv, growth.csv, mfpt.csv (header exactly "size,tau": the first passage
+// time of every size) and observables_summary.csv (one row per nucleation-rate method,
+// `threshold` and `mfpt`; its `window` column says whether window_first/window_last are frames
+// or sizes; units are quoted, they may hold commas). Frames are 0-based indices into the
+// trajectory; counts, times and masses read back exactly, cluster geometry to float precision
+// (the positions it comes from carry no more). Each file is written atomically.
 // Stateless; call from any thread.
 
 #include "model/data/ClusterRun.h"
@@ -22,7 +25,8 @@ using FlowGroupPredicate = std::function<bool(const FlowGroup&)>;
 
 // The tables come in groups a caller may choose from: labels (labels.csv), clusters
 // (clusters.csv), tracks (tracks.csv, events.csv), flowgroups (flowgroups.csv,
-// track_flows.csv), observables (observables.csv, size_distribution.csv, growth.csv).
+// track_flows.csv), observables (observables.csv, size_distribution.csv, growth.csv,
+// mfpt.csv, observables_summary.csv).
 const std::vector<std::string>& clusterRunTableGroups();
 
 // Writes the chosen groups (empty: all). `directory` must exist. Throws Error naming the file

@@ -302,6 +302,20 @@ void writeObservables(SectionWriter& w, const Observables& observables) {
         w.u32(count.unchanged);
         w.u32(count.shrank);
     }
+    const MfptRate& mfpt = observables.mfpt();
+    w.u8(mfpt.found ? 1 : 0);
+    w.u64(mfpt.passageTimes.size());
+    for (const FirstPassageTime& passage : mfpt.passageTimes) {
+        w.u32(passage.size);
+        w.f64(passage.time);
+    }
+    w.u32(mfpt.firstSize);
+    w.u32(mfpt.lastSize);
+    for (const double value :
+         {mfpt.tauJ, mfpt.c, mfpt.criticalSize, mfpt.volume, mfpt.rate, mfpt.rSquared})
+        w.f64(value);
+    w.text(mfpt.unit);
+    w.text(mfpt.windowRule);
 }
 
 // ---- reading ---------------------------------------------------------------------------
@@ -673,6 +687,35 @@ StoredFlows readFlows(SectionReader& r, const Counts& counts, const ClusterTrack
             FlowGroupPositions(std::move(places))};
 }
 
+MfptRate readMfpt(SectionReader& r) {
+    MfptRate mfpt;
+    mfpt.found = r.flag("mfpt found");
+    mfpt.passageTimes.resize(r.count("passage time count", 12));
+    for (std::size_t i = 0; i < mfpt.passageTimes.size(); ++i) {
+        const std::uint64_t at = r.offset();
+        FirstPassageTime& passage = mfpt.passageTimes[i];
+        passage.size = r.read<std::uint32_t>("passage size");
+        passage.time = r.read<double>("passage time");
+        if (passage.size != i + 1)
+            r.fail(at, "passage size", "sizes must run 1, 2, 3, ...", std::to_string(passage.size));
+        if (i > 0 && !(passage.time >= mfpt.passageTimes[i - 1].time))
+            r.fail(at + 4, "passage time", "first passage times must not decrease with the size");
+    }
+    const std::uint64_t windowAt = r.offset();
+    mfpt.firstSize = r.read<std::uint32_t>("mfpt first size");
+    mfpt.lastSize = r.read<std::uint32_t>("mfpt last size");
+    if (mfpt.found && (mfpt.firstSize < 1 || mfpt.firstSize > mfpt.lastSize ||
+                       mfpt.lastSize > mfpt.passageTimes.size()))
+        r.fail(windowAt, "mfpt window", "the fit window must lie within the sizes reached",
+               std::to_string(mfpt.firstSize) + ".." + std::to_string(mfpt.lastSize));
+    for (double* value :
+         {&mfpt.tauJ, &mfpt.c, &mfpt.criticalSize, &mfpt.volume, &mfpt.rate, &mfpt.rSquared})
+        *value = r.read<double>("mfpt fit");
+    mfpt.unit = r.text("mfpt unit");
+    mfpt.windowRule = r.text("mfpt window rule");
+    return mfpt;
+}
+
 Observables readObservables(SectionReader& r, const std::vector<std::int64_t>& timesteps) {
     const auto threshold = r.read<std::uint64_t>("threshold");
     r.require(timesteps.size(), 32, "frames"); // each takes at least 32 bytes
@@ -728,7 +771,9 @@ Observables readObservables(SectionReader& r, const std::vector<std::int64_t>& t
         if (i > 0 && count.size <= critical.perSize[i - 1].size)
             r.fail(at, "growth count size", "sizes must be ascending", std::to_string(count.size));
     }
-    return Observables(threshold, std::move(frames), std::move(rate), std::move(critical));
+    MfptRate mfpt = readMfpt(r);
+    return Observables(threshold, std::move(frames), std::move(rate), std::move(critical),
+                       std::move(mfpt));
 }
 
 } // namespace

@@ -5,14 +5,15 @@
 // refuses a newer, damaged or truncated file with an Error naming file, byte offset and field.
 // Free functions, no state: thread-safe for different files.
 //
-// Byte layout, format version 3 (integers and floats little-endian, doubles bit for bit).
-// Version 2 lacked the flow groups' mean positions, version 1 also stored each cluster's
+// Byte layout, format version 4 (integers and floats little-endian, doubles bit for bit).
+// Version 3 lacked the mean-first-passage-time rate, version 2 also the flow groups' mean
+// positions, version 1 also stored each cluster's
 // gyration tensor and a second copy of its centre; their files are refused with a request to
 // compute again (a session recomputes them from its spec).
 //
 // Fixed header, 28 bytes
 //   0   8 B   magic "COALRUN\0"
-//   8   u32   format version (3); read before anything else, so a newer file says so
+//   8   u32   format version (4); read before anything else, so a newer file says so
 //   12  u32   JSON header length H (at most 16 MiB)
 //   16  u64   file length in bytes (a shorter file was truncated)
 //   24  u32   CRC-32 (zlib) of bytes 0..23 followed by the H bytes of the JSON header
@@ -44,7 +45,9 @@
 //         clusters) ascending by size, u32 clusters at threshold, u32 largest cluster;
 //         nucleation rate: u8 found, u64 first frame, u64 last frame, f64 slope, volume,
 //         rate, r², unit and window rule as (u64 length, UTF-8 bytes); critical size:
-//         u8 found, f64 size, u64 S, S × (u32 size, grew, unchanged, shrank) ascending
+//         u8 found, f64 size, u64 S, S × (u32 size, grew, unchanged, shrank) ascending;
+//         MFPT rate: u8 found, u64 P, P × (u32 size n = 1..P, f64 τ(n) non-decreasing), u32 first
+//         size, u32 last size, f64 τ_J, c, n*, volume, rate, r², unit and window rule as text
 // Section table, the last 148 bytes: per section (in the order above) u32 tag, u32 CRC-32 of
 // its bytes, u64 offset, u64 length; then u32 CRC-32 of those 144 bytes.
 // Every byte is thus under a checksum whose range is itself checksummed: any single changed
@@ -81,7 +84,7 @@ struct ClusterRunFileContents {
     TrajectoryStamp stamp;
 };
 
-inline constexpr std::uint32_t kClusterRunFileVersion = 3;
+inline constexpr std::uint32_t kClusterRunFileVersion = 4;
 
 // Writes atomically: on any Error (naming `path`) an existing file at `path` is unchanged and
 // no temporary file is left.

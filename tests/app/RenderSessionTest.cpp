@@ -153,8 +153,8 @@ TEST_F(RenderSession, ATrackColouringComesFromTheResultsFileOrIsComputedAgain) {
     EXPECT_FALSE(fromFile.err.contains("computing")) << fromFile.err.toStdString();
     EXPECT_EQ(QImage(read), QImage(computed));
 
-    // A results file of an earlier format (without the flow groups' positions) is computed
-    // again, saying why.
+    // A results file of an earlier format (without the MFPT rate) is computed again, saying
+    // why.
     {
         std::fstream file(session.dataSets[0].runs[0].resultsFile,
                           std::ios::binary | std::ios::in | std::ios::out);
@@ -167,8 +167,10 @@ TEST_F(RenderSession, ATrackColouringComesFromTheResultsFileOrIsComputedAgain) {
     ASSERT_EQ(fromOlder.exitCode, 0) << fromOlder.err.toStdString();
     EXPECT_TRUE(fromOlder.err.contains("computing the run tw again"))
         << fromOlder.err.toStdString();
-    EXPECT_TRUE(fromOlder.err.contains("earlier Coalesce (format 2, this build reads 3)"))
-        << fromOlder.err.toStdString();
+    const QString versions = QString("earlier Coalesce (format %1, this build reads %2)")
+                                 .arg(model::io::kClusterRunFileVersion - 1)
+                                 .arg(model::io::kClusterRunFileVersion);
+    EXPECT_TRUE(fromOlder.err.contains(versions)) << fromOlder.err.toStdString();
     EXPECT_EQ(QImage(older), QImage(computed));
 }
 

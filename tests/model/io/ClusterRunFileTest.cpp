@@ -122,10 +122,22 @@ model::ClusterRun smallRun(const std::string& parameters = "cutoff=1.5,neighbour
                                "clusters / (length^3 · timestep)",
                                "longest window with r² ≥ 0.9"};
     model::CriticalSize critical{true, 2.5, {{1, 0, 1, 0}, {2, 1, 0, 0}}};
+    model::MfptRate mfpt{.found = true,
+                         .passageTimes = {{1, 0.0}, {2, 0.0}, {3, 0.5}},
+                         .firstSize = 2,
+                         .lastSize = 3,
+                         .tauJ = 0.625,
+                         .c = 1.75,
+                         .criticalSize = 2.4,
+                         .volume = 1000.0,
+                         .rate = 0.0016,
+                         .rSquared = 0.97,
+                         .unit = "1 / (length^3 · timestep)",
+                         .windowRule = "sizes up to ceil(2 n*)"};
     model::Observables observables(
         2,
         {{0, 0.0, {{1, 1}, {2, 1}}, 1, 2}, {100, 0.5, {{3, 1}}, 1, 3}, {200, 1.0, {{2, 1}}, 1, 2}},
-        rate, critical);
+        rate, critical, mfpt);
     model::ClusterRunInfo info{"small", "geometric", parameters,  "geometric d=1.5 n≥4",
                                true,    "dt=0.005",  "small.dump"};
     return model::ClusterRun(std::move(info), {0, 100, 200}, std::move(labels),
@@ -221,6 +233,22 @@ void expectSameRun(const model::ClusterRun& a, const model::ClusterRun& b) {
         EXPECT_EQ(ca.perSize[i].unchanged, cb.perSize[i].unchanged);
         EXPECT_EQ(ca.perSize[i].shrank, cb.perSize[i].shrank);
     }
+    const model::MfptRate& ma = oa.mfpt();
+    const model::MfptRate& mb = ob.mfpt();
+    EXPECT_EQ(ma.found, mb.found);
+    ASSERT_EQ(ma.passageTimes.size(), mb.passageTimes.size());
+    for (std::size_t i = 0; i < ma.passageTimes.size(); ++i) {
+        EXPECT_EQ(ma.passageTimes[i].size, mb.passageTimes[i].size);
+        EXPECT_EQ(bits(ma.passageTimes[i].time), bits(mb.passageTimes[i].time));
+    }
+    EXPECT_EQ(ma.firstSize, mb.firstSize);
+    EXPECT_EQ(ma.lastSize, mb.lastSize);
+    for (const auto field :
+         {&model::MfptRate::tauJ, &model::MfptRate::c, &model::MfptRate::criticalSize,
+          &model::MfptRate::volume, &model::MfptRate::rate, &model::MfptRate::rSquared})
+        EXPECT_EQ(bits(ma.*field), bits(mb.*field));
+    EXPECT_EQ(ma.unit, mb.unit);
+    EXPECT_EQ(ma.windowRule, mb.windowRule);
 }
 
 class ClusterRunFileTest : public ::testing::Test {
@@ -328,20 +356,24 @@ TEST_F(ClusterRunFileTest, NewerFormatVersionIsRefusedNamingBothVersions) {
     EXPECT_EQ(error->context().byteOffset, 8);
 }
 
-TEST_F(ClusterRunFileTest, OlderFormatVersionIsRefusedAskingForANewAnalysis) {
-    std::string bytes = readFileBytes(writeSmall());
-    const std::uint32_t older = model::io::kClusterRunFileVersion - 1;
-    std::memcpy(bytes.data() + 8, &older, sizeof older);
-    const std::string path = pathOf("older");
-    writeFileBytes(path, bytes);
-    const std::optional<model::Error> error = refusalOf(path);
-    ASSERT_TRUE(error);
-    EXPECT_EQ(error->message(), "was written by an earlier Coalesce (format " +
-                                    std::to_string(older) + ", this build reads " +
-                                    std::to_string(model::io::kClusterRunFileVersion) +
-                                    "); compute the analysis again");
-    EXPECT_NE(error->kind(), model::ErrorKind::NewerVersion); // no update of Coalesce helps
-    EXPECT_EQ(error->context().byteOffset, 8);
+// Format 3 lacked the MFPT rate, 2 also the flow groups' positions, 1 stored more per cluster.
+TEST_F(ClusterRunFileTest, EveryOlderFormatVersionIsRefusedAskingForANewAnalysis) {
+    EXPECT_GT(model::io::kClusterRunFileVersion, 3u); // format 3 is among the refused
+    const std::string written = readFileBytes(writeSmall());
+    for (std::uint32_t older = 1; older < model::io::kClusterRunFileVersion; ++older) {
+        std::string bytes = written;
+        std::memcpy(bytes.data() + 8, &older, sizeof older);
+        const std::string path = pathOf("older" + std::to_string(older));
+        writeFileBytes(path, bytes);
+        const std::optional<model::Error> error = refusalOf(path);
+        ASSERT_TRUE(error) << "format " << older;
+        EXPECT_EQ(error->message(), "was written by an earlier Coalesce (format " +
+                                        std::to_string(older) + ", this build reads " +
+                                        std::to_string(model::io::kClusterRunFileVersion) +
+                                        "); compute the analysis again");
+        EXPECT_NE(error->kind(), model::ErrorKind::NewerVersion); // no update of Coalesce helps
+        EXPECT_EQ(error->context().byteOffset, 8);
+    }
 }
 
 TEST_F(ClusterRunFileTest, ARunWhoseSpecCannotBeReadBackIsRefused) {
