@@ -4,6 +4,7 @@
 
 #include "algorithms/ClusterTracker.h"
 #include "algorithms/DistanceCriterion.h"
+#include "algorithms/MfptFit.h"
 #include "model/data/Error.h"
 #include "model/io/TrajectoryOpener.h"
 #include "tests/support/RunValues.h"
@@ -132,6 +133,41 @@ TEST(ObservablesCalculatorTest, NoRiseGivesNoRate) {
     for (std::int64_t step = 0; step < 5; ++step)
         calculator.addFrame(step, 1.0, labelsWithSizes({4, 4}));
     EXPECT_FALSE(calculator.finish(tracksOver(5, {})).nucleationRate().found);
+}
+
+TEST(ObservablesCalculatorTest, MfptRateIsTheFitOfTheLargestClusterWithTheChosenWindow) {
+    // The largest cluster waits at 6 molecules, then crosses 12 to 14 and grows on: a barrier.
+    const std::vector<std::uint32_t> largest{3, 4,  6,  6,  6,  6,  6,  6,  7,  6,  8,  6,  9, 10,
+                                             9, 11, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30, 32};
+    ObservablesCalculator calculator(parameters("dt=0.5,mfpt_window=2.5,mfpt_min_sizes=6"),
+                                     "barrier");
+    std::vector<double> volumes;
+    for (std::size_t f = 0; f < largest.size(); ++f) {
+        volumes.push_back(1000.0 + double(f));
+        calculator.addFrame(std::int64_t(100 * f), volumes.back(),
+                            labelsWithSizes({largest[f], 2}));
+    }
+    const model::Observables observables = calculator.finish(tracksOver(largest.size(), {}));
+    const model::MfptRate& mfpt = observables.mfpt();
+    ASSERT_TRUE(mfpt.found);
+    EXPECT_EQ(mfpt.firstSize, 3u);
+    EXPECT_EQ(mfpt.lastSize, std::uint32_t(std::ceil(2.5 * mfpt.criticalSize)));
+    EXPECT_GT(mfpt.criticalSize, 6.0);
+    EXPECT_LT(mfpt.criticalSize, 12.0);
+    EXPECT_EQ(mfpt.unit, "1 / (length^3 · time), time = timestep × 0.5");
+    EXPECT_NE(mfpt.windowRule.find("2.5 n*"), std::string::npos) << mfpt.windowRule;
+    EXPECT_NE(mfpt.windowRule.find("at least 6 sizes"), std::string::npos) << mfpt.windowRule;
+    // τ(n) in time units from the first frame: size 7 first at frame 8, 50 time units a frame.
+    ASSERT_EQ(mfpt.passageTimes.size(), 32u);
+    EXPECT_EQ(mfpt.passageTimes[6].time, 400.0);
+    // Exactly what the fit makes of the frames and volumes.
+    const model::MfptRate direct = fitMfpt(observables.frames(), volumes,
+                                           {.windowFactor = 2.5, .minSizes = 6, .unit = mfpt.unit});
+    EXPECT_EQ(direct.passageTimes, mfpt.passageTimes);
+    EXPECT_EQ(direct.lastSize, mfpt.lastSize);
+    EXPECT_EQ(direct.tauJ, mfpt.tauJ);
+    EXPECT_EQ(direct.volume, mfpt.volume);
+    EXPECT_EQ(direct.rate, mfpt.rate);
 }
 
 TEST(ObservablesCalculatorTest, CriticalSizeInterpolatesTheGrowthProbabilityCrossing) {

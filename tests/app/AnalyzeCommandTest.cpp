@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -123,9 +124,10 @@ TEST_F(AnalyzeCommand, ThreeCriteriaWriteOneFolderEachWithLabelsIdenticalToTheRe
     EXPECT_TRUE(r.err.contains("clustering: done")) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains("tw (geometric d=1.5 n≥4): 101 frames")) << r.out.toStdString();
     for (const char* run : {"distance", "tw", "hill"})
-        for (const char* file : {"labels.csv", "clusters.csv", "tracks.csv", "events.csv",
-                                 "flowgroups.csv", "track_flows.csv", "observables.csv",
-                                 "size_distribution.csv", "growth.csv", "results.coalesce-run"})
+        for (const char* file :
+             {"labels.csv", "clusters.csv", "tracks.csv", "events.csv", "flowgroups.csv",
+              "track_flows.csv", "observables.csv", "size_distribution.csv", "growth.csv",
+              "mfpt.csv", "observables_summary.csv", "results.coalesce-run"})
             EXPECT_TRUE(QFile::exists(out.filePath(QString("%1/%2").arg(run, file))))
                 << run << "/" << file;
 
@@ -259,14 +261,82 @@ TEST_F(AnalyzeCommand, TablesOptionWritesOnlyTheChosenGroups) {
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     QStringList files = QDir(out.filePath("geometric")).entryList(QDir::Files);
     files.sort();
-    EXPECT_EQ(files, QStringList(
-                         {"growth.csv", "labels.csv", "observables.csv", "size_distribution.csv"}));
+    EXPECT_EQ(files, QStringList({"growth.csv", "labels.csv", "mfpt.csv", "observables.csv",
+                                  "observables_summary.csv", "size_distribution.csv"}));
     const std::string error = errorOf(
         {"analyze", kDemo, "--criterion", "geometric", "--out", out.path(), "--tables", "lables"});
     EXPECT_NE(error.find("unknown table group 'lables'; valid: labels, clusters, tracks, "
                          "flowgroups, observables, results"),
               std::string::npos)
         << error;
+}
+
+// The figures of both rate methods on the demo, as the lead's comparison quotes them. The
+// threshold method needs a looser fit (R² 0.9) and fewer samples per size (5) than the defaults
+// to find its rate and n* here; the MFPT method finds them with its defaults.
+TEST_F(AnalyzeCommand, BothRateMethodsOnTheDemoFindARateAndCriticalSizeWithTheirWindows) {
+    const tests::ProcessResult r =
+        run({"analyze", kDemo, "--criterion", "geometric:cutoff=1.5,name=tw", "--criterion",
+             "distance:cutoff=1.5,name=d", "--observables", "fit_r2=0.9,growth_min_samples=5",
+             "--tables", "observables", "--out", out.path()});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    struct Row {
+        std::string method;
+        double rate;
+        double criticalSize;
+        std::string window;
+        std::uint64_t first, last;
+    };
+    const std::map<std::string, std::vector<Row>> expected{
+        {"tw",
+         {{"threshold", 4.2724609375e-09, 22.692307692307693, "frames", 2, 6},
+          {"mfpt", 1.5623655390369284e-10, 45.0830572163716, "sizes", 4, 91}}},
+        {"d",
+         {{"threshold", 8.239746093750002e-08, 28.72222222222222, "frames", 0, 2},
+          {"mfpt", 1.4012529001843912e-10, 75.81682173231995, "sizes", 10, 152}}}};
+    for (const auto& [name, rows] : expected) {
+        const QString folder = out.filePath(QString::fromStdString(name));
+        const std::vector<std::string> lines = readLines(folder + "/observables_summary.csv");
+        ASSERT_EQ(lines.size(), 3u) << name;
+        EXPECT_EQ(lines[0], "method,rate,rate_unit,critical_size,window,window_first,window_last,"
+                            "r_squared,found");
+        for (std::size_t k = 0; k < rows.size(); ++k) {
+            const std::vector<std::string> fields = split(lines[k + 1]);
+            ASSERT_EQ(fields.size(), 9u) << lines[k + 1];
+            const Row& row = rows[k];
+            EXPECT_EQ(fields[0], row.method) << name;
+            EXPECT_NEAR(std::stod(fields[1]), row.rate, 1e-6 * row.rate)
+                << name << " " << row.method;
+            EXPECT_EQ(fields[2], k == 0 ? "\"clusters / (length^3 · timestep)\""
+                                        : "\"1 / (length^3 · timestep)\"");
+            EXPECT_NEAR(std::stod(fields[3]), row.criticalSize, 1e-6 * row.criticalSize)
+                << name << " " << row.method;
+            EXPECT_EQ(fields[4], row.window);
+            EXPECT_EQ(std::stoull(fields[5]), row.first) << name << " " << row.method;
+            EXPECT_EQ(std::stoull(fields[6]), row.last) << name << " " << row.method;
+            EXPECT_GT(std::stod(fields[7]), 0.9) << name << " " << row.method;
+            EXPECT_EQ(fields[8], "1") << name << " " << row.method;
+        }
+        // τ(n) for every size up to the largest cluster, from 0 at the first frame's, rising.
+        const std::vector<std::string> taus = readLines(folder + "/mfpt.csv");
+        ASSERT_GT(taus.size(), 100u) << name;
+        EXPECT_EQ(taus[0], "size,tau");
+        double previous = 0.0;
+        for (std::size_t n = 1; n < taus.size(); ++n) {
+            const std::vector<std::string> fields = split(taus[n]);
+            ASSERT_EQ(fields.size(), 2u) << taus[n];
+            EXPECT_EQ(std::stoul(fields[0]), n);
+            const double tau = std::stod(fields[1]);
+            EXPECT_GE(tau, previous) << taus[n];
+            EXPECT_EQ(std::fmod(tau, 1600.0), 0.0) << "a frame's time: " << taus[n];
+            previous = tau;
+        }
+        EXPECT_EQ(split(taus[1])[1], "0");
+    }
+    EXPECT_EQ(readLines(out.filePath("tw/mfpt.csv")).size(), 627u); // largest cluster 626
+    EXPECT_TRUE(r.out.contains("MFPT rate 1.56237e-10 1 / (length^3 · timestep) and critical "
+                               "size 45.0831 (sizes 4-91)"))
+        << r.out.toStdString();
 }
 
 TEST_F(AnalyzeCommand, ASessionNamesTheTrajectoryAndEveryRunWithItsResults) {
