@@ -146,10 +146,12 @@ model::MfptRate fitMfpt(std::span<const model::FrameObservables> frames,
         return result;
     const std::size_t first = std::max<std::size_t>(1, frames.front().largestCluster) - 1;
     const std::size_t largest = passages.size() - 1;
-    // The index of the last size in the window of critical size m.
+    // The index of the last size in the window of critical size m (NaN counts as too small).
     const auto windowEnd = [&](double m) {
         const double end = std::ceil(settings.windowFactor * m) - 1.0;
-        return end >= double(largest) ? largest : end <= double(first) ? first : std::size_t(end);
+        if (!(end > double(first)))
+            return first;
+        return end >= double(largest) ? largest : std::size_t(end);
     };
     std::size_t steepest = first;
     for (std::size_t i = first; i < largest; ++i)

@@ -56,12 +56,9 @@ struct FirstPassageTime {
     bool operator==(const FirstPassageTime&) const = default;
 };
 
-// The fit window rule: ARCHITECTURE.md §6.
 struct MfptRate {
-    // false when the fit fails or the window is too short; the numbers below are then 0, while
-    // passageTimes, unit and windowRule are still given.
-    bool found = false;
-    std::vector<FirstPassageTime> passageTimes; // sizes 1 .. the largest cluster reached
+    bool found = false; // false when the fit fails or the window is too short; numbers then 0
+    std::vector<FirstPassageTime> passageTimes; // every size the largest cluster reached, ascending
     std::uint32_t firstSize = 0;                // the fit window, sizes [firstSize, lastSize]
     std::uint32_t lastSize = 0;
     double tauJ = 0.0;         // τ_J, in the run's time unit
