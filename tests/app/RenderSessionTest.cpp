@@ -167,10 +167,10 @@ TEST_F(RenderSession, ATrackColouringComesFromTheResultsFileOrIsComputedAgain) {
     ASSERT_EQ(fromOlder.exitCode, 0) << fromOlder.err.toStdString();
     EXPECT_TRUE(fromOlder.err.contains("computing the run tw again"))
         << fromOlder.err.toStdString();
-    const QString versions = QString("earlier Coalesce (format %1, this build reads %2)")
-                                 .arg(model::io::kClusterRunFileVersion - 1)
-                                 .arg(model::io::kClusterRunFileVersion);
-    EXPECT_TRUE(fromOlder.err.contains(versions)) << fromOlder.err.toStdString();
+    const std::string versions =
+        "earlier Coalesce (format " + std::to_string(model::io::kClusterRunFileVersion - 1) +
+        ", this build reads " + std::to_string(model::io::kClusterRunFileVersion) + ")";
+    EXPECT_TRUE(fromOlder.err.contains(versions.c_str())) << fromOlder.err.toStdString();
     EXPECT_EQ(QImage(older), QImage(computed));
 }
 
