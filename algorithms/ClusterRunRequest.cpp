@@ -56,6 +56,36 @@ ClusterRunRequest ClusterRunRequest::parse(std::string_view text) {
     return request;
 }
 
+model::RunSpecSweep ClusterRunRequest::sweepOf(std::string_view text) {
+    model::RunSpec spec = model::RunSpec::parse(text);
+    const ClusterCriterion& criterion = CriterionRegistry::instance().get(spec.kind());
+    const auto scaleOf = [&](std::string_view key) {
+        const auto& declared = criterion.parameters();
+        const auto it = std::find_if(declared.begin(), declared.end(),
+                                     [key](const auto& d) { return d.key == key; });
+        if (it == declared.end() && key != "name" && key != "molecules")
+            // The parser's message lists every key the spec may have.
+            model::parseParameters(declared, std::string(key) + "=0", spec.kind(),
+                                   {"name", "molecules"});
+        if (it == declared.end() ||
+            (it->type != model::ParameterType::Double && it->type != model::ParameterType::Int))
+            throw model::Error("run spec '" + spec.text() + "': parameter '" + std::string(key) +
+                                   "' is no number and cannot be swept",
+                               model::ErrorContext::inFile({}, std::string(key)),
+                               model::ErrorKind::Malformed);
+        return it->type == model::ParameterType::Int ? model::RunSpecSweep::Scale::Integer
+                                                     : model::RunSpecSweep::Scale::Real;
+    };
+    return model::RunSpecSweep(std::move(spec), scaleOf);
+}
+
+std::vector<ClusterRunRequest> ClusterRunRequest::expand(std::string_view text) {
+    std::vector<ClusterRunRequest> requests;
+    for (const model::RunSpec& run : sweepOf(text).runs())
+        requests.push_back(parse(run.text()));
+    return requests;
+}
+
 std::string ClusterRunRequest::parameterText() const {
     return model::formatParameters(criterion->parameters(), values);
 }

@@ -54,6 +54,7 @@ add_library(coalesce_model STATIC
     DiagramLayout.cpp
     DiagramState.cpp
     RunSpec.cpp
+    RunSpecSweep.cpp
     TypeDefaults.cpp
     ViewSettings.cpp
     Selection.cpp

@@ -111,3 +111,71 @@ TEST(ClusterRunRequestTest, NamesMustBeUsableAsFolderNames) {
                             "distance:name=.hidden", "distance:name=a b"})
         EXPECT_NE(errorOf(bad).find("run name"), std::string::npos) << bad;
 }
+
+TEST(ClusterRunRequestTest, SweepExpandsIntoRunsEqualToTheirSpecsAlone) {
+    const std::vector<ClusterRunRequest> runs =
+        ClusterRunRequest::expand("geometric:cutoff=1.3:1.4:0.05,neighbours=3:4,min_size=3");
+    ASSERT_EQ(runs.size(), 6u);
+    const auto alone =
+        ClusterRunRequest::parse("geometric:cutoff=1.35,neighbours=4,min_size=3,name=x");
+    EXPECT_EQ(runs[3].name, "geometric-cutoff_1.35-neighbours_4");
+    EXPECT_EQ(runs[3].parameterText(), alone.parameterText());
+    // Bit for bit the cut-off of a run asked for alone, so that labels agree exactly.
+    EXPECT_EQ(runs[3].values.real("cutoff"), alone.values.real("cutoff"));
+    EXPECT_EQ(runs[0].name, "geometric-cutoff_1.3-neighbours_3");
+    EXPECT_EQ(runs[5].name, "geometric-cutoff_1.4-neighbours_4");
+}
+
+TEST(ClusterRunRequestTest, SpecWithoutSweepExpandsIntoItself) {
+    const std::vector<ClusterRunRequest> runs = ClusterRunRequest::expand("distance:cutoff=1.2");
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].name, "distance");
+    EXPECT_DOUBLE_EQ(runs[0].values.real("cutoff"), 1.2);
+}
+
+TEST(ClusterRunRequestTest, IntegerParameterSweepsWithoutStepRealOneDoesNot) {
+    EXPECT_EQ(ClusterRunRequest::expand("geometric:neighbours=3:5").size(), 3u);
+    EXPECT_EQ(ClusterRunRequest::expand("hill:rc=2:3:0.5").size(), 3u);
+    try {
+        ClusterRunRequest::expand("hill:rc=2:3");
+        FAIL() << "a real range without a step was taken";
+    } catch (const model::Error& error) {
+        EXPECT_EQ(error.kind(), model::ErrorKind::Malformed);
+    }
+}
+
+TEST(ClusterRunRequestTest, SweepOfNonNumericOrUnknownParameterIsRefused) {
+    const auto kindOfExpansion = [](std::string_view spec) {
+        try {
+            ClusterRunRequest::expand(spec);
+        } catch (const model::Error& error) {
+            return error.kind();
+        }
+        return model::ErrorKind::General;
+    };
+    EXPECT_EQ(kindOfExpansion("hill:shift=0:1"), model::ErrorKind::Malformed);
+    EXPECT_EQ(kindOfExpansion("hill:mass=1:2:1"), model::ErrorKind::Malformed);
+    EXPECT_EQ(kindOfExpansion("geometric:molecules=0:1"), model::ErrorKind::Malformed);
+    EXPECT_EQ(kindOfExpansion("geometric:radius=1:2:1"), model::ErrorKind::UnknownKey);
+    EXPECT_EQ(kindOfExpansion("nosuch:cutoff=1:2:1"), model::ErrorKind::UnknownKey);
+}
+
+TEST(ClusterRunRequestTest, SweptValueOutsideTheParameterRangeIsRefusedByItsRun) {
+    try {
+        ClusterRunRequest::expand("geometric:neighbours=0:2");
+        FAIL() << "neighbours=0 was taken";
+    } catch (const model::Error& error) {
+        EXPECT_EQ(error.kind(), model::ErrorKind::OutOfRange);
+    }
+}
+
+TEST(ClusterRunRequestTest, SweepRunNamesTooLongForAFolderAreRefused) {
+    EXPECT_EQ(kindOf("distance:name=" + std::string(60, 'a') + "-cutoff_1.2"),
+              model::ErrorKind::Malformed);
+    try {
+        ClusterRunRequest::expand("distance:name=" + std::string(60, 'a') + ",cutoff=1:2:1");
+        FAIL() << "a 71-character name was taken";
+    } catch (const model::Error& error) {
+        EXPECT_EQ(error.context().field, "name");
+    }
+}
