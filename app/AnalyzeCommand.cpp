@@ -35,6 +35,10 @@ const char kAnalyzeUsage[] =
     "  --tables labels alone computes only the criteria and streams labels.csv.\n"
     "  --session also writes a session that opens the trajectory with these runs in the\n"
     "  desktop application (results read from DIR, or computed again without them).\n"
+    "  A spec may sweep one or two numeric parameters, KEY=A:B:STEP (A to B inclusive) or, for\n"
+    "  whole numbers, KEY=A:B: geometric:cutoff=1.3:1.7:0.05,neighbours=3:5 makes 27 runs named\n"
+    "  by their values (geometric-cutoff_1.35-neighbours_4; name= gives the prefix), computed\n"
+    "  together so that runs of one frame share neighbour searches.\n"
     "  `coalesce help criteria` lists every criterion and parameter.\n";
 
 namespace {
@@ -292,7 +296,8 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
     // Every spec and parameter is checked before the (long) work starts.
     std::vector<algorithms::ClusterRunRequest> requests;
     for (const std::string& spec : parsed->criteria)
-        requests.push_back(algorithms::ClusterRunRequest::parse(spec));
+        for (algorithms::ClusterRunRequest& request : algorithms::ClusterRunRequest::expand(spec))
+            requests.push_back(std::move(request));
     const model::FlowGroupFilter filter(model::parseParameters(model::FlowGroupFilter::parameters(),
                                                                parsed->flowFilter, "flow-filter"));
     algorithms::ClusterAnalysisOptions options{parsed->observables, parsed->threads};
