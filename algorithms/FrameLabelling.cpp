@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <functional>
+#include <iterator>
 #include <map>
 
 namespace coalesce::algorithms {
@@ -22,6 +24,15 @@ bool sparseAt(const model::ParticleFrame& frame, double cutoff) {
     return double(frame.size()) / volume * cutoff * cutoff * cutoff <= 2.0;
 }
 
+// A pass rides along a larger search when the pairs it keeps are at least this share of the
+// pairs it is handed, (its cut-off / the search's)³, on any frame. Dropping a handed pair is one
+// comparison; its own search would test about 6 candidates (27 cells of the cut-off's edge
+// against a sphere) per pair it keeps and sort the particles into cells again. A sweep of
+// cut-offs (1.3 to 1.7: a share of 0.45 and more) thus needs one search per frame; on a dense
+// frame labelling 27 geometric runs took 0.28 s that way against 0.56 s with a search per
+// cut-off (bench/README.md, coalesce_bench_sweep).
+constexpr double kMinShare = 0.25;
+
 } // namespace
 
 std::vector<model::ClusterLabels> labelWithEach(const model::ParticleFrame& frame,
@@ -32,21 +43,25 @@ std::vector<model::ClusterLabels> labelWithEach(const model::ParticleFrame& fram
     std::vector<std::unique_ptr<CriterionPass>> passes;
     for (const CriterionUse& use : uses)
         passes.push_back(use.criterion->begin(frame, types, *use.values, source));
-    // Searches by cut-off, largest first: equal cut-offs (bit for bit) share one, and on a
-    // sparse frame a smaller cut-off also rides along with a larger one (see below).
+    // Searches by cut-off, largest first: each pass rides along the smallest search so far
+    // when that search's frame is sparse or the pass keeps enough of its pairs (kMinShare),
+    // else starts a search of its own.
     std::vector<CriterionPass*> byCutoff;
     for (const auto& pass : passes)
         byCutoff.push_back(pass.get());
-    std::stable_sort(byCutoff.begin(), byCutoff.end(), [](CriterionPass* a, CriterionPass* b) {
-        return a->cutoff() > b->cutoff();
-    });
+    std::stable_sort(byCutoff.begin(), byCutoff.end(),
+                     [](CriterionPass* a, CriterionPass* b) { return a->cutoff() > b->cutoff(); });
     std::map<double, std::vector<CriterionPass*>, std::greater<>> searches;
     for (CriterionPass* pass : byCutoff) {
-        const auto largest = searches.begin();
-        if (largest != searches.end() && sparseAt(frame, largest->first))
-            largest->second.push_back(pass);
-        else
-            searches[pass->cutoff()].push_back(pass);
+        if (!searches.empty()) {
+            auto& [cutoff, group] = *std::prev(searches.end()); // the smallest so far
+            const double share = std::pow(pass->cutoff() / cutoff, 3.0);
+            if (sparseAt(frame, cutoff) || share >= kMinShare) {
+                group.push_back(pass);
+                continue;
+            }
+        }
+        searches[pass->cutoff()].push_back(pass);
     }
     for (const auto& [cutoff, group] : searches) {
         const NeighbourGrid grid(frame.box, frame.positions, cutoff, source);

@@ -1,8 +1,9 @@
 #pragma once
-// Labels one frame with several criteria at once: passes that need the same neighbour cut-off
-// are fed from one search, and on a vapour-like (sparse) frame, where the search is most of a
-// criterion's cost, passes with a smaller cut-off are fed from the largest search too. Pure
-// computation; thread-safe for different frames.
+// Labels one frame with several criteria at once: passes whose neighbour cut-offs are equal or
+// close (a sweep of cut-offs) are fed from one search at the largest of them, each dropping the
+// farther pairs; on a vapour-like (sparse) frame, where the search is most of a criterion's
+// cost, every pass is fed from the largest search. Pure computation; thread-safe for different
+// frames.
 
 #include "algorithms/ClusterCriterion.h"
 

@@ -72,6 +72,33 @@ TEST(ClusterAnalysisTest, ThreeRunsInOnePassMatchTheReferencesInEveryFrame) {
     EXPECT_EQ(identicalFrames(*runs[2], test::readCsvLabels(kData + "ref_hill.csv.gz")), 101u);
 }
 
+// A sweep's runs share each frame's neighbour search (the largest cut-off's); each must still
+// be exactly the run computed alone, labels and tracks.
+TEST(ClusterAnalysisTest, SweepRunsSharingSearchesEqualTheRunsComputedAlone) {
+    const auto dev = tests::openDevTrajectory();
+    const std::vector<ClusterRunRequest> sweep =
+        ClusterRunRequest::expand("geometric:cutoff=1.3:1.7:0.2,neighbours=3:4");
+    ASSERT_EQ(sweep.size(), 6u);
+    const auto together = analyse(dev->trajectory, sweep, 2);
+    for (std::size_t r = 0; r < sweep.size(); ++r) {
+        const auto alone = analyse(dev->trajectory, {sweep[r]}, 2).front();
+        EXPECT_EQ(together[r]->info().spec(), alone->info().spec());
+        ASSERT_EQ(together[r]->frameCount(), 101u);
+        std::size_t clustered = 0;
+        for (std::size_t f = 0; f < alone->frameCount(); ++f) {
+            const auto labels = alone->labels().frame(f).labels;
+            EXPECT_EQ(together[r]->labels().frame(f).labels.labels(), labels.labels())
+                << sweep[r].name << " frame " << f;
+            clustered += labels.clusterCount();
+        }
+        EXPECT_GT(clustered, 0u) << sweep[r].name;
+        EXPECT_TRUE(together[r]->tracks() == alone->tracks()) << sweep[r].name;
+    }
+    // The sweep's values make different runs.
+    EXPECT_NE(together.front()->labels().frame(100).labels.labels(),
+              together.back()->labels().frame(100).labels.labels());
+}
+
 TEST(ClusterAnalysisTest, ResultsDoNotDependOnTheNumberOfThreads) {
     const auto dev = tests::openDevTrajectory();
     const auto runs = requests({"geometric:cutoff=1.5"});

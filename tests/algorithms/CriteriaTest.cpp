@@ -142,16 +142,17 @@ TEST(CriteriaTest, RegistryKnowsTheThreeCriteriaAndListsThemForAnUnknownKind) {
     }
 }
 
-// Labelling with several criteria at once shares searches: on a dense frame only between
-// equal cut-offs, on a sparse one also with the largest cut-off. Either way each criterion
-// must give exactly what it gives alone.
+// Labelling with several criteria at once shares searches: on a dense frame between close
+// cut-offs (1.2 rides along 1.5, 0.7 searches on its own), on a sparse one every cut-off with
+// the largest. Either way each criterion must give exactly what it gives alone.
 TEST(CriteriaTest, LabellingTogetherGivesEachCriterionsOwnLabelsOnDenseAndSparseFrames) {
     const auto& registry = CriterionRegistry::instance();
     const std::vector<std::pair<std::string_view, std::string_view>> runs{
         {"distance", "cutoff=1.2,min_size=1"},
         {"geometric", "cutoff=1.5,neighbours=3"},
         {"distance", "cutoff=1.5"},
-        {"geometric", "cutoff=1.2,neighbours=2"}};
+        {"geometric", "cutoff=1.2,neighbours=2"},
+        {"distance", "cutoff=0.7"}};
     std::vector<model::ParameterValues> values;
     for (const auto& [kind, parameters] : runs)
         values.push_back(registry.get(kind).parse(parameters));

@@ -317,21 +317,22 @@ TEST_F(AnalyzeCommand, ASessionNeedsItsSuffixAndWholeRuns) {
 TEST_F(AnalyzeCommand, SweepWritesOneFolderPerValueNamedByIt) {
     const QString session = out.filePath("sweep.coalesce-session");
     const tests::ProcessResult r =
-        run({"analyze", kDemo, "--criterion", "geometric:cutoff=1.4:1.5:0.05,neighbours=4",
-             "--out", out.path(), "--tables", "labels,results", "--session", session});
+        run({"analyze", kDemo, "--criterion", "geometric:cutoff=1.4:1.5:0.05,neighbours=4", "--out",
+             out.path(), "--tables", "labels,results", "--session", session});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     const QStringList names{"geometric-cutoff_1.4", "geometric-cutoff_1.45",
                             "geometric-cutoff_1.5"};
     EXPECT_EQ(QDir(out.path()).entryList(QDir::Dirs | QDir::NoDotAndDotDot), names);
     for (const QString& name : names)
-        EXPECT_TRUE(QFile::exists(out.filePath(name + "/results.coalesce-run"))) << name.toStdString();
+        EXPECT_TRUE(QFile::exists(out.filePath(name + "/results.coalesce-run")))
+            << name.toStdString();
     EXPECT_TRUE(r.out.contains("geometric-cutoff_1.45 (geometric d=1.45 n≥4): 101 frames"))
         << r.out.toStdString();
     // The sweep's point at 1.5 is the reference run geometric:cutoff=1.5,neighbours=4.
-    EXPECT_EQ(identicalFrames(
-                  readLabels(out.filePath("geometric-cutoff_1.5/labels.csv")),
-                  algorithms::test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_tw")),
-              101u);
+    EXPECT_EQ(
+        identicalFrames(readLabels(out.filePath("geometric-cutoff_1.5/labels.csv")),
+                        algorithms::test::readDumpLabels(kData + "ref_lammps.dump.gz", "c_clu_tw")),
+        101u);
     const model::io::SessionDocument read = model::io::readSessionFile(session.toStdString());
     ASSERT_EQ(read.dataSets.at(0).runs.size(), 3u);
     EXPECT_TRUE(read.dataSets[0].runs[1].spec.ends_with(",name=geometric-cutoff_1.45"))
@@ -339,15 +340,14 @@ TEST_F(AnalyzeCommand, SweepWritesOneFolderPerValueNamedByIt) {
 }
 
 TEST_F(AnalyzeCommand, BadSweepIsRefusedNamingTheSpecBeforeAnyWork) {
-    const std::string reversed =
-        errorOf({"analyze", kDemo, "--criterion", "geometric:cutoff=1.5:1.4:0.05", "--out",
-                 out.path()});
+    const std::string reversed = errorOf(
+        {"analyze", kDemo, "--criterion", "geometric:cutoff=1.5:1.4:0.05", "--out", out.path()});
     EXPECT_NE(reversed.find("geometric:cutoff=1.5:1.4:0.05"), std::string::npos) << reversed;
     EXPECT_NE(reversed.find("ends below its start"), std::string::npos) << reversed;
     EXPECT_EQ(reversed.find("indexing"), std::string::npos) << reversed;
-    const std::string three = errorOf({"analyze", kDemo, "--criterion",
-                                       "geometric:cutoff=1:2:1,neighbours=3:4,min_size=2:3",
-                                       "--out", out.path()});
+    const std::string three =
+        errorOf({"analyze", kDemo, "--criterion",
+                 "geometric:cutoff=1:2:1,neighbours=3:4,min_size=2:3", "--out", out.path()});
     EXPECT_NE(three.find("at most 2"), std::string::npos) << three;
     EXPECT_TRUE(QDir(out.path()).isEmpty());
 }
