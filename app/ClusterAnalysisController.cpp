@@ -15,6 +15,9 @@ namespace {
 
 using RunResults = std::vector<std::shared_ptr<const model::ClusterRun>>;
 
+// More runs than this are counted in the job's label, not named.
+constexpr qsizetype kNamesInLabel = 3;
+
 QString toQt(std::string_view text) {
     return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
 }
@@ -40,7 +43,12 @@ void ClusterAnalysisController::offerCriteria(views::ClusterRunPanel& panel) {
 
 views::ClusterRunPanel::SpecCheck ClusterAnalysisController::check(const QString& spec) {
     try {
-        return {toQt(algorithms::ClusterRunRequest::parse(spec.toStdString()).title()), {}};
+        const auto runs = algorithms::ClusterRunRequest::expand(spec.toStdString());
+        if (!algorithms::ClusterRunRequest::sweepOf(spec.toStdString()).sweeps())
+            return {toQt(runs.front().title()), {}};
+        return {tr("%n runs: %1 … %2", nullptr, static_cast<int>(runs.size()))
+                    .arg(toQt(runs.front().title()), toQt(runs.back().title())),
+                {}};
     } catch (const model::Error& error) {
         return {{}, toQt(error.what())};
     }
@@ -64,21 +72,34 @@ void ClusterAnalysisController::runs(model::DataSetId dataSet, const QStringList
 
     std::vector<algorithms::ClusterRunRequest> requests;
     QStringList names;
+    std::vector<bool> swept;
     for (const QString& spec : specs) {
+        std::vector<algorithms::ClusterRunRequest> runs;
         try {
-            requests.push_back(algorithms::ClusterRunRequest::parse(spec.toStdString()));
+            runs = algorithms::ClusterRunRequest::expand(spec.toStdString());
+            const bool sweep = algorithms::ClusterRunRequest::sweepOf(spec.toStdString()).sweeps();
+            for (algorithms::ClusterRunRequest& run : runs) {
+                const QString name = toQt(run.name);
+                if (sweep && (taken.contains(name) || names.contains(name))) {
+                    std::vector<std::string> others;
+                    for (const QString& other : taken + names)
+                        others.push_back(other.toStdString());
+                    run.name = workbench_.freeClusterRunName(dataSet, run.name, others);
+                    algorithms::ClusterRunRequest::checkName(run.name);
+                } else if (taken.contains(name) || names.contains(name)) {
+                    Q_EMIT failed(tr("Run %1: a run named '%2' exists already for %3 or is being "
+                                     "computed; give it another name=")
+                                      .arg(spec, name, toQt(target->displayName())));
+                    return;
+                }
+                names << toQt(run.name);
+                swept.push_back(sweep);
+                requests.push_back(std::move(run));
+            }
         } catch (const model::Error& error) {
             Q_EMIT failed(tr("Run %1: %2").arg(spec, toQt(error.what())));
             return;
         }
-        const QString name = toQt(requests.back().name);
-        if (taken.contains(name) || names.contains(name)) {
-            Q_EMIT failed(tr("Run %1: a run named '%2' exists already for %3 or is being "
-                             "computed; give it another name=")
-                              .arg(spec, name, toQt(target->displayName())));
-            return;
-        }
-        names << name;
     }
 
     auto work = [trajectory = target->trajectory(), types = target->types(),
@@ -90,14 +111,18 @@ void ClusterAnalysisController::runs(model::DataSetId dataSet, const QStringList
     // The id is known only once the job is started; the callbacks find it through the
     // shared slot, and run on the GUI thread after start() has returned.
     auto job = std::make_shared<JobRunner::JobId>(0);
+    // A sweep's dozens of names would not fit the status bar.
+    const QString label = names.size() > kNamesInLabel
+                              ? tr("Clustering %n runs…", nullptr, static_cast<int>(names.size()))
+                              : tr("Clustering %1…").arg(names.join(QStringLiteral(", ")));
     *job = jobs_.start<RunResults>(
-        tr("Clustering %1…").arg(names.join(QStringLiteral(", "))), this, std::move(work),
+        label, this, std::move(work),
         [this, job](RunResults results) { deliver(*job, std::move(results)); },
         [this, job, specs](const QString& message) {
             forget(*job);
             Q_EMIT failed(tr("Clustering %1: %2").arg(specs.join(QStringLiteral(" ")), message));
         });
-    pending_.push_back({*job, dataSet, names, origin, false});
+    pending_.push_back({*job, dataSet, names, std::move(swept), origin, false});
     publishPendingNames(dataSet);
 }
 
@@ -116,16 +141,21 @@ void ClusterAnalysisController::deliver(JobRunner::JobId job, RunResults results
         return;
     const model::DataSetId dataSet = it->dataSet;
     const Origin origin = it->origin;
+    const std::vector<bool> swept = it->swept;
     forget(job);
     if (workbench_.dataSet(dataSet) == nullptr)
         return; // closed while the job ran: nothing to show the runs with
     QStringList titles;
     const model::ClusterRunId activeBefore = workbench_.activeClusterRun();
-    std::vector<model::ClusterRunId> added;
-    for (auto& run : results) {
+    const model::ComparisonSetup comparisonBefore = workbench_.comparison(dataSet);
+    std::vector<model::ClusterRunId> added, compared;
+    for (std::size_t r = 0; r < results.size(); ++r) {
+        auto& run = results[r];
         const QString title = tr("%1 (%2)").arg(toQt(run->info().title), toQt(run->info().name));
         try {
             added.push_back(workbench_.addClusterRun(dataSet, std::move(run)));
+            if (r < swept.size() && swept[r])
+                compared.push_back(added.back());
             titles << title;
         } catch (const std::invalid_argument& error) {
             Q_EMIT failed(tr("Clustering result %1 was not kept: %2").arg(title, error.what()));
@@ -135,8 +165,14 @@ void ClusterAnalysisController::deliver(JobRunner::JobId job, RunResults results
     // activating a run would pull them back to this one.
     if (!added.empty() && dataSet == workbench_.currentDataSetId())
         workbench_.setActiveClusterRun(added.front());
+    // A sweep is asked for to be compared: its runs in sweep order, the rest of the set-up kept.
+    if (!compared.empty()) {
+        model::ComparisonSetup setup = comparisonBefore;
+        setup.runs = compared;
+        workbench_.setComparison(dataSet, std::move(setup));
+    }
     if (!added.empty())
-        Q_EMIT runsAdded(added, activeBefore, origin);
+        Q_EMIT runsAdded(added, activeBefore, comparisonBefore, origin);
     if (!titles.isEmpty())
         Q_EMIT finished(dataSet, titles, origin);
 }

@@ -1,8 +1,10 @@
 #pragma once
 // Runs cluster criteria for the GUI: turns the criteria panel's specs into one background
 // job computing every run over a data set's trajectory, then adds the runs to the Workbench
-// on the GUI thread. Results of a data set closed meanwhile are dropped (its job cancelled).
-// GUI thread only; references the Workbench and JobRunner, which must outlive it.
+// on the GUI thread. A sweep spec (model/RunSpecSweep) is all its runs in that one job; they
+// are named uniquely and become the data set's comparison, in sweep order (§7). Results of a data
+// set closed meanwhile are dropped (its job cancelled). GUI thread only; references the Workbench
+// and JobRunner, which must outlive it.
 
 #include "app/JobRunner.h"
 #include "model/DataSet.h"
@@ -35,7 +37,8 @@ public:
     // Starts one job computing every run of `specs` on `dataSet`, with the observables'
     // parameters `observables` ("key=value,...", empty: defaults). Starts nothing and
     // reports failed() when a spec does not parse or a name is taken by a run of the data
-    // set, by a run still being computed for it or by another spec.
+    // set, by a run still being computed for it or by another spec; a sweep's run takes the
+    // Workbench's next free name for its own instead.
     void runs(model::DataSetId dataSet, const QStringList& specs, const QString& observables = {},
               Origin origin = Origin::Restore);
 
@@ -47,11 +50,13 @@ Q_SIGNALS:
     void failed(const QString& message);
     // A sentence for the log: the job was cancelled, by the user or by closing its data set.
     void cancelled(const QString& message);
-    // The names of the runs being computed for `dataSet` changed (empty: none are).
-    // The runs one job added (in the Workbench now), and the run that was active before them.
+    // The runs one job added (in the Workbench now), the run that was active and the data
+    // set's comparison set-up before them (a sweep's runs replace its runs).
     void runsAdded(const std::vector<coalesce::model::ClusterRunId>& runs,
                    coalesce::model::ClusterRunId activeBefore,
+                   const coalesce::model::ComparisonSetup& comparisonBefore,
                    coalesce::app::ClusterAnalysisController::Origin origin);
+    // The names of the runs being computed for `dataSet` changed (empty: none are).
     void pendingNamesChanged(coalesce::model::DataSetId dataSet, const QStringList& names);
 
 private:
@@ -59,6 +64,7 @@ private:
         JobRunner::JobId job = 0;
         model::DataSetId dataSet = model::kNoDataSet;
         QStringList names;
+        std::vector<bool> swept; // per run: from a sweep spec, to be compared
         Origin origin = Origin::Restore;
         bool dataSetClosed = false;
     };

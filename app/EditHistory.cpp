@@ -59,7 +59,8 @@ void EditHistory::removeClusterRun(model::ClusterRunId run) {
 }
 
 void EditHistory::noteAddedClusterRuns(const std::vector<model::ClusterRunId>& runs,
-                                       model::ClusterRunId activeBefore) {
+                                       model::ClusterRunId activeBefore,
+                                       const model::ComparisonSetup& comparisonBefore) {
     if (applying_ || runs.empty())
         return;
     auto* step =
@@ -68,6 +69,15 @@ void EditHistory::noteAddedClusterRuns(const std::vector<model::ClusterRunId>& r
     for (const model::ClusterRunId run : runs)
         presenceOf(run, false, true, *step);
     activeRunChange(activeBefore, workbench_.activeClusterRun(), step);
+    // After the runs on redo (the set-up names them), before they go on undo.
+    const model::DataSetId dataSet = workbench_.dataSetOfClusterRun(runs.front());
+    if (model::ComparisonSetup after = workbench_.comparison(dataSet); after != comparisonBefore)
+        new ChangeValueCommand<model::ComparisonSetup>(
+            step->text(), QString(), comparisonBefore, std::move(after),
+            guarded<model::ComparisonSetup>([this, dataSet](const model::ComparisonSetup& v) {
+                workbench_.setComparison(dataSet, v);
+            }),
+            step);
     stack_.push(step);
 }
 

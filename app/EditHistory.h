@@ -52,9 +52,11 @@ public:
     // back the same run, active again if it was.
     void removeClusterRun(model::ClusterRunId run);
     // Runs a finished job has added (already in the Workbench), with the run that was active
-    // before it: undo takes them away, redo puts the same runs back.
+    // and their data set's comparison set-up before it (a sweep sets one): undo takes them
+    // away and puts the set-up back, redo puts the same runs and set-up back.
     void noteAddedClusterRuns(const std::vector<model::ClusterRunId>& runs,
-                              model::ClusterRunId activeBefore);
+                              model::ClusterRunId activeBefore,
+                              const model::ComparisonSetup& comparisonBefore);
     // One field of run `run`'s evolution diagram state (filter, order, moved lines, "connected
     // only"): undo puts back that field alone, leaving the viewport and the others as they
     // are then. A run that is not open takes no step.

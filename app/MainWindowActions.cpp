@@ -139,9 +139,10 @@ void MainWindow::createEditActions() {
     // Runs a session or results file brings back are what was opened, not an edit.
     connect(clusterAnalysis_, &ClusterAnalysisController::runsAdded, edits_,
             [this](const std::vector<model::ClusterRunId>& runs, model::ClusterRunId activeBefore,
+                   const model::ComparisonSetup& comparisonBefore,
                    ClusterAnalysisController::Origin origin) {
                 if (origin == ClusterAnalysisController::Origin::User)
-                    edits_->noteAddedClusterRuns(runs, activeBefore);
+                    edits_->noteAddedClusterRuns(runs, activeBefore, comparisonBefore);
             });
     // Opening a file or a session starts a new history: the steps before it refer to what the
     // Workbench held then, and undoing them across the opening would mix the two. Closing a

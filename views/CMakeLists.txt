@@ -65,6 +65,7 @@ add_library(coalesce_views STATIC
     DataSetPanel.cpp
     LogPanel.cpp
     ParameterEditor.cpp
+    SweepDialog.cpp
     TimelinePanel.cpp
     ${COALESCE_SHADER_RESOURCES}
 )

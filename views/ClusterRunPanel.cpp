@@ -3,6 +3,7 @@
 #include "model/RunSpec.h"
 #include "model/data/Error.h"
 #include "views/ParameterEditor.h"
+#include "views/SweepDialog.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -35,9 +36,9 @@ ClusterRunPanel::ClusterRunPanel(model::Workbench& workbench, QWidget* parent)
       content_(new QWidget(this)), criterion_(new QComboBox), parameters_(new ParameterEditor),
       runParameters_(new ParameterEditor), name_(new QLineEdit), preview_(new QLineEdit),
       title_(new QLabel), message_(new QLabel), addButton_(new QPushButton(tr("Add to Queue"))),
-      runButton_(new QPushButton(tr("Run"))), queueList_(new QListWidget),
-      removeQueuedButton_(new QPushButton(tr("Remove"))), runs_(new QTreeWidget),
-      removeRunButton_(new QPushButton(tr("Remove"))),
+      runButton_(new QPushButton(tr("Run"))), sweepButton_(new QPushButton(tr("Sweep…"))),
+      queueList_(new QListWidget), removeQueuedButton_(new QPushButton(tr("Remove"))),
+      runs_(new QTreeWidget), removeRunButton_(new QPushButton(tr("Remove"))),
       editCopyButton_(new QPushButton(tr("Edit Copy"))) {
     emptyHint_->setObjectName("clusterRunEmptyHint");
     emptyHint_->setText(
@@ -68,6 +69,9 @@ ClusterRunPanel::ClusterRunPanel(model::Workbench& workbench, QWidget* parent)
     addButton_->setToolTip(tr("Keep this run in the queue and set up another one"));
     runButton_->setObjectName("runButton");
     runButton_->setDefault(true);
+    sweepButton_->setObjectName("sweepButton");
+    sweepButton_->setToolTip(tr("Compute this run over a range of one or two of its parameters, "
+                                "as one background job, and compare the runs"));
     auto* defaults = new QPushButton(tr("Defaults"));
     defaults->setObjectName("defaultsButton");
     defaults->setToolTip(tr("Every parameter back to its default"));
@@ -85,6 +89,7 @@ ClusterRunPanel::ClusterRunPanel(model::Workbench& workbench, QWidget* parent)
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(defaults);
     buttons->addStretch(1);
+    buttons->addWidget(sweepButton_);
     buttons->addWidget(addButton_);
     buttons->addWidget(runButton_);
     form->addRow(buttons);
@@ -148,6 +153,7 @@ ClusterRunPanel::ClusterRunPanel(model::Workbench& workbench, QWidget* parent)
     });
     connect(addButton_, &QPushButton::clicked, this, &ClusterRunPanel::addToQueue);
     connect(runButton_, &QPushButton::clicked, this, &ClusterRunPanel::run);
+    connect(sweepButton_, &QPushButton::clicked, this, &ClusterRunPanel::sweep);
     connect(removeQueuedButton_, &QPushButton::clicked, this, &ClusterRunPanel::removeFromQueue);
     connect(queueList_, &QListWidget::itemSelectionChanged, this,
             [this] { removeQueuedButton_->setEnabled(!queueList_->selectedItems().isEmpty()); });
@@ -324,6 +330,7 @@ void ClusterRunPanel::syncPreview() {
 
     const bool open = workbench_.currentDataSet() != nullptr;
     addButton_->setEnabled(open && valid);
+    sweepButton_->setEnabled(open && valid);
     const bool queued = !queue_.empty();
     runButton_->setEnabled(open && (queued || valid));
     runButton_->setText(queued ? tr("Run %n Queued", nullptr, static_cast<int>(queue_.size()))
@@ -413,6 +420,24 @@ void ClusterRunPanel::run() {
     syncName();
     syncPreview();
     Q_EMIT runsRequested(workbench_.currentDataSetId(), specs);
+}
+
+void ClusterRunPanel::sweep() {
+    if (!sweepButton_->isEnabled())
+        return;
+    const auto error = [check = check_](const QString& spec) {
+        return check ? check(spec).error : QString();
+    };
+    auto* dialog = new SweepDialog(model::RunSpec::parse(spec().toStdString()),
+                                   criteria_[shownCriterion_].parameters, error, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    const model::DataSetId dataSet = workbench_.currentDataSetId();
+    connect(dialog, &QDialog::accepted, this, [this, dialog, dataSet] {
+        if (const QString spec = dialog->spec();
+            !spec.isEmpty() && workbench_.dataSet(dataSet) != nullptr)
+            Q_EMIT runsRequested(dataSet, {spec});
+    });
+    dialog->open();
 }
 
 void ClusterRunPanel::removeSelectedRun() {

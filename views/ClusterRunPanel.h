@@ -1,6 +1,7 @@
 #pragma once
 // The criteria panel: pick a criterion, edit its generated parameter form, name the run,
-// queue runs and ask for them to be computed; lists the current data set's finished runs
+// queue runs or sweep one over a range of its parameters (views/SweepDialog) and ask for them
+// to be computed; lists the current data set's finished runs
 // (choose the active one, remove one, load one back for an edited copy). Emits requests as
 // spec text (a model::RunSpec, the syntax the CLI takes); never runs anything itself. GUI
 // thread only.
@@ -65,7 +66,7 @@ public Q_SLOTS:
     void setPendingNames(coalesce::model::DataSetId dataSet, const QStringList& names);
 
 Q_SIGNALS:
-    // The user asked for these runs on this data set.
+    // The user asked for these runs on this data set (a sweep is one spec, model/RunSpecSweep).
     void runsRequested(coalesce::model::DataSetId dataSet, const QStringList& specs);
     // The user chose this run to be shown, or asked to remove it: the window makes each an
     // undoable step.
@@ -86,6 +87,7 @@ private:
     void addToQueue();
     void removeFromQueue();
     void run();
+    void sweep();
     void removeSelectedRun();
     void editCopyOfSelectedRun();
     model::ClusterRunId selectedRun() const;
@@ -118,6 +120,7 @@ private:
     QLabel* message_;
     QPushButton* addButton_;
     QPushButton* runButton_;
+    QPushButton* sweepButton_;
     QListWidget* queueList_;
     QPushButton* removeQueuedButton_;
     QTreeWidget* runs_;

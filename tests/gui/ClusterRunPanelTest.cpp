@@ -16,10 +16,12 @@
 #include "views/Colouring.h"
 #include "views/ParameterEditor.h"
 #include "views/ParticleView.h"
+#include "views/SweepDialog.h"
 
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QFile>
 #include <QLabel>
@@ -308,6 +310,94 @@ private Q_SLOTS:
         QCOMPARE(runCount(), 1u);
         QCOMPARE(view().colouring().source, views::Colouring::Source::Type);
         child<QAction>("colourByFinishedRunAction")->setChecked(true);
+    }
+
+    void aSweepFromThePanelAddsEveryRunAsOneStepAndComparesThem() {
+        chooseCriterion("geometric");
+        const model::DataSetId dataSet = workbench_->currentDataSetId();
+        const std::size_t before = runCount();
+        const qsizetype errorsBefore = logged(LogPanel::Severity::Error, {}).size();
+        QTest::mouseClick(child<QPushButton>("sweepButton"), Qt::LeftButton);
+        auto* dialog = panel()->findChild<views::SweepDialog*>("sweepDialog");
+        QVERIFY(dialog != nullptr && dialog->isVisible());
+        const auto choose = [&dialog](const char* combo, const char* key) {
+            auto* parameter = dialog->findChild<QComboBox*>(combo);
+            parameter->setCurrentIndex(parameter->findData(QString::fromLatin1(key)));
+        };
+        const auto fieldOf = [&dialog](const char* name) {
+            return dialog->findChild<QLineEdit*>(QString::fromLatin1(name));
+        };
+        QPushButton* ok =
+            dialog->findChild<QDialogButtonBox*>("sweepButtons")->button(QDialogButtonBox::Ok);
+        choose("sweepParameter1", "cutoff");
+        QCOMPARE(fieldOf("sweepFrom1")->text(), field("cutoff")->text()); // the run's value
+        typeInto(fieldOf("sweepFrom1"), "1.4");
+        typeInto(fieldOf("sweepTo1"), "1.5");
+        typeInto(fieldOf("sweepStep1"), "0");
+        QVERIFY(!ok->isEnabled());
+        auto* message = dialog->findChild<QLabel*>("sweepMessage");
+        QVERIFY2(message->text().contains("step above 0"), qPrintable(message->text()));
+        typeInto(fieldOf("sweepStep1"), "0.1");
+        choose("sweepParameter2", "cutoff");
+        QVERIFY(!ok->isEnabled());
+        QVERIFY2(message->text().contains("two different"), qPrintable(message->text()));
+        choose("sweepParameter2", "neighbours");
+        typeInto(fieldOf("sweepFrom2"), "3");
+        typeInto(fieldOf("sweepTo2"), "4");
+        QVERIFY2(ok->isEnabled(), qPrintable(message->text()));
+        const QString preview = dialog->findChild<QLabel*>("sweepPreview")->text();
+        QVERIFY2(preview.startsWith("4 runs: geometric-2-cutoff_1.4-neighbours_3"),
+                 qPrintable(preview));
+        QCOMPARE(dialog->spec(),
+                 QStringLiteral("geometric:cutoff=1.4:1.5:0.1,neighbours=3:4:1,min_size=2,"
+                                "molecules=false,name=geometric-2"));
+        QTest::mouseClick(ok, Qt::LeftButton);
+        QCOMPARE(window_->jobs().jobs().size(), 1u); // one job for the whole sweep
+        QCOMPARE(window_->jobs().jobs().front().label, QStringLiteral("Clustering 4 runs…"));
+        QTRY_VERIFY_WITH_TIMEOUT(window_->jobs().isIdle(), kJobTimeoutMs);
+        QCOMPARE(logged(LogPanel::Severity::Error, {}).size(), errorsBefore);
+        QCOMPARE(runCount(), before + 4);
+        const std::vector<model::ClusterRunId> runs = workbench_->clusterRuns(dataSet);
+        const std::vector<model::ClusterRunId> swept(runs.end() - 4, runs.end());
+        QStringList names;
+        for (const model::ClusterRunId id : swept)
+            names << QString::fromStdString(workbench_->clusterRun(id)->info().name);
+        QCOMPARE(names, (QStringList{"geometric-2-cutoff_1.4-neighbours_3",
+                                     "geometric-2-cutoff_1.4-neighbours_4",
+                                     "geometric-2-cutoff_1.5-neighbours_3",
+                                     "geometric-2-cutoff_1.5-neighbours_4"}));
+        QCOMPARE(workbench_->clusterRun(swept[2])->info().spec(),
+                 std::string("geometric:cutoff=1.5,neighbours=3,min_size=2,"
+                             "name=geometric-2-cutoff_1.5-neighbours_3"));
+        QCOMPARE(workbench_->comparison(dataSet).runs, swept);
+        QCOMPARE(runList()->topLevelItemCount(), int(before + 4));
+
+        // One undo step takes the sweep and its comparison away; redo brings both back.
+        child<QAction>("undoAction")->trigger();
+        QCOMPARE(runCount(), before);
+        QVERIFY(!workbench_->comparison(dataSet).compares());
+        child<QAction>("redoAction")->trigger();
+        QCOMPARE(runCount(), before + 4);
+        QCOMPARE(workbench_->comparison(dataSet).runs, swept);
+
+        // The same sweep again: its runs take free names and become the comparison.
+        QTest::mouseClick(child<QPushButton>("sweepButton"), Qt::LeftButton);
+        dialog = panel()->findChild<views::SweepDialog*>("sweepDialog");
+        QVERIFY(dialog != nullptr);
+        choose("sweepParameter1", "cutoff");
+        typeInto(fieldOf("sweepFrom1"), "1.4");
+        typeInto(fieldOf("sweepTo1"), "1.5");
+        typeInto(fieldOf("sweepStep1"), "0.1");
+        QTest::mouseClick(
+            dialog->findChild<QDialogButtonBox*>("sweepButtons")->button(QDialogButtonBox::Ok),
+            Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(window_->jobs().isIdle(), kJobTimeoutMs);
+        const std::vector<model::ClusterRunId> again = workbench_->comparison(dataSet).runs;
+        QCOMPARE(again.size(), 2u);
+        QCOMPARE(workbench_->clusterRun(again[0])->info().name,
+                 std::string("geometric-2-cutoff_1.4"));
+        QCOMPARE(runCount(), before + 6);
+        keepScreenshot("sweep");
     }
 
     void closingTheDataSetDuringAJobDropsItsResult() {
