@@ -29,7 +29,7 @@ bool sparseAt(const model::ParticleFrame& frame, double cutoff) {
 // comparison; its own search would test about 6 candidates (27 cells of the cut-off's edge
 // against a sphere) per pair it keeps and sort the particles into cells again. A sweep of
 // cut-offs (1.3 to 1.7: a share of 0.45 and more) thus needs one search per frame; on a dense
-// frame labelling 27 geometric runs took 0.28 s that way against 0.56 s with a search per
+// frame labelling 27 geometric runs took 0.33 s that way against 0.54 s with a search per
 // cut-off (bench/README.md, coalesce_bench_sweep).
 constexpr double kMinShare = 0.25;
 

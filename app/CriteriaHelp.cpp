@@ -43,7 +43,10 @@ std::string criteriaHelpText() {
     std::ostringstream out;
     out << "Cluster criteria for `coalesce analyze --criterion KIND:KEY=VALUE,...` and the\n"
            "criteria panel. Per-type lists give one value per particle type in type order,\n"
-           "separated by '/' (epsilon=1/0.7), or one value for all types.\n\n";
+           "separated by '/' (epsilon=1/0.7), or one value for all types. A number or integer\n"
+           "parameter may be swept, KEY=A:B:STEP (A to B inclusive) or, for an integer, KEY=A:B:\n"
+           "one run per value, at most two swept keys and 1000 runs, named PREFIX-KEY_VALUE\n"
+           "(PREFIX from name=, default the kind).\n\n";
     for (const auto& criterion : algorithms::CriterionRegistry::instance().all()) {
         out << criterion->kind() << " - " << criterion->title() << "\n";
         describe(out, criterion->parameters());
