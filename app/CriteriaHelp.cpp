@@ -2,8 +2,8 @@
 
 #include "algorithms/ClusterRunRequest.h"
 #include "algorithms/CriterionRegistry.h"
-#include "model/FlowGroupFilter.h"
 #include "algorithms/ObservablesCalculator.h"
+#include "model/FlowGroupFilter.h"
 
 #include <sstream>
 

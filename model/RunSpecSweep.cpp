@@ -194,13 +194,4 @@ std::string RunSpecSweep::runName(std::string_view prefix,
     return name;
 }
 
-std::string RunSpecSweep::rangeText(double from, double to, double step) {
-    const auto shortest = [](double v) {
-        char buffer[32];
-        const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-        return std::string(buffer, ec == std::errc() ? end : buffer);
-    };
-    return shortest(from) + ":" + shortest(to) + ":" + shortest(step);
-}
-
 } // namespace coalesce::model

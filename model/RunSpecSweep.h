@@ -52,8 +52,6 @@ public:
     // The run name of `prefix` at these (key, value) pairs.
     static std::string runName(std::string_view prefix,
                                const std::vector<std::pair<std::string, std::string>>& point);
-    // "A:B:STEP" as this grammar reads it back, each number in its shortest exact form.
-    static std::string rangeText(double from, double to, double step);
 
 private:
     RunSpec spec_;

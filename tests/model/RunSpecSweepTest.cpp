@@ -146,9 +146,3 @@ TEST(RunSpecSweepTest, TooManyRunsAreRefused) {
     EXPECT_NE(error.message().find("1000 runs"), std::string::npos) << error.what();
     EXPECT_EQ(sweepOf("distance:cutoff=0.001:1:0.001").runCount(), 1000u);
 }
-
-TEST(RunSpecSweepTest, RangeTextReadsBackAsTheSameRange) {
-    EXPECT_EQ(RunSpecSweep::rangeText(1.3, 1.7, 0.05), "1.3:1.7:0.05");
-    EXPECT_EQ(RunSpecSweep::rangeText(3, 5, 1), "3:5:1");
-    EXPECT_EQ(sweepOf("geometric:neighbours=" + RunSpecSweep::rangeText(3, 5, 1)).runCount(), 3u);
-}
