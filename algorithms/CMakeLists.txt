@@ -20,6 +20,7 @@ add_library(coalesce_algorithms STATIC
     TrackExchanges.cpp
     TrackOrderSweep.cpp
     SpectralTrackOrder.cpp
+    TrackAnchors.cpp
     EvolutionLayout.cpp
     PartitionComparison.cpp
 )

@@ -11,7 +11,15 @@
 // scored, the best kept; then rows shared further while that costs little. Never worse than
 // the baseline: when no layout beats model::idOrderLayout's weighted crossings, that layout
 // is returned (on a tie the packed one, which is never taller).
-
+//
+// Aligned (computeAlignedEvolutionLayout, stacked diagrams of two criteria): another run's
+// order is the constraint. The first order is the anchors' (TrackAnchors: where each track's
+// molecules are in the reference layout), tracks without an anchor after them, and the sweeps
+// pull each anchored track towards its anchor (TrackOrderSweep's anchors), so that a cluster
+// both criteria see stays level with its match, and what one criterion splits sits where the
+// other keeps it whole. Rows are not shared beyond the best order's packing (that would move
+// tracks past others, out of the reference's order). The same guarantees hold.
+#include "algorithms/TrackAnchors.h"
 #include "model/DiagramLayout.h"
 #include "model/data/ClusterTracks.h"
 #include "model/data/FlowGroups.h"
@@ -32,6 +40,9 @@ struct EvolutionLayoutOptions {
     // Rows are shared beyond what the best order allows (tracks moving up past others into
     // free rows) as long as the weighted crossings grow by at most this fraction.
     double compactionAllowance = 0.05;
+    // Aligned only: how strongly an anchored track holds to its anchor, in multiples of the
+    // molecules it exchanges (TrackOrderSweep::Anchors::pull): above 1 the anchor decides.
+    double anchorPull = 1.5;
 };
 
 // `shownGroups`: ascending indices into `groups` (model::DiagramFilter::shownGroups);
@@ -50,5 +61,15 @@ model::DiagramLayout computeEvolutionLayout(const model::ClusterTracks& tracks,
                                             const std::vector<bool>& shownTracks,
                                             const EvolutionLayoutOptions& options,
                                             model::ProgressToken& progress);
+
+// As computeEvolutionLayout, with `anchors` by track ID (trackAnchors(); shorter, or an anchor
+// that does not exist: none) as the constraint.
+model::DiagramLayout computeAlignedEvolutionLayout(const model::ClusterTracks& tracks,
+                                                   const model::FlowGroups& groups,
+                                                   std::span<const std::uint32_t> shownGroups,
+                                                   const std::vector<bool>& shownTracks,
+                                                   std::span<const TrackAnchor> anchors,
+                                                   const EvolutionLayoutOptions& options,
+                                                   model::ProgressToken& progress);
 
 } // namespace coalesce::algorithms

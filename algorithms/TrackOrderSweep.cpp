@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <utility>
 
 namespace coalesce::algorithms {
 
@@ -18,13 +20,18 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // most of its exchange agree on another. A track without partners keeps its place.
 constexpr double kInertia = 0.05;
 constexpr double kInertiaFloor = 1e-3;
+// What an anchor asks for beyond `pull` times the exchange: more than the inertia floor, so that
+// a track exchanging with no one goes to its anchor.
+constexpr double kAnchorFloor = 1e-2;
 
 enum class State : std::uint8_t { Unplaced, Alive, Gone };
 
 // Where a starting track goes: before column[gap] (gap == column size: at the bottom). The
-// barycentre and then the previous rank order the tracks that go into one gap.
+// anchors (the anchored first), the barycentre and then the previous rank order the tracks that
+// go into one gap.
 struct Arrival {
     std::size_t gap = 0;
+    std::uint32_t anchor = TrackOrderSweep::kNoAnchor;
     double barycentre = 0.0;
     std::uint32_t rank = 0;
     std::uint32_t track = 0;
@@ -40,9 +47,11 @@ struct Ask {
 // every placed track's key; the order is the keys' order in the end.
 class Column {
 public:
-    Column(std::size_t trackCount, std::vector<std::uint32_t> rank, std::uint32_t ranked)
-        : rank_(std::move(rank)), state_(trackCount, State::Unplaced), position_(trackCount, 0),
-          key_(trackCount, 0.0), aliveByRank_(ranked) {}
+    // `anchorRank` by track ID (shorter: no anchor), or null for none; must outlive the column.
+    Column(std::size_t trackCount, std::vector<std::uint32_t> rank, std::uint32_t ranked,
+           const std::vector<std::uint32_t>* anchorRank)
+        : rank_(std::move(rank)), anchorRank_(anchorRank), state_(trackCount, State::Unplaced),
+          position_(trackCount, 0), key_(trackCount, 0.0), aliveByRank_(ranked) {}
 
     const std::vector<double>& keys() const { return key_; }
 
@@ -62,6 +71,15 @@ public:
         return previousPlace(t);
     }
     double previousPlace(std::uint32_t t) const { return double(aliveByRank_.prefixSum(rank_[t])); }
+    std::uint32_t anchorOf(std::uint32_t t) const {
+        return anchorRank_ && t < anchorRank_->size() ? (*anchorRank_)[t]
+                                                      : TrackOrderSweep::kNoAnchor;
+    }
+    // The gap after the alive track whose anchor comes last before that of `t` (anchored).
+    double anchorPlace(std::uint32_t t) const {
+        const auto next = anchored_.lower_bound({anchorOf(t), 0});
+        return next == anchored_.begin() ? 0.0 : double(position_[std::prev(next)->second]) + 1.0;
+    }
     std::size_t size() const { return tracks_.size(); }
     std::uint32_t rankOf(std::uint32_t t) const { return rank_[t]; }
 
@@ -73,6 +91,7 @@ public:
             } else {
                 state_[t] = State::Gone;
                 aliveByRank_.add(rank_[t], -1);
+                anchored_.erase({anchorOf(t), t});
             }
         }
         tracks_.swap(rebuilt_);
@@ -100,6 +119,8 @@ public:
                 }
                 state_[t] = State::Alive;
                 aliveByRank_.add(rank_[t], 1);
+                if (anchorOf(t) != TrackOrderSweep::kNoAnchor)
+                    anchored_.emplace(anchorOf(t), t);
                 rebuilt_.push_back(t);
             }
             if (gap < tracks_.size())
@@ -138,6 +159,8 @@ private:
     }
 
     std::vector<std::uint32_t> rank_; // in the previous order
+    const std::vector<std::uint32_t>* anchorRank_;
+    std::set<std::pair<std::uint32_t, std::uint32_t>> anchored_; // alive: (anchor rank, track)
     std::vector<State> state_;
     std::vector<std::uint32_t> position_; // in the column, while alive
     std::vector<double> key_;
@@ -169,8 +192,8 @@ std::size_t medianGap(std::vector<Ask>& asks, double own, std::size_t columnSize
 
 TrackOrderSweep::TrackOrderSweep(const model::ClusterTracks& tracks,
                                  const std::vector<bool>& shownTracks,
-                                 const TrackExchanges& exchanges)
-    : exchanges_(exchanges), lives_(tracks.trackCount()) {
+                                 const TrackExchanges& exchanges, const Anchors* anchors)
+    : exchanges_(exchanges), anchors_(anchors), lives_(tracks.trackCount()) {
     for (std::uint32_t id = 0; id < tracks.trackCount(); ++id) {
         const model::ClusterTrack track = tracks.track(id);
         if (id >= shownTracks.size() || !shownTracks[id] || track.sizes.empty())
@@ -206,7 +229,7 @@ std::vector<std::uint32_t> TrackOrderSweep::run(Direction direction,
     for (const std::uint32_t t : members_)
         starting[startOf(t)].push_back(t);
 
-    Column column(lives_.size(), std::move(rank), ranked);
+    Column column(lives_.size(), std::move(rank), ranked, anchors_ ? &anchors_->rank : nullptr);
     std::vector<Arrival> arrivals;
     std::vector<Ask> asks;
     for (std::size_t frame = 0; frame < frames_; ++frame) {
@@ -224,13 +247,22 @@ std::vector<std::uint32_t> TrackOrderSweep::run(Direction direction,
             const double own = column.previousPlace(t);
             const double inertia = kInertia * molecules + kInertiaFloor;
             asks.push_back({own, inertia});
-            arrivals.push_back({medianGap(asks, own, column.size()),
-                                (sum + inertia * own) / (molecules + inertia), column.rankOf(t),
-                                t});
+            double weight = molecules + inertia;
+            sum += inertia * own;
+            if (column.anchorOf(t) != kNoAnchor) {
+                const double pull = anchors_->pull * molecules + kAnchorFloor;
+                asks.push_back({column.anchorPlace(t), pull});
+                weight += pull;
+                sum += pull * asks.back().at;
+            }
+            arrivals.push_back({medianGap(asks, own, column.size()), column.anchorOf(t),
+                                sum / weight, column.rankOf(t), t});
         }
         std::ranges::sort(arrivals, [](const Arrival& a, const Arrival& b) {
             if (a.gap != b.gap)
                 return a.gap < b.gap;
+            if (a.anchor != b.anchor)
+                return a.anchor < b.anchor;
             return a.barycentre != b.barycentre ? a.barycentre < b.barycentre : a.rank < b.rank;
         });
         column.insert(arrivals, members_);

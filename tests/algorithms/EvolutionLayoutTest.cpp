@@ -7,13 +7,16 @@
 #include "model/DiagramFilter.h"
 #include "model/data/Error.h"
 #include "tests/support/HandBuiltTrackingGraph.h"
+#include "tests/support/HandLabelledRun.h"
 #include "tests/support/RandomTrackingGraph.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
 #include <map>
+#include <random>
 
 using namespace coalesce;
+using algorithms::computeAlignedEvolutionLayout;
 using algorithms::computeEvolutionLayout;
 using algorithms::weightedCrossings;
 
@@ -40,6 +43,29 @@ Laid layOut(const tests::TrackingGraph& graph, const std::vector<bool>& shown,
 Laid layOutAll(const tests::TrackingGraph& graph) {
     return layOut(graph, std::vector<bool>(graph.tracks.trackCount(), true),
                   tests::allGroups(graph.groups));
+}
+
+// Whether every two tracks alive together at some frame lie in the same vertical order in both
+// layouts (a shared row counts as neither above nor below).
+::testing::AssertionResult sameOrderOfContemporaries(const model::ClusterTracks& tracks,
+                                                     const model::DiagramLayout& a,
+                                                     const model::DiagramLayout& b) {
+    for (std::size_t f = 0; f < tracks.frameCount(); ++f) {
+        std::vector<std::uint32_t> alive;
+        for (std::uint32_t t = 0; t < tracks.trackCount(); ++t)
+            if (tracks.track(t).existsAt(f) && a.shows(t))
+                alive.push_back(t);
+        for (const std::uint32_t s : alive)
+            for (const std::uint32_t t : alive) {
+                const auto side = [&](const model::DiagramLayout& l) {
+                    return (l.centre[s] > l.centre[t]) - (l.centre[s] < l.centre[t]);
+                };
+                if (!b.shows(s) || side(a) != side(b))
+                    return ::testing::AssertionFailure()
+                           << "tracks " << s << " and " << t << " at frame " << f;
+            }
+    }
+    return ::testing::AssertionSuccess();
 }
 
 // Every shown track has a centre that keeps its line inside the diagram, every other none;
@@ -230,4 +256,98 @@ TEST(EvolutionLayoutTest, RefusesAGroupIndexOutsideTheRun) {
     const std::vector<std::uint32_t> groups{0, 3};
     EXPECT_THROW(computeEvolutionLayout(graph.tracks, graph.groups, groups, {true, true}, progress),
                  model::Error);
+}
+
+TEST(EvolutionLayoutTest, AlignedToAnIdenticalRunTheLayoutKeepsItsOrder) {
+    // Each track anchored at its own centre in the run's own layout: the aligned layout puts
+    // every two tracks alive together in the same order.
+    const model::DiagramFilter filter(
+        model::parseParameters(model::DiagramFilter::parameters(), "min_track_size=3", "test"));
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        const tests::TrackingGraph graph = tests::randomTrackingGraph(
+            {.tracks = 200 * seed, .flowGroups = 800 * seed, .frames = 60}, seed);
+        for (const bool filtered : {false, true}) {
+            const std::vector<bool> shown =
+                filtered ? filter.shownTracks(graph.tracks)
+                         : std::vector<bool>(graph.tracks.trackCount(), true);
+            const std::vector<std::uint32_t> groups = filter.shownGroups(graph.groups, shown);
+            model::ProgressToken progress;
+            const model::DiagramLayout reference =
+                computeEvolutionLayout(graph.tracks, graph.groups, groups, shown, progress);
+            std::vector<algorithms::TrackAnchor> anchors(graph.tracks.trackCount());
+            for (std::uint32_t t = 0; t < anchors.size(); ++t)
+                if (reference.shows(t))
+                    anchors[t] = {reference.centre[t], 1.0};
+            const model::DiagramLayout aligned = computeAlignedEvolutionLayout(
+                graph.tracks, graph.groups, groups, shown, anchors, {}, progress);
+            EXPECT_TRUE(sameOrderOfContemporaries(graph.tracks, reference, aligned))
+                << "seed " << seed << (filtered ? ", filtered" : "");
+            EXPECT_LE(aligned.height, model::idOrderLayout(graph.tracks, shown).height);
+        }
+    }
+}
+
+TEST(EvolutionLayoutTest, AlignedTheHalvesOfAClusterSplitInTwoSitWhereItIs) {
+    // The reference: three clusters of eight over five frames, laid out as track 1 on top, then
+    // 2, then 0. The other criterion sees each as two clusters of four.
+    std::vector<std::vector<int>> whole, halves;
+    for (std::size_t f = 0; f < 5; ++f) {
+        std::vector<int> w, h;
+        for (int p = 0; p < 24; ++p) {
+            w.push_back(1 + p / 8);
+            h.push_back(1 + p / 4);
+        }
+        whole.push_back(w);
+        halves.push_back(h);
+    }
+    const tests::HandLabelledRun a = tests::handLabelledRun(whole, {0, 1, 2, 3, 4});
+    const tests::HandLabelledRun b = tests::handLabelledRun(halves, {0, 1, 2, 3, 4});
+    ASSERT_EQ(a.tracks.trackCount(), 3u);
+    ASSERT_EQ(b.tracks.trackCount(), 6u);
+    model::DiagramLayout reference;
+    reference.centre = {25.0, 5.0, 15.0};
+    reference.height = 30.0;
+    model::ProgressToken progress;
+    const auto anchors = algorithms::trackAnchors(a.parts(), reference, b.parts(), progress);
+    const std::vector<bool> shown(6, true);
+    const model::DiagramLayout aligned = computeAlignedEvolutionLayout(
+        b.tracks, model::FlowGroups(), {}, shown, anchors, {}, progress);
+    // B's cluster k (clusters numbered by their first particle) is half of A's cluster
+    // (k + 1) / 2.
+    const auto wholeOf = [&](std::uint32_t half) {
+        std::uint32_t cluster = 1;
+        while (b.tracks.trackOf(0, cluster) != half)
+            ++cluster;
+        return a.tracks.trackOf(0, (cluster + 1) / 2);
+    };
+    for (std::uint32_t s = 0; s < 6; ++s) {
+        EXPECT_DOUBLE_EQ(anchors[s].centre, reference.centre[wholeOf(s)]);
+        for (std::uint32_t t = 0; t < 6; ++t) {
+            if (reference.centre[wholeOf(s)] < reference.centre[wholeOf(t)])
+                EXPECT_LT(aligned.centre[s], aligned.centre[t]) << "halves " << s << ", " << t;
+        }
+    }
+}
+
+TEST(EvolutionLayoutTest, AlignedToAnyAnchorsNeverHasMoreCrossingsThanTheIdOrder) {
+    for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+        const tests::TrackingGraph graph = tests::randomTrackingGraph(
+            {.tracks = 5 + 40 * (seed % 6), .flowGroups = 20 * seed, .frames = 2 + 13 * (seed % 4)},
+            seed);
+        std::mt19937_64 random(seed);
+        std::vector<algorithms::TrackAnchor> anchors(graph.tracks.trackCount());
+        for (algorithms::TrackAnchor& anchor : anchors)
+            if (random() % 3 != 0)
+                anchor = {double(random() % 50), 1.0 + double(random() % 10)};
+        const std::vector<bool> shown(graph.tracks.trackCount(), true);
+        const std::vector<std::uint32_t> groups = tests::allGroups(graph.groups);
+        model::ProgressToken progress;
+        const model::DiagramLayout aligned = computeAlignedEvolutionLayout(
+            graph.tracks, graph.groups, groups, shown, anchors, {}, progress);
+        EXPECT_LE(weightedCrossings(graph.tracks, graph.groups, groups, aligned),
+                  weightedCrossings(graph.tracks, graph.groups, groups,
+                                    model::idOrderLayout(graph.tracks, shown)))
+            << "seed " << seed;
+        expectRowsApartInTime(graph, shown, aligned, 2);
+    }
 }
