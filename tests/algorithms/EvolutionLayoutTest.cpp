@@ -323,8 +323,9 @@ TEST(EvolutionLayoutTest, AlignedTheHalvesOfAClusterSplitInTwoSitWhereItIs) {
     for (std::uint32_t s = 0; s < 6; ++s) {
         EXPECT_DOUBLE_EQ(anchors[s].centre, reference.centre[wholeOf(s)]);
         for (std::uint32_t t = 0; t < 6; ++t) {
-            if (reference.centre[wholeOf(s)] < reference.centre[wholeOf(t)])
+            if (reference.centre[wholeOf(s)] < reference.centre[wholeOf(t)]) {
                 EXPECT_LT(aligned.centre[s], aligned.centre[t]) << "halves " << s << ", " << t;
+            }
         }
     }
 }
