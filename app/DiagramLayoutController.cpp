@@ -55,10 +55,16 @@ DiagramLayoutController::Result DiagramLayoutController::compute(const Request& 
         }
         progress.setDone(2);
         progress.throwIfCancelled();
-        result.layout =
-            state.order == model::DiagramState::Order::Layout && request.layoutFunction
-                ? request.layoutFunction(*tracks, *groups, result.shownGroups, shown, progress)
-                : model::idOrderLayout(*tracks, shown);
+        const bool laidOut = state.order == model::DiagramState::Order::Layout;
+        if (laidOut && request.reference && request.alignedLayoutFunction)
+            result.layout =
+                request.alignedLayoutFunction(run, result.shownGroups, shown, *request.reference,
+                                              request.referenceLayout, progress);
+        else if (laidOut && request.layoutFunction)
+            result.layout =
+                request.layoutFunction(*tracks, *groups, result.shownGroups, shown, progress);
+        else
+            result.layout = model::idOrderLayout(*tracks, shown);
     }
     progress.setDone(3);
     progress.throwIfCancelled();
@@ -75,9 +81,15 @@ DiagramLayoutController::DiagramLayoutController(model::Workbench& workbench, Jo
     : QObject(parent), workbench_(workbench), jobs_(jobs) {
     connect(&workbench_, &model::Workbench::activeClusterRunChanged, this,
             &DiagramLayoutController::refresh);
+    connect(&workbench_, &model::Workbench::clusterRunRemoved, this,
+            &DiagramLayoutController::refresh);
+    connect(&workbench_, &model::Workbench::currentDataSetChanged, this,
+            &DiagramLayoutController::refresh);
+    connect(&workbench_, &model::Workbench::comparisonChanged, this,
+            &DiagramLayoutController::refresh);
     connect(&workbench_, &model::Workbench::diagramStateChanged, this,
             [this](model::ClusterRunId run) {
-                if (run == workbench_.activeClusterRun())
+                if (std::ranges::find(stack_.runs, run) != stack_.runs.end())
                     refresh();
             });
     refresh();
@@ -88,10 +100,19 @@ void DiagramLayoutController::setLayoutFunction(LayoutFunction layout) {
     refresh();
 }
 
-void DiagramLayoutController::setSelectedTracks(std::vector<std::uint32_t> tracks) {
+void DiagramLayoutController::setAlignedLayoutFunction(AlignedLayoutFunction layout) {
+    alignedLayoutFunction_ = std::move(layout);
+    refresh();
+}
+
+void DiagramLayoutController::setSelectedTracks(model::ClusterRunId run,
+                                                std::vector<std::uint32_t> tracks) {
     std::ranges::sort(tracks);
     tracks.erase(std::unique(tracks.begin(), tracks.end()), tracks.end());
-    selectedTracks_ = std::move(tracks);
+    if (tracks.empty())
+        selectedTracks_.erase(run);
+    else
+        selectedTracks_[run] = std::move(tracks);
     refresh();
 }
 
@@ -100,15 +121,24 @@ void DiagramLayoutController::setShown(bool shown) {
     refresh();
 }
 
+std::optional<model::DiagramLayout>
+DiagramLayoutController::layoutOf(model::ClusterRunId run) const {
+    const auto slot = slots_.find(run);
+    if (slot == slots_.end() || !slot->second.last.scene)
+        return std::nullopt;
+    return slot->second.last.layout;
+}
+
 DiagramLayoutController::LayoutKey
-DiagramLayoutController::keyOf(const model::DiagramState& state) const {
+DiagramLayoutController::keyOf(model::ClusterRunId run, const model::DiagramState& state) const {
     LayoutKey key;
-    key.run = workbench_.clusterRun(workbench_.activeClusterRun()).get();
+    key.run = workbench_.clusterRun(run).get();
     key.filter = state.filter;
     key.order = state.order;
     key.connectedOnly = state.selectedAndConnectedOnly;
-    if (key.connectedOnly)
-        key.selectedTracks = selectedTracks_;
+    if (const auto selected = selectedTracks_.find(run);
+        key.connectedOnly && selected != selectedTracks_.end())
+        key.selectedTracks = selected->second;
     key.hasLayoutFunction = bool(layoutFunction_);
     return key;
 }
@@ -116,47 +146,84 @@ DiagramLayoutController::keyOf(const model::DiagramState& state) const {
 void DiagramLayoutController::refresh() {
     if (!shown_)
         return;
-    const model::ClusterRunId active = workbench_.activeClusterRun();
-    const auto run = workbench_.clusterRun(active);
-    if (!run) {
-        jobs_.cancel(job_);
-        const bool hadOne = requestedRun_ != model::kNoClusterRun;
-        requestedRun_ = model::kNoClusterRun;
-        requestedKey_.reset();
-        if (hadOne)
+    const model::DiagramStackRuns stack = model::diagramStackRuns(workbench_);
+    const bool hadRuns = !stack_.runs.empty();
+    stack_ = stack;
+    // Runs no longer shown: their jobs stop, their results go.
+    for (auto slot = slots_.begin(); slot != slots_.end();) {
+        if (std::ranges::find(stack_.runs, slot->first) == stack_.runs.end()) {
+            jobs_.cancel(slot->second.job);
+            slot = slots_.erase(slot);
+        } else {
+            ++slot;
+        }
+    }
+    if (stack_.runs.empty()) {
+        if (hadRuns)
             Q_EMIT sceneReady(model::kNoClusterRun, nullptr);
         return;
     }
-    const model::DiagramState state = workbench_.diagramState(active);
-    const LayoutKey key = keyOf(state);
-    // The viewport, or a state set to what it was, changes nothing drawn.
-    if (active == requestedRun_ && requestedKey_ == key && requestedMoves_ == state.movedTracks)
+    const bool aligned = stack_.alignedToFirst && stack_.stacked() && alignedLayoutFunction_;
+    for (std::size_t i = 0; i < stack_.runs.size(); ++i)
+        refreshRun(stack_.runs[i],
+                   aligned && i > 0 ? std::optional(stack_.runs.front()) : std::nullopt);
+}
+
+void DiagramLayoutController::refreshRun(model::ClusterRunId id,
+                                         std::optional<model::ClusterRunId> alignTo) {
+    const auto run = workbench_.clusterRun(id);
+    if (!run)
         return;
-    Request request{run, state, selectedTracks_, std::nullopt, {}, layoutFunction_};
-    if (layoutKey_ == key) {
-        request.layout = last_.layout;
-        request.shownGroups = last_.shownGroups;
+    const model::DiagramState state = workbench_.diagramState(id);
+    LayoutKey key = keyOf(id, state);
+    Slot& slot = slots_[id];
+    Request request{run, state,  key.selectedTracks, std::nullopt, {}, layoutFunction_, nullptr,
+                    {},  nullptr};
+    if (alignTo && state.order == model::DiagramState::Order::Layout) {
+        // Aligned to the reference's lines as they are placed: once they are.
+        const auto reference = slots_.find(*alignTo);
+        if (reference == slots_.end() || !isReady(reference->second))
+            return;
+        key.reference = *alignTo;
+        key.referenceSerial = reference->second.serial;
+        request.reference = workbench_.clusterRun(*alignTo);
+        request.referenceLayout = model::withMovedTracks(
+            reference->second.last.layout, workbench_.diagramState(*alignTo).movedTracks);
+        request.alignedLayoutFunction = alignedLayoutFunction_;
     }
-    jobs_.cancel(job_);
-    requestedRun_ = active;
-    requestedKey_ = key;
-    requestedMoves_ = state.movedTracks;
-    job_ = jobs_.start<Result>(
+    // The viewport, or a state set to what it was, changes nothing drawn.
+    if (slot.requestedKey == key && slot.requestedMoves == state.movedTracks)
+        return;
+    if (slot.layoutKey == key) {
+        request.layout = slot.last.layout;
+        request.shownGroups = slot.last.shownGroups;
+    }
+    jobs_.cancel(slot.job);
+    slot.requestedKey = key;
+    slot.requestedMoves = state.movedTracks;
+    slot.job = jobs_.start<Result>(
         tr("Diagram of %1").arg(QString::fromStdString(run->info().name)), this,
         [request = std::move(request)](model::ProgressToken& progress) {
             return compute(request, progress);
         },
-        [this, active, key](Result result) {
-            job_ = 0;
-            if (active != workbench_.activeClusterRun())
+        [this, id, key](Result result) {
+            const auto slot = slots_.find(id);
+            if (slot == slots_.end())
                 return;
-            layoutKey_ = key;
-            last_ = std::move(result);
-            Q_EMIT sceneReady(active, last_.scene);
+            slot->second.job = 0;
+            slot->second.layoutKey = key;
+            slot->second.last = std::move(result);
+            slot->second.serial = ++serials_;
+            Q_EMIT sceneReady(id, slot->second.last.scene);
+            // The runs aligned to this one can start now.
+            if (stack_.stacked() && stack_.runs.front() == id)
+                refresh();
         },
-        [this](const QString& message) {
-            job_ = 0;
-            requestedKey_.reset(); // the same request again should try again
+        [this, id](const QString& message) {
+            if (const auto slot = slots_.find(id); slot != slots_.end()) {
+                slot->second.job = 0;
+                slot->second.requestedKey.reset(); // the same request again should try again
+            }
             Q_EMIT failed(message);
         });
 }

@@ -7,19 +7,18 @@
 namespace coalesce::app {
 
 using Origin = model::Selection::Origin;
+using PickMode = views::EvolutionDiagram::PickMode;
 
 DiagramSelectionController::DiagramSelectionController(model::Workbench& workbench,
-                                                       views::EvolutionDiagram& diagram,
+                                                       views::DiagramPanel& panel,
                                                        DiagramLayoutController& layout,
                                                        EditHistory& edits, QObject* parent)
-    : QObject(parent), workbench_(workbench), diagram_(diagram), layout_(layout), edits_(edits) {
-    connect(&diagram_, &views::EvolutionDiagram::tracksPicked, this,
-            &DiagramSelectionController::selectTracks);
-    connect(&diagram_, &views::EvolutionDiagram::flowGroupPicked, this,
-            &DiagramSelectionController::selectFlowGroup);
-    connect(&diagram_, &views::EvolutionDiagram::hovered, this, &DiagramSelectionController::hover);
-    connect(&diagram_, &views::EvolutionDiagram::hoverCleared, this,
-            [this] { workbench_.setHover({}); });
+    : QObject(parent), workbench_(workbench), panel_(panel), layout_(layout), edits_(edits) {
+    connect(&panel_, &views::DiagramPanel::diagramsChanged, this, [this] {
+        bind();
+        showSelection();
+        showHover();
+    });
     connect(&workbench_, &model::Workbench::selectionChanged, this,
             &DiagramSelectionController::showSelection);
     connect(&workbench_, &model::Workbench::activeClusterRunChanged, this,
@@ -34,119 +33,142 @@ DiagramSelectionController::DiagramSelectionController(model::Workbench& workben
     });
     connect(&workbench_, &model::Workbench::hoverChanged, this,
             &DiagramSelectionController::showHover);
+    bind();
     showSelection();
 }
 
-void DiagramSelectionController::selectTracks(const std::vector<std::uint32_t>& tracks,
-                                              views::EvolutionDiagram::PickMode mode) {
-    pick(Origin::Track, tracks, mode);
+void DiagramSelectionController::bind() {
+    for (const QMetaObject::Connection& connection : bound_)
+        disconnect(connection);
+    bound_.clear();
+    views::DiagramStack& stack = panel_.stack();
+    for (std::size_t i = 0; i < stack.size(); ++i) {
+        const model::ClusterRunId run = stack.runAt(i);
+        views::EvolutionDiagram* diagram = &stack.diagramAt(i);
+        bound_.push_back(
+            connect(diagram, &views::EvolutionDiagram::tracksPicked, this,
+                    [this, run](const std::vector<std::uint32_t>& tracks, PickMode mode) {
+                        pick(run, Origin::Track, tracks, mode);
+                    }));
+        bound_.push_back(connect(diagram, &views::EvolutionDiagram::flowGroupPicked, this,
+                                 [this, run](std::uint32_t group, PickMode mode) {
+                                     pick(run, Origin::FlowGroup, {group}, mode);
+                                 }));
+        bound_.push_back(
+            connect(diagram, &views::EvolutionDiagram::hovered, this,
+                    [this, run](std::optional<std::uint32_t> track,
+                                std::optional<std::uint32_t> group) { hover(run, track, group); }));
+        bound_.push_back(connect(diagram, &views::EvolutionDiagram::hoverCleared, this,
+                                 [this] { workbench_.setHover({}); }));
+    }
 }
 
-void DiagramSelectionController::selectFlowGroup(std::uint32_t group,
-                                                 views::EvolutionDiagram::PickMode mode) {
-    pick(Origin::FlowGroup, {group}, mode);
-}
-
-void DiagramSelectionController::pick(Origin origin, const std::vector<std::uint32_t>& items,
-                                      views::EvolutionDiagram::PickMode mode) {
-    const model::ClusterRunId active = workbench_.activeClusterRun();
-    const auto run = workbench_.clusterRun(active);
-    if (!run)
+void DiagramSelectionController::pick(model::ClusterRunId run, Origin origin,
+                                      const std::vector<std::uint32_t>& items, PickMode mode) {
+    const auto data = workbench_.clusterRun(run);
+    if (!data)
         return;
     // Shift and Ctrl act on a selection of the same kind in this run; any other is replaced.
     const model::Selection& current = workbench_.selection();
     std::vector<std::uint32_t> kept;
-    if (current.origin == origin && current.isOfRun(active)) {
+    if (current.origin == origin && current.isOfRun(run)) {
         if (origin == Origin::Track)
             kept = current.tracks;
         else
             kept.assign(current.flowGroups.begin(), current.flowGroups.end());
     }
     const std::vector<std::uint32_t> picked = views::EvolutionDiagram::applyPick(kept, items, mode);
-    const model::DataSetId dataSet = workbench_.dataSetOfClusterRun(active);
+    const model::DataSetId dataSet = workbench_.dataSetOfClusterRun(run);
     if (picked.empty())
         edits_.setSelection({});
     else if (origin == Origin::Track)
-        edits_.setSelection(model::Selection::ofTracks(dataSet, active, *run, picked));
+        edits_.setSelection(model::Selection::ofTracks(dataSet, run, *data, picked));
     else
         edits_.setSelection(model::Selection::ofFlowGroups(
-            dataSet, active, *run, std::vector<std::size_t>(picked.begin(), picked.end())));
+            dataSet, run, *data, std::vector<std::size_t>(picked.begin(), picked.end())));
 }
 
-void DiagramSelectionController::hover(std::optional<std::uint32_t> track,
+void DiagramSelectionController::hover(model::ClusterRunId run, std::optional<std::uint32_t> track,
                                        std::optional<std::uint32_t> group) {
-    const model::ClusterRunId active = workbench_.activeClusterRun();
-    const auto run = workbench_.clusterRun(active);
-    if (!run)
+    const auto data = workbench_.clusterRun(run);
+    if (!data)
         return;
-    const model::DataSetId dataSet = workbench_.dataSetOfClusterRun(active);
+    const model::DataSetId dataSet = workbench_.dataSetOfClusterRun(run);
     if (track)
-        workbench_.setHover(model::Selection::ofTracks(dataSet, active, *run, {*track}));
+        workbench_.setHover(model::Selection::ofTracks(dataSet, run, *data, {*track}));
     else if (group)
-        workbench_.setHover(model::Selection::ofFlowGroups(dataSet, active, *run, {*group}));
+        workbench_.setHover(model::Selection::ofFlowGroups(dataSet, run, *data, {*group}));
 }
 
 std::vector<std::uint32_t>
-DiagramSelectionController::tracksOfClusters(const std::vector<std::uint32_t>& clusters) const {
-    const model::ClusterRunId active = workbench_.activeClusterRun();
-    const auto run = workbench_.clusterRun(active);
-    const std::optional<std::size_t> frame = workbench_.shownFrameOfRun(active);
+DiagramSelectionController::tracksOfClusters(model::ClusterRunId run,
+                                             const std::vector<std::uint32_t>& clusters) const {
+    const auto data = workbench_.clusterRun(run);
+    const std::optional<std::size_t> frame = workbench_.shownFrameOfRun(run);
     std::vector<std::uint32_t> tracks;
-    if (!run || !frame)
+    if (!data || !frame)
         return tracks;
     for (const std::uint32_t cluster : clusters)
-        if (cluster >= 1 && cluster <= run->tracks().tracksOfFrame(*frame).size())
-            tracks.push_back(run->tracks().trackOf(*frame, cluster));
+        if (cluster >= 1 && cluster <= data->tracks().tracksOfFrame(*frame).size())
+            tracks.push_back(data->tracks().trackOf(*frame, cluster));
     std::ranges::sort(tracks);
     tracks.erase(std::unique(tracks.begin(), tracks.end()), tracks.end());
     return tracks;
 }
 
 void DiagramSelectionController::showSelection() {
-    const model::ClusterRunId active = workbench_.activeClusterRun();
-    const auto run = workbench_.clusterRun(active);
     const model::Selection& selection = workbench_.selection();
-    std::vector<std::uint32_t> tracks;
-    std::vector<std::uint32_t> groups;
-    std::vector<float> overlap;
-    if (run && !selection.isEmpty() &&
-        selection.dataSet == workbench_.dataSetOfClusterRun(active)) {
-        if (selection.isOfRun(active) && selection.origin == Origin::Track) {
-            tracks = selection.tracks;
-        } else if (selection.isOfRun(active) && selection.origin == Origin::FlowGroup) {
-            groups.assign(selection.flowGroups.begin(), selection.flowGroups.end());
-        } else if (selection.isOfRun(active) && selection.origin == Origin::Cluster &&
-                   workbench_.shownFrameOfRun(active) == selection.frame) {
-            tracks = tracksOfClusters(selection.clusters);
-        } else {
-            // Particles, or another run's entities: how much of them each line held.
-            const std::vector<double> shares = model::trackOverlap(selection, *run);
-            overlap.assign(shares.begin(), shares.end());
+    views::DiagramStack& stack = panel_.stack();
+    for (std::size_t i = 0; i < stack.size(); ++i) {
+        const model::ClusterRunId run = stack.runAt(i);
+        const auto data = workbench_.clusterRun(run);
+        std::vector<std::uint32_t> tracks;
+        std::vector<std::uint32_t> groups;
+        std::vector<float> overlap;
+        if (data && !selection.isEmpty() &&
+            selection.dataSet == workbench_.dataSetOfClusterRun(run)) {
+            if (selection.isOfRun(run) && selection.origin == Origin::Track) {
+                tracks = selection.tracks;
+            } else if (selection.isOfRun(run) && selection.origin == Origin::FlowGroup) {
+                groups.assign(selection.flowGroups.begin(), selection.flowGroups.end());
+            } else if (selection.isOfRun(run) && selection.origin == Origin::Cluster &&
+                       workbench_.shownFrameOfRun(run) == selection.frame) {
+                tracks = tracksOfClusters(run, selection.clusters);
+            } else {
+                // Particles, or another run's entities: how much of them each line held.
+                const std::vector<double> shares = model::trackOverlap(selection, *data);
+                overlap.assign(shares.begin(), shares.end());
+            }
         }
+        if (run != model::kNoClusterRun)
+            layout_.setSelectedTracks(run, tracks);
+        views::EvolutionDiagram& diagram = stack.diagramAt(i);
+        diagram.setSelection(std::move(tracks), std::move(groups));
+        diagram.setOverlap(std::move(overlap));
     }
-    layout_.setSelectedTracks(tracks);
-    diagram_.setSelection(std::move(tracks), std::move(groups));
-    diagram_.setOverlap(std::move(overlap));
 }
 
 void DiagramSelectionController::showHover() {
-    const model::ClusterRunId active = workbench_.activeClusterRun();
-    const auto run = workbench_.clusterRun(active);
     const model::Selection& hover = workbench_.hover();
-    std::vector<std::uint32_t> tracks;
-    std::vector<std::uint32_t> groups;
-    if (run && !hover.isEmpty() && hover.dataSet == workbench_.dataSetOfClusterRun(active)) {
-        if (hover.isOfRun(active) && hover.origin == Origin::Track) {
-            tracks = hover.tracks;
-        } else if (hover.isOfRun(active) && hover.origin == Origin::FlowGroup) {
-            groups.assign(hover.flowGroups.begin(), hover.flowGroups.end());
-        } else if (const auto frame = workbench_.shownFrameOfRun(active)) {
-            const model::SelectionAtFrame at = model::selectionAtFrame(
-                hover, workbench_.clusterRun(hover.run).get(), active, *run, *frame);
-            tracks = tracksOfClusters(at.clustersHoldingAny());
+    views::DiagramStack& stack = panel_.stack();
+    for (std::size_t i = 0; i < stack.size(); ++i) {
+        const model::ClusterRunId run = stack.runAt(i);
+        const auto data = workbench_.clusterRun(run);
+        std::vector<std::uint32_t> tracks;
+        std::vector<std::uint32_t> groups;
+        if (data && !hover.isEmpty() && hover.dataSet == workbench_.dataSetOfClusterRun(run)) {
+            if (hover.isOfRun(run) && hover.origin == Origin::Track) {
+                tracks = hover.tracks;
+            } else if (hover.isOfRun(run) && hover.origin == Origin::FlowGroup) {
+                groups.assign(hover.flowGroups.begin(), hover.flowGroups.end());
+            } else if (const auto frame = workbench_.shownFrameOfRun(run)) {
+                const model::SelectionAtFrame at = model::selectionAtFrame(
+                    hover, workbench_.clusterRun(hover.run).get(), run, *data, *frame);
+                tracks = tracksOfClusters(run, at.clustersHoldingAny());
+            }
         }
+        stack.diagramAt(i).setBrushed(std::move(tracks), std::move(groups));
     }
-    diagram_.setBrushed(std::move(tracks), std::move(groups));
 }
 
 } // namespace coalesce::app

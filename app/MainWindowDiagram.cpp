@@ -1,5 +1,6 @@
 // MainWindow's "Evolution" dock (ARCHITECTURE.md §7): the diagram panel, the controller that
-// lays out the active run's diagram in the background, and the panel's edits as undo steps.
+// lays out the diagrams shown (the active run's, or the compared runs' stacked) in the
+// background, and the panel's edits as undo steps.
 // The rest of the class is in MainWindow.cpp, MainWindowActions.cpp and MainWindowSession.cpp.
 #include "algorithms/EvolutionLayout.h"
 #include "app/DiagramLayoutController.h"
@@ -102,11 +103,14 @@ void MainWindow::createDiagramDock() {
             });
     connect(&panel, &views::DiagramPanel::frameRequested, &workbench_,
             &model::Workbench::setCurrentFrameIndex);
+    // A press on a stacked diagram makes its run the one the toolbar and the views act on.
+    connect(&panel, &views::DiagramPanel::runActivationRequested, edits_,
+            &EditHistory::setActiveClusterRun);
     connect(&panel, &views::DiagramPanel::exported, this, &MainWindow::announce);
     connect(&panel, &views::DiagramPanel::exportFailed, this,
             [this](const QString& message) { report(views::LogPanel::Severity::Error, message); });
 
-    new DiagramSelectionController(workbench_, panel.diagram(), *diagramLayout_, *edits_, this);
+    new DiagramSelectionController(workbench_, panel, *diagramLayout_, *edits_, this);
     // The crossing-minimising order for Order::Layout (ID order is the controller's own).
     diagramLayout_->setLayoutFunction(
         [](const model::ClusterTracks& tracks, const model::FlowGroups& groups,
@@ -114,6 +118,17 @@ void MainWindow::createDiagramDock() {
            model::ProgressToken& progress) {
             return algorithms::computeEvolutionLayout(tracks, groups, shownGroups, shownTracks,
                                                       progress);
+        });
+    // Stacked runs after the first, aligned to it: anchored where their molecules are in it.
+    diagramLayout_->setAlignedLayoutFunction(
+        [](const model::ClusterRun& run, const std::vector<std::uint32_t>& shownGroups,
+           const std::vector<bool>& shownTracks, const model::ClusterRun& reference,
+           const model::DiagramLayout& referenceLayout, model::ProgressToken& progress) {
+            const std::vector<algorithms::TrackAnchor> anchors =
+                algorithms::trackAnchors(algorithms::LabelledTracks::of(reference), referenceLayout,
+                                         algorithms::LabelledTracks::of(run), progress);
+            return algorithms::computeAlignedEvolutionLayout(
+                run.tracks(), run.flowGroups(), shownGroups, shownTracks, anchors, {}, progress);
         });
 }
 

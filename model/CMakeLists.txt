@@ -53,6 +53,7 @@ add_library(coalesce_model STATIC
     DiagramFilter.cpp
     DiagramLayout.cpp
     DiagramState.cpp
+    DiagramStackRuns.cpp
     RunSpec.cpp
     TypeDefaults.cpp
     ViewSettings.cpp

@@ -52,6 +52,7 @@ add_library(coalesce_views STATIC
     DiagramDecorations.cpp
     DiagramExport.cpp
     DiagramPanel.cpp
+    DiagramStack.cpp
     DiagramRasteriser.cpp
     DiagramSpatialIndex.cpp
     EvolutionDiagram.cpp

@@ -211,8 +211,8 @@ void DiagramDecorations::paintLegend(QPainter& painter, const QRectF& strip,
     painter.restore();
 }
 
-void DiagramDecorations::paintTimeCursor(QPainter& painter, const QRectF& axis,
-                                         std::size_t frame) const {
+void DiagramDecorations::paintTimeCursor(QPainter& painter, const QRectF& axis, std::size_t frame,
+                                         bool tab) const {
     const double x = transform_.pixelX(double(frame));
     if (x < transform_.plot.left() - 1.0 || x > transform_.plot.right() + 1.0)
         return;
@@ -221,17 +221,21 @@ void DiagramDecorations::paintTimeCursor(QPainter& painter, const QRectF& axis,
     const double left = std::round(x) - 1.0;
     painter.fillRect(QRectF(left, transform_.plot.top(), 2.0, axis.top() - transform_.plot.top()),
                      DiagramStyle::kTimeCursor);
+    if (!tab) {
+        painter.restore();
+        return;
+    }
     painter.setRenderHint(QPainter::Antialiasing, true);
     // A tab on the axis with the frame number.
     painter.setFont(pixelFont(painter, kLabelPixels, true));
     const QString text = QString::number(frame);
     const double width = QFontMetricsF(painter.font()).horizontalAdvance(text) + 10.0;
-    const QRectF tab(x - width / 2, axis.top() + 4.0, width, kLabelPixels + 6.0);
+    const QRectF mark(x - width / 2, axis.top() + 4.0, width, kLabelPixels + 6.0);
     painter.setPen(Qt::NoPen);
     painter.setBrush(DiagramStyle::kTimeCursor);
-    painter.drawRoundedRect(tab, 3.0, 3.0);
+    painter.drawRoundedRect(mark, 3.0, 3.0);
     painter.setPen(Qt::white);
-    painter.drawText(tab, Qt::AlignCenter, text);
+    painter.drawText(mark, Qt::AlignCenter, text);
     painter.restore();
 }
 

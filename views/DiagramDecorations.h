@@ -49,8 +49,10 @@ public:
     // The legend in one row of `strip`, as many entries as fit; `largestSize` is the biggest
     // shown cluster (the thickness samples go up to it).
     void paintLegend(QPainter& painter, const QRectF& strip, std::uint32_t largestSize) const;
-    // The current frame's vertical line over the plot and its mark on the axis.
-    void paintTimeCursor(QPainter& painter, const QRectF& axis, std::size_t frame) const;
+    // The current frame's vertical line over the plot (down to the top of `axis`) and, with
+    // `tab`, its mark on the axis.
+    void paintTimeCursor(QPainter& painter, const QRectF& axis, std::size_t frame,
+                         bool tab = true) const;
 
 private:
     const DiagramTransform& transform_;

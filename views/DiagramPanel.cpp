@@ -1,9 +1,11 @@
 #include "views/DiagramPanel.h"
 
 #include "model/DiagramFilter.h"
+#include "model/DiagramStackRuns.h"
 #include "model/data/Error.h"
 #include "views/DiagramDecorations.h"
 #include "views/DiagramExport.h"
+#include "views/DiagramStyle.h"
 #include "views/ParameterEditor.h"
 
 #include <QCheckBox>
@@ -39,7 +41,7 @@ const QString& defaultFilterText() {
 } // namespace
 
 DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
-    : QWidget(parent), workbench_(workbench), diagram_(new EvolutionDiagram(this)),
+    : QWidget(parent), workbench_(workbench), stack_(new DiagramStack(this)),
       filter_(new ParameterEditor(this)), order_(new QComboBox(this)),
       connectedOnly_(new QCheckBox(tr("Connected only"), this)),
       reset_(makeButton("diagramResetMovesButton", tr("Reset Lines"),
@@ -49,7 +51,7 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
       legend_(makeButton("diagramLegendButton", tr("Legend"),
                          tr("Show what thickness, colours, ends, dots and ticks mean"))),
       caption_(new QLabel(this)) {
-    diagram_->setObjectName("evolutionDiagram");
+    stack_->setObjectName("diagramStack");
     filter_->setObjectName("diagramFilter");
     filter_->setDeclarations(model::DiagramFilter::parameters(), kFilterOwner);
     order_->setObjectName("diagramOrderCombo");
@@ -63,7 +65,7 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
     caption_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
     QToolButton* fit = makeButton("diagramFitButton", tr("Fit"), tr("Show the whole diagram (F)"));
-    connect(fit, &QToolButton::clicked, diagram_, &EvolutionDiagram::fit);
+    connect(fit, &QToolButton::clicked, stack_, &DiagramStack::fit);
     connect(reset_, &QToolButton::clicked, this, [this] {
         if (run_ != model::kNoClusterRun)
             Q_EMIT resetMovesRequested(run_);
@@ -74,14 +76,13 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
     export_->setMenu(exportMenu);
     export_->setPopupMode(QToolButton::InstantPopup);
     legend_->setCheckable(true);
-    legend_->setChecked(diagram_->isLegendVisible());
-    connect(legend_, &QToolButton::toggled, diagram_, &EvolutionDiagram::setLegendVisible);
+    legend_->setChecked(true);
+    connect(legend_, &QToolButton::toggled, stack_, &DiagramStack::setLegendVisible);
     QToolButton* help = makeButton("diagramHelpButton", tr("?"), EvolutionDiagram::gestureHelp());
     connect(help, &QToolButton::clicked, help, [help] {
         QToolTip::showText(help->mapToGlobal(QPoint(0, help->height())), help->toolTip(), help);
     });
-    diagram_->setToolTip(QString()); // items describe themselves on hover
-    diagram_->setWhatsThis(EvolutionDiagram::gestureHelp());
+    stack_->setWhatsThis(EvolutionDiagram::gestureHelp());
 
     auto* bar = new QHBoxLayout;
     bar->setContentsMargins(0, 0, 0, 0);
@@ -106,7 +107,7 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
 
     auto* body = new QHBoxLayout;
     body->setContentsMargins(0, 0, 0, 0);
-    body->addWidget(diagram_, 1);
+    body->addWidget(stack_, 1);
     body->addWidget(side);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
@@ -127,28 +128,40 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
         if (run_ != model::kNoClusterRun)
             Q_EMIT connectedOnlyRequested(run_, on);
     });
-    connect(diagram_, &EvolutionDiagram::trackMoved, this,
-            [this](std::uint32_t track, double centre) {
-                if (run_ != model::kNoClusterRun)
-                    Q_EMIT trackMoveRequested(run_, track, centre);
+    connect(stack_, &DiagramStack::trackMoved, this,
+            [this](model::ClusterRunId run, std::uint32_t track, double centre) {
+                if (run != model::kNoClusterRun)
+                    Q_EMIT trackMoveRequested(run, track, centre);
             });
-    connect(diagram_, &EvolutionDiagram::viewportChanged, this,
-            [this](const std::optional<model::DiagramViewport>& viewport) {
-                if (!syncing_ && run_ != model::kNoClusterRun)
-                    Q_EMIT viewportChanged(run_, viewport);
+    connect(stack_, &DiagramStack::viewportChanged, this,
+            [this](model::ClusterRunId run, const std::optional<model::DiagramViewport>& viewport) {
+                if (!syncing_ && run != model::kNoClusterRun)
+                    Q_EMIT viewportChanged(run, viewport);
             });
-    connect(diagram_, &EvolutionDiagram::frameClicked, this, &DiagramPanel::frameRequested);
+    connect(stack_, &DiagramStack::frameClicked, this, &DiagramPanel::frameRequested);
+    connect(stack_, &DiagramStack::diagramPressed, this, [this](model::ClusterRunId run) {
+        if (run != model::kNoClusterRun && run != run_)
+            Q_EMIT runActivationRequested(run);
+    });
 
     connect(&workbench_, &model::Workbench::activeClusterRunChanged, this, &DiagramPanel::sync);
     connect(&workbench_, &model::Workbench::clusterRunRemoved, this, &DiagramPanel::sync);
+    connect(&workbench_, &model::Workbench::currentDataSetChanged, this, &DiagramPanel::sync);
+    connect(&workbench_, &model::Workbench::comparisonChanged, this, &DiagramPanel::sync);
     connect(&workbench_, &model::Workbench::diagramStateChanged, this,
             [this](model::ClusterRunId run) {
                 if (run == run_)
                     syncState();
+                syncViewport(run);
             });
-    connect(&workbench_, &model::Workbench::currentFrameChanged, diagram_,
-            &EvolutionDiagram::setCurrentFrame);
+    connect(&workbench_, &model::Workbench::currentFrameChanged, stack_,
+            &DiagramStack::setCurrentFrame);
     sync();
+}
+
+EvolutionDiagram& DiagramPanel::diagram() {
+    EvolutionDiagram* active = stack_->diagramOf(run_);
+    return active ? *active : stack_->diagramAt(0);
 }
 
 QToolButton* DiagramPanel::makeButton(const char* name, const QString& text, const QString& tip) {
@@ -163,23 +176,46 @@ QToolButton* DiagramPanel::makeButton(const char* name, const QString& text, con
 void DiagramPanel::sync() {
     const model::ClusterRunId active = workbench_.activeClusterRun();
     const auto run = workbench_.clusterRun(active);
-    const bool changed = active != run_;
     run_ = run ? active : model::kNoClusterRun;
     for (QWidget* control :
          std::initializer_list<QWidget*>{filter_, order_, connectedOnly_, reset_, export_})
         control->setEnabled(run != nullptr);
-    if (!run) {
-        caption_->setText(tr("No cluster run"));
-        diagram_->setScene(nullptr);
-        diagram_->setPlaceholderText(
-            tr("Run a cluster criterion (Cluster criteria panel) to see how its clusters evolve."));
-    } else if (changed) {
-        caption_->setText(QString::fromStdString(run->info().title));
-        diagram_->setScene(nullptr);
-        diagram_->setPlaceholderText(tr("Laying out the tracks…"));
+
+    const model::DiagramStackRuns shown = model::diagramStackRuns(workbench_);
+    std::vector<DiagramStack::Row> rows;
+    for (std::size_t i = 0; i < shown.runs.size(); ++i) {
+        const auto data = workbench_.clusterRun(shown.runs[i]);
+        rows.push_back({shown.runs[i], QString::fromStdString(data->info().title),
+                        DiagramStyle::stackColour(i)});
     }
-    diagram_->setCurrentFrame(workbench_.currentFrameIndex());
+    std::vector<model::ClusterRunId> before;
+    for (std::size_t i = 0; i < stack_->size(); ++i)
+        before.push_back(stack_->runAt(i));
+    stack_->setRows(rows);
+    stack_->setActiveRun(run_);
+    for (std::size_t i = 0; i < stack_->size(); ++i) {
+        EvolutionDiagram& diagram = stack_->diagramAt(i);
+        if (stack_->runAt(i) == model::kNoClusterRun)
+            diagram.setPlaceholderText(tr("Run a cluster criterion (Cluster criteria panel) to "
+                                          "see how its clusters evolve."));
+        else if (diagram.scene().lines().empty())
+            diagram.setPlaceholderText(tr("Laying out the tracks…"));
+        diagram.setCurrentFrame(workbench_.currentFrameIndex());
+    }
+    if (!run)
+        caption_->setText(tr("No cluster run"));
+    else if (stack_->diagramOf(run_) == nullptr || stack_->diagramOf(run_)->scene().lines().empty())
+        caption_->setText(QString::fromStdString(run->info().title));
+    for (std::size_t i = 0; i < stack_->size(); ++i)
+        syncViewport(stack_->runAt(i));
     syncState();
+    if (stack_->size() > 1)
+        stack_->alignTimeTo(stack_->runAt(0));
+    std::vector<model::ClusterRunId> after;
+    for (std::size_t i = 0; i < stack_->size(); ++i)
+        after.push_back(stack_->runAt(i));
+    if (after != before)
+        Q_EMIT diagramsChanged();
 }
 
 void DiagramPanel::syncState() {
@@ -191,24 +227,34 @@ void DiagramPanel::syncState() {
     order_->setCurrentIndex(order_->findData(int(state.order)));
     connectedOnly_->setChecked(state.selectedAndConnectedOnly);
     reset_->setEnabled(run_ != model::kNoClusterRun && !state.movedTracks.empty());
-    diagram_->setViewport(state.viewport);
+}
+
+void DiagramPanel::syncViewport(model::ClusterRunId run) {
+    if (EvolutionDiagram* diagram = stack_->diagramOf(run); diagram && run != model::kNoClusterRun)
+        diagram->setViewport(workbench_.diagramState(run).viewport);
 }
 
 void DiagramPanel::setScene(model::ClusterRunId run,
                             std::shared_ptr<const EvolutionDiagramScene> scene) {
-    if (run != run_)
+    EvolutionDiagram* diagram = stack_->diagramOf(run);
+    if (!diagram || run == model::kNoClusterRun)
         return;
     if (!scene) {
-        diagram_->setPlaceholderText(tr("Laying out the tracks…"));
+        diagram->setPlaceholderText(tr("Laying out the tracks…"));
         return;
     }
-    const auto data = workbench_.clusterRun(run);
-    caption_->setText(tr("%1 — %2 lines, %3 flow groups")
-                          .arg(data ? QString::fromStdString(data->info().title) : QString())
-                          .arg(scene->lines().size())
-                          .arg(scene->bands().size()));
-    diagram_->setPlaceholderText(tr("No track passes the filter."));
-    diagram_->setScene(std::move(scene));
+    const QString summary =
+        tr("%1 lines, %2 flow groups").arg(scene->lines().size()).arg(scene->bands().size());
+    if (run == run_) {
+        const auto data = workbench_.clusterRun(run);
+        caption_->setText(tr("%1 — %2")
+                              .arg(data ? QString::fromStdString(data->info().title) : QString())
+                              .arg(summary));
+    }
+    diagram->setPlaceholderText(tr("No track passes the filter."));
+    stack_->setScene(run, std::move(scene), summary);
+    // A fitted diagram's frames may have grown with this scene: the others follow.
+    stack_->alignTimeTo(stack_->runAt(0));
 }
 
 void DiagramPanel::showExportDialog(bool wholeDiagram) {
@@ -239,23 +285,24 @@ void DiagramPanel::exportTo(const QString& path, bool wholeDiagram) {
                                 .arg(path));
         return;
     }
-    const EvolutionDiagramScene& scene = diagram_->scene();
+    const EvolutionDiagram& shown = diagram();
+    const EvolutionDiagramScene& scene = shown.scene();
     DiagramExport::Request request;
     request.path = path.toStdString();
     request.format = *format;
-    request.highlight = diagram_->highlight();
-    request.currentFrame = diagram_->currentFrame();
-    request.legend = diagram_->isLegendVisible();
+    request.highlight = shown.highlight();
+    request.currentFrame = shown.currentFrame();
+    request.legend = legend_->isChecked();
     if (wholeDiagram) {
         // Room for every line: a few pixels each, within what viewers open.
         const double axis =
             DiagramDecorations::axisHeight(scene.timesteps()) + DiagramDecorations::kLegendHeight;
-        request.size = QSize(std::max(diagram_->width(), 1600),
+        request.size = QSize(std::max(shown.width(), 1600),
                              std::clamp(int(4 * scene.lines().size() + axis + 16),
-                                        std::max(diagram_->height(), 600), 8000));
+                                        std::max(shown.height(), 600), 8000));
     } else {
-        request.size = diagram_->size();
-        request.viewport = diagram_->viewport();
+        request.size = shown.size();
+        request.viewport = shown.viewport();
     }
     request.pixelRatio = *format == DiagramExport::Format::Png ? 2.0 : 1.0;
     try {

@@ -1,13 +1,17 @@
 #pragma once
-// The "Evolution" dock (ARCHITECTURE.md §7): the active run's evolution diagram with a toolbar
-// (line order, "selected and connected only", Fit, Reset moved lines, Export as SVG / PDF / PNG
-// of the visible part or the whole diagram, the gestures) and the filter, a form generated
-// from model::DiagramFilter::parameters(). Reads the Workbench (active run, its DiagramState,
-// current frame) and writes back only through its signals: the window turns edits into undo
-// steps and the layout controller hands back the scene to show. GUI thread only; the Workbench
-// must outlive the panel.
+// The "Evolution" dock (ARCHITECTURE.md §7): the active run's evolution diagram — or, when the
+// current data set compares runs, one diagram per compared run stacked on one time axis
+// (DiagramStack, model::diagramStackRuns) — with a toolbar (line order, "selected and connected
+// only", Fit, Reset moved lines, Export as SVG / PDF / PNG of the visible part or the whole
+// diagram, the gestures) and the filter, a form generated from
+// model::DiagramFilter::parameters(). The toolbar and the filter act on the active run; a press
+// on a stacked diagram asks to make its run active. Reads the Workbench (runs shown, their
+// DiagramStates, current frame) and writes back only through its signals: the window turns
+// edits into undo steps and the layout controller hands back the scenes to show. GUI thread
+// only; the Workbench must outlive the panel.
 
 #include "model/Workbench.h"
+#include "views/DiagramStack.h"
 #include "views/EvolutionDiagram.h"
 
 #include <QString>
@@ -31,12 +35,15 @@ class DiagramPanel : public QWidget {
 public:
     explicit DiagramPanel(model::Workbench& workbench, QWidget* parent = nullptr);
 
-    EvolutionDiagram& diagram() { return *diagram_; }
+    // The active run's diagram (the top one when it is not among those stacked).
+    EvolutionDiagram& diagram();
+    // Every diagram shown with its run, top first.
+    DiagramStack& stack() { return *stack_; }
     ParameterEditor& filterEditor() { return *filter_; }
-    // The run whose diagram is shown (the active one); kNoClusterRun for none.
+    // The run the toolbar acts on (the active one); kNoClusterRun for none.
     model::ClusterRunId run() const { return run_; }
 
-    // What to draw for `run`, made off the GUI thread; dropped unless `run` is the one shown.
+    // What to draw for `run`, made off the GUI thread; dropped unless `run` is one shown.
     // Null: the run's layout is being computed.
     void setScene(model::ClusterRunId run, std::shared_ptr<const EvolutionDiagramScene> scene);
     // Writes the diagram to `path` (format from its suffix), the visible part or all of it;
@@ -55,18 +62,24 @@ Q_SIGNALS:
     void viewportChanged(coalesce::model::ClusterRunId run,
                          const std::optional<coalesce::model::DiagramViewport>& viewport);
     void frameRequested(std::size_t frame);
+    // A press on the stacked diagram of `run`, which is not the active one.
+    void runActivationRequested(coalesce::model::ClusterRunId run);
+    // The diagrams shown changed (runs, their number): whoever listens to them binds anew.
+    void diagramsChanged();
     void exported(const QString& message);
     void exportFailed(const QString& message);
 
 private:
     QToolButton* makeButton(const char* name, const QString& text, const QString& tip);
     void showExportDialog(bool wholeDiagram);
-    // The Workbench's active run and its state into the controls.
+    // The Workbench's runs shown and the active one's state into the stack and the controls.
     void sync();
     void syncState();
+    // The viewport of run `run`'s DiagramState into its diagram.
+    void syncViewport(model::ClusterRunId run);
 
     model::Workbench& workbench_;
-    EvolutionDiagram* diagram_;
+    DiagramStack* stack_;
     ParameterEditor* filter_;
     QComboBox* order_;
     QCheckBox* connectedOnly_;

@@ -67,6 +67,21 @@ void EvolutionDiagram::setLegendVisible(bool visible) {
     invalidateStatic(); // the plot changes height
 }
 
+void EvolutionDiagram::setTimeAxisVisible(bool visible) {
+    if (visible == axis_)
+        return;
+    axis_ = visible;
+    invalidateStatic(); // the plot changes height
+}
+
+void EvolutionDiagram::setFittedFrames(std::optional<std::pair<double, double>> frames) {
+    if (frames == fittedFrames_)
+        return;
+    fittedFrames_ = frames;
+    if (!viewport_)
+        update();
+}
+
 void EvolutionDiagram::setCurrentFrame(std::size_t frame) {
     if (frame == currentFrame_)
         return;
@@ -120,7 +135,14 @@ void EvolutionDiagram::setViewport(std::optional<model::DiagramViewport> viewpor
 }
 
 model::DiagramViewport EvolutionDiagram::viewport() const {
-    return viewport_ ? *viewport_ : DiagramTransform::fitting(scene_->bounds());
+    if (viewport_)
+        return *viewport_;
+    model::DiagramViewport fitted = DiagramTransform::fitting(scene_->bounds());
+    if (fittedFrames_) {
+        fitted.firstFrame = fittedFrames_->first;
+        fitted.lastFrame = fittedFrames_->second;
+    }
+    return fitted;
 }
 
 void EvolutionDiagram::fit() {
@@ -131,12 +153,23 @@ void EvolutionDiagram::fit() {
     Q_EMIT viewportChanged(std::nullopt);
 }
 
+DiagramDecorations::Layout EvolutionDiagram::decorationsLayout() const {
+    DiagramDecorations::Layout layout =
+        DiagramDecorations::layout(QSizeF(size()), scene_->timesteps(), legend_);
+    if (!axis_) {
+        // The plot reaches down to the legend (or the bottom); the axis is a line under it.
+        layout.plot.setBottom(layout.axis.bottom());
+        layout.axis = QRectF(layout.axis.left(), layout.plot.bottom(), layout.axis.width(), 0.0);
+    }
+    return layout;
+}
+
 QRectF EvolutionDiagram::plotRect() const {
-    return DiagramDecorations::layout(QSizeF(size()), scene_->timesteps(), legend_).plot;
+    return decorationsLayout().plot;
 }
 
 QRectF EvolutionDiagram::axisRect() const {
-    return DiagramDecorations::layout(QSizeF(size()), scene_->timesteps(), legend_).axis;
+    return decorationsLayout().axis;
 }
 
 void EvolutionDiagram::invalidateStatic() {
@@ -206,7 +239,8 @@ void EvolutionDiagram::paintEvent(QPaintEvent*) {
     const DiagramTransform now = transform();
     const QRectF axis = axisRect();
     const DiagramDecorations decorations(now, scene_->timesteps(), scene_->frameCount());
-    decorations.paintTimeAxis(painter, axis);
+    if (axis_)
+        decorations.paintTimeAxis(painter, axis);
     if (scene_->lines().empty()) {
         painter.setPen(DiagramStyle::kAxis);
         painter.drawText(now.plot, Qt::AlignCenter | Qt::TextWordWrap, placeholder_);
@@ -220,11 +254,9 @@ void EvolutionDiagram::paintEvent(QPaintEvent*) {
     if (gesture_ == Gesture::MoveLine && gestureMoved_ && pressItem_)
         items.paintDraggedLine(painter, pressItem_->index, moveCentre_);
     if (currentFrame_ < scene_->frameCount())
-        decorations.paintTimeCursor(painter, axis, currentFrame_);
+        decorations.paintTimeCursor(painter, axis, currentFrame_, axis_);
     if (legend_)
-        decorations.paintLegend(
-            painter, DiagramDecorations::layout(QSizeF(size()), scene_->timesteps(), true).legend,
-            scene_->maxSize());
+        decorations.paintLegend(painter, decorationsLayout().legend, scene_->maxSize());
     if (gesture_ == Gesture::RubberBand && gestureMoved_) {
         painter.setPen(QPen(DiagramStyle::kTimeCursor, 1.0, Qt::DashLine));
         QColor fill = DiagramStyle::kTimeCursor;

@@ -13,6 +13,7 @@
 // Ctrl+Shift); drag a selected line, or any line with Alt, up or down to move it. Resting the
 // mouse on an item shows what it is. Keys: F fit, +/- zoom, Esc clears the selection.
 
+#include "views/DiagramDecorations.h"
 #include "views/DiagramHighlight.h"
 #include "views/DiagramTransform.h"
 #include "views/EvolutionDiagramPainter.h"
@@ -23,6 +24,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace coalesce::views {
@@ -49,6 +51,13 @@ public:
     // The legend (thickness mapping and symbols) in a strip under the time axis; on.
     void setLegendVisible(bool visible);
     bool isLegendVisible() const { return legend_; }
+    // The time axis under the plot; on. Off (a diagram stacked above another that shows it),
+    // the plot takes its place and the time cursor is a line only.
+    void setTimeAxisVisible(bool visible);
+    bool isTimeAxisVisible() const { return axis_; }
+    // The frames a fitted view spans (first, last), in place of the scene's own: stacked
+    // diagrams fit one common time range. nullopt: the scene's.
+    void setFittedFrames(std::optional<std::pair<double, double>> frames);
     // Drawn red; by track ID and flow-group index (run.flowGroups()), any order.
     void setSelection(std::vector<std::uint32_t> tracks, std::vector<std::uint32_t> groups);
     const DiagramHighlight& highlight() const { return highlight_; }
@@ -114,6 +123,7 @@ private:
     void updateStaticImage();
     void paintStatic(QPainter& painter, const QRect& region) const;
     void invalidateStatic();
+    DiagramDecorations::Layout decorationsLayout() const;
     void changeViewport(const model::DiagramViewport& viewport);
     void zoomAt(QPointF pixel, double factorX, double factorY);
     std::optional<EvolutionDiagramScene::Item> itemAt(QPointF pixel) const;
@@ -131,6 +141,8 @@ private:
     std::optional<EvolutionDiagramScene::Item> hover_;
     QString placeholder_;
     bool legend_ = true;
+    bool axis_ = true;
+    std::optional<std::pair<double, double>> fittedFrames_;
 
     // The static part: background, grid and items, as last painted.
     QImage static_;
