@@ -21,6 +21,7 @@ add_library(coalesce_algorithms STATIC
     TrackOrderSweep.cpp
     SpectralTrackOrder.cpp
     TrackAnchors.cpp
+    AnchoredRows.cpp
     EvolutionLayout.cpp
     PartitionComparison.cpp
 )

@@ -1,5 +1,6 @@
 #include "algorithms/EvolutionLayout.h"
 
+#include "algorithms/AnchoredRows.h"
 #include "algorithms/DiagramCrossings.h"
 #include "algorithms/DiagramRows.h"
 #include "algorithms/SpectralTrackOrder.h"
@@ -39,6 +40,8 @@ struct Strategy {
     const TrackOrderSweep::Anchors* anchors = nullptr;
     // Whether tracks may move up into free rows past others (kReachRows).
     bool compact = true;
+    // Where the packed rows of a candidate finally go; null: where they are packed.
+    std::function<model::DiagramLayout(model::DiagramLayout)> placeRows;
 };
 
 // The common frame of both layouts: the baseline, the first orders, the sweeps, the scores, the
@@ -84,7 +87,9 @@ model::DiagramLayout optimisedLayout(const model::ClusterTracks& tracks,
     std::vector<std::uint32_t> bestOrder;
     Scored best;
     const auto keepIfBetter = [&](const std::vector<std::uint32_t>& order) {
-        Scored candidate = score(packIntoRows(tracks, order, strict));
+        model::DiagramLayout packed = packIntoRows(tracks, order, strict);
+        Scored candidate =
+            score(strategy.placeRows ? strategy.placeRows(std::move(packed)) : std::move(packed));
         if (bestOrder.empty() || candidate.crossings < best.crossings) {
             best = std::move(candidate);
             bestOrder = order;
@@ -183,6 +188,9 @@ model::DiagramLayout computeAlignedEvolutionLayout(const model::ClusterTracks& t
     aligned.anchors = &ranks;
     // A track moved up past others would leave the reference's order.
     aligned.compact = false;
+    aligned.placeRows = [&](model::DiagramLayout packed) {
+        return placeRowsAtAnchors(tracks, packed, anchors);
+    };
     // The anchored tracks (also those exchanging with no one) by anchor, the other exchanging
     // tracks after them for the sweeps to place by their partners, the rest packed below.
     aligned.firstOrder = [&](std::size_t, const TrackExchanges&,

@@ -17,8 +17,11 @@
 // molecules are in the reference layout), tracks without an anchor after them, and the sweeps
 // pull each anchored track towards its anchor (TrackOrderSweep's anchors), so that a cluster
 // both criteria see stays level with its match, and what one criterion splits sits where the
-// other keeps it whole. Rows are not shared beyond the best order's packing (that would move
-// tracks past others, out of the reference's order). The same guarantees hold.
+// other keeps it whole; then the rows move, in their order, to the heights of their anchors
+// (AnchoredRows), so that matches lie level in the stacked diagrams. Rows are not shared beyond
+// the best order's packing (that would move tracks past others, out of the reference's order).
+// Never more crossings than the ID order either; the height is what the anchors ask for (about
+// the reference's), not bounded by the ID order's.
 #include "algorithms/TrackAnchors.h"
 #include "model/DiagramLayout.h"
 #include "model/data/ClusterTracks.h"
