@@ -202,10 +202,7 @@ void DiagramPanel::sync() {
             diagram.setPlaceholderText(tr("Laying out the tracks…"));
         diagram.setCurrentFrame(workbench_.currentFrameIndex());
     }
-    if (!run)
-        caption_->setText(tr("No cluster run"));
-    else if (stack_->diagramOf(run_) == nullptr || stack_->diagramOf(run_)->scene().lines().empty())
-        caption_->setText(QString::fromStdString(run->info().title));
+    captionRun();
     for (std::size_t i = 0; i < stack_->size(); ++i)
         syncViewport(stack_->runAt(i));
     syncState();
@@ -216,6 +213,23 @@ void DiagramPanel::sync() {
         after.push_back(stack_->runAt(i));
     if (after != before)
         Q_EMIT diagramsChanged();
+}
+
+QString DiagramPanel::summaryOf(const EvolutionDiagramScene& scene) {
+    return tr("%1 lines, %2 flow groups").arg(scene.lines().size()).arg(scene.bands().size());
+}
+
+void DiagramPanel::captionRun() {
+    const auto data = workbench_.clusterRun(run_);
+    if (!data) {
+        caption_->setText(tr("No cluster run"));
+        return;
+    }
+    const QString title = QString::fromStdString(data->info().title);
+    const EvolutionDiagram* shown = stack_->diagramOf(run_);
+    caption_->setText(shown && !shown->scene().lines().empty()
+                          ? tr("%1 — %2").arg(title, summaryOf(shown->scene()))
+                          : title);
 }
 
 void DiagramPanel::syncState() {
@@ -243,16 +257,15 @@ void DiagramPanel::setScene(model::ClusterRunId run,
         diagram->setPlaceholderText(tr("Laying out the tracks…"));
         return;
     }
-    const QString summary =
-        tr("%1 lines, %2 flow groups").arg(scene->lines().size()).arg(scene->bands().size());
-    if (run == run_) {
-        const auto data = workbench_.clusterRun(run);
-        caption_->setText(tr("%1 — %2")
-                              .arg(data ? QString::fromStdString(data->info().title) : QString())
-                              .arg(summary));
-    }
+    QString summary = summaryOf(*scene);
+    const model::DiagramStackRuns shown = model::diagramStackRuns(workbench_);
+    if (shown.stacked() && shown.alignedToFirst && run != shown.runs.front())
+        if (const auto first = workbench_.clusterRun(shown.runs.front()))
+            summary += tr(" · lined up with %1").arg(QString::fromStdString(first->info().title));
     diagram->setPlaceholderText(tr("No track passes the filter."));
     stack_->setScene(run, std::move(scene), summary);
+    if (run == run_)
+        captionRun();
     // A fitted diagram's frames may have grown with this scene: the others follow.
     stack_->alignTimeTo(stack_->runAt(0));
 }

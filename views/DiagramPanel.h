@@ -75,6 +75,9 @@ private:
     // The Workbench's runs shown and the active one's state into the stack and the controls.
     void sync();
     void syncState();
+    // The active run's title and what its diagram shows, over the toolbar.
+    void captionRun();
+    static QString summaryOf(const EvolutionDiagramScene& scene);
     // The viewport of run `run`'s DiagramState into its diagram.
     void syncViewport(model::ClusterRunId run);
 

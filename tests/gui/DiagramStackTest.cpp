@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <numeric>
 #include <vector>
 
 namespace coalesce {
@@ -309,7 +310,25 @@ private Q_SLOTS:
         QVERIFY(after < 0.5 * before);
         QVERIFY(pairGap(aligned) < pairGap(*independent));
         QVERIFY(crossings(aligned) <= crossings(model::idOrderLayout(b_->tracks(), shown)));
+        // The picture: the third droplet of the geometric run selected.
+        std::vector<std::uint32_t> bulk(a_->tracks().trackCount());
+        std::iota(bulk.begin(), bulk.end(), 0u);
+        const auto molecules = [&](std::uint32_t t) {
+            const auto sizes = a_->tracks().track(t).sizes;
+            return std::accumulate(sizes.begin(), sizes.end(), std::uint64_t{0});
+        };
+        std::ranges::sort(bulk, std::greater{}, molecules);
+        const std::uint32_t droplet = bulk.at(2);
+        workbench_->setSelection(
+            model::Selection::ofTracks(workbench_->currentDataSetId(), aId_, *a_, {droplet}));
+        // The distance run needs more room for the same droplets (its lines are thicker and it
+        // has more of them): its diagram zoomed to the part that holds the matches.
+        model::DiagramViewport level = bottom().viewport();
+        level.top = top().viewport().top;
+        level.bottom = level.top + 1.6 * (top().viewport().bottom - top().viewport().top);
+        bottom().setViewport(level);
         keepWidgetScreenshot(panel(), QStringLiteral("stacked-diagrams.png"));
+        bottom().fit();
     }
 
     void withoutAComparisonTheDockShowsTheActiveRunAlone() {
