@@ -179,5 +179,6 @@ coalesce_add_unit_test(DiagramRowsTest algorithms/DiagramRowsTest.cpp LIBS coale
 coalesce_add_unit_test(TrackExchangesTest algorithms/TrackExchangesTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(TrackOrderSweepTest algorithms/TrackOrderSweepTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(TrackAnchorsTest algorithms/TrackAnchorsTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(AnchoredRowsTest algorithms/AnchoredRowsTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(SpectralTrackOrderTest algorithms/SpectralTrackOrderTest.cpp
     LIBS coalesce_algorithms)
