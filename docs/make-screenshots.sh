@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Makes the README's pictures (docs/images/) from the bundled demo trajectory, so that they can
 # be made again after the views change: the 3D view with tendency ellipsoids and flow-group
-# arrows (`coalesce render`), the evolution diagram (`coalesce diagram`) and the whole workbench
-# with a track selected in every view (the LinkedDiagramTest GUI test keeps its window).
+# arrows (`coalesce render`), the evolution diagram (`coalesce diagram`), the whole workbench
+# with a track selected in every view (the LinkedDiagramTest GUI test keeps its window) and the
+# geometric and distance runs' diagrams stacked, the second aligned to the first (the
+# DiagramStackTest GUI test keeps its dock).
 # Needs a build (BUILD, default build/) and xvfb-run. Usage: bash docs/make-screenshots.sh
 set -euo pipefail
 
@@ -28,4 +30,8 @@ xvfb-run "${screen[@]}" "$coalesce" render "$scratch/glyphs.coalesce-session" --
 COALESCE_SCREENSHOT_DIR="$scratch/shots" xvfb-run "${screen[@]}" "$build/tests/LinkedDiagramTest" \
     >/dev/null
 cp "$scratch/shots/linked-diagram-track.png" "$out/workbench.png"
-echo "made: $out/tendency-ellipsoids.png $out/evolution-diagram.png $out/workbench.png"
+COALESCE_SCREENSHOT_DIR="$scratch/shots" xvfb-run "${screen[@]}" "$build/tests/DiagramStackTest" \
+    >/dev/null
+cp "$scratch/shots/stacked-diagrams.png" "$out/stacked-diagrams.png"
+echo "made: $out/tendency-ellipsoids.png $out/evolution-diagram.png $out/workbench.png" \
+    "$out/stacked-diagrams.png"
