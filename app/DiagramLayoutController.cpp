@@ -148,6 +148,7 @@ void DiagramLayoutController::refresh() {
         return;
     const model::DiagramStackRuns stack = model::diagramStackRuns(workbench_);
     const bool hadRuns = !stack_.runs.empty();
+    const bool restacked = stack.runs != stack_.runs;
     stack_ = stack;
     // Runs no longer shown: their jobs stop, their results go.
     for (auto slot = slots_.begin(); slot != slots_.end();) {
@@ -163,6 +164,11 @@ void DiagramLayoutController::refresh() {
             Q_EMIT sceneReady(model::kNoClusterRun, nullptr);
         return;
     }
+    // A run that moved to another diagram of the dock needs its scene there again.
+    if (restacked)
+        for (const model::ClusterRunId run : stack_.runs)
+            if (const auto slot = slots_.find(run); slot != slots_.end() && isReady(slot->second))
+                Q_EMIT sceneReady(run, slot->second.last.scene);
     const bool aligned = stack_.alignedToFirst && stack_.stacked() && alignedLayoutFunction_;
     for (std::size_t i = 0; i < stack_.runs.size(); ++i)
         refreshRun(stack_.runs[i],

@@ -103,6 +103,16 @@ void MainWindow::createDiagramDock() {
             });
     connect(&panel, &views::DiagramPanel::frameRequested, &workbench_,
             &model::Workbench::setCurrentFrameIndex);
+    connect(&panel, &views::DiagramPanel::alignToFirstRequested, this, [this](bool on) {
+        const model::DataSetId dataSet = workbench_.currentDataSetId();
+        model::ComparisonSetup setup = workbench_.comparison(dataSet);
+        const model::ComparisonSetup before = setup;
+        setup.alignToFirst = on;
+        edits_->change(on ? tr("Align to First Run") : tr("Lay Out Runs Apart"), QString(), before,
+                       setup, [this, dataSet](const model::ComparisonSetup& value) {
+                           workbench_.setComparison(dataSet, value);
+                       });
+    });
     // A press on a stacked diagram makes its run the one the toolbar and the views act on.
     connect(&panel, &views::DiagramPanel::runActivationRequested, edits_,
             &EditHistory::setActiveClusterRun);

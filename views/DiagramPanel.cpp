@@ -44,6 +44,7 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
     : QWidget(parent), workbench_(workbench), stack_(new DiagramStack(this)),
       filter_(new ParameterEditor(this)), order_(new QComboBox(this)),
       connectedOnly_(new QCheckBox(tr("Connected only"), this)),
+      alignToFirst_(new QCheckBox(tr("Align to first run"), this)),
       reset_(makeButton("diagramResetMovesButton", tr("Reset Lines"),
                         tr("Put every line you moved back where the order puts it"))),
       export_(makeButton("diagramExportButton", tr("Export"),
@@ -61,6 +62,9 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
     connectedOnly_->setObjectName("diagramConnectedOnly");
     connectedOnly_->setToolTip(tr("Selected and connected only: show only the selected tracks "
                                   "and those that exchange molecules with them"));
+    alignToFirst_->setObjectName("diagramAlignToFirst");
+    alignToFirst_->setToolTip(tr("Lay out every stacked run with the first run's line order as "
+                                 "the constraint, so that matching clusters line up"));
     caption_->setObjectName("diagramCaption");
     caption_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
@@ -90,6 +94,7 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
     bar->addWidget(new QLabel(tr("Order"), this));
     bar->addWidget(order_);
     bar->addWidget(connectedOnly_);
+    bar->addWidget(alignToFirst_);
     for (QToolButton* button : {fit, reset_, legend_, export_, help})
         bar->addWidget(button);
 
@@ -124,6 +129,7 @@ DiagramPanel::DiagramPanel(model::Workbench& workbench, QWidget* parent)
         if (run_ != model::kNoClusterRun)
             Q_EMIT orderRequested(run_, model::DiagramState::Order(order_->currentData().toInt()));
     });
+    connect(alignToFirst_, &QCheckBox::clicked, this, &DiagramPanel::alignToFirstRequested);
     connect(connectedOnly_, &QCheckBox::clicked, this, [this](bool on) {
         if (run_ != model::kNoClusterRun)
             Q_EMIT connectedOnlyRequested(run_, on);
@@ -193,6 +199,8 @@ void DiagramPanel::sync() {
         before.push_back(stack_->runAt(i));
     stack_->setRows(rows);
     stack_->setActiveRun(run_);
+    alignToFirst_->setVisible(shown.stacked());
+    alignToFirst_->setChecked(shown.alignedToFirst);
     for (std::size_t i = 0; i < stack_->size(); ++i) {
         EvolutionDiagram& diagram = stack_->diagramAt(i);
         if (stack_->runAt(i) == model::kNoClusterRun)

@@ -3,7 +3,7 @@
 // current data set compares runs, one diagram per compared run stacked on one time axis
 // (DiagramStack, model::diagramStackRuns) — with a toolbar (line order, "selected and connected
 // only", Fit, Reset moved lines, Export as SVG / PDF / PNG of the visible part or the whole
-// diagram, the gestures) and the filter, a form generated from
+// diagram, the gestures; stacked, "Align to first run") and the filter, a form generated from
 // model::DiagramFilter::parameters(). The toolbar and the filter act on the active run; a press
 // on a stacked diagram asks to make its run active. Reads the Workbench (runs shown, their
 // DiagramStates, current frame) and writes back only through its signals: the window turns
@@ -62,6 +62,9 @@ Q_SIGNALS:
     void viewportChanged(coalesce::model::ClusterRunId run,
                          const std::optional<coalesce::model::DiagramViewport>& viewport);
     void frameRequested(std::size_t frame);
+    // The "Align to first run" box of stacked diagrams, for the window to make an undo step of
+    // the data set's comparison set-up.
+    void alignToFirstRequested(bool on);
     // A press on the stacked diagram of `run`, which is not the active one.
     void runActivationRequested(coalesce::model::ClusterRunId run);
     // The diagrams shown changed (runs, their number): whoever listens to them binds anew.
@@ -86,6 +89,7 @@ private:
     ParameterEditor* filter_;
     QComboBox* order_;
     QCheckBox* connectedOnly_;
+    QCheckBox* alignToFirst_;
     QToolButton* reset_;
     QToolButton* export_;
     QToolButton* legend_;

@@ -4,8 +4,9 @@
 // a pan along time in one gives the other the same frames, the time cursor is at the same frame
 // in both and a click on the axis sets it; a line clicked in one run selects its track there
 // (making that run active) and shades the lines sharing its molecules in the other, by the
-// share they hold; aligning the second run to the first brings matched tracks level. Without a
-// comparison the dock is back to the active run's single diagram.
+// share they hold; aligning the second run to the first (the dock's box, an undo step) brings
+// matched tracks level. Without a comparison the dock is back to the active run's single
+// diagram.
 // Prints the crossings and the alignment of the distance run laid out on its own and aligned.
 // Set COALESCE_SCREENSHOT_DIR to keep the dock's image (stacked-diagrams.png).
 
@@ -20,6 +21,7 @@
 #include "views/DiagramPanel.h"
 #include "views/DiagramStyle.h"
 
+#include <QCheckBox>
 #include <QDockWidget>
 #include <QLabel>
 #include <QWheelEvent>
@@ -276,7 +278,18 @@ private Q_SLOTS:
         const auto layoutA = window().diagramLayout().layoutOf(aId_);
         const auto independent = window().diagramLayout().layoutOf(bId_);
         QVERIFY(layoutA && independent);
-        compare(true);
+        // The dock's box: an undo step of the comparison set-up.
+        auto* align = child<QCheckBox>("diagramAlignToFirst");
+        QVERIFY(align->isVisible() && !align->isChecked());
+        const int steps = history().count();
+        align->click();
+        QVERIFY(workbench_->comparison(workbench_->currentDataSetId()).alignToFirst);
+        QCOMPARE(history().count(), steps + 1);
+        history().undo();
+        QVERIFY(!workbench_->comparison(workbench_->currentDataSetId()).alignToFirst);
+        QVERIFY(!align->isChecked());
+        history().redo();
+        QVERIFY(align->isChecked());
         QVERIFY(tests::eventually(
             [&] {
                 const auto now = window().diagramLayout().layoutOf(bId_);
@@ -332,17 +345,22 @@ private Q_SLOTS:
     }
 
     void withoutAComparisonTheDockShowsTheActiveRunAlone() {
+        // The second run active: its scene moves to the single diagram, which showed the first.
+        workbench_->setActiveClusterRun(bId_);
         workbench_->setComparison(workbench_->currentDataSetId(), {});
         QCOMPARE(stack().size(), std::size_t(1));
-        QCOMPARE(stack().runAt(0), workbench_->activeClusterRun());
+        QCOMPARE(stack().runAt(0), bId_);
         QVERIFY(panel().diagram().isTimeAxisVisible());
         QVERIFY(tests::eventually(
             [&] {
                 return window().jobs().isIdle() &&
-                       &panel().diagram().scene().tracks() == &a_->tracks();
+                       &panel().diagram().scene().tracks() == &b_->tracks();
             },
             kJobTimeoutMs));
-        QCOMPARE(panel().diagram().highlight().selectedTracks.size(), std::size_t(1));
+        // The first run's selected droplet shades it, as before.
+        QVERIFY(panel().diagram().highlight().selectedTracks.empty());
+        QCOMPARE(panel().diagram().highlight().overlap.size(), b_->tracks().trackCount());
+        QVERIFY(!child<QCheckBox>("diagramAlignToFirst")->isVisible());
     }
 };
 
