@@ -183,8 +183,11 @@ void DiagramLayoutController::refreshRun(model::ClusterRunId id,
     const model::DiagramState state = workbench_.diagramState(id);
     LayoutKey key = keyOf(id, state);
     Slot& slot = slots_[id];
-    Request request{run, state,  key.selectedTracks, std::nullopt, {}, layoutFunction_, nullptr,
-                    {},  nullptr};
+    Request request;
+    request.run = run;
+    request.state = state;
+    request.selectedTracks = key.selectedTracks;
+    request.layoutFunction = layoutFunction_;
     if (alignTo && state.order == model::DiagramState::Order::Layout) {
         // Aligned to the reference's lines as they are placed: once they are.
         const auto reference = slots_.find(*alignTo);
