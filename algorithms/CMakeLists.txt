@@ -21,6 +21,8 @@ add_library(coalesce_algorithms STATIC
     TrackExchanges.cpp
     TrackOrderSweep.cpp
     SpectralTrackOrder.cpp
+    TrackAnchors.cpp
+    AnchoredRows.cpp
     EvolutionLayout.cpp
     PartitionComparison.cpp
 )

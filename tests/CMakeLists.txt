@@ -112,6 +112,8 @@ coalesce_add_gui_test(EvolutionDiagramTest gui/EvolutionDiagramTest.cpp LIBS coa
 coalesce_add_gui_test(DiagramDockTest gui/DiagramDockTest.cpp LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(LinkedDiagramTest gui/LinkedDiagramTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(DiagramStackTest gui/DiagramStackTest.cpp
+    LIBS coalesce_gui coalesce_algorithms)
 # app (GUI shell)
 coalesce_add_unit_test(JobRunnerTest app/JobRunnerTest.cpp LIBS coalesce_gui)
 coalesce_add_unit_test(ChangeValueCommandTest app/ChangeValueCommandTest.cpp LIBS Qt6::Gui)
@@ -178,5 +180,7 @@ coalesce_add_unit_test(FenwickTreeTest algorithms/FenwickTreeTest.cpp LIBS coale
 coalesce_add_unit_test(DiagramRowsTest algorithms/DiagramRowsTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(TrackExchangesTest algorithms/TrackExchangesTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(TrackOrderSweepTest algorithms/TrackOrderSweepTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(TrackAnchorsTest algorithms/TrackAnchorsTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(AnchoredRowsTest algorithms/AnchoredRowsTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(SpectralTrackOrderTest algorithms/SpectralTrackOrderTest.cpp
     LIBS coalesce_algorithms)
