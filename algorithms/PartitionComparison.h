@@ -4,6 +4,8 @@
 // singleton cluster, the adjusted Rand index of Hubert & Arabie and every pair of clusters
 // that share particles with their Jaccard overlap. Pure functions on values; thread-safe.
 
+#include "model/data/RunComparison.h"
+
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -18,14 +20,7 @@ struct LabelledFrame {
 };
 
 // A cluster of A and a cluster of B with molecules in common.
-struct ClusterMatch {
-    std::uint32_t clusterA = 0;
-    std::uint32_t clusterB = 0;
-    std::uint64_t shared = 0; // |a ∩ b| > 0
-    double jaccard = 0.0;     // |a ∩ b| / |a ∪ b|, in (0, 1]
-
-    bool operator==(const ClusterMatch&) const = default;
-};
+using model::ClusterMatch;
 
 struct PartitionComparison {
     std::uint64_t particles = 0; // the union of both frames' IDs

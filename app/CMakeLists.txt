@@ -25,6 +25,7 @@ add_library(coalesce_gui STATIC
     AntiAliasingMenu.cpp
     BenchRenderCommand.cpp
     ClusterAnalysisController.cpp
+    ComparisonController.cpp
     DiagramLayoutController.cpp
     DiagramSelectionController.cpp
     DockExposure.cpp
@@ -40,6 +41,7 @@ add_library(coalesce_gui STATIC
     MainWindow.cpp
     MainWindowActions.cpp
     MainWindowDiagram.cpp
+    MainWindowComparison.cpp
     MainWindowSession.cpp
     OpenController.cpp
     ParticleDescription.cpp

@@ -1,17 +1,17 @@
 #include "app/CompareCommand.h"
 
-#include "algorithms/PartitionComparison.h"
+#include "algorithms/RunComparison.h"
 #include "app/CliSupport.h"
 #include "app/RenderSession.h"
 #include "model/data/ClusterRun.h"
 #include "model/data/Error.h"
 #include "model/io/AtomicFileWriter.h"
 #include "model/io/ClusterRunFile.h"
+#include "model/io/ComparisonCsv.h"
 #include "model/io/SessionFile.h"
 #include "model/io/TrajectoryOpener.h"
 
 #include <array>
-#include <charconv>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -121,76 +121,28 @@ Runs loadRuns(const CompareOptions& options) {
                        model::ErrorContext::inFile(options.input));
 }
 
-// A CSV file written whole or not at all (model/io/AtomicFileWriter.h).
-class CsvOutput {
-public:
-    CsvOutput(const std::string& path, const std::string& header) : writer_(path) {
-        text_ = header + '\n';
-    }
-    template <typename... Fields> void row(const Fields&... fields) {
-        bool first = true;
-        ((text_ += first ? "" : ",", first = false, append(fields)), ...);
-        text_ += '\n';
-        if (text_.size() > (1u << 20))
-            flush();
-    }
-    void commit() {
-        flush();
-        writer_.commit();
-    }
-
-private:
-    void append(double value) {
-        char buffer[32];
-        const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-        text_.append(buffer, end);
-    }
-    template <typename Integer> void append(Integer value) { text_ += std::to_string(value); }
-    void flush() {
-        writer_.append(text_.data(), text_.size());
-        text_.clear();
-    }
-
-    model::io::AtomicFileWriter writer_;
-    std::string text_;
-};
+// A file written whole or not at all (model/io/AtomicFileWriter.h).
+void writeText(const std::filesystem::path& path, const std::string& text) {
+    model::io::AtomicFileWriter writer(path.string());
+    writer.append(text.data(), text.size());
+    writer.commit();
+}
 
 int compareRuns(const CompareOptions& options) {
     const Runs runs = loadRuns(options);
-    const model::ClusterRun& a = *runs[0];
-    const model::ClusterRun& b = *runs[1];
     std::error_code error;
     std::filesystem::create_directories(options.out, error);
     if (error)
         throw model::Error("cannot be created: " + error.message(),
                            model::ErrorContext::inFile(options.out, "--out"));
-    const std::filesystem::path out(options.out);
-    CsvOutput frames((out / "frames.csv").string(),
-                     "frame,timestep,clusters_a,clusters_b,largest_a,largest_b,ari");
-    CsvOutput matches((out / "matches.csv").string(), "frame,cluster_a,cluster_b,shared,jaccard");
+    model::RunComparison comparison;
     runWithProgress("comparing " + options.runs[0] + " with " + options.runs[1],
                     [&](model::ProgressToken& token) {
-                        token.setTotal(a.frameCount());
-                        for (std::size_t f = 0; f < a.frameCount(); ++f) {
-                            token.throwIfCancelled();
-                            const std::int64_t timestep = a.timesteps()[f];
-                            if (const auto g = b.frameOfTimestep(timestep)) {
-                                const auto frameA = a.labels().frame(f);
-                                const auto frameB = b.labels().frame(*g);
-                                const algorithms::PartitionComparison c =
-                                    algorithms::comparePartitions(
-                                        {*frameA.ids, frameA.labels.labels()},
-                                        {*frameB.ids, frameB.labels.labels()});
-                                frames.row(f, timestep, c.clustersA, c.clustersB, c.largestA,
-                                           c.largestB, c.adjustedRandIndex);
-                                for (const algorithms::ClusterMatch& m : c.matches)
-                                    matches.row(f, m.clusterA, m.clusterB, m.shared, m.jaccard);
-                            }
-                            token.setDone(f + 1);
-                        }
+                        comparison = algorithms::compareRuns({runs[0].get(), runs[1].get()}, token);
                     });
-    frames.commit();
-    matches.commit();
+    const std::filesystem::path out(options.out);
+    writeText(out / "frames.csv", model::io::framesCsv(comparison));
+    writeText(out / "matches.csv", model::io::matchesCsv(comparison));
     return kExitOk;
 }
 

@@ -71,6 +71,18 @@ public:
                });
     }
 
+    // Data set `dataSet`'s comparison set-up (which runs, their order, "align to first"): undo
+    // puts back the whole set-up as it was. A data set that is not open takes no step.
+    void setComparison(model::DataSetId dataSet, const QString& text,
+                       model::ComparisonSetup setup) {
+        if (!workbench_.dataSet(dataSet))
+            return;
+        change(text, {}, workbench_.comparison(dataSet), std::move(setup),
+               [this, dataSet](const model::ComparisonSetup& s) {
+                   workbench_.setComparison(dataSet, s);
+               });
+    }
+
 Q_SIGNALS:
     // A step could not be undone or redone (the message says why); the model is unchanged.
     void failed(const QString& message);

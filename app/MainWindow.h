@@ -33,6 +33,7 @@ class QToolButton;
 namespace coalesce::views {
 class ClusterRunPanel;
 class ClusterTablePanel;
+class ComparisonPanel;
 class DataSetPanel;
 class DiagramPanel;
 class ParticleView;
@@ -63,7 +64,7 @@ public:
     void openFiles(const QStringList& paths);
 
     // Bump when docks are renamed or added, so an old saved layout is not forced onto them.
-    static constexpr int kLayoutVersion = 3;
+    static constexpr int kLayoutVersion = 4;
     static constexpr const char* kLastDirectoryKey = "files/lastDirectory";
 
     model::Workbench& workbench() { return workbench_; }
@@ -75,6 +76,7 @@ public:
     SessionAutosave& autosave() { return *autosave_; }
     EditHistory& edits() { return *edits_; }
     views::DiagramPanel& diagramPanel() { return *diagramPanel_; }
+    views::ComparisonPanel& comparisonPanel() { return *comparisonPanel_; }
     // Where the crossing-minimising layout is plugged in (setLayoutFunction).
     DiagramLayoutController& diagramLayout() { return *diagramLayout_; }
     // Offers to restore the newest session a crashed Coalesce left autosaved, if any (a
@@ -101,6 +103,9 @@ private:
     // The "Evolution" dock: the active run's evolution diagram, its edits as undo steps and
     // the controller that lays it out (MainWindowDiagram.cpp).
     void createDiagramDock();
+    // The "Comparison" dock: the comparison set-up and table of the current data set's compared
+    // runs, computed in the background (MainWindowComparison.cpp).
+    void createComparisonDock();
     void createActions(); // MainWindowActions.cpp, with syncViewActions()
     // Edit ▸ Undo / Redo, and the edits of the panels into the history (MainWindowActions.cpp).
     void createEditActions();
@@ -197,6 +202,8 @@ private:
     views::DiagramPanel* diagramPanel_ = nullptr;
     QDockWidget* diagramDock_ = nullptr;
     DiagramLayoutController* diagramLayout_ = nullptr;
+    views::ComparisonPanel* comparisonPanel_ = nullptr;
+    QDockWidget* comparisonDock_ = nullptr;
     QLabel* pickedParticle_ = nullptr; // what the last click picked, one item a line
     QDockWidget* pickedParticleDock_ = nullptr;
 

@@ -28,8 +28,9 @@ SessionAutosave::SessionAutosave(model::Workbench& workbench, SessionController&
                                         .arg(kPrefix)
                                         .arg(QCoreApplication::applicationPid())
                                         .arg(SessionController::fileSuffix()))) {
-    for (const auto signal : {&model::Workbench::dataSetAdded, &model::Workbench::dataSetRemoved,
-                              &model::Workbench::currentDataSetChanged})
+    for (const auto signal :
+         {&model::Workbench::dataSetAdded, &model::Workbench::dataSetRemoved,
+          &model::Workbench::currentDataSetChanged, &model::Workbench::comparisonChanged})
         connect(&workbench_, signal, this, &SessionAutosave::markChanged);
     for (const auto signal :
          {&model::Workbench::clusterRunAdded, &model::Workbench::clusterRunRemoved})

@@ -119,6 +119,11 @@ model::io::SessionDocument SessionController::capture(const QString& path) {
             if (runs[position] == workbench_.activeClusterRun())
                 d.activeRun = run->info().name;
         }
+        const model::ComparisonSetup comparison = workbench_.comparison(id);
+        for (const model::ClusterRunId run : comparison.runs)
+            d.comparison.runs.push_back(workbench_.clusterRun(run)->info().name);
+        d.comparison.alignToFirst = comparison.alignToFirst;
+        d.comparison.plots = comparison.plots;
         session.dataSets.push_back(std::move(d));
         if (id == workbench_.currentDataSetId())
             session.currentDataSet = index;
@@ -225,6 +230,7 @@ void SessionController::open(const QString& path, OpenMode mode) {
     openedDataSets_.clear();
     resultsBeingRead_.clear();
     pendingDiagrams_.clear();
+    pendingComparisons_.clear();
     wantedActive_.reset();
     pendingSelection_.reset();
     if (session.selection)
@@ -311,6 +317,9 @@ void SessionController::restoreRuns(const Arriving& arriving, model::DataSetId i
         Q_EMIT note(tr("%1 changed since the session was saved (%2): its cluster runs are "
                        "computed again.")
                         .arg(fromNativePath(arriving.dataSet.trajectory.path), toQt(changed)));
+    if (arriving.dataSet.comparison != model::io::SessionComparison{})
+        pendingComparisons_[id] = {arriving.dataSet.comparison, {}};
+    restoreComparison(id); // a data set open already may have the runs already
     QStringList files;
     for (const model::io::SessionRun& run : arriving.dataSet.runs) {
         // The reader checked the spec's grammar.
@@ -354,6 +363,7 @@ void SessionController::onRunAdded(model::DataSetId dataSet, model::ClusterRunId
         }
     }
     restoreSelectionOfRun(dataSet, run);
+    restoreComparison(dataSet);
     if (!wantedActive_ || wantedActive_->dataSet != dataSet)
         return;
     WantedActiveRun& wanted = *wantedActive_;
@@ -382,6 +392,33 @@ void SessionController::restoreSelectionOfRun(model::DataSetId dataSet, model::C
                        "particles stay selected.")
                         .arg(toQt(added->info().name), toQt(error.what())));
     }
+}
+
+void SessionController::restoreComparison(model::DataSetId dataSet) {
+    const auto it = pendingComparisons_.find(dataSet);
+    if (it == pendingComparisons_.end())
+        return;
+    PendingComparison& pending = it->second;
+    if (workbench_.comparison(dataSet) != pending.applied) {
+        pendingComparisons_.erase(it); // the user set up another comparison meanwhile
+        return;
+    }
+    model::ComparisonSetup setup;
+    setup.alignToFirst = pending.saved.alignToFirst;
+    setup.plots = pending.saved.plots;
+    const std::vector<model::ClusterRunId> runs = workbench_.clusterRuns(dataSet);
+    for (const std::string& name : pending.saved.runs)
+        for (const model::ClusterRunId run : runs)
+            if (workbench_.clusterRun(run)->info().name == name)
+                setup.runs.push_back(run);
+    // With one run back of two, nothing is compared yet: the set-up waits for the second.
+    const bool complete = setup.runs.size() == pending.saved.runs.size();
+    if (!complete && !setup.compares())
+        return;
+    workbench_.setComparison(dataSet, setup);
+    pending.applied = workbench_.comparison(dataSet);
+    if (complete)
+        pendingComparisons_.erase(it);
 }
 
 void SessionController::restoreCurrentDataSet() {

@@ -10,11 +10,12 @@
 // Opening adds to what is open: the session's trajectories open as background jobs (one open
 // already is reused), each returns to its frame and type table, its runs come back from their
 // results files or, where a file is missing or the trajectory changed since, are computed again
-// from their specs; then the session's active run, selection and current data set are restored as
-// their data sets arrive (a selection of clusters, tracks or flow groups as its particles first,
-// as those entities once their run is back). The window's part (camera, colouring, view switches,
-// dock layout) goes through WindowState at once. GUI thread only; everything passed in must outlive
-// it.
+// from their specs; then the session's active run, selection, comparison set-up and current data
+// set are restored as their data sets arrive (a selection of clusters, tracks or flow groups as
+// its particles first, as those entities once their run is back; a comparison set-up once two of
+// its runs are back, completed as the others come). The window's part (camera, colouring, view
+// switches, dock layout) goes through WindowState at once. GUI thread only; everything passed in
+// must outlive it.
 
 #include "app/AnalysisResultsController.h"
 #include "app/ClusterAnalysisController.h"
@@ -118,6 +119,8 @@ private:
     void onRunAdded(model::DataSetId dataSet, model::ClusterRunId run);
     // The pending selection's entities, when `run` is the run they belong to.
     void restoreSelectionOfRun(model::DataSetId dataSet, model::ClusterRunId run);
+    // The session's comparison set-up of data set `dataSet`, with the runs of it that are back.
+    void restoreComparison(model::DataSetId dataSet);
     // The session's current data set becomes current again when it is open.
     void restoreCurrentDataSet();
 
@@ -141,6 +144,13 @@ private:
     QHash<QString, RunToRestore> resultsBeingRead_; // by results file
     // The diagram state of each run to come, by data set and run name.
     std::map<std::pair<model::DataSetId, std::string>, model::DiagramState> pendingDiagrams_;
+    // The comparison set-up of each data set whose runs are still coming back, and what was
+    // applied of it so far (a set-up the user changed meanwhile is left alone).
+    struct PendingComparison {
+        model::io::SessionComparison saved;
+        model::ComparisonSetup applied;
+    };
+    std::map<model::DataSetId, PendingComparison> pendingComparisons_;
     // The session's selection: its particles are selected as its data set arrives, its
     // entities once their run is back, unless the user selected something else meanwhile.
     struct PendingSelection {

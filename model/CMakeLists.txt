@@ -5,6 +5,7 @@ add_library(coalesce_model STATIC
     data/ClusterLabels.cpp
     data/ClusterLabelSeries.cpp
     data/ClusterRun.cpp
+    data/RunComparison.cpp
     data/ClusterTracks.cpp
     data/FlowGroups.cpp
     data/FlowGroupPositions.cpp
@@ -28,6 +29,7 @@ add_library(coalesce_model STATIC
     io/AtomicFileWriter.cpp
     io/ClusterRunFile.cpp
     io/ClusterRunCsvWriter.cpp
+    io/ComparisonCsv.cpp
     io/LabelsCsvWriter.cpp
     io/SessionFile.cpp
     io/CacheFormat.cpp

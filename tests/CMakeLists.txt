@@ -111,6 +111,10 @@ coalesce_add_gui_test(EvolutionDiagramTest gui/EvolutionDiagramTest.cpp LIBS coa
 coalesce_add_gui_test(DiagramDockTest gui/DiagramDockTest.cpp LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(LinkedDiagramTest gui/LinkedDiagramTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(ComparisonDockTest gui/ComparisonDockTest.cpp
+    LIBS coalesce_gui coalesce_algorithms)
+target_compile_definitions(ComparisonDockTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
+add_dependencies(ComparisonDockTest coalesce)
 # app (GUI shell)
 coalesce_add_unit_test(JobRunnerTest app/JobRunnerTest.cpp LIBS coalesce_gui)
 coalesce_add_unit_test(ChangeValueCommandTest app/ChangeValueCommandTest.cpp LIBS Qt6::Gui)

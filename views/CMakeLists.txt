@@ -62,6 +62,10 @@ add_library(coalesce_views STATIC
     ClusterTableModel.cpp
     ClusterTablePanel.cpp
     ClusterRunPanel.cpp
+    ComparisonFramesModel.cpp
+    ComparisonMatchesModel.cpp
+    ComparisonPanel.cpp
+    ComparisonSetupEditor.cpp
     DataSetPanel.cpp
     LogPanel.cpp
     ParameterEditor.cpp

@@ -104,6 +104,10 @@ json diagramJson(const DiagramState& d) {
             {"viewport", viewport}};
 }
 
+json comparisonJson(const SessionComparison& c) {
+    return {{"runs", c.runs}, {"alignToFirst", c.alignToFirst}, {"plots", c.plots}};
+}
+
 json sessionJson(const SessionDocument& session, const fs::path& folder) {
     json dataSets = json::array();
     for (const SessionDataSet& d : session.dataSets) {
@@ -127,7 +131,8 @@ json sessionJson(const SessionDocument& session, const fs::path& folder) {
                         {"frame", d.frame},
                         {"types", types},
                         {"runs", runs},
-                        {"activeRun", d.activeRun}};
+                        {"activeRun", d.activeRun},
+                        {"comparison", comparisonJson(d.comparison)}};
         if (d.camera)
             dataSet["camera"] = cameraJson(*d.camera);
         dataSets.push_back(std::move(dataSet));
@@ -352,6 +357,40 @@ DiagramState readDiagram(const FieldReader& r) {
     return d;
 }
 
+// A list of strings; `what` names one for the error.
+std::vector<std::string> readStrings(const FieldReader& r, const std::string& key,
+                                     const char* what) {
+    std::vector<std::string> values;
+    for (const json& v : r.array(key)) {
+        if (!v.is_string() || v.get<std::string>().empty())
+            r.fail(r.field(key), std::string("holds something that is not ") + what);
+        values.push_back(v.get<std::string>());
+    }
+    return values;
+}
+
+// The run names a data set's specs give.
+bool namesRun(const SessionDataSet& dataSet, const std::string& name) {
+    return std::any_of(dataSet.runs.begin(), dataSet.runs.end(), [&](const SessionRun& run) {
+        return RunSpec::parse(run.spec).find("name") == name;
+    });
+}
+
+SessionComparison readComparison(const FieldReader& r, const SessionDataSet& dataSet) {
+    SessionComparison c;
+    c.runs = readStrings(r, "runs", "a run name");
+    for (std::size_t i = 0; i < c.runs.size(); ++i) {
+        if (!namesRun(dataSet, c.runs[i]))
+            r.fail(r.field("runs"), "names '" + c.runs[i] + "', which is no run of the data set");
+        if (std::find(c.runs.begin(), c.runs.begin() + std::ptrdiff_t(i), c.runs[i]) !=
+            c.runs.begin() + std::ptrdiff_t(i))
+            r.fail(r.field("runs"), "names '" + c.runs[i] + "' twice");
+    }
+    c.alignToFirst = r.boolean("alignToFirst");
+    c.plots = readStrings(r, "plots", "a plot key");
+    return c;
+}
+
 SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
     SessionDataSet d;
     const std::string stored = resolvedPath(r.string("path"), folder);
@@ -391,6 +430,8 @@ SessionDataSet readDataSet(const FieldReader& r, const fs::path& folder) {
             d.types.push_back(readType(r.element("types", i)));
     if (r.has("camera"))
         d.camera = readCamera(r.object("camera"));
+    if (r.has("comparison"))
+        d.comparison = readComparison(r.object("comparison"), d);
     return d;
 }
 
@@ -412,13 +453,6 @@ std::vector<T> readAscendingList(const FieldReader& r, const std::string& key) {
         std::adjacent_find(values.begin(), values.end(), std::greater_equal<>()) != values.end())
         r.fail(r.field(key), "is not a non-empty ascending list without repeats");
     return values;
-}
-
-// The run names a data set's specs give.
-bool namesRun(const SessionDataSet& dataSet, const std::string& name) {
-    return std::any_of(dataSet.runs.begin(), dataSet.runs.end(), [&](const SessionRun& run) {
-        return RunSpec::parse(run.spec).find("name") == name;
-    });
 }
 
 SessionSelection readSelection(const FieldReader& r, const std::vector<SessionDataSet>& dataSets) {

@@ -26,6 +26,9 @@
 //                               "viewport": null or {"firstFrame", "lastFrame", "top",
 //                                                    "bottom"}}}],
 //                  "activeRun": run name or "",
+//                  "comparison": the data set's ComparisonSetup: {"runs": [run names, top to
+//                                bottom, each a run of this data set, no repeats],
+//                                "alignToFirst": true | false, "plots": [plot keys]},
 //                  "camera": as the view's below: how this data set was last looked at}],
 //    "currentDataSet": index into dataSets, or null,
 //    "selection": null or {"dataSet": index,
@@ -49,9 +52,9 @@
 //    "windowLayout": base64 of the window's dock layout, or ""}
 // Unknown fields are ignored, so later versions may add some without a version change;
 // "types", "ambientOcclusion", "antiAliasing", "tendency", "slab", any view setting, a data
-// set's "camera" and a run's "diagram" may be missing (defaults then; a data set without a
-// camera is fitted, or the current one takes the view's), and so may a cluster selection's
-// "run", "frame" and "clusters" (files written before selections kept their entities).
+// set's "camera" and "comparison" and a run's "diagram" may be missing (defaults then; a data set
+// without a camera is fitted, or the current one takes the view's), and so may a cluster
+// selection's "run", "frame" and "clusters" (files written before selections kept their entities).
 
 #include "model/CameraState.h"
 #include "model/DiagramState.h"
@@ -78,6 +81,14 @@ struct SessionRun {
     DiagramState diagram = {};
 };
 
+// A data set's ComparisonSetup with its runs by name (run ids belong to one Workbench).
+struct SessionComparison {
+    std::vector<std::string> runs; // top to bottom
+    bool alignToFirst = true;
+    std::vector<std::string> plots;
+    bool operator==(const SessionComparison&) const = default;
+};
+
 struct SessionDataSet {
     TrajectoryStamp trajectory; // paths absolute in memory
     std::size_t frame = 0;
@@ -86,6 +97,7 @@ struct SessionDataSet {
     std::string activeRun; // the name of the run the views show; empty: none
     // How the data set was last looked at; the current one's is also SessionView::camera.
     std::optional<CameraState> camera;
+    SessionComparison comparison;
 };
 
 struct SessionSelection {
