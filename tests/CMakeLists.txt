@@ -56,6 +56,7 @@ coalesce_add_unit_test(ElementGuessTest model/io/ElementGuessTest.cpp)
 coalesce_add_unit_test(MmpldFormatTest model/io/MmpldFormatTest.cpp LIBS GTest::gmock)
 coalesce_add_unit_test(MmpldWriterTest model/io/MmpldWriterTest.cpp LIBS GTest::gmock)
 coalesce_add_unit_test(ClusterRunFileTest model/io/ClusterRunFileTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(ComparisonCsvTest model/io/ComparisonCsvTest.cpp)
 coalesce_add_unit_test(SessionFileTest model/io/SessionFileTest.cpp LIBS nlohmann_json::nlohmann_json)
 coalesce_add_unit_test(LabelsCsvWriterTest model/io/LabelsCsvWriterTest.cpp)
 # views
@@ -164,6 +165,7 @@ coalesce_add_unit_test(ClusterTrackerTest algorithms/ClusterTrackerTest.cpp LIBS
 coalesce_add_unit_test(OverlapMatrixTest algorithms/OverlapMatrixTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(PartitionComparisonTest algorithms/PartitionComparisonTest.cpp
                        LIBS coalesce_algorithms)
+coalesce_add_unit_test(RunComparisonTest algorithms/RunComparisonTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(ObservablesCalculatorTest algorithms/ObservablesCalculatorTest.cpp
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(FlowGroupExtractorTest algorithms/FlowGroupExtractorTest.cpp

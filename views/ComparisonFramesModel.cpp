@@ -114,8 +114,17 @@ QVariant ComparisonFramesModel::data(const QModelIndex& index, int role) const {
         }
         return {};
     case Qt::BackgroundRole:
-        // The current frame as the diagram's cursor marks it: a blue tint.
-        return current ? QBrush(QColor(60, 130, 230, 70)) : QVariant();
+        // The current frame as the diagram's cursor marks it: a blue tint. Elsewhere an index
+        // is tinted red the further it is from 1, so frames where the criteria disagree stand
+        // out while scrolling.
+        if (current)
+            return QBrush(QColor(60, 130, 230, 70));
+        if (index.column() >= ariColumn(0)) {
+            const double disagreement =
+                std::clamp(1.0 - value(index.row(), index.column()), 0.0, 1.0);
+            return QBrush(QColor(220, 70, 50, int(100 * disagreement)));
+        }
+        return {};
     default:
         return {};
     }

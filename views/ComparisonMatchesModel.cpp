@@ -104,17 +104,18 @@ QVariant ComparisonMatchesModel::data(const QModelIndex& index, int role) const 
 
 QVariant ComparisonMatchesModel::headerData(int section, Qt::Orientation orientation,
                                             int role) const {
-    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+    if (orientation != Qt::Horizontal || (role != Qt::DisplayRole && role != Qt::ToolTipRole))
         return QAbstractTableModel::headerData(section, orientation, role);
+    const bool tip = role == Qt::ToolTipRole;
     switch (section) {
     case ClusterAColumn:
-        return tr("Cluster %1").arg(nameA_);
+        return tip ? tr("The cluster of run %1").arg(nameA_) : nameA_;
     case ClusterBColumn:
-        return tr("Cluster %1").arg(nameB_);
+        return tip ? tr("The cluster of run %1").arg(nameB_) : nameB_;
     case SharedColumn:
-        return tr("Shared");
+        return tip ? tr("Molecules in both clusters") : tr("Shared");
     case JaccardColumn:
-        return tr("Jaccard");
+        return tip ? tr("Shared molecules over the molecules in either cluster") : tr("Jaccard");
     default:
         return {};
     }

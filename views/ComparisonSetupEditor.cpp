@@ -27,6 +27,9 @@ ComparisonSetupEditor::ComparisonSetupEditor(model::Workbench& workbench, QWidge
     list_->setObjectName("comparisonRunList");
     list_->setToolTip(tr("Checked runs are compared, top to bottom; the first is run A"));
     list_->setSelectionMode(QAbstractItemView::SingleSelection);
+    // Titles are long ("geometric d=1.5 n≥4"): cut off, whole in the tooltip.
+    list_->setTextElideMode(Qt::ElideRight);
+    list_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     up_->setObjectName("comparisonRunUp");
     up_->setArrowType(Qt::UpArrow);
     up_->setToolTip(tr("Move the compared run up"));
@@ -93,12 +96,12 @@ void ComparisonSetupEditor::sync() {
     for (std::size_t i = 0; i < runs.size(); ++i) {
         const auto run = workbench_.clusterRun(runs[i]);
         const bool compared = i < setup.runs.size();
-        // Compared runs are numbered as they stack: run A, B, …
-        const QString place = compared ? QStringLiteral("%1  ").arg(QChar('A' + int(i % 26))) : "";
-        auto* item = new QListWidgetItem(place + nameOf(*run) + QStringLiteral("  —  ") +
+        // Compared runs are lettered as they stack, A at the top; the title on a second line.
+        const QString place = compared ? QStringLiteral("%1 · ").arg(QChar('A' + int(i % 26))) : "";
+        auto* item = new QListWidgetItem(place + nameOf(*run) + '\n' +
                                          QString::fromStdString(run->info().title));
         item->setData(kRunRole, QVariant::fromValue(runs[i]));
-        item->setToolTip(QString::fromStdString(run->info().spec()));
+        item->setToolTip(QString::fromStdString(run->info().title + "\n" + run->info().spec()));
         item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsUserCheckable);
         item->setCheckState(compared ? Qt::Checked : Qt::Unchecked);
         list_->addItem(item);

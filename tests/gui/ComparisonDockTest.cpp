@@ -111,8 +111,8 @@ private Q_SLOTS:
         workbench_->setActiveClusterRun(aId_);
         auto* dock = child<QDockWidget>("comparisonDock");
         dock->raise();
-        window().resizeDocks({dock}, {380}, Qt::Vertical);
         QTRY_VERIFY_WITH_TIMEOUT(runList()->isVisible(), kRenderTimeoutMs);
+        window().resizeDocks({dock}, {340}, Qt::Vertical);
         QCOMPARE(runList()->count(), 3);
         QVERIFY(!setup().compares());
     }

@@ -47,6 +47,7 @@ SessionDocument exampleSession(const std::string& folder) {
     inside.runs[0].diagram.selectedAndConnectedOnly = true;
     inside.runs[0].diagram.viewport = model::DiagramViewport{10.5, 40.0, -2.0, 310.75};
     inside.activeRun = "tw";
+    inside.comparison = {{"d", "tw"}, false, {"sizes", "rate"}};
     inside.camera =
         model::CameraState{{4.0, 5.0, -6.5}, 12.5, 0.3, -0.2, 0.7, model::Projection::Perspective};
     model::io::SessionDataSet outside;
@@ -92,6 +93,7 @@ void expectSame(const SessionDocument& a, const SessionDocument& b) {
             EXPECT_EQ(a.dataSets[i].runs[k].diagram, b.dataSets[i].runs[k].diagram);
         }
         EXPECT_EQ(a.dataSets[i].activeRun, b.dataSets[i].activeRun);
+        EXPECT_TRUE(a.dataSets[i].comparison == b.dataSets[i].comparison) << i;
         EXPECT_EQ(a.dataSets[i].camera, b.dataSets[i].camera) << i; // doubles bit for bit
     }
     EXPECT_EQ(a.currentDataSet, b.currentDataSet);
@@ -222,7 +224,8 @@ TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
         r["view"].erase("antiAliasing");
         r["view"].erase("slab");
         r["dataSets"][0]["runs"][0].erase("diagram"); // sessions from before the diagram
-        r["view"]["camera"] = nullptr; // `coalesce analyze --session` saw no view
+        r["dataSets"][0].erase("comparison");         // and before comparisons
+        r["view"]["camera"] = nullptr;                // `coalesce analyze --session` saw no view
     });
     const SessionDocument read = readSessionFile(path_);
     EXPECT_TRUE(read.dataSets[0].types.empty());
@@ -231,6 +234,7 @@ TEST_F(SessionFileTest, OptionalSectionsMayBeMissing) {
     EXPECT_EQ(read.view.settings.antiAliasing, model::AntiAliasing::Msaa);
     EXPECT_FALSE(read.view.slab.enabled);
     EXPECT_EQ(read.dataSets[0].runs[0].diagram, model::DiagramState{});
+    EXPECT_TRUE(read.dataSets[0].comparison == model::io::SessionComparison{});
     EXPECT_FALSE(read.view.camera.has_value());
 }
 
@@ -379,6 +383,23 @@ TEST_F(SessionFileTest, BadFieldsAreRefusedByTheirPath) {
              r["dataSets"][0]["runs"][0]["diagram"]["selectedAndConnectedOnly"] = "yes";
          },
          "dataSets[0].runs[0].diagram.selectedAndConnectedOnly"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["comparison"]["runs"] = {"tw", "gone"};
+         },
+         "dataSets[0].comparison.runs"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["comparison"]["runs"] = {"tw", "tw"};
+         },
+         "dataSets[0].comparison.runs"},
+        {[](nlohmann::json& r) {
+             r["dataSets"][0]["comparison"]["runs"] = {"tw", 3};
+         },
+         "dataSets[0].comparison.runs"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["comparison"]["alignToFirst"] = "no"; },
+         "dataSets[0].comparison.alignToFirst"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["comparison"]["plots"] = "sizes"; },
+         "dataSets[0].comparison.plots"},
+        {[](nlohmann::json& r) { r["dataSets"][0]["comparison"] = 1; }, "dataSets[0].comparison"},
     };
     for (const auto& [edit, field] : cases) {
         const auto error = refusalOf(writtenWith(edit));
