@@ -33,7 +33,7 @@ constexpr const char* kHelp =
     "                                     cluster criteria, tracks, flow groups and\n"
     "                                     nucleation observables of every frame, as CSV\n"
     "                                     tables in DIR/NAME/ (`coalesce analyze -h`)\n"
-    "  coalesce compare SESSION_OR_DIR --runs A,B --out DIR\n"
+    "  coalesce compare SESSION_OR_DIR [--runs A,B] --out DIR\n"
     "                                     two runs frame by frame: adjusted Rand index\n"
     "                                     and matched clusters, as CSV tables in DIR\n"
     "  coalesce render TRAJ (--frame N | --frames FIRST:LAST[:STEP]) --size WxH --out IMAGE\n"

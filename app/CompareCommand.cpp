@@ -22,14 +22,15 @@
 namespace coalesce::app {
 
 const char kCompareUsage[] =
-    "usage: coalesce compare SESSION_OR_DIR --runs A,B --out DIR\n"
+    "usage: coalesce compare SESSION_OR_DIR [--runs A,B] --out DIR\n"
     "  compares two cluster runs of one trajectory frame by frame: from a session\n"
     "  (*.coalesce-session; runs computed again where their results are missing) or an\n"
     "  `coalesce analyze` output folder (DIR/A/results.coalesce-run, DIR/B/...). Over each\n"
     "  frame's particles, every vapour particle its own cluster, writes DIR/frames.csv\n"
     "  (frame,timestep,clusters_a,clusters_b,largest_a,largest_b,ari: the frames of A whose\n"
     "  timestep B has, ari the adjusted Rand index) and DIR/matches.csv\n"
-    "  (frame,cluster_a,cluster_b,shared,jaccard: every pair of clusters sharing particles).\n";
+    "  (frame,cluster_a,cluster_b,shared,jaccard: every pair of clusters sharing particles).\n"
+    "  Without --runs, a session's comparison set-up names them (its first two runs).\n";
 
 namespace {
 
@@ -55,10 +56,17 @@ CompareOptions parseOptions(const std::vector<std::string>& arguments) {
         else
             inputs.push_back(a);
     }
-    if (inputs.size() != 1 || runs.empty() || options.out.empty())
-        throw model::Error(std::string("needs one session or folder, --runs and --out\n\n") +
+    if (inputs.size() != 1 || options.out.empty())
+        throw model::Error(std::string("needs one session or folder and --out\n\n") +
                            kCompareUsage);
     options.input = inputs.front();
+    if (runs.empty()) {
+        if (!options.input.ends_with(model::io::kSessionFileSuffix))
+            throw model::Error(std::string("needs --runs A,B (only a session names its compared "
+                                           "runs)\n\n") +
+                               kCompareUsage);
+        return options; // the session's set-up names them (runsOfSession)
+    }
     const std::size_t comma = runs.find(',');
     if (comma == std::string::npos || comma == 0 || comma + 1 == runs.size() ||
         runs.find(',', comma + 1) != std::string::npos)
@@ -70,8 +78,15 @@ CompareOptions parseOptions(const std::vector<std::string>& arguments) {
 
 using Runs = std::array<std::shared_ptr<const model::ClusterRun>, 2>;
 
-Runs runsOfSession(const CompareOptions& options) {
+Runs runsOfSession(CompareOptions& options) {
     const RenderedSession session = readRenderedSession(options.input);
+    if (options.runs[0].empty()) {
+        const std::vector<std::string>& compared = session.dataSet.comparison.runs;
+        if (compared.size() < 2)
+            throw model::Error("compares no two runs: name them with --runs A,B",
+                               model::ErrorContext::inFile(options.input, "comparison.runs"));
+        options.runs = {compared[0], compared[1]};
+    }
     std::optional<model::Trajectory> trajectory;
     const auto open = [&]() -> const model::Trajectory& {
         if (!trajectory)
@@ -111,7 +126,7 @@ Runs runsOfFolder(const CompareOptions& options) {
     return runs;
 }
 
-Runs loadRuns(const CompareOptions& options) {
+Runs loadRuns(CompareOptions& options) {
     if (options.input.ends_with(model::io::kSessionFileSuffix))
         return runsOfSession(options);
     std::error_code error;
@@ -128,7 +143,8 @@ void writeText(const std::filesystem::path& path, const std::string& text) {
     writer.commit();
 }
 
-int compareRuns(const CompareOptions& options) {
+int compareRuns(const CompareOptions& given) {
+    CompareOptions options = given; // a session's set-up may name the runs
     const Runs runs = loadRuns(options);
     std::error_code error;
     std::filesystem::create_directories(options.out, error);

@@ -5,9 +5,11 @@
 #include "app/ComparisonController.h"
 #include "app/EditHistory.h"
 #include "app/MainWindow.h"
+#include "views/ClusterRunPanel.h"
 #include "views/ComparisonPanel.h"
 
 #include <QDockWidget>
+#include <algorithm>
 
 namespace coalesce::app {
 
@@ -38,6 +40,21 @@ void MainWindow::createComparisonDock() {
     connect(&panel, &views::ComparisonPanel::frameRequested, &workbench_,
             &model::Workbench::setCurrentFrameIndex);
     connect(&panel, &views::ComparisonPanel::exported, this, &MainWindow::announce);
+    // "Add to Comparison" in the criteria panel's run list: the run joins at the bottom.
+    connect(clusterRunPanel_, &views::ClusterRunPanel::comparisonRequested, this,
+            [this](model::ClusterRunId run) {
+                const model::DataSetId dataSet = workbench_.dataSetOfClusterRun(run);
+                model::ComparisonSetup setup = workbench_.comparison(dataSet);
+                if (std::ranges::find(setup.runs, run) == setup.runs.end())
+                    setup.runs.push_back(run);
+                edits_->setComparison(
+                    dataSet,
+                    tr("Compare Run %1")
+                        .arg(QString::fromStdString(workbench_.clusterRun(run)->info().name)),
+                    std::move(setup));
+                comparisonDock_->show();
+                comparisonDock_->raise();
+            });
     connect(&panel, &views::ComparisonPanel::failed, this,
             [this](const QString& message) { report(views::LogPanel::Severity::Error, message); });
 }

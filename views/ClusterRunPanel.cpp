@@ -114,7 +114,10 @@ ClusterRunPanel::ClusterRunPanel(model::Workbench& workbench, QWidget* parent)
     auto* removeAction = new QAction(tr("Remove"), runs_);
     removeAction->setShortcut(QKeySequence::Delete);
     removeAction->setShortcutContext(Qt::WidgetShortcut);
-    runs_->addActions({editAction, removeAction});
+    // Where runs are listed, they can join the comparison (the Comparison dock's set-up).
+    auto* compareAction = new QAction(tr("Add to Comparison"), runs_);
+    compareAction->setObjectName("addToComparisonAction");
+    runs_->addActions({editAction, compareAction, removeAction});
     removeRunButton_->setObjectName("removeRunButton");
     removeRunButton_->setToolTip(tr("Drop the selected run's results"));
     editCopyButton_->setObjectName("editCopyButton");
@@ -161,6 +164,10 @@ ClusterRunPanel::ClusterRunPanel(model::Workbench& workbench, QWidget* parent)
     connect(runs_, &QTreeWidget::itemDoubleClicked, this, &ClusterRunPanel::editCopyOfSelectedRun);
     connect(editAction, &QAction::triggered, this, &ClusterRunPanel::editCopyOfSelectedRun);
     connect(removeAction, &QAction::triggered, this, &ClusterRunPanel::removeSelectedRun);
+    connect(compareAction, &QAction::triggered, this, [this] {
+        if (const model::ClusterRunId run = selectedRun(); run != model::kNoClusterRun)
+            Q_EMIT comparisonRequested(run);
+    });
     connect(editCopyButton_, &QPushButton::clicked, this, &ClusterRunPanel::editCopyOfSelectedRun);
     connect(removeRunButton_, &QPushButton::clicked, this, &ClusterRunPanel::removeSelectedRun);
 

@@ -71,6 +71,8 @@ Q_SIGNALS:
     // undoable step.
     void activeRunRequested(coalesce::model::ClusterRunId run);
     void runRemovalRequested(coalesce::model::ClusterRunId run);
+    // "Add to Comparison" on a listed run: the window appends it to the comparison set-up.
+    void comparisonRequested(coalesce::model::ClusterRunId run);
 
 private:
     void chooseCriterion(int index);

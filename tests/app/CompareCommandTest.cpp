@@ -107,6 +107,23 @@ TEST_F(CompareCommand, ARunComparedWithItselfFromASessionHasIndexOneAndWholeMatc
     }
 }
 
+TEST_F(CompareCommand, WithoutRunsASessionsComparisonSetUpNamesThem) {
+    nlohmann::json session = nlohmann::json::parse(tests::readFileBytes(session_.toStdString()));
+    session["dataSets"][0]["comparison"] = {
+        {"runs", {"d", "tw"}}, {"alignToFirst", true}, {"plots", nlohmann::json::array()}};
+    const QString compared = out("compared.coalesce-session");
+    tests::writeFileBytes(compared.toStdString(), session.dump());
+    const tests::ProcessResult r = run({compared, "--out", out("set-up")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    ASSERT_EQ(run({session_, "--runs", "d,tw", "--out", out("d-tw")}).exitCode, 0);
+    EXPECT_EQ(tests::readFileBytes(out("set-up/frames.csv").toStdString()),
+              tests::readFileBytes(out("d-tw/frames.csv").toStdString()));
+    // The session `analyze` wrote compares nothing.
+    const tests::ProcessResult none = run({session_, "--out", out("none")});
+    EXPECT_EQ(none.exitCode, 1);
+    EXPECT_TRUE(none.err.contains("compares no two runs")) << none.err.toStdString();
+}
+
 TEST_F(CompareCommand, CorruptTruncatedAndNewerSessionsAreRefused) {
     for (const auto& d : damagedSessions()) {
         const tests::ProcessResult r = run({d.path, "--runs", "tw,d", "--out", out("refused")});

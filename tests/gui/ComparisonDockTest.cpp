@@ -3,7 +3,8 @@
 // clusters, largest clusters and adjusted Rand index algorithms::comparePartitions gives; each
 // edit of the set-up is one undo step; the current frame's row follows the Workbench and a
 // clicked row sets the frame; a track selected in run A shades exactly the match rows holding
-// its molecules, and a clicked match row selects its cluster's track; the CSV export equals
+// its molecules, and a clicked match row selects its cluster's track; "Add to Comparison" in the
+// criteria panel's run list appends a run; the CSV export equals
 // `coalesce compare`'s frames.csv; three compared runs give two ARI columns; a saved session
 // brings the set-up back. Set COALESCE_SCREENSHOT_DIR to keep images (comparison-*.png).
 
@@ -26,6 +27,7 @@
 #include <QProcess>
 #include <QSortFilterProxyModel>
 #include <QTableView>
+#include <QTreeWidget>
 #include <QUndoStack>
 #include <algorithm>
 #include <memory>
@@ -244,6 +246,21 @@ private Q_SLOTS:
             tests::readFileBytes(temp_.filePath("compared/frames.csv").toStdString());
         QVERIFY(cli.starts_with("frame,timestep,clusters_a,clusters_b,largest_a,largest_b,ari\n"));
         QCOMPARE(tests::readFileBytes(exported.toStdString()), cli);
+    }
+
+    void addToComparisonInTheCriteriaPanelsRunListAppendsTheRun() {
+        auto* runs = child<QTreeWidget>("clusterRunList");
+        const QList<QTreeWidgetItem*> c = runs->findItems("c", Qt::MatchExactly, 1);
+        QCOMPARE(c.size(), 1);
+        runs->setCurrentItem(c.front()); // selecting a run there makes it active
+        const int steps = history().count();
+        child<QAction>("addToComparisonAction")->trigger();
+        QCOMPARE(setup().runs, (std::vector{aId_, bId_, cId_}));
+        QCOMPARE(history().undoText(), QStringLiteral("Compare Run c"));
+        QVERIFY(history().count() > steps);
+        history().undo();
+        QCOMPARE(setup().runs, (std::vector{aId_, bId_}));
+        workbench_->setActiveClusterRun(aId_);
     }
 
     void threeComparedRunsGiveTwoAriColumns() {
