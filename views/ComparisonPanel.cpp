@@ -37,6 +37,8 @@ void styleTable(QTableView& table) {
     table.horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table.horizontalHeader()->setStretchLastSection(true);
     table.horizontalHeader()->setHighlightSections(false);
+    // The dock shares its height with the Log's tab: it must not make the window taller.
+    table.setMinimumHeight(2 * table.verticalHeader()->defaultSectionSize());
 }
 
 // A titled column of the panel.
@@ -88,14 +90,16 @@ ComparisonPanel::ComparisonPanel(model::Workbench& workbench, QWidget* parent)
     // Set-up | frames | matches, side by side: the dock is a wide tab under the 3D view.
     auto* setupBox = section(tr("Runs compared"), this);
     auto* setupLayout = new QVBoxLayout(setupBox);
-    setupLayout->setContentsMargins(4, 4, 4, 4);
+    setupLayout->setContentsMargins(2, 2, 2, 2);
+    setupLayout->setSpacing(3);
     setupLayout->addWidget(editor_);
     auto* framesBox = section(tr("Frames"), this);
     auto* framesHeader = new QHBoxLayout;
     framesHeader->addWidget(caption_, 1);
     framesHeader->addWidget(exportButton_);
     auto* framesLayout = new QVBoxLayout(framesBox);
-    framesLayout->setContentsMargins(4, 4, 4, 4);
+    framesLayout->setContentsMargins(2, 2, 2, 2);
+    framesLayout->setSpacing(3);
     framesLayout->addLayout(framesHeader);
     framesLayout->addWidget(framesTable_, 1);
     framesLayout->addWidget(emptyHint_, 1);
@@ -104,7 +108,8 @@ ComparisonPanel::ComparisonPanel(model::Workbench& workbench, QWidget* parent)
     matchesHeader->addWidget(matchesCaption_, 1);
     matchesHeader->addWidget(pairChooser_);
     auto* matchesLayout = new QVBoxLayout(matchesBox);
-    matchesLayout->setContentsMargins(4, 4, 4, 4);
+    matchesLayout->setContentsMargins(2, 2, 2, 2);
+    matchesLayout->setSpacing(3);
     matchesLayout->addLayout(matchesHeader);
     matchesLayout->addWidget(matchesTable_, 1);
     auto* splitter = new QSplitter(Qt::Horizontal, this);

@@ -30,6 +30,7 @@ ComparisonSetupEditor::ComparisonSetupEditor(model::Workbench& workbench, QWidge
     // Titles are long ("geometric d=1.5 n≥4"): cut off, whole in the tooltip.
     list_->setTextElideMode(Qt::ElideRight);
     list_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    list_->setMinimumHeight(2 * list_->fontMetrics().height()); // a low dock stays low
     up_->setObjectName("comparisonRunUp");
     up_->setArrowType(Qt::UpArrow);
     up_->setToolTip(tr("Move the compared run up"));
