@@ -25,6 +25,7 @@ add_library(coalesce_algorithms STATIC
     AnchoredRows.cpp
     EvolutionLayout.cpp
     PartitionComparison.cpp
+    RunComparison.cpp
 )
 target_link_libraries(coalesce_algorithms PUBLIC coalesce_model)
 # Eigen only inside ClusterPropertiesCalculator.cpp (the gyration tensor's eigenvectors) and

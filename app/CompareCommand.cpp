@@ -1,17 +1,17 @@
 #include "app/CompareCommand.h"
 
-#include "algorithms/PartitionComparison.h"
+#include "algorithms/RunComparison.h"
 #include "app/CliSupport.h"
 #include "app/RenderSession.h"
 #include "model/data/ClusterRun.h"
 #include "model/data/Error.h"
 #include "model/io/AtomicFileWriter.h"
 #include "model/io/ClusterRunFile.h"
+#include "model/io/ComparisonCsv.h"
 #include "model/io/SessionFile.h"
 #include "model/io/TrajectoryOpener.h"
 
 #include <array>
-#include <charconv>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -22,14 +22,15 @@
 namespace coalesce::app {
 
 const char kCompareUsage[] =
-    "usage: coalesce compare SESSION_OR_DIR --runs A,B --out DIR\n"
+    "usage: coalesce compare SESSION_OR_DIR [--runs A,B] --out DIR\n"
     "  compares two cluster runs of one trajectory frame by frame: from a session\n"
     "  (*.coalesce-session; runs computed again where their results are missing) or an\n"
     "  `coalesce analyze` output folder (DIR/A/results.coalesce-run, DIR/B/...). Over each\n"
     "  frame's particles, every vapour particle its own cluster, writes DIR/frames.csv\n"
     "  (frame,timestep,clusters_a,clusters_b,largest_a,largest_b,ari: the frames of A whose\n"
     "  timestep B has, ari the adjusted Rand index) and DIR/matches.csv\n"
-    "  (frame,cluster_a,cluster_b,shared,jaccard: every pair of clusters sharing particles).\n";
+    "  (frame,cluster_a,cluster_b,shared,jaccard: every pair of clusters sharing particles).\n"
+    "  Without --runs, a session's comparison set-up names them (its first two runs).\n";
 
 namespace {
 
@@ -55,10 +56,17 @@ CompareOptions parseOptions(const std::vector<std::string>& arguments) {
         else
             inputs.push_back(a);
     }
-    if (inputs.size() != 1 || runs.empty() || options.out.empty())
-        throw model::Error(std::string("needs one session or folder, --runs and --out\n\n") +
+    if (inputs.size() != 1 || options.out.empty())
+        throw model::Error(std::string("needs one session or folder and --out\n\n") +
                            kCompareUsage);
     options.input = inputs.front();
+    if (runs.empty()) {
+        if (!options.input.ends_with(model::io::kSessionFileSuffix))
+            throw model::Error(std::string("needs --runs A,B (only a session names its compared "
+                                           "runs)\n\n") +
+                               kCompareUsage);
+        return options; // the session's set-up names them (runsOfSession)
+    }
     const std::size_t comma = runs.find(',');
     if (comma == std::string::npos || comma == 0 || comma + 1 == runs.size() ||
         runs.find(',', comma + 1) != std::string::npos)
@@ -70,8 +78,15 @@ CompareOptions parseOptions(const std::vector<std::string>& arguments) {
 
 using Runs = std::array<std::shared_ptr<const model::ClusterRun>, 2>;
 
-Runs runsOfSession(const CompareOptions& options) {
+Runs runsOfSession(CompareOptions& options) {
     const RenderedSession session = readRenderedSession(options.input);
+    if (options.runs[0].empty()) {
+        const std::vector<std::string>& compared = session.dataSet.comparison.runs;
+        if (compared.size() < 2)
+            throw model::Error("compares no two runs: name them with --runs A,B",
+                               model::ErrorContext::inFile(options.input, "comparison.runs"));
+        options.runs = {compared[0], compared[1]};
+    }
     std::optional<model::Trajectory> trajectory;
     const auto open = [&]() -> const model::Trajectory& {
         if (!trajectory)
@@ -111,7 +126,7 @@ Runs runsOfFolder(const CompareOptions& options) {
     return runs;
 }
 
-Runs loadRuns(const CompareOptions& options) {
+Runs loadRuns(CompareOptions& options) {
     if (options.input.ends_with(model::io::kSessionFileSuffix))
         return runsOfSession(options);
     std::error_code error;
@@ -121,76 +136,29 @@ Runs loadRuns(const CompareOptions& options) {
                        model::ErrorContext::inFile(options.input));
 }
 
-// A CSV file written whole or not at all (model/io/AtomicFileWriter.h).
-class CsvOutput {
-public:
-    CsvOutput(const std::string& path, const std::string& header) : writer_(path) {
-        text_ = header + '\n';
-    }
-    template <typename... Fields> void row(const Fields&... fields) {
-        bool first = true;
-        ((text_ += first ? "" : ",", first = false, append(fields)), ...);
-        text_ += '\n';
-        if (text_.size() > (1u << 20))
-            flush();
-    }
-    void commit() {
-        flush();
-        writer_.commit();
-    }
+// A file written whole or not at all (model/io/AtomicFileWriter.h).
+void writeText(const std::filesystem::path& path, const std::string& text) {
+    model::io::AtomicFileWriter writer(path.string());
+    writer.append(text.data(), text.size());
+    writer.commit();
+}
 
-private:
-    void append(double value) {
-        char buffer[32];
-        const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-        text_.append(buffer, end);
-    }
-    template <typename Integer> void append(Integer value) { text_ += std::to_string(value); }
-    void flush() {
-        writer_.append(text_.data(), text_.size());
-        text_.clear();
-    }
-
-    model::io::AtomicFileWriter writer_;
-    std::string text_;
-};
-
-int compareRuns(const CompareOptions& options) {
+int compareRuns(const CompareOptions& given) {
+    CompareOptions options = given; // a session's set-up may name the runs
     const Runs runs = loadRuns(options);
-    const model::ClusterRun& a = *runs[0];
-    const model::ClusterRun& b = *runs[1];
     std::error_code error;
     std::filesystem::create_directories(options.out, error);
     if (error)
         throw model::Error("cannot be created: " + error.message(),
                            model::ErrorContext::inFile(options.out, "--out"));
-    const std::filesystem::path out(options.out);
-    CsvOutput frames((out / "frames.csv").string(),
-                     "frame,timestep,clusters_a,clusters_b,largest_a,largest_b,ari");
-    CsvOutput matches((out / "matches.csv").string(), "frame,cluster_a,cluster_b,shared,jaccard");
+    model::RunComparison comparison;
     runWithProgress("comparing " + options.runs[0] + " with " + options.runs[1],
                     [&](model::ProgressToken& token) {
-                        token.setTotal(a.frameCount());
-                        for (std::size_t f = 0; f < a.frameCount(); ++f) {
-                            token.throwIfCancelled();
-                            const std::int64_t timestep = a.timesteps()[f];
-                            if (const auto g = b.frameOfTimestep(timestep)) {
-                                const auto frameA = a.labels().frame(f);
-                                const auto frameB = b.labels().frame(*g);
-                                const algorithms::PartitionComparison c =
-                                    algorithms::comparePartitions(
-                                        {*frameA.ids, frameA.labels.labels()},
-                                        {*frameB.ids, frameB.labels.labels()});
-                                frames.row(f, timestep, c.clustersA, c.clustersB, c.largestA,
-                                           c.largestB, c.adjustedRandIndex);
-                                for (const algorithms::ClusterMatch& m : c.matches)
-                                    matches.row(f, m.clusterA, m.clusterB, m.shared, m.jaccard);
-                            }
-                            token.setDone(f + 1);
-                        }
+                        comparison = algorithms::compareRuns({runs[0].get(), runs[1].get()}, token);
                     });
-    frames.commit();
-    matches.commit();
+    const std::filesystem::path out(options.out);
+    writeText(out / "frames.csv", model::io::framesCsv(comparison));
+    writeText(out / "matches.csv", model::io::matchesCsv(comparison));
     return kExitOk;
 }
 

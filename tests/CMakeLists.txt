@@ -57,6 +57,7 @@ coalesce_add_unit_test(ElementGuessTest model/io/ElementGuessTest.cpp)
 coalesce_add_unit_test(MmpldFormatTest model/io/MmpldFormatTest.cpp LIBS GTest::gmock)
 coalesce_add_unit_test(MmpldWriterTest model/io/MmpldWriterTest.cpp LIBS GTest::gmock)
 coalesce_add_unit_test(ClusterRunFileTest model/io/ClusterRunFileTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(ComparisonCsvTest model/io/ComparisonCsvTest.cpp)
 coalesce_add_unit_test(SessionFileTest model/io/SessionFileTest.cpp LIBS nlohmann_json::nlohmann_json)
 coalesce_add_unit_test(LabelsCsvWriterTest model/io/LabelsCsvWriterTest.cpp)
 # views
@@ -114,6 +115,10 @@ coalesce_add_gui_test(LinkedDiagramTest gui/LinkedDiagramTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(DiagramStackTest gui/DiagramStackTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(ComparisonDockTest gui/ComparisonDockTest.cpp
+    LIBS coalesce_gui coalesce_algorithms)
+target_compile_definitions(ComparisonDockTest PRIVATE COALESCE_EXECUTABLE="$<TARGET_FILE:coalesce>")
+add_dependencies(ComparisonDockTest coalesce)
 # app (GUI shell)
 coalesce_add_unit_test(JobRunnerTest app/JobRunnerTest.cpp LIBS coalesce_gui)
 coalesce_add_unit_test(ChangeValueCommandTest app/ChangeValueCommandTest.cpp LIBS Qt6::Gui)
@@ -163,6 +168,7 @@ coalesce_add_unit_test(ClusterTrackerTest algorithms/ClusterTrackerTest.cpp LIBS
 coalesce_add_unit_test(OverlapMatrixTest algorithms/OverlapMatrixTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(PartitionComparisonTest algorithms/PartitionComparisonTest.cpp
                        LIBS coalesce_algorithms)
+coalesce_add_unit_test(RunComparisonTest algorithms/RunComparisonTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(ObservablesCalculatorTest algorithms/ObservablesCalculatorTest.cpp
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(MfptFitTest algorithms/MfptFitTest.cpp LIBS coalesce_algorithms)
