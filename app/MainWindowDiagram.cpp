@@ -106,12 +106,9 @@ void MainWindow::createDiagramDock() {
     connect(&panel, &views::DiagramPanel::alignToFirstRequested, this, [this](bool on) {
         const model::DataSetId dataSet = workbench_.currentDataSetId();
         model::ComparisonSetup setup = workbench_.comparison(dataSet);
-        const model::ComparisonSetup before = setup;
         setup.alignToFirst = on;
-        edits_->change(on ? tr("Align to First Run") : tr("Lay Out Runs Apart"), QString(), before,
-                       setup, [this, dataSet](const model::ComparisonSetup& value) {
-                           workbench_.setComparison(dataSet, value);
-                       });
+        edits_->setComparison(dataSet, on ? tr("Align to First Run") : tr("Lay Out Runs Apart"),
+                              std::move(setup));
     });
     // A press on a stacked diagram makes its run the one the toolbar and the views act on.
     connect(&panel, &views::DiagramPanel::runActivationRequested, edits_,
