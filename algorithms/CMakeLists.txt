@@ -22,6 +22,9 @@ add_library(coalesce_algorithms STATIC
     SpectralTrackOrder.cpp
     EvolutionLayout.cpp
     PartitionComparison.cpp
+    FlickerDetector.cpp
+    RecondensationDetector.cpp
+    ArtefactDetector.cpp
 )
 target_link_libraries(coalesce_algorithms PUBLIC coalesce_model)
 # Eigen only inside ClusterPropertiesCalculator.cpp (the gyration tensor's eigenvectors).

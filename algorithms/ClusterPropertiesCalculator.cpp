@@ -99,6 +99,32 @@ bool placeByMinimumImage(const model::ParticleFrame& frame, const Membership& me
     return true;
 }
 
+// Along which periodic axes cluster [first, end) is connected to its own image: its members'
+// fractional coordinates along the axis, taken modulo 1, leave no gap wider than the link range
+// (ARCHITECTURE.md §7). Only asked of clusters that minimum image could not place: those span
+// less than 1 - 2 s along every periodic axis, which leaves a gap of more than 2 s.
+std::uint8_t spanningAxes(const model::ParticleFrame& frame, const Membership& membership,
+                          std::uint32_t first, std::uint32_t end, const glm::dmat3& inverseCell,
+                          const glm::dvec3& linkFraction) {
+    std::uint8_t axes = 0;
+    std::vector<double> along(end - first);
+    for (int a = 0; a < 3; ++a) {
+        if (!frame.box.periodicity()[a])
+            continue;
+        for (std::uint32_t slot = first; slot < end; ++slot) {
+            const double f = (inverseCell * frame.positions[membership.members[slot]])[a];
+            along[slot - first] = f - std::floor(f);
+        }
+        std::ranges::sort(along);
+        double widest = along.front() + 1.0 - along.back(); // the gap across the face
+        for (std::size_t i = 1; i < along.size(); ++i)
+            widest = std::max(widest, along[i] - along[i - 1]);
+        if (widest <= linkFraction[a])
+            axes |= std::uint8_t(1u << a);
+    }
+    return axes;
+}
+
 model::ClusterEllipsoid principalEllipsoid(const glm::dmat3& gyration) {
     Eigen::Matrix3d tensor;
     for (int r = 0; r < 3; ++r)
@@ -225,6 +251,9 @@ model::ClusterProperties ClusterPropertiesCalculator::compute(const model::Parti
         record.centre = frame.box.wrap(origin + centre);
         record.radiusOfGyration = std::sqrt(gyration[0][0] + gyration[1][1] + gyration[2][2]);
         record.ellipsoid = principalEllipsoid(gyration);
+        if (walked[k])
+            record.spanningAxes =
+                spanningAxes(frame, membership, first, end, inverseCell, linkFraction);
         records.push_back(record);
     }
     return model::ClusterProperties(std::move(records), source);

@@ -1,5 +1,6 @@
 #include "app/AnalyzeCommand.h"
 
+#include "algorithms/ArtefactDetector.h"
 #include "algorithms/ClusterAnalysis.h"
 #include "app/CliSupport.h"
 #include "model/FlowGroupFilter.h"
@@ -25,16 +26,21 @@ namespace coalesce::app {
 const char kAnalyzeUsage[] =
     "usage: coalesce analyze TRAJ --criterion KIND:KEY=VALUE,... [--criterion ...] --out DIR\n"
     "                        [--observables KEY=VALUE,...] [--flow-filter KEY=VALUE,...]\n"
-    "                        [--threads N] [--tables GROUP,...] [--session FILE.coalesce-session]\n"
+    "                        [--artefacts KEY=VALUE,...] [--threads N] [--tables GROUP,...]\n"
+    "                        [--session FILE.coalesce-session]\n"
     "  writes DIR/NAME/ per run (NAME from name=, default the kind): labels.csv, clusters.csv,\n"
     "  tracks.csv, events.csv, flowgroups.csv, track_flows.csv, observables.csv,\n"
-    "  size_distribution.csv, growth.csv and results.coalesce-run.\n"
+    "  size_distribution.csv, growth.csv, artefacts.csv and results.coalesce-run.\n"
     "  --tables picks what to write (default all): labels, clusters, tracks (tracks.csv,\n"
     "  events.csv), flowgroups (flowgroups.csv, track_flows.csv), observables\n"
-    "  (observables.csv, size_distribution.csv, growth.csv), results (results.coalesce-run);\n"
+    "  (observables.csv, size_distribution.csv, growth.csv), artefacts (artefacts.csv:\n"
+    "  kind,frame,tracks,score per flicker, recondensation and box-spanning cluster, ranked),\n"
+    "  results (results.coalesce-run);\n"
     "  --tables labels alone computes only the criteria and streams labels.csv.\n"
     "  --session also writes a session that opens the trajectory with these runs in the\n"
     "  desktop application (results read from DIR, or computed again without them).\n"
+    "  --artefacts sets the artefact detectors: flicker_frames (3), recondensation_fraction\n"
+    "  (0.9), recondensation_window (3 frames).\n"
     "  `coalesce help criteria` lists every criterion and parameter.\n";
 
 namespace {
@@ -47,15 +53,19 @@ struct AnalyzeArguments {
     std::string out;
     std::string observables;
     std::string flowFilter;
+    std::string artefacts;
     std::string session; // empty: none
     unsigned threads = 0;
     std::set<std::string, std::less<>> tables; // empty: all
 };
 
 constexpr std::string_view kResultsTable = "results";
+// Not one of the run's own tables: the artefacts are detected from the run, then written.
+constexpr std::string_view kArtefactsTable = "artefacts";
 
 std::set<std::string, std::less<>> parseTables(const std::string& list) {
     std::vector<std::string> valid = model::io::clusterRunTableGroups();
+    valid.emplace_back(kArtefactsTable);
     valid.emplace_back(kResultsTable);
     std::set<std::string, std::less<>> tables;
     std::stringstream stream(list);
@@ -90,6 +100,8 @@ std::optional<AnalyzeArguments> parseArguments(const std::vector<std::string>& a
             parsed.observables = arguments[++i];
         else if (a == "--flow-filter" && hasValue)
             parsed.flowFilter = arguments[++i];
+        else if (a == "--artefacts" && hasValue)
+            parsed.artefacts = arguments[++i];
         else if (a == "--session" && hasValue) {
             parsed.session = arguments[++i];
             if (!parsed.session.ends_with(model::io::kSessionFileSuffix))
@@ -124,7 +136,8 @@ std::optional<AnalyzeArguments> parseArguments(const std::vector<std::string>& a
     return parsed;
 }
 
-void printSummary(const model::ClusterRun& run, const std::string& folder) {
+void printSummary(const model::ClusterRun& run, const std::optional<model::Artefacts>& artefacts,
+                  const std::string& folder) {
     std::uint32_t largest = 0;
     for (const auto& frame : run.observables().frames())
         largest = std::max(largest, frame.largestCluster);
@@ -138,21 +151,36 @@ void printSummary(const model::ClusterRun& run, const std::string& folder) {
     const model::CriticalSize& critical = run.observables().criticalSize();
     if (critical.found)
         std::cout << ", critical size " << critical.size;
+    if (artefacts)
+        std::cout << "\n  artefacts: " << artefacts->count(model::ArtefactKind::Flicker)
+                  << " flickers (" << artefacts->flickerRatePerThousand()
+                  << " per 1,000 cluster-frames), "
+                  << artefacts->count(model::ArtefactKind::Recondensation) << " recondensations, "
+                  << artefacts->spanningFrames() << " box-spanning frames";
     std::cout << "\n  -> " << folder << "\n";
 }
 
-// One run's folder: the chosen CSV tables and the results file, side by side.
-void writeRun(const model::ClusterRun& run, const std::filesystem::path& folder,
-              const AnalyzeArguments& arguments, const model::io::TrajectoryStamp& stamp,
-              const model::FlowGroupFilter& filter, model::ProgressToken& progress) {
+// One run's folder: the chosen CSV tables and the results file, side by side. The run's
+// artefacts when artefacts.csv was chosen.
+std::optional<model::Artefacts>
+writeRun(const model::ClusterRun& run, const std::filesystem::path& folder,
+         const AnalyzeArguments& arguments, const model::io::TrajectoryStamp& stamp,
+         const model::FlowGroupFilter& filter, const algorithms::ArtefactDetector& detector,
+         model::ProgressToken& progress) {
     const bool all = arguments.tables.empty();
     std::future<void> results;
     if (all || arguments.tables.contains(kResultsTable))
         results = std::async(std::launch::async, [&] {
             model::io::writeClusterRunFile(run, stamp, (folder / kResultsFileName).string());
         });
+    std::optional<model::Artefacts> artefacts;
+    if (all || arguments.tables.contains(kArtefactsTable)) {
+        artefacts = detector.detect(run, progress);
+        model::io::writeArtefactsCsv(*artefacts, folder.string());
+    }
     std::set<std::string, std::less<>> csv = arguments.tables;
     csv.erase(std::string(kResultsTable));
+    csv.erase(std::string(kArtefactsTable));
     if (all || !csv.empty())
         model::io::writeClusterRunCsv(
             run, folder.string(),
@@ -160,6 +188,7 @@ void writeRun(const model::ClusterRun& run, const std::filesystem::path& folder,
             csv);
     if (results.valid())
         results.get();
+    return artefacts;
 }
 
 // A session with the trajectory and its runs, the first one active and colouring the particles
@@ -295,6 +324,8 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
         requests.push_back(algorithms::ClusterRunRequest::parse(spec));
     const model::FlowGroupFilter filter(model::parseParameters(model::FlowGroupFilter::parameters(),
                                                                parsed->flowFilter, "flow-filter"));
+    const algorithms::ArtefactDetector detector(model::parseParameters(
+        algorithms::ArtefactDetector::parameters(), parsed->artefacts, "artefacts"));
     algorithms::ClusterAnalysisOptions options{parsed->observables, parsed->threads};
 
     model::Trajectory trajectory;
@@ -321,12 +352,14 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
         model::io::stampOf(parsed->trajectory, trajectory.frameCount());
     // The runs' tables are written side by side (each its labels beside its other tables):
     // one run's share of the work is uneven, several together keep both cores busy.
+    std::vector<std::optional<model::Artefacts>> artefacts(runs.size());
     runWithProgress("writing " + parsed->out, [&](model::ProgressToken& token) {
         std::vector<model::ProgressToken> progress(runs.size());
         std::vector<std::future<void>> writers;
         for (std::size_t r = 0; r < runs.size(); ++r)
             writers.push_back(std::async(std::launch::async, [&, r] {
-                writeRun(*runs[r], folders[r], *parsed, stamp, filter, progress[r]);
+                artefacts[r] =
+                    writeRun(*runs[r], folders[r], *parsed, stamp, filter, detector, progress[r]);
             }));
         followProgress(writers, progress, token);
         for (auto& writer : writers)
@@ -334,7 +367,7 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
     });
     runFolders.keep();
     for (std::size_t r = 0; r < runs.size(); ++r)
-        printSummary(*runs[r], folders[r].string());
+        printSummary(*runs[r], artefacts[r], folders[r].string());
     if (!parsed->session.empty()) {
         writeSession(*parsed, stamp, runs, folders);
         std::cout << "session -> " << parsed->session << "\n";

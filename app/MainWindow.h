@@ -31,6 +31,7 @@ class QMessageBox;
 class QToolButton;
 
 namespace coalesce::views {
+class ArtefactsPanel;
 class ClusterRunPanel;
 class ClusterTablePanel;
 class DataSetPanel;
@@ -63,7 +64,7 @@ public:
     void openFiles(const QStringList& paths);
 
     // Bump when docks are renamed or added, so an old saved layout is not forced onto them.
-    static constexpr int kLayoutVersion = 3;
+    static constexpr int kLayoutVersion = 4;
     static constexpr const char* kLastDirectoryKey = "files/lastDirectory";
 
     model::Workbench& workbench() { return workbench_; }
@@ -101,6 +102,9 @@ private:
     // The "Evolution" dock: the active run's evolution diagram, its edits as undo steps and
     // the controller that lays it out (MainWindowDiagram.cpp).
     void createDiagramDock();
+    // The "Artefacts" dock: the compared runs' artefact indicators, a click selecting an
+    // artefact's tracks at its frame (MainWindowArtefacts.cpp).
+    void createArtefactsDock();
     void createActions(); // MainWindowActions.cpp, with syncViewActions()
     // Edit ▸ Undo / Redo, and the edits of the panels into the history (MainWindowActions.cpp).
     void createEditActions();
@@ -197,6 +201,8 @@ private:
     views::DiagramPanel* diagramPanel_ = nullptr;
     QDockWidget* diagramDock_ = nullptr;
     DiagramLayoutController* diagramLayout_ = nullptr;
+    views::ArtefactsPanel* artefactsPanel_ = nullptr;
+    QDockWidget* artefactsDock_ = nullptr;
     QLabel* pickedParticle_ = nullptr; // what the last click picked, one item a line
     QDockWidget* pickedParticleDock_ = nullptr;
 

@@ -10,6 +10,7 @@ add_library(coalesce_model STATIC
     data/FlowGroupPositions.cpp
     data/ClusterProperties.cpp
     data/Observables.cpp
+    data/Artefacts.cpp
     data/Error.cpp
     data/ParticleFrame.cpp
     data/ParticleShapes.cpp

@@ -40,6 +40,7 @@ coalesce_add_unit_test(ParticleTypesTest model/data/ParticleTypesTest.cpp)
 coalesce_add_unit_test(ClusterLabelsTest model/data/ClusterLabelsTest.cpp)
 coalesce_add_unit_test(ClusterLabelSeriesTest model/data/ClusterLabelSeriesTest.cpp)
 coalesce_add_unit_test(JaggedArrayTest model/data/JaggedArrayTest.cpp)
+coalesce_add_unit_test(ArtefactsTest model/data/ArtefactsTest.cpp)
 # model/io
 coalesce_add_unit_test(LammpsDumpFormatTest model/io/LammpsDumpFormatTest.cpp)
 coalesce_add_unit_test(ParallelFrameReaderTest model/io/ParallelFrameReaderTest.cpp)
@@ -109,6 +110,7 @@ coalesce_add_gui_test(ImageExportTest gui/ImageExportTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(EditHistoryTest gui/EditHistoryTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(EvolutionDiagramTest gui/EvolutionDiagramTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(DiagramDockTest gui/DiagramDockTest.cpp LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(ArtefactsDockTest gui/ArtefactsDockTest.cpp LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(LinkedDiagramTest gui/LinkedDiagramTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 # app (GUI shell)
@@ -157,6 +159,12 @@ coalesce_add_unit_test(CriteriaTest algorithms/CriteriaTest.cpp LIBS coalesce_al
 coalesce_add_unit_test(ClusterPropertiesCalculatorTest algorithms/ClusterPropertiesCalculatorTest.cpp
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(ClusterTrackerTest algorithms/ClusterTrackerTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(FlickerDetectorTest algorithms/FlickerDetectorTest.cpp
+    LIBS coalesce_algorithms)
+coalesce_add_unit_test(RecondensationDetectorTest algorithms/RecondensationDetectorTest.cpp
+    LIBS coalesce_algorithms)
+coalesce_add_unit_test(ArtefactDetectorTest algorithms/ArtefactDetectorTest.cpp
+    LIBS coalesce_algorithms)
 coalesce_add_unit_test(OverlapMatrixTest algorithms/OverlapMatrixTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(PartitionComparisonTest algorithms/PartitionComparisonTest.cpp
                        LIBS coalesce_algorithms)

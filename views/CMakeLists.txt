@@ -61,6 +61,8 @@ add_library(coalesce_views STATIC
     # panels of the main window
     ClusterTableModel.cpp
     ClusterTablePanel.cpp
+    ArtefactTableModel.cpp
+    ArtefactsPanel.cpp
     ClusterRunPanel.cpp
     DataSetPanel.cpp
     LogPanel.cpp

@@ -29,6 +29,12 @@ struct ClusterRecord {
     glm::dvec3 centre{0.0};
     double radiusOfGyration = 0.0; // sqrt(trace(gyration()))
     ClusterEllipsoid ellipsoid;
+    // Bit a set: along periodic cell axis a the cluster is connected to its own image (its
+    // members, taken modulo the box, leave no gap wider than the criterion's link range), a
+    // finite-size warning (ARCHITECTURE.md §7).
+    std::uint8_t spanningAxes = 0;
+
+    bool spansBox() const { return spanningAxes != 0; }
 
     // Σ m (r - centre)(r - centre)ᵀ / Σ m over the unwrapped members, rebuilt from its
     // eigen-decomposition (the ellipsoid): Σ_k (radii[k]² / 5) axes[k] axes[k]ᵀ.

@@ -254,6 +254,16 @@ void writeObservables(const ClusterRun& run, const std::string& directory) {
 
 } // namespace
 
+void writeArtefactsCsv(const Artefacts& artefacts, const std::string& directory) {
+    CsvFile csv(directory, "artefacts.csv", "kind,frame,tracks,score");
+    for (const Artefact& artefact : artefacts.ranked()) {
+        csv << artefactKindName(artefact.kind) << u(artefact.frame);
+        csv.list(artefact.tracks) << artefact.score;
+        csv.endRow();
+    }
+    csv.commit();
+}
+
 const std::vector<std::string>& clusterRunTableGroups() {
     static const std::vector<std::string> groups{"labels", "clusters", "tracks", "flowgroups",
                                                  "observables"};

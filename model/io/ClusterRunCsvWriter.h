@@ -7,6 +7,7 @@
 // positions it comes from carry no more). Each file is written atomically.
 // Stateless; call from any thread.
 
+#include "model/data/Artefacts.h"
 #include "model/data/ClusterRun.h"
 #include "model/data/ProgressToken.h"
 
@@ -31,5 +32,10 @@ const std::vector<std::string>& clusterRunTableGroups();
 void writeClusterRunCsv(const ClusterRun& run, const std::string& directory,
                         const FlowGroupPredicate& keepsFlowGroup, ProgressToken& progress,
                         const std::set<std::string, std::less<>>& groups = {});
+
+// artefacts.csv (header exactly "kind,frame,tracks,score"): one row per artefact in rank order,
+// kind as artefactKindName(), tracks space-separated as events.csv lists them. Atomic; throws
+// Error naming the file.
+void writeArtefactsCsv(const Artefacts& artefacts, const std::string& directory);
 
 } // namespace coalesce::model::io

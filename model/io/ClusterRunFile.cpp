@@ -44,7 +44,7 @@ constexpr std::array<SectionKind, 6> kSections{{{{'T', 'I', 'M', 'E'}, "timestep
                                                 {{'O', 'B', 'S', 'V'}, "observables"}}};
 constexpr std::uint64_t kTableEntryBytes = 24;
 constexpr std::uint64_t kTableBytes = kSections.size() * kTableEntryBytes + 4;
-constexpr std::uint64_t kRecordBytes = 4 + 17 * 8;
+constexpr std::uint64_t kRecordBytes = 4 + 17 * 8 + 1;
 
 struct TableEntry {
     std::uint32_t crc = 0;
@@ -227,6 +227,7 @@ void writeProperties(SectionWriter& w, const ClusterRun& run) {
             w.f64(record.radiusOfGyration);
             w.matrix3(record.ellipsoid.axes);
             w.vector3(record.ellipsoid.radii);
+            w.u8(record.spanningAxes);
         }
 }
 
@@ -557,6 +558,11 @@ std::vector<ClusterProperties> readProperties(SectionReader& r, const ClusterLab
             record.radiusOfGyration = r.read<double>("radius of gyration");
             record.ellipsoid.axes = r.matrix3("ellipsoid axes");
             record.ellipsoid.radii = r.vector3("ellipsoid radii");
+            const std::uint64_t spanningAt = r.offset();
+            record.spanningAxes = r.read<std::uint8_t>("spanning axes");
+            if (record.spanningAxes > 7)
+                r.fail(spanningAt, "spanning axes", "a set of the three cell axes (0 to 7)",
+                       std::to_string(record.spanningAxes));
         }
         properties.emplace_back(std::move(records), path);
     }

@@ -5,14 +5,14 @@
 // refuses a newer, damaged or truncated file with an Error naming file, byte offset and field.
 // Free functions, no state: thread-safe for different files.
 //
-// Byte layout, format version 3 (integers and floats little-endian, doubles bit for bit).
-// Version 2 lacked the flow groups' mean positions, version 1 also stored each cluster's
-// gyration tensor and a second copy of its centre; their files are refused with a request to
-// compute again (a session recomputes them from its spec).
+// Byte layout, format version 4 (integers and floats little-endian, doubles bit for bit).
+// Version 3 lacked the clusters' spanning axes, version 2 also the flow groups' mean positions,
+// version 1 also stored each cluster's gyration tensor and a second copy of its centre; their files
+// are refused with a request to compute again (a session recomputes them from its spec).
 //
 // Fixed header, 28 bytes
 //   0   8 B   magic "COALRUN\0"
-//   8   u32   format version (3); read before anything else, so a newer file says so
+//   8   u32   format version (4); read before anything else, so a newer file says so
 //   12  u32   JSON header length H (at most 16 MiB)
 //   16  u64   file length in bytes (a shorter file was truncated)
 //   24  u32   CRC-32 (zlib) of bytes 0..23 followed by the H bytes of the JSON header
@@ -28,9 +28,9 @@
 //   LABL  per frame: u8 ID set (1: a new set follows, 0: the previous frame's IDs; frame 0
 //         has 1), [u64 N, N × i64 particle IDs ascending], u32 K_f, u64 B, B bytes of
 //         ClusterLabelSeries' varint (gap, label) stream
-//   PROP  per frame K_f records of 140 bytes, for clusters 1..K_f: u32 size, f64 mass,
+//   PROP  per frame K_f records of 141 bytes, for clusters 1..K_f: u32 size, f64 mass,
 //         3 f64 centre, f64 radius of gyration, 9 f64 ellipsoid axes (column-major),
-//         3 f64 radii
+//         3 f64 radii, u8 spanning axes (bit a: cell axis a, 0..7)
 //   TRAK  T tracks: u64 first frame, u64 length L ≥ 1, L × u32 sizes; then per frame K_f ×
 //         u32 track of cluster k (the track exists at that frame); then E events: u64 frame,
 //         u8 kind (TrackEventKind 0..4), u64 n, n × u32 from-tracks, u64 m, m × u32 to-tracks
@@ -81,7 +81,7 @@ struct ClusterRunFileContents {
     TrajectoryStamp stamp;
 };
 
-inline constexpr std::uint32_t kClusterRunFileVersion = 3;
+inline constexpr std::uint32_t kClusterRunFileVersion = 4;
 
 // Writes atomically: on any Error (naming `path`) an existing file at `path` is unchanged and
 // no temporary file is left.

@@ -146,6 +146,72 @@ TEST(ClusterPropertiesCalculatorTest, ChainLongerThanHalfTheBoxIsUnwrappedAlongI
     EXPECT_NEAR(cluster.ellipsoid.radii[0], std::sqrt(5.0 * 0.16 * 323.0 / 12.0), 1e-9);
 }
 
+// A rod of 25 particles 0.4 apart along x through the whole periodic box (10 long): the gap
+// across the face, 0.4, is within the link range 0.5, so the rod meets its own image along x.
+TEST(ClusterPropertiesCalculatorTest, RodAcrossThePeriodicBoxSpansItAlongItsAxisOnly) {
+    std::vector<glm::dvec3> points;
+    for (int n = 0; n < 25; ++n)
+        points.push_back({0.2 + 0.4 * n, 5.0, 5.0});
+    const model::ParticleFrame frame = makeFrame(kPeriodicBox, points);
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}});
+
+    const model::ClusterRecord cluster =
+        ClusterPropertiesCalculator::compute(frame, types, oneCluster(points.size()), 0.5, "rod")
+            .cluster(1);
+
+    EXPECT_EQ(cluster.spanningAxes, 0b001);
+    EXPECT_TRUE(cluster.spansBox());
+}
+
+TEST(ClusterPropertiesCalculatorTest, RodWithAGapWiderThanTheLinkRangeDoesNotSpanTheBox) {
+    // The same rod less its last two particles: a gap of 1.2 at the face, beyond the link 0.5,
+    // though the rod is longer than the box minus two links.
+    std::vector<glm::dvec3> points;
+    for (int n = 0; n < 23; ++n)
+        points.push_back({0.2 + 0.4 * n, 5.0, 5.0});
+    const model::ParticleFrame frame = makeFrame(kPeriodicBox, points);
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}});
+
+    const model::ClusterRecord cluster =
+        ClusterPropertiesCalculator::compute(frame, types, oneCluster(points.size()), 0.5, "rod")
+            .cluster(1);
+
+    EXPECT_EQ(cluster.spanningAxes, 0);
+}
+
+TEST(ClusterPropertiesCalculatorTest, CompactClustersDoNotSpanTheBoxWrappedAcrossAFaceOrNot) {
+    // One cluster of four in the middle, one of four wrapped around the corner at (10, 10, 5).
+    const model::ParticleFrame frame = makeFrame(kPeriodicBox, {{5.0, 5.0, 5.0},
+                                                                {5.4, 5.0, 5.0},
+                                                                {5.0, 5.4, 5.0},
+                                                                {5.0, 5.0, 5.4},
+                                                                {9.6, 9.7, 5.0},
+                                                                {9.9, 0.4, 5.0},
+                                                                {0.2, 9.8, 5.0},
+                                                                {0.5, 0.3, 5.0}});
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}});
+    const model::ClusterLabels labels({0, 0, 0, 0, 4, 4, 4, 4}, 2);
+
+    const model::ClusterProperties properties =
+        ClusterPropertiesCalculator::compute(frame, types, labels, 1.0, "compact");
+
+    EXPECT_FALSE(properties.cluster(1).spansBox());
+    EXPECT_FALSE(properties.cluster(2).spansBox());
+}
+
+TEST(ClusterPropertiesCalculatorTest, NothingSpansAnOpenBox) {
+    std::vector<glm::dvec3> points;
+    for (int n = 0; n < 60; ++n)
+        points.push_back({0.2 + 0.4 * n, 5.0, 5.0});
+    const model::ParticleFrame frame = makeFrame(kOpenBox, points);
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}});
+
+    EXPECT_FALSE(
+        ClusterPropertiesCalculator::compute(frame, types, oneCluster(points.size()), 0.5, "open")
+            .cluster(1)
+            .spansBox());
+}
+
 TEST(ClusterPropertiesCalculatorTest, MembersBeyondTheLinkCutoffArePlacedByMinimumImage) {
     // Two pairs of one cluster, 2.0 apart across the x face, with a link cut-off of 0.5:
     // the second pair is placed by minimum image relative to the first.

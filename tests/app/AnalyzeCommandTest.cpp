@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -123,9 +124,10 @@ TEST_F(AnalyzeCommand, ThreeCriteriaWriteOneFolderEachWithLabelsIdenticalToTheRe
     EXPECT_TRUE(r.err.contains("clustering: done")) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains("tw (geometric d=1.5 n≥4): 101 frames")) << r.out.toStdString();
     for (const char* run : {"distance", "tw", "hill"})
-        for (const char* file : {"labels.csv", "clusters.csv", "tracks.csv", "events.csv",
-                                 "flowgroups.csv", "track_flows.csv", "observables.csv",
-                                 "size_distribution.csv", "growth.csv", "results.coalesce-run"})
+        for (const char* file :
+             {"labels.csv", "clusters.csv", "tracks.csv", "events.csv", "flowgroups.csv",
+              "track_flows.csv", "observables.csv", "size_distribution.csv", "growth.csv",
+              "artefacts.csv", "results.coalesce-run"})
             EXPECT_TRUE(QFile::exists(out.filePath(QString("%1/%2").arg(run, file))))
                 << run << "/" << file;
 
@@ -264,9 +266,48 @@ TEST_F(AnalyzeCommand, TablesOptionWritesOnlyTheChosenGroups) {
     const std::string error = errorOf(
         {"analyze", kDemo, "--criterion", "geometric", "--out", out.path(), "--tables", "lables"});
     EXPECT_NE(error.find("unknown table group 'lables'; valid: labels, clusters, tracks, "
-                         "flowgroups, observables, results"),
+                         "flowgroups, observables, artefacts, results"),
               std::string::npos)
         << error;
+}
+
+// artefacts.csv alone: its header, one row per artefact with a known kind, tracks as events.csv
+// lists them, flickers ranked by score, and as many flickers as the summary line says.
+TEST_F(AnalyzeCommand, ArtefactsTableListsEveryArtefactTheSummaryCounts) {
+    const tests::ProcessResult r =
+        run({"analyze", kDemo, "--criterion", "distance:cutoff=1.5", "--out", out.path(),
+             "--tables", "artefacts", "--artefacts", "flicker_frames=4"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(QDir(out.filePath("distance")).entryList(QDir::Files), QStringList{"artefacts.csv"});
+    const auto lines = readLines(out.filePath("distance/artefacts.csv"));
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(lines.front(), "kind,frame,tracks,score");
+    std::map<std::string, std::size_t> kinds;
+    double previousFlicker = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 1; k < lines.size(); ++k) {
+        const auto fields = split(lines[k]);
+        ASSERT_EQ(fields.size(), 4u) << lines[k];
+        ++kinds[fields[0]];
+        EXPECT_LE(std::stoul(fields[1]), 100u) << lines[k];
+        EXPECT_FALSE(fields[2].empty()) << lines[k];
+        EXPECT_EQ(fields[2].find_first_not_of("0123456789 "), std::string::npos) << lines[k];
+        if (fields[0] == "flicker") {
+            EXPECT_LE(std::stod(fields[3]), previousFlicker) << lines[k];
+            previousFlicker = std::stod(fields[3]);
+        }
+    }
+    for (const auto& [kind, count] : kinds)
+        EXPECT_TRUE(kind == "flicker" || kind == "recondensation" || kind == "box_spanning")
+            << kind;
+    EXPECT_GT(kinds["flicker"], 0u);
+    EXPECT_TRUE(r.out.contains(QString("artefacts: %1 flickers (").arg(kinds["flicker"])))
+        << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QString("%1 recondensations").arg(kinds["recondensation"])))
+        << r.out.toStdString();
+    EXPECT_NE(errorOf({"analyze", kDemo, "--criterion", "geometric", "--out", out.path(),
+                       "--artefacts", "flicker_frames=0"})
+                  .find("flicker_frames"),
+              std::string::npos);
 }
 
 TEST_F(AnalyzeCommand, ASessionNamesTheTrajectoryAndEveryRunWithItsResults) {

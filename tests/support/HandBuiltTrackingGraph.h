@@ -1,7 +1,8 @@
 #pragma once
 // A small tracking graph written out by hand for tests of the evolution diagram's crossings
-// and layout: each track as its first frame and sizes, each flow group as its key and
-// molecule count (any order; sorted into key order here, member IDs made up).
+// and layout, and of the artefact detectors: each track as its first frame and sizes, each flow
+// group as its key and molecule count (any order; sorted into key order here, member IDs made
+// up), and the events where a test needs them (none otherwise).
 
 #include "tests/support/RandomTrackingGraph.h"
 
@@ -27,7 +28,8 @@ struct HandGroup {
 };
 
 inline TrackingGraph handBuiltTrackingGraph(const std::vector<HandTrack>& tracks,
-                                            std::vector<HandGroup> groups) {
+                                            std::vector<HandGroup> groups,
+                                            model::TrackEventList events = {}) {
     std::size_t frames = 0;
     for (const HandTrack& track : tracks)
         frames = std::max(frames, track.firstFrame + track.sizes.size());
@@ -55,7 +57,8 @@ inline TrackingGraph handBuiltTrackingGraph(const std::vector<HandTrack>& tracks
     model::JaggedArray<model::FlowCounts> flowCounts;
     for (const auto& track : counts)
         flowCounts.pushBack(std::span<const model::FlowCounts>(track));
-    return {model::ClusterTracks(std::move(trackOfCluster), firstFrames, std::move(sizes), {}),
+    return {model::ClusterTracks(std::move(trackOfCluster), firstFrames, std::move(sizes),
+                                 std::move(events)),
             model::FlowGroups(std::move(list), std::move(firstFrames), std::move(flowCounts))};
 }
 

@@ -81,6 +81,7 @@ model::ClusterRecord record(std::uint32_t cluster, std::uint32_t size, double se
     r.ellipsoid.axes = glm::dmat3(1.0);
     r.ellipsoid.axes[2][1] = std::numeric_limits<double>::quiet_NaN();
     r.ellipsoid.radii = {3 * seed, 2 * seed, seed};
+    r.spanningAxes = std::uint8_t(cluster % 8);
     return r;
 }
 
@@ -138,7 +139,8 @@ const TrajectoryStamp kSmallStamp{"small.dump", "/data/small.dump", 12'345,
 
 // Doubles compared bit for bit, so NaN and -0.0 count as stored exactly.
 std::vector<std::uint64_t> bitsOf(const model::ClusterRecord& r) {
-    std::vector<std::uint64_t> bits{r.cluster, r.size, std::bit_cast<std::uint64_t>(r.mass),
+    std::vector<std::uint64_t> bits{r.cluster, r.size, r.spanningAxes,
+                                    std::bit_cast<std::uint64_t>(r.mass),
                                     std::bit_cast<std::uint64_t>(r.radiusOfGyration)};
     const auto add = [&](const glm::dvec3& v) {
         for (int i = 0; i < 3; ++i)
