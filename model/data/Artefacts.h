@@ -13,7 +13,7 @@
 namespace coalesce::model {
 
 enum class ArtefactKind : std::uint8_t {
-    Flicker,        // score: molecules that left the cluster and came back (see Artefact)
+    Flicker,        // score: molecules that came apart and back (see Artefact::score)
     Recondensation, // score: the fraction of its source cluster the flow group carries, 0..1
     BoxSpanning,    // score: the spanning cluster's size in particles
 };
@@ -30,8 +30,9 @@ struct Artefact {
     // the group's source and target tracks; BoxSpanning: the spanning cluster's track.
     std::vector<std::uint32_t> tracks;
     // Per kind (ArtefactKind); higher is a stronger artefact. A flicker's score is the molecules
-    // of every piece but the largest: a dimer that falls off and rejoins scores 2, a cluster cut
-    // in halves half its size.
+    // that came apart and back: of a split, every piece's but the largest's (a dimer that falls
+    // off and rejoins scores 2, a cluster cut in halves half its size); of a merge, those it
+    // brought in that the next split carries off again.
     double score = 0.0;
     bool operator==(const Artefact&) const = default;
 };

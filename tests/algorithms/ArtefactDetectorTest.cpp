@@ -44,7 +44,7 @@ TEST(ArtefactDetectorTest, ARunsArtefactsAreWhatEachDetectorFindsWithTheDeclared
     const model::Artefacts artefacts = detector.detect(*run, progress);
 
     EXPECT_EQ(ofKind(artefacts, model::ArtefactKind::Flicker),
-              ranked(algorithms::detectFlickers(run->tracks(), 2)));
+              ranked(algorithms::detectFlickers(run->tracks(), run->flowGroups(), 2)));
     EXPECT_EQ(ofKind(artefacts, model::ArtefactKind::Recondensation),
               ranked(algorithms::detectRecondensations(run->tracks(), run->flowGroups(), 4, 0.8)));
     std::size_t spanning = 0, clusterFrames = 0;

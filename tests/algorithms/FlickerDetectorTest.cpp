@@ -1,6 +1,7 @@
 // Flicker on hand-built tracking graphs with known flickers: a split whose pieces rejoin within k
-// frames (and at exactly k, but not at k + 1), a merge that splits again, pieces that go their
-// own ways, and a split, merge, split sequence counted once per undone event.
+// frames (and at exactly k, but not at k + 1), a merge whose molecules split off again (but not
+// a droplet shedding other molecules), pieces that go their own ways, a split, merge, split
+// sequence counted once per undone event, and random events against a brute-force pairing.
 #include "algorithms/FlickerDetector.h"
 
 #include "tests/support/HandBuiltTrackingGraph.h"
@@ -12,6 +13,7 @@
 using namespace coalesce;
 using algorithms::detectFlickers;
 using model::TrackEventKind;
+using tests::HandGroup;
 using tests::HandTrack;
 
 namespace {
@@ -20,9 +22,10 @@ constexpr std::size_t kWithin = 3;
 
 std::vector<model::Artefact> flickersOf(const std::vector<HandTrack>& tracks,
                                         model::TrackEventList events,
-                                        std::size_t within = kWithin) {
-    const tests::TrackingGraph graph = tests::handBuiltTrackingGraph(tracks, {}, std::move(events));
-    return detectFlickers(graph.tracks, within);
+                                        std::vector<HandGroup> groups = {}) {
+    const tests::TrackingGraph graph =
+        tests::handBuiltTrackingGraph(tracks, std::move(groups), std::move(events));
+    return detectFlickers(graph.tracks, graph.groups, kWithin);
 }
 
 // Track 0 (10 molecules, frames 0..11) sheds 3 molecules as track 1 at frame 3; they rejoin
@@ -57,32 +60,40 @@ TEST(FlickerDetectorTest, ARejoinKPlusOneFramesLaterIsNoFlicker) {
     EXPECT_TRUE(splitRejoiningAfter(kWithin + 1).empty());
 }
 
-TEST(FlickerDetectorTest, AMergeThatSplitsAgainWithinKFramesIsOneFlickerAtTheMerge) {
-    // Track 1 (4 molecules) merges into track 0 (8) at frame 3; at frame 5 the cluster splits
-    // again, the 4 going on as track 2.
-    std::vector<std::uint32_t> sizes0(10, 8);
-    sizes0[3] = sizes0[4] = 12;
+namespace {
+
+// Track 1 (molecules 1..4) merges into track 0 (8) at frame 3; at `splitFrame` the cluster
+// splits again, 4 molecules from `firstShed` on going on as track 2.
+std::vector<model::Artefact> mergeThenSplit(std::size_t splitFrame, std::int64_t firstShed) {
+    std::vector<std::uint32_t> sizes0(12, 8);
+    for (std::size_t f = 3; f < splitFrame; ++f)
+        sizes0[f] = 12;
     model::TrackEventList events;
     events.add(3, TrackEventKind::Merge, {0, 1}, {0});
-    events.add(5, TrackEventKind::Split, {0}, {0, 2});
-    const std::vector<model::Artefact> flickers =
-        flickersOf({{0, sizes0}, {0, {4, 4, 4}}, {5, {4, 4, 4, 4, 4}}}, std::move(events));
+    events.add(splitFrame, TrackEventKind::Split, {0}, {0, 2});
+    return flickersOf({{0, sizes0}, {0, {4, 4, 4}}, {splitFrame, {4, 4}}}, std::move(events),
+                      {{1, 2, 0, 3, 4, 1}, {0, splitFrame - 1, 2, splitFrame, 4, firstShed}});
+}
+
+} // namespace
+
+TEST(FlickerDetectorTest, AMergeWhoseMoleculesSplitOffWithinKFramesIsOneFlickerAtTheMerge) {
+    const std::vector<model::Artefact> flickers = mergeThenSplit(5, 1);
 
     ASSERT_EQ(flickers.size(), 1u);
     EXPECT_EQ(flickers[0].frame, 3u);
     EXPECT_EQ(flickers[0].tracks, (std::vector<std::uint32_t>{0, 1, 2}));
-    EXPECT_DOUBLE_EQ(flickers[0].score, 4.0); // the smaller predecessor at frame 2
+    EXPECT_DOUBLE_EQ(flickers[0].score, 4.0); // the molecules that came and went
 }
 
-TEST(FlickerDetectorTest, AMergeWhoseClusterSplitsOnlyAfterKFramesIsNoFlicker) {
-    std::vector<std::uint32_t> sizes0(12, 12);
-    sizes0[0] = sizes0[1] = sizes0[2] = 8;
-    model::TrackEventList events;
-    events.add(3, TrackEventKind::Merge, {0, 1}, {0});
-    events.add(3 + kWithin + 1, TrackEventKind::Split, {0}, {0, 2});
-    EXPECT_TRUE(
-        flickersOf({{0, sizes0}, {0, {4, 4, 4}}, {3 + kWithin + 1, {4, 4}}}, std::move(events))
-            .empty());
+TEST(FlickerDetectorTest, AMergeWhoseClusterShedsOtherMoleculesIsNoFlicker) {
+    EXPECT_TRUE(mergeThenSplit(5, 100).empty()); // half of them would be enough: none is
+    EXPECT_EQ(mergeThenSplit(5, 3).size(), 1u);  // molecules 3 and 4 of the 4 go back out
+}
+
+TEST(FlickerDetectorTest, AMergeWhoseClusterSplitsOnlyAfterKPlusOneFramesIsNoFlicker) {
+    EXPECT_EQ(mergeThenSplit(3 + kWithin, 1).size(), 1u);
+    EXPECT_TRUE(mergeThenSplit(3 + kWithin + 1, 1).empty());
 }
 
 TEST(FlickerDetectorTest, PiecesThatMergeIntoOtherClustersAreNoFlicker) {
@@ -102,7 +113,8 @@ TEST(FlickerDetectorTest, SplitMergeSplitIsTwoFlickersEachUndoingTheOneBefore) {
     events.add(3, TrackEventKind::Merge, {0, 1}, {0});
     events.add(4, TrackEventKind::Split, {0}, {0, 2});
     const std::vector<model::Artefact> flickers =
-        flickersOf({{0, {10, 10, 6, 10, 5, 5}}, {2, {4}}, {4, {5, 5}}}, std::move(events));
+        flickersOf({{0, {10, 10, 6, 10, 5, 5}}, {2, {4}}, {4, {5, 5}}}, std::move(events),
+                   {{1, 2, 0, 3, 4}, {0, 3, 2, 4, 5}});
 
     ASSERT_EQ(flickers.size(), 2u);
     EXPECT_EQ(flickers[0].frame, 2u); // the split, rejoined at 3
@@ -111,8 +123,9 @@ TEST(FlickerDetectorTest, SplitMergeSplitIsTwoFlickersEachUndoingTheOneBefore) {
     EXPECT_EQ(flickers[1].tracks, (std::vector<std::uint32_t>{0, 1, 2}));
 }
 
-// Random splits and merges among 12 tracks living throughout: the frames of the flickers found
-// are those a brute-force pairing of every two events gives.
+// Random splits and merges among 12 tracks living throughout, each moving molecules 1..3 between
+// its two tracks: the frames of the flickers found are those a brute-force pairing of every two
+// events gives.
 TEST(FlickerDetectorTest, RandomEventsGiveTheFlickersOfABruteForcePairing) {
     constexpr std::uint32_t kTracks = 12;
     constexpr std::size_t kFrames = 60;
@@ -136,9 +149,19 @@ TEST(FlickerDetectorTest, RandomEventsGiveTheFlickersOfABruteForcePairing) {
                 events.push_back({f, TrackEventKind::Merge, pair, {a}});
         }
         model::TrackEventList list;
-        for (const Event& e : events)
+        std::vector<HandGroup> groups;
+        for (const Event& e : events) {
             list.add(e.frame, e.kind, std::span<const std::uint32_t>(e.from),
                      std::span<const std::uint32_t>(e.to));
+            const std::uint32_t a = e.kind == TrackEventKind::Split ? e.from.front() : e.to.front();
+            const std::vector<std::uint32_t>& pair =
+                e.kind == TrackEventKind::Split ? e.to : e.from;
+            const std::uint32_t b = pair[0] == a ? pair[1] : pair[0];
+            if (e.kind == TrackEventKind::Split)
+                groups.push_back({a, e.frame - 1, b, e.frame, 3});
+            else
+                groups.push_back({b, e.frame - 1, a, e.frame, 3});
+        }
         std::vector<HandTrack> tracks(kTracks,
                                       HandTrack{0, std::vector<std::uint32_t>(kFrames, 5)});
 
@@ -158,7 +181,7 @@ TEST(FlickerDetectorTest, RandomEventsGiveTheFlickersOfABruteForcePairing) {
                 expected.push_back(first.frame);
         }
         std::vector<std::size_t> found;
-        for (const model::Artefact& flicker : flickersOf(tracks, std::move(list)))
+        for (const model::Artefact& flicker : flickersOf(tracks, std::move(list), groups))
             found.push_back(flicker.frame);
         std::ranges::sort(found);
         EXPECT_EQ(found, expected) << "seed " << seed;

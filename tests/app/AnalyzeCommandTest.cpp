@@ -300,9 +300,9 @@ TEST_F(AnalyzeCommand, ArtefactsTableListsEveryArtefactTheSummaryCounts) {
         EXPECT_TRUE(kind == "flicker" || kind == "recondensation" || kind == "box_spanning")
             << kind;
     EXPECT_GT(kinds["flicker"], 0u);
-    EXPECT_TRUE(r.out.contains(QString("artefacts: %1 flickers (").arg(kinds["flicker"])))
+    EXPECT_TRUE(r.out.contains(QString("artefacts: %1 flickers (").arg(kinds["flicker"]).toUtf8()))
         << r.out.toStdString();
-    EXPECT_TRUE(r.out.contains(QString("%1 recondensations").arg(kinds["recondensation"])))
+    EXPECT_TRUE(r.out.contains(QString("%1 recondensations").arg(kinds["recondensation"]).toUtf8()))
         << r.out.toStdString();
     EXPECT_NE(errorOf({"analyze", kDemo, "--criterion", "geometric", "--out", out.path(),
                        "--artefacts", "flicker_frames=0"})

@@ -2,7 +2,7 @@
 // A small tracking graph written out by hand for tests of the evolution diagram's crossings
 // and layout, and of the artefact detectors: each track as its first frame and sizes, each flow
 // group as its key and molecule count (any order; sorted into key order here, member IDs made
-// up), and the events where a test needs them (none otherwise).
+// up from the first one given), and the events where a test needs them (none otherwise).
 
 #include "tests/support/RandomTrackingGraph.h"
 
@@ -25,6 +25,7 @@ struct HandGroup {
     std::uint32_t to = 0;
     std::size_t toFrame = 0;
     std::size_t count = 1;
+    std::int64_t firstMember = 1; // members firstMember, firstMember + 1, ...
 };
 
 inline TrackingGraph handBuiltTrackingGraph(const std::vector<HandTrack>& tracks,
@@ -51,7 +52,7 @@ inline TrackingGraph handBuiltTrackingGraph(const std::vector<HandTrack>& tracks
     std::vector<std::int64_t> members;
     for (const HandGroup& g : groups) {
         members.resize(g.count);
-        std::iota(members.begin(), members.end(), std::int64_t{1});
+        std::iota(members.begin(), members.end(), g.firstMember);
         list.add(g.from, g.fromFrame, g.to, g.toFrame, members);
     }
     model::JaggedArray<model::FlowCounts> flowCounts;
