@@ -3,6 +3,7 @@
 #include "views/ArtefactTableModel.h"
 
 #include <QComboBox>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QSignalBlocker>
@@ -22,12 +23,12 @@ ArtefactsPanel::ArtefactsPanel(model::Workbench& workbench, QWidget* parent)
 
     summary_->setObjectName("artefactSummary");
     summary_->setRowCount(4);
-    summary_->setVerticalHeaderLabels({tr("Flickers"), tr("Flickers per 1,000 cluster-frames"),
+    summary_->setVerticalHeaderLabels({tr("Flickers"), tr("  per 1,000 cluster-frames"),
                                        tr("Recondensations"), tr("Box-spanning frames")});
     summary_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     summary_->setSelectionMode(QAbstractItemView::NoSelection);
     summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    summary_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    summary_->verticalHeader()->setDefaultSectionSize(summary_->fontMetrics().height() + 6);
     summary_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
 
     runChoice_->setObjectName("artefactRunChoice");
@@ -41,17 +42,24 @@ ArtefactsPanel::ArtefactsPanel(model::Workbench& workbench, QWidget* parent)
     list_->setAlternatingRowColors(true);
     list_->setWordWrap(false);
     list_->verticalHeader()->hide();
+    list_->verticalHeader()->setDefaultSectionSize(list_->fontMetrics().height() + 6);
     list_->horizontalHeader()->setStretchLastSection(true);
     list_->setToolTip(tr("Click an artefact to select its tracks and show its frame"));
     connect(list_, &QTableView::clicked, this, &ArtefactsPanel::onRowClicked);
     connect(list_, &QTableView::activated, this, &ArtefactsPanel::onRowClicked);
 
-    auto* layout = new QVBoxLayout(this);
+    // Side by side, as the dock is a wide tab under the view: the summary left, the list right.
+    auto* summarySide = new QVBoxLayout;
+    summarySide->addWidget(caption_);
+    summarySide->addWidget(summary_);
+    summarySide->addStretch(1);
+    auto* listSide = new QVBoxLayout;
+    listSide->addWidget(runChoice_);
+    listSide->addWidget(list_, 1);
+    auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(caption_);
-    layout->addWidget(summary_);
-    layout->addWidget(runChoice_);
-    layout->addWidget(list_, 1);
+    layout->addLayout(summarySide, 1);
+    layout->addLayout(listSide, 1);
 
     connect(&workbench_, &model::Workbench::activeClusterRunChanged, this,
             &ArtefactsPanel::syncRuns);
@@ -147,6 +155,9 @@ void ArtefactsPanel::syncSummary() {
              QString::number(artefacts->count(model::ArtefactKind::Recondensation)));
         cell(SpanningFramesRow, QString::number(artefacts->spanningFrames()));
     }
+    // The four rows always in sight, however short the dock: the list beside scrolls instead.
+    summary_->setFixedHeight(summary_->horizontalHeader()->sizeHint().height() +
+                             summary_->verticalHeader()->length() + 2 * summary_->frameWidth());
 }
 
 void ArtefactsPanel::syncList() {

@@ -2,7 +2,8 @@
 // artefacts are detected in the background and summed up, side by side for the compared runs
 // (the active run alone otherwise) with the counts ArtefactDetector gives; clicking an
 // artefact's row selects exactly its tracks (one undo step, undone by Undo) and shows its frame,
-// so every view shows it; the dock is in the View menu.
+// so every view shows it; the dock is in the View menu. Set COALESCE_SCREENSHOT_DIR to keep the
+// panel's image (artefacts-dock.png).
 
 #include "algorithms/ArtefactDetector.h"
 #include "app/EditHistory.h"
@@ -80,8 +81,9 @@ private Q_SLOTS:
     }
 
     void theComparedRunsStandSideBySide() {
-        workbench_->setComparison(workbench_->currentDataSetId(),
-                                  {.runs = {distanceId_, geometricId_}});
+        model::ComparisonSetup compared;
+        compared.runs = {distanceId_, geometricId_};
+        workbench_->setComparison(workbench_->currentDataSetId(), compared);
         QCOMPARE(panel().shownRuns(), (std::vector{distanceId_, geometricId_}));
         QCOMPARE(summary()->columnCount(), 2);
         QCOMPARE(summary()->horizontalHeaderItem(0)->text(),
@@ -97,6 +99,8 @@ private Q_SLOTS:
         QCOMPARE(panel().chosenRun(), geometricId_);
         panel().chooseRun(distanceId_);
         QCOMPARE(list()->model()->rowCount(), int(d.ranked().size()));
+        keepWidgetScreenshot(panel(), QStringLiteral("artefacts-dock.png"));
+        panel().chooseRun(geometricId_);
         workbench_->setComparison(workbench_->currentDataSetId(), {});
         QCOMPARE(panel().shownRuns(), std::vector{geometricId_});
     }
