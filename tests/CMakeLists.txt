@@ -65,6 +65,7 @@ coalesce_add_unit_test(ColourMapTest views/ColourMapTest.cpp LIBS coalesce_views
 coalesce_add_unit_test(ColouringTest views/ColouringTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ParameterEditorTest views/ParameterEditorTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ClusterTableModelTest views/ClusterTableModelTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(ArtefactTableModelTest views/ArtefactTableModelTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(SphereCellsTest views/SphereCellsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(BoxFootprintTest views/BoxFootprintTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(DepthPyramidLevelTest views/DepthPyramidLevelTest.cpp LIBS coalesce_views)

@@ -29,7 +29,6 @@ ArtefactsPanel::ArtefactsPanel(model::Workbench& workbench, QWidget* parent)
     summary_->setSelectionMode(QAbstractItemView::NoSelection);
     summary_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     summary_->verticalHeader()->setDefaultSectionSize(summary_->fontMetrics().height() + 6);
-    summary_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
 
     runChoice_->setObjectName("artefactRunChoice");
     runChoice_->setToolTip(tr("The run whose artefacts are listed below"));
@@ -155,9 +154,10 @@ void ArtefactsPanel::syncSummary() {
              QString::number(artefacts->count(model::ArtefactKind::Recondensation)));
         cell(SpanningFramesRow, QString::number(artefacts->spanningFrames()));
     }
-    // The four rows always in sight, however short the dock: the list beside scrolls instead.
-    summary_->setFixedHeight(summary_->horizontalHeader()->sizeHint().height() +
-                             summary_->verticalHeader()->length() + 2 * summary_->frameWidth());
+    // No taller than its four rows; shorter (scrolling) in a short dock, so that the dock never
+    // takes height from the view.
+    summary_->setMaximumHeight(summary_->horizontalHeader()->sizeHint().height() +
+                               summary_->verticalHeader()->length() + 2 * summary_->frameWidth());
 }
 
 void ArtefactsPanel::syncList() {

@@ -153,7 +153,7 @@ TEST_F(RenderSession, ATrackColouringComesFromTheResultsFileOrIsComputedAgain) {
     EXPECT_FALSE(fromFile.err.contains("computing")) << fromFile.err.toStdString();
     EXPECT_EQ(QImage(read), QImage(computed));
 
-    // A results file of an earlier format (without the flow groups' positions) is computed
+    // A results file of an earlier format (without the clusters' spanning axes) is computed
     // again, saying why.
     {
         std::fstream file(session.dataSets[0].runs[0].resultsFile,
@@ -167,8 +167,10 @@ TEST_F(RenderSession, ATrackColouringComesFromTheResultsFileOrIsComputedAgain) {
     ASSERT_EQ(fromOlder.exitCode, 0) << fromOlder.err.toStdString();
     EXPECT_TRUE(fromOlder.err.contains("computing the run tw again"))
         << fromOlder.err.toStdString();
-    EXPECT_TRUE(fromOlder.err.contains("earlier Coalesce (format 2, this build reads 3)"))
-        << fromOlder.err.toStdString();
+    const std::string formats =
+        "earlier Coalesce (format " + std::to_string(model::io::kClusterRunFileVersion - 1) +
+        ", this build reads " + std::to_string(model::io::kClusterRunFileVersion) + ")";
+    EXPECT_TRUE(fromOlder.err.contains(formats.c_str())) << fromOlder.err.toStdString();
     EXPECT_EQ(QImage(older), QImage(computed));
 }
 

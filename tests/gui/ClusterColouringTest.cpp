@@ -112,6 +112,9 @@ private Q_SLOTS:
         QVERIFY(run_ != nullptr);
         QVERIFY(run_->labels().clusterCount(kFrame) > 3);
         runId_ = workbench_->activeClusterRun();
+        // A new run starts background work (its artefacts), whose status shows in the status
+        // bar and so resizes the view for a moment: the pixels are read once it is done.
+        QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
         workbench_->setCurrentFrameIndex(kFrame);
         QVERIFY(waitForCurrentFrame());
         view().setShowBox(false); // its edges would cross the background samples
