@@ -26,6 +26,9 @@ add_library(coalesce_algorithms STATIC
     EvolutionLayout.cpp
     PartitionComparison.cpp
     RunComparison.cpp
+    FlickerDetector.cpp
+    RecondensationDetector.cpp
+    ArtefactDetector.cpp
 )
 target_link_libraries(coalesce_algorithms PUBLIC coalesce_model)
 # Eigen only inside ClusterPropertiesCalculator.cpp (the gyration tensor's eigenvectors) and

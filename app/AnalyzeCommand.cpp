@@ -1,5 +1,6 @@
 #include "app/AnalyzeCommand.h"
 
+#include "algorithms/ArtefactDetector.h"
 #include "algorithms/ClusterAnalysis.h"
 #include "app/CliSupport.h"
 #include "model/FlowGroupFilter.h"
@@ -25,17 +26,20 @@ namespace coalesce::app {
 const char kAnalyzeUsage[] =
     "usage: coalesce analyze TRAJ --criterion KIND:KEY=VALUE,... [--criterion ...] --out DIR\n"
     "                        [--observables KEY=VALUE,...] [--flow-filter KEY=VALUE,...]\n"
-    "                        [--threads N] [--tables GROUP,...] [--session FILE.coalesce-session]\n"
+    "                        [--artefacts KEY=VALUE,...] [--threads N] [--tables GROUP,...]\n"
+    "                        [--session FILE.coalesce-session]\n"
     "  writes DIR/NAME/ per run (NAME from name=, default the kind): labels.csv, clusters.csv,\n"
     "  tracks.csv, events.csv, flowgroups.csv, track_flows.csv, observables.csv,\n"
-    "  size_distribution.csv, growth.csv, mfpt.csv, observables_summary.csv and\n"
-    "  results.coalesce-run. observables_summary.csv holds the nucleation rate and critical\n"
+    "  size_distribution.csv, growth.csv, mfpt.csv, observables_summary.csv, artefacts.csv\n"
+    "  and results.coalesce-run. observables_summary.csv holds the nucleation rate and critical\n"
     "  size by the threshold method (window in frames) and by the mean-first-passage-time\n"
     "  method (window in sizes; mfpt.csv its first passage times, size,tau).\n"
     "  --tables picks what to write (default all): labels, clusters, tracks (tracks.csv,\n"
     "  events.csv), flowgroups (flowgroups.csv, track_flows.csv), observables\n"
     "  (observables.csv, size_distribution.csv, growth.csv, mfpt.csv,\n"
-    "  observables_summary.csv), results (results.coalesce-run);\n"
+    "  observables_summary.csv), artefacts (artefacts.csv: kind,frame,tracks,score per\n"
+    "  flicker, recondensation and box-spanning cluster, ranked), results\n"
+    "  (results.coalesce-run);\n"
     "  --tables labels alone computes only the criteria and streams labels.csv.\n"
     "  --session also writes a session that opens the trajectory with these runs in the\n"
     "  desktop application (results read from DIR, or computed again without them).\n"
@@ -43,6 +47,8 @@ const char kAnalyzeUsage[] =
     "  whole numbers, KEY=A:B: geometric:cutoff=1.3:1.7:0.05,neighbours=3:5 makes 27 runs named\n"
     "  by their values (geometric-cutoff_1.35-neighbours_4; name= gives the prefix), computed\n"
     "  together so that runs of one frame share neighbour searches.\n"
+    "  --artefacts sets the artefact detectors: flicker_frames (3), recondensation_fraction\n"
+    "  (0.9), recondensation_window (3 frames).\n"
     "  `coalesce help criteria` lists every criterion and parameter.\n";
 
 namespace {
@@ -55,15 +61,19 @@ struct AnalyzeArguments {
     std::string out;
     std::string observables;
     std::string flowFilter;
+    std::string artefacts;
     std::string session; // empty: none
     unsigned threads = 0;
     std::set<std::string, std::less<>> tables; // empty: all
 };
 
 constexpr std::string_view kResultsTable = "results";
+// Not one of the run's own tables: the artefacts are detected from the run, then written.
+constexpr std::string_view kArtefactsTable = "artefacts";
 
 std::set<std::string, std::less<>> parseTables(const std::string& list) {
     std::vector<std::string> valid = model::io::clusterRunTableGroups();
+    valid.emplace_back(kArtefactsTable);
     valid.emplace_back(kResultsTable);
     std::set<std::string, std::less<>> tables;
     std::stringstream stream(list);
@@ -98,6 +108,8 @@ std::optional<AnalyzeArguments> parseArguments(const std::vector<std::string>& a
             parsed.observables = arguments[++i];
         else if (a == "--flow-filter" && hasValue)
             parsed.flowFilter = arguments[++i];
+        else if (a == "--artefacts" && hasValue)
+            parsed.artefacts = arguments[++i];
         else if (a == "--session" && hasValue) {
             parsed.session = arguments[++i];
             if (!parsed.session.ends_with(model::io::kSessionFileSuffix))
@@ -132,7 +144,8 @@ std::optional<AnalyzeArguments> parseArguments(const std::vector<std::string>& a
     return parsed;
 }
 
-void printSummary(const model::ClusterRun& run, const std::string& folder) {
+void printSummary(const model::ClusterRun& run, const std::optional<model::Artefacts>& artefacts,
+                  const std::string& folder) {
     std::uint32_t largest = 0;
     for (const auto& frame : run.observables().frames())
         largest = std::max(largest, frame.largestCluster);
@@ -151,21 +164,36 @@ void printSummary(const model::ClusterRun& run, const std::string& folder) {
         std::cout << ", MFPT rate " << mfpt.rate << " " << mfpt.unit << " and critical size "
                   << mfpt.criticalSize << " (sizes " << mfpt.firstSize << "-" << mfpt.lastSize
                   << ")";
+    if (artefacts)
+        std::cout << "\n  artefacts: " << artefacts->count(model::ArtefactKind::Flicker)
+                  << " flickers (" << artefacts->flickerRatePerThousand()
+                  << " per 1,000 cluster-frames), "
+                  << artefacts->count(model::ArtefactKind::Recondensation) << " recondensations, "
+                  << artefacts->spanningFrames() << " box-spanning frames";
     std::cout << "\n  -> " << folder << "\n";
 }
 
-// One run's folder: the chosen CSV tables and the results file, side by side.
-void writeRun(const model::ClusterRun& run, const std::filesystem::path& folder,
-              const AnalyzeArguments& arguments, const model::io::TrajectoryStamp& stamp,
-              const model::FlowGroupFilter& filter, model::ProgressToken& progress) {
+// One run's folder: the chosen CSV tables and the results file, side by side. The run's
+// artefacts when artefacts.csv was chosen.
+std::optional<model::Artefacts>
+writeRun(const model::ClusterRun& run, const std::filesystem::path& folder,
+         const AnalyzeArguments& arguments, const model::io::TrajectoryStamp& stamp,
+         const model::FlowGroupFilter& filter, const algorithms::ArtefactDetector& detector,
+         model::ProgressToken& progress) {
     const bool all = arguments.tables.empty();
     std::future<void> results;
     if (all || arguments.tables.contains(kResultsTable))
         results = std::async(std::launch::async, [&] {
             model::io::writeClusterRunFile(run, stamp, (folder / kResultsFileName).string());
         });
+    std::optional<model::Artefacts> artefacts;
+    if (all || arguments.tables.contains(kArtefactsTable)) {
+        artefacts = detector.detect(run, progress);
+        model::io::writeArtefactsCsv(*artefacts, folder.string());
+    }
     std::set<std::string, std::less<>> csv = arguments.tables;
     csv.erase(std::string(kResultsTable));
+    csv.erase(std::string(kArtefactsTable));
     if (all || !csv.empty())
         model::io::writeClusterRunCsv(
             run, folder.string(),
@@ -173,6 +201,7 @@ void writeRun(const model::ClusterRun& run, const std::filesystem::path& folder,
             csv);
     if (results.valid())
         results.get();
+    return artefacts;
 }
 
 // A session with the trajectory and its runs, the first one active and colouring the particles
@@ -309,6 +338,8 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
             requests.push_back(std::move(request));
     const model::FlowGroupFilter filter(model::parseParameters(model::FlowGroupFilter::parameters(),
                                                                parsed->flowFilter, "flow-filter"));
+    const algorithms::ArtefactDetector detector(model::parseParameters(
+        algorithms::ArtefactDetector::parameters(), parsed->artefacts, "artefacts"));
     algorithms::ClusterAnalysisOptions options{parsed->observables, parsed->threads};
 
     model::Trajectory trajectory;
@@ -335,12 +366,14 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
         model::io::stampOf(parsed->trajectory, trajectory.frameCount());
     // The runs' tables are written side by side (each its labels beside its other tables):
     // one run's share of the work is uneven, several together keep both cores busy.
+    std::vector<std::optional<model::Artefacts>> artefacts(runs.size());
     runWithProgress("writing " + parsed->out, [&](model::ProgressToken& token) {
         std::vector<model::ProgressToken> progress(runs.size());
         std::vector<std::future<void>> writers;
         for (std::size_t r = 0; r < runs.size(); ++r)
             writers.push_back(std::async(std::launch::async, [&, r] {
-                writeRun(*runs[r], folders[r], *parsed, stamp, filter, progress[r]);
+                artefacts[r] =
+                    writeRun(*runs[r], folders[r], *parsed, stamp, filter, detector, progress[r]);
             }));
         followProgress(writers, progress, token);
         for (auto& writer : writers)
@@ -348,7 +381,7 @@ int runAnalyzeCommand(const std::vector<std::string>& arguments) {
     });
     runFolders.keep();
     for (std::size_t r = 0; r < runs.size(); ++r)
-        printSummary(*runs[r], folders[r].string());
+        printSummary(*runs[r], artefacts[r], folders[r].string());
     if (!parsed->session.empty()) {
         writeSession(*parsed, stamp, runs, folders);
         std::cout << "session -> " << parsed->session << "\n";

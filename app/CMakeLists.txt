@@ -42,6 +42,7 @@ add_library(coalesce_gui STATIC
     MainWindowActions.cpp
     MainWindowDiagram.cpp
     MainWindowComparison.cpp
+    MainWindowArtefacts.cpp
     MainWindowSession.cpp
     OpenController.cpp
     ParticleDescription.cpp

@@ -141,6 +141,7 @@ void MainWindow::createDocks() {
     createClusterTableDock();
     createDiagramDock();
     createComparisonDock();
+    createArtefactsDock();
     // What the last click picked, one item a line; the status bar has it on one line.
     pickedParticle_ = new QLabel(tr("Click a particle in the 3D view to see its values."), this);
     pickedParticle_->setObjectName("pickedParticleLabel");
@@ -231,6 +232,7 @@ void MainWindow::createMenus() {
     view->addAction(clusterTableDock_->toggleViewAction());
     view->addAction(diagramDock_->toggleViewAction());
     view->addAction(comparisonDock_->toggleViewAction());
+    view->addAction(artefactsDock_->toggleViewAction());
     view->addAction(pickedParticleDock_->toggleViewAction());
     view->addSeparator();
     view->addAction(perspectiveAction_);

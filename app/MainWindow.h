@@ -31,6 +31,7 @@ class QMessageBox;
 class QToolButton;
 
 namespace coalesce::views {
+class ArtefactsPanel;
 class ClusterRunPanel;
 class ClusterTablePanel;
 class ComparisonPanel;
@@ -106,6 +107,9 @@ private:
     // The "Comparison" dock: the comparison set-up and table of the current data set's compared
     // runs, computed in the background (MainWindowComparison.cpp).
     void createComparisonDock();
+    // The "Artefacts" dock: the compared runs' artefact indicators, a click selecting an
+    // artefact's tracks at its frame (MainWindowArtefacts.cpp).
+    void createArtefactsDock();
     void createActions(); // MainWindowActions.cpp, with syncViewActions()
     // Edit ▸ Undo / Redo, and the edits of the panels into the history (MainWindowActions.cpp).
     void createEditActions();
@@ -204,6 +208,8 @@ private:
     DiagramLayoutController* diagramLayout_ = nullptr;
     views::ComparisonPanel* comparisonPanel_ = nullptr;
     QDockWidget* comparisonDock_ = nullptr;
+    views::ArtefactsPanel* artefactsPanel_ = nullptr;
+    QDockWidget* artefactsDock_ = nullptr;
     QLabel* pickedParticle_ = nullptr; // what the last click picked, one item a line
     QDockWidget* pickedParticleDock_ = nullptr;
 

@@ -41,6 +41,7 @@ coalesce_add_unit_test(ParticleTypesTest model/data/ParticleTypesTest.cpp)
 coalesce_add_unit_test(ClusterLabelsTest model/data/ClusterLabelsTest.cpp)
 coalesce_add_unit_test(ClusterLabelSeriesTest model/data/ClusterLabelSeriesTest.cpp)
 coalesce_add_unit_test(JaggedArrayTest model/data/JaggedArrayTest.cpp)
+coalesce_add_unit_test(ArtefactsTest model/data/ArtefactsTest.cpp)
 # model/io
 coalesce_add_unit_test(LammpsDumpFormatTest model/io/LammpsDumpFormatTest.cpp)
 coalesce_add_unit_test(ParallelFrameReaderTest model/io/ParallelFrameReaderTest.cpp)
@@ -66,6 +67,7 @@ coalesce_add_unit_test(ColourMapTest views/ColourMapTest.cpp LIBS coalesce_views
 coalesce_add_unit_test(ColouringTest views/ColouringTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ParameterEditorTest views/ParameterEditorTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(ClusterTableModelTest views/ClusterTableModelTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(ArtefactTableModelTest views/ArtefactTableModelTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(SphereCellsTest views/SphereCellsTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(BoxFootprintTest views/BoxFootprintTest.cpp LIBS coalesce_views)
 coalesce_add_unit_test(DepthPyramidLevelTest views/DepthPyramidLevelTest.cpp LIBS coalesce_views)
@@ -111,6 +113,7 @@ coalesce_add_gui_test(ImageExportTest gui/ImageExportTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(EditHistoryTest gui/EditHistoryTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(EvolutionDiagramTest gui/EvolutionDiagramTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(DiagramDockTest gui/DiagramDockTest.cpp LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(ArtefactsDockTest gui/ArtefactsDockTest.cpp LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(LinkedDiagramTest gui/LinkedDiagramTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 coalesce_add_gui_test(DiagramStackTest gui/DiagramStackTest.cpp
@@ -165,6 +168,12 @@ coalesce_add_unit_test(CriteriaTest algorithms/CriteriaTest.cpp LIBS coalesce_al
 coalesce_add_unit_test(ClusterPropertiesCalculatorTest algorithms/ClusterPropertiesCalculatorTest.cpp
     LIBS coalesce_algorithms)
 coalesce_add_unit_test(ClusterTrackerTest algorithms/ClusterTrackerTest.cpp LIBS coalesce_algorithms)
+coalesce_add_unit_test(FlickerDetectorTest algorithms/FlickerDetectorTest.cpp
+    LIBS coalesce_algorithms)
+coalesce_add_unit_test(RecondensationDetectorTest algorithms/RecondensationDetectorTest.cpp
+    LIBS coalesce_algorithms)
+coalesce_add_unit_test(ArtefactDetectorTest algorithms/ArtefactDetectorTest.cpp
+    LIBS coalesce_algorithms)
 coalesce_add_unit_test(OverlapMatrixTest algorithms/OverlapMatrixTest.cpp LIBS coalesce_algorithms)
 coalesce_add_unit_test(PartitionComparisonTest algorithms/PartitionComparisonTest.cpp
                        LIBS coalesce_algorithms)

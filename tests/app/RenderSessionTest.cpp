@@ -153,8 +153,8 @@ TEST_F(RenderSession, ATrackColouringComesFromTheResultsFileOrIsComputedAgain) {
     EXPECT_FALSE(fromFile.err.contains("computing")) << fromFile.err.toStdString();
     EXPECT_EQ(QImage(read), QImage(computed));
 
-    // A results file of an earlier format (without the MFPT rate) is computed again, saying
-    // why.
+    // A results file of an earlier format (without the MFPT rate and the clusters' spanning
+    // axes) is computed again, saying why.
     {
         std::fstream file(session.dataSets[0].runs[0].resultsFile,
                           std::ios::binary | std::ios::in | std::ios::out);
