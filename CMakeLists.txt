@@ -20,7 +20,11 @@ add_compile_options(-Wall -Wextra)
 # Qt's emit/signals/slots macros collide with oneTBB headers; use Q_EMIT etc.
 add_compile_definitions(QT_NO_KEYWORDS)
 
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Svg Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Svg Test
+    PrintSupport)
+# QCustomPlot (Debian's Qt 6 build): the observables plots (views/plots/). Its imported target
+# names Qt6::PrintSupport without finding it, hence PrintSupport above.
+find_package(QCustomPlotQt6 REQUIRED)
 # EGL: OpenGL with no X server (views/render/OffscreenGlContext).
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(glm REQUIRED)

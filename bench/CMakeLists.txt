@@ -16,3 +16,11 @@ add_executable(coalesce_bench_diagram_layout DiagramLayoutBenchmark.cpp)
 target_link_libraries(coalesce_bench_diagram_layout PRIVATE coalesce_algorithms)
 add_executable(coalesce_bench_selection SelectionBenchmark.cpp)
 target_link_libraries(coalesce_bench_selection PRIVATE coalesce_model)
+# Qt Charts against QCustomPlot for the observables plots; built where qt6-charts-dev is
+# installed (the application does not need it).
+find_package(Qt6 QUIET COMPONENTS Charts)
+if(TARGET Qt6::Charts)
+    add_executable(coalesce_bench_plot_fluidity PlotFluidityBench.cpp)
+    target_link_libraries(coalesce_bench_plot_fluidity PRIVATE coalesce_model Qt6::Widgets
+        Qt6::Charts QCustomPlotQt6::QCustomPlotQt6 nlohmann_json::nlohmann_json)
+endif()
