@@ -40,6 +40,7 @@ add_library(coalesce_gui STATIC
     MainWindow.cpp
     MainWindowActions.cpp
     MainWindowDiagram.cpp
+    MainWindowObservables.cpp
     MainWindowSession.cpp
     OpenController.cpp
     ParticleDescription.cpp

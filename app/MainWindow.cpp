@@ -140,6 +140,7 @@ void MainWindow::createDocks() {
     createClusterRunDock();
     createClusterTableDock();
     createDiagramDock();
+    createObservablesDock();
     // What the last click picked, one item a line; the status bar has it on one line.
     pickedParticle_ = new QLabel(tr("Click a particle in the 3D view to see its values."), this);
     pickedParticle_->setObjectName("pickedParticleLabel");
@@ -229,6 +230,7 @@ void MainWindow::createMenus() {
         view->addAction(dock->toggleViewAction());
     view->addAction(clusterTableDock_->toggleViewAction());
     view->addAction(diagramDock_->toggleViewAction());
+    view->addAction(observablesDock_->toggleViewAction());
     view->addAction(pickedParticleDock_->toggleViewAction());
     view->addSeparator();
     view->addAction(perspectiveAction_);

@@ -63,7 +63,7 @@ public:
     void openFiles(const QStringList& paths);
 
     // Bump when docks are renamed or added, so an old saved layout is not forced onto them.
-    static constexpr int kLayoutVersion = 3;
+    static constexpr int kLayoutVersion = 4;
     static constexpr const char* kLastDirectoryKey = "files/lastDirectory";
 
     model::Workbench& workbench() { return workbench_; }
@@ -101,6 +101,9 @@ private:
     // The "Evolution" dock: the active run's evolution diagram, its edits as undo steps and
     // the controller that lays it out (MainWindowDiagram.cpp).
     void createDiagramDock();
+    // The "Observables" dock: plots of the compared or active runs' observables, their toggles
+    // as undo steps (MainWindowObservables.cpp).
+    void createObservablesDock();
     void createActions(); // MainWindowActions.cpp, with syncViewActions()
     // Edit ▸ Undo / Redo, and the edits of the panels into the history (MainWindowActions.cpp).
     void createEditActions();
@@ -197,7 +200,8 @@ private:
     views::DiagramPanel* diagramPanel_ = nullptr;
     QDockWidget* diagramDock_ = nullptr;
     DiagramLayoutController* diagramLayout_ = nullptr;
-    QLabel* pickedParticle_ = nullptr; // what the last click picked, one item a line
+    QDockWidget* observablesDock_ = nullptr; // holds the views::ObservablesPanel
+    QLabel* pickedParticle_ = nullptr;       // what the last click picked, one item a line
     QDockWidget* pickedParticleDock_ = nullptr;
 
     QAction* openAction_ = nullptr;

@@ -86,6 +86,8 @@ coalesce_add_unit_test(EvolutionDiagramSceneTest views/EvolutionDiagramSceneTest
 coalesce_add_unit_test(EvolutionDiagramPainterTest views/EvolutionDiagramPainterTest.cpp
     LIBS coalesce_views)
 coalesce_add_unit_test(DiagramExportTest views/DiagramExportTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(RunSweepTest views/RunSweepTest.cpp LIBS coalesce_views)
+coalesce_add_unit_test(PlotTableTest views/PlotTableTest.cpp LIBS coalesce_views)
 # gui
 coalesce_add_gui_test(ParticleViewTest gui/ParticleViewTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(GlyphGoldenTest gui/GlyphGoldenTest.cpp LIBS coalesce_views)
@@ -108,7 +110,10 @@ coalesce_add_gui_test(OpenResultsTest gui/OpenResultsTest.cpp
 coalesce_add_gui_test(ImageExportTest gui/ImageExportTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(EditHistoryTest gui/EditHistoryTest.cpp LIBS coalesce_gui)
 coalesce_add_gui_test(EvolutionDiagramTest gui/EvolutionDiagramTest.cpp LIBS coalesce_views)
+coalesce_add_gui_test(ObservablesPanelTest views/ObservablesPanelTest.cpp LIBS coalesce_views)
 coalesce_add_gui_test(DiagramDockTest gui/DiagramDockTest.cpp LIBS coalesce_gui coalesce_algorithms)
+coalesce_add_gui_test(ObservablesDockTest gui/ObservablesDockTest.cpp LIBS coalesce_gui
+    coalesce_algorithms)
 coalesce_add_gui_test(LinkedDiagramTest gui/LinkedDiagramTest.cpp
     LIBS coalesce_gui coalesce_algorithms)
 # app (GUI shell)

@@ -58,6 +58,15 @@ add_library(coalesce_views STATIC
     EvolutionDiagramInput.cpp
     EvolutionDiagramPainter.cpp
     EvolutionDiagramScene.cpp
+    # observables plots (ARCHITECTURE.md §7)
+    ObservablesPanel.cpp
+    RunPalette.cpp
+    plots/ObservablesPlot.cpp
+    plots/PlotTable.cpp
+    plots/RatePlot.cpp
+    plots/RunSweep.cpp
+    plots/SizeDistributionPlot.cpp
+    plots/TimeSeriesPlot.cpp
     # panels of the main window
     ClusterTableModel.cpp
     ClusterTablePanel.cpp
@@ -71,4 +80,6 @@ add_library(coalesce_views STATIC
 target_link_libraries(coalesce_views PUBLIC coalesce_model Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 target_link_libraries(coalesce_views PRIVATE OpenImageIO::OpenImageIO) # image/ImageFileWriter
 target_link_libraries(coalesce_views PRIVATE OpenGL::EGL) # render/OffscreenGlContext
-target_link_libraries(coalesce_views PRIVATE Qt6::Svg) # DiagramExport
+target_link_libraries(coalesce_views PRIVATE Qt6::Svg) # DiagramExport, plots/ObservablesPlot
+# The plots' widgets (views/plots/); public: tests read the plots' graphs.
+target_link_libraries(coalesce_views PUBLIC QCustomPlotQt6::QCustomPlotQt6)
