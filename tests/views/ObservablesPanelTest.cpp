@@ -145,6 +145,7 @@ private Q_SLOTS:
         compare();
     }
     void cleanup() {
+        QTest::qWait(50); // the plots' queued replots
         if (const QByteArray dir = qgetenv("COALESCE_SCREENSHOT_DIR"); !dir.isEmpty())
             panel_->grab().save(
                 QDir(QString::fromLocal8Bit(dir))
@@ -244,6 +245,13 @@ private Q_SLOTS:
 
     void sweptRunsStandAtTheSweptValue() {
         views::RatePlot& r = ratePlot();
+        // The legend names the runs, then the methods.
+        QCOMPARE(r.plot().legend->itemCount(), 4);
+        QCOMPARE(r.plot()
+                     .legend->itemWithPlottable(r.plot().graph(r.plot().graphCount() - 4))
+                     ->plottable()
+                     ->name(),
+                 QStringLiteral("run A"));
         QVERIFY(r.sweep().has_value());
         QCOMPARE(r.sweep()->key, std::string("cutoff"));
         QCOMPARE(r.positionOf(0), 1.5);
@@ -287,8 +295,9 @@ private Q_SLOTS:
         for (int i = 0; i < r.plot().itemCount(); ++i)
             if (auto* text = qobject_cast<QCPItemText*>(r.plot().item(i)))
                 notes += text->text() + QLatin1Char('\n');
-        QVERIFY2(notes.contains(QStringLiteral("MFPT (a)")), qPrintable(notes));
-        QVERIFY2(notes.contains(QStringLiteral("threshold method (c)")), qPrintable(notes));
+        QVERIFY2(notes.contains(QStringLiteral("MFPT not found: a")), qPrintable(notes));
+        QVERIFY2(notes.contains(QStringLiteral("threshold method not found: c")),
+                 qPrintable(notes));
     }
 
     void copyPutsThePlotsValuesOnTheClipboard() {

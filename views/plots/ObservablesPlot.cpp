@@ -45,11 +45,21 @@ ObservablesPlot::ObservablesPlot(QString key, QString title, QWidget* parent)
     plot_->plotLayout()->insertRow(0);
     QFont titleFont = font();
     titleFont.setBold(true);
-    plot_->plotLayout()->addElement(0, 0, new QCPTextElement(plot_, title_, titleFont));
-    plot_->legend->setVisible(true);
-    plot_->legend->setFont(font());
-    plot_->legend->setBrush(QColor(255, 255, 255, 220));
-    plot_->legend->setBorderPen(QPen(QColor(180, 180, 180)));
+    shownTitle_ = new QCPTextElement(plot_, title_, titleFont);
+    plot_->plotLayout()->addElement(0, 0, shownTitle_);
+    // The legend in a row of its own under the plot, never over the data.
+    QCPLegend* legend = plot_->legend;
+    plot_->axisRect()->insetLayout()->take(legend);
+    plot_->plotLayout()->addElement(2, 0, legend);
+    plot_->plotLayout()->setRowStretchFactor(0, 0.001);
+    plot_->plotLayout()->setRowStretchFactor(2, 0.001);
+    legend->setVisible(true);
+    legend->setFont(font());
+    legend->setBorderPen(Qt::NoPen);
+    legend->setBrush(Qt::NoBrush);
+    legend->setFillOrder(QCPLegend::foColumnsFirst);
+    legend->setWrap(3);
+    legend->setMargins(QMargins(4, 0, 4, 2));
     plot_->setToolTip(tr("Right-click: copy the values, export them as CSV or the plot as an "
                          "image. Drag to pan, wheel to zoom, double-click to fit."));
     plot_->setContextMenuPolicy(Qt::CustomContextMenu);
@@ -132,6 +142,10 @@ void ObservablesPlot::exportImage(const QString& path, QSize size) const {
     } catch (const model::Error& e) {
         failExport(path, e.what());
     }
+}
+
+void ObservablesPlot::setShownTitle(const QString& text) {
+    shownTitle_->setText(text);
 }
 
 void ObservablesPlot::styleAxes(QCPAxisRect& rect) {

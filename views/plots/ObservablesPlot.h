@@ -15,6 +15,7 @@
 #include <vector>
 
 class QCPAxisRect;
+class QCPTextElement;
 class QCustomPlot;
 class QMenu;
 
@@ -60,6 +61,8 @@ protected:
     virtual void frameChanged() {}
     // Fonts, grid and ticks of the house style on the axes of `rect`.
     static void styleAxes(QCPAxisRect& rect);
+    // What the title above the plot says now (title() until changed).
+    void setShownTitle(const QString& text);
     // The text of a number in a table: shortest round-trip form.
     static QString number(double value);
 
@@ -71,6 +74,7 @@ private:
     QString key_;
     QString title_;
     QCustomPlot* plot_;
+    QCPTextElement* shownTitle_;
     std::vector<PlotRun> runs_;
     std::size_t currentFrame_ = 0;
 };

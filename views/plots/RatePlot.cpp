@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -67,20 +68,13 @@ RatePlot::RatePlot(QWidget* parent)
     QCustomPlot& p = plot();
     ratePane_ = p.axisRect();
     criticalSizePane_ = new QCPAxisRect(&p);
-    // Title on top, the two panes side by side, the legend in a row of its own below them.
+    // The two panes side by side where ObservablesPlot put the one, between title and legend.
     p.plotLayout()->take(ratePane_);
-    p.plotLayout()->simplify();
     auto* panes = new QCPLayoutGrid;
     p.plotLayout()->addElement(1, 0, panes);
     panes->addElement(0, 0, ratePane_);
     panes->addElement(0, 1, criticalSizePane_);
-    ratePane_->insetLayout()->take(p.legend);
-    p.plotLayout()->addElement(2, 0, p.legend);
-    p.plotLayout()->setRowStretchFactor(2, 0.001);
-    p.plotLayout()->setRowStretchFactor(0, 0.001);
-    p.legend->setFillOrder(QCPLegend::foColumnsFirst);
     p.legend->setWrap(4);
-    p.legend->setBorderPen(Qt::NoPen);
     for (QCPAxisRect* pane : {ratePane_, criticalSizePane_}) {
         styleAxes(*pane);
         for (QCPAxis* axis : pane->axes())
@@ -122,15 +116,15 @@ void RatePlot::drawPane(QCPAxisRect& pane, QCPItemText& note, bool rates) {
     QCPAxis* x = pane.axis(QCPAxis::atBottom);
     QCPAxis* y = pane.axis(QCPAxis::atLeft);
     std::vector<double> found;
-    QStringList missing;
+    QStringList missing; // one line per method
     for (const Method method : kMethods) {
         std::vector<std::pair<double, double>> line; // (position, value) of the found points
+        QStringList notFound;
         for (std::size_t i = 0; i < runs().size(); ++i) {
             const Estimate e = estimateOf(*runs()[i].run, method);
             const std::optional<double> value = rates ? e.rate : e.criticalSize;
             if (!value || (rates && *value <= 0.0)) {
-                missing << methodName(method) + QStringLiteral(" (") + runs()[i].name +
-                               QLatin1Char(')');
+                notFound << runs()[i].name;
                 continue;
             }
             found.push_back(*value);
@@ -141,11 +135,10 @@ void RatePlot::drawPane(QCPAxisRect& pane, QCPItemText& note, bool rates) {
             point->setPen(QPen(runs()[i].colour));
             point->setScatterStyle(markerOf(method, runs()[i].colour));
             point->addData(positionOf(i), *value);
-            // The legend tells runs by colour once (the rate pane's threshold points) and
-            // methods by marker (its own entries).
-            if (!rates || method != Method::Threshold)
-                point->removeFromLegend();
+            point->removeFromLegend();
         }
+        if (!notFound.isEmpty())
+            missing << tr("%1 not found: %2").arg(methodName(method), notFound.join(", "));
         if (sweep_ && line.size() >= 2) {
             std::sort(line.begin(), line.end());
             QCPGraph* joined = p.addGraph(x, y);
@@ -163,8 +156,12 @@ void RatePlot::drawPane(QCPAxisRect& pane, QCPItemText& note, bool rates) {
         y->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
         y->setNumberFormat(QStringLiteral("eb"));
         y->setNumberPrecision(0);
+        // Two decades at least about the values: QCustomPlot's log ticker falls back to linear
+        // ticks below 1.6.
         const auto [low, high] = std::minmax_element(found.begin(), found.end());
-        y->setRange(*low / 3.0, *high * 3.0);
+        const double middle = std::sqrt(*low * *high);
+        const double half = std::max(std::sqrt(*high / *low) * 2.0, 10.0);
+        y->setRange(middle / half, middle * half);
     } else {
         y->setTicker(QSharedPointer<QCPAxisTicker>::create());
         y->setNumberFormat(QStringLiteral("gb"));
@@ -172,7 +169,7 @@ void RatePlot::drawPane(QCPAxisRect& pane, QCPItemText& note, bool rates) {
         const double high = found.empty() ? 1.0 : *std::max_element(found.begin(), found.end());
         y->setRange(0.0, high * 1.25);
     }
-    note.setText(missing.isEmpty() ? QString() : tr("not found: %1").arg(missing.join(", ")));
+    note.setText(missing.join(QLatin1Char('\n')));
 }
 
 void RatePlot::rebuild() {
@@ -186,21 +183,26 @@ void RatePlot::rebuild() {
     std::set<QString> units;
     for (const PlotRun& r : runs())
         for (const Method method : kMethods)
-            if (const Estimate e = estimateOf(*r.run, method); e.rate)
+            if (const Estimate e = estimateOf(*r.run, method); !e.rateUnit.isEmpty())
                 units.insert(e.rateUnit);
     ratePane_->axis(QCPAxis::atLeft)
         ->setLabel(units.size() == 1 ? tr("J (%1)").arg(*units.begin())
+                   : units.empty()   ? tr("J")
                                      : tr("J (each run's unit)"));
     drawPane(*ratePane_, *rateNote_, true);
     drawPane(*criticalSizePane_, *criticalSizeNote_, false);
-    // The methods' markers, in grey, after the runs' colours.
-    for (const Method method : kMethods) {
+    // The legend: graphs without data, one per run by its colour, then the methods' markers.
+    const auto addKey = [&](const QString& name, const QCPScatterStyle& marker) {
         QCPGraph* key =
             p.addGraph(ratePane_->axis(QCPAxis::atBottom), ratePane_->axis(QCPAxis::atLeft));
-        key->setName(methodName(method));
+        key->setName(name);
         key->setLineStyle(QCPGraph::lsNone);
-        key->setScatterStyle(markerOf(method, kMethodColour));
-    }
+        key->setScatterStyle(marker);
+    };
+    for (const PlotRun& r : runs())
+        addKey(r.title, QCPScatterStyle(QCPScatterStyle::ssSquare, r.colour, r.colour, 9));
+    for (const Method method : kMethods)
+        addKey(methodName(method), markerOf(method, kMethodColour));
     p.legend->setVisible(!runs().empty());
     p.replot(QCustomPlot::rpQueuedReplot);
 }

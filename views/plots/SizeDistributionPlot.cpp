@@ -17,11 +17,15 @@ const std::vector<std::pair<std::uint32_t, std::uint32_t>>& distributionAt(const
 
 void useLogarithmicScale(QCPAxis& axis) {
     axis.setScaleType(QCPAxis::stLogarithmic);
-    auto ticker = QSharedPointer<QCPAxisTickerLog>::create();
-    ticker->setSubTickCount(8);
-    axis.setTicker(ticker);
-    axis.setNumberFormat(QStringLiteral("gb"));
-    axis.setNumberPrecision(0);
+    axis.setTicker(QSharedPointer<QCPAxisTickerLog>::create());
+    axis.setNumberFormat(QStringLiteral("g"));
+    axis.setNumberPrecision(6);
+}
+
+// From 0.8 (a count or size of 1 stands clear of the axis) to past `largest`, and over at least
+// two decades: QCustomPlot's log ticker falls back to linear ticks below 1.6.
+QCPRange logarithmicRange(double largest) {
+    return {0.8, std::max(largest * 1.5, 80.0)};
 }
 
 } // namespace
@@ -36,15 +40,14 @@ SizeDistributionPlot::SizeDistributionPlot(QWidget* parent)
     p.xAxis->setLabel(tr("cluster size (molecules)"));
     p.yAxis->setLabel(tr("clusters of that size"));
     p.setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-    p.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
     rebuild();
 }
 
 void SizeDistributionPlot::rebuild() {
     QCustomPlot& p = plot();
     p.clearGraphs();
-    double largest = 10.0;
-    double most = 10.0;
+    double largest = 1.0;
+    double most = 1.0;
     for (const PlotRun& r : runs()) {
         QVector<double> sizes;
         QVector<double> counts;
@@ -60,9 +63,18 @@ void SizeDistributionPlot::rebuild() {
         graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, r.colour, r.colour, 6));
         graph->setData(sizes, counts, true);
     }
-    p.xAxis->setRange(0.8, largest * 1.5);
-    p.yAxis->setRange(0.8, most * 1.5);
+    p.xAxis->setRange(logarithmicRange(largest));
+    p.yAxis->setRange(logarithmicRange(most));
     p.legend->setVisible(!runs().empty());
+    QString shown = title();
+    if (!runs().empty()) {
+        const auto& frames = runs().front().run->observables().frames();
+        if (currentFrame() < frames.size())
+            shown = tr("Cluster sizes at frame %1 (timestep %2)")
+                        .arg(currentFrame())
+                        .arg(frames[currentFrame()].timestep);
+    }
+    setShownTitle(shown);
     p.replot(QCustomPlot::rpQueuedReplot);
 }
 

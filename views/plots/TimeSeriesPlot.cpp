@@ -45,7 +45,6 @@ TimeSeriesPlot::TimeSeriesPlot(Quantity quantity, QWidget* parent)
     p.setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     p.axisRect()->setRangeDrag(Qt::Horizontal);
     p.axisRect()->setRangeZoom(Qt::Horizontal);
-    p.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     cursor_->setPen(QPen(QColor(40, 110, 220), 1.5));
     cursor_->setLayer(QStringLiteral("overlay"));
     cursor_->setClipToAxisRect(true);
