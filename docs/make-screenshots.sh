@@ -2,7 +2,8 @@
 # Makes the README's pictures (docs/images/) from the bundled demo trajectory, so that they can
 # be made again after the views change: the 3D view with tendency ellipsoids and flow-group
 # arrows (`coalesce render`), the evolution diagram (`coalesce diagram`) and the whole workbench
-# with a track selected in every view (the LinkedDiagramTest GUI test keeps its window).
+# with a track selected in every view (the LinkedDiagramTest GUI test keeps its window), and the
+# observables plots of two criteria compared (the ObservablesDockTest GUI test keeps its panel).
 # Needs a build (BUILD, default build/) and xvfb-run. Usage: bash docs/make-screenshots.sh
 set -euo pipefail
 
@@ -28,4 +29,8 @@ xvfb-run "${screen[@]}" "$coalesce" render "$scratch/glyphs.coalesce-session" --
 COALESCE_SCREENSHOT_DIR="$scratch/shots" xvfb-run "${screen[@]}" "$build/tests/LinkedDiagramTest" \
     >/dev/null
 cp "$scratch/shots/linked-diagram-track.png" "$out/workbench.png"
-echo "made: $out/tendency-ellipsoids.png $out/evolution-diagram.png $out/workbench.png"
+COALESCE_SCREENSHOT_DIR="$scratch/shots" xvfb-run "${screen[@]}" "$build/tests/ObservablesDockTest" \
+    >/dev/null
+cp "$scratch/shots/observables-dock-panel.png" "$out/observables.png"
+echo "made: $out/tendency-ellipsoids.png $out/evolution-diagram.png $out/workbench.png" \
+    "$out/observables.png"
