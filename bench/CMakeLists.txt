@@ -21,6 +21,6 @@ target_link_libraries(coalesce_bench_selection PRIVATE coalesce_model)
 find_package(Qt6 QUIET COMPONENTS Charts)
 if(TARGET Qt6::Charts)
     add_executable(coalesce_bench_plot_fluidity PlotFluidityBench.cpp)
-    target_link_libraries(coalesce_bench_plot_fluidity PRIVATE coalesce_model Qt6::Widgets
-        Qt6::Charts QCustomPlotQt6::QCustomPlotQt6 nlohmann_json::nlohmann_json)
+    target_link_libraries(coalesce_bench_plot_fluidity PRIVATE coalesce_views Qt6::Charts
+        nlohmann_json::nlohmann_json)
 endif()

@@ -7,9 +7,15 @@
 // scaled by 0.9 in, then 1/0.9 out), each one range change followed by a full synchronous
 // repaint into a pixmap (QWidget::grab, after the events the change posts). One JSON line per
 // series count (1 and S): median and max ms per frame per library, and the ratio Qt Charts /
-// QCustomPlot. Run under xvfb-run (the xcb platform, as the application).
+// QCustomPlot. Then the observables panel itself (views/ObservablesPanel, QCustomPlot) comparing
+// two runs of N frames: ms per current-frame step (the time cursors move, the size distribution
+// is redrawn), each followed by a full repaint of the panel. Run under xvfb-run (the xcb
+// platform, as the application).
 
 #include "bench/BenchSupport.h"
+#include "tests/support/ObservablesRuns.h"
+#include "views/ObservablesPanel.h"
+#include "views/plots/QCustomPlotHeader.h"
 
 #include <QApplication>
 #include <QPixmap>
@@ -24,14 +30,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-// QCustomPlot's header spells Qt's `signals` and `foreach` keywords, which the build switches off
-// (QT_NO_KEYWORDS, see CMakeLists.txt).
-#define signals Q_SIGNALS
-#define foreach Q_FOREACH
-#include <qcustomplot.h>
-#undef foreach
-#undef signals
 
 namespace {
 
@@ -173,6 +171,52 @@ nlohmann::json summary(const Timings& t) {
             {"max_ms", *std::max_element(all.begin(), all.end())}};
 }
 
+// Two runs of `frames` frames with random-walk observables and ten sizes a frame.
+std::shared_ptr<const model::ClusterRun> panelRun(const Walk& walk, const std::string& name) {
+    std::vector<model::FrameObservables> frames(walk.x.size());
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        frames[i].timestep = std::int64_t(100 * i);
+        frames[i].time = 100.0 * double(i);
+        frames[i].clustersAtThreshold = std::uint32_t(walk.y[i]);
+        frames[i].largestCluster = std::uint32_t(walk.y[i]) + 10;
+        for (std::uint32_t size = 1; size <= 10; ++size)
+            frames[i].sizeDistribution.emplace_back(size * size, 1000 / size);
+    }
+    model::ClusterRunInfo info;
+    info.name = name;
+    info.kind = "distance";
+    info.parameters = "cutoff=" + std::to_string(1.4 + 0.1 * double(name.size()));
+    info.title = name;
+    return tests::observablesRun(std::move(info),
+                                 model::Observables(10, std::move(frames), {}, {}));
+}
+
+nlohmann::json measurePanel(unsigned points, unsigned steps) {
+    const std::vector<Walk> walks = makeWalks(2, points);
+    model::Workbench workbench;
+    const model::DataSetId dataSet = tests::addTwoParticleDataSet(workbench, points);
+    model::ComparisonSetup setup;
+    setup.runs = {workbench.addClusterRun(dataSet, panelRun(walks[0], "a")),
+                  workbench.addClusterRun(dataSet, panelRun(walks[1], "bb"))};
+    const auto start = Clock::now();
+    workbench.setComparison(dataSet, setup);
+    views::ObservablesPanel panel(workbench);
+    panel.resize(1280, 800);
+    panel.show();
+    QCoreApplication::processEvents();
+    panel.grab();
+    const double firstMs = bench::millisecondsSince(start);
+    std::vector<double> stepMs;
+    for (unsigned i = 0; i < steps; ++i)
+        stepMs.push_back(
+            frameMs(panel, [&] { workbench.setCurrentFrameIndex((i * 997) % points); }));
+    return {{"points", points},
+            {"runs", 2},
+            {"panel_first_frame_ms", firstMs},
+            {"panel_frame_step_median_ms", bench::median(stepMs)},
+            {"panel_frame_step_max_ms", *std::max_element(stepMs.begin(), stepMs.end())}};
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -214,5 +258,6 @@ int main(int argc, char** argv) {
         if (count == series)
             break;
     }
+    std::printf("%s\n", measurePanel(points, steps).dump().c_str());
     return 0;
 }

@@ -2,17 +2,37 @@
 
 #include "views/RunPalette.h"
 #include "views/plots/RatePlot.h"
+#include "views/plots/RunSweep.h"
 #include "views/plots/SizeDistributionPlot.h"
 #include "views/plots/TimeSeriesPlot.h"
 
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QScrollArea>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 
 namespace coalesce::views {
+namespace {
+
+QString captionOf(const std::vector<PlotRun>& runs) {
+    if (runs.empty())
+        return ObservablesPanel::tr("No cluster run: run a criterion to see its observables");
+    if (runs.size() == 1)
+        return ObservablesPanel::tr("Run %1").arg(runs.front().title);
+    std::vector<const model::ClusterRunInfo*> infos;
+    for (const PlotRun& r : runs)
+        infos.push_back(&r.run->info());
+    const std::optional<RunSweep> sweep = findRunSweep(infos);
+    return sweep ? ObservablesPanel::tr("Comparing %1 runs, a sweep over %2")
+                       .arg(runs.size())
+                       .arg(QString::fromStdString(sweep->key))
+                 : ObservablesPanel::tr("Comparing %1 runs").arg(runs.size());
+}
+
+} // namespace
 
 ObservablesPanel::ObservablesPanel(model::Workbench& workbench, QWidget* parent)
     : QWidget(parent), workbench_(workbench), grid_(new QGridLayout), caption_(new QLabel(this)) {
@@ -21,7 +41,16 @@ ObservablesPanel::ObservablesPanel(model::Workbench& workbench, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addLayout(toolbar);
-    layout->addLayout(grid_, 1);
+    // The plots scroll in a short dock (a tab under the 3D view must not take its height) and
+    // fill a tall or floated one.
+    auto* plots = new QWidget;
+    plots->setLayout(grid_);
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName("observablesScrollArea");
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(plots);
+    layout->addWidget(scroll, 1);
     grid_->setContentsMargins(2, 2, 2, 2);
     grid_->setSpacing(4);
     using Quantity = TimeSeriesPlot::Quantity;
@@ -158,9 +187,7 @@ void ObservablesPanel::sync() {
             ++placed;
         }
     }
-    caption_->setText(runs_.empty() ? tr("No cluster run: run a criterion to see its observables")
-                      : runs_.size() == 1 ? tr("Run %1").arg(runs_.front().title)
-                                          : tr("Comparing %1 runs").arg(runs_.size()));
+    caption_->setText(captionOf(runs_));
 }
 
 void ObservablesPanel::syncFrame() {

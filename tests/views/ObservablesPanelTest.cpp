@@ -22,6 +22,7 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -216,19 +217,21 @@ private Q_SLOTS:
         workbench_->setCurrentFrameIndex(25);
         QCOMPARE(t.cursorTime(), std::optional<double>(2500.0));
         QCOMPARE(timePlot("clusters_over_time").cursorTime(), std::optional<double>(2500.0));
-        // The cursor's blue is drawn at that time and not at the old one.
-        const QImage image = grabbed("largest_cluster");
-        const QCustomPlot& p = custom("largest_cluster");
+        // The cursor's near-black is drawn at that time and not at the old one, by repainting its
+        // own layer (no full replot).
+        QCustomPlot& p = custom("largest_cluster");
+        QCOMPARE(p.layer("overlay")->mode(), QCPLayer::lmBuffered);
+        const QImage image = p.grab().toImage();
         const int x = int(std::lround(p.xAxis->coordToPixel(2500.0)));
         const int y = p.axisRect()->rect().center().y();
-        const QColor cursor(40, 110, 220);
+        const QColor cursor(40, 40, 40);
         int cursorPixels = 0;
         int elsewhere = 0;
         for (int dy = -40; dy <= 40; ++dy) {
             for (int dx = -1; dx <= 1; ++dx)
-                cursorPixels += pixelsNear(image.copy(x + dx, y + dy, 1, 1), cursor, 40);
+                cursorPixels += pixelsNear(image.copy(x + dx, y + dy, 1, 1), cursor, 30);
             elsewhere += pixelsNear(image.copy(int(p.xAxis->coordToPixel(0.0)) + 2, y + dy, 1, 1),
-                                    cursor, 40);
+                                    cursor, 30);
         }
         QVERIFY(cursorPixels >= 60);
         QCOMPARE(elsewhere, 0);
@@ -254,6 +257,8 @@ private Q_SLOTS:
                  QStringLiteral("run A"));
         QVERIFY(r.sweep().has_value());
         QCOMPARE(r.sweep()->key, std::string("cutoff"));
+        QCOMPARE(panel_->findChild<QLabel*>("observablesCaption")->text(),
+                 QStringLiteral("Comparing 2 runs, a sweep over cutoff"));
         QCOMPARE(r.positionOf(0), 1.5);
         QCOMPARE(r.positionOf(1), 1.7);
         QVERIFY(r.ratePane().axis(QCPAxis::atBottom)->label().startsWith("cutoff"));

@@ -10,6 +10,8 @@ namespace coalesce::views {
 namespace {
 
 constexpr int kClickSlackPixels = 4; // a press and release closer than this is a click
+// Near black, not the diagram's blue: the runs' colours (views/RunPalette) include blues.
+const QColor kCursorColour(40, 40, 40);
 
 QString keyOf(TimeSeriesPlot::Quantity quantity) {
     return quantity == TimeSeriesPlot::Quantity::ClustersAtThreshold
@@ -45,7 +47,7 @@ TimeSeriesPlot::TimeSeriesPlot(Quantity quantity, QWidget* parent)
     p.setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     p.axisRect()->setRangeDrag(Qt::Horizontal);
     p.axisRect()->setRangeZoom(Qt::Horizontal);
-    cursor_->setPen(QPen(QColor(40, 110, 220), 1.5));
+    cursor_->setPen(QPen(kCursorColour, 1.5));
     cursor_->setLayer(QStringLiteral("overlay"));
     cursor_->setClipToAxisRect(true);
     connect(&p, &QCustomPlot::mousePress, this,
@@ -105,6 +107,7 @@ void TimeSeriesPlot::rebuild() {
     p.yAxis->setRange(0.0, top * 1.08);
     p.legend->setVisible(!runs().empty());
     placeCursor();
+    p.replot(QCustomPlot::rpQueuedReplot);
 }
 
 void TimeSeriesPlot::frameChanged() {
@@ -127,7 +130,9 @@ void TimeSeriesPlot::placeCursor() {
         cursor_->point1->setCoords(*time, 0.0);
         cursor_->point2->setCoords(*time, 1.0);
     }
-    plot().replot(QCustomPlot::rpQueuedReplot);
+    // The cursor has the overlay layer to itself, buffered: following playback repaints that
+    // layer alone, not the runs' lines.
+    cursor_->layer()->replot();
 }
 
 void TimeSeriesPlot::requestFrameAt(double pixelX) {
