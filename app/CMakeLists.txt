@@ -43,6 +43,7 @@ add_library(coalesce_gui STATIC
     MainWindowDiagram.cpp
     MainWindowComparison.cpp
     MainWindowArtefacts.cpp
+    MainWindowObservables.cpp
     MainWindowSession.cpp
     OpenController.cpp
     ParticleDescription.cpp

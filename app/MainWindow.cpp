@@ -142,6 +142,7 @@ void MainWindow::createDocks() {
     createDiagramDock();
     createComparisonDock();
     createArtefactsDock();
+    createObservablesDock();
     // What the last click picked, one item a line; the status bar has it on one line.
     pickedParticle_ = new QLabel(tr("Click a particle in the 3D view to see its values."), this);
     pickedParticle_->setObjectName("pickedParticleLabel");
@@ -233,6 +234,7 @@ void MainWindow::createMenus() {
     view->addAction(diagramDock_->toggleViewAction());
     view->addAction(comparisonDock_->toggleViewAction());
     view->addAction(artefactsDock_->toggleViewAction());
+    view->addAction(observablesDock_->toggleViewAction());
     view->addAction(pickedParticleDock_->toggleViewAction());
     view->addSeparator();
     view->addAction(perspectiveAction_);

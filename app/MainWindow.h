@@ -110,6 +110,9 @@ private:
     // The "Artefacts" dock: the compared runs' artefact indicators, a click selecting an
     // artefact's tracks at its frame (MainWindowArtefacts.cpp).
     void createArtefactsDock();
+    // The "Observables" dock: plots of the compared or active runs' observables, their toggles
+    // as undo steps (MainWindowObservables.cpp).
+    void createObservablesDock();
     void createActions(); // MainWindowActions.cpp, with syncViewActions()
     // Edit ▸ Undo / Redo, and the edits of the panels into the history (MainWindowActions.cpp).
     void createEditActions();
@@ -210,7 +213,8 @@ private:
     QDockWidget* comparisonDock_ = nullptr;
     views::ArtefactsPanel* artefactsPanel_ = nullptr;
     QDockWidget* artefactsDock_ = nullptr;
-    QLabel* pickedParticle_ = nullptr; // what the last click picked, one item a line
+    QDockWidget* observablesDock_ = nullptr; // holds the views::ObservablesPanel
+    QLabel* pickedParticle_ = nullptr;       // what the last click picked, one item a line
     QDockWidget* pickedParticleDock_ = nullptr;
 
     QAction* openAction_ = nullptr;

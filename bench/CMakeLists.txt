@@ -21,3 +21,11 @@ target_link_libraries(coalesce_bench_sweep PRIVATE coalesce_algorithms)
 add_executable(coalesce_bench_diagram_stack DiagramStackBenchmark.cpp)
 target_link_libraries(coalesce_bench_diagram_stack PRIVATE coalesce_views coalesce_model
     nlohmann_json::nlohmann_json)
+# Qt Charts against QCustomPlot for the observables plots; built where qt6-charts-dev is
+# installed (the application does not need it).
+find_package(Qt6 QUIET COMPONENTS Charts)
+if(TARGET Qt6::Charts)
+    add_executable(coalesce_bench_plot_fluidity PlotFluidityBench.cpp)
+    target_link_libraries(coalesce_bench_plot_fluidity PRIVATE coalesce_views Qt6::Charts
+        nlohmann_json::nlohmann_json)
+endif()

@@ -2,9 +2,10 @@
 # Makes the README's pictures (docs/images/) from the bundled demo trajectory, so that they can
 # be made again after the views change: the 3D view with tendency ellipsoids and flow-group
 # arrows (`coalesce render`), the evolution diagram (`coalesce diagram`), the whole workbench
-# with a track selected in every view (the LinkedDiagramTest GUI test keeps its window) and the
+# with a track selected in every view (the LinkedDiagramTest GUI test keeps its window), the
 # geometric and distance runs' diagrams stacked, the second aligned to the first (the
-# DiagramStackTest GUI test keeps its dock).
+# DiagramStackTest GUI test keeps its dock), and the observables plots of the two criteria
+# compared (the ObservablesDockTest GUI test keeps its panel).
 # Needs a build (BUILD, default build/) and xvfb-run. Usage: bash docs/make-screenshots.sh
 set -euo pipefail
 
@@ -33,5 +34,8 @@ cp "$scratch/shots/linked-diagram-track.png" "$out/workbench.png"
 COALESCE_SCREENSHOT_DIR="$scratch/shots" xvfb-run "${screen[@]}" "$build/tests/DiagramStackTest" \
     >/dev/null
 cp "$scratch/shots/stacked-diagrams.png" "$out/stacked-diagrams.png"
+COALESCE_SCREENSHOT_DIR="$scratch/shots" xvfb-run "${screen[@]}" "$build/tests/ObservablesDockTest" \
+    >/dev/null
+cp "$scratch/shots/observables-dock-panel.png" "$out/observables.png"
 echo "made: $out/tendency-ellipsoids.png $out/evolution-diagram.png $out/workbench.png" \
-    "$out/stacked-diagrams.png"
+    "$out/stacked-diagrams.png $out/observables.png"
