@@ -205,8 +205,9 @@ writeRun(const model::ClusterRun& run, const std::filesystem::path& folder,
 }
 
 // A session with the trajectory and its runs, the first one active and colouring the particles
-// by track, so that the GUI opens on what was just computed. The runs' results files are named
-// when they were written; else the GUI computes the runs again from their specs.
+// by track and two runs or more compared, so that the GUI opens on what was just computed. The
+// runs' results files are named when they were written; else the GUI computes the runs again from
+// their specs.
 void writeSession(const AnalyzeArguments& arguments, model::io::TrajectoryStamp stamp,
                   const std::vector<std::shared_ptr<const model::ClusterRun>>& runs,
                   const std::vector<std::filesystem::path>& folders) {
@@ -222,6 +223,11 @@ void writeSession(const AnalyzeArguments& arguments, model::io::TrajectoryStamp 
                                 .resultsFile = results ? file.string() : std::string()});
     }
     dataSet.activeRun = runs.front()->info().name;
+    // Runs analysed together (criteria side by side, a sweep's points in sweep order) open
+    // compared: stacked diagrams, the comparison table and the observables of all of them.
+    if (runs.size() >= 2)
+        for (const auto& run : runs)
+            dataSet.comparison.runs.push_back(run->info().name);
     model::io::SessionDocument session;
     session.dataSets.push_back(std::move(dataSet));
     session.currentDataSet = 0;

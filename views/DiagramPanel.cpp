@@ -7,6 +7,7 @@
 #include "views/DiagramExport.h"
 #include "views/DiagramStyle.h"
 #include "views/ParameterEditor.h"
+#include "views/RunPalette.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -180,19 +181,22 @@ QToolButton* DiagramPanel::makeButton(const char* name, const QString& text, con
 }
 
 void DiagramPanel::sync() {
-    const model::ClusterRunId active = workbench_.activeClusterRun();
+    const model::DiagramStackRuns shown = model::diagramStackRuns(workbench_);
+    // The toolbar acts on the active run; while the stack leaves it out, on the top diagram's.
+    model::ClusterRunId active = workbench_.activeClusterRun();
+    if (shown.stacked() && std::ranges::find(shown.runs, active) == shown.runs.end())
+        active = shown.runs.front();
     const auto run = workbench_.clusterRun(active);
     run_ = run ? active : model::kNoClusterRun;
     for (QWidget* control :
          std::initializer_list<QWidget*>{filter_, order_, connectedOnly_, reset_, export_})
         control->setEnabled(run != nullptr);
 
-    const model::DiagramStackRuns shown = model::diagramStackRuns(workbench_);
     std::vector<DiagramStack::Row> rows;
     for (std::size_t i = 0; i < shown.runs.size(); ++i) {
         const auto data = workbench_.clusterRun(shown.runs[i]);
         rows.push_back({shown.runs[i], QString::fromStdString(data->info().title),
-                        DiagramStyle::stackColour(i)});
+                        runColour(i)});
     }
     std::vector<model::ClusterRunId> before;
     for (std::size_t i = 0; i < stack_->size(); ++i)

@@ -31,14 +31,6 @@ struct DiagramStyle {
     // A pick within this many pixels of an item hits it.
     static constexpr double kPickRadiusPixels = 4.0;
 
-    // The swatch of the run at `position` (top first) of stacked diagrams: distinct hues that
-    // read on white, none red (selection) or blue (the time cursor).
-    static QColor stackColour(std::size_t position) {
-        static const QColor colours[] = {{0, 137, 123}, {245, 124, 0}, {123, 31, 162},
-                                         {85, 139, 47}, {194, 24, 91}, {93, 64, 55}};
-        return colours[position % (sizeof colours / sizeof colours[0])];
-    }
-
     // The colour of the bands between tracks `a` and `b` (either order: an exchange back and
     // forth is one colour). Hues skip ±35° around red.
     static QColor pairColour(std::uint32_t a, std::uint32_t b) {

@@ -1,6 +1,6 @@
 #pragma once
 // One colour per compared run (ARCHITECTURE.md §7), for every view that tells runs apart: the
-// observables plots now, the comparison views later. A fixed qualitative palette (Okabe–Ito,
+// stacked evolution diagrams' swatches and the observables plots. A fixed qualitative palette (Okabe–Ito,
 // readable by colour-blind people and on white), repeated after its last colour. Pure, any thread.
 
 #include <QColor>

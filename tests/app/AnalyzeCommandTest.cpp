@@ -400,6 +400,7 @@ TEST_F(AnalyzeCommand, ASessionNamesTheTrajectoryAndEveryRunWithItsResults) {
     EXPECT_EQ(dataSet.runs[1].resultsFile,
               out.filePath("runs/distance/results.coalesce-run").toStdString());
     EXPECT_EQ(dataSet.activeRun, "tw");
+    EXPECT_EQ(dataSet.comparison.runs, (std::vector<std::string>{"tw", "distance"}));
     EXPECT_EQ(read.currentDataSet, 0u);
     EXPECT_TRUE(read.view.colourBy.starts_with("track (geometric")) << read.view.colourBy;
     EXPECT_FALSE(read.view.camera.has_value()); // the GUI fits the data
@@ -410,7 +411,10 @@ TEST_F(AnalyzeCommand, ASessionNamesTheTrajectoryAndEveryRunWithItsResults) {
                    "--tables", "observables", "--session", bare})
                   .exitCode,
               0);
-    EXPECT_EQ(model::io::readSessionFile(bare.toStdString()).dataSets[0].runs[0].resultsFile, "");
+    const model::io::SessionDataSet single =
+        model::io::readSessionFile(bare.toStdString()).dataSets[0];
+    EXPECT_EQ(single.runs[0].resultsFile, "");
+    EXPECT_TRUE(single.comparison.runs.empty()); // one run: nothing to compare
 }
 
 TEST_F(AnalyzeCommand, ASessionNeedsItsSuffixAndWholeRuns) {
@@ -447,6 +451,9 @@ TEST_F(AnalyzeCommand, SweepWritesOneFolderPerValueNamedByIt) {
     ASSERT_EQ(read.dataSets.at(0).runs.size(), 3u);
     EXPECT_TRUE(read.dataSets[0].runs[1].spec.ends_with(",name=geometric-cutoff_1.45"))
         << read.dataSets[0].runs[1].spec;
+    EXPECT_EQ(read.dataSets[0].comparison.runs,
+              (std::vector<std::string>{names[0].toStdString(), names[1].toStdString(),
+                                        names[2].toStdString()})); // in sweep order
 }
 
 TEST_F(AnalyzeCommand, BadSweepIsRefusedNamingTheSpecBeforeAnyWork) {
