@@ -64,7 +64,8 @@ ArtefactDetector::ArtefactDetector()
 model::Artefacts ArtefactDetector::detect(const model::ClusterRun& run,
                                           model::ProgressToken& progress) const {
     progress.throwIfCancelled();
-    std::vector<model::Artefact> found = detectFlickers(run.tracks(), run.flowGroups(), flickerFrames_);
+    std::vector<model::Artefact> found =
+        detectFlickers(run.tracks(), run.flowGroups(), flickerFrames_);
     progress.throwIfCancelled();
     std::vector<model::Artefact> recondensed = detectRecondensations(
         run.tracks(), run.flowGroups(), recondensationWindow_, recondensationFraction_);

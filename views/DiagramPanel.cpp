@@ -195,8 +195,7 @@ void DiagramPanel::sync() {
     std::vector<DiagramStack::Row> rows;
     for (std::size_t i = 0; i < shown.runs.size(); ++i) {
         const auto data = workbench_.clusterRun(shown.runs[i]);
-        rows.push_back({shown.runs[i], QString::fromStdString(data->info().title),
-                        runColour(i)});
+        rows.push_back({shown.runs[i], QString::fromStdString(data->info().title), runColour(i)});
     }
     std::vector<model::ClusterRunId> before;
     for (std::size_t i = 0; i < stack_->size(); ++i)

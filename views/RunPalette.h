@@ -1,7 +1,8 @@
 #pragma once
 // One colour per compared run (ARCHITECTURE.md §7), for every view that tells runs apart: the
-// stacked evolution diagrams' swatches and the observables plots. A fixed qualitative palette (Okabe–Ito,
-// readable by colour-blind people and on white), repeated after its last colour. Pure, any thread.
+// stacked evolution diagrams' swatches and the observables plots. A fixed qualitative palette
+// (Okabe–Ito, readable by colour-blind people and on white), repeated after its last colour. Pure,
+// any thread.
 
 #include <QColor>
 #include <cstddef>
