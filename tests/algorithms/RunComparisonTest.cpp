@@ -3,10 +3,10 @@
 // give no rows, and a cancelled comparison stops.
 #include "algorithms/RunComparison.h"
 
-#include "algorithms/PartitionComparison.h"
 #include "model/data/Error.h"
 #include "tests/support/ComputedClusterRun.h"
 #include "tests/support/DevTrajectory.h"
+#include "tests/support/FramePartitionComparison.h"
 
 #include <gtest/gtest.h>
 #include <memory>
@@ -14,14 +14,6 @@
 using namespace coalesce;
 
 namespace {
-
-algorithms::PartitionComparison compareFrame(const model::ClusterRun& a, const model::ClusterRun& b,
-                                             std::size_t frame) {
-    const auto fa = a.labels().frame(frame);
-    const auto fb = b.labels().frame(frame);
-    return algorithms::comparePartitions({*fa.ids, fa.labels.labels()},
-                                         {*fb.ids, fb.labels.labels()});
-}
 
 class RunComparisonTest : public ::testing::Test {
 protected:
@@ -51,8 +43,8 @@ TEST_F(RunComparisonTest, EveryFrameHoldsEachNeighbouringPairsComparison) {
     bool differ = false;
     for (const model::FrameComparison& row : c.frames) {
         EXPECT_EQ(row.timestep, runs_[0]->timesteps()[row.frame]);
-        const auto ab = compareFrame(*runs_[0], *runs_[1], row.frame);
-        const auto bc = compareFrame(*runs_[1], *runs_[2], row.frame);
+        const auto ab = tests::compareFrame(*runs_[0], *runs_[1], row.frame);
+        const auto bc = tests::compareFrame(*runs_[1], *runs_[2], row.frame);
         EXPECT_EQ(row.clusters, (std::vector{ab.clustersA, ab.clustersB, bc.clustersB}));
         EXPECT_EQ(row.largest, (std::vector{ab.largestA, ab.largestB, bc.largestB}));
         EXPECT_EQ(row.adjustedRandIndex, (std::vector{ab.adjustedRandIndex, bc.adjustedRandIndex}));

@@ -8,12 +8,12 @@
 // `coalesce compare`'s frames.csv; three compared runs give two ARI columns; a saved session
 // brings the set-up back. Set COALESCE_SCREENSHOT_DIR to keep images (comparison-*.png).
 
-#include "algorithms/PartitionComparison.h"
 #include "app/EditHistory.h"
 #include "app/SessionController.h"
 #include "model/Workbench.h"
 #include "tests/support/ComputedClusterRun.h"
 #include "tests/support/FileBytes.h"
+#include "tests/support/FramePartitionComparison.h"
 #include "tests/support/MainWindowHarness.h"
 #include "views/ComparisonFramesModel.h"
 #include "views/ComparisonMatchesModel.h"
@@ -42,14 +42,6 @@ constexpr std::size_t kFrame = 80;    // late, with many clusters
 
 using Frames = views::ComparisonFramesModel;
 using Matches = views::ComparisonMatchesModel;
-
-algorithms::PartitionComparison compareFrame(const model::ClusterRun& a, const model::ClusterRun& b,
-                                             std::size_t frame) {
-    const auto fa = a.labels().frame(frame);
-    const auto fb = b.labels().frame(frame);
-    return algorithms::comparePartitions({*fa.ids, fa.labels.labels()},
-                                         {*fb.ids, fb.labels.labels()});
-}
 
 } // namespace
 
@@ -129,7 +121,7 @@ private Q_SLOTS:
         bool ariBelowOne = false;
         for (int row = 0; row < frames().rowCount(); ++row) {
             const algorithms::PartitionComparison expected =
-                compareFrame(*a_, *b_, std::size_t(row));
+                tests::compareFrame(*a_, *b_, std::size_t(row));
             QCOMPARE(cell(row, Frames::FrameColumn), double(row));
             QCOMPARE(cell(row, Frames::TimestepColumn), double(a_->timesteps()[std::size_t(row)]));
             QCOMPARE(cell(row, 2), double(expected.clustersA));
@@ -142,7 +134,7 @@ private Q_SLOTS:
         QVERIFY(ariBelowOne); // the criteria differ: the test can tell a wrong column
         workbench_->setCurrentFrameIndex(kFrame);
         QVERIFY(waitForCurrentFrame());
-        QCOMPARE(matches().rowCount(), int(compareFrame(*a_, *b_, kFrame).matches.size()));
+        QCOMPARE(matches().rowCount(), int(tests::compareFrame(*a_, *b_, kFrame).matches.size()));
         keepWindowScreenshot(QStringLiteral("comparison-window.png"));
         keepWidgetScreenshot(panel(), QStringLiteral("comparison-panel.png"));
     }
@@ -192,7 +184,7 @@ private Q_SLOTS:
         window().edits().setSelection(model::Selection::ofTracks(dataSet(), aId_, *a_, {track}));
         // The B clusters holding some of its molecules are those matched with it.
         std::set<std::uint32_t> partners;
-        for (const auto& m : compareFrame(*a_, *b_, kFrame).matches)
+        for (const auto& m : tests::compareFrame(*a_, *b_, kFrame).matches)
             if (m.clusterA == cluster)
                 partners.insert(m.clusterB);
         QVERIFY(!partners.empty());
@@ -270,8 +262,8 @@ private Q_SLOTS:
         QCOMPARE(frames().headerData(8, Qt::Horizontal).toString(), QStringLiteral("ARI a–b"));
         QCOMPARE(frames().headerData(9, Qt::Horizontal).toString(), QStringLiteral("ARI b–c"));
         for (const int row : {0, 50, int(kFrame)}) {
-            const auto ab = compareFrame(*a_, *b_, std::size_t(row));
-            const auto bc = compareFrame(*b_, *c_, std::size_t(row));
+            const auto ab = tests::compareFrame(*a_, *b_, std::size_t(row));
+            const auto bc = tests::compareFrame(*b_, *c_, std::size_t(row));
             QCOMPARE(cell(row, 4), double(bc.clustersB));
             QCOMPARE(cell(row, 7), double(bc.largestB));
             QCOMPARE(cell(row, 8), ab.adjustedRandIndex);
@@ -279,7 +271,7 @@ private Q_SLOTS:
         }
         // The matches of the second pair.
         panel().setShownPair(1);
-        QCOMPARE(matches().rowCount(), int(compareFrame(*b_, *c_, kFrame).matches.size()));
+        QCOMPARE(matches().rowCount(), int(tests::compareFrame(*b_, *c_, kFrame).matches.size()));
         keepWidgetScreenshot(panel(), QStringLiteral("comparison-three-runs.png"));
     }
 
