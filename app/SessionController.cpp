@@ -73,6 +73,21 @@ SessionController::SessionController(model::Workbench& workbench, OpenController
     connect(&opener_, &OpenController::cancelled, this, &SessionController::onDataSetNotOpened);
     connect(&results_, &AnalysisResultsController::unreadable, this,
             &SessionController::onResultsUnreadable);
+    // A run that does not come back must not hold up the runs after it. Failures name no run:
+    // a failed job of the same stage lets the next run of every data set come (its order may
+    // then differ, nothing is lost). Queued after failed(): unreadable() follows it and turns
+    // the run into a computation first.
+    connect(
+        &results_, &AnalysisResultsController::failed, this,
+        [this] { restoreNextRunAfterFailure(RunStage::Reading); }, Qt::QueuedConnection);
+    connect(&results_, &AnalysisResultsController::recomputeOffered, this,
+            [this] { restoreNextRunAfterFailure(RunStage::Reading); });
+    for (const auto signal :
+         {&ClusterAnalysisController::failed, &ClusterAnalysisController::cancelled})
+        connect(&analysis_, signal, this,
+                [this] { restoreNextRunAfterFailure(RunStage::Computing); });
+    connect(&workbench_, &model::Workbench::dataSetRemoved, this,
+            [this](model::DataSetId id) { runsToRestore_.erase(id); });
     // Queued: whoever adds a run makes it active right after adding it, and the session's
     // choice of active run must come after that, not before.
     connect(&workbench_, &model::Workbench::clusterRunAdded, this, &SessionController::onRunAdded,
@@ -229,6 +244,7 @@ void SessionController::open(const QString& path, OpenMode mode) {
     arriving_.clear();
     openedDataSets_.clear();
     resultsBeingRead_.clear();
+    runsToRestore_.clear();
     pendingDiagrams_.clear();
     pendingComparisons_.clear();
     wantedActive_.reset();
@@ -320,21 +336,48 @@ void SessionController::restoreRuns(const Arriving& arriving, model::DataSetId i
     if (arriving.dataSet.comparison != model::io::SessionComparison{})
         pendingComparisons_[id] = {arriving.dataSet.comparison, {}};
     restoreComparison(id); // a data set open already may have the runs already
-    QStringList files;
-    for (const model::io::SessionRun& run : arriving.dataSet.runs) {
+    for (const model::io::SessionRun& run : arriving.dataSet.runs)
         // The reader checked the spec's grammar.
         pendingDiagrams_[{id, model::RunSpec::parse(run.spec).find("name").value_or("")}] =
             run.diagram;
-        const QString file = fromNativePath(run.resultsFile);
-        if (changed.empty() && !file.isEmpty() && QFileInfo::exists(file)) {
-            files << file;
-            resultsBeingRead_.insert(file, {id, run});
-        } else {
-            compute(id, run);
-        }
+    if (arriving.dataSet.runs.empty())
+        return;
+    RunsToRestore& runs = runsToRestore_[id];
+    runs.runs.assign(arriving.dataSet.runs.begin(), arriving.dataSet.runs.end());
+    runs.trajectoryChanged = !changed.empty();
+    restoreNextRun(id);
+}
+
+void SessionController::restoreNextRun(model::DataSetId id) {
+    const auto it = runsToRestore_.find(id);
+    if (it == runsToRestore_.end())
+        return;
+    RunsToRestore& runs = it->second;
+    if (runs.runs.empty() || workbench_.dataSet(id) == nullptr) {
+        runsToRestore_.erase(it);
+        return;
     }
-    if (!files.isEmpty())
-        results_.open(files);
+    const model::io::SessionRun& run = runs.runs.front();
+    const QString file = fromNativePath(run.resultsFile);
+    if (!runs.trajectoryChanged && !file.isEmpty() && QFileInfo::exists(file)) {
+        runs.stage = RunStage::Reading;
+        resultsBeingRead_.insert(file, {id, run});
+        results_.open({file});
+    } else {
+        runs.stage = RunStage::Computing;
+        compute(id, run);
+    }
+}
+
+void SessionController::restoreNextRunAfterFailure(RunStage stage) {
+    std::vector<model::DataSetId> failed;
+    for (const auto& [id, runs] : runsToRestore_)
+        if (runs.stage == stage)
+            failed.push_back(id);
+    for (const model::DataSetId id : failed) {
+        runsToRestore_[id].runs.pop_front();
+        restoreNextRun(id);
+    }
 }
 
 void SessionController::compute(model::DataSetId id, const model::io::SessionRun& run) {
@@ -351,10 +394,17 @@ void SessionController::onResultsUnreadable(const QString& file) {
         return; // closed meanwhile
     Q_EMIT note(tr("The results in %1 are computed again from the session's spec %2.")
                     .arg(file, toQt(run.run.spec)));
+    if (const auto runs = runsToRestore_.find(run.dataSet); runs != runsToRestore_.end())
+        runs->second.stage = RunStage::Computing;
     compute(run.dataSet, run.run);
 }
 
 void SessionController::onRunAdded(model::DataSetId dataSet, model::ClusterRunId run) {
+    // The run coming back (or a run the user added meanwhile: then the order may differ).
+    if (const auto runs = runsToRestore_.find(dataSet); runs != runsToRestore_.end()) {
+        runs->second.runs.pop_front();
+        restoreNextRun(dataSet);
+    }
     if (const auto added = workbench_.clusterRun(run)) {
         const auto diagram = pendingDiagrams_.find({dataSet, added->info().name});
         if (diagram != pendingDiagrams_.end()) {

@@ -10,12 +10,13 @@
 // Opening adds to what is open: the session's trajectories open as background jobs (one open
 // already is reused), each returns to its frame and type table, its runs come back from their
 // results files or, where a file is missing or the trajectory changed since, are computed again
-// from their specs; then the session's active run, selection, comparison set-up and current data
-// set are restored as their data sets arrive (a selection of clusters, tracks or flow groups as
-// its particles first, as those entities once their run is back; a comparison set-up once two of
-// its runs are back, completed as the others come). The window's part (camera, colouring, view
-// switches, dock layout) goes through WindowState at once. GUI thread only; everything passed in
-// must outlive it.
+// from their specs, one after the other in the session's order (jobs finish in any order, and
+// the runs' order is part of the session); then the session's active run, selection, comparison
+// set-up and current data set are restored as their data sets arrive (a selection of clusters,
+// tracks or flow groups as its particles first, as those entities once their run is back; a
+// comparison set-up once two of its runs are back, completed as the others come). The window's part
+// (camera, colouring, view switches, dock layout) goes through WindowState at once. GUI thread
+// only; everything passed in must outlive it.
 
 #include "app/AnalysisResultsController.h"
 #include "app/ClusterAnalysisController.h"
@@ -27,6 +28,7 @@
 #include <QHash>
 #include <QObject>
 #include <QString>
+#include <deque>
 #include <functional>
 #include <map>
 #include <optional>
@@ -113,6 +115,13 @@ private:
     void onDataSetOpened(const QString& path, model::DataSetId id);
     void onDataSetNotOpened(const QString& path);
     void restoreRuns(const Arriving& arriving, model::DataSetId id);
+    // The next of the data set's runs to come starts coming back, once the one before it is
+    // back or failed.
+    void restoreNextRun(model::DataSetId id);
+    // The runs of data sets whose run coming back now is `stage` are given up waiting for: it
+    // failed, or a job of that stage failed (which one, the controllers do not say).
+    enum class RunStage { Reading, Computing };
+    void restoreNextRunAfterFailure(RunStage stage);
     void compute(model::DataSetId id, const model::io::SessionRun& run);
     // A results file the session named could not be read: its run is computed again.
     void onResultsUnreadable(const QString& file);
@@ -142,6 +151,14 @@ private:
         model::io::SessionRun run;
     };
     QHash<QString, RunToRestore> resultsBeingRead_; // by results file
+    // Each data set's runs still to come back, in the session's order, and how the first
+    // one, coming back now, does so.
+    struct RunsToRestore {
+        std::deque<model::io::SessionRun> runs;
+        bool trajectoryChanged = false;
+        RunStage stage = RunStage::Reading;
+    };
+    std::map<model::DataSetId, RunsToRestore> runsToRestore_;
     // The diagram state of each run to come, by data set and run name.
     std::map<std::pair<model::DataSetId, std::string>, model::DiagramState> pendingDiagrams_;
     // The comparison set-up of each data set whose runs are still coming back, and what was

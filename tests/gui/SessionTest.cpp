@@ -5,7 +5,9 @@
 // removed since an earlier save are deleted); a deleted results file is computed again from the
 // spec; the autosave keeps a copy that a normal close removes, and a crashed process's autosave is
 // offered and restored; closing with unsaved changes asks (Cancel keeps the window, Save writes
-// them first); a damaged session is refused with its file and field, and changes nothing. Set
+// them first); a damaged session is refused with its file and field, and changes nothing; two
+// runs come back in the session's order though the second is read first, and the reopened
+// session has no unsaved changes. Set
 // COALESCE_SCREENSHOT_DIR to keep images of the window (session-*.png).
 
 #include "app/AnalyzeCommand.h"
@@ -341,6 +343,37 @@ private Q_SLOTS:
         QTRY_VERIFY(view().colouring().label().starts_with("track (geometric"));
         QVERIFY(view().frame() != nullptr);
         QVERIFY(logged(Severity::Info, QStringLiteral("computed again")).isEmpty());
+    }
+
+    void severalRunsComeBackInTheSessionsOrder() {
+        // The two runs analyze left open, put in the order distance, tw and saved from the
+        // window: tw's results file is much the smaller, so it is read first.
+        const model::DataSetId dataSet = workbench_->currentDataSetId();
+        const std::vector<model::ClusterRunId> runs = workbench_->clusterRuns(dataSet);
+        QCOMPARE(runs.size(), 2u);
+        const auto tw = workbench_->clusterRun(runs[0]);
+        QCOMPARE(tw->info().name, std::string("tw"));
+        workbench_->removeClusterRun(runs[0]);
+        workbench_->setActiveClusterRun(workbench_->addClusterRun(dataSet, tw));
+        const std::vector<std::string> names{workbench_->clusterRun(runs[1])->info().name, "tw"};
+        sessionPath_ = QDir(temp_.path()).filePath("two-runs.coalesce-session");
+        QVERIFY(window().sessions().save(sessionPath_));
+        QTRY_VERIFY_WITH_TIMEOUT(window().jobs().isIdle(), kJobTimeoutMs);
+
+        window_.reset();
+        workbench_ = std::make_unique<model::Workbench>();
+        QVERIFY(showNewWindow());
+        window().openFiles({sessionPath_});
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window().jobs().isIdle() && workbench_->currentDataSet() &&
+                workbench_->clusterRuns(workbench_->currentDataSetId()).size() == 2,
+            kJobTimeoutMs);
+        std::vector<std::string> restored;
+        for (const model::ClusterRunId run :
+             workbench_->clusterRuns(workbench_->currentDataSetId()))
+            restored.push_back(workbench_->clusterRun(run)->info().name);
+        QCOMPARE(restored, names);
+        QVERIFY(!window().sessions().hasUnsavedChanges());
     }
 };
 
