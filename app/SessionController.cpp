@@ -75,17 +75,19 @@ SessionController::SessionController(model::Workbench& workbench, OpenController
             &SessionController::onResultsUnreadable);
     // A run that does not come back must not hold up the runs after it. Failures name no run:
     // a failed job of the same stage lets the next run of every data set come (its order may
-    // then differ, nothing is lost). Queued after failed(): unreadable() follows it and turns
-    // the run into a computation first.
+    // then differ, nothing is lost). Queued: unreadable() follows failed() and turns the run
+    // into a computation first, and a computation may fail while it is being started.
     connect(
         &results_, &AnalysisResultsController::failed, this,
         [this] { restoreNextRunAfterFailure(RunStage::Reading); }, Qt::QueuedConnection);
-    connect(&results_, &AnalysisResultsController::recomputeOffered, this,
-            [this] { restoreNextRunAfterFailure(RunStage::Reading); });
+    connect(
+        &results_, &AnalysisResultsController::recomputeOffered, this,
+        [this] { restoreNextRunAfterFailure(RunStage::Reading); }, Qt::QueuedConnection);
     for (const auto signal :
          {&ClusterAnalysisController::failed, &ClusterAnalysisController::cancelled})
-        connect(&analysis_, signal, this,
-                [this] { restoreNextRunAfterFailure(RunStage::Computing); });
+        connect(
+            &analysis_, signal, this, [this] { restoreNextRunAfterFailure(RunStage::Computing); },
+            Qt::QueuedConnection);
     connect(&workbench_, &model::Workbench::dataSetRemoved, this,
             [this](model::DataSetId id) { runsToRestore_.erase(id); });
     // Queued: whoever adds a run makes it active right after adding it, and the session's
@@ -374,10 +376,11 @@ void SessionController::restoreNextRunAfterFailure(RunStage stage) {
     for (const auto& [id, runs] : runsToRestore_)
         if (runs.stage == stage)
             failed.push_back(id);
-    for (const model::DataSetId id : failed) {
-        runsToRestore_[id].runs.pop_front();
-        restoreNextRun(id);
-    }
+    for (const model::DataSetId id : failed)
+        if (const auto runs = runsToRestore_.find(id); runs != runsToRestore_.end()) {
+            runs->second.runs.pop_front();
+            restoreNextRun(id);
+        }
 }
 
 void SessionController::compute(model::DataSetId id, const model::io::SessionRun& run) {
