@@ -118,8 +118,16 @@ TEST_F(CompareCommand, WithoutRunsASessionsComparisonSetUpNamesThem) {
     ASSERT_EQ(run({session_, "--runs", "d,tw", "--out", out("d-tw")}).exitCode, 0);
     EXPECT_EQ(tests::readFileBytes(out("set-up/frames.csv").toStdString()),
               tests::readFileBytes(out("d-tw/frames.csv").toStdString()));
-    // The session `analyze` wrote compares nothing.
-    const tests::ProcessResult none = run({session_, "--out", out("none")});
+    // The session `analyze` wrote compares its runs in the order analysed.
+    ASSERT_EQ(run({session_, "--out", out("analysed")}).exitCode, 0);
+    ASSERT_EQ(run({session_, "--runs", "tw,d", "--out", out("tw-d")}).exitCode, 0);
+    EXPECT_EQ(tests::readFileBytes(out("analysed/frames.csv").toStdString()),
+              tests::readFileBytes(out("tw-d/frames.csv").toStdString()));
+    // Without a set-up there is nothing to compare.
+    session["dataSets"][0].erase("comparison");
+    const QString bare = out("bare.coalesce-session");
+    tests::writeFileBytes(bare.toStdString(), session.dump());
+    const tests::ProcessResult none = run({bare, "--out", out("none")});
     EXPECT_EQ(none.exitCode, 1);
     EXPECT_TRUE(none.err.contains("compares no two runs")) << none.err.toStdString();
 }
