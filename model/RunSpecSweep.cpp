@@ -104,9 +104,11 @@ std::vector<std::string> integerValues(const SweepError& error, std::string_view
     if ((double(*b) - double(*a)) / double(*s) >= double(RunSpecSweep::kMaxRuns))
         error.raise("has more than " + std::to_string(RunSpecSweep::kMaxRuns) + " values",
                     ErrorKind::OutOfRange);
+    // Counted in unsigned steps: a value past B may not fit std::int64_t (B near its maximum).
+    const std::uint64_t span = std::uint64_t(*b) - std::uint64_t(*a);
     std::vector<std::string> values;
-    for (std::int64_t v = *a; v <= *b; v += *s)
-        values.push_back(std::to_string(v));
+    for (std::uint64_t i = 0; i <= span / std::uint64_t(*s); ++i)
+        values.push_back(std::to_string(std::int64_t(std::uint64_t(*a) + i * std::uint64_t(*s))));
     return values;
 }
 

@@ -71,6 +71,15 @@ TEST(RunSpecSweepTest, IntegerRangeStepsByOneUnlessGivenAStep) {
     EXPECT_EQ(sweepOf("geometric:neighbours=4:4").runCount(), 1u);
 }
 
+TEST(RunSpecSweepTest, IntegerRangeEndingNearTheLargestIntegerStopsAtItsEnd) {
+    // The step past the last value would overflow std::int64_t.
+    EXPECT_EQ(
+        sweepOf("geometric:neighbours=9223372036854775800:9223372036854775807:5").axes()[0].values,
+        (std::vector<std::string>{"9223372036854775800", "9223372036854775805"}));
+    EXPECT_EQ(sweepOf("geometric:neighbours=9223372036854775806:9223372036854775807").runCount(),
+              2u);
+}
+
 TEST(RunSpecSweepTest, TwoAxesGiveEveryPairTheFirstOutermost) {
     EXPECT_EQ(runTexts("geometric:cutoff=1.4:1.5:0.1,neighbours=3:4,min_size=5"),
               (std::vector<std::string>{
