@@ -99,32 +99,6 @@ bool placeByMinimumImage(const model::ParticleFrame& frame, const Membership& me
     return true;
 }
 
-// Along which periodic axes cluster [first, end) is connected to its own image: its members'
-// fractional coordinates along the axis, taken modulo 1, leave no gap wider than the link range
-// (ARCHITECTURE.md §7). Only asked of clusters that minimum image could not place: those span
-// less than 1 - 2 s along every periodic axis, which leaves a gap of more than 2 s.
-std::uint8_t spanningAxes(const model::ParticleFrame& frame, const Membership& membership,
-                          std::uint32_t first, std::uint32_t end, const glm::dmat3& inverseCell,
-                          const glm::dvec3& linkFraction) {
-    std::uint8_t axes = 0;
-    std::vector<double> along(end - first);
-    for (int a = 0; a < 3; ++a) {
-        if (!frame.box.periodicity()[a])
-            continue;
-        for (std::uint32_t slot = first; slot < end; ++slot) {
-            const double f = (inverseCell * frame.positions[membership.members[slot]])[a];
-            along[slot - first] = f - std::floor(f);
-        }
-        std::ranges::sort(along);
-        double widest = along.front() + 1.0 - along.back(); // the gap across the face
-        for (std::size_t i = 1; i < along.size(); ++i)
-            widest = std::max(widest, along[i] - along[i - 1]);
-        if (widest <= linkFraction[a])
-            axes |= std::uint8_t(1u << a);
-    }
-    return axes;
-}
-
 model::ClusterEllipsoid principalEllipsoid(const glm::dmat3& gyration) {
     Eigen::Matrix3d tensor;
     for (int r = 0; r < 3; ++r)
@@ -209,6 +183,10 @@ model::ClusterProperties ClusterPropertiesCalculator::compute(const model::Parti
             mass += massOf(seed);
             moment += massOf(seed) * offset[seed];
         }
+        // Along which periodic axes a link closes a loop onto a member's own image: the
+        // cluster is connected to its image (ARCHITECTURE.md §7). Only clusters minimum image
+        // could not place may: the others span less than 1 - 2 s along every periodic axis.
+        std::uint8_t spanningAxes = 0;
         for (std::uint32_t seed = first; seed < end && walked[k]; ++seed) {
             if (placed[localOf[seed]])
                 continue;
@@ -228,9 +206,16 @@ model::ClusterProperties ClusterPropertiesCalculator::compute(const model::Parti
                     const NeighbourPair& pair = links.pairs[links.pairOf[l]];
                     const bool forward = pair.i == local;
                     const std::uint32_t other = forward ? pair.j : pair.i;
-                    if (placed[other])
+                    const glm::dvec3 reached = offset[slot] + (forward ? pair.delta : -pair.delta);
+                    if (placed[other]) {
+                        // Offsets differ by a lattice vector: whole cells along each axis.
+                        const glm::dvec3 cells = inverseCell * (reached - offset[walkSlots[other]]);
+                        for (int a = 0; a < 3; ++a)
+                            if (frame.box.periodicity()[a] && std::abs(cells[a]) > 0.5)
+                                spanningAxes |= std::uint8_t(1u << a);
                         continue;
-                    offset[walkSlots[other]] = offset[slot] + (forward ? pair.delta : -pair.delta);
+                    }
+                    offset[walkSlots[other]] = reached;
                     placed[other] = true;
                     toVisit.push_back(other);
                 }
@@ -251,9 +236,7 @@ model::ClusterProperties ClusterPropertiesCalculator::compute(const model::Parti
         record.centre = frame.box.wrap(origin + centre);
         record.radiusOfGyration = std::sqrt(gyration[0][0] + gyration[1][1] + gyration[2][2]);
         record.ellipsoid = principalEllipsoid(gyration);
-        if (walked[k])
-            record.spanningAxes =
-                spanningAxes(frame, membership, first, end, inverseCell, linkFraction);
+        record.spanningAxes = spanningAxes;
         records.push_back(record);
     }
     return model::ClusterProperties(std::move(records), source);

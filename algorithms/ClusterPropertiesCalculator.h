@@ -12,8 +12,8 @@
 // periodic box (connected to its own image) has no unique unwrapping and gets the one the walk
 // finds; members not reachable through links shorter than `linkCutoff` (criteria that bond farther,
 // e.g. Hill) start a new walk placed by minimum image relative to the centre of mass of the members
-// placed so far. ClusterRecord::spanningAxes flags the clusters connected to their own image: along
-// an axis, the members' coordinates modulo the box leave no gap wider than `linkCutoff`.
+// placed so far. ClusterRecord::spanningAxes flags the clusters connected to their own image: the
+// walk meets a member again, through links shorter than `linkCutoff`, shifted along an axis.
 
 #include "model/data/ClusterLabels.h"
 #include "model/data/ClusterProperties.h"

@@ -29,9 +29,9 @@ struct ClusterRecord {
     glm::dvec3 centre{0.0};
     double radiusOfGyration = 0.0; // sqrt(trace(gyration()))
     ClusterEllipsoid ellipsoid;
-    // Bit a set: along periodic cell axis a the cluster is connected to its own image (its
-    // members, taken modulo the box, leave no gap wider than the criterion's link range), a
-    // finite-size warning (ARCHITECTURE.md §7).
+    // Bit a set: along periodic cell axis a the cluster is connected to its own image (a chain
+    // of links within the criterion's link range leads from a member to its image shifted
+    // along a), a finite-size warning (ARCHITECTURE.md §7).
     std::uint8_t spanningAxes = 0;
 
     bool spansBox() const { return spanningAxes != 0; }

@@ -179,6 +179,29 @@ TEST(ClusterPropertiesCalculatorTest, RodWithAGapWiderThanTheLinkRangeDoesNotSpa
     EXPECT_EQ(cluster.spanningAxes, 0);
 }
 
+TEST(ClusterPropertiesCalculatorTest,
+     StaircaseCoveringTheBoxWidthWithoutMeetingItsImageDoesNotSpan) {
+    // Two rods 0.4 apart along x, joined by a rung along y at x = 5.8: the lower from x = 0.2 to
+    // 6.2 at y = 2, the upper from 5.0 on at y = 5, wrapped across the x face to 0.6. Modulo the
+    // box their x cover the whole width with no gap above 0.4, but the upper rod's end (0.6, 5)
+    // is 3 from the lower rod's start (0.2, 2): no chain of links leads to the own image.
+    std::vector<glm::dvec3> points;
+    for (int n = 0; n <= 15; ++n)
+        points.push_back({0.2 + 0.4 * n, 2.0, 5.0});
+    for (int n = 1; n < 8; ++n)
+        points.push_back({5.8, 2.0 + 0.4 * n, 5.0});
+    for (int n = 0; n <= 14; ++n)
+        points.push_back({std::fmod(5.0 + 0.4 * n, 10.0), 5.0, 5.0});
+    const model::ParticleFrame frame = makeFrame(kPeriodicBox, points);
+    const model::ParticleTypes types = tests::typesWithMasses({{"A", 1.0}});
+
+    const model::ClusterRecord cluster =
+        ClusterPropertiesCalculator::compute(frame, types, oneCluster(points.size()), 0.5, "steps")
+            .cluster(1);
+
+    EXPECT_EQ(cluster.spanningAxes, 0);
+}
+
 TEST(ClusterPropertiesCalculatorTest, CompactClustersDoNotSpanTheBoxWrappedAcrossAFaceOrNot) {
     // One cluster of four in the middle, one of four wrapped around the corner at (10, 10, 5).
     const model::ParticleFrame frame = makeFrame(kPeriodicBox, {{5.0, 5.0, 5.0},
