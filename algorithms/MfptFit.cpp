@@ -170,7 +170,9 @@ model::MfptRate fitMfpt(std::span<const model::FrameObservables> frames,
             return result;
         fitted.push_back(last);
         const std::size_t next = windowEnd(fit.criticalSize);
-        if (std::find(fitted.begin(), fitted.end(), next) != fitted.end())
+        // The kept fit is the last, over its own window: `last` must stay that window's end.
+        if (std::find(fitted.begin(), fitted.end(), next) != fitted.end() ||
+            fitted.size() == kMaxWindowIterations)
             break;
         last = next;
         startSize = fit.criticalSize;

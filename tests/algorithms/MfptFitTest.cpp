@@ -181,3 +181,16 @@ TEST(MfptFitTest, TooFewSizesGiveNoRate) {
         frames.push_back(frameAt(100.0 * n, n));
     expectNoRate(fit(frames));
 }
+
+TEST(MfptFitTest, AWindowThatNeverSettlesKeepsTheLastFitWithTheWindowItWasFittedOver) {
+    // τ(n) = 10 n, no plateau: each fit's n* asks for a window a few sizes longer than the
+    // last, so the windows do not repeat within kMaxWindowIterations fits.
+    std::vector<model::FrameObservables> frames;
+    for (std::int64_t t = 0; t <= 10000; ++t)
+        frames.push_back(frameAt(double(t), std::uint32_t(t / 10)));
+    const MfptFitSettings growing{.windowFactor = 2.05, .minSizes = 4, .unit = ""};
+    const model::MfptRate rate = fit(frames, growing);
+    ASSERT_TRUE(rate.found);
+    // The next window the kept n* asks for was not fitted: the reported one is shorter.
+    EXPECT_LT(rate.lastSize, std::uint32_t(std::ceil(2.05 * rate.criticalSize)));
+}
