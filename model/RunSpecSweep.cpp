@@ -85,8 +85,13 @@ std::vector<std::string> realValues(const SweepError& error, std::string_view fr
                     ErrorKind::OutOfRange);
     const int decimals = std::max({decimalsOf(from), decimalsOf(to), decimalsOf(step)});
     std::vector<std::string> values;
-    for (std::size_t i = 0; i <= std::size_t(std::floor(steps)); ++i)
+    for (std::size_t i = 0; i <= std::size_t(std::floor(steps)); ++i) {
         values.push_back(canonical(*a + double(i) * *s, decimals));
+        // Two runs of one value would share one name (and output folder).
+        if (i > 0 && values[i] == values[i - 1])
+            error.raise("has a step finer than its values can be written (" + values[i] + " twice)",
+                        ErrorKind::OutOfRange);
+    }
     return values;
 }
 

@@ -37,8 +37,8 @@ public:
 
     // The axes of `spec`, in item order. Throws Error naming the spec and the item: Malformed
     // for a bound or step that is no number of its scale, a real range without a step or more
-    // than kMaxAxes swept keys; OutOfRange for a step not above 0, B below A or more than
-    // kMaxRuns runs in all.
+    // than kMaxAxes swept keys; OutOfRange for a step not above 0, B below A, more than
+    // kMaxRuns runs in all or a real step so fine that two values read alike.
     RunSpecSweep(RunSpec spec, const ScaleOf& scaleOf);
 
     bool sweeps() const { return !axes_.empty(); }

@@ -155,3 +155,12 @@ TEST(RunSpecSweepTest, TooManyRunsAreRefused) {
     EXPECT_NE(error.message().find("1000 runs"), std::string::npos) << error.what();
     EXPECT_EQ(sweepOf("distance:cutoff=0.001:1:0.001").runCount(), 1000u);
 }
+
+TEST(RunSpecSweepTest, StepFinerThanTheValuesCanBeWrittenIsRefusedNotRepeated) {
+    // 1e-16 apart, written to 15 decimals: runs of one name and one value.
+    const Error error = refusalOf("distance:cutoff=1:1.000000000000001:0.0000000000000001");
+    EXPECT_EQ(error.kind(), ErrorKind::OutOfRange);
+    EXPECT_NE(error.message().find("cutoff=1:1.000000000000001:0.0000000000000001"),
+              std::string::npos)
+        << error.what();
+}
