@@ -71,6 +71,15 @@ TEST(RunSpecSweepTest, IntegerRangeStepsByOneUnlessGivenAStep) {
     EXPECT_EQ(sweepOf("geometric:neighbours=4:4").runCount(), 1u);
 }
 
+TEST(RunSpecSweepTest, IntegerRangeEndingNearTheLargestIntegerStopsAtItsEnd) {
+    // The step past the last value would overflow std::int64_t.
+    EXPECT_EQ(
+        sweepOf("geometric:neighbours=9223372036854775800:9223372036854775807:5").axes()[0].values,
+        (std::vector<std::string>{"9223372036854775800", "9223372036854775805"}));
+    EXPECT_EQ(sweepOf("geometric:neighbours=9223372036854775806:9223372036854775807").runCount(),
+              2u);
+}
+
 TEST(RunSpecSweepTest, TwoAxesGiveEveryPairTheFirstOutermost) {
     EXPECT_EQ(runTexts("geometric:cutoff=1.4:1.5:0.1,neighbours=3:4,min_size=5"),
               (std::vector<std::string>{
@@ -145,4 +154,13 @@ TEST(RunSpecSweepTest, TooManyRunsAreRefused) {
     EXPECT_EQ(error.kind(), ErrorKind::OutOfRange);
     EXPECT_NE(error.message().find("1000 runs"), std::string::npos) << error.what();
     EXPECT_EQ(sweepOf("distance:cutoff=0.001:1:0.001").runCount(), 1000u);
+}
+
+TEST(RunSpecSweepTest, StepFinerThanTheValuesCanBeWrittenIsRefusedNotRepeated) {
+    // 1e-16 apart, written to 15 decimals: runs of one name and one value.
+    const Error error = refusalOf("distance:cutoff=1:1.000000000000001:0.0000000000000001");
+    EXPECT_EQ(error.kind(), ErrorKind::OutOfRange);
+    EXPECT_NE(error.message().find("cutoff=1:1.000000000000001:0.0000000000000001"),
+              std::string::npos)
+        << error.what();
 }
