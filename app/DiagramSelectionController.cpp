@@ -118,6 +118,10 @@ DiagramSelectionController::tracksOfClusters(model::ClusterRunId run,
 
 void DiagramSelectionController::showSelection() {
     const model::Selection& selection = workbench_.selection();
+    // A removed run's overlap goes, and with it the run it held.
+    std::erase_if(overlaps_, [this](const auto& entry) {
+        return workbench_.clusterRun(entry.first) != entry.second.run;
+    });
     views::DiagramStack& stack = panel_.stack();
     for (std::size_t i = 0; i < stack.size(); ++i) {
         const model::ClusterRunId run = stack.runAt(i);
@@ -136,8 +140,7 @@ void DiagramSelectionController::showSelection() {
                 tracks = tracksOfClusters(run, selection.clusters);
             } else {
                 // Particles, or another run's entities: how much of them each line held.
-                const std::vector<double> shares = model::trackOverlap(selection, *data);
-                overlap.assign(shares.begin(), shares.end());
+                overlap = overlapWith(run, data);
             }
         }
         if (run != model::kNoClusterRun)
@@ -146,6 +149,18 @@ void DiagramSelectionController::showSelection() {
         diagram.setSelection(std::move(tracks), std::move(groups));
         diagram.setOverlap(std::move(overlap));
     }
+}
+
+const std::vector<float>&
+DiagramSelectionController::overlapWith(model::ClusterRunId run,
+                                        const std::shared_ptr<const model::ClusterRun>& data) {
+    const model::Selection& selection = workbench_.selection();
+    CachedOverlap& cached = overlaps_[run];
+    if (cached.run != data || cached.particles != selection.particleIds) {
+        const std::vector<double> shares = model::trackOverlap(selection, *data);
+        cached = {data, selection.particleIds, {shares.begin(), shares.end()}};
+    }
+    return cached.overlap;
 }
 
 void DiagramSelectionController::showHover() {

@@ -20,6 +20,8 @@
 #include <QMetaObject>
 #include <QObject>
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -45,12 +47,23 @@ private:
     // The tracks of run `run`'s clusters `clusters` at its shown frame, ascending.
     std::vector<std::uint32_t> tracksOfClusters(model::ClusterRunId run,
                                                 const std::vector<std::uint32_t>& clusters) const;
+    // model::trackOverlap of the selection with `data`, from the last result while neither
+    // changed: a Cluster selection is shown again at every frame step, and its overlap with
+    // another run depends only on its particles (one pass over the whole run each time).
+    const std::vector<float>& overlapWith(model::ClusterRunId run,
+                                          const std::shared_ptr<const model::ClusterRun>& data);
 
     model::Workbench& workbench_;
     views::DiagramPanel& panel_;
     DiagramLayoutController& layout_;
     EditHistory& edits_;
     std::vector<QMetaObject::Connection> bound_;
+    struct CachedOverlap {
+        std::shared_ptr<const model::ClusterRun> run;
+        std::vector<std::int64_t> particles; // of the selection it was computed for
+        std::vector<float> overlap;
+    };
+    std::map<model::ClusterRunId, CachedOverlap> overlaps_;
 };
 
 } // namespace coalesce::app
