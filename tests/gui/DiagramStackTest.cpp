@@ -17,6 +17,7 @@
 #include "model/SelectionAtFrame.h"
 #include "model/Workbench.h"
 #include "tests/support/ComputedClusterRun.h"
+#include "tests/support/DiagramLines.h"
 #include "tests/support/LinkedViewsHarness.h"
 #include "views/DiagramPanel.h"
 #include "views/DiagramStyle.h"
@@ -87,17 +88,8 @@ private:
             },
             kJobTimeoutMs);
     }
-    static const Scene::Line& lineOf(const views::EvolutionDiagram& diagram, std::uint32_t track) {
-        const auto line = diagram.scene().lineOfTrack(track);
-        if (!line)
-            QTest::qFail(qPrintable(QStringLiteral("track %1 has no line").arg(track)), __FILE__,
-                         __LINE__);
-        return diagram.scene().lines()[line.value_or(0)];
-    }
     static QPoint pixelOnLine(const views::EvolutionDiagram& diagram, std::uint32_t track) {
-        return diagram.transform()
-            .toPixel(QPointF(double(kFrame), lineOf(diagram, track).centre))
-            .toPoint();
+        return tests::pixelOnLine(diagram, track, kFrame);
     }
     // A's track of its largest cluster at kFrame, and B's track holding most of its molecules.
     std::pair<std::uint32_t, std::uint32_t> matchedPair() {

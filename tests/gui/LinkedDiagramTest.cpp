@@ -10,6 +10,7 @@
 #include "model/SelectionAtFrame.h"
 #include "model/Workbench.h"
 #include "tests/support/ComputedClusterRun.h"
+#include "tests/support/DiagramLines.h"
 #include "tests/support/LinkedViewsHarness.h"
 #include "views/DiagramPanel.h"
 #include "views/DiagramStyle.h"
@@ -59,20 +60,9 @@ private:
             },
             kJobTimeoutMs);
     }
-    const Scene::Line& lineOf(std::uint32_t track) {
-        const auto line = diagram().scene().lineOfTrack(track);
-        if (!line)
-            QTest::qFail(qPrintable(QStringLiteral("track %1 has no line").arg(track)), __FILE__,
-                         __LINE__);
-        return diagram().scene().lines()[line.value_or(0)];
-    }
+    const Scene::Line& lineOf(std::uint32_t track) { return tests::lineOf(diagram(), track); }
     // Where the line of `track` is at the shown frame, in the diagram's pixels.
-    QPoint pixelOnLine(std::uint32_t track) {
-        return diagram()
-            .transform()
-            .toPixel(QPointF(double(kFrame), lineOf(track).centre))
-            .toPoint();
-    }
+    QPoint pixelOnLine(std::uint32_t track) { return tests::pixelOnLine(diagram(), track, kFrame); }
     QRect pixelsOf(const Scene::Line& line) {
         return diagram().transform().toPixel(diagram().scene().boundingBox(line)).toAlignedRect();
     }
